@@ -1,0 +1,1 @@
+"""Sensor sources behind one small protocol, and a registry by name."""

@@ -1,0 +1,1 @@
+"""Incremental parsing of the tutor's language into dialogue acts."""

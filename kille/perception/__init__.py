@@ -1,0 +1,1 @@
+"""RGB-D perception: segmentation, features, object memory, spatial relations, visual search."""
