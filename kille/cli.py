@@ -1,8 +1,8 @@
 """The ``kille`` command line: ``main(argv) -> int`` so tests call it in-process.
 
 Each command group lives in its own module under :mod:`kille.commands` and exposes
-``register(subparsers)``; the module registers its sub-commands with a ``handler`` default that takes
-the parsed arguments and returns the exit code.
+``register(subparsers)``; the module registers its sub-commands with a ``handler`` default that
+takes the parsed arguments and returns the exit code.
 """
 
 from __future__ import annotations

@@ -44,7 +44,8 @@ class RGBDFrame:
             raise ValueError(f"rgb must be uint8 H×W×3, got {self.rgb.dtype} {self.rgb.shape}")
         if self.depth.dtype != np.float32 or self.depth.shape != self.rgb.shape[:2]:
             raise ValueError(
-                f"depth must be float32 {self.rgb.shape[:2]}, got {self.depth.dtype} {self.depth.shape}"
+                f"depth must be float32 {self.rgb.shape[:2]}, "
+                f"got {self.depth.dtype} {self.depth.shape}"
             )
 
     @property

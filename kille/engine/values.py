@@ -1,0 +1,122 @@
+"""Values of state variables, parsed and written as in domain files.
+
+A value is a string, a number (float), a boolean, ``None`` (the empty value), a set of values
+(``frozenset``, written ``[a, b]``) or a vector of numbers (``tuple[float, ...]``, the samples of a
+Dirichlet parameter). Strings are kept as written; numbers written as integers print as integers.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TypeAlias
+
+Value: TypeAlias = "str | float | bool | None | frozenset[Value] | tuple[float, ...]"
+
+_TRUE = {"true"}
+_FALSE = {"false"}
+
+
+def parse_value(text: object) -> Value:
+    """Read a value as written in a domain file: ``None``, ``true``, ``0.5``, ``[a, b]``, text."""
+    if text is None or isinstance(text, bool | frozenset | tuple):
+        return text
+    if isinstance(text, int | float):
+        return float(text)
+    if isinstance(text, list | set):
+        return frozenset(parse_value(item) for item in text)
+    raw = str(text).strip()
+    if raw in ("None", "none", ""):
+        return None
+    lowered = raw.lower()
+    if lowered in _TRUE:
+        return True
+    if lowered in _FALSE:
+        return False
+    number = _parse_number(raw)
+    if number is not None:
+        return number
+    if raw.startswith("[") and raw.endswith("]") and _balanced(raw[1:-1]):
+        inner = raw[1:-1].strip()
+        if not inner:
+            return frozenset()
+        return frozenset(parse_value(part) for part in split_top_level(inner, ","))
+    return raw
+
+
+def _parse_number(raw: str) -> float | None:
+    if not raw or raw[0] not in "+-.0123456789":
+        return None
+    try:
+        number = float(raw)
+    except ValueError:
+        return None
+    return number if math.isfinite(number) else None
+
+
+def _balanced(text: str) -> bool:
+    depth = 0
+    for char in text:
+        if char in "([":
+            depth += 1
+        elif char in ")]":
+            depth -= 1
+            if depth < 0:
+                return False
+    return depth == 0
+
+
+def split_top_level(text: str, separator: str) -> list[str]:
+    """Split ``text`` on ``separator`` outside parentheses and brackets, stripping the parts."""
+    parts: list[str] = []
+    depth = 0
+    current: list[str] = []
+    for char in text:
+        if char in "([{":
+            depth += 1
+        elif char in ")]}":
+            depth -= 1
+        if char == separator and depth == 0:
+            parts.append("".join(current).strip())
+            current = []
+        else:
+            current.append(char)
+    parts.append("".join(current).strip())
+    return parts
+
+
+def format_value(value: Value) -> str:
+    """Write a value as in domain files (sets sorted, so the text is deterministic)."""
+    if value is None:
+        return "None"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float | int):
+        return format_number(float(value))
+    if isinstance(value, frozenset):
+        return "[" + ", ".join(sorted(format_value(item) for item in value)) + "]"
+    if isinstance(value, tuple):
+        return "[" + ",".join(format_number(item) for item in value) + "]"
+    return value
+
+
+def format_number(number: float) -> str:
+    """Integers without a decimal point, other numbers in their shortest exact form."""
+    if number.is_integer() and abs(number) < 1e15:
+        return str(int(number))
+    return repr(number)
+
+
+def sort_key(value: Value) -> tuple[int, str]:
+    """A total order over values, independent of hashing (None first)."""
+    return (0, "") if value is None else (1, format_value(value))
+
+
+def as_number(value: Value) -> float | None:
+    """The value as a float when it is (or is written as) a number, else None."""
+    if isinstance(value, bool) or value is None:
+        return None
+    if isinstance(value, float | int):
+        return float(value)
+    if isinstance(value, str):
+        return _parse_number(value.strip())
+    return None
