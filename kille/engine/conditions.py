@@ -1,0 +1,160 @@
+"""Evaluating rule conditions on an assignment of values.
+
+A condition is evaluated against the values of the rule's input variables and the slot bindings
+found so far; it yields its *groundings*: the alternative ways it holds, each a set of slot
+bindings (an empty list means it does not hold).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+from kille.engine.domain import BasicCondition, ComplexCondition, Condition, Relation
+from kille.engine.templates import template
+from kille.engine.values import Value, as_number, format_value, parse_value, sort_key
+
+Bindings = dict[str, Value]
+Lookup = Callable[[str], Value]
+
+
+def groundings(condition: Condition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+    """Every extension of ``bindings`` under which ``condition`` holds.
+
+    Args:
+        condition: The condition.
+        lookup: The value of a state variable by name (None when it is not in the state); it
+            raises :class:`KeyError` for a variable that is not in the state at all, which
+            ``in`` conditions turn into an enumeration of their values.
+        bindings: Slot bindings found so far.
+    """
+    if isinstance(condition, BasicCondition):
+        return _basic(condition, lookup, bindings)
+    if isinstance(condition, ComplexCondition):
+        if condition.operator == "and":
+            current = [bindings]
+            for part in condition.conditions:
+                current = [g for b in current for g in groundings(part, lookup, b)]
+                if not current:
+                    return []
+            return current
+        found: list[Bindings] = []
+        for part in condition.conditions:
+            for grounding in groundings(part, lookup, bindings):
+                if grounding not in found:
+                    found.append(grounding)
+        return _most_specific(found)
+    return [] if groundings(condition.condition, lookup, bindings) else [bindings]
+
+
+def _most_specific(found: list[Bindings]) -> list[Bindings]:
+    """Drop groundings that another grounding extends (``{}`` beside ``{X: a}``)."""
+    return [
+        g for g in found
+        if not any(other is not g and g.items() < other.items() for other in found)
+    ]
+
+
+def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+    variable = template(condition.variable).fill(bindings)
+    try:
+        actual = lookup(variable)
+    except KeyError:
+        if condition.relation is Relation.IN and condition.value is not None:
+            return _enumerate(variable, condition.value, bindings)
+        actual = None
+    if condition.other_variable is not None:
+        try:
+            expected_text = format_value(lookup(template(condition.other_variable).fill(bindings)))
+        except KeyError:
+            expected_text = "None"
+    else:
+        expected_text = template(condition.value or "None").fill(bindings)
+    found = _relation(condition.relation, actual, expected_text)
+    return [{**bindings, **extra} for extra in found]
+
+
+def _enumerate(variable: str, values_text: str, bindings: Bindings) -> list[Bindings]:
+    values = parse_value(values_text)
+    if not isinstance(values, frozenset):
+        return []
+    return [{**bindings, variable: value} for value in sorted(values, key=sort_key)]
+
+
+def _relation(relation: Relation, actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+    if relation is Relation.EQUAL:
+        return _equal(actual, expected_text)
+    if relation is Relation.UNEQUAL:
+        return [] if _equal(actual, expected_text) else [{}]
+    if relation is Relation.CONTAINS:
+        return _contains(actual, expected_text)
+    if relation is Relation.NOT_CONTAINS:
+        return [] if _contains(actual, expected_text) else [{}]
+    if relation is Relation.IN:
+        return _in(actual, expected_text)
+    if relation is Relation.NOT_IN:
+        return [] if _in(actual, expected_text) else [{}]
+    if relation is Relation.LENGTH:
+        expected = as_number(expected_text)
+        return [{}] if expected is not None and length(actual) == expected else []
+    left, right = as_number(actual), as_number(expected_text)
+    if left is None or right is None:
+        return []
+    holds = left > right if relation is Relation.GREATER else left < right
+    return [{}] if holds else []
+
+
+def length(value: Value) -> int:
+    """The length of a value: a set's size, a string's number of words, 0 for None, else 1."""
+    if value is None:
+        return 0
+    if isinstance(value, frozenset | tuple):
+        return len(value)
+    if isinstance(value, str):
+        return len(value.split())
+    return 1
+
+
+def values_equal(actual: Value, expected: Value) -> bool:
+    """Equality of values: numbers numerically, strings ignoring case."""
+    if isinstance(actual, str) and isinstance(expected, str):
+        return actual.lower() == expected.lower()
+    left, right = as_number(actual), as_number(expected)
+    if left is not None and right is not None:
+        return left == right
+    return actual == expected
+
+
+def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+    pattern = template(expected_text)
+    if pattern.underspecified:
+        if actual is None:
+            return []
+        match = pattern.match(format_value(actual))
+        return [] if match is None else [dict(match)]
+    return [{}] if values_equal(actual, parse_value(expected_text)) else []
+
+
+def _contains(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+    pattern = template(expected_text)
+    if isinstance(actual, frozenset):
+        found: list[Mapping[str, Value]] = []
+        for item in sorted(actual, key=sort_key):
+            if pattern.underspecified:
+                match = pattern.match(format_value(item))
+                if match is not None and match not in found:
+                    found.append(dict(match))
+            elif values_equal(item, parse_value(expected_text)):
+                return [{}]
+        return found
+    if actual is None:
+        return []
+    return [dict(match) for match in pattern.find(format_value(actual))]
+
+
+def _in(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+    expected = parse_value(expected_text)
+    if isinstance(expected, frozenset):
+        return [{}] if any(values_equal(actual, item) for item in expected) else []
+    if actual is None:
+        return []
+    return _contains(expected, format_value(actual))

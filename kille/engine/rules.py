@@ -1,0 +1,245 @@
+"""Rules anchored in a dialogue state: which variables they read, and what they output.
+
+An :class:`AnchoredRule` is a rule together with the bindings of its variable-name slots (one
+anchored rule per match of a template such as ``pred({Y})``) and the state variables it reads.
+Given values for those variables it returns the rule's output: the first case whose condition
+holds, its outcomes filled with the slot bindings.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from itertools import product
+
+from kille.engine.conditions import Bindings, groundings
+from kille.engine.domain import (
+    BasicCondition,
+    ComplexCondition,
+    Condition,
+    EffectMode,
+    NegatedCondition,
+    Relation,
+    Rule,
+    RuleKind,
+)
+from kille.engine.expressions import evaluate, evaluate_filled, parameters_of
+from kille.engine.templates import template
+from kille.engine.values import Value, split_top_level
+from kille.errors import EngineError, KilleError
+
+Functions = Mapping[str, Callable[..., object]]
+_CALL = re.compile(r"^\s*([A-Za-z_][\w.]*)\((.*)\)\s*$", re.DOTALL)
+
+
+@dataclass(frozen=True)
+class GroundEffect:
+    """One filled effect: ``variable`` gets (``SET``), gains (``ADD``), must not get (``DISCARD``)
+    ``value``, or becomes None (``CLEAR``); ``priority`` is the rule's."""
+
+    variable: str
+    mode: EffectMode
+    value: Value
+    priority: int
+
+
+Effects = tuple[GroundEffect, ...]
+
+
+@dataclass(frozen=True)
+class AnchoredRule:
+    """A rule anchored in the state."""
+
+    rule: Rule
+    model_id: str
+    bindings: tuple[tuple[str, str], ...]
+    inputs: tuple[str, ...]
+    parameters: tuple[str, ...]
+    _cache: dict[tuple[Value, ...], list[tuple[Effects, float]] | None] = field(
+        default_factory=dict, compare=False, repr=False
+    )
+
+    @property
+    def name(self) -> str:
+        """The rule id, with its anchoring when it has one."""
+        if not self.bindings:
+            return self.rule.id
+        return self.rule.id + "[" + ",".join(f"{k}={v}" for k, v in self.bindings) + "]"
+
+    def output(
+        self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
+    ) -> list[tuple[Effects, float]] | None:
+        """The rule's outcomes for the input ``values`` (in the order of :attr:`inputs`).
+
+        For a probability rule the weights are probabilities summing to 1, the empty outcome
+        included; for a utility rule they are utilities. None when no case holds.
+        """
+        cacheable = not self.parameters
+        if cacheable and values in self._cache:
+            return self._cache[values]
+        try:
+            result = self._compute(values, parameters, functions)
+        except KilleError as error:
+            raise EngineError(
+                error.message, path=self.rule.location.path, line=self.rule.location.line,
+                rule=self.rule.id,
+            ) from None
+        if cacheable:
+            self._cache[values] = result
+        return result
+
+    def _compute(
+        self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
+    ) -> list[tuple[Effects, float]] | None:
+        assignment = dict(zip(self.inputs, values, strict=True))
+
+        def lookup(name: str) -> Value:
+            if name in assignment:
+                return assignment[name]
+            raise KeyError(name)
+
+        start: Bindings = dict(self.bindings)
+        for case in self.rule.cases:
+            found = groundings(case.condition, lookup, start)
+            if not found:
+                continue
+            outcomes: list[tuple[Effects, float]] = []
+            for outcome in case.outcomes:
+                effects: list[GroundEffect] = []
+                weight = 0.0
+                for index, bound in enumerate(found):
+                    slots = {**assignment, **bound}
+                    effects.extend(_fill(outcome.effects, slots, self.rule.priority, functions))
+                    if index == 0:
+                        weight = evaluate(outcome.weight, parameters, slots)
+                outcomes.append((tuple(effects), weight))
+            if self.rule.kind is RuleKind.PROBABILITY:
+                return _normalise(outcomes)
+            return outcomes
+        return None
+
+
+def _fill(
+    effects: Iterable[object], slots: Bindings, priority: int, functions: Functions
+) -> list[GroundEffect]:
+    filled: list[GroundEffect] = []
+    for effect in effects:
+        variable = template(effect.variable).fill(slots)  # type: ignore[attr-defined]
+        mode: EffectMode = effect.mode  # type: ignore[attr-defined]
+        raw = effect.value  # type: ignore[attr-defined]
+        value: Value = None
+        if mode is not EffectMode.CLEAR and raw is not None:
+            value = _call(template(raw).fill(slots), functions)
+        filled.append(GroundEffect(variable, mode, value, priority))
+    return filled
+
+
+def _call(text: str, functions: Functions) -> Value:
+    found = _CALL.match(text)
+    if found and found.group(1) in functions:
+        arguments = [evaluate_filled(a) for a in split_top_level(found.group(2), ",") if a]
+        try:
+            result = functions[found.group(1)](*arguments)
+        except Exception as error:  # a user function failed: say which one
+            message = f"function {found.group(1)}({found.group(2)}) failed: {error}"
+            raise EngineError(message) from error
+        return evaluate_filled(str(result)) if not isinstance(result, frozenset) else result
+    return evaluate_filled(text)
+
+
+def _normalise(outcomes: list[tuple[Effects, float]]) -> list[tuple[Effects, float]]:
+    total = sum(weight for _, weight in outcomes)
+    result: list[tuple[Effects, float]] = []
+    if total < 0.99:
+        result.append(((), 1.0 - total))
+        total = 1.0
+    for effects, weight in outcomes:
+        if weight > 0:
+            result.append((effects, weight / total))
+    return result
+
+
+def condition_variables(condition: Condition) -> list[str]:
+    """Variable names (as templates) a condition reads, in order, ``var2`` ones included."""
+    if isinstance(condition, BasicCondition):
+        names = [condition.variable]
+        if condition.other_variable is not None:
+            names.append(condition.other_variable)
+        return names
+    if isinstance(condition, ComplexCondition):
+        return [name for part in condition.conditions for name in condition_variables(part)]
+    assert isinstance(condition, NegatedCondition)
+    return condition_variables(condition.condition)
+
+
+def condition_slots(condition: Condition) -> set[str]:
+    """Slots a condition binds by matching (value templates and ``in`` enumerations)."""
+    if isinstance(condition, BasicCondition):
+        slots = set(template(condition.value).slots) if condition.value is not None else set()
+        if condition.relation is Relation.IN and not template(condition.variable).slots:
+            slots.add(condition.variable)
+        return slots
+    if isinstance(condition, ComplexCondition):
+        return set().union(*(condition_slots(part) for part in condition.conditions))
+    assert isinstance(condition, NegatedCondition)
+    return condition_slots(condition.condition)
+
+
+def anchor(
+    rule: Rule, model_id: str, state_variables: Iterable[str], is_parameter: Callable[[str], bool]
+) -> list[AnchoredRule]:
+    """Anchor ``rule`` in a state with the given variables: one anchored rule per consistent
+    match of its variable-name templates."""
+    names = sorted(set(state_variables))
+    known = set(names)
+    read = [name for case in rule.cases for name in condition_variables(case.condition)]
+    patterns = [name for name in dict.fromkeys(read) if template(name).slots]
+    anchorings = _anchorings(patterns, names)
+    bound_by_conditions = set().union(*(condition_slots(c.condition) for c in rule.cases))
+    effect_slots, weight_parameters = _effect_references(rule)
+    anchored = []
+    for bindings in anchorings:
+        inputs: dict[str, None] = {}
+        for name in read:
+            filled = template(name).fill(bindings)
+            if filled in known and not is_parameter(filled):
+                inputs[filled] = None
+        for slot in effect_slots:
+            if slot not in bound_by_conditions and slot not in bindings and slot in known:
+                if not is_parameter(slot):
+                    inputs[slot] = None
+        params = tuple(sorted(p for p in weight_parameters if p in known and is_parameter(p)))
+        anchored.append(
+            AnchoredRule(rule, model_id, tuple(sorted(bindings.items())), tuple(inputs), params)
+        )
+    return anchored
+
+
+def _anchorings(patterns: list[str], names: list[str]) -> list[dict[str, str]]:
+    options: list[list[dict[str, str]]] = []
+    for pattern in patterns:
+        matches = [m for m in (template(pattern).match(name) for name in names) if m is not None]
+        options.append(matches)
+    if not options or any(not matches for matches in options):
+        return [{}]
+    result = []
+    for combination in product(*options):
+        merged: dict[str, str] = {}
+        if all(merged.setdefault(k, v) == v for m in combination for k, v in m.items()):
+            if merged not in result:
+                result.append(merged)
+    return result or [{}]
+
+
+def _effect_references(rule: Rule) -> tuple[list[str], set[str]]:
+    slots: dict[str, None] = {}
+    parameters: set[str] = set()
+    for case in rule.cases:
+        for outcome in case.outcomes:
+            parameters |= parameters_of(outcome.weight)
+            for effect in outcome.effects:
+                for text in (effect.variable, effect.value):
+                    if text is not None:
+                        slots.update(dict.fromkeys(template(text).slots))
+    return list(slots), parameters

@@ -1,0 +1,439 @@
+"""The information state: a factored joint distribution over the state variables.
+
+Variables that depend on one another share a *cluster*: a table of joint value rows with their
+probabilities (exact inference is summation over rows). Independent variables live in clusters of
+their own. Continuous variables and parameters keep their density until a rule reads them; then
+they become weighted samples in a cluster, and when evidence has re-weighted them and nothing else
+depends on them, a density of their family is fitted again (that is how parameters learn). A
+cluster whose table would grow beyond ``max_table_size`` rows is replaced by ``sample_count``
+weighted samples drawn with the state's seeded generator (likelihood weighting), so every run gives
+the same answer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from itertools import count
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from kille.engine.distributions import (
+    Categorical,
+    Continuous,
+    Dirichlet,
+    Distribution,
+    Gaussian,
+    Uniform,
+    fit_like,
+)
+from kille.engine.values import Value, format_value, parse_value, sort_key
+
+if TYPE_CHECKING:
+    from kille.engine.settings import EngineSettings
+
+Row = tuple[Value, ...]
+
+
+@dataclass
+class Cluster:
+    """Joint rows over ``variables``; the weights sum to 1."""
+
+    variables: tuple[str, ...]
+    rows: dict[Row, float]
+
+    def index(self, variable: str) -> int:
+        """Column of ``variable``."""
+        return self.variables.index(variable)
+
+    def marginal(self, variable: str) -> dict[Value, float]:
+        """The distribution of one variable."""
+        column = self.index(variable)
+        result: dict[Value, float] = {}
+        for row, weight in self.rows.items():
+            result[row[column]] = result.get(row[column], 0.0) + weight
+        return result
+
+    def project(self, variables: tuple[str, ...]) -> dict[Row, float]:
+        """The joint distribution of some of the variables."""
+        columns = [self.index(v) for v in variables]
+        result: dict[Row, float] = {}
+        for row, weight in self.rows.items():
+            key = tuple(row[c] for c in columns)
+            result[key] = result.get(key, 0.0) + weight
+        return result
+
+
+class Marginal:
+    """The distribution of one variable, as returned by queries."""
+
+    def __init__(self, variable: str, table: Mapping[Value, float], density: Continuous | None):
+        self.variable = variable
+        self.density = density
+        self._table = dict(table)
+
+    def items(self) -> list[tuple[Value, float]]:
+        """Values with their probabilities, most likely first (ties in value order)."""
+        return sorted(self._table.items(), key=lambda item: (-item[1], sort_key(item[0])))
+
+    def prob(self, value: object) -> float:
+        """P(variable = value), ``value`` written as in domain files (``"None"``, ``"[a, b]"``)."""
+        wanted = parse_value(value) if isinstance(value, str) else value
+        key = format_value(wanted)  # type: ignore[arg-type]
+        return sum(p for v, p in self._table.items() if format_value(v) == key)
+
+    def best(self) -> Value:
+        """The most likely value."""
+        items = self.items()
+        return items[0][0] if items else None
+
+    def mean(self) -> float | tuple[float, ...] | None:
+        """The expected value of a numeric (or vector) variable, else None."""
+        if isinstance(self.density, Gaussian):
+            return self.density.mean
+        if isinstance(self.density, Dirichlet):
+            return self.density.mean()
+        if isinstance(self.density, Uniform):
+            return (self.density.low + self.density.high) / 2
+        numeric = [(v, p) for v, p in self._table.items() if isinstance(v, float | tuple)]
+        if not numeric or len(numeric) != len(self._table):
+            return None
+        total = sum(p for _, p in numeric)
+        points = np.asarray([v for v, _ in numeric], dtype=float)
+        weights = np.asarray([p for _, p in numeric]) / total
+        mean = weights @ points
+        return tuple(float(x) for x in mean) if points.ndim > 1 else float(mean)
+
+    def __repr__(self) -> str:
+        if self.density is not None:
+            return f"{self.variable} ~ {self.density.describe()}"
+        shown = ", ".join(f"{format_value(v)}: {p:.4g}" for v, p in self.items())
+        return f"P({self.variable}) = {{{shown}}}"
+
+
+class InformationState:
+    """Clusters of variables, densities not yet sampled, and the generator for sampling."""
+
+    def __init__(self, settings: EngineSettings) -> None:
+        self.settings = settings
+        self._clusters: dict[int, Cluster] = {}
+        self._owner: dict[str, int] = {}
+        self._densities: dict[str, Continuous] = {}
+        self._priors: dict[str, Continuous] = {}
+        self.parameters: set[str] = set()
+        self._ids = count()
+        self._rng = np.random.default_rng(settings.seed)
+
+    # ----------------------------------------------------------------- reading
+
+    def has(self, variable: str) -> bool:
+        """Whether the variable is in the state."""
+        return variable in self._owner or variable in self._densities
+
+    def variables(self) -> list[str]:
+        """Every variable of the state, sorted."""
+        return sorted(set(self._owner) | set(self._densities))
+
+    def is_continuous(self, variable: str) -> bool:
+        """Whether the variable holds numbers drawn from a density."""
+        return variable in self._priors
+
+    def query(self, variable: str) -> Marginal:
+        """The marginal distribution of ``variable`` (None with probability 1 if absent)."""
+        if variable in self._densities:
+            return Marginal(variable, {}, self._densities[variable])
+        if variable not in self._owner:
+            return Marginal(variable, {None: 1.0}, None)
+        return Marginal(variable, self._cluster_of(variable).marginal(variable), None)
+
+    def joint(self, variables: Iterable[str]) -> tuple[tuple[str, ...], dict[Row, float]]:
+        """The joint distribution of state variables (merging their clusters if needed)."""
+        names = tuple(v for v in dict.fromkeys(variables) if self.has(v))
+        if not names:
+            return (), {(): 1.0}
+        cluster = self.merge(names)
+        return names, cluster.project(names)
+
+    def cluster(self, variable: str) -> Cluster | None:
+        """The cluster holding a variable, if it is in one."""
+        return self._clusters[self._owner[variable]] if variable in self._owner else None
+
+    def key(self, variable: str) -> str:
+        """A name for what holds a variable: its cluster, or the variable itself."""
+        return f"cluster:{self._owner[variable]}" if variable in self._owner else f"var:{variable}"
+
+    def support(self, variable: str) -> list[Value]:
+        """The values a variable can take (a density is sampled into the state first)."""
+        if variable in self._densities:
+            self._materialise(variable)
+        if variable not in self._owner:
+            return [None]
+        return list(self._cluster_of(variable).marginal(variable))
+
+    def copy(self) -> InformationState:
+        """An independent copy (for the planner's look-ahead)."""
+        twin = InformationState(self.settings)
+        twin._clusters = {i: Cluster(c.variables, dict(c.rows)) for i, c in self._clusters.items()}
+        twin._owner = dict(self._owner)
+        twin._densities = dict(self._densities)
+        twin._priors = dict(self._priors)
+        twin.parameters = set(self.parameters)
+        twin._ids = count(max(self._clusters, default=0) + 1)
+        twin._rng = np.random.default_rng(self._rng.integers(2**32))
+        return twin
+
+    def parameter_value(self, name: str) -> Value:
+        """The expected value of a parameter that is not sampled into a cluster."""
+        density = self._densities.get(name)
+        if isinstance(density, Dirichlet):
+            return density.mean()
+        if isinstance(density, Gaussian):
+            return density.mean
+        if isinstance(density, Uniform):
+            return (density.low + density.high) / 2
+        return self.query(name).mean()
+
+    # ----------------------------------------------------------------- writing
+
+    def set_distribution(
+        self, variable: str, distribution: Distribution | Mapping[Value, float]
+    ) -> None:
+        """Put a variable in the state with its own distribution, replacing what it had."""
+        self.remove(variable)
+        if isinstance(distribution, Gaussian | Uniform | Dirichlet):
+            self._densities[variable] = distribution
+            self._priors[variable] = distribution
+            return
+        items = distribution.items() if isinstance(distribution, Categorical) else None
+        table = dict(items) if items is not None else dict(distribution)  # type: ignore[arg-type]
+        self._add_cluster(Cluster((variable,), {(v,): p for v, p in table.items()}))
+
+    def remove(self, variable: str) -> None:
+        """Take a variable out of the state (summing it out of its cluster)."""
+        self._densities.pop(variable, None)
+        if variable not in self._owner:
+            self._priors.pop(variable, None)
+            return
+        cluster_id = self._owner.pop(variable)
+        cluster = self._clusters[cluster_id]
+        rest = tuple(v for v in cluster.variables if v != variable)
+        if not rest:
+            del self._clusters[cluster_id]
+        else:
+            cluster.rows = cluster.project(rest)
+            cluster.variables = rest
+        if variable not in self.parameters:
+            self._priors.pop(variable, None)
+
+    def merge(self, variables: Iterable[str]) -> Cluster:
+        """One cluster holding all the given variables (the product of their clusters)."""
+        for variable in variables:
+            if variable in self._densities:
+                self._materialise(variable)
+        ids = list(dict.fromkeys(self._owner[v] for v in variables if v in self._owner))
+        if len(ids) == 1:
+            return self._clusters[ids[0]]
+        clusters = [self._clusters.pop(i) for i in ids]
+        merged = self._product(clusters)
+        self._add_cluster(merged)
+        return merged
+
+    def commit(
+        self, old: Cluster | None, outputs: tuple[str, ...], table: dict[Row, float]
+    ) -> Cluster:
+        """Replace ``old`` by a table over its variables followed by new values of ``outputs``.
+
+        ``table`` rows hold the old cluster's columns, then one column per output. An output that
+        was a column of ``old`` takes its new values; one held elsewhere is summed out there.
+        """
+        base = old.variables if old is not None else ()
+        for variable in outputs:
+            if variable not in base and self.has(variable):
+                self.remove(variable)
+        columns = base + tuple(f"{v}'" for v in outputs)
+        keep = tuple(v for v in base if v not in outputs) + outputs
+        picks = [columns.index(f"{v}'" if v in outputs else v) for v in keep]
+        rows: dict[Row, float] = {}
+        for row, weight in table.items():
+            key = tuple(row[i] for i in picks)
+            rows[key] = rows.get(key, 0.0) + weight
+        if old is not None:
+            del self._clusters[self._id_of(old)]
+            for variable in base:
+                del self._owner[variable]
+        new = Cluster(keep, rows)
+        self._add_cluster(new)
+        return new
+
+    def observe_predictions(
+        self, cluster: Cluster, variables: Iterable[str], none_prob: float
+    ) -> Cluster:
+        """Weigh new values against the predictions made for them (``X^p``), then drop those.
+
+        P(equal) is 1 for equal values, 0 for different ones and ``none_prob`` when either is None.
+        """
+        for variable in variables:
+            predicted = f"{variable}^p"
+            if variable.endswith("^p") or not self.has(predicted) or not self.has(variable):
+                continue
+            cluster = self.merge((variable, predicted))
+            actual_column, predicted_column = cluster.index(variable), cluster.index(predicted)
+            weighted = {}
+            for row, weight in cluster.rows.items():
+                actual, expected = row[actual_column], row[predicted_column]
+                if actual is None or expected is None:
+                    factor = none_prob
+                else:
+                    factor = 1.0 if format_value(actual) == format_value(expected) else 0.0
+                if factor > 0:
+                    weighted[row] = weight * factor
+            if weighted:
+                cluster.rows = self._bounded(weighted)
+            self.remove(predicted)
+            cluster = self._cluster_of(variable)
+        return cluster
+
+    def tidy(self, cluster: Cluster, threshold: float) -> None:
+        """Prune unlikely values, drop certain None variables, split independent variables off,
+        fit densities back to lone continuous variables, and sample oversized tables."""
+        self._prune(cluster, threshold)
+        self._split(cluster)
+
+    # ----------------------------------------------------------------- internals
+
+    def _cluster_of(self, variable: str) -> Cluster:
+        return self._clusters[self._owner[variable]]
+
+    def _id_of(self, cluster: Cluster) -> int:
+        return self._owner[cluster.variables[0]]
+
+    def _add_cluster(self, cluster: Cluster) -> None:
+        cluster.rows = self._bounded(cluster.rows)
+        cluster_id = next(self._ids)
+        self._clusters[cluster_id] = cluster
+        for variable in cluster.variables:
+            self._owner[variable] = cluster_id
+
+    def _materialise(self, variable: str) -> None:
+        density = self._densities.pop(variable)
+        points = self.settings.sample_count
+        one_dimensional = isinstance(density, Uniform) or (
+            isinstance(density, Gaussian) and not isinstance(density.mean, tuple)
+        )
+        if one_dimensional:
+            values: list[Value] = list(density.quantile_points(points))  # type: ignore[union-attr]
+        else:
+            values = density.sample(self._rng, points)
+        weight = 1.0 / len(values)
+        rows: dict[Row, float] = {}
+        for value in values:
+            rows[(value,)] = rows.get((value,), 0.0) + weight
+        self._add_cluster(Cluster((variable,), rows))
+
+    def _product(self, clusters: list[Cluster]) -> Cluster:
+        variables = tuple(v for c in clusters for v in c.variables)
+        size = 1
+        for cluster in clusters:
+            size *= len(cluster.rows)
+        if size > self.settings.max_table_size:
+            return Cluster(variables, self._sample_product(clusters))
+        rows: dict[Row, float] = {(): 1.0}
+        for cluster in clusters:
+            rows = {
+                left + right: lw * rw
+                for left, lw in rows.items()
+                for right, rw in cluster.rows.items()
+            }
+        return Cluster(variables, rows)
+
+    def _sample_product(self, clusters: list[Cluster]) -> dict[Row, float]:
+        count_ = self.settings.sample_count
+        columns = []
+        for cluster in clusters:
+            keys = list(cluster.rows)
+            weights = np.asarray([cluster.rows[k] for k in keys])
+            picks = self._rng.choice(len(keys), size=count_, p=weights / weights.sum())
+            columns.append([keys[i] for i in picks])
+        rows: dict[Row, float] = {}
+        for parts in zip(*columns, strict=True):
+            key = tuple(v for part in parts for v in part)
+            rows[key] = rows.get(key, 0.0) + 1.0 / count_
+        return rows
+
+    def _bounded(self, rows: dict[Row, float]) -> dict[Row, float]:
+        total = sum(rows.values())
+        if total <= 0:
+            raise ValueError("a cluster lost all its probability mass")
+        if len(rows) > self.settings.max_table_size:
+            count_ = self.settings.sample_count
+            keys = list(rows)
+            weights = np.asarray([rows[k] for k in keys]) / total
+            picks = self._rng.choice(len(keys), size=count_, p=weights)
+            sampled: dict[Row, float] = {}
+            for i in picks:
+                sampled[keys[i]] = sampled.get(keys[i], 0.0) + 1.0 / count_
+            return sampled
+        if abs(total - 1.0) > 1e-12:
+            return {row: weight / total for row, weight in rows.items()}
+        return rows
+
+    def _prune(self, cluster: Cluster, threshold: float) -> None:
+        if threshold <= 0:
+            return
+        for variable in cluster.variables:
+            if variable in self._priors:
+                continue
+            column = cluster.index(variable)
+            rare = {format_value(v) for v, p in cluster.marginal(variable).items() if p < threshold}
+            if rare and len(rare) < len(cluster.rows):
+                kept = {
+                    r: w for r, w in cluster.rows.items() if format_value(r[column]) not in rare
+                }
+                if kept:
+                    cluster.rows = self._bounded(kept)
+
+    def _split(self, cluster: Cluster) -> None:
+        """Move out every variable that is independent of the rest of its cluster."""
+        if len(cluster.variables) == 1:
+            self._settle_single(cluster)
+            return
+        for variable in list(cluster.variables):
+            if len(cluster.variables) == 1:
+                break
+            rest = tuple(v for v in cluster.variables if v != variable)
+            alone = cluster.marginal(variable)
+            others = cluster.project(rest)
+            if len(alone) * len(others) != len(cluster.rows):
+                continue
+            column = cluster.index(variable)
+            if all(
+                abs(w - alone[row[column]] * others[row[:column] + row[column + 1 :]]) < 1e-9
+                for row, w in cluster.rows.items()
+            ):
+                cluster.rows, cluster.variables = others, rest
+                single = Cluster((variable,), {(v,): p for v, p in alone.items()})
+                self._add_cluster(single)
+                self._settle_single(single)
+        self._settle_single(cluster)
+
+    def _settle_single(self, cluster: Cluster) -> None:
+        if len(cluster.variables) != 1:
+            return
+        variable = cluster.variables[0]
+        prior = self._priors.get(variable)
+        if prior is None:
+            if len(cluster.rows) == 1 and next(iter(cluster.rows))[0] is None:
+                self.remove(variable)
+            return
+        weights = np.asarray(list(cluster.rows.values()))
+        samples = [row[0] for row in cluster.rows]
+        del self._clusters[self._id_of(cluster)]
+        del self._owner[variable]
+        if np.ptp(weights) <= 1e-9 * weights.max() and len(samples) >= self.settings.sample_count:
+            self._densities[variable] = prior
+        else:
+            fitted = fit_like(prior, samples, weights)
+            self._densities[variable] = fitted
+            if variable in self.parameters:
+                self._priors[variable] = fitted

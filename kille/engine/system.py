@@ -1,0 +1,468 @@
+"""The dialogue system: the update loop over the information state, the planner, modules.
+
+One update: while some variable is new, fire every model triggered by the new variables (each
+rule reads the state as it was at the start of the round), combine the probability rules' effects
+into new values of their output variables (weighed against predictions, pruned), keep the utility
+rules for the planner, run the attached modules, and let the planner choose the actions.
+"""
+
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+from collections.abc import Callable, Iterable, Mapping
+from itertools import product
+from typing import Protocol
+
+from kille.engine.conditions import values_equal
+from kille.engine.domain import Domain, EffectMode, Model, RuleKind
+from kille.engine.rules import AnchoredRule, Effects, GroundEffect, anchor
+from kille.engine.settings import EngineSettings
+from kille.engine.state import Cluster, InformationState, Marginal, Row
+from kille.engine.templates import template
+from kille.engine.values import Value, format_value, parse_value, sort_key
+from kille.errors import EngineError
+
+ACTION_THRESHOLD = 0.001
+"""The planner takes no action when the best expected utility is below this."""
+
+
+class Module(Protocol):
+    """Python code attached to a system, triggered by updated variables."""
+
+    def start(self, system: DialogueSystem) -> None:
+        """Called once when the system starts."""
+
+    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
+        """Called after each round with the variables it updated; may call ``add_content``."""
+
+
+class DialogueSystem:
+    """An information-state dialogue system running a domain's probabilistic rules.
+
+    Args:
+        domain: The domain (see :func:`kille.engine.loader.load_domain`).
+        planner: Whether the planner chooses actions after each round.
+        settings: Settings overriding the domain's (see ``SETTINGS_DEFAULTS``).
+        functions: Functions that effect values may call by name, e.g. ``add(1, {X})``.
+    """
+
+    def __init__(
+        self,
+        domain: Domain,
+        planner: bool = True,
+        settings: Mapping[str, object] | None = None,
+        functions: Mapping[str, Callable[..., object]] | None = None,
+    ) -> None:
+        self.domain = domain
+        self.settings = EngineSettings.from_mappings(domain.settings, settings)
+        self.planner = planner
+        self.functions: dict[str, Callable[..., object]] = dict(functions or {})
+        self.modules: list[Module] = []
+        self.state = InformationState(self.settings)
+        self._utilities: dict[str, AnchoredRule] = {}
+        self._actions: dict[str, dict[str, Value]] = {}
+        self._new: dict[str, None] = {}
+        self._depth = 0
+
+    # ----------------------------------------------------------------- public API
+
+    def start(self) -> None:
+        """Reset the state to the domain's initial state and run the first update."""
+        self.state = InformationState(self.settings)
+        self._utilities, self._actions, self._new = {}, {}, {}
+        for spec in self.domain.parameters:
+            self.state.parameters.add(spec.name)
+            self.state.set_distribution(spec.name, spec.distribution)
+        for spec in self.domain.initial_state:
+            self.state.set_distribution(spec.name, spec.distribution)
+            self._new[spec.name] = None
+        for module in self.modules:
+            module.start(self)
+        self.update()
+
+    def attach(self, module: Module) -> None:
+        """Attach a module; it is triggered after every round from now on."""
+        self.modules.append(module)
+
+    def register_function(self, name: str, function: Callable[..., object]) -> None:
+        """Make ``function`` callable from effect values as ``name(arguments)``."""
+        self.functions[name] = function
+
+    def add_content(self, variable: str, distribution: object) -> None:
+        """New evidence: ``variable`` takes ``distribution`` (a value, or a mapping from values
+        written as in domain files to probabilities; the remainder goes to None). Then update."""
+        self._observe(variable, _table(distribution))
+        self.update()
+
+    def add_user_input(self, nbest: Mapping[str, float] | str) -> None:
+        """An n-best list of user utterances, on the user variable (``u_u`` by default)."""
+        self.add_content(self.settings.user, nbest)
+
+    def clear_decisions(self) -> None:
+        """Drop the pending action variables and utility rules."""
+        self._utilities.clear()
+        self._actions.clear()
+
+    def query(self, variable: str) -> Marginal:
+        """The distribution of ``variable``; a variable not in the state is None."""
+        return self.state.query(variable)
+
+    def variables(self) -> list[str]:
+        """The variables of the state, sorted."""
+        return self.state.variables()
+
+    def pending_actions(self) -> dict[str, list[Value]]:
+        """The action variables waiting for a decision, with their candidate values."""
+        return {var: list(values.values()) for var, values in self._actions.items()}
+
+    def utility(self, actions: Mapping[str, object]) -> float:
+        """Expected utility of a joint assignment of the pending action variables (values written
+        as in domain files; a pending action variable left out is None)."""
+        assignment: dict[str, Value] = {var: None for var in self._actions}
+        for var, value in actions.items():
+            assignment[var] = parse_value(value)
+        return self._expected_utility(assignment)
+
+    # ----------------------------------------------------------------- the update loop
+
+    def update(self) -> None:
+        """Fire rules until no variable is new."""
+        counts: Counter[str] = Counter()
+        writers: dict[str, set[str]] = defaultdict(set)
+        limit = self.settings.max_updates
+        while self._new:
+            updated = set(self._new)
+            self._new = {}
+            for variable in updated:
+                counts[variable] += 1
+                if counts[variable] > limit:
+                    rules = ", ".join(sorted(writers[variable])) or "evidence"
+                    raise EngineError(
+                        f"variable '{variable}' was updated more than {limit} times in one "
+                        f"update (a rule cycle?); rules involved: {rules}"
+                    )
+            self._round(updated, writers)
+            for module in self.modules:
+                module.trigger(self, updated)
+            if self.planner and self._actions and self._depth == 0:
+                self._plan()
+
+    def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
+        probability: list[tuple[AnchoredRule, tuple[str, ...]]] = []
+        for model in self.domain.models:
+            if not _triggered(model, updated):
+                continue
+            changed = False
+            names = self.state.variables()
+            for rule in model.rules:
+                for anchored in anchor(rule, model.id, names, self.state.parameters.__contains__):
+                    outputs = self._output_variables(anchored)
+                    if outputs is None:
+                        continue
+                    changed = True
+                    if rule.kind is RuleKind.PROBABILITY:
+                        probability.append((anchored, outputs))
+                        for variable in outputs:
+                            writers[variable].add(anchored.name)
+                    else:
+                        self._add_utility_rule(anchored)
+            if changed and model.blocking:
+                break
+        if probability:
+            self._apply(probability)
+
+    def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
+        return list(product(*(self.state.support(v) for v in variables)))
+
+    def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
+        """The variables the rule may write, or None when it is not relevant in this state."""
+        outputs: dict[str, None] = {}
+        relevant = False
+        for values in self._supports(anchored.inputs):
+            result = anchored.output(values, self.state.parameter_value, self.functions)
+            if result is None:
+                continue
+            for effects, _ in result:
+                if effects:
+                    relevant = True
+                outputs.update(dict.fromkeys(e.variable for e in effects))
+        return tuple(outputs) if relevant else None
+
+    def _apply(self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]) -> None:
+        """Commit the new values of every output variable, one independent part at a time."""
+        parts = [self._table(part) for part in self._independent_parts(rules)]
+        committed = [self.state.commit(cluster, outs, table) for cluster, outs, table in parts]
+        none_prob, threshold = self.settings.none_prob, self.settings.prune_threshold
+        for (_, outputs, _), new in zip(parts, committed, strict=True):
+            self.state.observe_predictions(new, outputs, none_prob)
+            self._new.update(dict.fromkeys(outputs))
+        for variable in dict.fromkeys(v for _, outputs, _ in parts for v in outputs):
+            cluster = self.state.cluster(variable)
+            if cluster is not None:
+                self.state.tidy(cluster, threshold)
+
+    def _independent_parts(
+        self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
+    ) -> list[list[tuple[AnchoredRule, tuple[str, ...]]]]:
+        """Rules connected through a shared cluster or variable must be combined in one table."""
+        keys = [
+            {self.state.key(v) for v in rule.inputs + rule.parameters + outputs}
+            | {f"var:{v}" for v in outputs}
+            for rule, outputs in rules
+        ]
+        groups: list[tuple[set[str], list[int]]] = []
+        for index, rule_keys in enumerate(keys):
+            touching = [g for g in groups if g[0] & rule_keys]
+            merged_keys, members = set(rule_keys), []
+            for group in touching:
+                groups.remove(group)
+                merged_keys |= group[0]
+                members.extend(group[1])
+            groups.append((merged_keys, sorted(members + [index])))
+        return [[rules[i] for i in members] for _, members in groups]
+
+    def _table(
+        self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
+    ) -> tuple[Cluster | None, tuple[str, ...], dict[Row, float]]:
+        inputs = tuple(dict.fromkeys(v for rule, _ in rules for v in rule.inputs + rule.parameters))
+        cluster = self.state.merge(inputs) if inputs else None
+        columns = cluster.variables if cluster is not None else ()
+        outputs = tuple(dict.fromkeys(v for _, outs in rules for v in outs))
+        groups = _components(rules)
+        table: dict[Row, float] = {}
+        rows = cluster.rows.items() if cluster is not None else [((), 1.0)]
+        for row, weight in rows:
+            values = dict(zip(columns, row, strict=True))
+            joint: dict[tuple[Value, ...], float] = {(): 1.0}
+            order: list[str] = []
+            for group in groups:
+                distribution, variables = self._group_output(group, values)
+                order.extend(variables)
+                joint = {
+                    left + right: lp * rp
+                    for left, lp in joint.items()
+                    for right, rp in distribution.items()
+                }
+            positions = [order.index(v) for v in outputs]
+            for output_values, p in joint.items():
+                key = row + tuple(output_values[i] for i in positions)
+                table[key] = table.get(key, 0.0) + weight * p
+        return cluster, outputs, table
+
+    def _group_output(
+        self, group: list[tuple[AnchoredRule, tuple[str, ...]]], values: Mapping[str, Value]
+    ) -> tuple[dict[tuple[Value, ...], float], list[str]]:
+        variables = list(dict.fromkeys(v for _, outs in group for v in outs))
+        combined: dict[Effects, float] = {(): 1.0}
+        for rule, _ in group:
+            key = tuple(values[v] for v in rule.inputs)
+
+            def parameter(name: str, values: Mapping[str, Value] = values) -> Value:
+                return values[name] if name in values else self.state.parameter_value(name)
+
+            result = rule.output(key, parameter, self.functions) or [((), 1.0)]
+            combined = {
+                left + right: lp * rp for left, lp in combined.items() for right, rp in result
+            }
+        distribution: dict[tuple[Value, ...], float] = {}
+        for effects, p in combined.items():
+            partial: dict[tuple[Value, ...], float] = {(): p}
+            for variable in variables:
+                choices = output_values([e for e in effects if e.variable == variable])
+                partial = {
+                    left + (value,): lp * vp
+                    for left, lp in partial.items()
+                    for value, vp in choices
+                }
+            for key, q in partial.items():
+                distribution[key] = distribution.get(key, 0.0) + q
+        return distribution, variables
+
+    def _observe(self, variable: str, table: dict[Value, float]) -> None:
+        new = self.state.commit(None, (variable,), {(v,): p for v, p in table.items()})
+        new = self.state.observe_predictions(new, (variable,), self.settings.none_prob)
+        self.state.tidy(new, self.settings.prune_threshold)
+        self._new[variable] = None
+
+    # ----------------------------------------------------------------- utilities and planning
+
+    def _add_utility_rule(self, anchored: AnchoredRule) -> None:
+        self._utilities[anchored.name] = anchored
+        for values in self._supports(anchored.inputs):
+            result = anchored.output(values, self.state.parameter_value, self.functions) or []
+            for effects, _ in result:
+                for effect in effects:
+                    candidates = self._actions.setdefault(effect.variable, {})
+                    if effect.mode in (EffectMode.SET, EffectMode.ADD) and _concrete(effect.value):
+                        candidates.setdefault(format_value(effect.value), effect.value)
+
+    def _expected_utility(self, assignment: Mapping[str, Value]) -> float:
+        total = 0.0
+        for rule in self._utilities.values():
+            names, table = self.state.joint(rule.inputs + rule.parameters)
+            for key, p in table.items():
+                values = dict(zip(names, key, strict=True))
+                inputs = tuple(values.get(v) for v in rule.inputs)
+
+                def parameter(name: str, values: Mapping[str, Value] = values) -> Value:
+                    return values[name] if name in values else self.state.parameter_value(name)
+
+                for effects, utility in rule.output(inputs, parameter, self.functions) or []:
+                    if all(_satisfied(effect, assignment) for effect in effects):
+                        total += p * utility
+        return total
+
+    def _joint_actions(self) -> list[dict[str, Value]]:
+        variables = sorted(self._actions)
+        options = [
+            [*sorted(self._actions[v].values(), key=sort_key), None] for v in variables
+        ]
+        return [dict(zip(variables, combo, strict=True)) for combo in product(*options)]
+
+    def _plan(self) -> None:
+        horizon = self.settings.horizon
+        best: dict[str, Value] | None = None
+        best_value = float("-inf")
+        for assignment in self._joint_actions():
+            utility = self._q_value(assignment, horizon)
+            if utility > best_value + 1e-12:
+                best, best_value = assignment, utility
+        self.clear_decisions()
+        if best is None or best_value < ACTION_THRESHOLD:
+            return
+        for variable, action in best.items():
+            if action is not None:
+                self._observe(variable, {action: 1.0})
+
+    def _q_value(self, assignment: Mapping[str, Value], horizon: int) -> float:
+        value = self._expected_utility(assignment)
+        if horizon <= 1:
+            return value
+        discount = self.settings.discount
+        future = 0.0
+        simulation = self._simulation()
+        simulation.clear_decisions()
+        for variable, action in assignment.items():
+            if action is not None:
+                simulation._observe(variable, {action: 1.0})
+        simulation.update()
+        for observation, p in simulation._predicted_observations():
+            branch = simulation._simulation()
+            branch.clear_decisions()
+            for variable, observed in observation.items():
+                branch._observe(variable, {observed: 1.0})
+            branch.update()
+            options = branch._joint_actions() or [{}]
+            future += p * max(branch._q_value(a, horizon - 1) for a in options)
+        return value + discount * future
+
+    def _predicted_observations(self, count: int = 3) -> list[tuple[dict[str, Value], float]]:
+        predictions = [v for v in self.state.variables() if v.endswith("^p")]
+        if not predictions:
+            return []
+        names, table = self.state.joint(predictions)
+        best = sorted(table.items(), key=lambda item: -item[1])[:count]
+        return [
+            ({name[:-2]: value for name, value in zip(names, row, strict=True)}, p)
+            for row, p in best
+        ]
+
+    def _simulation(self) -> DialogueSystem:
+        copy = DialogueSystem(self.domain, planner=False)
+        copy.settings = self.settings
+        copy.functions = self.functions
+        copy.state = self.state.copy()
+        copy._utilities = dict(self._utilities)
+        copy._actions = {k: dict(v) for k, v in self._actions.items()}
+        copy._depth = self._depth + 1
+        return copy
+
+
+def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
+    """The distribution of a variable given the effects on it drawn from the rules' outcomes.
+
+    Only the best (lowest) priority counts. Adds build a set (united with set values); otherwise
+    the distinct values set split the mass evenly, discarded values excluded; no value is None.
+    """
+    if not effects:
+        return [(None, 1.0)]
+    best = min(e.priority for e in effects)
+    effects = [e for e in effects if e.priority == best]
+    discarded = {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
+    if any(e.mode is EffectMode.ADD for e in effects):
+        items: dict[str, Value] = {}
+        for effect in effects:
+            if effect.mode in (EffectMode.ADD, EffectMode.SET):
+                members = effect.value if isinstance(effect.value, frozenset) else [effect.value]
+                for item in members:
+                    if item is not None and format_value(item) not in discarded:
+                        items.setdefault(format_value(item), item)
+        return [(frozenset(items.values()), 1.0)]
+    values: dict[str, Value] = {}
+    for effect in effects:
+        if effect.mode is EffectMode.SET and format_value(effect.value) not in discarded:
+            values.setdefault(format_value(effect.value), effect.value)
+        elif effect.mode is EffectMode.CLEAR:
+            values.setdefault("None", None)
+    if not values:
+        return [(None, 1.0)]
+    return [(value, 1.0 / len(values)) for value in values.values()]
+
+
+def _components(
+    rules: list[tuple[AnchoredRule, tuple[str, ...]]],
+) -> list[list[tuple[AnchoredRule, tuple[str, ...]]]]:
+    """Group rules that write a common variable (their outcomes must be combined jointly)."""
+    groups: list[tuple[set[str], list[tuple[AnchoredRule, tuple[str, ...]]]]] = []
+    for rule in rules:
+        outputs = set(rule[1])
+        touching = [g for g in groups if g[0] & outputs]
+        merged_outputs, merged_rules = set(outputs), []
+        for group in touching:
+            groups.remove(group)
+            merged_outputs |= group[0]
+            merged_rules.extend(group[1])
+        merged_rules.append(rule)
+        groups.append((merged_outputs, merged_rules))
+    return [members for _, members in groups]
+
+
+def _triggered(model: Model, updated: set[str]) -> bool:
+    return any(
+        template(trigger).match(variable) is not None
+        for trigger in model.triggers
+        for variable in updated
+    )
+
+
+def _concrete(value: Value) -> bool:
+    return not (isinstance(value, str) and template(value).underspecified)
+
+
+def _satisfied(effect: GroundEffect, assignment: Mapping[str, Value]) -> bool:
+    actual = assignment.get(effect.variable)
+    if effect.mode is EffectMode.CLEAR:
+        return actual is None
+    expected = effect.value
+    if isinstance(expected, str) and template(expected).underspecified:
+        matched = actual is not None and template(expected).match(format_value(actual)) is not None
+    elif effect.mode is EffectMode.ADD and isinstance(actual, frozenset):
+        matched = any(values_equal(item, expected) for item in actual)
+    else:
+        matched = actual is not None and values_equal(actual, expected)
+    return not matched if effect.mode is EffectMode.DISCARD else matched
+
+
+def _table(distribution: object) -> dict[Value, float]:
+    if isinstance(distribution, Mapping):
+        table: dict[Value, float] = {}
+        for text, p in distribution.items():
+            value = parse_value(text)
+            table[value] = table.get(value, 0.0) + float(p)
+        total = sum(table.values())
+        if total > 1.0 + 1e-6:
+            raise EngineError(f"probabilities sum to {total:g}, more than 1")
+        if total < 1.0 - 1e-9:
+            table[None] = table.get(None, 0.0) + 1.0 - total
+        return {v: p for v, p in table.items() if p > 0}
+    return {parse_value(distribution): 1.0}
