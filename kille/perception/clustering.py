@@ -1,0 +1,78 @@
+"""Euclidean clustering of 3-D points, optionally grown from the most salient point first.
+
+This is the hook of incremental visual search (Schlangen et al.'s modification of PCL's Euclidean
+clustering): rather than thresholding a saliency map, points are visited in order of decreasing
+saliency, the cluster around the most salient unvisited point is grown greedily and handed out at
+once, then the next. A consumer can stop after the first cluster it likes; the salient objects
+come out first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial import cKDTree
+
+from kille.errors import PerceptionError
+
+
+def euclidean_clusters(
+    points: NDArray[np.floating],
+    radius: float = 0.02,
+    min_size: int = 50,
+    saliency: NDArray[np.floating] | None = None,
+) -> Iterator[NDArray[np.intp]]:
+    """Yield clusters of points, each a sorted array of indices into ``points``.
+
+    Two points are in one cluster when a chain of points, each within ``radius`` of the next,
+    joins them. Clusters are grown from seeds taken in order: by decreasing ``saliency`` when it is
+    given (ties keep index order), else by index. Clusters of fewer than ``min_size`` points are
+    skipped (their points are not seeds again).
+
+    Args:
+        points: N×3 finite points, in metres.
+        radius: Largest gap (metres) between neighbouring points of one cluster.
+        min_size: Smallest cluster handed out.
+        saliency: Optional N saliency values in [0, 1], one per point.
+
+    Raises:
+        PerceptionError: ``saliency`` does not have one value per point.
+    """
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    seeds = _seed_order(len(pts), saliency)
+    tree = cKDTree(pts)
+    visited = np.zeros(len(pts), dtype=bool)
+    for seed in seeds:
+        if visited[seed]:
+            continue
+        cluster = _grow(tree, pts, int(seed), radius, visited)
+        if len(cluster) >= min_size:
+            yield cluster
+
+
+def _seed_order(count: int, saliency: NDArray[np.floating] | None) -> NDArray[np.intp]:
+    """Point indices in the order clusters are seeded."""
+    if saliency is None:
+        return np.arange(count)
+    values = np.asarray(saliency, dtype=np.float64).ravel()
+    if values.shape != (count,):
+        raise PerceptionError(f"saliency has {values.size} values for {count} points")
+    return np.argsort(-values, kind="stable")
+
+
+def _grow(
+    tree: cKDTree, points: NDArray[np.float64], seed: int, radius: float, visited: NDArray[np.bool_]
+) -> NDArray[np.intp]:
+    """Breadth-first growth of the cluster around ``seed``; marks its points visited."""
+    visited[seed] = True
+    members = [np.array([seed])]
+    frontier = members[0]
+    while frontier.size:
+        neighbours = tree.query_ball_point(points[frontier], radius, return_sorted=False)
+        candidates = np.unique(np.concatenate([np.asarray(n, dtype=np.intp) for n in neighbours]))
+        frontier = candidates[~visited[candidates]]
+        visited[frontier] = True
+        members.append(frontier)
+    return np.sort(np.concatenate(members))

@@ -1,0 +1,179 @@
+"""Descriptor matching: how many SIFT features of a perceived object match each stored instance.
+
+Two matchers with one interface (``fit(instances)``, then ``match_counts(descriptors)``):
+
+- :class:`PairwiseMatcher`, the paper's reference: FLANN kNN (k = 2) against each instance in
+  turn, from the longer descriptor list to the shorter, kept by Lowe's ratio test.
+- :class:`IndexedMatcher`: one approximate nearest-neighbour index (FLANN randomised k-d trees)
+  over every stored descriptor, with the owning instance of each row in an array. One query of the
+  perceived descriptors for their ``neighbours`` nearest stored descriptors gives, per instance, the
+  nearest and second-nearest among them, and so the ratio test for every instance at once; the
+  cost grows with the logarithm of the memory's size rather than linearly.
+
+:func:`best_matches` finds the perceived keypoints that match one instance best (for locating a
+recognised object).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Protocol, Self
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.errors import PerceptionError
+
+LOWE_RATIO = 0.75
+"""Lowe's ratio: a match counts when its distance is below this fraction of the runner-up's."""
+_FLANN_LINEAR = 0
+_FLANN_KDTREE = 1
+
+
+class Matcher(Protocol):
+    """Counts the perceived descriptors that match each stored instance."""
+
+    def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
+        """Store the instances' descriptor arrays (each N_i×128)."""
+        ...
+
+    def match_counts(self, descriptors: NDArray[np.uint8]) -> NDArray[np.int64]:
+        """Matches with each fitted instance, capped at the shorter of the two lists."""
+        ...
+
+
+class PairwiseMatcher:
+    """The paper's matcher: FLANN kNN against every instance, one at a time.
+
+    Args:
+        ratio: Lowe's ratio threshold.
+        trees: Randomised k-d trees of each FLANN index.
+        checks: Leaves FLANN visits per query (higher: closer to exact).
+        exact: Use FLANN's linear (exhaustive, deterministic) index instead of k-d trees.
+    """
+
+    def __init__(
+        self, ratio: float = LOWE_RATIO, trees: int = 4, checks: int = 64, exact: bool = False
+    ) -> None:
+        self.ratio = ratio
+        self.trees = trees
+        self.checks = checks
+        self.exact = exact
+
+    def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
+        """Keep the instances' descriptors (as float32, which FLANN needs)."""
+        self.instances_ = [np.asarray(d, dtype=np.float32) for d in instances]
+        index: dict[str, bool | int | float | str] = {"algorithm": _FLANN_LINEAR}
+        if not self.exact:
+            index = {"algorithm": _FLANN_KDTREE, "trees": self.trees}
+        self.matcher_ = cv2.FlannBasedMatcher(index, {"checks": self.checks})
+        return self
+
+    def match_counts(self, descriptors: NDArray[np.uint8]) -> NDArray[np.int64]:
+        """Ratio-test matches with each instance, matching the longer list against the shorter."""
+        perceived = np.asarray(descriptors, dtype=np.float32)
+        return np.array([self._count(perceived, model) for model in self._fitted()], dtype=np.int64)
+
+    def _fitted(self) -> list[NDArray[np.float32]]:
+        if not hasattr(self, "instances_"):
+            raise PerceptionError("the matcher has not been fitted")
+        return self.instances_
+
+    def _count(self, perceived: NDArray[np.float32], model: NDArray[np.float32]) -> int:
+        longer, shorter = (perceived, model) if len(perceived) >= len(model) else (model, perceived)
+        if len(shorter) < 2:
+            return 0
+        pairs = self.matcher_.knnMatch(longer, shorter, k=2)
+        matched = sum(
+            1
+            for pair in pairs
+            if len(pair) == 2 and pair[0].distance < self.ratio * pair[1].distance
+        )
+        return min(matched, len(shorter))
+
+
+class IndexedMatcher:
+    """One FLANN k-d tree index over all stored descriptors.
+
+    Args:
+        ratio: Lowe's ratio threshold.
+        neighbours: Nearest stored descriptors looked up per perceived descriptor. An instance
+            with one descriptor among them has its runner-up bounded by the farthest neighbour.
+        trees: Randomised k-d trees of the index.
+        checks: Leaves visited per query (higher: slower, closer to exact).
+    """
+
+    def __init__(
+        self, ratio: float = LOWE_RATIO, neighbours: int = 8, trees: int = 4, checks: int = 64
+    ) -> None:
+        self.ratio = ratio
+        self.neighbours = neighbours
+        self.trees = trees
+        self.checks = checks
+
+    def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
+        """Build the index over every instance's descriptors."""
+        sizes = np.array([len(d) for d in instances], dtype=np.int64)
+        self.sizes_ = sizes
+        self.owners_ = np.repeat(np.arange(len(sizes)), sizes)
+        self.index_: cv2.flann.Index | None = None
+        if sizes.sum() >= 2:
+            data = np.concatenate([np.asarray(d, dtype=np.float32) for d in instances])
+            self.index_ = cv2.flann.Index(data, {"algorithm": _FLANN_KDTREE, "trees": self.trees})
+        return self
+
+    def match_counts(self, descriptors: NDArray[np.uint8]) -> NDArray[np.int64]:
+        """Ratio-test matches of the perceived descriptors with each instance."""
+        if not hasattr(self, "sizes_"):
+            raise PerceptionError("the matcher has not been fitted")
+        counts = np.zeros(len(self.sizes_), dtype=np.int64)
+        if self.index_ is None or len(descriptors) == 0:
+            return counts
+        k = int(min(self.neighbours, len(self.owners_)))
+        rows, distances = self.index_.knnSearch(
+            np.asarray(descriptors, dtype=np.float32), k, params={"checks": self.checks}
+        )
+        matched_owners = _ratio_matches(
+            self.owners_[np.asarray(rows)], np.asarray(distances, dtype=np.float32), self.ratio
+        )
+        counts += np.bincount(matched_owners, minlength=len(self.sizes_))
+        return np.minimum(counts, np.minimum(self.sizes_, len(descriptors)))
+
+
+def _ratio_matches(
+    owners: NDArray[np.int64], squared: NDArray[np.float32], ratio: float
+) -> NDArray[np.int64]:
+    """Owners of the perceived descriptors that pass the ratio test, one entry per match.
+
+    ``owners`` and ``squared`` are Q×K: the owning instance and squared distance of each query's K
+    nearest stored descriptors, nearest first. Within each instance the first neighbour is its
+    nearest and the next one of the same instance its runner-up; without one, the K-th distance
+    bounds the runner-up from below.
+    """
+    order = np.argsort(owners, axis=1, kind="stable")
+    owner = np.take_along_axis(owners, order, axis=1)
+    distance = np.take_along_axis(squared, order, axis=1)
+    first = np.ones(owner.shape, dtype=bool)
+    first[:, 1:] = owner[:, 1:] != owner[:, :-1]
+    runner_up = np.broadcast_to(squared[:, -1:], owner.shape).copy()
+    has_second = np.zeros(owner.shape, dtype=bool)
+    has_second[:, :-1] = first[:, :-1] & ~first[:, 1:]
+    runner_up[:, :-1][has_second[:, :-1]] = distance[:, 1:][has_second[:, :-1]]
+    passed = first & (distance < (ratio**2) * runner_up)
+    return owner[passed]
+
+
+def best_matches(
+    perceived: NDArray[np.uint8], model: NDArray[np.uint8], count: int, ratio: float = LOWE_RATIO
+) -> NDArray[np.intp]:
+    """Indices of the perceived descriptors with the ``count`` shortest ratio-test matches to
+    ``model`` (exact search: this runs on one instance only)."""
+    if len(perceived) == 0 or len(model) < 2:
+        return np.zeros(0, dtype=np.intp)
+    pairs = cv2.BFMatcher(cv2.NORM_L2).knnMatch(
+        np.asarray(perceived, np.float32), np.asarray(model, np.float32), k=2
+    )
+    good = [(p[0].distance, p[0].queryIdx) for p in pairs if p[0].distance < ratio * p[1].distance]
+    good.sort()
+    return np.array([index for _, index in good[:count]], dtype=np.intp)

@@ -1,0 +1,293 @@
+"""The object memory: the paper's lazy learner over stored SIFT observations.
+
+Every learned observation is kept as a :class:`StoredInstance` (its descriptors, keypoint
+locations, colour histogram and label). Recognition scores the perceived object against every
+instance by the harmonic mean of ``#matched / #model`` and ``#matched / #perceived`` (that is
+``2 · matched / (model + perceived)``), blended with colour similarity, averaged over the scans
+of the observation. Labels are ranked by their best instance; a label's score is the mean of its
+leading run of instances, those ranked above any instance of another label (the paper: "if there
+are several top-ranking candidates of the same category, their category is returned with their
+mean recognition score").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Self
+
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.errors import PerceptionError
+from kille.perception.colour import histogram_intersection
+from kille.perception.features import LOCATION_FEATURES, ObjectFeatures
+from kille.perception.matching import (
+    LOWE_RATIO,
+    IndexedMatcher,
+    Matcher,
+    PairwiseMatcher,
+    best_matches,
+)
+from kille.perception.observation import Observation
+
+MATCHERS = ("indexed", "pairwise")
+
+
+@dataclass(frozen=True, eq=False)
+class StoredInstance:
+    """One learned observation.
+
+    Attributes:
+        label: The category name the tutor gave.
+        features: The SIFT features of the observation's representative scan.
+        colour: That scan's normalised hue-saturation histogram.
+    """
+
+    label: str
+    features: ObjectFeatures
+    colour: NDArray[np.float32]
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes of array data this instance keeps."""
+        return self.features.nbytes + int(self.colour.nbytes)
+
+
+@dataclass(frozen=True)
+class Recognition:
+    """The answer to "what is this?".
+
+    Attributes:
+        label: The best label, or None when the memory is empty.
+        score: Its score in [0, 1] (0.0 when the memory is empty).
+        ranking: Every known label with its score, best first.
+        location: Centroid (x, y, z, metres) of the perceived keypoints that best match the winning
+            instance (the observation's own location when nothing matched).
+    """
+
+    label: str | None
+    score: float
+    ranking: tuple[tuple[str, float], ...]
+    location: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Reliability:
+    """How well the memory knows one category, by leave-one-out recognition of its instances.
+
+    Attributes:
+        label: The category.
+        instances: How many instances of it are stored.
+        accuracy: Fraction of its instances recognised as it by the rest of the memory (0 with a
+            single instance: one example is not enough to know).
+        margin: Mean over its instances of the own label's score minus the best other label's
+            score (the paper's Correct-NextIncorrect); higher is more distinct.
+    """
+
+    label: str
+    instances: int
+    accuracy: float
+    margin: float
+
+
+class ObjectMemory:
+    """Learn, recognise and forget objects by their stored observations.
+
+    Args:
+        matcher: ``"indexed"`` (one ANN index over all descriptors) or ``"pairwise"`` (the paper's
+            instance-by-instance FLANN matching).
+        colour_weight: Weight of colour similarity in an instance's score, in [0, 1] (0: SIFT only,
+            as in the paper).
+        ratio: Lowe's ratio threshold.
+        neighbours: Neighbours per descriptor the indexed matcher looks up.
+        location_features: Best matches whose keypoints locate a recognised object.
+    """
+
+    def __init__(
+        self,
+        matcher: str = "indexed",
+        colour_weight: float = 0.25,
+        ratio: float = LOWE_RATIO,
+        neighbours: int = 8,
+        location_features: int = LOCATION_FEATURES,
+    ) -> None:
+        if matcher not in MATCHERS:
+            raise PerceptionError(f"unknown matcher {matcher!r} (known: {', '.join(MATCHERS)})")
+        if not 0.0 <= colour_weight <= 1.0:
+            raise PerceptionError(f"colour_weight must be in [0, 1], got {colour_weight}")
+        self.matcher = matcher
+        self.colour_weight = colour_weight
+        self.ratio = ratio
+        self.neighbours = neighbours
+        self.location_features = location_features
+        self.instances_: list[StoredInstance] = []
+        self._fitted: Matcher | None = None
+
+    # -- learning ---------------------------------------------------------------------------
+
+    def fit(self, observations: Sequence[Observation], labels: Sequence[str]) -> Self:
+        """Forget everything, then learn each observation under its label."""
+        if len(observations) != len(labels):
+            raise PerceptionError(f"{len(observations)} observations but {len(labels)} labels")
+        self.instances_ = []
+        for observation, label in zip(observations, labels, strict=True):
+            self.learn(observation, label)
+        return self
+
+    def learn(self, observation: Observation, label: str) -> StoredInstance:
+        """Store the observation's representative scan under ``label``."""
+        view = observation.representative
+        return self.add(StoredInstance(_checked_label(label), view.features, view.colour))
+
+    def add(self, instance: StoredInstance) -> StoredInstance:
+        """Store an instance as it is (loading a saved memory uses this)."""
+        self.instances_.append(instance)
+        self._fitted = None
+        return instance
+
+    def unlearn_last(self) -> StoredInstance:
+        """Remove and return the most recently learned instance.
+
+        Raises:
+            PerceptionError: The memory is empty.
+        """
+        if not self.instances_:
+            raise PerceptionError("nothing to unlearn: the object memory is empty")
+        self._fitted = None
+        return self.instances_.pop()
+
+    def forget(self, label: str) -> int:
+        """Remove every instance of ``label``; returns how many there were.
+
+        Raises:
+            PerceptionError: No instance has that label.
+        """
+        kept = [instance for instance in self.instances_ if instance.label != label]
+        removed = len(self.instances_) - len(kept)
+        if removed == 0:
+            raise PerceptionError(f"nothing to forget: no object is called {label!r}")
+        self.instances_ = kept
+        self._fitted = None
+        return removed
+
+    def rename_last(self, label: str) -> StoredInstance:
+        """Give the most recently learned instance another label.
+
+        Raises:
+            PerceptionError: The memory is empty.
+        """
+        if not self.instances_:
+            raise PerceptionError("nothing to rename: the object memory is empty")
+        last = self.instances_[-1]
+        renamed = StoredInstance(_checked_label(label), last.features, last.colour)
+        self.instances_[-1] = renamed
+        return renamed
+
+    @property
+    def labels(self) -> list[str]:
+        """The known labels, sorted."""
+        return sorted({instance.label for instance in self.instances_})
+
+    # -- recognition ------------------------------------------------------------------------
+
+    def instance_scores(self, observation: Observation) -> NDArray[np.float64]:
+        """Score of the observation against each stored instance, averaged over its scans."""
+        per_view = [self._scores(v.features.descriptors, v.colour) for v in observation.views]
+        return np.mean(per_view, axis=0) if self.instances_ else np.zeros(0)
+
+    def recognise(self, observation: Observation) -> Recognition:
+        """The best label for the observation, with the full ranking and the object's location."""
+        if not self.instances_:
+            return Recognition(None, 0.0, (), observation.location)
+        scores = self.instance_scores(observation)
+        ranking = self._label_ranking(scores, np.ones(len(scores), dtype=bool))
+        best = int(np.argmax(scores))
+        return Recognition(ranking[0][0], ranking[0][1], ranking, self._locate(observation, best))
+
+    def reliability(self, label: str) -> Reliability:
+        """Leave-one-out recognition of the label's instances by the rest of the memory.
+
+        Raises:
+            PerceptionError: The label is unknown.
+        """
+        members = [i for i, instance in enumerate(self.instances_) if instance.label == label]
+        if not members:
+            raise PerceptionError(f"no object is called {label!r}")
+        correct, margins = 0, []
+        for member in members:
+            instance = self.instances_[member]
+            others = np.ones(len(self.instances_), dtype=bool)
+            others[member] = False
+            scores = self._scores(instance.features.descriptors, instance.colour)
+            ranking = dict(self._label_ranking(scores, others))
+            own = ranking.pop(label, 0.0)
+            rival = max(ranking.values(), default=0.0)
+            correct += int(len(members) > 1 and own > rival)
+            margins.append(own - rival)
+        return Reliability(label, len(members), correct / len(members), float(np.mean(margins)))
+
+    # -- internals --------------------------------------------------------------------------
+
+    def _matcher(self) -> Matcher:
+        """The matcher, fitted to the current instances (rebuilt after any change)."""
+        if self._fitted is None:
+            matcher: Matcher = (
+                IndexedMatcher(self.ratio, self.neighbours)
+                if self.matcher == "indexed"
+                else PairwiseMatcher(self.ratio)
+            )
+            self._fitted = matcher.fit([i.features.descriptors for i in self.instances_])
+        return self._fitted
+
+    def _scores(
+        self, descriptors: NDArray[np.uint8], colour: NDArray[np.float32]
+    ) -> NDArray[np.float64]:
+        """Blended SIFT and colour score of one scan against each instance."""
+        if not self.instances_:
+            return np.zeros(0)
+        matched = self._matcher().match_counts(descriptors).astype(np.float64)
+        sizes = np.array([len(i.features) for i in self.instances_], dtype=np.float64)
+        total = sizes + len(descriptors)
+        sift = np.divide(2.0 * matched, total, out=np.zeros_like(total), where=total > 0)
+        colours = histogram_intersection(colour, np.stack([i.colour for i in self.instances_]))
+        return (1.0 - self.colour_weight) * sift + self.colour_weight * colours
+
+    def _label_ranking(
+        self, scores: NDArray[np.float64], included: NDArray[np.bool_]
+    ) -> tuple[tuple[str, float], ...]:
+        """Labels by best instance; each scored by the mean of its leading run of instances."""
+        order = [int(i) for i in np.argsort(-scores, kind="stable") if included[i]]
+        runs: dict[str, list[float]] = {}
+        open_label: str | None = None
+        for index in order:
+            label = self.instances_[index].label
+            if label not in runs:
+                runs[label] = []
+                open_label = label
+            if label == open_label:
+                runs[label].append(float(scores[index]))
+            else:
+                open_label = None
+        return tuple((label, float(np.mean(values))) for label, values in runs.items())
+
+    def _locate(self, observation: Observation, instance: int) -> tuple[float, float, float]:
+        """Centroid of the perceived keypoints best matching one instance, taken from the scan
+        with the most keypoints that has any match."""
+        model = self.instances_[instance].features.descriptors
+        for view in sorted(observation.views, key=lambda v: -len(v.features)):
+            matches = best_matches(
+                view.features.descriptors, model, self.location_features, self.ratio
+            )
+            centroid = view.features.centroid(matches)
+            if centroid is not None:
+                return centroid
+        return observation.location
+
+
+def _checked_label(label: str) -> str:
+    """The label stripped of surrounding space; an empty label is an error."""
+    cleaned = label.strip()
+    if not cleaned:
+        raise PerceptionError("an object label must not be empty")
+    return cleaned

@@ -1,0 +1,137 @@
+"""The perception facade the agent uses: observe, learn, recognise, relate, save and load.
+
+It only wires the parts together: an :class:`~kille.perception.observation.Observer` turns frames
+into observations, an :class:`~kille.perception.memory.ObjectMemory` learns and recognises them,
+a :class:`~kille.perception.relations.RelationModel` learns spatial descriptions, and
+:mod:`kille.perception.model_files` persists both.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from kille.backends.frame import RGBDFrame
+from kille.errors import ModelFileError, PerceptionError
+from kille.perception.memory import ObjectMemory, Recognition, Reliability, StoredInstance
+from kille.perception.model_files import (
+    MEMORY_FILE,
+    load_memory,
+    load_relations,
+    save_memory,
+    save_relations,
+)
+from kille.perception.observation import Observation, Observer
+from kille.perception.relations import RelationExample, RelationModel
+
+SCANS = 10
+"""Consecutive scans an observation averages over (the paper's N)."""
+
+
+class Perception:
+    """One agent's perception.
+
+    Args:
+        observer: Frames to observations (default: depth band, SIFT, colour).
+        memory: The object memory (default: indexed matcher, colour weight 0.25).
+        relations: The relation model.
+    """
+
+    def __init__(
+        self,
+        observer: Observer | None = None,
+        memory: ObjectMemory | None = None,
+        relations: RelationModel | None = None,
+    ) -> None:
+        self.observer = observer or Observer()
+        self.memory = memory or ObjectMemory()
+        self.relations = relations or RelationModel()
+        self.last_observation: Observation | None = None
+
+    def observe(self, frames: Sequence[RGBDFrame]) -> Observation:
+        """Observe the object in focus over ``frames``; it becomes the last observation."""
+        self.last_observation = self.observer.observe(frames)
+        return self.last_observation
+
+    def observe_all(self, frames: Sequence[RGBDFrame]) -> list[Observation]:
+        """Every object in view, followed over ``frames``."""
+        return self.observer.observe_all(frames)
+
+    def learn(self, label: str, observation: Observation | None = None) -> StoredInstance:
+        """Learn ``observation`` (default: the last one) as an instance of ``label``."""
+        return self.memory.learn(self._observation(observation), label)
+
+    def unlearn_last(self) -> StoredInstance:
+        """Remove the most recently learned instance."""
+        return self.memory.unlearn_last()
+
+    def forget(self, label: str) -> int:
+        """Forget every instance of ``label``; returns how many were removed."""
+        return self.memory.forget(label)
+
+    def rename_last(self, label: str) -> StoredInstance:
+        """Relabel the most recently learned instance."""
+        return self.memory.rename_last(label)
+
+    def recognise(self, observation: Observation | None = None) -> Recognition:
+        """Recognise ``observation`` (default: the last one)."""
+        return self.memory.recognise(self._observation(observation))
+
+    def reliability(self, label: str) -> Reliability:
+        """How reliably the memory recognises ``label``."""
+        return self.memory.reliability(label)
+
+    def learn_relation(
+        self, description: str, target: Observation, landmark: Observation
+    ) -> RelationExample:
+        """Learn that ``description`` holds between the target and the landmark."""
+        return self.relations.learn(description, target.location, landmark.location)
+
+    def describe_relation(self, target: Observation, landmark: Observation) -> dict[str, float]:
+        """The probability of each taught description, most probable first."""
+        return self.relations.describe(target.location, landmark.location)
+
+    def save(self, directory: str | Path) -> None:
+        """Write the object memory and the relation examples into ``directory``."""
+        save_memory(self.memory, directory)
+        save_relations(self.relations, directory)
+
+    def load(self, directory: str | Path) -> Perception:
+        """Replace what was learned by what ``directory`` holds; returns self.
+
+        Raises:
+            ModelFileError: A file is corrupt, of an unknown version, or its colour histograms do
+                not fit this observer's bins.
+        """
+        memory = load_memory(directory, _empty_like(self.memory))
+        settings = self.relations
+        relations = load_relations(
+            directory, RelationModel(settings.C, settings.sharpness, settings.random_state)
+        )
+        bins = self.observer.hue_bins * self.observer.saturation_bins
+        for instance in memory.instances_:
+            if instance.colour.size != bins:
+                raise ModelFileError(
+                    f"colour histograms have {instance.colour.size} bins, this perception {bins}",
+                    path=Path(directory) / MEMORY_FILE,
+                )
+        self.memory, self.relations = memory, relations
+        return self
+
+    def _observation(self, observation: Observation | None) -> Observation:
+        if observation is not None:
+            return observation
+        if self.last_observation is None:
+            raise PerceptionError("nothing observed yet")
+        return self.last_observation
+
+
+def _empty_like(memory: ObjectMemory) -> ObjectMemory:
+    """A new, empty memory with the same hyper-parameters."""
+    return ObjectMemory(
+        matcher=memory.matcher,
+        colour_weight=memory.colour_weight,
+        ratio=memory.ratio,
+        neighbours=memory.neighbours,
+        location_features=memory.location_features,
+    )

@@ -1,0 +1,45 @@
+from itertools import islice
+
+import numpy as np
+import pytest
+
+from kille.errors import PerceptionError
+from kille.perception.clustering import euclidean_clusters
+
+
+def _blobs() -> np.ndarray:
+    rng = np.random.default_rng(0)
+    left = rng.normal([-0.2, 0, 1.0], 0.01, (200, 3))
+    right = rng.normal([0.2, 0, 1.0], 0.01, (150, 3))
+    lone = np.array([[0.0, 0.3, 1.0]])
+    return np.vstack([left, right, lone])
+
+
+def test_points_split_into_euclidean_clusters():
+    clusters = list(euclidean_clusters(_blobs(), radius=0.02, min_size=10))
+    assert [len(c) for c in clusters] == [200, 150]
+    assert set(clusters[0]) == set(range(200))
+    assert set(clusters[1]) == set(range(200, 350))
+
+
+def test_small_clusters_are_skipped():
+    assert len(list(euclidean_clusters(_blobs(), radius=0.02, min_size=1))) == 3
+    assert len(list(euclidean_clusters(_blobs(), radius=0.02, min_size=180))) == 1
+
+
+def test_clusters_come_in_saliency_order():
+    saliency = np.zeros(351)
+    saliency[260] = 1.0  # a point of the right blob is the most salient
+    first = next(euclidean_clusters(_blobs(), radius=0.02, min_size=10, saliency=saliency))
+    assert 260 in first and len(first) == 150
+
+
+def test_saliency_clustering_is_lazy():
+    saliency = np.linspace(1.0, 0.0, 351)[::-1]  # the lone point and the right blob first
+    first_two = list(islice(euclidean_clusters(_blobs(), 0.02, 1, saliency), 2))
+    assert [len(c) for c in first_two] == [1, 150]
+
+
+def test_saliency_needs_one_value_per_point():
+    with pytest.raises(PerceptionError, match="saliency has 3 values for 351 points"):
+        list(euclidean_clusters(_blobs(), saliency=np.ones(3)))

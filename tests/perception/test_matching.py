@@ -1,0 +1,68 @@
+import numpy as np
+import pytest
+
+from kille.errors import PerceptionError
+from kille.perception.matching import IndexedMatcher, PairwiseMatcher, best_matches
+
+
+def _descriptors(observations):
+    return [o.representative.features.descriptors for o in observations.values()]
+
+
+@pytest.mark.parametrize(
+    "matcher", [PairwiseMatcher(), PairwiseMatcher(exact=True), IndexedMatcher()]
+)
+def test_the_same_object_matches_far_more_than_others(matcher, taught, probes):
+    matcher.fit(_descriptors(taught))
+    for position, probe in enumerate(probes.values()):
+        counts = matcher.match_counts(probe.views[0].features.descriptors)
+        assert int(np.argmax(counts)) == position
+        others = np.delete(counts, position)
+        assert counts[position] > 3 * max(others.max(), 1)
+
+
+def test_indexed_and_pairwise_rank_instances_alike(taught, probes):
+    stored = _descriptors(taught)
+    pairwise = PairwiseMatcher(exact=True).fit(stored)
+    indexed = IndexedMatcher().fit(stored)
+    for probe in probes.values():
+        descriptors = probe.views[0].features.descriptors
+        a, b = pairwise.match_counts(descriptors), indexed.match_counts(descriptors)
+        assert np.argmax(a) == np.argmax(b)
+        assert abs(int(a.max()) - int(b.max())) <= 0.2 * a.max()
+
+
+def test_counts_never_exceed_the_shorter_list(taught):
+    stored = _descriptors(taught)
+    for matcher in (PairwiseMatcher(exact=True), IndexedMatcher()):
+        matcher.fit(stored)
+        few = stored[0][:5]
+        assert (matcher.match_counts(few) <= 5).all()
+        assert matcher.match_counts(stored[0])[0] <= len(stored[0])
+
+
+def test_nothing_perceived_or_nothing_stored_matches_nothing(taught):
+    empty = np.zeros((0, 128), np.uint8)
+    for matcher in (PairwiseMatcher(), IndexedMatcher()):
+        assert matcher.fit(_descriptors(taught)).match_counts(empty).tolist() == [0] * 6
+        assert matcher.fit([]).match_counts(_descriptors(taught)[0]).tolist() == []
+        assert matcher.fit([empty]).match_counts(_descriptors(taught)[0]).tolist() == [0]
+
+
+def test_an_unfitted_matcher_is_an_error():
+    for matcher in (PairwiseMatcher(), IndexedMatcher()):
+        with pytest.raises(PerceptionError, match="not been fitted"):
+            matcher.match_counts(np.zeros((3, 128), np.uint8))
+
+
+def test_best_matches_are_the_closest_ratio_test_survivors(taught, probes):
+    model = taught["cup"].representative.features.descriptors
+    perceived = probes["cup"].views[0].features.descriptors
+    best = best_matches(perceived, model, count=20)
+    assert len(best) == 20 and len(set(best.tolist())) == 20
+    distances = np.linalg.norm(
+        perceived[:, None, :].astype(float) - model[None, :, :].astype(float), axis=2
+    )
+    nearest = distances.min(axis=1)
+    assert nearest[best].max() <= np.median(nearest)
+    assert len(best_matches(perceived[:0], model, 20)) == 0

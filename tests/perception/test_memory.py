@@ -1,0 +1,134 @@
+import numpy as np
+import pytest
+from conftest import observe
+
+from kille.errors import PerceptionError
+from kille.perception.memory import ObjectMemory, StoredInstance
+
+RED, YELLOW = (250, 130, 110), (190, 170, 30)  # equally bright: the same to SIFT
+
+
+def _memory(taught, **settings) -> ObjectMemory:
+    memory = ObjectMemory(**settings)
+    for label, observation in taught.items():
+        memory.learn(observation, label)
+    return memory
+
+
+@pytest.mark.parametrize("matcher", ["indexed", "pairwise"])
+def test_every_taught_object_is_recognised_later(matcher, taught, probes):
+    memory = _memory(taught, matcher=matcher)
+    for label, probe in probes.items():
+        recognition = memory.recognise(probe)
+        assert recognition.label == label
+        assert recognition.ranking[0] == (label, recognition.score)
+        assert [name for name, _ in recognition.ranking[1:]] == sorted(
+            (name for name, _ in recognition.ranking[1:]),
+            key=lambda name: -dict(recognition.ranking)[name],
+        )
+        assert set(dict(recognition.ranking)) == set(taught)
+        assert recognition.score > 2 * recognition.ranking[1][1] - 0.25
+
+
+def test_the_sift_score_is_the_harmonic_mean_of_the_two_match_ratios(taught, probes):
+    memory = _memory({"cup": taught["cup"]}, colour_weight=0.0, matcher="pairwise")
+    probe = probes["cup"]
+    matched = memory._matcher().match_counts(probe.views[0].features.descriptors)[0]
+    model, perceived = len(taught["cup"].representative.features), len(probe.views[0].features)
+    harmonic = 2 / (model / matched + perceived / matched)
+    single_view = observe(1, shift=(25, 12), noise=6.0, first_seed=100, scans=1)
+    assert memory.instance_scores(single_view)[0] == pytest.approx(harmonic)
+
+
+def test_scores_are_averaged_over_the_scans(taught, probes):
+    memory = _memory(taught)
+    probe = probes["book"]
+    per_view = [memory.instance_scores(type(probe)((view,))) for view in probe.views]
+    assert memory.instance_scores(probe) == pytest.approx(np.mean(per_view, axis=0))
+
+
+def test_a_category_scores_the_mean_of_its_leading_instances(taught, probes):
+    memory = _memory(taught)
+    memory.learn(probes["cup"], "cup")  # a second, closer instance of the cup
+    scores = memory.instance_scores(probes["cup"])
+    recognition = memory.recognise(probes["cup"])
+    assert recognition.label == "cup"
+    assert recognition.score == pytest.approx((scores[0] + scores[-1]) / 2)
+
+
+def test_the_location_is_where_the_best_matches_are(taught, probes):
+    recognition = _memory(taught).recognise(probes["shoe"])
+    x, y, z = recognition.location
+    # The patch spans columns 285..405 at 0.85 m after the probe's shift of 25 px.
+    assert (285 - 319.5) * 0.85 / 525 <= x <= (405 - 319.5) * 0.85 / 525
+    assert z == pytest.approx(0.85, abs=0.01)
+
+
+def test_colour_separates_objects_sift_confuses():
+    cap, banana = observe(7, tint=RED), observe(7, tint=YELLOW)
+    probe = observe(7, tint=YELLOW, shift=(20, 10), first_seed=50)
+    sift_only = ObjectMemory(colour_weight=0.0)
+    sift_only.learn(cap, "cap")
+    sift_only.learn(banana, "banana")
+    sift_scores = dict(sift_only.recognise(probe).ranking)
+    assert abs(sift_scores["cap"] - sift_scores["banana"]) < 0.15  # SIFT barely tells them apart
+    with_colour = ObjectMemory(colour_weight=0.3)
+    with_colour.learn(cap, "cap")
+    with_colour.learn(banana, "banana")
+    recognition = with_colour.recognise(probe)
+    assert recognition.label == "banana"
+    assert recognition.score - dict(recognition.ranking)["cap"] > 0.2
+
+
+def test_unlearn_forget_and_rename(taught, probes):
+    memory = _memory(taught)
+    memory.learn(probes["car"], "box")  # a mishearing
+    assert memory.unlearn_last().label == "box"
+    assert "box" not in memory.labels
+    memory.learn(probes["car"], "box")
+    renamed = memory.rename_last("car")
+    assert isinstance(renamed, StoredInstance) and renamed.label == "car"
+    assert memory.instances_[-1].label == "car"
+    assert memory.forget("car") == 2
+    assert memory.recognise(probes["car"]).label != "car"
+    assert memory.labels == sorted(set(taught) - {"car"})
+
+
+def test_bad_requests_are_errors(taught, probes):
+    memory = ObjectMemory()
+    for operation in (memory.unlearn_last, lambda: memory.rename_last("x")):
+        with pytest.raises(PerceptionError, match="empty"):
+            operation()
+    with pytest.raises(PerceptionError, match="no object is called 'mug'"):
+        memory.forget("mug")
+    with pytest.raises(PerceptionError, match="must not be empty"):
+        memory.learn(taught["cup"], "  ")
+    with pytest.raises(PerceptionError, match="unknown matcher"):
+        ObjectMemory(matcher="magic")
+    with pytest.raises(PerceptionError, match="colour_weight"):
+        ObjectMemory(colour_weight=2.0)
+
+
+def test_an_empty_memory_recognises_nothing(probes):
+    recognition = ObjectMemory().recognise(probes["cup"])
+    assert recognition.label is None and recognition.score == 0.0 and recognition.ranking == ()
+    assert recognition.location == probes["cup"].location
+
+
+def test_reliability_grows_with_examples(taught, probes):
+    memory = _memory(taught)
+    single = memory.reliability("cup")
+    assert single.instances == 1 and single.accuracy == 0.0 and single.margin < 0
+    memory.learn(probes["cup"], "cup")
+    double = memory.reliability("cup")
+    assert double.instances == 2 and double.accuracy == 1.0 and double.margin > 0.2
+    with pytest.raises(PerceptionError):
+        memory.reliability("unicorn")
+
+
+def test_fit_replaces_what_was_learned(taught):
+    memory = _memory(taught)
+    memory.fit([taught["cup"]], ["mug"])
+    assert memory.labels == ["mug"]
+    with pytest.raises(PerceptionError, match="1 observations but 2 labels"):
+        memory.fit([taught["cup"]], ["a", "b"])

@@ -1,0 +1,88 @@
+import numpy as np
+import pytest
+
+from kille.errors import PerceptionError
+from kille.perception.relations import (
+    RelationClassifier,
+    RelationExample,
+    RelationModel,
+    relative_offset,
+)
+
+LANDMARK = (0.0, 0.05, 0.9)
+
+
+def _around(offset):
+    return (LANDMARK[0] + offset[0], LANDMARK[1] + offset[1], LANDMARK[2] + offset[2])
+
+
+def _taught() -> RelationModel:
+    """The paper's split frame of reference: left = +x, behind = +z (away from the robot)."""
+    model = RelationModel()
+    rng = np.random.default_rng(0)
+    for description, direction in [
+        ("to the left of", (1, 0, 0)),
+        ("to the right of", (-1, 0, 0)),
+        ("behind", (0, 0, 1)),
+        ("in front of", (0, 0, -1)),
+    ]:
+        for distance in (0.15, 0.3):
+            for _ in range(3):
+                jitter = rng.normal(0, 0.02, 3)
+                offset = np.asarray(direction) * distance + jitter
+                model.learn(description, _around(tuple(offset)), LANDMARK)
+    return model
+
+
+def test_offsets_are_relative_to_the_landmark():
+    assert relative_offset((0.3, 0.1, 1.0), (0.1, 0.1, 0.8)) == pytest.approx((0.2, 0.0, 0.2))
+
+
+def test_learned_relations_describe_new_positions():
+    model = _taught()
+    assert len(model.examples_) == 24
+    for offset, expected in [
+        ((0.25, 0.0, 0.02), "to the left of"),
+        ((-0.2, 0.01, 0.0), "to the right of"),
+        ((0.0, 0.0, 0.25), "behind"),
+        ((0.02, 0.0, -0.2), "in front of"),
+    ]:
+        distribution = model.describe(_around(offset), LANDMARK)
+        assert next(iter(distribution)) == expected
+        assert sum(distribution.values()) == pytest.approx(1.0)
+        assert list(distribution.values()) == sorted(distribution.values(), reverse=True)
+
+
+def test_one_and_two_descriptions_are_handled():
+    model = RelationModel()
+    assert model.describe(_around((0.1, 0, 0)), LANDMARK) == {}
+    model.learn("near", _around((0.05, 0, 0)), LANDMARK)
+    assert model.describe(_around((0.5, 0, 0)), LANDMARK) == {"near": 1.0}
+    model.learn("far from", _around((0.6, 0, 0)), LANDMARK)
+    close = model.describe(_around((0.04, 0, 0)), LANDMARK)
+    far = model.describe(_around((0.7, 0, 0)), LANDMARK)
+    assert close["near"] > 0.5 > far["near"]
+    assert close["near"] + close["far from"] == pytest.approx(1.0)
+
+
+def test_the_classifier_follows_scikit_learn_conventions():
+    classifier = RelationClassifier(C=0.5, random_state=3)
+    assert classifier.fit([(1, 0, 0), (-1, 0, 0)], ["left", "right"]) is classifier
+    assert classifier.classes_.tolist() == ["left", "right"]
+    probabilities = classifier.predict_proba([(2, 0, 0), (-2, 0, 0)])
+    assert probabilities.shape == (2, 2)
+    assert probabilities[0, 0] > 0.5 and probabilities[1, 1] > 0.5
+
+
+def test_bad_input_is_an_error():
+    with pytest.raises(PerceptionError, match="need examples"):
+        RelationClassifier().fit([], [])
+    with pytest.raises(PerceptionError, match="not been fitted"):
+        RelationClassifier().predict_proba([(0, 0, 0)])
+    with pytest.raises(PerceptionError, match="must not be empty"):
+        RelationModel().learn(" ", (0, 0, 1), (0, 0, 1))
+
+
+def test_fit_replaces_the_examples():
+    model = _taught().fit([RelationExample("near", (0.0, 0.0, 0.05))])
+    assert model.describe((0, 0, 1), (0, 0, 1)) == {"near": 1.0}
