@@ -1,0 +1,192 @@
+"""Ray casting of a synthetic scene: clean depth, shaded colour and an object label image.
+
+The static part (table, floor, back wall) is cast once per scene and shaded once per lighting; each
+object is cast only inside the image rectangle its bounding sphere covers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.backends.synthetic.geometry import camera_to_world, pixel_rays, rotation
+from kille.backends.synthetic.scene import Lighting, Pose, Scene, SceneObject
+from kille.backends.synthetic.shapes import Shape, make_shape
+from kille.backends.synthetic.textures import TEXEL, TEXTURE_SIZE, make_texture
+
+Float = NDArray[np.float32]
+
+
+@dataclass(frozen=True, eq=False)
+class Rendering:
+    """One cast image before the sensor model.
+
+    Attributes:
+        rgb: Shaded colour, float32 H×W×3 in 0-255.
+        depth: Camera z per pixel in metres, inf where nothing is hit.
+        labels: int16 H×W; 0 = no object, k = the k-th object of the scene (1-based).
+    """
+
+    rgb: Float
+    depth: Float
+    labels: NDArray[np.int16]
+
+
+@dataclass(frozen=True, eq=False)
+class _Surface:
+    depth: Float
+    albedo: Float
+    normals: Float
+
+
+class Renderer:
+    """Casts one scene's images for given object poses and lighting.
+
+    Args:
+        scene: The scene; its objects' textures are made once here.
+    """
+
+    def __init__(self, scene: Scene) -> None:
+        self._scene = scene
+        transform = camera_to_world(scene.camera)
+        self._origin = transform[:3, 3].astype(np.float32)
+        self._world_to_camera = np.linalg.inv(transform)
+        self._rays = pixel_rays(scene.camera)
+        self._shapes: dict[str, Shape] = {o.id: make_shape(o.shape, o.size) for o in scene.objects}
+        self._objects = {o.id: o for o in scene.objects}
+        self._textures: dict[str, Float] = {}
+        self._labels = {o.id: index + 1 for index, o in enumerate(scene.objects)}
+        self._static = self._cast_static()
+        self._static_rgb: tuple[Lighting, Float] | None = None
+
+    def render(self, poses: dict[str, Pose], lighting: Lighting) -> Rendering:
+        """Cast the scene with the objects in ``poses`` (others are absent)."""
+        rgb = self._static_colour(lighting).copy()
+        depth = self._static.depth.copy()
+        labels = np.zeros(depth.shape, dtype=np.int16)
+        light = _unit(lighting.direction)
+        for object_id, pose in poses.items():
+            self._cast_object(object_id, pose, lighting, light, (rgb, depth, labels))
+        return Rendering(rgb, depth, labels)
+
+    def camera_point(self, world: tuple[float, float, float]) -> tuple[float, float, float]:
+        """A world point in camera coordinates."""
+        x, y, z = (self._world_to_camera @ np.array([*world, 1.0]))[:3]
+        return (float(x), float(y), float(z))
+
+    def _static_colour(self, lighting: Lighting) -> Float:
+        if self._static_rgb is None or self._static_rgb[0] != lighting:
+            shade = _shade(self._static.normals, lighting, _unit(lighting.direction))
+            self._static_rgb = (lighting, self._static.albedo * shade[..., None])
+        return self._static_rgb[1]
+
+    def _cast_static(self) -> _Surface:
+        scene, rays, origin = self._scene, self._rays, self._origin
+        with np.errstate(divide="ignore", invalid="ignore"):
+            table_t = (0.0 - origin[2]) / rays[..., 2]
+            floor_t = (scene.room.floor - origin[2]) / rays[..., 2]
+            wall_t = (scene.room.wall - origin[1]) / rays[..., 1]
+        table_xy = origin[:2] + table_t[..., None] * rays[..., :2]
+        (x_low, x_high), (y_low, y_high) = scene.table.x, scene.table.y
+        on_table = (
+            (table_xy[..., 0] >= x_low) & (table_xy[..., 0] <= x_high)
+            & (table_xy[..., 1] >= y_low) & (table_xy[..., 1] <= y_high)
+        )  # fmt: skip
+        candidates = np.stack([np.where(on_table, table_t, np.inf), floor_t, wall_t])
+        candidates = np.where(candidates > 0, candidates, np.inf)
+        which = np.argmin(candidates, axis=0)
+        depth = np.take_along_axis(candidates, which[None], axis=0)[0].astype(np.float32)
+        table_texture = make_texture(
+            scene.table.texture.style, scene.table.colour, scene.table.texture.seed,
+            scene.table.texture.palette,
+        )  # fmt: skip
+        albedo = np.empty(depth.shape + (3,), dtype=np.float32)
+        albedo[which == 0] = _sample(table_texture, table_xy[which == 0])
+        albedo[which == 1] = scene.room.floor_colour
+        albedo[which == 2] = scene.room.wall_colour
+        albedo[~np.isfinite(depth)] = 0.0
+        normals = np.zeros(depth.shape + (3,), dtype=np.float32)
+        normals[which != 2] = (0.0, 0.0, 1.0)
+        normals[which == 2] = (0.0, -1.0, 0.0)
+        return _Surface(depth, albedo, normals)
+
+    def _cast_object(
+        self,
+        object_id: str,
+        pose: Pose,
+        lighting: Lighting,
+        light: Float,
+        buffers: tuple[Float, Float, NDArray[np.int16]],
+    ) -> None:
+        shape = self._shapes[object_id]
+        window = self._window(pose, shape.bounding_radius)
+        if window is None:
+            return
+        rows, cols = window
+        turn = rotation(pose.yaw, pose.pitch, pose.roll).astype(np.float32)
+        centre = np.asarray(pose.position, dtype=np.float32)
+        block = self._rays[rows, cols]
+        directions = block.reshape(-1, 3) @ turn
+        origin = ((self._origin - centre) @ turn).astype(np.float32)
+        t = shape.intersect(origin, directions)
+        rgb, depth, labels = buffers
+        nearer = t < depth[rows, cols].reshape(-1)
+        if not nearer.any():
+            return
+        points = (origin + t[nearer, None] * directions[nearer]).astype(np.float32)
+        normals, coords = shape.surface(points)
+        colour = _sample(self._texture(object_id), coords)
+        colour *= _shade(normals @ turn.T, lighting, light)[:, None]
+        mask = nearer.reshape(block.shape[:2])
+        rgb[rows, cols][mask] = colour
+        depth[rows, cols][mask] = t[nearer]
+        labels[rows, cols][mask] = self._labels[object_id]
+
+    def _texture(self, object_id: str) -> Float:
+        """The object's texture, made the first time the object is seen."""
+        if object_id not in self._textures:
+            self._textures[object_id] = _texture_of(self._objects[object_id])
+        return self._textures[object_id]
+
+    def _window(self, pose: Pose, radius: float) -> tuple[slice, slice] | None:
+        camera = self._scene.camera
+        x, y, z = self.camera_point(pose.position)
+        if z + radius <= 0.01:
+            return None
+        if z - radius <= 0.01:
+            return slice(0, camera.height), slice(0, camera.width)
+        k = camera.intrinsics
+        u, v = x * k.fx / z + k.cx, y * k.fy / z + k.cy
+        reach = radius / (z - radius)
+        du, dv = reach * k.fx + 2, reach * k.fy + 2
+        cols = slice(max(0, int(u - du)), min(camera.width, int(u + du) + 1))
+        rows = slice(max(0, int(v - dv)), min(camera.height, int(v + dv) + 1))
+        if cols.start >= cols.stop or rows.start >= rows.stop:
+            return None
+        return rows, cols
+
+
+def _texture_of(scene_object: SceneObject) -> Float:
+    texture = scene_object.texture
+    image = make_texture(texture.style, scene_object.colour, texture.seed, texture.palette)
+    return image.astype(np.float32)
+
+
+def _sample(texture: NDArray[np.generic], coords: NDArray[np.floating]) -> Float:
+    """Nearest texel at surface coordinates in metres (u → column, v → row, upwards)."""
+    column = np.floor(coords[..., 0] / TEXEL).astype(np.int64) % TEXTURE_SIZE
+    row = np.floor(-coords[..., 1] / TEXEL).astype(np.int64) % TEXTURE_SIZE
+    return np.asarray(texture[row, column], dtype=np.float32)
+
+
+def _unit(vector: tuple[float, float, float]) -> Float:
+    array = np.asarray(vector, dtype=np.float32)
+    return np.asarray(array / np.linalg.norm(array), dtype=np.float32)
+
+
+def _shade(normals: Float, lighting: Lighting, light: Float) -> Float:
+    """Lambertian brightness: ambient plus the directional light on each normal."""
+    facing = np.maximum(normals @ light, 0.0)
+    return np.asarray(lighting.ambient + lighting.intensity * facing, dtype=np.float32)

@@ -1,0 +1,185 @@
+"""Synthetic table-top scenes: what the YAML scene files describe (format in docs/scenes.md).
+
+World coordinates: metres, x to the right, y away from the camera, z up; the table top is the plane
+z = 0. A scene is immutable; the synthetic backend keeps where objects are now.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from importlib import resources
+from pathlib import Path
+
+from kille.backends.frame import Intrinsics
+from kille.errors import SceneError
+
+SHAPES = ("box", "cylinder", "sphere", "ellipsoid")
+"""The shapes an object can have."""
+
+Vector = tuple[float, float, float]
+Colour = tuple[int, int, int]
+
+
+@dataclass(frozen=True)
+class Camera:
+    """The pinhole camera: where it is, where it looks, and its image."""
+
+    position: Vector = (0.0, 0.0, 0.40)
+    look_at: Vector = (0.0, 1.2, 0.0)
+    width: int = 640
+    height: int = 480
+    intrinsics: Intrinsics = Intrinsics()
+    fps: float = 30.0
+
+
+@dataclass(frozen=True)
+class Sensor:
+    """The Kinect-like depth and colour sensor model.
+
+    Attributes:
+        min_range: Nothing nearer than this (metres) has a depth reading.
+        max_range: Nothing farther than this has a depth reading.
+        depth_noise: Standard deviation of depth noise is ``depth_noise * z**2`` (metres).
+        quantise: Round depth to the Kinect's disparity steps (about 3 mm at 1 m).
+        border: Pixels without depth at the left, top, right and bottom edges.
+        hole_rate: Fraction of pixels that start a small random hole in the depth image.
+        edge_dropout: Probability that a pixel at a depth jump (> 3 cm) has no reading.
+        colour_noise: Standard deviation of the colour noise in grey levels.
+    """
+
+    min_range: float = 0.7
+    max_range: float = 3.5
+    depth_noise: float = 0.0014
+    quantise: bool = True
+    border: tuple[int, int, int, int] = (8, 0, 0, 0)
+    hole_rate: float = 0.0005
+    edge_dropout: float = 0.5
+    colour_noise: float = 2.0
+
+
+@dataclass(frozen=True)
+class Lighting:
+    """Ambient plus one directional light; ``direction`` points towards the light."""
+
+    ambient: float = 0.4
+    intensity: float = 0.7
+    direction: Vector = (0.3, -0.6, 1.0)
+
+
+@dataclass(frozen=True)
+class Texture:
+    """A procedural texture: a style (family), an optional palette and a seed (instance)."""
+
+    style: str = "plain"
+    seed: int = 0
+    palette: tuple[Colour, ...] = ()
+
+
+@dataclass(frozen=True)
+class Table:
+    """The table top: a rectangle on z = 0."""
+
+    x: tuple[float, float] = (-0.6, 0.6)
+    y: tuple[float, float] = (1.1, 1.9)
+    colour: Colour = (150, 112, 78)
+    texture: Texture = Texture(style="wood", seed=1)
+
+
+@dataclass(frozen=True)
+class Room:
+    """The floor (z of its plane) and the back wall (y of its plane) behind the table."""
+
+    floor: float = -0.75
+    wall: float = 3.0
+    floor_colour: Colour = (110, 110, 118)
+    wall_colour: Colour = (205, 200, 190)
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Where an object is: its centre in world coordinates and its rotation in degrees."""
+
+    position: Vector
+    yaw: float = 0.0
+    pitch: float = 0.0
+    roll: float = 0.0
+
+
+@dataclass(frozen=True)
+class TablePlace:
+    """Where an object rests on the table: x, y of its centre and its yaw in degrees."""
+
+    x: float
+    y: float
+    yaw: float = 0.0
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object of the scene.
+
+    Attributes:
+        id: Unique id (``cup-1``).
+        category: What it is (``cup``); the label perception should learn.
+        shape: One of :data:`SHAPES`.
+        size: Full extents along its own x, y, z in metres (z up when it rests on the table).
+        colour: Base colour.
+        texture: Procedural texture.
+        place: Where it rests on the table; None when it is off the table until shown.
+    """
+
+    id: str
+    category: str
+    shape: str
+    size: Vector
+    colour: Colour
+    texture: Texture = Texture()
+    place: TablePlace | None = None
+
+    def resting_pose(self, place: TablePlace) -> Pose:
+        """The pose of the object standing on the table at ``place``."""
+        return Pose((place.x, place.y, self.size[2] / 2), yaw=place.yaw)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A whole synthetic scene as read from a scene file."""
+
+    objects: tuple[SceneObject, ...]
+    camera: Camera = Camera()
+    sensor: Sensor = Sensor()
+    lighting: Lighting = Lighting()
+    table: Table = Table()
+    room: Room = Room()
+    focus: Vector = (0.0, 0.82, 0.15)
+    seed: int = 0
+    source: str = field(default="<scene>", compare=False)
+
+    def object(self, object_id: str) -> SceneObject:
+        """The object with this id.
+
+        Raises:
+            SceneError: No object has this id.
+        """
+        for item in self.objects:
+            if item.id == object_id:
+                return item
+        known = ", ".join(item.id for item in self.objects)
+        raise SceneError(
+            f"no object {object_id!r} in the scene (objects: {known})", path=self.source
+        )
+
+    def with_seed(self, seed: int) -> Scene:
+        """The same scene with another seed for noise and jitter."""
+        return replace(self, seed=seed)
+
+
+def bundled_scenes() -> tuple[str, ...]:
+    """Names of the scenes shipped with kille (``synthetic:NAME``)."""
+    folder = resources.files("kille.backends") / "scenes"
+    return tuple(sorted(item.name[:-5] for item in folder.iterdir() if item.name.endswith(".yaml")))
+
+
+def bundled_scene_path(name: str) -> Path:
+    """The file of a bundled scene."""
+    return Path(str(resources.files("kille.backends") / "scenes" / f"{name}.yaml"))
