@@ -18,6 +18,7 @@ from kille.errors import KilleError
 COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.domain",
     "kille.commands.console",
+    "kille.commands.perception",
 )
 
 

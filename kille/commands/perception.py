@@ -1,0 +1,185 @@
+"""``kille perceive``, ``kille teach``, ``kille recognise`` and ``kille forget``: perception from
+any backend, with the object memory kept in a directory (format in ``docs/model-format.md``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from itertools import islice
+from pathlib import Path
+from typing import Any
+
+from kille.backends.base import SCENE_CONTROL, Backend
+from kille.backends.frame import RGBDFrame
+from kille.backends.registry import open_backend
+from kille.errors import BackendError, PerceptionError
+from kille.perception.depth_band import DepthBandSegmenter
+from kille.perception.memory import MATCHERS, ObjectMemory, Recognition
+from kille.perception.observation import Observer, Segmenter
+from kille.perception.perceiver import SCANS, Perception
+from kille.perception.segment import SegmentedObject
+from kille.perception.tabletop import TabletopSegmenter
+
+SEGMENTERS = ("band", "tabletop")
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """Add the perception commands."""
+    perceive = subparsers.add_parser(
+        "perceive", help="list the objects a backend's next frame shows"
+    )
+    _backend_options(perceive)
+    perceive.add_argument(
+        "--segmenter", choices=SEGMENTERS, default="band", help="depth band (default) or table-top"
+    )
+    perceive.add_argument("--json", action="store_true", help='print {"objects": [...]}')
+    perceive.set_defaults(handler=run_perceive)
+
+    teach = subparsers.add_parser("teach", help="learn the object in focus under a label")
+    _backend_options(teach)
+    _scan_option(teach)
+    teach.add_argument("--label", required=True, help="the object's name, e.g. cup")
+    teach.add_argument("--memory", required=True, type=Path, help="memory directory (created)")
+    teach.set_defaults(handler=run_teach)
+
+    recognise = subparsers.add_parser("recognise", help="name the object in focus")
+    _backend_options(recognise)
+    _scan_option(recognise)
+    recognise.add_argument("--memory", required=True, type=Path, help="memory directory")
+    recognise.add_argument("--matcher", choices=MATCHERS, default="indexed")
+    recognise.add_argument(
+        "--colour-weight", type=float, default=0.25, help="weight of colour in [0, 1] (0.25)"
+    )
+    recognise.add_argument("--json", action="store_true", help="print the result as JSON")
+    recognise.set_defaults(handler=run_recognise)
+
+    forget = subparsers.add_parser("forget", help="forget every instance of a label")
+    forget.add_argument("--memory", required=True, type=Path, help="memory directory")
+    forget.add_argument("--label", required=True, help="the label to forget")
+    forget.set_defaults(handler=run_forget)
+
+
+def _backend_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--backend", required=True, help="backend spec: synthetic:SCENE, replay:PATH, kinect[:N]"
+    )
+    parser.add_argument(
+        "--show",
+        metavar="ID",
+        help="first present this object in the focus area (backends that control their scene)",
+    )
+
+
+def _scan_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--scans",
+        type=int,
+        default=SCANS,
+        help=f"consecutive scans to observe (default {SCANS}; fewer if the source ends)",
+    )
+
+
+def run_perceive(args: argparse.Namespace) -> int:
+    """Print the objects of the next frame: id, box, centroid, feature count."""
+    frame = _read_frames(args, 1)[0]
+    segmenter: Segmenter = (
+        TabletopSegmenter() if args.segmenter == "tabletop" else DepthBandSegmenter()
+    )
+    observer = Observer(segmenter)
+    objects = [_object_summary(observer, frame, s) for s in segmenter.segment(frame)]
+    if args.json:
+        print(json.dumps({"objects": objects}))
+    else:
+        print(f"{len(objects)} object(s)")
+        for item in objects:
+            x, y, z = item["centroid"]
+            print(
+                f"  {item['id']}: box {item['box']} centroid ({x:.3f}, {y:.3f}, {z:.3f}) m,"
+                f" {item['pixels']} pixels, {item['features']} features"
+            )
+    return 0
+
+
+def run_teach(args: argparse.Namespace) -> int:
+    """Learn the object in focus into the memory directory."""
+    perception = Perception().load(args.memory)
+    observation = perception.observe(_read_frames(args, args.scans))
+    instance = perception.learn(args.label)
+    perception.save(args.memory)
+    reliability = perception.reliability(instance.label)
+    print(
+        f"learned {instance.label!r} from {len(observation.views)} scan(s):"
+        f" {len(instance.features)} features; {reliability.instances} example(s) of it,"
+        f" reliability {reliability.accuracy:.2f}; memory {args.memory}"
+        f" holds {len(perception.memory.instances_)} instance(s)"
+    )
+    return 0
+
+
+def run_recognise(args: argparse.Namespace) -> int:
+    """Recognise the object in focus against the memory directory."""
+    memory = ObjectMemory(matcher=args.matcher, colour_weight=args.colour_weight)
+    perception = Perception(memory=memory).load(args.memory)
+    if not perception.memory.instances_:
+        raise PerceptionError(f"the memory at {args.memory} knows no objects: teach some first")
+    recognition = perception.recognise(perception.observe(_read_frames(args, args.scans)))
+    if args.json:
+        print(json.dumps(_recognition_summary(recognition)))
+    else:
+        print(f"{recognition.label} {recognition.score:.3f}")
+        for label, score in recognition.ranking[1:]:
+            print(f"  {label} {score:.3f}")
+    return 0
+
+
+def run_forget(args: argparse.Namespace) -> int:
+    """Forget a label in the memory directory."""
+    if not args.memory.is_dir():
+        raise PerceptionError(f"no memory directory at {args.memory}")
+    perception = Perception().load(args.memory)
+    removed = perception.forget(args.label)
+    perception.save(args.memory)
+    print(f"forgot {removed} instance(s) of {args.label!r}")
+    return 0
+
+
+def _read_frames(args: argparse.Namespace, count: int) -> list[RGBDFrame]:
+    """Up to ``count`` frames from the backend (fewer if it ends), after presenting ``--show``."""
+    if count < 1:
+        raise PerceptionError(f"--scans must be at least 1, got {count}")
+    with open_backend(args.backend) as backend:
+        if args.show is not None:
+            _present(backend, args.show, args.backend)
+        frames = list(islice(backend, count))
+    if not frames:
+        raise BackendError(f"backend {args.backend!r} delivered no frame")
+    return frames
+
+
+def _present(backend: Backend, object_id: str, spec: str) -> None:
+    show = getattr(backend, "show", None)
+    if SCENE_CONTROL not in backend.capabilities or not callable(show):
+        raise BackendError(f"backend {spec!r} cannot present objects (--show needs scene control)")
+    show(object_id)
+
+
+def _object_summary(
+    observer: Observer, frame: RGBDFrame, segment: SegmentedObject
+) -> dict[str, Any]:
+    view = observer.view(frame, segment)
+    return {
+        "id": segment.id,
+        "box": segment.box.as_list(),
+        "centroid": [round(v, 4) for v in segment.centroid],
+        "pixels": segment.pixel_count,
+        "features": len(view.features),
+    }
+
+
+def _recognition_summary(recognition: Recognition) -> dict[str, Any]:
+    return {
+        "label": recognition.label,
+        "score": round(recognition.score, 4),
+        "ranking": [[label, round(score, 4)] for label, score in recognition.ranking],
+        "location": [round(v, 4) for v in recognition.location],
+    }
