@@ -19,6 +19,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.domain",
     "kille.commands.console",
     "kille.commands.perception",
+    "kille.commands.parse",
 )
 
 

@@ -1,0 +1,268 @@
+"""The lexicon: every word the parser knows, its category and meaning; it grows as nouns are taught.
+
+The packaged ``lexicon.yaml`` is the default. A lexicon can be saved to and loaded from YAML, so the
+nouns a tutor taught survive a session (docs/parser.md describes the format).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from kille.errors import ParseError
+from kille.parser.grammar import TERMINALS
+
+LEXICON_VERSION = 1
+# Lookup order: a form in several sections tries function words first ("can you" before "a can").
+CATEGORY_SECTIONS = (
+    "function_words",
+    "determiners",
+    "demonstratives",
+    "possessives",
+    "adjectives",
+    "locations",
+    "prepositions",
+    "nouns",
+)
+
+
+@dataclass(frozen=True)
+class LexicalEntry:
+    """One reading of a (possibly multi-word) form.
+
+    Attributes:
+        form: The words as written, lower case, single spaces ("to the left of").
+        category: The grammar terminal (DET, ADJ, NOUN, PREP …).
+        lemma: The canonical value (``left_of``, ``centre``, the singular of a noun, ``pickup``).
+        kind: The adjective's dimension (colour, height …) or the determiner's quantifier.
+        number: singular, plural, or None when the form does not say.
+    """
+
+    form: str
+    category: str
+    lemma: str
+    kind: str | None = None
+    number: str | None = None
+
+
+def plural_of(noun: str) -> str:
+    """A regular English plural, of the last word for multi-word nouns (teddy bears, boxes)."""
+    if noun.endswith(("s", "x", "z", "ch", "sh")):
+        return noun + "es"
+    if noun.endswith("y") and len(noun) > 1 and noun[-2] not in "aeiou":
+        return noun[:-1] + "ies"
+    return noun + "s"
+
+
+def singular_guess(word: str) -> str:
+    """The likely singular of an unknown plural word ("zorps" → "zorp", "boxes" → "box")."""
+    if word.endswith("ies") and len(word) > 3:
+        return word[:-3] + "y"
+    if word.endswith(("ses", "xes", "zes", "ches", "shes")):
+        return word[:-2]
+    if word.endswith("s") and not word.endswith("ss") and len(word) > 1:
+        return word[:-1]
+    return word
+
+
+class Lexicon:
+    """Word forms → lexical entries, with longest-match lookup of multi-word forms.
+
+    Args:
+        data: The parsed YAML document (see :meth:`load`).
+        source: Where the data came from, named in error messages.
+    """
+
+    def __init__(self, data: Mapping[str, Any], source: str = "<lexicon>") -> None:
+        self.source = source
+        self._data = _validated(data, source)
+        self._entries: dict[str, list[LexicalEntry]] = {}
+        self._prefixes: set[str] = set()
+        self._nouns: dict[str, str] = {}
+        for entry in _entries_of(self._data, source):
+            self._index(entry)
+
+    @classmethod
+    def default(cls) -> Lexicon:
+        """The lexicon shipped with kille."""
+        text = resources.files("kille.parser").joinpath("lexicon.yaml").read_text("utf-8")
+        return cls(_parse_yaml(text, "kille/parser/lexicon.yaml"), "kille/parser/lexicon.yaml")
+
+    @classmethod
+    def load(cls, path: str | Path) -> Lexicon:
+        """Read a lexicon YAML file.
+
+        Raises:
+            ParseError: The file cannot be read or is not a valid lexicon; the message names it.
+        """
+        try:
+            text = Path(path).read_text("utf-8")
+        except OSError as error:
+            raise ParseError(f"cannot read lexicon: {error.strerror}", path=path) from error
+        return cls(_parse_yaml(text, str(path)), str(path))
+
+    def save(self, path: str | Path) -> None:
+        """Write the lexicon, learned nouns included, as YAML (atomically: temp file + rename)."""
+        target = Path(path)
+        document = dict(self._data)
+        document["nouns"] = {noun: _noun_spec(noun, plural) for noun, plural in self._nouns.items()}
+        handle, temp_name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
+        try:
+            with os.fdopen(handle, "w", encoding="utf-8") as stream:
+                yaml.safe_dump(document, stream, sort_keys=False, allow_unicode=True)
+            os.replace(temp_name, target)
+        except BaseException:
+            Path(temp_name).unlink(missing_ok=True)
+            raise
+
+    def lookup(self, form: str) -> tuple[LexicalEntry, ...]:
+        """Every entry of a form (lower case, single spaces); empty when the form is unknown."""
+        return tuple(self._entries.get(form, ()))
+
+    def is_prefix(self, form: str) -> bool:
+        """True when ``form`` begins a longer multi-word form ("to the" begins "to the left of")."""
+        return form in self._prefixes
+
+    def knows_noun(self, noun: str) -> bool:
+        """True when ``noun`` (singular) is a noun of this lexicon."""
+        return noun in self._nouns
+
+    @property
+    def nouns(self) -> tuple[str, ...]:
+        """The nouns, packaged and learned, in the order they were added."""
+        return tuple(self._nouns)
+
+    def add_noun(self, noun: str, plural: str | None = None) -> bool:
+        """Learn a noun (and its plural); return False when it was already known."""
+        noun = " ".join(noun.lower().split())
+        if noun in self._nouns:
+            return False
+        self._index(LexicalEntry(noun, "NOUN", noun, number="singular"))
+        self._index(LexicalEntry(plural or plural_of(noun), "NOUN", noun, number="plural"))
+        return True
+
+    def _index(self, entry: LexicalEntry) -> None:
+        if entry.category not in TERMINALS:
+            raise ParseError(
+                f"{entry.form!r} has unknown category {entry.category}", path=self.source
+            )
+        if entry.category == "NOUN" and entry.number == "plural":
+            self._nouns[entry.lemma] = entry.form
+        self._entries.setdefault(entry.form, []).append(entry)
+        words = entry.form.split(" ")
+        for length in range(1, len(words)):
+            self._prefixes.add(" ".join(words[:length]))
+
+
+def _noun_spec(noun: str, plural: str) -> dict[str, str]:
+    return {"plural": plural} if plural != plural_of(noun) else {}
+
+
+def _parse_yaml(text: str, source: str) -> Mapping[str, Any]:
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        line = mark.line + 1 if mark is not None else None
+        raise ParseError(f"not valid YAML: {error}", path=source, line=line) from error
+    if not isinstance(data, dict):
+        raise ParseError("a lexicon must be a YAML mapping", path=source)
+    return data
+
+
+def _validated(data: Mapping[str, Any], source: str) -> dict[str, Any]:
+    version = data.get("version")
+    if version != LEXICON_VERSION:
+        raise ParseError(
+            f"unknown lexicon version {version!r} (this kille reads version {LEXICON_VERSION})",
+            path=source,
+        )
+    unknown = sorted(set(data) - set(CATEGORY_SECTIONS) - {"version"})
+    if unknown:
+        raise ParseError(f"unknown lexicon section(s): {', '.join(unknown)}", path=source)
+    return dict(data)
+
+
+def _entries_of(data: Mapping[str, Any], source: str) -> Iterable[LexicalEntry]:
+    for section in CATEGORY_SECTIONS:
+        body = data.get(section) or {}
+        try:
+            yield from _SECTION_READERS[section](body)
+        except (AttributeError, TypeError, ValueError) as error:
+            raise ParseError(f"section '{section}' is malformed: {error}", path=source) from error
+
+
+def _form(word: object) -> str:
+    if not isinstance(word, str) or not word.strip():
+        raise ValueError(f"{word!r} is not a word")
+    return " ".join(word.lower().split())
+
+
+def _determiners(body: Mapping[str, Mapping[str, str]]) -> Iterable[LexicalEntry]:
+    for word, spec in body.items():
+        quantifier = spec["quantifier"]
+        if quantifier not in ("existential", "referential", "universal"):
+            raise ValueError(f"determiner {word!r} has unknown quantifier {quantifier!r}")
+        yield LexicalEntry(_form(word), "DET", _form(word), quantifier, spec.get("number"))
+
+
+def _demonstratives(body: Mapping[str, Mapping[str, str]]) -> Iterable[LexicalEntry]:
+    for word, spec in body.items():
+        yield LexicalEntry(_form(word), "DEM", _form(word), "demonstrative", spec.get("number"))
+
+
+def _possessives(body: list[str]) -> Iterable[LexicalEntry]:
+    for word in body:
+        yield LexicalEntry(_form(word), "POSS", _form(word), "referential", "singular")
+
+
+def _adjectives(body: Mapping[str, list[str]]) -> Iterable[LexicalEntry]:
+    for kind, words in body.items():
+        for word in words:
+            yield LexicalEntry(_form(word), "ADJ", _form(word), str(kind))
+
+
+def _locations(body: Mapping[str, str]) -> Iterable[LexicalEntry]:
+    for word, value in body.items():
+        yield LexicalEntry(_form(word), "LOC", _form(value), "location")
+
+
+def _prepositions(body: Mapping[str, str]) -> Iterable[LexicalEntry]:
+    for words, relation in body.items():
+        yield LexicalEntry(_form(words), "PREP", _form(relation))
+
+
+def _nouns(body: Mapping[str, Mapping[str, str] | None]) -> Iterable[LexicalEntry]:
+    for word, spec in body.items():
+        noun = _form(word)
+        plural = (spec or {}).get("plural")
+        yield LexicalEntry(noun, "NOUN", noun, number="singular")
+        yield LexicalEntry(
+            _form(plural) if plural else plural_of(noun), "NOUN", noun, number="plural"
+        )
+
+
+def _function_words(body: Mapping[str, list[str] | Mapping[str, str]]) -> Iterable[LexicalEntry]:
+    for category, words in body.items():
+        pairs = words.items() if isinstance(words, Mapping) else ((w, w) for w in words)
+        for word, lemma in pairs:
+            yield LexicalEntry(_form(word), str(category), _form(lemma))
+
+
+_SECTION_READERS: dict[str, Callable[[Any], Iterable[LexicalEntry]]] = {
+    "determiners": _determiners,
+    "demonstratives": _demonstratives,
+    "possessives": _possessives,
+    "adjectives": _adjectives,
+    "locations": _locations,
+    "prepositions": _prepositions,
+    "nouns": _nouns,
+    "function_words": _function_words,
+}

@@ -1,0 +1,97 @@
+# The tutor's English: every word the grammar knows, by lexical category.
+# Multi-word forms ("to the left of", "teddy bear") are written with single spaces.
+# Nouns the tutor teaches are added under `nouns` when a lexicon is saved.
+version: 1
+
+determiners:
+  a: {quantifier: existential, number: singular}
+  an: {quantifier: existential, number: singular}
+  some: {quantifier: existential}
+  any: {quantifier: existential}
+  the: {quantifier: referential}
+  all: {quantifier: universal, number: plural}
+  every: {quantifier: universal, number: singular}
+  each: {quantifier: universal, number: singular}
+
+demonstratives:
+  this: {number: singular}
+  that: {number: singular}
+  it: {number: singular}
+  these: {number: plural}
+  those: {number: plural}
+  they: {number: plural}
+
+possessives: [your, my]
+
+adjectives:
+  colour: [red, green, blue, yellow, orange, purple, pink, brown, black, white, grey, gray]
+  height: [tall, short]
+  size: [big, small, large, little]
+  orientation: [horizontal, vertical]
+
+locations:
+  left: left
+  right: right
+  centre: centre
+  center: centre
+  middle: middle
+  top: top
+  bottom: bottom
+
+prepositions:
+  to the left of: left_of
+  to the right of: right_of
+  in front of: in_front_of
+  behind: behind
+  next to: next_to
+  beside: next_to
+  close to: close_to
+  near: close_to
+  on top of: 'on'
+  'on': 'on'
+  under: under
+  below: below
+  above: above
+  in: in
+  at: at
+
+nouns:
+  object: {}
+  thing: {}
+  item: {}
+  box: {plural: boxes}
+  cup: {}
+  mug: {}
+  book: {}
+  shoe: {}
+  table: {}
+  shelf: {plural: shelves}
+  floor: {}
+  vase: {}
+  can: {}
+  ball: {}
+  bottle: {}
+  teddy bear: {}
+  paint can: {}
+  shoe-box: {plural: shoe-boxes}
+
+# Words that only the grammar uses, by grammar terminal.
+function_words:
+  COP: [is, are]
+  WHAT: [what]
+  WHERE: [where]
+  DO: [do, can, could]
+  YOU: [you]
+  SEE: [see]
+  THERE: [there]
+  PICK: {pick up: pickup, grab: pickup, lift: pickup, take: take, get: take}
+  PUT: {put: put, place: put}
+  FORGET: [forget]
+  I: [i]
+  SAID: [said]
+  NOT: [not]
+  'YES': ['yes', ok, okay]
+  'NO': ['no']
+  POSITIVE: [correct, right]
+  NEGATIVE: [wrong, incorrect]
+  PLEASE: [please]

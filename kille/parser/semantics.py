@@ -1,0 +1,443 @@
+"""From a parse tree to dialogue acts, one per PP-attachment reading.
+
+The grammar keeps prepositional phrases flat after their noun phrase. Here every PP is attached to
+an entity on the right frontier of what came before (projective attachment), which yields all
+readings of "the book on the table next to the cup"; an instruction "put NP PP PP" also chooses
+which PP is the destination. Readings are ordered nearest attachment first, the reading the
+incremental events follow.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from lark import Token, Transformer, Tree
+
+from kille.parser.logical_form import (
+    PLACEHOLDER_NOUN,
+    Constraint,
+    Description,
+    DialogueAct,
+    Relation,
+    not_understood,
+    relation_string,
+    term_atom,
+)
+from kille.parser.units import LexicalUnit
+
+GENERIC_NOUNS = frozenset({"object", "thing", "item"})
+
+
+@dataclass(frozen=True)
+class NounPhrase:
+    """A noun phrase before its PPs are attached."""
+
+    start: int
+    quantifier: str
+    number: str
+    noun: str | None
+    modifiers: tuple[Constraint, ...] = ()
+
+
+@dataclass(frozen=True)
+class Prepositional:
+    """A PP: a relation towards a landmark NP, or a location (``on the left``)."""
+
+    relation: str | None
+    landmark: NounPhrase | None
+    location: Constraint | None
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A noun phrase with the PPs after it, still unattached."""
+
+    head: NounPhrase
+    pps: tuple[Prepositional, ...]
+
+
+@dataclass(frozen=True)
+class _Modifiers:
+    start: int
+    constraints: tuple[Constraint, ...]
+
+
+# An attachment: for each PP, the index of the noun phrase it modifies (0 = the head, i + 1 = the
+# landmark of PP i).
+Attachment = tuple[int, ...]
+
+
+class ActBuilder:
+    """Turns one parse tree of an utterance into its readings.
+
+    Args:
+        units: The lexical units fed to the parser; token ``start_pos`` indexes this list.
+    """
+
+    def __init__(self, units: Sequence[LexicalUnit]) -> None:
+        self._units = units
+        self._entities: dict[int, str] = {}
+
+    def readings(self, tree: Tree[Token]) -> tuple[DialogueAct, ...]:
+        """Every reading of the utterance, nearest attachment first."""
+        starts = sorted(self._start(node) for node in tree.iter_subtrees() if _is_entity(node))
+        self._entities = {start: f"e{index + 1}" for index, start in enumerate(starts)}
+        return self._acts(_PhraseTransformer(self._units).transform(tree))
+
+    def _start(self, node: Tree[Token]) -> int:
+        first = next(node.scan_values(lambda value: isinstance(value, Token)))
+        return int(first.start_pos or 0)
+
+    def _entity(self, phrase: NounPhrase) -> str:
+        return self._entities[phrase.start]
+
+    def _acts(self, phrases: Tree[object]) -> tuple[DialogueAct, ...]:
+        sentence = _sentence(phrases)
+        builder = getattr(self, f"_act_{sentence.data}")
+        acts: tuple[DialogueAct, ...] = builder(*[c for c in sentence.children if c is not None])
+        return acts
+
+    # --- noun phrases and attachment ----------------------------------------------------------
+
+    def describe(self, phrase: NounPhrase, extra: Sequence[Constraint] = ()) -> Description:
+        """The description of a noun phrase without PPs."""
+        return Description(
+            self._entity(phrase),
+            phrase.quantifier,
+            phrase.number,
+            phrase.noun,
+            phrase.modifiers + tuple(extra),
+        )
+
+    def reference_readings(self, reference: Reference) -> list[Description]:
+        """The head's description under every attachment of its PPs."""
+        return [
+            self._attached(reference.head, reference.pps, attachment)
+            for attachment in attachments(reference.pps)
+        ]
+
+    def _attached(
+        self, head: NounPhrase, pps: Sequence[Prepositional], attachment: Attachment, index: int = 0
+    ) -> Description:
+        phrase = head if index == 0 else pps[index - 1].landmark
+        assert phrase is not None
+        locations = [
+            pp.location
+            for pp, target in zip(pps, attachment, strict=True)
+            if target == index and pp.location is not None
+        ]
+        relations = tuple(
+            Relation(str(pp.relation), self._attached(head, pps, attachment, number + 1))
+            for number, (pp, target) in enumerate(zip(pps, attachment, strict=True))
+            if target == index and pp.landmark is not None
+        )
+        return replace(self.describe(phrase, locations), relations=relations)
+
+    def _destinations(
+        self, object_phrase: NounPhrase, pps: Sequence[Prepositional]
+    ) -> list[tuple[Description, Prepositional, Description | None]]:
+        """(object, destination PP, destination landmark) for every split of "put NP PP+"."""
+        found = []
+        for split in range(len(pps)):
+            destination = pps[split]
+            rest = pps[split + 1 :]
+            if destination.landmark is None and rest:
+                continue
+            for object_attachment in attachments(pps[:split]):
+                thing = self._attached(object_phrase, pps[:split], object_attachment)
+                for landmark in self._landmark_readings(destination, rest):
+                    found.append((thing, destination, landmark))
+        return found
+
+    def _landmark_readings(
+        self, destination: Prepositional, rest: Sequence[Prepositional]
+    ) -> list[Description | None]:
+        if destination.landmark is None:
+            return [None]
+        return list(self.reference_readings(Reference(destination.landmark, tuple(rest))))
+
+    # --- one method per sentence rule -----------------------------------------------------------
+
+    def _act_copular(
+        self, subject: NounPhrase | Reference, _cop: Token, complement: Tree[object]
+    ) -> tuple[DialogueAct, ...]:
+        return getattr(self, f"_complement_{complement.data}")(subject, *complement.children)
+
+    def _subjects(self, subject: NounPhrase | Reference) -> list[Description]:
+        if isinstance(subject, Reference):
+            return self.reference_readings(subject)
+        return [self.describe(subject)]
+
+    def _complement_naming(
+        self, subject: NounPhrase | Reference, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
+        acts = []
+        for described in self._subjects(subject):
+            arguments = (noun,) if _is_pronoun(subject) else (noun, described.canonical())
+            acts.append(DialogueAct("Teach", arguments, (described, self.describe(predicate))))
+        return tuple(acts)
+
+    def _complement_locating(
+        self, subject: NounPhrase | Reference, *pps: Prepositional
+    ) -> tuple[DialogueAct, ...]:
+        acts = []
+        for described in self._subjects(subject):
+            first, rest = pps[0], pps[1:]
+            if first.location is not None:
+                if rest:
+                    continue
+                acts.append(_property(described, (first.location,)))
+                continue
+            for landmark in self._landmark_readings(first, rest):
+                assert landmark is not None
+                arguments = (_name(described), str(first.relation), _name(landmark))
+                acts.append(DialogueAct("TeachRelation", arguments, (described, landmark)))
+        return tuple(acts) or (not_understood(),)
+
+    def _complement_property(
+        self, subject: NounPhrase | Reference, modifiers: _Modifiers
+    ) -> tuple[DialogueAct, ...]:
+        return tuple(_property(d, modifiers.constraints) for d in self._subjects(subject))
+
+    def _complement_positive(
+        self, subject: NounPhrase | Reference, _word: Token
+    ) -> tuple[DialogueAct, ...]:
+        return (DialogueAct("Confirm"),) if _is_pronoun(subject) else (not_understood(),)
+
+    def _complement_negative(
+        self, subject: NounPhrase | Reference, _word: Token
+    ) -> tuple[DialogueAct, ...]:
+        return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
+
+    def _complement_denial(
+        self, subject: NounPhrase | Reference, *_words: Token
+    ) -> tuple[DialogueAct, ...]:
+        return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
+
+    def _act_ask_what(
+        self, _what: Token, _cop: Token, subject: NounPhrase | Reference
+    ) -> tuple[DialogueAct, ...]:
+        if _is_pronoun(subject):
+            return (DialogueAct("AskWhat", (), tuple(self._subjects(subject))),)
+        return tuple(_about("AskWhat", d) for d in self._subjects(subject))
+
+    def _act_ask_where(
+        self, _where: Token, _cop: Token, subject: Reference
+    ) -> tuple[DialogueAct, ...]:
+        readings = self.reference_readings(subject)
+        if len(readings) == 1 and _is_all_objects(readings[0]):
+            return (DialogueAct("AskWhere", (), (readings[0],)),)
+        return tuple(_about("AskWhere", d) for d in readings)
+
+    def _act_ask_see(
+        self, _do: Token, _you: Token, _see: Token, subject: Reference
+    ) -> tuple[DialogueAct, ...]:
+        return tuple(_about("AskSee", d) for d in self.reference_readings(subject))
+
+    def _act_ask_exists(
+        self, _cop: Token, _there: Token, subject: Reference
+    ) -> tuple[DialogueAct, ...]:
+        return tuple(_about("AskExists", d) for d in self.reference_readings(subject))
+
+    def _act_assert_exists(
+        self, _there: Token, _cop: Token, subject: Reference
+    ) -> tuple[DialogueAct, ...]:
+        return tuple(_about("AssertExists", d) for d in self.reference_readings(subject))
+
+    def _act_ask_is(
+        self, _cop: Token, subject: NounPhrase, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
+        return (DialogueAct("AskIs", (noun,), (self.describe(subject), self.describe(predicate))),)
+
+    def _act_pick(self, verb: Token, subject: Reference) -> tuple[DialogueAct, ...]:
+        lemma = self._units[int(verb.start_pos or 0)].entry.lemma
+        return tuple(
+            DialogueAct("Instruct", (lemma, d.canonical()), (d,))
+            for d in self.reference_readings(subject)
+        )
+
+    def _act_put(
+        self, verb: Token, thing: NounPhrase, *pps: Prepositional
+    ) -> tuple[DialogueAct, ...]:
+        lemma = self._units[int(verb.start_pos or 0)].entry.lemma
+        acts = []
+        for described, destination, landmark in self._destinations(thing, pps):
+            if landmark is None:
+                assert destination.location is not None
+                goal = f"location({destination.location.value})"
+                referents: tuple[Description, ...] = (described,)
+            else:
+                goal = relation_string(Relation(str(destination.relation), landmark))
+                referents = (described, landmark)
+            acts.append(DialogueAct("Instruct", (lemma, described.canonical(), goal), referents))
+        return tuple(acts)
+
+    def _act_confirm(self, _word: Token) -> tuple[DialogueAct, ...]:
+        return (DialogueAct("Confirm"),)
+
+    def _act_reject(self, _word: Token) -> tuple[DialogueAct, ...]:
+        return (DialogueAct("Reject"),)
+
+    def _act_correct(self, *children: Token | NounPhrase) -> tuple[DialogueAct, ...]:
+        phrase = children[-1]
+        assert isinstance(phrase, NounPhrase)
+        noun = term_atom(phrase.noun or PLACEHOLDER_NOUN)
+        return (DialogueAct("Correct", (noun,), (self.describe(phrase),)),)
+
+    def _act_forget(self, _verb: Token, subject: Reference) -> tuple[DialogueAct, ...]:
+        noun = term_atom(subject.head.noun or PLACEHOLDER_NOUN)
+        return tuple(DialogueAct("Forget", (noun,), (d,)) for d in self.reference_readings(subject))
+
+
+def attachments(pps: Sequence[Prepositional]) -> list[Attachment]:
+    """Every projective attachment of ``pps`` after a head noun phrase, nearest attachment first.
+
+    Each PP modifies a noun phrase on the right frontier of what precedes it: the head, or the
+    landmark of an earlier PP not closed off by a later attachment higher up.
+    """
+    return [tuple(choice) for choice in _attach(pps, 0, [0])]
+
+
+def _attach(pps: Sequence[Prepositional], index: int, frontier: list[int]) -> list[list[int]]:
+    if index == len(pps):
+        return [[]]
+    found = []
+    for depth in range(len(frontier) - 1, -1, -1):
+        grown = frontier[: depth + 1]
+        if pps[index].landmark is not None:
+            grown = grown + [index + 1]
+        for rest in _attach(pps, index + 1, grown):
+            found.append([frontier[depth], *rest])
+    return found
+
+
+def _property(described: Description, constraints: tuple[Constraint, ...]) -> DialogueAct:
+    values = ",".join(constraint.value for constraint in constraints)
+    return DialogueAct("AssertProperty", (described.canonical(), f"[{values}]"), (described,))
+
+
+def _about(kind: str, described: Description) -> DialogueAct:
+    return DialogueAct(kind, (described.canonical(),), (described,))
+
+
+def _name(described: Description) -> str:
+    if described.noun is None and described.quantifier == "demonstrative":
+        return "this"
+    return term_atom(described.type)
+
+
+def _is_pronoun(subject: object) -> bool:
+    return (
+        isinstance(subject, NounPhrase)
+        and subject.quantifier == "demonstrative"
+        and (subject.noun is None)
+    )
+
+
+def _is_all_objects(described: Description) -> bool:
+    return (
+        described.number == "plural"
+        and described.type in GENERIC_NOUNS
+        and not described.modifiers
+        and not described.relations
+    )
+
+
+def _is_entity(node: Tree[Token]) -> bool:
+    return node.data in ("np", "pronoun")
+
+
+def _sentence(tree: Tree[object]) -> Tree[object]:
+    """The sentence rule under ``start`` (skipping PLEASE and "do you" of requests)."""
+    for child in tree.children:
+        if isinstance(child, Tree):
+            return child
+    raise ValueError("a parse without a sentence")
+
+
+class _PhraseTransformer(Transformer[Token, Tree[object]]):
+    """Bottom-up: tokens → NounPhrase / Prepositional / Reference; sentence rules stay trees."""
+
+    def __init__(self, units: Sequence[LexicalUnit]) -> None:
+        super().__init__()
+        self._units = units
+
+    def _unit(self, token: Token) -> LexicalUnit:
+        return self._units[int(token.start_pos or 0)]
+
+    def determiner(self, tokens: list[Token]) -> NounPhrase:
+        first = self._unit(tokens[0]).entry
+        number = next(
+            (self._unit(t).entry.number for t in tokens if self._unit(t).entry.number), None
+        )
+        return NounPhrase(
+            int(tokens[0].start_pos or 0),
+            str(first.kind),
+            number or "",
+            None,
+        )
+
+    def pronoun(self, tokens: list[Token]) -> NounPhrase:
+        entry = self._unit(tokens[0]).entry
+        return NounPhrase(
+            int(tokens[0].start_pos or 0),
+            "demonstrative",
+            entry.number or "singular",
+            None,
+        )
+
+    def modifier(self, tokens: list[Token]) -> tuple[int, Constraint]:
+        entry = self._unit(tokens[0]).entry
+        return int(tokens[0].start_pos or 0), Constraint(str(entry.kind), entry.lemma)
+
+    def modifiers(self, constraints: list[tuple[int, Constraint]]) -> _Modifiers:
+        return _Modifiers(constraints[0][0], tuple(c for _, c in constraints))
+
+    def head(self, tokens: list[Token]) -> NounPhrase:
+        units = [self._unit(token) for token in tokens]
+        noun = " ".join(unit.entry.lemma for unit in units)
+        start = int(tokens[0].start_pos or 0)
+        return NounPhrase(start, "", units[-1].entry.number or "singular", noun)
+
+    def nominal(self, children: list[object]) -> NounPhrase:
+        head = children[-1]
+        assert isinstance(head, NounPhrase)
+        if len(children) == 1:
+            return head
+        modifiers = children[0]
+        assert isinstance(modifiers, _Modifiers)
+        return replace(head, start=modifiers.start, modifiers=modifiers.constraints)
+
+    def np(self, children: list[NounPhrase]) -> NounPhrase:
+        nominal = children[-1]
+        if len(children) == 1:
+            return replace(nominal, quantifier="existential")
+        determiner = children[0]
+        quantifier = determiner.quantifier
+        number = determiner.number or nominal.number
+        if quantifier == "referential" and nominal.number == "plural":
+            quantifier = "universal"
+        return replace(nominal, start=determiner.start, quantifier=quantifier, number=number)
+
+    def ref(self, children: list[object]) -> Reference:
+        head = children[0]
+        assert isinstance(head, NounPhrase)
+        return Reference(head, tuple(c for c in children[1:] if isinstance(c, Prepositional)))
+
+    def relation(self, children: list[object]) -> Prepositional:
+        preposition, landmark = children
+        assert isinstance(preposition, Token) and isinstance(landmark, NounPhrase)
+        return Prepositional(self._unit(preposition).entry.lemma, landmark, None)
+
+    def location(self, children: list[object]) -> Prepositional:
+        place = children[-1]
+        assert isinstance(place, Constraint)
+        return Prepositional(None, None, place)
+
+    def place(self, children: list[object]) -> Constraint:
+        token = children[-1]
+        assert isinstance(token, Token)
+        return Constraint("location", self._unit(token).entry.lemma)
