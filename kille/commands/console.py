@@ -1,0 +1,191 @@
+"""``kille console --domain FILE``: talk to a dialogue domain line by line.
+
+Each line is the user's input as an n-best list, ``move left (0.7) ; move right (0.2)`` (an
+utterance without a number has probability 1). The system's reply (the most likely value of the
+system utterance variable, ``settings["system"]``) is printed when it changed this turn. Commands:
+``:state``, ``:var NAME``, ``:help``, ``:quit``. Lines are edited with readline (and kept in its
+history) when the input is a terminal.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from collections.abc import Iterator
+from typing import TextIO
+
+from kille.engine.loader import load_domain
+from kille.engine.system import DialogueSystem
+from kille.engine.values import format_value, split_top_level
+from kille.errors import KilleError, ParseError
+
+HELP = """\
+Type what the user says, as an n-best list:  move left (0.7) ; move right (0.2)
+(an utterance without a number has probability 1). Commands:
+  :state       every variable of the dialogue state with its distribution
+  :var NAME    the distribution of one variable
+  :help        this text
+  :quit        leave (end of input does too)"""
+
+_HYPOTHESIS = re.compile(
+    r"^(?P<text>.*?)\s*\(\s*(?P<prob>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*\)$"
+)
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """Add ``kille console``."""
+    parser = subparsers.add_parser("console", help="talk to a dialogue domain interactively")
+    parser.add_argument("--domain", required=True, help="the domain file (YAML or OpenDial XML)")
+    parser.add_argument(
+        "--no-planner", action="store_true", help="do not let the planner choose actions"
+    )
+    parser.set_defaults(handler=run_console)
+
+
+def parse_nbest(line: str) -> dict[str, float]:
+    """Read an n-best list: ``move left (0.7) ; move right (0.2)``; no number means 1.
+
+    The same utterance given twice gets the sum of its probabilities.
+
+    Raises:
+        ParseError: on an empty utterance, a probability outside [0, 1], or a total above 1.
+    """
+    nbest: dict[str, float] = {}
+    for part in split_top_level(line, ";"):
+        found = _HYPOTHESIS.match(part)
+        text, prob = (
+            (found.group("text").strip(), float(found.group("prob"))) if found else (part, 1.0)
+        )
+        if not text:
+            raise ParseError(f"'{part}' has no utterance before its probability")
+        if not 0.0 <= prob <= 1.0:
+            raise ParseError(f"the probability of '{text}' must lie in [0, 1], not {prob:g}")
+        nbest[text] = nbest.get(text, 0.0) + prob
+    total = sum(nbest.values())
+    if total > 1.0 + 1e-6:
+        raise ParseError(f"the probabilities add up to {total:g}, more than 1")
+    return nbest
+
+
+class _TurnRecorder:
+    """A module that notes which variables were updated since the last reset."""
+
+    def __init__(self) -> None:
+        self.updated: set[str] = set()
+
+    def start(self, system: DialogueSystem) -> None:
+        self.updated.clear()
+
+    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
+        self.updated |= updated
+
+
+class Console:
+    """The console's logic over a started system, writing to ``out`` (testable without a tty).
+
+    Args:
+        system: The dialogue system (not yet started).
+        out: Where replies and state dumps go.
+    """
+
+    def __init__(self, system: DialogueSystem, out: TextIO) -> None:
+        self.system = system
+        self.out = out
+        self.recorder = _TurnRecorder()
+        system.attach(self.recorder)
+
+    def start(self) -> None:
+        """Start the system and print its first reply, if any."""
+        self.system.start()
+        self._reply()
+
+    def handle(self, line: str) -> bool:
+        """Process one input line; False when the user asked to quit."""
+        line = line.strip()
+        if not line:
+            return True
+        if line.startswith(":"):
+            return self._command(line)
+        try:
+            nbest = parse_nbest(line)
+        except ParseError as error:
+            self._say(f"Sorry, I cannot read that input: {error.message}. Type :help for help.")
+            return True
+        self.recorder.updated.clear()
+        try:
+            self.system.add_user_input(nbest)
+        except KilleError as error:
+            self._say(f"Sorry, the dialogue system could not process that: {error}")
+            return True
+        self._reply()
+        return True
+
+    def _command(self, line: str) -> bool:
+        name, _, argument = line.partition(" ")
+        if name in (":quit", ":q", ":exit"):
+            return False
+        if name == ":help":
+            self._say(HELP)
+        elif name == ":state":
+            self._state()
+        elif name == ":var" and argument.strip():
+            self._say(self._describe(argument.strip()))
+        elif name == ":var":
+            self._say("Usage: :var NAME (for example :var a_u)")
+        else:
+            self._say(f"Unknown command '{name}'. Type :help for the commands.")
+        return True
+
+    def _state(self) -> None:
+        variables = self.system.variables()
+        if not variables:
+            self._say("The dialogue state is empty.")
+        for variable in variables:
+            self._say(self._describe(variable))
+
+    def _describe(self, variable: str) -> str:
+        marginal = self.system.query(variable)
+        if marginal.density is not None:
+            return f"{variable} ~ {marginal.density.describe()}"
+        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
+        return f"{variable}: {shown or 'None (1.000)'}"
+
+    def _reply(self) -> None:
+        name = self.system.settings.system
+        if name in self.recorder.updated:
+            best = self.system.query(name).best()
+            if best is not None:
+                self._say(f"system: {format_value(best)}")
+
+    def _say(self, text: str) -> None:
+        print(text, file=self.out)
+
+
+def run_console(args: argparse.Namespace) -> int:
+    """Run the console on stdin/stdout until :quit or end of input."""
+    system = DialogueSystem(load_domain(args.domain), planner=not args.no_planner)
+    console = Console(system, sys.stdout)
+    interactive = sys.stdin.isatty()
+    if interactive:
+        import readline  # noqa: F401  (importing it gives input() line editing and history)
+
+        print(f"kille console: domain '{system.domain.name}'. Type :help for help.")
+    console.start()
+    for line in _lines(interactive):
+        if not console.handle(line):
+            break
+    return 0
+
+
+def _lines(interactive: bool) -> Iterator[str]:
+    """Input lines: typed at a prompt (until end of input or Ctrl-C), or read from a pipe."""
+    if not interactive:
+        yield from sys.stdin
+        return
+    while True:
+        try:
+            yield input("user> ")
+        except (EOFError, KeyboardInterrupt):
+            print()
+            return

@@ -1,0 +1,89 @@
+"""``kille domain``: check dialogue domain files and convert OpenDial XML to YAML.
+
+- ``kille domain check FILE`` loads a domain (YAML or XML, imports included) and prints a one-line
+  summary; an invalid domain exits with 1 and the error (file:line:column, rule) on stderr.
+- ``kille domain convert IN [-o OUT]`` writes the equivalent YAML domain to OUT (atomically) or
+  to stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from kille.engine.domain import Domain, RuleKind
+from kille.engine.loader import load_domain
+from kille.engine.writer import write_yaml
+from kille.errors import DomainError
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """Add ``kille domain check`` and ``kille domain convert``."""
+    parser = subparsers.add_parser("domain", help="check and convert dialogue domain files")
+    commands = parser.add_subparsers(dest="domain_command", metavar="COMMAND", required=True)
+    check = commands.add_parser("check", help="validate a domain file (YAML or OpenDial XML)")
+    check.add_argument("file", help="the domain file")
+    check.set_defaults(handler=run_check)
+    convert = commands.add_parser("convert", help="write a domain (e.g. OpenDial XML) as YAML")
+    convert.add_argument("input", help="the domain file to convert")
+    convert.add_argument("-o", "--output", help="the YAML file to write (default: stdout)")
+    convert.set_defaults(handler=run_convert)
+
+
+def run_check(args: argparse.Namespace) -> int:
+    """Load the domain and print its summary."""
+    domain = load_domain(args.file)
+    print(f"{args.file}: ok: {summary(domain)}")
+    return 0
+
+
+def run_convert(args: argparse.Namespace) -> int:
+    """Write the domain as YAML."""
+    text = write_yaml(load_domain(args.input))
+    if args.output is None:
+        sys.stdout.write(text)
+        return 0
+    write_atomically(Path(args.output), text)
+    print(f"wrote {args.output}", file=sys.stderr)
+    return 0
+
+
+def summary(domain: Domain) -> str:
+    """A one-line description: models, rules, variables, parameters, imports."""
+    rules = [rule for model in domain.models for rule in model.rules]
+    utility = sum(1 for rule in rules if rule.kind is RuleKind.UTILITY)
+    parts = [
+        _count(len(domain.models), "model"),
+        f"{_count(len(rules), 'rule')} ({utility} utility)",
+        _count(len(domain.initial_state), "initial variable"),
+        _count(len(domain.parameters), "parameter"),
+        _count(len(domain.imports), "import"),
+    ]
+    return f"domain '{domain.name}': " + ", ".join(parts)
+
+
+def _count(number: int, noun: str) -> str:
+    return f"{number} {noun}{'' if number == 1 else 's'}"
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file and a rename.
+
+    Raises:
+        DomainError: when the file cannot be written (the old file, if any, is left as it was).
+    """
+    directory = path.parent if str(path.parent) else Path(".")
+    try:
+        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=directory)
+    except OSError as error:
+        raise DomainError(f"cannot write: {error.strerror}", path=path) from None
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        os.replace(temporary, path)
+    except OSError as error:
+        Path(temporary).unlink(missing_ok=True)
+        raise DomainError(f"cannot write: {error.strerror}", path=path) from None
