@@ -45,7 +45,7 @@ objects:
     category: cup
     shape: cylinder
     size: [0.08, 0.08, 0.1]
-    colour: [190, 40, 40]
+    colour: [225, 225, 215]
     texture: {style: pattern, seed: 120}
   - id: book-1
     category: book

@@ -1,5 +1,5 @@
 # The bundled table-top scene: the KILLE paper's ten categories, three instances each.
-# Instances of one category share a shape and a texture style; seeds and colours make them differ.
+# Instances of one category share a shape, a texture style and (nearly) a colour; seeds make them differ.
 # Objects with a place stand on the table; the others wait off the table until shown.
 version: 1
 seed: 7
@@ -47,13 +47,13 @@ objects:
     category: apple
     shape: sphere
     size: [0.08, 0.08, 0.08]
-    colour: [120, 180, 50]
+    colour: [175, 40, 35]
     texture: {style: speckle, seed: 102}
   - id: apple-3
     category: apple
     shape: sphere
     size: [0.08, 0.08, 0.08]
-    colour: [215, 140, 40]
+    colour: [200, 45, 30]
     texture: {style: speckle, seed: 103}
   - id: banana-1
     category: banana
@@ -66,13 +66,13 @@ objects:
     category: banana
     shape: ellipsoid
     size: [0.2, 0.045, 0.04]
-    colour: [200, 210, 60]
+    colour: [225, 195, 60]
     texture: {style: streaks, seed: 105}
   - id: banana-3
     category: banana
     shape: ellipsoid
     size: [0.2, 0.045, 0.04]
-    colour: [222, 178, 58]
+    colour: [235, 205, 45]
     texture: {style: streaks, seed: 106}
   - id: teddy-bear-1
     category: teddy bear
@@ -85,13 +85,13 @@ objects:
     category: teddy bear
     shape: ellipsoid
     size: [0.18, 0.14, 0.25]
-    colour: [200, 170, 120]
+    colour: [150, 100, 60]
     texture: {style: fur, seed: 108}
   - id: teddy-bear-3
     category: teddy bear
     shape: ellipsoid
     size: [0.18, 0.14, 0.25]
-    colour: [128, 128, 132]
+    colour: [130, 90, 50]
     texture: {style: fur, seed: 109}
   - id: book-1
     category: book
@@ -104,13 +104,13 @@ objects:
     category: book
     shape: box
     size: [0.16, 0.03, 0.23]
-    colour: [160, 40, 40]
+    colour: [50, 60, 140]
     texture: {style: print, seed: 111}
   - id: book-3
     category: book
     shape: box
     size: [0.16, 0.03, 0.23]
-    colour: [40, 120, 70]
+    colour: [35, 80, 160]
     texture: {style: print, seed: 112}
   - id: cap-1
     category: cap
@@ -123,13 +123,13 @@ objects:
     category: cap
     shape: ellipsoid
     size: [0.2, 0.24, 0.1]
-    colour: [180, 30, 40]
+    colour: [40, 45, 100]
     texture: {style: fabric, seed: 114}
   - id: cap-3
     category: cap
     shape: ellipsoid
     size: [0.2, 0.24, 0.1]
-    colour: [45, 45, 45]
+    colour: [25, 35, 80]
     texture: {style: fabric, seed: 115}
   - id: car-1
     category: car
@@ -142,13 +142,13 @@ objects:
     category: car
     shape: box
     size: [0.16, 0.08, 0.06]
-    colour: [30, 80, 190]
+    colour: [190, 40, 35]
     texture: {style: livery, seed: 117}
   - id: car-3
     category: car
     shape: box
     size: [0.16, 0.08, 0.06]
-    colour: [230, 190, 30]
+    colour: [210, 35, 40]
     texture: {style: livery, seed: 118}
   - id: cup-1
     category: cup
@@ -161,13 +161,13 @@ objects:
     category: cup
     shape: cylinder
     size: [0.08, 0.08, 0.1]
-    colour: [190, 40, 40]
+    colour: [225, 225, 215]
     texture: {style: pattern, seed: 120}
   - id: cup-3
     category: cup
     shape: cylinder
     size: [0.08, 0.08, 0.1]
-    colour: [50, 90, 170]
+    colour: [238, 236, 230]
     texture: {style: pattern, seed: 121}
   - id: paint-can-1
     category: paint can
@@ -180,13 +180,13 @@ objects:
     category: paint can
     shape: cylinder
     size: [0.11, 0.11, 0.13]
-    colour: [200, 60, 30]
+    colour: [170, 172, 178]
     texture: {style: label, seed: 123}
   - id: paint-can-3
     category: paint can
     shape: cylinder
     size: [0.11, 0.11, 0.13]
-    colour: [60, 140, 200]
+    colour: [190, 188, 192]
     texture: {style: label, seed: 124}
   - id: shoe-1
     category: shoe
@@ -199,13 +199,13 @@ objects:
     category: shoe
     shape: ellipsoid
     size: [0.28, 0.1, 0.11]
-    colour: [40, 40, 45]
+    colour: [220, 220, 225]
     texture: {style: mesh, seed: 126}
   - id: shoe-3
     category: shoe
     shape: ellipsoid
     size: [0.28, 0.1, 0.11]
-    colour: [180, 40, 50]
+    colour: [235, 232, 228]
     texture: {style: mesh, seed: 127}
   - id: shoe-box-1
     category: shoe-box
@@ -218,11 +218,11 @@ objects:
     category: shoe-box
     shape: box
     size: [0.32, 0.2, 0.12]
-    colour: [220, 120, 40]
+    colour: [160, 120, 85]
     texture: {style: cardboard, seed: 129}
   - id: shoe-box-3
     category: shoe-box
     shape: box
     size: [0.32, 0.2, 0.12]
-    colour: [225, 225, 220]
+    colour: [180, 140, 95]
     texture: {style: cardboard, seed: 130}

@@ -10,7 +10,8 @@ texture.
 from __future__ import annotations
 
 import string
-from dataclasses import dataclass
+import zlib
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -42,33 +43,51 @@ class Layer:
 
 @dataclass(frozen=True)
 class TextureStyle:
-    """A texture family: a background kind and motif layers."""
+    """A texture family: a background kind and motif layers.
+
+    Attributes:
+        background: flat, noise, grain, gradient or checks.
+        layers: Motif layers, drawn in order.
+        shared: Fraction of each layer's motifs that every instance of the family has in the same
+            place (drawn from the style's own seed); the rest come from the instance seed.
+    """
 
     background: str
     layers: tuple[Layer, ...] = ()
+    shared: float = 0.7
 
 
 STYLES: dict[str, TextureStyle] = {
     "plain": TextureStyle("flat"),
     "wood": TextureStyle("grain", (Layer("stroke", 300, (8, 30)),)),
-    "speckle": TextureStyle("noise", (Layer("dot", 2600, (1, 3)), Layer("stroke", 1200, (4, 10)))),
+    "speckle": TextureStyle("noise", (Layer("flower", 900, (4, 7)), Layer("dot", 1500, (1, 3)))),
     "streaks": TextureStyle(
-        "noise", (Layer("vstroke", 1500, (10, 40)), Layer("dot", 1800, (1, 4)))
+        "noise",
+        (Layer("vstroke", 1200, (12, 40)), Layer("dot", 1500, (2, 5)), Layer("glyph", 600, (4, 8))),
     ),
     "fur": TextureStyle("noise", (Layer("stroke", 9000, (3, 8)), Layer("dot", 800, (1, 3)))),
     "print": TextureStyle(
         "gradient",
-        (Layer("block", 40, (20, 70)), Layer("text", 90, (6, 12)), Layer("glyph", 600, (4, 9))),
+        (Layer("block", 60, (15, 50)), Layer("text", 200, (12, 22)), Layer("glyph", 900, (3, 7))),
     ),
-    "fabric": TextureStyle("checks", (Layer("glyph", 1500, (4, 10)), Layer("ring", 700, (2, 4)))),
+    "fabric": TextureStyle("checks", (Layer("glyph", 1500, (5, 12)), Layer("ring", 700, (3, 6)))),
     "livery": TextureStyle(
         "flat",
-        (Layer("block", 160, (8, 30)), Layer("line", 12, (2, 5)), Layer("ring", 1500, (2, 5))),
+        (
+            Layer("block", 200, (8, 30)),
+            Layer("line", 12, (2, 5)),
+            Layer("ring", 1200, (3, 7)),
+            Layer("text", 100, (12, 20)),
+        ),
     ),
     "pattern": TextureStyle("flat", (Layer("flower", 1500, (5, 9)), Layer("dot", 1800, (1, 2)))),
     "label": TextureStyle(
         "flat",
-        (Layer("block", 30, (30, 90)), Layer("text", 120, (6, 12)), Layer("vstroke", 400, (5, 20))),
+        (
+            Layer("block", 40, (30, 90)),
+            Layer("text", 250, (14, 24)),
+            Layer("vstroke", 400, (5, 20)),
+        ),
     ),
     "mesh": TextureStyle(
         "flat",
@@ -76,7 +95,7 @@ STYLES: dict[str, TextureStyle] = {
     ),
     "cardboard": TextureStyle(
         "noise",
-        (Layer("text", 70, (7, 14)), Layer("block", 30, (15, 50)), Layer("glyph", 1200, (4, 10))),
+        (Layer("text", 150, (12, 22)), Layer("block", 30, (15, 50)), Layer("glyph", 1200, (4, 10))),
     ),
 }
 """The texture families by name (``texture: {style: NAME}`` in scene files)."""
@@ -103,10 +122,13 @@ def make_texture(style: str, colour: Colour, seed: int, palette: tuple[Colour, .
     """
     family = STYLES[style]
     rng = np.random.default_rng(seed)
+    family_rng = np.random.default_rng(zlib.crc32(style.encode()))
     colours = palette or default_palette(colour)
     image = _background(family.background, colour, rng)
     for layer in family.layers:
-        _draw_layer(image, layer, colours, rng)
+        shared = round(layer.count * family.shared)
+        _draw_layer(image, replace(layer, count=layer.count - shared), colours, rng)
+        _draw_layer(image, replace(layer, count=shared), colours, family_rng)
     return np.asarray(cv2.GaussianBlur(image, (3, 3), 0.6), dtype=np.uint8)
 
 

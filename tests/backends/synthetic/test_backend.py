@@ -159,3 +159,29 @@ def test_a_focused_textured_object_gives_plenty_of_sift_keypoints(small: Synthet
     grey = cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2GRAY)
     keypoints = cv2.SIFT_create().detect(grey, mask.astype(np.uint8) * 255)
     assert len(keypoints) >= 100
+
+
+def _descriptors(backend: SyntheticBackend, object_id: str) -> np.ndarray:
+    backend.show(object_id)
+    frame = backend.read()
+    mask = frame.ground_truth["masks"][object_id] & _in_band(frame)  # type: ignore[operator]
+    grey = cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2GRAY)
+    _, descriptors = cv2.SIFT_create().detectAndCompute(grey, mask.astype(np.uint8) * 255)
+    return np.asarray(descriptors)
+
+
+def _match_score(query: np.ndarray, model: np.ndarray) -> float:
+    pairs = cv2.BFMatcher().knnMatch(query, model, k=2)
+    good = sum(1 for best, second in pairs if best.distance < 0.75 * second.distance)
+    return 2 * good / (len(query) + len(model))
+
+
+def test_textures_generalise_within_a_category_but_not_across() -> None:
+    backend = SyntheticBackend("small").open()
+    cup_1, cup_2, book_1 = (_descriptors(backend, i) for i in ("cup-1", "cup-2", "book-1"))
+    backend.jitter(0.004, 3)
+    backend.rotate("cup-1", 8)
+    cup_1_again = _descriptors(backend, "cup-1")
+    same, sibling, other = (_match_score(cup_1_again, d) for d in (cup_1, cup_2, book_1))
+    assert same > 2 * sibling
+    assert sibling > 2 * other
