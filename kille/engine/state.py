@@ -218,13 +218,36 @@ class InformationState:
         cluster_id = self._owner.pop(variable)
         cluster = self._clusters[cluster_id]
         rest = tuple(v for v in cluster.variables if v != variable)
-        if not rest:
-            del self._clusters[cluster_id]
-        else:
-            cluster.rows = cluster.project(rest)
-            cluster.variables = rest
         if variable not in self.parameters:
             self._priors.pop(variable, None)
+        if not rest:
+            del self._clusters[cluster_id]
+            return
+        cluster.rows = cluster.project(rest)
+        cluster.variables = rest
+        self._settle_single(cluster)
+
+    def sample_parameters(self, names: list[str], count: int) -> list[dict[str, Value]]:
+        """``count`` joint draws of parameters (from their densities or their samples)."""
+        draws: dict[str, list[Value]] = {}
+        for name in names:
+            density = self._densities.get(name)
+            if density is not None:
+                draws[name] = density.sample(self._rng, count)
+            else:
+                table = self.query(name).items()
+                weights = np.asarray([p for _, p in table])
+                picks = self._rng.choice(len(table), size=count, p=weights / weights.sum())
+                draws[name] = [table[i][0] for i in picks]
+        return [{name: draws[name][i] for name in names} for i in range(count)]
+
+    def set_posterior(self, name: str, samples: list[Value], weights: np.ndarray) -> None:
+        """Fit the parameter's density family to weighted samples and make it its density."""
+        prior = self._priors[name]
+        self.remove(name)
+        fitted = fit_like(prior, samples, weights)
+        self._densities[name] = fitted
+        self._priors[name] = fitted
 
     def merge(self, variables: Iterable[str]) -> Cluster:
         """One cluster holding all the given variables (the product of their clusters)."""
@@ -266,9 +289,7 @@ class InformationState:
         self._add_cluster(new)
         return new
 
-    def observe_predictions(
-        self, cluster: Cluster, variables: Iterable[str], none_prob: float
-    ) -> Cluster:
+    def observe_predictions(self, variables: Iterable[str], none_prob: float) -> None:
         """Weigh new values against the predictions made for them (``X^p``), then drop those.
 
         P(equal) is 1 for equal values, 0 for different ones and ``none_prob`` when either is None.
@@ -291,8 +312,6 @@ class InformationState:
             if weighted:
                 cluster.rows = self._bounded(weighted)
             self.remove(predicted)
-            cluster = self._cluster_of(variable)
-        return cluster
 
     def tidy(self, cluster: Cluster, threshold: float) -> None:
         """Prune unlikely values, drop certain None variables, split independent variables off,

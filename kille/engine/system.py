@@ -13,6 +13,8 @@ from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import Protocol
 
+import numpy as np
+
 from kille.engine.conditions import values_equal
 from kille.engine.domain import Domain, EffectMode, Model, RuleKind
 from kille.engine.rules import AnchoredRule, Effects, GroundEffect, anchor
@@ -75,6 +77,7 @@ class DialogueSystem:
             self.state.set_distribution(spec.name, spec.distribution)
         for spec in self.domain.initial_state:
             self.state.set_distribution(spec.name, spec.distribution)
+            self._tidy(spec.name)
             self._new[spec.name] = None
         for module in self.modules:
             module.start(self)
@@ -122,6 +125,36 @@ class DialogueSystem:
         for var, value in actions.items():
             assignment[var] = parse_value(value)
         return self._expected_utility(assignment)
+
+    def learn_from_decision(self, actions: Mapping[str, object], sharpness: float = 5.0) -> None:
+        """Learn from a demonstrated decision (a tutor or wizard chose ``actions``).
+
+        The parameters read by the pending utility rules get the posterior given that choice,
+        under a softmax decision model of the given ``sharpness``; then the chosen actions enter
+        the state as evidence, as if the planner had chosen them.
+        """
+        chosen: dict[str, Value] = {var: None for var in self._actions}
+        chosen.update({var: parse_value(value) for var, value in actions.items()})
+        names = sorted({p for rule in self._utilities.values() for p in rule.parameters})
+        if names:
+            options = self._joint_actions()
+            samples = self.state.sample_parameters(names, self.settings.sample_count)
+            likelihoods = []
+            for sample in samples:
+                utilities = np.asarray([self._expected_utility(a, sample) for a in options])
+                picked = self._expected_utility(chosen, sample)
+                top = max(float(utilities.max()), picked)
+                normaliser = np.exp(sharpness * (utilities - top)).sum()
+                likelihoods.append(float(np.exp(sharpness * (picked - top)) / normaliser))
+            weights = np.asarray(likelihoods)
+            if weights.sum() > 0:
+                for name in names:
+                    self.state.set_posterior(name, [d[name] for d in samples], weights)
+        self.clear_decisions()
+        for variable, value in chosen.items():
+            if value is not None:
+                self._observe(variable, {value: 1.0})
+        self.update()
 
     # ----------------------------------------------------------------- the update loop
 
@@ -191,15 +224,18 @@ class DialogueSystem:
     def _apply(self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]) -> None:
         """Commit the new values of every output variable, one independent part at a time."""
         parts = [self._table(part) for part in self._independent_parts(rules)]
-        committed = [self.state.commit(cluster, outs, table) for cluster, outs, table in parts]
-        none_prob, threshold = self.settings.none_prob, self.settings.prune_threshold
-        for (_, outputs, _), new in zip(parts, committed, strict=True):
-            self.state.observe_predictions(new, outputs, none_prob)
+        for cluster, outputs, table in parts:
+            self.state.commit(cluster, outputs, table)
+        for _, outputs, _ in parts:
+            self.state.observe_predictions(outputs, self.settings.none_prob)
             self._new.update(dict.fromkeys(outputs))
         for variable in dict.fromkeys(v for _, outputs, _ in parts for v in outputs):
-            cluster = self.state.cluster(variable)
-            if cluster is not None:
-                self.state.tidy(cluster, threshold)
+            self._tidy(variable)
+
+    def _tidy(self, variable: str) -> None:
+        cluster = self.state.cluster(variable)
+        if cluster is not None:
+            self.state.tidy(cluster, self.settings.prune_threshold)
 
     def _independent_parts(
         self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
@@ -279,9 +315,9 @@ class DialogueSystem:
         return distribution, variables
 
     def _observe(self, variable: str, table: dict[Value, float]) -> None:
-        new = self.state.commit(None, (variable,), {(v,): p for v, p in table.items()})
-        new = self.state.observe_predictions(new, (variable,), self.settings.none_prob)
-        self.state.tidy(new, self.settings.prune_threshold)
+        self.state.commit(None, (variable,), {(v,): p for v, p in table.items()})
+        self.state.observe_predictions((variable,), self.settings.none_prob)
+        self._tidy(variable)
         self._new[variable] = None
 
     # ----------------------------------------------------------------- utilities and planning
@@ -296,17 +332,21 @@ class DialogueSystem:
                     if effect.mode in (EffectMode.SET, EffectMode.ADD) and _concrete(effect.value):
                         candidates.setdefault(format_value(effect.value), effect.value)
 
-    def _expected_utility(self, assignment: Mapping[str, Value]) -> float:
+    def _expected_utility(
+        self, assignment: Mapping[str, Value], parameters: Mapping[str, Value] | None = None
+    ) -> float:
+        """Expected utility of joint actions; parameters at their expected value unless given."""
+        fixed = parameters or {}
+
+        def parameter(name: str) -> Value:
+            return fixed[name] if name in fixed else self.state.parameter_value(name)
+
         total = 0.0
         for rule in self._utilities.values():
-            names, table = self.state.joint(rule.inputs + rule.parameters)
+            names, table = self.state.joint(rule.inputs)
             for key, p in table.items():
                 values = dict(zip(names, key, strict=True))
                 inputs = tuple(values.get(v) for v in rule.inputs)
-
-                def parameter(name: str, values: Mapping[str, Value] = values) -> Value:
-                    return values[name] if name in values else self.state.parameter_value(name)
-
                 for effects, utility in rule.output(inputs, parameter, self.functions) or []:
                     if all(_satisfied(effect, assignment) for effect in effects):
                         total += p * utility
