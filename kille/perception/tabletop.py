@@ -15,17 +15,22 @@ from kille.perception.segment import SegmentedObject, segment_from_mask
 
 
 class TabletopSegmenter:
-    """Objects standing on the dominant plane, found by Euclidean clustering.
+    """Objects standing on the supporting plane, found by Euclidean clustering.
 
-    The point cloud is subsampled on a pixel grid (every ``stride``-th row and column), the
-    dominant plane is found by seeded RANSAC, points on or behind it are dropped and the rest are
-    clustered; each cluster's mask is brought back to full resolution.
+    The point cloud is subsampled on a pixel grid (every ``stride``-th row and column). Planes are
+    found one after another by seeded RANSAC (each on the points the earlier ones left); of those
+    parallel to the dominant one, the nearest to the camera is the support (a table, not the floor
+    beneath it). Points on or behind the support are dropped, the rest clustered; each cluster's
+    mask is brought back to full resolution.
 
     Args:
         stride: Pixel step of the subsampling grid.
         max_depth: Points farther than this (metres) are ignored.
-        plane_threshold: Points within this distance (metres) of the plane belong to it.
-        plane_iterations: RANSAC hypotheses.
+        plane_threshold: Points within this distance (metres) of a plane belong to it.
+        plane_iterations: RANSAC hypotheses per plane.
+        max_planes: Planes looked for before choosing the support.
+        min_plane_fraction: A plane needs at least this fraction of the points to count.
+        parallel_degrees: Largest angle between the dominant plane and a candidate support.
         cluster_radius: Largest gap (metres) inside one object.
         min_points: Smallest cluster, in subsampled points.
         random_state: Seed of the RANSAC sampling.
@@ -34,9 +39,12 @@ class TabletopSegmenter:
     def __init__(
         self,
         stride: int = 2,
-        max_depth: float = 3.0,
+        max_depth: float = 2.5,
         plane_threshold: float = 0.012,
         plane_iterations: int = 200,
+        max_planes: int = 3,
+        min_plane_fraction: float = 0.1,
+        parallel_degrees: float = 20.0,
         cluster_radius: float = 0.02,
         min_points: int = 40,
         random_state: int = 0,
@@ -45,23 +53,45 @@ class TabletopSegmenter:
         self.max_depth = max_depth
         self.plane_threshold = plane_threshold
         self.plane_iterations = plane_iterations
+        self.max_planes = max_planes
+        self.min_plane_fraction = min_plane_fraction
+        self.parallel_degrees = parallel_degrees
         self.cluster_radius = cluster_radius
         self.min_points = min_points
         self.random_state = random_state
 
-    def plane(self, frame: RGBDFrame) -> Plane:
-        """The dominant plane of the frame (the table).
+    def planes(self, frame: RGBDFrame) -> list[Plane]:
+        """The large planes of the frame, largest first.
 
         Raises:
             PerceptionError: The frame has fewer than three usable points.
         """
         points = frame.points()[:: self.stride, :: self.stride].reshape(-1, 3)
-        return fit_dominant_plane(
-            points[self._usable(points)],
-            threshold=self.plane_threshold,
-            iterations=self.plane_iterations,
-            random_state=self.random_state,
-        )
+        remaining = points[self._usable(points)]
+        needed = self.min_plane_fraction * len(remaining)
+        found: list[Plane] = []
+        rng = np.random.default_rng(self.random_state)
+        while len(found) < self.max_planes and (not found or len(remaining) >= max(needed, 3)):
+            plane = fit_dominant_plane(
+                remaining, self.plane_threshold, self.plane_iterations, random_state=rng
+            )
+            if found and plane.inliers < needed:
+                break
+            found.append(plane)
+            remaining = remaining[np.abs(plane.distances(remaining)) >= self.plane_threshold]
+        return found
+
+    def plane(self, frame: RGBDFrame) -> Plane:
+        """The supporting plane: of the planes parallel to the dominant one, the nearest.
+
+        Raises:
+            PerceptionError: The frame has fewer than three usable points.
+        """
+        planes = self.planes(frame)
+        dominant = np.asarray(planes[0].normal)
+        limit = np.cos(np.radians(self.parallel_degrees))
+        parallel = [p for p in planes if abs(float(np.dot(p.normal, dominant))) >= limit]
+        return min(parallel, key=lambda p: p.offset)
 
     def segment(
         self, frame: RGBDFrame, saliency: NDArray[np.floating] | None = None

@@ -1,46 +1,50 @@
-"""The perception commands, run in-process through ``kille.cli.main`` on frame-list backends."""
+"""The perception commands, run in-process through ``kille.cli.main`` on synthetic scenes."""
 
 from __future__ import annotations
 
 import json
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "perception"))
-
-from perception_frames import Patch, frame_with  # noqa: E402
-
-from kille import cli  # noqa: E402
-from kille.backends.base import FunctionBackend  # noqa: E402
-from kille.backends.registry import register_scheme  # noqa: E402
-
-TEXTURES = {"cup": 1, "book": 2, "car": 3}
+from kille import cli
+from kille.backends.base import FunctionBackend
+from kille.backends.registry import open_backend, register_scheme
 
 
-def _frames(seed: int, shift: int = 0, first_seed: int = 0, count: int = 3):
-    patch = Patch(260, 180, 120, 110, 0.85, seed)
-    return [
-        frame_with([patch], noise=4, shift=(shift + k, 0), seed=first_seed + k)
-        for k in range(count)
-    ]
-
-
-def _frames_backend(spec, base_dir):
-    """``frames-test:NAME``: a few frames of one textured object, or of two objects for 'pair'."""
-    if spec.target == "pair":
-        patches = [Patch(100, 200, 90, 80, 0.8, 2), Patch(400, 150, 100, 100, 0.9, 3)]
-        return FunctionBackend.from_frames([frame_with(patches)])
-    seed, _, probe = spec.target.partition("-")
-    shift, first = (20, 50) if probe else (0, 0)
-    return FunctionBackend.from_frames(_frames(TEXTURES[seed], shift, first))
+def _two_presentations(spec, base_dir):
+    """``presented-twice:ID``: a finite source of two frames of the small scene's object ID."""
+    with open_backend("synthetic:small") as scene:
+        scene.show(spec.target)
+        frames = [scene.read(), scene.read()]
+    return FunctionBackend.from_frames(frames)
 
 
 @pytest.fixture(autouse=True)
 def _only_perception_commands(monkeypatch):
-    register_scheme("frames-test", _frames_backend)
+    register_scheme("presented-twice", _two_presentations)
     monkeypatch.setattr(cli, "COMMAND_MODULES", ("kille.commands.perception",))
+
+
+@pytest.fixture(scope="module")
+def taught_cup(tmp_path_factory):
+    """A memory directory that knows one cup."""
+    memory = tmp_path_factory.mktemp("taught") / "memory"
+    cli.main(
+        [
+            "teach",
+            "--backend",
+            "synthetic:small",
+            "--show",
+            "cup-1",
+            "--label",
+            "cup",
+            "--memory",
+            str(memory),
+            "--scans",
+            "1",
+        ]
+    )
+    return memory
 
 
 def _run(capsys, *argv: str) -> tuple[int, str, str]:
@@ -49,75 +53,76 @@ def _run(capsys, *argv: str) -> tuple[int, str, str]:
     return code, out, err
 
 
-def test_perceive_lists_the_objects_as_json(capsys):
-    code, out, _ = _run(capsys, "perceive", "--backend", "frames-test:pair", "--json")
+def _teach(capsys, memory, object_id, label, scans="2"):
+    return _run(
+        capsys,
+        "teach",
+        "--backend",
+        "synthetic:small",
+        "--show",
+        object_id,
+        "--label",
+        label,
+        "--memory",
+        str(memory),
+        "--scans",
+        scans,
+    )
+
+
+def test_perceive_lists_the_objects_on_the_table_as_json(capsys):
+    code, out, _ = _run(
+        capsys, "perceive", "--backend", "synthetic:small", "--segmenter", "tabletop", "--json"
+    )
     assert code == 0
     objects = json.loads(out)["objects"]
-    assert [o["box"] for o in objects] == [[400, 150, 100, 100], [100, 200, 90, 80]]
     assert [o["id"] for o in objects] == [0, 1]
-    assert objects[0]["centroid"][2] == pytest.approx(0.9, abs=1e-3)
-    assert all(o["features"] > 20 for o in objects)
+    assert sorted(round(o["centroid"][0], 1) for o in objects) == [-0.2, 0.2]
+    assert all(len(o["box"]) == 4 and o["features"] > 10 and o["pixels"] > 500 for o in objects)
 
 
-def test_perceive_prints_a_readable_list(capsys):
-    code, out, _ = _run(capsys, "perceive", "--backend", "frames-test:pair")
+def test_perceive_prints_the_object_in_focus(capsys):
+    code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:small", "--show", "book-1")
     assert code == 0
-    assert out.splitlines()[0] == "2 object(s)"
-    assert "box [400, 150, 100, 100]" in out
+    assert out.splitlines()[0] == "1 object(s)"
+    assert "centroid (" in out and "features" in out
+    code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:small")  # nothing shown
+    assert code == 0 and out.splitlines() == ["0 object(s)"]
 
 
 def test_teach_recognise_and_forget(capsys, tmp_path):
-    memory = str(tmp_path / "memory")
-    for label in TEXTURES:
-        code, out, _ = _run(
-            capsys,
-            "teach",
-            "--backend",
-            f"frames-test:{label}",
-            "--label",
-            label,
-            "--memory",
-            memory,
-        )
-        assert code == 0 and f"learned '{label}' from 3 scan(s)" in out
-    assert (tmp_path / "memory" / "objects.json").exists()
+    memory = tmp_path / "memory"
+    for object_id, label in (("cup-1", "cup"), ("book-1", "book"), ("apple-1", "apple")):
+        code, out, _ = _teach(capsys, memory, object_id, label)
+        assert code == 0 and f"learned '{label}' from 2 scan(s)" in out
+    assert (memory / "objects.json").exists() and (memory / "relations.json").exists()
 
-    code, out, _ = _run(
-        capsys, "recognise", "--backend", "frames-test:book-probe", "--memory", memory, "--json"
-    )
+    recognise = ["recognise", "--backend", "synthetic:small?seed=3", "--show", "book-1"]
+    code, out, _ = _run(capsys, *recognise, "--memory", str(memory), "--scans", "2", "--json")
     assert code == 0
     result = json.loads(out)
     assert result["label"] == "book"
     assert result["ranking"][0] == ["book", result["score"]]
-    assert {label for label, _ in result["ranking"]} == set(TEXTURES)
+    assert {label for label, _ in result["ranking"]} == {"cup", "book", "apple"}
 
-    code, out, _ = _run(capsys, "forget", "--memory", memory, "--label", "book")
+    code, out, _ = _run(capsys, "forget", "--memory", str(memory), "--label", "book")
     assert code == 0 and "forgot 1 instance(s) of 'book'" in out
     code, out, _ = _run(
-        capsys,
-        "recognise",
-        "--backend",
-        "frames-test:book-probe",
-        "--memory",
-        memory,
-        "--matcher",
-        "pairwise",
+        capsys, *recognise, "--memory", str(memory), "--scans", "1", "--matcher", "pairwise"
     )
     assert code == 0 and not out.startswith("book")
 
 
-def test_teach_with_fewer_frames_than_scans_uses_all_of_them(capsys, tmp_path):
+def test_teach_uses_every_frame_of_a_source_shorter_than_the_scans(capsys, tmp_path):
     code, out, _ = _run(
         capsys,
         "teach",
         "--backend",
-        "frames-test:cup",
+        "presented-twice:cup-2",
         "--label",
         "cup",
         "--memory",
         str(tmp_path),
-        "--scans",
-        "2",
     )
     assert code == 0 and "from 2 scan(s)" in out
 
@@ -126,32 +131,22 @@ def test_teach_with_fewer_frames_than_scans_uses_all_of_them(capsys, tmp_path):
     ("argv", "message"),
     [
         (["forget", "--memory", "MEMORY", "--label", "unicorn"], "no object is called 'unicorn'"),
-        (["recognise", "--backend", "frames-test:cup", "--memory", "EMPTY"], "knows no objects"),
+        (["recognise", "--backend", "synthetic:small", "--memory", "EMPTY"], "knows no objects"),
         (["forget", "--memory", "EMPTY/none", "--label", "cup"], "no memory directory"),
         (["perceive", "--backend", "nonsense:thing"], "unknown backend 'nonsense'"),
         (
-            [
-                "teach",
-                "--backend",
-                "frames-test:cup",
-                "--label",
-                "x",
-                "--memory",
-                "MEMORY",
-                "--show",
-                "a",
-            ],
+            ["perceive", "--backend", "presented-twice:cup-1", "--show", "cup-1"],
             "cannot present objects",
         ),
         (
             [
                 "teach",
                 "--backend",
-                "frames-test:cup",
+                "synthetic:small",
                 "--label",
                 "x",
                 "--memory",
-                "MEMORY",
+                "M",
                 "--scans",
                 "0",
             ],
@@ -159,9 +154,8 @@ def test_teach_with_fewer_frames_than_scans_uses_all_of_them(capsys, tmp_path):
         ),
     ],
 )
-def test_mistakes_are_reported_as_errors(capsys, tmp_path, argv, message):
-    memory = tmp_path / "memory"
-    _run(capsys, "teach", "--backend", "frames-test:cup", "--label", "cup", "--memory", str(memory))
+def test_mistakes_are_reported_as_errors(capsys, tmp_path, taught_cup, argv, message):
+    memory = taught_cup
     (tmp_path / "empty").mkdir()
     argv = [
         a.replace("MEMORY", str(memory)).replace("EMPTY", str(tmp_path / "empty")) for a in argv
@@ -174,8 +168,6 @@ def test_mistakes_are_reported_as_errors(capsys, tmp_path, argv, message):
 def test_a_corrupt_memory_is_reported_and_left_alone(capsys, tmp_path):
     index = tmp_path / "objects.json"
     index.write_text('{"format": "kille-object-memory", "version": 3}')
-    code, _, err = _run(
-        capsys, "teach", "--backend", "frames-test:cup", "--label", "cup", "--memory", str(tmp_path)
-    )
+    code, _, err = _teach(capsys, tmp_path, "cup-1", "cup")
     assert code == 1 and str(index) in err and "unknown kille-object-memory version 3" in err
     assert index.read_text() == '{"format": "kille-object-memory", "version": 3}'
