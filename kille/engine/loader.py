@@ -146,11 +146,10 @@ class _YamlReader:
         return Model(model_id, triggers, rules, blocking, node.where.location())
 
     def rule(self, node: YamlNode) -> Rule:
-        allowed = ("id", "priority", "cases", "if", "then")
-        fields = node.mapping("a rule", allowed)
-        rule_id = fields["id"].string("a rule id") if "id" in fields else self.rule_ids.next()
+        given = {name: value for name, _, value in node.entries("a rule")}.get("id")
+        rule_id = given.string("a rule id") if given is not None else self.rule_ids.next()
         node = node.in_rule(rule_id)
-        fields = {key: value.in_rule(rule_id) for key, value in fields.items()}
+        fields = node.mapping("a rule", ("id", "priority", "cases", "if", "then"))
         priority = fields["priority"].integer("priority") if "priority" in fields else 1
         if "cases" in fields and ("if" in fields or "then" in fields):
             raise node.error("a rule has either 'cases' or 'if'/'then', not both")

@@ -89,6 +89,8 @@ def read_weight(text: str, where: Where, what: str) -> tuple[Expression, str]:
         expression = parse_expression(text)
     except ExpressionError as error:
         raise where.error(f"bad {what} '{text}': {error.message}") from None
+    if isinstance(expression, Negation) and isinstance(expression.operand, Number):
+        expression = Number(-expression.operand.value)
     if isinstance(expression, Number):
         return expression, format_number(expression.value)
     return expression, text.strip()
