@@ -84,7 +84,7 @@ def _settings(domain: Domain) -> Block:
     known = Block()
     extra: dict[str, object] = {}
     for key, value in domain.settings.items():
-        text = format_number(value) if isinstance(value, float | int) else str(value)
+        text = format_number(float(value)) if isinstance(value, float | int) else str(value)
         (known if key in SETTINGS_DEFAULTS else extra)[key] = text
     if extra:
         known["extra"] = extra
