@@ -38,6 +38,7 @@ class TabletopSegmenter:
 
     def __init__(
         self,
+        *,
         stride: int = 2,
         max_depth: float = 2.5,
         plane_threshold: float = 0.012,
