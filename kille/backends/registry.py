@@ -20,7 +20,7 @@ BackendFactory = Callable[[BackendSpec, Path | None], Backend]
 
 _FACTORIES: dict[str, str | BackendFactory] = {
     "synthetic": "kille.backends.synthetic.backend:backend_from_spec",
-    "replay": "kille.backends.replay.registry:backend_from_spec",
+    "replay": "kille.backends.replay.formats:backend_from_spec",
     "kinect": "kille.backends.kinect:backend_from_spec",
 }
 
