@@ -46,26 +46,34 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 def parse_nbest(line: str) -> dict[str, float]:
     """Read an n-best list: ``move left (0.7) ; move right (0.2)``; no number means 1.
 
-    The same utterance given twice gets the sum of its probabilities.
+    The same utterance given twice gets the sum of its probabilities; empty parts are skipped.
 
     Raises:
-        ParseError: on an empty utterance, a probability outside [0, 1], or a total above 1.
+        ParseError: when there is no utterance, a probability has no utterance or lies outside
+            [0, 1], or the probabilities add up to more than 1.
     """
     nbest: dict[str, float] = {}
-    for part in split_top_level(line, ";"):
-        found = _HYPOTHESIS.match(part)
-        text, prob = (
-            (found.group("text").strip(), float(found.group("prob"))) if found else (part, 1.0)
-        )
-        if not text:
-            raise ParseError(f"'{part}' has no utterance before its probability")
-        if not 0.0 <= prob <= 1.0:
-            raise ParseError(f"the probability of '{text}' must lie in [0, 1], not {prob:g}")
+    for part in filter(None, split_top_level(line, ";")):
+        text, prob = _hypothesis(part)
         nbest[text] = nbest.get(text, 0.0) + prob
+    if not nbest:
+        raise ParseError("there is no utterance in the input")
     total = sum(nbest.values())
     if total > 1.0 + 1e-6:
         raise ParseError(f"the probabilities add up to {total:g}, more than 1")
     return nbest
+
+
+def _hypothesis(part: str) -> tuple[str, float]:
+    found = _HYPOTHESIS.match(part)
+    if found is None:
+        return part, 1.0
+    text, prob = found.group("text").strip(), float(found.group("prob"))
+    if not text:
+        raise ParseError(f"'{part}' has no utterance before its probability")
+    if not 0.0 <= prob <= 1.0:
+        raise ParseError(f"the probability of '{text}' must lie in [0, 1], not {prob:g}")
+    return text, prob
 
 
 class _TurnRecorder:
