@@ -42,7 +42,8 @@ class RelationExample:
 
 def relative_offset(target: Point, landmark: Point) -> Point:
     """The target's position in a frame centred on the landmark."""
-    return (target[0] - landmark[0], target[1] - landmark[1], target[2] - landmark[2])
+    x, y, z = (float(t) - float(m) for t, m in zip(target, landmark, strict=True))
+    return (x, y, z)
 
 
 class RelationClassifier:
