@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import yaml
+
 from kille.engine.distributions import Categorical, Dirichlet, Distribution, Gaussian, Uniform
 from kille.engine.domain import (
     SETTINGS_DEFAULTS,
@@ -168,23 +170,26 @@ class _YamlReader:
 
 
 def _explicit_ids(root: YamlNode, keys: tuple[str, ...]) -> set[str]:
-    """Ids written in the file under ``models`` (or ``models[*].rules``), read leniently."""
-    level = [root.node]
+    """Ids written in the file under ``models`` (or ``models[*].rules``), read leniently: the
+    strict reading comes later, element by element."""
+    nodes = [root.node]
     for key in keys:
-        level = [
-            item
-            for node in level
-            if hasattr(node, "value") and isinstance(node.value, list)
-            for entry in node.value
-            if isinstance(entry, tuple) and getattr(entry[0], "value", None) == key
-            for item in (entry[1].value if isinstance(entry[1].value, list) else [])
-        ]
-    ids: set[str] = set()
-    for node in level:
-        for entry in node.value if isinstance(node.value, list) else []:
-            if isinstance(entry, tuple) and getattr(entry[0], "value", None) == "id":
-                ids.add(str(entry[1].value))
-    return ids
+        nodes = [item for node in nodes for item in _items(_value_at(node, key))]
+    ids = (_value_at(node, "id") for node in nodes)
+    return {node.value for node in ids if isinstance(node, yaml.ScalarNode)}
+
+
+def _value_at(node: yaml.Node | None, key: str) -> yaml.Node | None:
+    if not isinstance(node, yaml.MappingNode):
+        return None
+    for key_node, value in node.value:
+        if isinstance(key_node, yaml.ScalarNode) and key_node.value == key:
+            return value
+    return None
+
+
+def _items(node: yaml.Node | None) -> list[yaml.Node]:
+    return list(node.value) if isinstance(node, yaml.SequenceNode) else []
 
 
 def _settings(node: YamlNode) -> dict[str, object]:

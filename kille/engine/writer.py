@@ -8,7 +8,9 @@ when they fit; scalars are quoted only where plain YAML would read them differen
 from __future__ import annotations
 
 import json
+import os
 from itertools import groupby
+from pathlib import Path
 
 import yaml
 
@@ -76,7 +78,9 @@ def write_yaml(domain: Domain) -> str:
     data["models"] = BlockList(_model(model) for model in domain.models)
     header = []
     if domain.imports:
-        header.append("# imports merged in: " + ", ".join(domain.imports))
+        base = Path(domain.path).parent if domain.path else Path.cwd()
+        names = (os.path.relpath(name, base) for name in domain.imports)
+        header.append("# imports merged in: " + ", ".join(names))
     return "\n".join([*header, *_mapping_lines(data, 0)]) + "\n"
 
 

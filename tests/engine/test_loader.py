@@ -437,3 +437,18 @@ def test_error_unknown_file_type(tmp_path: Path) -> None:
 def test_error_missing_file(tmp_path: Path) -> None:
     with pytest.raises(DomainError, match="no such domain file"):
         load_domain(tmp_path / "absent.yaml")
+
+
+def test_default_rule_ids_skip_ids_given_explicitly(tmp_path: Path) -> None:
+    domain = load_text(
+        tmp_path,
+        "d.yaml",
+        """
+        models:
+          - trigger: x
+            rules: [{then: {}}, {id: rule1, then: {}}, {then: {}}]
+          - {id: model1, trigger: y, rules: [{then: {}}]}
+        """,
+    )
+    assert [m.id for m in domain.models] == ["model2", "model1"]
+    assert [r.id for m in domain.models for r in m.rules] == ["rule2", "rule1", "rule3", "rule4"]

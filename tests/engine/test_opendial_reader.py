@@ -498,3 +498,16 @@ def test_error_parameter_component_out_of_range(tmp_path: Path) -> None:
     error = load_error(tmp_path, "bad.xml", text)
     assert "has 2 components, so index 2 does not exist" in error.message
     assert error.rule == "r"
+
+
+def test_error_java_function(tmp_path: Path) -> None:
+    error = load_error(
+        tmp_path, "bad.xml", '<domain>\n<function name="f">my.Cls</function></domain>'
+    )
+    assert "names a Java class" in error.message
+    assert where(error) == ("bad.xml", 2, 1, None)
+
+
+def test_error_not_a_domain(tmp_path: Path) -> None:
+    error = load_error(tmp_path, "bad.xml", "<dialogue/>")
+    assert "<dialogue> is not an OpenDial domain element" in error.message

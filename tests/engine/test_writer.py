@@ -128,7 +128,7 @@ def test_imports_are_merged_and_named_in_a_comment(tmp_path: Path) -> None:
     write(tmp_path, "part.yaml", "models: [{id: imported, trigger: a, rules: [{then: {}}]}]")
     original = load_text(tmp_path, "main.yaml", "imports: [part.yaml]\nmodels: []")
     text = write_yaml(original)
-    assert text.startswith("# imports merged in: ")
+    assert text.startswith("# imports merged in: part.yaml\n")
     assert "imports:" not in text
     assert [m.id for m in _round_trip(original, tmp_path).models] == ["imported"]
 
