@@ -1,8 +1,10 @@
 """Spatial relations: the target's position relative to the landmark's, classified by a linear SVC.
 
-As in the paper, the feature vector is the target's centroid minus the landmark's (x across,
-y down, z away from the camera, metres), the classes are the tutor's descriptions ("to the left
-of", "behind", "near", ...) and the model is retrained whenever an example arrives. Probabilities
+As in the paper, the target's centroid minus the landmark's (x across, y down, z away from the
+camera, metres) describes the arrangement, the classes are the tutor's descriptions ("to the left
+of", "behind", "near", ...) and the model is retrained whenever an example arrives. Beyond the
+paper, the offset's length is a fourth feature: topological descriptions ("near", "close to")
+depend on distance, which no linear function of the offset alone can express. Probabilities
 are the softmax of the linear SVC's decision values (a sigmoid with two descriptions); with a
 single description known it gets probability 1.
 """
@@ -47,7 +49,7 @@ def relative_offset(target: Point, landmark: Point) -> Point:
 
 
 class RelationClassifier:
-    """Linear SVC over relative offsets, with a probability for each description.
+    """Linear SVC over relative offsets and their lengths, with a probability per description.
 
     Args:
         C: Inverse regularisation strength of the linear SVC.
@@ -68,7 +70,7 @@ class RelationClassifier:
         Raises:
             PerceptionError: No examples, or offsets and descriptions of different lengths.
         """
-        features = np.asarray(offsets, dtype=np.float64).reshape(-1, 3)
+        features = _features(offsets)
         if len(features) == 0 or len(features) != len(descriptions):
             raise PerceptionError(
                 f"relations need examples: {len(features)} offsets,"
@@ -86,7 +88,7 @@ class RelationClassifier:
         """N×K probabilities, columns in the order of ``classes_``."""
         if not hasattr(self, "classes_"):
             raise PerceptionError("the relation classifier has not been fitted")
-        features = np.asarray(offsets, dtype=np.float64).reshape(-1, 3)
+        features = _features(offsets)
         if self.model_ is None:
             return np.ones((len(features), 1))
         decision = np.asarray(self.model_.decision_function(features), dtype=np.float64)
@@ -96,6 +98,12 @@ class RelationClassifier:
         logits -= logits.max(axis=1, keepdims=True)
         weights = np.exp(logits)
         return weights / weights.sum(axis=1, keepdims=True)
+
+
+def _features(offsets: NDArray[np.floating] | Sequence[Point]) -> NDArray[np.float64]:
+    """N×4: each offset (x, y, z) followed by its length."""
+    points = np.asarray(offsets, dtype=np.float64).reshape(-1, 3)
+    return np.column_stack([points, np.linalg.norm(points, axis=1)])
 
 
 class RelationModel:

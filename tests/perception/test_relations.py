@@ -86,3 +86,21 @@ def test_bad_input_is_an_error():
 def test_fit_replaces_the_examples():
     model = _taught().fit([RelationExample("near", (0.0, 0.0, 0.05))])
     assert model.describe((0, 0, 1), (0, 0, 1)) == {"near": 1.0}
+
+
+def test_topological_descriptions_are_learned_from_distance():
+    model = RelationModel()
+    rng = np.random.default_rng(1)
+    for _ in range(12):
+        angle = rng.uniform(0, 2 * np.pi)
+        near = 0.06 * np.array([np.cos(angle), 0.0, np.sin(angle)])
+        model.learn("near", _around(tuple(near)), LANDMARK)
+        side = "to the left of" if np.cos(angle) > 0 else "to the right of"
+        model.learn(side, _around(tuple(5 * near)), LANDMARK)
+    for angle in np.linspace(0.1, 2 * np.pi, 6, endpoint=False):
+        direction = np.array([np.cos(angle), 0.0, np.sin(angle)])
+        if abs(direction[0]) < 0.6:  # mostly sideways: left or right is clear
+            continue
+        assert next(iter(model.describe(_around(tuple(0.04 * direction)), LANDMARK))) == "near"
+        far = next(iter(model.describe(_around(tuple(0.35 * direction)), LANDMARK)))
+        assert far == ("to the left of" if direction[0] > 0 else "to the right of")
