@@ -50,16 +50,24 @@ class PairwiseMatcher:
         ratio: Lowe's ratio threshold.
         trees: Randomised k-d trees of each FLANN index.
         checks: Leaves FLANN visits per query (higher: closer to exact).
-        exact: Use FLANN's linear (exhaustive, deterministic) index instead of k-d trees.
+        exact: Use FLANN's linear (exhaustive) index instead of k-d trees.
+        random_state: Seeds OpenCV's random generator before each k-d tree is built, so the same
+            input gives the same matches (None: OpenCV's generator runs on).
     """
 
     def __init__(
-        self, ratio: float = LOWE_RATIO, trees: int = 4, checks: int = 64, exact: bool = False
+        self,
+        ratio: float = LOWE_RATIO,
+        trees: int = 4,
+        checks: int = 64,
+        exact: bool = False,
+        random_state: int | None = 0,
     ) -> None:
         self.ratio = ratio
         self.trees = trees
         self.checks = checks
         self.exact = exact
+        self.random_state = random_state
 
     def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
         """Keep the instances' descriptors (as float32, which FLANN needs)."""
@@ -84,6 +92,7 @@ class PairwiseMatcher:
         longer, shorter = (perceived, model) if len(perceived) >= len(model) else (model, perceived)
         if len(shorter) < 2:
             return 0
+        _seed(self.random_state)
         pairs = self.matcher_.knnMatch(longer, shorter, k=2)
         matched = sum(
             1
@@ -102,15 +111,22 @@ class IndexedMatcher:
             with one descriptor among them has its runner-up bounded by the farthest neighbour.
         trees: Randomised k-d trees of the index.
         checks: Leaves visited per query (higher: slower, closer to exact).
+        random_state: Seeds OpenCV's random generator before the index is built (None: don't).
     """
 
     def __init__(
-        self, ratio: float = LOWE_RATIO, neighbours: int = 8, trees: int = 4, checks: int = 64
+        self,
+        ratio: float = LOWE_RATIO,
+        neighbours: int = 8,
+        trees: int = 4,
+        checks: int = 64,
+        random_state: int | None = 0,
     ) -> None:
         self.ratio = ratio
         self.neighbours = neighbours
         self.trees = trees
         self.checks = checks
+        self.random_state = random_state
 
     def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
         """Build the index over every instance's descriptors."""
@@ -120,6 +136,7 @@ class IndexedMatcher:
         self.index_: cv2.flann.Index | None = None
         if sizes.sum() >= 2:
             data = np.concatenate([np.asarray(d, dtype=np.float32) for d in instances])
+            _seed(self.random_state)
             self.index_ = cv2.flann.Index(data, {"algorithm": _FLANN_KDTREE, "trees": self.trees})
         return self
 
@@ -139,6 +156,12 @@ class IndexedMatcher:
         )
         counts += np.bincount(matched_owners, minlength=len(self.sizes_))
         return np.minimum(counts, np.minimum(self.sizes_, len(descriptors)))
+
+
+def _seed(random_state: int | None) -> None:
+    """Seed OpenCV's generator, which FLANN's randomised k-d trees draw from."""
+    if random_state is not None:
+        cv2.setRNGSeed(random_state)
 
 
 def _ratio_matches(

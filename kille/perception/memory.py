@@ -102,6 +102,7 @@ class ObjectMemory:
         ratio: Lowe's ratio threshold.
         neighbours: Neighbours per descriptor the indexed matcher looks up.
         location_features: Best matches whose keypoints locate a recognised object.
+        random_state: Seed of FLANN's randomised trees (None: unseeded, results may vary).
     """
 
     def __init__(
@@ -111,6 +112,7 @@ class ObjectMemory:
         ratio: float = LOWE_RATIO,
         neighbours: int = 8,
         location_features: int = LOCATION_FEATURES,
+        random_state: int | None = 0,
     ) -> None:
         if matcher not in MATCHERS:
             raise PerceptionError(f"unknown matcher {matcher!r} (known: {', '.join(MATCHERS)})")
@@ -121,6 +123,7 @@ class ObjectMemory:
         self.ratio = ratio
         self.neighbours = neighbours
         self.location_features = location_features
+        self.random_state = random_state
         self.instances_: list[StoredInstance] = []
         self._fitted: Matcher | None = None
 
@@ -233,9 +236,9 @@ class ObjectMemory:
         """The matcher, fitted to the current instances (rebuilt after any change)."""
         if self._fitted is None:
             matcher: Matcher = (
-                IndexedMatcher(self.ratio, self.neighbours)
+                IndexedMatcher(self.ratio, self.neighbours, random_state=self.random_state)
                 if self.matcher == "indexed"
-                else PairwiseMatcher(self.ratio)
+                else PairwiseMatcher(self.ratio, random_state=self.random_state)
             )
             self._fitted = matcher.fit([i.features.descriptors for i in self.instances_])
         return self._fitted

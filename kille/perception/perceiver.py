@@ -134,4 +134,5 @@ def _empty_like(memory: ObjectMemory) -> ObjectMemory:
         ratio=memory.ratio,
         neighbours=memory.neighbours,
         location_features=memory.location_features,
+        random_state=memory.random_state,
     )

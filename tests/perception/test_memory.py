@@ -132,3 +132,11 @@ def test_fit_replaces_what_was_learned(taught):
     assert memory.labels == ["mug"]
     with pytest.raises(PerceptionError, match="1 observations but 2 labels"):
         memory.fit([taught["cup"]], ["a", "b"])
+
+
+def test_indexed_and_pairwise_memories_give_the_same_answers(taught, probes):
+    indexed, pairwise = _memory(taught), _memory(taught, matcher="pairwise")
+    for probe in probes.values():
+        a, b = indexed.recognise(probe), pairwise.recognise(probe)
+        assert a.label == b.label
+        assert a.score == pytest.approx(b.score, abs=0.05)

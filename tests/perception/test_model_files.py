@@ -37,10 +37,7 @@ def test_a_saved_memory_loads_identically(saved, probes):
         np.testing.assert_array_equal(before.features.descriptors, after.features.descriptors)
         np.testing.assert_array_equal(before.features.points, after.features.points)
         np.testing.assert_array_equal(before.colour, after.colour)
-    # FLANN's randomised trees differ between builds, so scores agree closely, not exactly.
-    before, after = memory.recognise(probes["bear"]), loaded.recognise(probes["bear"])
-    assert after.label == before.label == "bear"
-    assert after.score == pytest.approx(before.score, abs=0.03)
+    assert loaded.recognise(probes["bear"]) == memory.recognise(probes["bear"])
 
 
 def test_the_index_is_plain_versioned_json(saved):
