@@ -10,6 +10,7 @@ come out first.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from itertools import chain
 
 import numpy as np
 from numpy.typing import NDArray
@@ -71,7 +72,7 @@ def _grow(
     frontier = members[0]
     while frontier.size:
         neighbours = tree.query_ball_point(points[frontier], radius, return_sorted=False)
-        candidates = np.unique(np.concatenate([np.asarray(n, dtype=np.intp) for n in neighbours]))
+        candidates = np.unique(np.fromiter(chain.from_iterable(neighbours), dtype=np.intp))
         frontier = candidates[~visited[candidates]]
         visited[frontier] = True
         members.append(frontier)

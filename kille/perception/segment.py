@@ -67,7 +67,7 @@ def segment_from_mask(frame: RGBDFrame, mask: NDArray[np.bool_], object_id: int)
     if mask.shape != frame.shape:
         raise PerceptionError(f"object mask has shape {mask.shape}, the frame {frame.shape}")
     valid = mask & np.isfinite(frame.depth)
-    rows, columns = np.nonzero(valid)
+    rows, columns = _pixels(valid)
     if rows.size == 0:
         raise PerceptionError(f"object {object_id} has no pixel with a depth reading")
     z = frame.depth[rows, columns].astype(np.float64)
@@ -87,3 +87,14 @@ def segment_from_mask(frame: RGBDFrame, mask: NDArray[np.bool_], object_id: int)
         pixel_count=int(rows.size),
         mean_depth=float(z.mean()),
     )
+
+
+def _pixels(mask: NDArray[np.bool_]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """Row and column indices of the mask's True pixels (searched within their bounding box)."""
+    occupied_rows = np.flatnonzero(mask.any(axis=1))
+    if occupied_rows.size == 0:
+        return np.zeros(0, np.intp), np.zeros(0, np.intp)
+    occupied_columns = np.flatnonzero(mask.any(axis=0))
+    top, left = int(occupied_rows[0]), int(occupied_columns[0])
+    rows, columns = np.nonzero(mask[top : occupied_rows[-1] + 1, left : occupied_columns[-1] + 1])
+    return rows + top, columns + left

@@ -143,7 +143,13 @@ class TabletopSegmenter:
         self, flat_positions: NDArray[np.intp], grid_shape: tuple[int, ...], shape: tuple[int, int]
     ) -> NDArray[np.bool_]:
         """A full-resolution mask covering the grid cells of one cluster."""
-        grid = np.zeros(grid_shape, dtype=np.uint8)
-        grid.flat[flat_positions] = 1
-        upsampled = np.kron(grid, np.ones((self.stride, self.stride), dtype=np.uint8))
-        return upsampled[: shape[0], : shape[1]].astype(bool)
+        rows, columns = np.unravel_index(flat_positions, grid_shape)
+        top, left = int(rows.min()), int(columns.min())
+        cells = np.zeros((int(rows.max()) - top + 1, int(columns.max()) - left + 1), dtype=bool)
+        cells[rows - top, columns - left] = True
+        block = cells.repeat(self.stride, axis=0).repeat(self.stride, axis=1)
+        mask = np.zeros(shape, dtype=bool)
+        y, x = top * self.stride, left * self.stride
+        height, width = min(block.shape[0], shape[0] - y), min(block.shape[1], shape[1] - x)
+        mask[y : y + height, x : x + width] = block[:height, :width]
+        return mask
