@@ -3,8 +3,7 @@
 A dump folder holds ``INDEX.txt``, one file name per line in recording order: ``d-TIME-STAMP.pgm``
 (raw 11-bit depth), ``r-TIME-STAMP.ppm`` (RGB) and ``a-TIME-STAMP.dump`` (accelerometer, ignored),
 where TIME is the host clock in seconds and STAMP the device's frame counter. Raw depth becomes
-metres with the standard libfreenect approximation ``0.1236 * tan(raw / 2842.5 + 1.1863)``,
-which holds for raw values up to about 1090 (10 m); 2047 means no reading.
+metres as in :mod:`kille.backends.kinect_depth`.
 """
 
 from __future__ import annotations
@@ -14,39 +13,19 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
-from numpy.typing import NDArray
 
 from kille.backends.frame import KINECT_V1, RGBDFrame
+from kille.backends.kinect_depth import metres_to_raw, raw_to_metres
 from kille.backends.replay.backend import Recording
 from kille.backends.replay.intrinsics_file import read_intrinsics
 from kille.backends.replay.pairing import pair_by_time
 from kille.backends.replay.pnm import read_pnm, write_pnm
 from kille.errors import RecordingError
 
-NO_READING = 2047
-"""The raw 11-bit value of a pixel without depth."""
 MAX_DIFFERENCE = 1 / 30
 """Colour and depth of one dump pair when they are at most one frame period apart (seconds)."""
 
 _NAME = re.compile(r"^([dra])-(\d+(?:\.\d*)?)-(\d+)\.(pgm|ppm|dump)$")
-_DISPARITY = np.arange(2048, dtype=np.float64)
-_METRES = 0.1236 * np.tan(_DISPARITY / 2842.5 + 1.1863)
-_METRES[~((_METRES > 0) & (_METRES < 10.0))] = np.nan
-_METRES[NO_READING:] = np.nan
-_TABLE = _METRES.astype(np.float32)
-
-
-def raw_to_metres(raw: NDArray[np.uint16]) -> NDArray[np.float32]:
-    """Raw 11-bit Kinect depth to metres; NaN for no reading (beyond 10 m, 2047 and above)."""
-    return _TABLE[np.minimum(raw, NO_READING)]
-
-
-def metres_to_raw(depth: NDArray[np.float32]) -> NDArray[np.uint16]:
-    """Metres to the nearest raw 11-bit value (NaN and out-of-range → 2047)."""
-    with np.errstate(invalid="ignore", divide="ignore"):
-        raw = (np.arctan(depth / 0.1236) - 1.1863) * 2842.5
-    valid = np.isfinite(raw) & (raw >= 0) & (raw < NO_READING)
-    return np.where(valid, np.round(raw), NO_READING).astype(np.uint16)
 
 
 class FreenectDump(Recording):

@@ -5,13 +5,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from kille.backends.kinect_depth import NO_READING, metres_to_raw, raw_to_metres
 from kille.backends.registry import open_backend
-from kille.backends.replay.freenect_dump import (
-    NO_READING,
-    metres_to_raw,
-    raw_to_metres,
-    write_dump,
-)
+from kille.backends.replay.freenect_dump import write_dump
 from kille.errors import RecordingError
 
 from .recordings import gradient_frame

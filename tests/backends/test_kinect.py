@@ -1,0 +1,143 @@
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import usb.core
+
+from kille.backends.kinect import KinectBackend, find_kinect_parts, load_freenect
+from kille.backends.registry import create_backend, open_backend
+from kille.backends.replay.freenect_dump import write_dump
+from kille.backends.synthetic import SyntheticBackend
+from kille.cli import main
+from kille.errors import BackendError, DeviceError
+
+SHIM = """
+#include <libfreenect.h>
+/* Debian's fakenect lacks this symbol, which libfreenect_sync needs; a pinhole stand-in. */
+void freenect_camera_to_world(freenect_device *dev, int cx, int cy, int wz, double *wx, double *wy)
+{
+    (void)dev;
+    *wx = (cx - 319.5) * wz / 580.0;
+    *wy = (cy - 239.5) * wz / 580.0;
+}
+"""
+
+
+def _usb_device(product: int, bus: int, address: int) -> SimpleNamespace:
+    return SimpleNamespace(idVendor=0x045E, idProduct=product, bus=bus, address=address)
+
+
+def test_discovery_lists_the_three_kinect_parts(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    attached = [_usb_device(0x02AD, 1, 9), _usb_device(0x02B0, 1, 7), _usb_device(0x02AE, 1, 8)]
+    attached.append(_usb_device(0x0745, 1, 3))  # a Microsoft mouse is not a Kinect
+    monkeypatch.setattr(usb.core, "find", lambda **kwargs: iter(attached))
+    parts = find_kinect_parts()
+    assert [(p.part, p.address) for p in parts] == [("motor", 7), ("camera", 8), ("audio", 9)]
+    assert main(["devices"]) == 0
+    out = capsys.readouterr().out
+    assert "Kinect camera 045e:02ae  bus 001 device 008" in out
+    assert "motor" in out and "audio" in out
+
+
+def test_devices_says_plainly_when_there_is_no_kinect(capsys: pytest.CaptureFixture[str]) -> None:
+    # the real pyusb and libusb of this machine, which has no Kinect attached
+    assert main(["devices"]) == 0
+    assert capsys.readouterr().out == "no Kinect found\n"
+
+
+def test_missing_libusb_gives_the_fix(monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_backend(**kwargs: object) -> None:
+        raise usb.core.NoBackendError("No backend available")
+
+    monkeypatch.setattr(usb.core, "find", no_backend)
+    with pytest.raises(DeviceError, match="apt-get install libusb-1.0-0"):
+        find_kinect_parts()
+
+
+def test_missing_pyusb_gives_the_fix(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "usb.core", None)
+    with pytest.raises(DeviceError, match=r"pip install 'kille\[kinect\]'"):
+        find_kinect_parts()
+
+
+def test_missing_binding_gives_the_fix(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "freenect", None)
+    with pytest.raises(DeviceError, match="libfreenect-dev"):
+        load_freenect()
+    with pytest.raises(DeviceError, match="not installed"):
+        open_backend("kinect")
+
+
+def test_no_device_is_a_device_error_through_the_real_library() -> None:
+    with pytest.raises(DeviceError, match="no Kinect with index 0: no Kinect found"):
+        KinectBackend(0, "raw").open()
+
+
+def test_kinect_specs() -> None:
+    backend = create_backend("kinect:1?depth=raw")
+    assert isinstance(backend, KinectBackend)
+    assert (backend.index, backend.depth_mode) == (1, "raw")
+    assert create_backend("kinect").index == 0  # type: ignore[attr-defined]
+    with pytest.raises(BackendError, match="must be a number"):
+        create_backend("kinect:front")
+    with pytest.raises(BackendError, match="unknown Kinect depth mode"):
+        create_backend("kinect?depth=ir")
+
+
+def _fakenect_library() -> Path:
+    found = sorted(Path("/usr/lib").glob("*/fakenect/libfreenect.so.0.5"))
+    assert found, (
+        "fakenect is missing: apt-get install libfreenect0.5 (.ci/install-system-packages)"
+    )
+    return found[0].parent
+
+
+def test_frames_through_libfreenect_replaying_a_dump_with_fakenect(tmp_path: Path) -> None:
+    with SyntheticBackend("small", seed=2) as scene:
+        scene.show("book-1")
+        frames = [scene.read() for _ in range(5)]
+    write_dump(frames, tmp_path / "dump")
+    shim = tmp_path / "camera_to_world.so"
+    (tmp_path / "shim.c").write_text(SHIM)
+    subprocess.run(
+        ["gcc", "-shared", "-fPIC", "-o", str(shim), str(tmp_path / "shim.c")], check=True
+    )
+    environment = {
+        "PATH": "/usr/bin:/bin",
+        "FAKENECT_PATH": str(tmp_path / "dump"),
+        "LD_LIBRARY_PATH": str(_fakenect_library()),
+        "LD_PRELOAD": str(shim),
+    }
+    command = "import sys; from kille.cli import main; sys.exit(main(sys.argv[1:]))"
+    out = tmp_path / "recorded"
+    spec = "kinect:0?depth=raw"
+    result = subprocess.run(
+        [sys.executable, "-c", command, "record", "--backend", spec, "--frames", "2", str(out)],
+        env=environment,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "wrote 2 frames" in result.stdout
+    with open_backend(f"replay:{out}") as replay:
+        recorded = list(replay)
+    assert len(recorded) == 2
+    # the sync API hands out the latest colour and depth images, which need not be one dump pair
+    for copy in recorded:
+        assert any(np.array_equal(copy.rgb, original.rgb) for original in frames)
+        assert any(_same_depth(copy.depth, original.depth) for original in frames)
+
+
+def _same_depth(copy: np.ndarray, original: np.ndarray) -> bool:
+    """Equal up to one raw 11-bit step (about 0.0028 z² m) plus the TUM PNG rounding."""
+    if not np.array_equal(np.isnan(copy), np.isnan(original)):
+        return False
+    return bool(np.nanmax(np.abs(copy - original) - 0.0015 * original**2) < 2e-4)
