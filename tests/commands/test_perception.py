@@ -9,6 +9,7 @@ import pytest
 from kille import cli
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend, register_scheme
+from kille.backends.replay.tum import write_tum
 
 
 def _two_presentations(spec, base_dir):
@@ -171,3 +172,34 @@ def test_a_corrupt_memory_is_reported_and_left_alone(capsys, tmp_path):
     code, _, err = _teach(capsys, tmp_path, "cup-1", "cup")
     assert code == 1 and str(index) in err and "unknown kille-object-memory version 3" in err
     assert index.read_text() == '{"format": "kille-object-memory", "version": 3}'
+
+
+def _record(folder, object_id, scans, seed):
+    """A TUM RGB-D recording of the small scene's object presented for ``scans`` frames."""
+    with open_backend(f"synthetic:small?seed={seed}") as scene:
+        scene.show(object_id)
+        scene.jitter()
+        write_tum([scene.read() for _ in range(scans)], folder)
+    return folder
+
+
+def test_teach_and_recognise_from_recordings(capsys, tmp_path):
+    memory = str(tmp_path / "memory")
+    for object_id, label in (("cup-1", "cup"), ("book-1", "book")):
+        recording = _record(tmp_path / object_id, object_id, scans=3, seed=1)
+        code, out, _ = _run(
+            capsys,
+            "teach",
+            "--backend",
+            f"replay:{recording}",
+            "--label",
+            label,
+            "--memory",
+            memory,
+        )
+        assert code == 0 and "from 3 scan(s)" in out  # all of a recording shorter than N
+    probe = _record(tmp_path / "probe", "cup-1", scans=2, seed=9)
+    code, out, _ = _run(
+        capsys, "recognise", "--backend", f"replay:{probe}", "--memory", memory, "--json"
+    )
+    assert code == 0 and json.loads(out)["label"] == "cup"
