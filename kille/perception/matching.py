@@ -151,9 +151,11 @@ class IndexedMatcher:
         rows, distances = self.index_.knnSearch(
             np.asarray(descriptors, dtype=np.float32), k, params={"checks": self.checks}
         )
-        matched_owners = _ratio_matches(
-            self.owners_[np.asarray(rows)], np.asarray(distances, dtype=np.float32), self.ratio
-        )
+        rows, squared = np.asarray(rows), np.asarray(distances, dtype=np.float32)
+        found = rows >= 0  # FLANN marks neighbours it could not fill with -1
+        owners = np.where(found, self.owners_[np.where(found, rows, 0)], -1)
+        squared = np.where(found, squared, np.inf).astype(np.float32)
+        matched_owners = _ratio_matches(owners, squared, self.ratio)
         counts += np.bincount(matched_owners, minlength=len(self.sizes_))
         return np.minimum(counts, np.minimum(self.sizes_, len(descriptors)))
 
@@ -170,20 +172,21 @@ def _ratio_matches(
     """Owners of the perceived descriptors that pass the ratio test, one entry per match.
 
     ``owners`` and ``squared`` are Q×K: the owning instance and squared distance of each query's K
-    nearest stored descriptors, nearest first. Within each instance the first neighbour is its
-    nearest and the next one of the same instance its runner-up; without one, the K-th distance
-    bounds the runner-up from below.
+    nearest stored descriptors, nearest first (owner -1 and distance inf: no neighbour). Within
+    each instance the first neighbour is its nearest and the next one of the same instance its
+    runner-up; without one, the farthest neighbour found bounds the runner-up from below.
     """
     order = np.argsort(owners, axis=1, kind="stable")
     owner = np.take_along_axis(owners, order, axis=1)
     distance = np.take_along_axis(squared, order, axis=1)
     first = np.ones(owner.shape, dtype=bool)
     first[:, 1:] = owner[:, 1:] != owner[:, :-1]
-    runner_up = np.broadcast_to(squared[:, -1:], owner.shape).copy()
+    farthest = np.where(np.isfinite(squared), squared, -np.inf).max(axis=1, keepdims=True)
+    runner_up = np.broadcast_to(farthest, owner.shape).copy()
     has_second = np.zeros(owner.shape, dtype=bool)
     has_second[:, :-1] = first[:, :-1] & ~first[:, 1:]
     runner_up[:, :-1][has_second[:, :-1]] = distance[:, 1:][has_second[:, :-1]]
-    passed = first & (distance < (ratio**2) * runner_up)
+    passed = first & (owner >= 0) & (distance < (ratio**2) * runner_up)
     return owner[passed]
 
 

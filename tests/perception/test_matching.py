@@ -2,7 +2,12 @@ import numpy as np
 import pytest
 
 from kille.errors import PerceptionError
-from kille.perception.matching import IndexedMatcher, PairwiseMatcher, best_matches
+from kille.perception.matching import (
+    IndexedMatcher,
+    PairwiseMatcher,
+    _ratio_matches,
+    best_matches,
+)
 
 
 def _descriptors(observations):
@@ -66,3 +71,17 @@ def test_best_matches_are_the_closest_ratio_test_survivors(taught, probes):
     nearest = distances.min(axis=1)
     assert nearest[best].max() <= np.median(nearest)
     assert len(best_matches(perceived[:0], model, 20)) == 0
+
+
+def test_the_ratio_test_per_instance_from_one_neighbour_list():
+    owners = np.array([[0, 1, 0, 2], [1, 1, 2, -1], [2, 0, 1, 0]])
+    squared = np.array(
+        [[1.0, 2.0, 9.0, 9.5], [1.0, 1.2, 9.0, np.inf], [4.0, 4.1, 4.2, 4.3]], np.float32
+    )
+    matched = sorted(_ratio_matches(owners, squared, 0.75).tolist())
+    # Squared distances, so the test is d1 < 0.5625 * d2.
+    # Row 0: instance 0 (1 against its runner-up 9) and 1 (2 against the bound 9.5) pass; 2 fails.
+    # Row 1: instance 1 fails (1.0 against 1.2); 2 has only the bound of the farthest neighbour
+    # found (9.0, the missing one does not count) and fails.
+    # Row 2: every distance is alike, nothing passes.
+    assert matched == [0, 1]
