@@ -1,7 +1,8 @@
 """The Kinect-like sensor model: depth noise and quantisation, missing readings, colour noise.
 
-Gaussian noise fields are drawn once per scene seed and shifted by a random offset each frame,
-which keeps frames distinct and deterministic while costing a slice instead of a million draws.
+Noise fields (Gaussian depth and colour noise, uniform chances of holes) are drawn once per scene
+seed and shifted by a random offset each frame, which keeps frames distinct and deterministic while
+costing a slice instead of a million draws.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ class SensorModel:
             sensor.colour_noise
         )
         self._colour_noise = colour
+        self._chance = rng.random(padded, dtype=np.float32)
 
     def _window(self, field: NDArray[np.float32], rng: np.random.Generator) -> NDArray[np.float32]:
         top, left = (int(value) for value in rng.integers(0, _MARGIN, 2))
@@ -59,7 +61,7 @@ class SensorModel:
         return z.astype(np.float32, copy=False)
 
     def _dropouts(self, clean: Depth, rng: np.random.Generator) -> NDArray[np.bool_]:
-        chance = rng.random(clean.shape, dtype=np.float32)
+        chance = self._window(self._chance, rng)
         holes = (chance < self.sensor.hole_rate).astype(np.uint8)
         dropped = cv2.dilate(holes, np.ones((5, 5), np.uint8)).astype(bool)
         if self.sensor.edge_dropout > 0:

@@ -66,12 +66,15 @@ class Box:
 
     def intersect(self, origin: Array, directions: Array) -> Array:
         """Slab test."""
+        entry = np.full(len(directions), -np.inf, dtype=np.float32)
+        exit_ = np.full(len(directions), np.inf, dtype=np.float32)
         with np.errstate(divide="ignore", invalid="ignore"):
-            inverse = 1.0 / directions
-            near = (-self.half - origin) * inverse
-            far = (self.half - origin) * inverse
-        entry = np.nanmax(np.minimum(near, far), axis=1)
-        exit_ = np.nanmin(np.maximum(near, far), axis=1)
+            for axis in range(3):
+                inverse = 1.0 / directions[:, axis]
+                near = (-self.half[axis] - origin[axis]) * inverse
+                far = (self.half[axis] - origin[axis]) * inverse
+                entry = np.fmax(entry, np.fmin(near, far))
+                exit_ = np.fmin(exit_, np.fmax(near, far))
         hit = (entry <= exit_) & (exit_ > 0)
         return np.where(hit, np.where(entry > 0, entry, exit_), np.inf).astype(np.float32)
 
