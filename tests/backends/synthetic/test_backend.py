@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+from pathlib import Path
+
 import cv2
 import numpy as np
 import pytest
@@ -7,6 +9,7 @@ import pytest
 from kille.backends.base import GROUND_TRUTH, SCENE_CONTROL
 from kille.backends.frame import RGBDFrame
 from kille.backends.synthetic import SyntheticBackend
+from kille.backends.synthetic.scene import bundled_scene_path
 from kille.errors import SceneError
 
 
@@ -185,3 +188,25 @@ def test_textures_generalise_within_a_category_but_not_across() -> None:
     same, sibling, other = (_match_score(cup_1_again, d) for d in (cup_1, cup_2, book_1))
     assert same > 2 * sibling
     assert sibling > 2 * other
+
+
+def test_tabletop_stands_one_instance_of_each_category_on_the_table() -> None:
+    with SyntheticBackend("tabletop") as backend:
+        truth = backend.read().ground_truth
+    visible = truth["ids"]
+    assert isinstance(visible, tuple) and len(visible) == 10
+    categories = truth["categories"]
+    assert isinstance(categories, dict)
+    assert len({categories[object_id] for object_id in visible}) == 10
+
+
+def test_max_range_and_border_come_from_the_scene_file(tmp_path: Path) -> None:
+    text = bundled_scene_path("small").read_text()
+    text = text.replace("max_range: 3.5", "max_range: 2.0").replace(
+        "border: [8, 0, 0, 0]", "border: [0, 4, 6, 0]"
+    )
+    (tmp_path / "near.yaml").write_text(text)
+    frame = SyntheticBackend(tmp_path / "near.yaml").open().read()
+    assert np.nanmax(frame.depth) <= 2.0
+    assert np.isnan(frame.depth[:4]).all() and np.isnan(frame.depth[:, -6:]).all()
+    assert not np.isnan(frame.depth[300:400, :8]).all()
