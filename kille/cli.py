@@ -20,6 +20,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.console",
     "kille.commands.perception",
     "kille.commands.parse",
+    "kille.commands.ground",
     "kille.commands.backends",
 )
 

@@ -1,0 +1,279 @@
+"""Saliency operators: how much a word (red, left, tall, horizontal) applies to each pixel.
+
+Each operator gives an H×W map in [0, 1] over the frame (maps are combined by multiplying) and a
+graded confidence in [0, 1] for a segmented object, which a threshold turns into yes or no. The
+operators are cheap and deliberately imprecise: their maps only decide which points seed the
+clustering first (Schlangen et al., "Incremental Vision").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Protocol
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.backends.frame import RGBDFrame
+from kille.errors import PerceptionError
+from kille.perception.plane import Plane
+from kille.perception.segment import SegmentedObject
+
+FloatMap = NDArray[np.float32]
+
+
+class FrameContext:
+    """A frame with what the operators share, on the segmentation's pixel grid.
+
+    Operators work on every ``stride``-th row and column (the points the clustering sees) and
+    expand their maps to the frame's size. Everything is computed on first use and then kept.
+
+    Args:
+        frame: The RGB-D frame.
+        plane: The support surface (normal towards the camera).
+        stride: Pixel step of the grid.
+    """
+
+    def __init__(self, frame: RGBDFrame, plane: Plane, stride: int = 2) -> None:
+        self.frame = frame
+        self.plane = plane
+        self.stride = stride
+
+    @cached_property
+    def points(self) -> NDArray[np.float32]:
+        """Grid of camera-frame points (NaN without depth)."""
+        return self.frame.points()[:: self.stride, :: self.stride]
+
+    @cached_property
+    def lab(self) -> FloatMap:
+        """Grid of CIE Lab colours (L 0–100, a and b about −128–127)."""
+        return rgb_to_lab(self.frame.rgb[:: self.stride, :: self.stride])
+
+    @cached_property
+    def heights(self) -> FloatMap:
+        """Grid of heights above the support surface in metres (NaN without depth)."""
+        flat = self.points.reshape(-1, 3)
+        return self.plane.distances(flat).reshape(self.points.shape[:2]).astype(np.float32)
+
+    @cached_property
+    def upness(self) -> FloatMap:
+        """Grid of |cos| of the angle between the surface normal and the support's normal."""
+        points = cv2.blur(np.nan_to_num(self.points, nan=0.0), (3, 3))
+        across = np.gradient(points, axis=1)
+        down = np.gradient(points, axis=0)
+        normals = np.cross(across, down)
+        lengths = np.linalg.norm(normals, axis=2)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            cosine = np.abs(normals @ np.asarray(self.plane.normal, dtype=np.float32)) / lengths
+        cosine[~np.isfinite(self.points[..., 2]) | (lengths == 0)] = 0.0
+        return np.clip(np.nan_to_num(cosine), 0.0, 1.0).astype(np.float32)
+
+    def expand(self, grid_map: FloatMap) -> FloatMap:
+        """A grid map brought to the frame's size (each grid value fills its cell)."""
+        height, width = self.frame.shape
+        rows, columns = grid_map.shape
+        size = (columns * self.stride, rows * self.stride)
+        full = cv2.resize(grid_map, size, interpolation=cv2.INTER_NEAREST)
+        return np.ascontiguousarray(full[:height, :width], dtype=np.float32)
+
+    def grid_mask(self, segment: SegmentedObject) -> NDArray[np.bool_]:
+        """The segment's mask on the grid."""
+        return segment.mask[:: self.stride, :: self.stride]
+
+
+def rgb_to_lab(rgb: NDArray[np.uint8]) -> FloatMap:
+    """sRGB (uint8, RGB order) to CIE Lab (L 0–100, a and b −128–127), via OpenCV's 8-bit path."""
+    image = np.ascontiguousarray(np.asarray(rgb, dtype=np.uint8).reshape(-1, 1, 3))
+    lab = cv2.cvtColor(image, cv2.COLOR_RGB2Lab).reshape(-1, 3).astype(np.float32)
+    lab *= np.asarray([100.0 / 255.0, 1.0, 1.0], dtype=np.float32)
+    lab -= np.asarray([0.0, 128.0, 128.0], dtype=np.float32)
+    return lab.reshape(np.shape(rgb))
+
+
+class SaliencyOperator(Protocol):
+    """What every operator offers."""
+
+    @property
+    def word(self) -> str:
+        """The word the operator was made for."""
+        ...
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """The H×W map in [0, 1]."""
+        ...
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """How well the word applies to a segmented object, in [0, 1]."""
+        ...
+
+
+@dataclass(frozen=True)
+class ColourSaliency:
+    """Closeness of each pixel's Lab colour to the nearest prototype of a colour word.
+
+    Attributes:
+        word: The colour word.
+        prototypes: Lab colours of the word (several salient colours: the nearest counts).
+        scale: Lab distance at which saliency reaches 0.
+        lightness_weight: Weight of the L difference (shading changes lightness most).
+    """
+
+    word: str
+    prototypes: tuple[tuple[float, float, float], ...]
+    scale: float = 60.0
+    lightness_weight: float = 0.5
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """1 on a prototype colour, falling linearly to 0 at ``scale``."""
+        lab = context.lab
+        return context.expand(self._closeness(lab.reshape(-1, 3)).reshape(lab.shape[:2]))
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """The mean closeness over the object's grid pixels."""
+        return _mean(self._closeness(context.lab[context.grid_mask(segment)]))
+
+    def _closeness(self, lab: FloatMap) -> FloatMap:
+        """1 − (weighted Lab distance to the nearest prototype) / scale, clipped to [0, 1]."""
+        weights = np.asarray([self.lightness_weight, 1.0, 1.0], dtype=np.float32)
+        scaled = lab * weights
+        best: FloatMap | None = None
+        for prototype in self.prototypes:
+            difference = scaled - np.asarray(prototype, dtype=np.float32) * weights
+            squared = np.einsum("ij,ij->i", difference, difference)
+            best = squared if best is None else np.minimum(best, squared)
+        assert best is not None
+        return np.clip(1.0 - np.sqrt(best) / self.scale, 0.0, 1.0).astype(np.float32)
+
+
+LOCATIONS = ("left", "right", "top", "bottom", "centre", "middle")
+
+
+@dataclass(frozen=True)
+class LocationSaliency:
+    """Where in the image: linear from one border to the opposite, or a Gaussian at the centre.
+
+    Attributes:
+        word: left, right, top, bottom, centre or middle (both centre words: the image centre).
+        spread: Standard deviation of the centre Gaussian as a fraction of the image size.
+    """
+
+    word: str
+    spread: float = 0.25
+
+    def __post_init__(self) -> None:
+        if self.word not in LOCATIONS:
+            raise PerceptionError(f"unknown location {self.word!r} (known: {', '.join(LOCATIONS)})")
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """The location's map over the whole image."""
+        rows, columns = context.lab.shape[:2]
+        across, down = np.meshgrid(
+            np.linspace(0.0, 1.0, columns, dtype=np.float32),
+            np.linspace(0.0, 1.0, rows, dtype=np.float32),
+        )
+        return context.expand(self._value(across, down))
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """The map's value at the object's pixel centroid."""
+        rows, columns = np.nonzero(segment.mask)
+        height, width = context.frame.shape
+        across = np.asarray([columns.mean() / max(width - 1, 1)], dtype=np.float32)
+        down = np.asarray([rows.mean() / max(height - 1, 1)], dtype=np.float32)
+        return float(self._value(across, down)[0])
+
+    def _value(self, across: FloatMap, down: FloatMap) -> FloatMap:
+        """The map at relative image positions (0 = left or top border, 1 = right or bottom)."""
+        if self.word == "left":
+            values = 1.0 - across
+        elif self.word == "right":
+            values = across
+        elif self.word == "top":
+            values = 1.0 - down
+        elif self.word == "bottom":
+            values = down
+        else:
+            spread = 2 * self.spread**2
+            values = np.exp(-((across - 0.5) ** 2) / spread - ((down - 0.5) ** 2) / spread)
+        return np.clip(values, 0.0, 1.0).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class HeightSaliency:
+    """Height above the support surface, relative to a height that counts as fully tall.
+
+    Attributes:
+        word: ``tall`` (high is salient) or ``short`` (low is salient).
+        full_height: Metres above the surface mapped to 1 for tall (0 for short).
+    """
+
+    word: str
+    full_height: float = 0.3
+
+    def __post_init__(self) -> None:
+        if self.word not in ("tall", "short"):
+            raise PerceptionError(f"unknown height word {self.word!r} (known: tall, short)")
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """Height / full height, in [0, 1] for tall and [1, 0] for short; 0 off the objects."""
+        heights = np.nan_to_num(context.heights, nan=0.0)
+        relative = np.clip(heights / self.full_height, 0.0, 1.0)
+        values = relative if self.word == "tall" else 1.0 - relative
+        return context.expand(np.where(heights > 0.01, values, 0.0).astype(np.float32))
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """The object's top (95th percentile of its heights) relative to the full height."""
+        heights = context.heights[context.grid_mask(segment)]
+        heights = heights[np.isfinite(heights)]
+        top = float(np.percentile(heights, 95)) if heights.size else 0.0
+        relative = float(np.clip(top / self.full_height, 0.0, 1.0))
+        return relative if self.word == "tall" else 1.0 - relative
+
+
+@dataclass(frozen=True)
+class OrientationSaliency:
+    """Surface orientation relative to the support: horizontal (facing up) or vertical.
+
+    Attributes:
+        word: ``horizontal`` or ``vertical``.
+    """
+
+    word: str
+
+    def __post_init__(self) -> None:
+        if self.word not in ("horizontal", "vertical"):
+            raise PerceptionError(
+                f"unknown orientation word {self.word!r} (known: horizontal, vertical)"
+            )
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """|cos| of the normal angle for horizontal, 1 − |cos| for vertical (0 without depth)."""
+        upness = context.upness
+        values = upness if self.word == "horizontal" else 1.0 - upness
+        seen = np.isfinite(context.points[..., 2])
+        return context.expand(np.where(seen, values, 0.0).astype(np.float32))
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """The mean over the object's pixels."""
+        upness = _mean(context.upness[context.grid_mask(segment)])
+        return upness if self.word == "horizontal" else 1.0 - upness
+
+
+def _mean(values: FloatMap) -> float:
+    return float(values.mean()) if values.size else 0.0
+
+
+def combined_saliency(
+    operators: Sequence[SaliencyOperator], context: FrameContext, smoothing: int = 9
+) -> FloatMap | None:
+    """The product of the operators' maps, box-filtered over ``smoothing`` pixels (so a region
+    that is salient throughout beats a lone salient pixel), or None without operators."""
+    combined: FloatMap | None = None
+    for operator in operators:
+        values = operator.saliency(context)
+        combined = values.copy() if combined is None else combined * values
+    if combined is None or smoothing <= 1:
+        return combined
+    return np.asarray(cv2.blur(combined, (smoothing, smoothing)), dtype=np.float32)

@@ -1,0 +1,327 @@
+"""Visual searches steered by language: start one, add constraints word by word, read its tokens.
+
+The search manager is the paper's interface between language and vision: ``start_search`` returns
+an id, ``add_constraint`` routes a word to the processor that advertises it (a saliency operator
+for adjectives and locations, the cluster detector for nouns), ``add_relation`` relates the search
+to a landmark search, ``process`` runs every search on a frame and ``tokens`` returns the tracked
+objects that satisfy the search, with their confidences. Several searches run side by side.
+
+With attention, the maps of a search's operators are multiplied and the segmentation grows the
+most salient cluster first; without, clusters come in row order from the top of the image and are
+checked in a random order. Every token records the CPU time from the start of the frame's
+processing until it was judged, so the time to find a referent can be compared between the modes.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kille.backends.frame import RGBDFrame
+from kille.errors import PerceptionError
+from kille.perception.plane import Plane
+from kille.perception.relation_constraints import relation_confidence
+from kille.perception.saliency import FrameContext, SaliencyOperator, combined_saliency
+from kille.perception.search_config import SearchConfig
+from kille.perception.seeded_segmentation import PreparedFrame, SeededSegmenter
+from kille.perception.segment import SegmentedObject
+from kille.perception.tabletop import TabletopSegmenter
+from kille.perception.tracking import Tracker, overlap
+
+FOUND = "found"
+NOT_FOUND = "not-found"
+AMBIGUOUS = "ambiguous"
+
+
+def referent_outcome(quantifier: str, count: int) -> str:
+    """What a determiner makes of ``count`` matching objects.
+
+    Existentials (a, any, some) need at least one, referentials (the, and demonstratives) exactly
+    one, universals (all, every, each) accept any number but none.
+
+    Returns:
+        ``found``, ``not-found`` or ``ambiguous``.
+    """
+    if count == 0:
+        return NOT_FOUND
+    if quantifier in ("referential", "demonstrative") and count > 1:
+        return AMBIGUOUS
+    return FOUND
+
+
+@dataclass(frozen=True, eq=False)
+class SearchToken:
+    """One object a search judged in a frame.
+
+    Attributes:
+        track: The tracker's id for the object (stable across frames while it overlaps).
+        segment: The segmented object.
+        confidences: Word (or ``relation(sN)``) → graded confidence in [0, 1].
+        satisfied: Every confidence reached the threshold and every word had a processor.
+        order: 1-based position in which the search judged the object in this frame.
+        seconds: CPU seconds from the start of the search's processing of the frame (saliency,
+            clustering, judging; the support plane is found beforehand) until it was judged.
+        label: The scene's id of the object when the frame carries ground truth, else None.
+    """
+
+    track: int
+    segment: SegmentedObject
+    confidences: Mapping[str, float]
+    satisfied: bool
+    order: int
+    seconds: float
+    label: str | None = None
+
+    @property
+    def confidence(self) -> float:
+        """The weakest confidence (1 without constraints)."""
+        return min(self.confidences.values(), default=1.0)
+
+    @property
+    def name(self) -> str:
+        """The scene id when known, else ``track-N``."""
+        return self.label if self.label is not None else f"track-{self.track}"
+
+
+@dataclass(frozen=True)
+class SearchConstraints:
+    """The words of a search: its modifiers in order, its noun, its (relation, landmark) pairs."""
+
+    words: tuple[str, ...]
+    noun: str | None
+    relations: tuple[tuple[str, int], ...]
+
+
+@dataclass
+class _Search:
+    id: int
+    operators: list[SaliencyOperator] = field(default_factory=list)
+    words: list[str] = field(default_factory=list)
+    noun: str | None = None
+    relations: list[tuple[str, int]] = field(default_factory=list)
+    unsupported: list[str] = field(default_factory=list)
+    tracker: Tracker = field(default_factory=Tracker)
+    judged: tuple[SearchToken, ...] = ()
+
+
+class SearchManager:
+    """Runs visual searches on frames.
+
+    Args:
+        config: Routing table and settings (the packaged configuration by default).
+        attention: Seed the segmentation with the searches' saliency (False: row order, random
+            checking order).
+        random_state: Seed of the checking order without attention.
+    """
+
+    def __init__(
+        self,
+        config: SearchConfig | None = None,
+        attention: bool = True,
+        random_state: int | None = 0,
+    ) -> None:
+        self.config = config if config is not None else SearchConfig.default()
+        self.attention = attention
+        self._rng = np.random.default_rng(random_state)
+        self._segmenter = SeededSegmenter(TabletopSegmenter(**self.config.segmentation))
+        self._searches: dict[int, _Search] = {}
+        self._next_id = 1
+        self._preparation_seconds = 0.0
+
+    def fresh_copy(self) -> SearchManager:
+        """A manager with the same configuration and mode, and no searches."""
+        return SearchManager(self.config, self.attention, int(self._rng.integers(2**31)))
+
+    @property
+    def searches(self) -> tuple[int, ...]:
+        """The ids of the searches that have not ended."""
+        return tuple(self._searches)
+
+    def start_search(self) -> int:
+        """Start a new search (it finds every object until constrained); return its id."""
+        search_id = self._next_id
+        self._next_id += 1
+        self._searches[search_id] = _Search(search_id)
+        return search_id
+
+    def add_constraint(self, search_id: int, word: str) -> bool:
+        """Narrow the search by a word (red, left, tall, horizontal, or a noun such as object).
+
+        A noun replaces the search's earlier noun (the head noun replaces the placeholder).
+
+        Returns:
+            False when no processor advertises the word: the search then satisfies nothing, and
+            :meth:`unsupported` names the word.
+        """
+        search = self._search(search_id)
+        if word in self.config.operators:
+            search.operators.append(self.config.operators[word]())
+            search.words.append(word)
+            return True
+        if word in self.config.nouns:
+            self.set_type(search_id, word)
+            return True
+        search.unsupported.append(word)
+        return False
+
+    def set_type(self, search_id: int, noun: str) -> bool:
+        """Set the search's noun (replacing the earlier one); False if no detector handles it."""
+        search = self._search(search_id)
+        if search.noun is not None and search.noun in search.unsupported:
+            search.unsupported.remove(search.noun)
+        search.noun = noun
+        if noun in self.config.nouns:
+            return True
+        search.unsupported.append(noun)
+        return False
+
+    def add_relation(self, search_id: int, relation: str, landmark: int) -> bool:
+        """Require the search's objects to stand in ``relation`` to an object of ``landmark``.
+
+        Returns:
+            False when no processor advertises the relation (see :meth:`unsupported`).
+        """
+        search = self._search(search_id)
+        self._search(landmark)
+        if relation not in self.config.relations.words:
+            search.unsupported.append(relation)
+            return False
+        search.relations.append((relation, landmark))
+        return True
+
+    def constraints(self, search_id: int) -> SearchConstraints:
+        """What the search looks for so far."""
+        search = self._search(search_id)
+        return SearchConstraints(tuple(search.words), search.noun, tuple(search.relations))
+
+    def unsupported(self, search_id: int) -> tuple[str, ...]:
+        """The words of the search that no processor handles."""
+        return tuple(self._search(search_id).unsupported)
+
+    def end_search(self, search_id: int) -> None:
+        """Stop the search and forget it."""
+        self._search(search_id)
+        del self._searches[search_id]
+
+    @property
+    def preparation_seconds(self) -> float:
+        """CPU seconds the last :meth:`process` spent preparing the frame (support plane, points
+        above it); not counted in the tokens' times, as all searches share it."""
+        return self._preparation_seconds
+
+    def process(self, frame: RGBDFrame) -> None:
+        """Run every search on the frame, then judge their relations to each other's tokens."""
+        start = time.process_time()
+        prepared = self._segmenter.prepare(frame)
+        self._preparation_seconds = time.process_time() - start
+        for search in self._searches.values():
+            context = FrameContext(frame, prepared.plane, prepared.stride)
+            search.judged = self._judge_frame(search, context, prepared)
+        plane = prepared.plane
+        for search in reversed(list(self._searches.values())):  # landmarks open later
+            if search.relations:
+                search.judged = tuple(self._with_relations(search, t, plane) for t in search.judged)
+
+    def tokens(self, search_id: int) -> tuple[SearchToken, ...]:
+        """The objects of the last processed frame that satisfy the search, in the order found."""
+        return tuple(t for t in self._search(search_id).judged if t.satisfied)
+
+    def judged(self, search_id: int) -> tuple[SearchToken, ...]:
+        """Every object the search judged in the last frame, satisfying or not, in order."""
+        return self._search(search_id).judged
+
+    def _search(self, search_id: int) -> _Search:
+        try:
+            return self._searches[search_id]
+        except KeyError:
+            message = f"no visual search {search_id} (it ended or never started)"
+            raise PerceptionError(message) from None
+
+    def _segments(
+        self, search: _Search, context: FrameContext, prepared: PreparedFrame
+    ) -> Iterator[SegmentedObject]:
+        """The search's objects in the order they are judged."""
+        if not self.attention:
+            found = list(self._segmenter.segments(prepared))
+            for index in self._rng.permutation(len(found)):
+                yield found[int(index)]
+            return
+        saliency = combined_saliency(search.operators, context)
+        yield from self._segmenter.segments(prepared, saliency)
+
+    def _judge_frame(
+        self, search: _Search, context: FrameContext, prepared: PreparedFrame
+    ) -> tuple[SearchToken, ...]:
+        start = time.process_time()
+        judged: list[tuple[SegmentedObject, dict[str, float], float]] = []
+        for segment in self._segments(search, context, prepared):
+            confidences = {op.word: op.confidence(context, segment) for op in search.operators}
+            judged.append((segment, confidences, time.process_time() - start))
+        tracks = search.tracker.update([segment for segment, _, _ in judged])
+        return tuple(
+            SearchToken(
+                track.id,
+                segment,
+                confidences,
+                self._satisfies(search, confidences),
+                order,
+                seconds,
+                ground_truth_label(context.frame, segment),
+            )
+            for order, (track, (segment, confidences, seconds)) in enumerate(
+                zip(tracks, judged, strict=True), start=1
+            )
+        )
+
+    def _satisfies(self, search: _Search, confidences: Mapping[str, float]) -> bool:
+        if search.unsupported:
+            return False
+        threshold = self.config.threshold_of
+        return all(value >= threshold(word) for word, value in confidences.items())
+
+    def _with_relations(self, search: _Search, token: SearchToken, plane: Plane) -> SearchToken:
+        confidences = dict(token.confidences)
+        for relation, landmark_id in search.relations:
+            landmarks = [
+                other
+                for other in self.tokens(landmark_id)
+                if overlap(other.segment.mask, token.segment.mask) <= 0.5
+            ]
+            confidences[f"{relation}(s{landmark_id})"] = max(
+                (
+                    relation_confidence(
+                        relation,
+                        token.segment.centroid,
+                        other.segment.centroid,
+                        plane,
+                        self.config.relations,
+                    )
+                    for other in landmarks
+                ),
+                default=0.0,
+            )
+        return SearchToken(
+            token.track,
+            token.segment,
+            confidences,
+            self._satisfies(search, confidences),
+            token.order,
+            token.seconds,
+            token.label,
+        )
+
+
+def ground_truth_label(frame: RGBDFrame, segment: SegmentedObject) -> str | None:
+    """The scene id covering most of the segment's pixels, when the frame has ground truth."""
+    labels = frame.ground_truth.get("labels")
+    ids = frame.ground_truth.get("label_ids")
+    if not isinstance(labels, np.ndarray) or not isinstance(ids, tuple):
+        return None
+    values = labels[segment.mask]
+    values = values[values > 0]
+    if values.size == 0:
+        return None
+    return str(ids[int(np.bincount(values).argmax()) - 1])

@@ -1,0 +1,152 @@
+"""Grounding: parser events steer visual searches; determiners decide the reply."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import pytest
+import yaml
+
+from kille.backends.frame import RGBDFrame
+from kille.backends.synthetic.backend import SyntheticBackend
+from kille.backends.synthetic.scene_reader import parse_scene
+from kille.grounding import UNIQUE_REPLY, Grounder, phrase_of
+from kille.parser.logical_form import Constraint, Description, Relation
+from kille.perception.visual_search import SearchManager
+
+
+def thing(name: str, size: list[float], colour: list[int], x: float, y: float) -> dict[str, object]:
+    return {
+        "id": name,
+        "category": "thing",
+        "shape": "box",
+        "size": size,
+        "colour": colour,
+        "texture": {"style": "plain"},
+        "place": {"x": x, "y": y},
+    }
+
+
+SCENE = {
+    "version": 1,
+    "seed": 5,
+    "objects": [
+        thing("red-1", [0.08, 0.08, 0.06], [200, 30, 30], -0.3, 1.35),
+        thing("green-1", [0.07, 0.07, 0.25], [40, 160, 60], 0.0, 1.45),
+        thing("blue-1", [0.1, 0.1, 0.05], [40, 70, 170], 0.3, 1.35),
+    ],
+}
+
+
+@cache
+def frame() -> RGBDFrame:
+    with SyntheticBackend(parse_scene(yaml.safe_dump(SCENE))) as backend:
+        return backend.read()
+
+
+def ground(text: str, attention: bool = True) -> tuple[str, tuple[str, ...]]:
+    result = Grounder(SearchManager(attention=attention)).ground(text, frame())
+    return result.reply, result.referents
+
+
+NONE = "I could not find any {}."
+
+DETERMINER_CASES = [
+    # existentials: at least one
+    ("Do you see a red object?", "Yes.", ("red-1",)),
+    ("Do you see some short objects?", "Yes.", ("red-1", "blue-1")),
+    ("Is there any white object?", NONE.format("white object"), ()),
+    # referentials: exactly one
+    ("Do you see the red object?", "Yes.", ("red-1",)),
+    ("Do you see the short object?", UNIQUE_REPLY, ("red-1", "blue-1")),
+    ("Pick up the white object.", NONE.format("white object"), ()),
+    # universals: any number, but not none
+    ("Do you see every green object?", "Yes.", ("green-1",)),
+    ("Do you see all the short objects?", "Yes.", ("red-1", "blue-1")),
+    ("Do you see each white object?", NONE.format("white object"), ()),
+]
+
+
+@pytest.mark.parametrize(("text", "reply", "referents"), DETERMINER_CASES)
+def test_determiners_decide_the_reply(text: str, reply: str, referents: tuple[str, ...]) -> None:
+    found_reply, found = ground(text)
+    assert found_reply == reply
+    assert sorted(found) == sorted(referents)
+
+
+def test_the_paper_sentence_with_three_constraints() -> None:
+    assert ground("Do you see a tall green object on the right?") == (
+        NONE.format("tall green object on the right"),
+        (),
+    )
+    assert ground("Do you see a tall green object in the centre?") == ("Yes.", ("green-1",))
+
+
+def test_without_attention_the_answer_is_the_same() -> None:
+    for text, reply, referents in DETERMINER_CASES:
+        found_reply, found = ground(text, attention=False)
+        assert (found_reply, sorted(found)) == (reply, sorted(referents)), text
+
+
+def test_time_until_found_is_reported() -> None:
+    result = Grounder(SearchManager()).ground("Do you see the blue object?", frame())
+    assert result.outcome == "found" and result.seconds is not None and result.seconds > 0
+    missing = Grounder(SearchManager()).ground("Do you see the white object?", frame())
+    assert missing.seconds is None
+
+
+def test_relations_ground_against_the_landmark() -> None:
+    assert ground("Do you see the object to the left of the red object?") == (
+        NONE.format("object to the left of the red object"),
+        (),
+    )
+    assert ground("Do you see the short object to the right of the green object?") == (
+        "Yes.",
+        ("blue-1",),
+    )
+
+
+def test_vision_resolves_pp_attachment() -> None:
+    """Only "the red object left of the green one" exists, so it is what goes to the blue one."""
+    result = Grounder(SearchManager()).ground(
+        "Put the red object to the left of the green object to the right of the blue object.",
+        frame(),
+    )
+    assert str(result.act) == (
+        "Instruct(put,def,[red,left_of(def,[green],object)],object,right_of(def,[blue],object))"
+    )
+    assert result.referents == ("red-1",)
+
+
+def test_words_without_processor_are_named() -> None:
+    assert ground("Is there a blue box?") == ("I do not know what a box looks like.", ())
+    assert ground("Do you see a big object?") == ("I do not know how to see 'big'.", ())
+
+
+def test_acts_without_referents_are_not_grounded() -> None:
+    result = Grounder(SearchManager()).ground("This is a cup.", frame())
+    assert result.outcome == "nothing-to-ground" and result.referents == ()
+
+
+def test_revoked_words_leave_the_searches() -> None:
+    grounder = Grounder(SearchManager())
+    for word in ["do", "you", "see", "the", "red"]:
+        grounder.add(word)
+    grounder.revoke()
+    for word in ["blue", "object"]:
+        grounder.add(word)
+    result = grounder.commit(frame())
+    assert (result.reply, result.referents) == ("Yes.", ("blue-1",))
+    assert grounder.manager.searches == ()
+
+
+def test_phrases_of_descriptions() -> None:
+    cup = Description("e2", "referential", noun="cup")
+    book = Description(
+        "e1",
+        "existential",
+        noun="book",
+        modifiers=(Constraint("colour", "red"), Constraint("location", "left")),
+        relations=(Relation("next_to", cup),),
+    )
+    assert phrase_of(book) == "red book on the left next to the cup"
