@@ -3,6 +3,7 @@ import pytest
 
 from kille.errors import PerceptionError
 from kille.perception.relations import (
+    DESCRIPTIONS,
     RelationClassifier,
     RelationExample,
     RelationModel,
@@ -104,3 +105,34 @@ def test_topological_descriptions_are_learned_from_distance():
         assert next(iter(model.describe(_around(tuple(0.04 * direction)), LANDMARK))) == "near"
         far = next(iter(model.describe(_around(tuple(0.35 * direction)), LANDMARK)))
         assert far == ("to the left of" if direction[0] > 0 else "to the right of")
+
+
+def test_the_papers_six_descriptions_at_its_sixteen_locations():
+    """Section 5.2: 8 directions 45 degrees apart at two distances, each shown three times."""
+    model = RelationModel()
+    rng = np.random.default_rng(4)
+    for _ in range(3):
+        for step in range(8):
+            angle = np.radians(45 * step)
+            direction = np.array([np.cos(angle), 0.0, np.sin(angle)])
+            for distance in (0.12, 0.3):
+                offset = direction * distance + rng.normal(0, 0.01, 3)
+                model.learn(
+                    _paper_description(direction, distance), _around(tuple(offset)), LANDMARK
+                )
+    assert set(e.description for e in model.examples_) == set(DESCRIPTIONS)
+    distribution = model.describe(_around((0.3, 0.0, 0.0)), LANDMARK)
+    assert set(distribution) == set(DESCRIPTIONS)
+    assert next(iter(distribution)) == "to the left of"
+    assert next(iter(model.describe(_around((0.0, 0.0, 0.3)), LANDMARK))) == "behind"
+
+
+def _paper_description(direction, distance):
+    """The tutor's split frame of reference: left = +x, behind = away from the robot (+z);
+    at the short distance diagonal positions are "near" or "close to"."""
+    x, _, z = direction
+    if distance < 0.2 and abs(abs(x) - abs(z)) < 0.1:
+        return "near" if x * z > 0 else "close to"
+    if abs(x) >= abs(z):
+        return "to the left of" if x > 0 else "to the right of"
+    return "behind" if z > 0 else "in front of"
