@@ -19,6 +19,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import statistics  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
+from dataclasses import dataclass  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import cv2  # noqa: E402
@@ -36,23 +37,57 @@ PROBE = "book-1"
 REPEATS = 5
 
 
-def synthetic_observations(observer: Observer) -> tuple[list[Observation], list[str], list[float]]:
+@dataclass(frozen=True)
+class Sample:
+    """One presentation of a scene object: which, at which turn, what was observed."""
+
+    object_id: str
+    category: str
+    turn: int
+    observation: Observation
+
+
+def synthetic_observations(observer: Observer) -> tuple[list[Sample], list[float]]:
     """Every object of the bundled scene shown at a few turns; and the per-frame times."""
-    observations, labels, times = [], [], []
+    samples, times = [], []
     with open_backend("synthetic:tabletop") as backend:
         backend.show(PROBE)
         observer.observe([backend.read()])  # warm up: SIFT's and the renderer's first calls
         objects = sorted(backend.scene.objects, key=lambda o: o.id != PROBE)  # the probe's first
         for scene_object in objects:
             backend.show(scene_object.id)
-            for turn in TURN_STEPS:
-                backend.rotate(scene_object.id, turn)
+            for turn, step in enumerate(TURN_STEPS):
+                backend.rotate(scene_object.id, step)
                 frame = backend.read()
                 start = time.perf_counter()
-                observations.append(observer.observe([frame]))
+                observation = observer.observe([frame])
                 times.append(time.perf_counter() - start)
-                labels.append(scene_object.category)
-    return observations, labels, times
+                samples.append(Sample(scene_object.id, scene_object.category, turn, observation))
+    return samples, times
+
+
+def accuracy(taught: list[Sample], tested: list[Sample], colour_weight: float) -> float:
+    """Fraction of ``tested`` recognised as their category by a memory of ``taught``."""
+    memory = ObjectMemory(colour_weight=colour_weight)
+    for sample in taught:
+        memory.learn(sample.observation, sample.category)
+    hits = [memory.recognise(s.observation).label == s.category for s in tested]
+    return sum(hits) / len(hits)
+
+
+def print_accuracy(samples: list[Sample]) -> None:
+    """The paper's experiments on the bundled scene, without and with colour."""
+    front = [s for s in samples if s.turn == 0]
+    turned = [s for s in samples if s.turn > 0]
+    old = [s for s in samples if not s.object_id.endswith("-3")]
+    new = [s for s in front if s.object_id.endswith("-3")]
+    print("recognition accuracy on the bundled scene (indexed matcher, one scan each)")
+    for weight in (0.0, 0.25):
+        print(
+            f"  colour weight {weight:.2f}: turned by 40/80 degrees"
+            f" {accuracy(front, turned, weight):.0%} of {len(turned)},"
+            f" unseen instances {accuracy(old, new, weight):.0%} of {len(new)}"
+        )
 
 
 def textured_observation(observer: Observer, seed: int) -> Observation:
@@ -101,7 +136,7 @@ def main() -> None:
     """Measure and print the figures."""
     cv2.setNumThreads(1)
     observer = Observer()
-    observations, labels, times = synthetic_observations(observer)
+    samples, times = synthetic_observations(observer)
     ms = [t * 1e3 for t in times]
     print(f"segmentation + SIFT + colour, focused object: {len(ms)} frames")
     print(
@@ -109,9 +144,11 @@ def main() -> None:
         f" 95th percentile {np.percentile(ms, 95):.1f} ms, max {max(ms):.1f} ms (target <= 33 ms)"
     )
 
+    print_accuracy(samples)
     instances = [
-        StoredInstance(label, o.representative.features, o.representative.colour)
-        for o, label in zip(observations, labels, strict=True)
+        StoredInstance(s.category, view.features, view.colour)
+        for s in samples
+        for view in [s.observation.representative]
     ]
     seed = 0
     while len(instances) < max(SIZES):
