@@ -3,29 +3,11 @@
 from __future__ import annotations
 
 import pytest
-from perception_frames import Patch, frame_with
+from perception_frames import observe
 
-from kille.perception.observation import Observation, Observer
+from kille.perception.observation import Observation
 
 CATEGORIES = {"cup": 1, "book": 2, "car": 3, "shoe": 4, "apple": 5, "bear": 6}
-
-
-def observe(
-    seed: int,
-    *,
-    tint: tuple[int, int, int] = (220, 220, 220),
-    shift: tuple[int, int] = (0, 0),
-    scans: int = 2,
-    noise: float = 4.0,
-    first_seed: int = 0,
-) -> Observation:
-    """Observe one textured patch in the depth band over ``scans`` noisy frames."""
-    patch = Patch(260, 180, 120, 110, 0.85, seed, tint)
-    frames = [
-        frame_with([patch], noise=noise, seed=first_seed + k, shift=(shift[0] + k, shift[1]))
-        for k in range(scans)
-    ]
-    return Observer().observe(frames)
 
 
 @pytest.fixture(scope="session")

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.backends.frame import KINECT_V1, RGBDFrame
+from kille.perception.observation import Observation, Observer
 
 HEIGHT, WIDTH = 480, 640
 
@@ -69,6 +70,24 @@ def frame_with(
         depth = depth + rng.normal(0, 0.002, depth.shape).astype(np.float32)
     depth[:, :8] = np.nan  # the Kinect's black border
     return RGBDFrame(rgb, depth.astype(np.float32), KINECT_V1)
+
+
+def observe(
+    seed: int,
+    *,
+    tint: tuple[int, int, int] = (220, 220, 220),
+    shift: tuple[int, int] = (0, 0),
+    scans: int = 2,
+    noise: float = 4.0,
+    first_seed: int = 0,
+) -> Observation:
+    """Observe one textured patch in the depth band over ``scans`` noisy frames."""
+    patch = Patch(260, 180, 120, 110, 0.85, seed, tint)
+    frames = [
+        frame_with([patch], noise=noise, seed=first_seed + k, shift=(shift[0] + k, shift[1]))
+        for k in range(scans)
+    ]
+    return Observer().observe(frames)
 
 
 def tabletop_frame(boxes: list[tuple[float, float, float, float, int]], seed: int = 0) -> RGBDFrame:

@@ -1,8 +1,9 @@
 import numpy as np
 import pytest
-from conftest import observe
+from perception_frames import observe
 
 from kille.errors import PerceptionError
+from kille.perception.matching import PairwiseMatcher
 from kille.perception.memory import ObjectMemory, StoredInstance
 
 RED, YELLOW = (250, 130, 110), (190, 170, 30)  # equally bright: the same to SIFT
@@ -33,7 +34,9 @@ def test_every_taught_object_is_recognised_later(matcher, taught, probes):
 def test_the_sift_score_is_the_harmonic_mean_of_the_two_match_ratios(taught, probes):
     memory = _memory({"cup": taught["cup"]}, colour_weight=0.0, matcher="pairwise")
     probe = probes["cup"]
-    matched = memory._matcher().match_counts(probe.views[0].features.descriptors)[0]
+    stored = [taught["cup"].representative.features.descriptors]
+    matcher = PairwiseMatcher(random_state=memory.random_state).fit(stored)
+    matched = matcher.match_counts(probe.views[0].features.descriptors)[0]
     model, perceived = len(taught["cup"].representative.features), len(probe.views[0].features)
     harmonic = 2 / (model / matched + perceived / matched)
     single_view = observe(1, shift=(25, 12), noise=6.0, first_seed=100, scans=1)
