@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+from functools import lru_cache
 from itertools import groupby
 from pathlib import Path
 
@@ -32,7 +33,7 @@ from kille.engine.domain import (
 )
 from kille.engine.loader import FORMAT_VERSION, RELATION_KEYS
 from kille.engine.values import format_number, format_value
-from kille.engine.yaml_nodes import scalar_text
+from kille.engine.yaml_nodes import SAFE_LOADER, scalar_text
 from kille.errors import DomainError
 
 WIDTH = 100
@@ -195,6 +196,7 @@ def _effects(mode: EffectMode, effects: list[BasicEffect], rule: Rule) -> object
     return grouped
 
 
+@lru_cache(maxsize=4096)
 def _scalar(text: str) -> str:
     """``text`` as a YAML scalar: plain when YAML reads it back as the same text, else quoted."""
     if _plain_is_safe(text):
@@ -211,7 +213,7 @@ def _plain_is_safe(text: str) -> bool:
 
 def _reads_back(document: str, text: str) -> bool:
     try:
-        node = yaml.compose(document, Loader=yaml.SafeLoader)
+        node = yaml.compose(document, Loader=SAFE_LOADER)
     except yaml.YAMLError:
         return False
     while isinstance(node, yaml.SequenceNode | yaml.MappingNode):
@@ -221,7 +223,7 @@ def _reads_back(document: str, text: str) -> bool:
         node = first[0] if isinstance(first, tuple) else first
     try:
         return (
-            isinstance(node, yaml.ScalarNode) and node.style is None and scalar_text(node) == text
+            isinstance(node, yaml.ScalarNode) and not node.style and scalar_text(node) == text
         )
     except ValueError:
         return False

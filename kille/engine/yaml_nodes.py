@@ -21,6 +21,8 @@ from kille.errors import DomainError
 _CORE = "tag:yaml.org,2002:"
 _TEXT_TAGS = {_CORE + name for name in ("str", "timestamp", "value", "merge", "binary")}
 _CONSTRUCTOR = SafeConstructor()
+SAFE_LOADER: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+"""The safe loader, libyaml's when PyYAML was built with it (same nodes and marks, faster)."""
 
 
 def compose_file(path: Path) -> YamlNode:
@@ -43,7 +45,7 @@ def compose_text(text: str, path: str) -> YamlNode:
         DomainError: when the text is not YAML or holds no document.
     """
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=SAFE_LOADER)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         line = mark.line + 1 if mark is not None else None
