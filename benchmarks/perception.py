@@ -121,6 +121,16 @@ def recognition_ms(memory: ObjectMemory, probe: Observation) -> tuple[float, flo
     return build * 1e3, statistics.median(samples) * 1e3, label
 
 
+def learn_then_recognise_ms(
+    memory: ObjectMemory, instance: StoredInstance, probe: Observation
+) -> float:
+    """Time (ms) of adding one instance to a fitted memory and recognising right after."""
+    start = time.perf_counter()
+    memory.add(instance)
+    memory.recognise(probe)
+    return (time.perf_counter() - start) * 1e3
+
+
 def stored_bytes(instances: list[StoredInstance]) -> tuple[float, float]:
     """Mean bytes per instance on disk (saved memory) and in memory."""
     memory = ObjectMemory()
@@ -151,7 +161,7 @@ def main() -> None:
         for view in [s.observation.representative]
     ]
     seed = 0
-    while len(instances) < max(SIZES):
+    while len(instances) <= max(SIZES):
         view = textured_observation(observer, seed).representative
         instances.append(StoredInstance(f"patch-{seed}", view.features, view.colour))
         seed += 1
@@ -168,9 +178,11 @@ def main() -> None:
             for instance in instances[:size]:
                 memory.add(instance)
             build, median, label = recognition_ms(memory, probe)
+            grow = learn_then_recognise_ms(memory, instances[size], probe)
             print(
                 f"  {size:5d} instances, {matcher:8s}: {median:8.1f} ms"
-                f" (build {build:7.1f} ms) -> {label}"
+                f" (build {build:7.1f} ms; learn one more, then recognise {grow:7.1f} ms)"
+                f" -> {label}"
             )
     disk, in_memory = stored_bytes(instances)
     keypoints = statistics.mean(len(i.features) for i in instances)

@@ -5,7 +5,8 @@ Two matchers with one interface (``fit(instances)``, then ``match_counts(descrip
 - :class:`PairwiseMatcher`, the paper's reference: FLANN kNN (k = 2) against each instance in
   turn, from the longer descriptor list to the shorter, kept by Lowe's ratio test.
 - :class:`IndexedMatcher`: one approximate nearest-neighbour index (FLANN randomised k-d trees)
-  over every stored descriptor, with the owning instance of each row in an array. One query of the
+  over every stored descriptor, with the owning instance of each row in an array (plus a small
+  index of recent additions, so that learning does not rebuild the large one). One query of the
   perceived descriptors for their ``neighbours`` nearest stored descriptors gives, per instance, the
   nearest and second-nearest among them, and so the ratio test for every instance at once; the
   cost grows with the logarithm of the memory's size rather than linearly.
@@ -17,6 +18,7 @@ recognised object).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Protocol, Self
 
 import cv2
@@ -36,6 +38,10 @@ class Matcher(Protocol):
 
     def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
         """Store the instances' descriptor arrays (each N_i×128)."""
+        ...
+
+    def partial_fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
+        """Store more instances, numbered after those already stored."""
         ...
 
     def match_counts(self, descriptors: NDArray[np.uint8]) -> NDArray[np.int64]:
@@ -78,6 +84,13 @@ class PairwiseMatcher:
         self.matcher_ = cv2.FlannBasedMatcher(index, {"checks": self.checks})
         return self
 
+    def partial_fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
+        """Keep more instances, numbered after the fitted ones."""
+        if not hasattr(self, "instances_"):
+            return self.fit(instances)
+        self.instances_.extend(np.asarray(d, dtype=np.float32) for d in instances)
+        return self
+
     def match_counts(self, descriptors: NDArray[np.uint8]) -> NDArray[np.int64]:
         """Ratio-test matches with each instance, matching the longer list against the shorter."""
         perceived = np.asarray(descriptors, dtype=np.float32)
@@ -102,16 +115,31 @@ class PairwiseMatcher:
         return min(matched, len(shorter))
 
 
+@dataclass(frozen=True, eq=False)
+class _Block:
+    """One FLANN index over the descriptors of some instances, with each row's owner."""
+
+    index: cv2.flann.Index
+    owners: NDArray[np.int64]
+
+
 class IndexedMatcher:
-    """One FLANN k-d tree index over all stored descriptors.
+    """FLANN k-d tree indexes over all stored descriptors: a main one and one of recent additions.
+
+    :meth:`partial_fit` indexes new instances in the small recent index, so learning one more
+    object does not rebuild the main index; once the recent index holds more than
+    ``rebuild_fraction`` of the main one's descriptors, everything is rebuilt into one index.
+    A query looks up both and merges the neighbour lists.
 
     Args:
         ratio: Lowe's ratio threshold.
         neighbours: Nearest stored descriptors looked up per perceived descriptor. An instance
             with one descriptor among them has its runner-up bounded by the farthest neighbour.
-        trees: Randomised k-d trees of the index.
+        trees: Randomised k-d trees of each index.
         checks: Leaves visited per query (higher: slower, closer to exact).
-        random_state: Seeds OpenCV's random generator before the index is built (None: don't).
+        rebuild_fraction: Size of the recent index, relative to the main one, that triggers a
+            rebuild.
+        random_state: Seeds OpenCV's random generator before an index is built (None: don't).
     """
 
     def __init__(
@@ -120,24 +148,36 @@ class IndexedMatcher:
         neighbours: int = 8,
         trees: int = 4,
         checks: int = 64,
+        rebuild_fraction: float = 0.25,
         random_state: int | None = 0,
     ) -> None:
         self.ratio = ratio
         self.neighbours = neighbours
         self.trees = trees
         self.checks = checks
+        self.rebuild_fraction = rebuild_fraction
         self.random_state = random_state
 
     def fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
-        """Build the index over every instance's descriptors."""
-        sizes = np.array([len(d) for d in instances], dtype=np.int64)
-        self.sizes_ = sizes
-        self.owners_ = np.repeat(np.arange(len(sizes)), sizes)
-        self.index_: cv2.flann.Index | None = None
-        if sizes.sum() >= 2:
-            data = np.concatenate([np.asarray(d, dtype=np.float32) for d in instances])
-            _seed(self.random_state)
-            self.index_ = cv2.flann.Index(data, {"algorithm": _FLANN_KDTREE, "trees": self.trees})
+        """Build one index over every instance's descriptors."""
+        self.instances_ = list(instances)
+        self.sizes_ = np.array([len(d) for d in self.instances_], dtype=np.int64)
+        self.main_count_ = len(self.instances_)
+        self.main_ = self._block(0, self.main_count_)
+        self.recent_: _Block | None = None
+        return self
+
+    def partial_fit(self, instances: Sequence[NDArray[np.uint8]]) -> Self:
+        """Add instances (numbered after the fitted ones) without rebuilding the main index."""
+        if not hasattr(self, "instances_"):
+            return self.fit(instances)
+        self.instances_.extend(instances)
+        self.sizes_ = np.array([len(d) for d in self.instances_], dtype=np.int64)
+        main_rows = int(self.sizes_[: self.main_count_].sum())
+        recent_rows = int(self.sizes_[self.main_count_ :].sum())
+        if recent_rows > self.rebuild_fraction * main_rows:
+            return self.fit(self.instances_)
+        self.recent_ = self._block(self.main_count_, len(self.instances_))
         return self
 
     def match_counts(self, descriptors: NDArray[np.uint8]) -> NDArray[np.int64]:
@@ -145,19 +185,49 @@ class IndexedMatcher:
         if not hasattr(self, "sizes_"):
             raise PerceptionError("the matcher has not been fitted")
         counts = np.zeros(len(self.sizes_), dtype=np.int64)
-        if self.index_ is None or len(descriptors) == 0:
+        blocks = [b for b in (self.main_, self.recent_) if b is not None]
+        if not blocks or len(descriptors) == 0:
             return counts
-        k = int(min(self.neighbours, len(self.owners_)))
-        rows, distances = self.index_.knnSearch(
-            np.asarray(descriptors, dtype=np.float32), k, params={"checks": self.checks}
-        )
-        rows, squared = np.asarray(rows), np.asarray(distances, dtype=np.float32)
-        found = rows >= 0  # FLANN marks neighbours it could not fill with -1
-        owners = np.where(found, self.owners_[np.where(found, rows, 0)], -1)
-        squared = np.where(found, squared, np.inf).astype(np.float32)
-        matched_owners = _ratio_matches(owners, squared, self.ratio)
-        counts += np.bincount(matched_owners, minlength=len(self.sizes_))
+        query = np.asarray(descriptors, dtype=np.float32)
+        owners, squared = _merge([self._neighbours(b, query) for b in blocks], self.neighbours)
+        counts += np.bincount(_ratio_matches(owners, squared, self.ratio), minlength=len(counts))
         return np.minimum(counts, np.minimum(self.sizes_, len(descriptors)))
+
+    def _block(self, first: int, stop: int) -> _Block | None:
+        """An index over instances ``first .. stop - 1`` (None if they have no descriptors)."""
+        parts = [np.asarray(d, dtype=np.float32) for d in self.instances_[first:stop]]
+        if sum(len(p) for p in parts) == 0:
+            return None
+        owners = np.repeat(np.arange(first, stop), self.sizes_[first:stop])
+        _seed(self.random_state)
+        index = cv2.flann.Index(
+            np.concatenate(parts), {"algorithm": _FLANN_KDTREE, "trees": self.trees}
+        )
+        return _Block(index, owners)
+
+    def _neighbours(
+        self, block: _Block, query: NDArray[np.float32]
+    ) -> tuple[NDArray[np.int64], NDArray[np.float32]]:
+        """Owners and squared distances (Q×k) of each query's nearest rows in one block."""
+        k = int(min(self.neighbours, len(block.owners)))
+        rows, distances = block.index.knnSearch(query, k, params={"checks": self.checks})
+        rows = np.asarray(rows).reshape(len(query), k)
+        squared = np.asarray(distances, dtype=np.float32).reshape(len(query), k)
+        found = rows >= 0  # FLANN marks neighbours it could not fill with -1
+        owners = np.where(found, block.owners[np.where(found, rows, 0)], -1)
+        return owners, np.where(found, squared, np.inf).astype(np.float32)
+
+
+def _merge(
+    lists: list[tuple[NDArray[np.int64], NDArray[np.float32]]], k: int
+) -> tuple[NDArray[np.int64], NDArray[np.float32]]:
+    """The k nearest of several neighbour lists of the same queries, nearest first."""
+    if len(lists) == 1:
+        return lists[0]
+    owners = np.concatenate([o for o, _ in lists], axis=1)
+    squared = np.concatenate([d for _, d in lists], axis=1)
+    order = np.argsort(squared, axis=1, kind="stable")[:, :k]
+    return np.take_along_axis(owners, order, axis=1), np.take_along_axis(squared, order, axis=1)
 
 
 def _seed(random_state: int | None) -> None:

@@ -146,7 +146,8 @@ class ObjectMemory:
     def add(self, instance: StoredInstance) -> StoredInstance:
         """Store an instance as it is (loading a saved memory uses this)."""
         self.instances_.append(instance)
-        self._fitted = None
+        if self._fitted is not None:
+            self._fitted = self._fitted.partial_fit([instance.features.descriptors])
         return instance
 
     def unlearn_last(self) -> StoredInstance:

@@ -85,3 +85,25 @@ def test_the_ratio_test_per_instance_from_one_neighbour_list():
     # found (9.0, the missing one does not count) and fails.
     # Row 2: every distance is alike, nothing passes.
     assert matched == [0, 1]
+
+
+def test_instances_added_later_are_matched_like_fitted_ones(taught, probes):
+    stored = _descriptors(taught)
+    whole = IndexedMatcher().fit(stored)
+    grown = IndexedMatcher(rebuild_fraction=0.5).fit(stored[:4]).partial_fit(stored[4:5])
+    assert grown.main_count_ == 4  # the new instance went into the recent index
+    grown.partial_fit(stored[5:])
+    for position, probe in enumerate(probes.values()):
+        descriptors = probe.views[0].features.descriptors
+        a, b = whole.match_counts(descriptors), grown.match_counts(descriptors)
+        assert int(np.argmax(b)) == int(np.argmax(a)) == position
+        assert abs(int(a[position]) - int(b[position])) <= 0.1 * a[position]
+
+
+def test_a_large_recent_index_is_folded_into_the_main_one(taught):
+    stored = _descriptors(taught)
+    matcher = IndexedMatcher(rebuild_fraction=0.25).fit(stored[:2])
+    matcher.partial_fit(stored[2:4])  # as many descriptors again as the main index: rebuild
+    assert matcher.main_count_ == 4 and matcher.recent_ is None
+    pairwise = PairwiseMatcher().partial_fit(stored[:2]).partial_fit(stored[2:4])
+    assert len(pairwise.instances_) == 4

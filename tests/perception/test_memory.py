@@ -143,3 +143,14 @@ def test_indexed_and_pairwise_memories_give_the_same_answers(taught, probes):
         a, b = indexed.recognise(probe), pairwise.recognise(probe)
         assert a.label == b.label
         assert a.score == pytest.approx(b.score, abs=0.05)
+
+
+@pytest.mark.parametrize("matcher", ["indexed", "pairwise"])
+def test_an_object_learned_after_recognising_is_recognised(matcher, taught, probes):
+    memory = ObjectMemory(matcher=matcher)
+    for label in ("cup", "book", "car"):
+        memory.learn(taught[label], label)
+    assert memory.recognise(probes["shoe"]).label != "shoe"
+    memory.learn(taught["shoe"], "shoe")  # the fitted matcher grows instead of being rebuilt
+    assert memory.recognise(probes["shoe"]).label == "shoe"
+    assert memory.recognise(probes["cup"]).label == "cup"
