@@ -134,6 +134,7 @@ class ObjectMemory:
         if len(observations) != len(labels):
             raise PerceptionError(f"{len(observations)} observations but {len(labels)} labels")
         self.instances_ = []
+        self._fitted = None
         for observation, label in zip(observations, labels, strict=True):
             self.learn(observation, label)
         return self

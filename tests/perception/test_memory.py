@@ -129,10 +129,12 @@ def test_reliability_grows_with_examples(taught, probes):
         memory.reliability("unicorn")
 
 
-def test_fit_replaces_what_was_learned(taught):
+def test_fit_replaces_what_was_learned(taught, probes):
     memory = _memory(taught)
-    memory.fit([taught["cup"]], ["mug"])
-    assert memory.labels == ["mug"]
+    assert memory.recognise(probes["cup"]).label == "cup"
+    assert memory.fit([taught["cup"], taught["book"]], ["mug", "novel"]) is memory
+    assert memory.labels == ["mug", "novel"]
+    assert memory.recognise(probes["book"]).label == "novel"
     with pytest.raises(PerceptionError, match="1 observations but 2 labels"):
         memory.fit([taught["cup"]], ["a", "b"])
 
