@@ -154,12 +154,14 @@ class _FileReader:
         return Model(model_id, triggers, rules, blocking, where.location())
 
     def rule(self, element: XmlElement) -> Rule:
-        _check_attributes(element, {"id", "priority"})
         rule_id = element.attribute("id") or self.rule_ids.next()
         where = element.where.in_rule(rule_id)
+        _check_attributes(element, {"id", "priority"}, where)
         priority = _integer(element, "priority", 1, where)
         kind = _rule_kind(element, where)
         children = _children(element, ("case", "condition", "effect"), where)
+        if not children:
+            raise where.error("a rule needs at least one <case> (or a case's children)")
         if all(child.tag == "case" for child in children):
             cases = tuple(_case(child, kind, where) for child in children)
         elif any(child.tag == "case" for child in children):

@@ -511,3 +511,11 @@ def test_error_java_function(tmp_path: Path) -> None:
 def test_error_not_a_domain(tmp_path: Path) -> None:
     error = load_error(tmp_path, "bad.xml", "<dialogue/>")
     assert "<dialogue> is not an OpenDial domain element" in error.message
+
+
+def test_error_rule_without_cases(tmp_path: Path) -> None:
+    error = load_error(
+        tmp_path, "bad.xml", '<domain><model trigger="a">\n<rule id="r"/></model></domain>'
+    )
+    assert "a rule needs at least one <case>" in error.message
+    assert where(error) == ("bad.xml", 2, 1, "r")
