@@ -222,9 +222,7 @@ def _reads_back(document: str, text: str) -> bool:
         first = node.value[0]
         node = first[0] if isinstance(first, tuple) else first
     try:
-        return (
-            isinstance(node, yaml.ScalarNode) and not node.style and scalar_text(node) == text
-        )
+        return isinstance(node, yaml.ScalarNode) and not node.style and scalar_text(node) == text
     except ValueError:
         return False
 
