@@ -68,7 +68,9 @@ class GroundingResult:
         referents: Names of the objects the main referring expression picks out.
         seconds: CPU seconds of the main search until its first referent was found (None when
             nothing was found or nothing was looked for).
-        outcome: ``found``, ``not-found``, ``ambiguous``, or ``nothing-to-ground``.
+        outcome: ``found``, ``not-found``, ``ambiguous``, ``unsupported`` or
+            ``nothing-to-ground``.
+        tokens: The main search's satisfying tokens (confidences, times), in the order found.
     """
 
     act: DialogueAct
@@ -76,6 +78,7 @@ class GroundingResult:
     referents: tuple[str, ...]
     seconds: float | None
     outcome: str
+    tokens: tuple[SearchToken, ...] = ()
 
 
 class Grounder:
@@ -158,7 +161,8 @@ class Grounder:
             if outcome == FOUND and landmark_outcome != FOUND:
                 reply, outcome = landmark_reply, landmark_outcome
         seconds = min((token.seconds for token in tokens), default=None)
-        return GroundingResult(act, reply, tuple(t.name for t in tokens), seconds, outcome)
+        names = tuple(t.name for t in tokens)
+        return GroundingResult(act, reply, names, seconds, outcome, tokens)
 
     def _search_matching(self, description: Description) -> int:
         """The incremental search for the description if it looks for exactly this (the

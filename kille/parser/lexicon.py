@@ -10,6 +10,7 @@ import os
 import tempfile
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import cache
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,7 @@ from kille.errors import ParseError
 from kille.parser.grammar import TERMINALS
 
 LEXICON_VERSION = 1
+PACKAGED_LEXICON = "kille/parser/lexicon.yaml"
 # Lookup order: a form in several sections tries function words first ("can you" before "a can").
 CATEGORY_SECTIONS = (
     "function_words",
@@ -91,9 +93,8 @@ class Lexicon:
 
     @classmethod
     def default(cls) -> Lexicon:
-        """The lexicon shipped with kille."""
-        text = resources.files("kille.parser").joinpath("lexicon.yaml").read_text("utf-8")
-        return cls(_parse_yaml(text, "kille/parser/lexicon.yaml"), "kille/parser/lexicon.yaml")
+        """A fresh copy of the lexicon shipped with kille (its YAML is read once per process)."""
+        return cls(_packaged_data(), PACKAGED_LEXICON)
 
     @classmethod
     def load(cls, path: str | Path) -> Lexicon:
@@ -159,6 +160,12 @@ class Lexicon:
         words = entry.form.split(" ")
         for length in range(1, len(words)):
             self._prefixes.add(" ".join(words[:length]))
+
+
+@cache
+def _packaged_data() -> Mapping[str, Any]:
+    text = resources.files("kille.parser").joinpath("lexicon.yaml").read_text("utf-8")
+    return _parse_yaml(text, PACKAGED_LEXICON)
 
 
 def _noun_spec(noun: str, plural: str) -> dict[str, str]:

@@ -26,62 +26,102 @@ FloatMap = NDArray[np.float32]
 
 
 class FrameContext:
-    """A frame with what the operators share, on the segmentation's pixel grid.
+    """A frame with what the operators share: the candidate points and their colours, heights
+    and surface orientations.
 
-    Operators work on every ``stride``-th row and column (the points the clustering sees) and
-    expand their maps to the frame's size. Everything is computed on first use and then kept.
+    Operators look at the points the segmentation can cluster: every ``stride``-th row and column
+    (the grid), and of those only the ``region`` above the support surface. Maps are 0 elsewhere
+    and are expanded to the frame's size. Everything is computed on first use and then kept.
 
     Args:
         frame: The RGB-D frame.
         plane: The support surface (normal towards the camera).
         stride: Pixel step of the grid.
+        region: bool grid of the candidate points (every grid point with depth by default).
     """
 
-    def __init__(self, frame: RGBDFrame, plane: Plane, stride: int = 2) -> None:
+    def __init__(
+        self,
+        frame: RGBDFrame,
+        plane: Plane,
+        stride: int = 2,
+        region: NDArray[np.bool_] | None = None,
+    ) -> None:
         self.frame = frame
         self.plane = plane
         self.stride = stride
+        grid_depth = frame.depth[::stride, ::stride]
+        self.region = np.isfinite(grid_depth) if region is None else region
+        self.rows, self.columns = np.nonzero(self.region)
+        self._index = np.full(self.region.shape, -1, dtype=np.intp)
+        self._index[self.rows, self.columns] = np.arange(len(self.rows))
 
-    @cached_property
-    def points(self) -> NDArray[np.float32]:
-        """Grid of camera-frame points (NaN without depth)."""
-        return self.frame.points()[:: self.stride, :: self.stride]
+    @property
+    def grid_shape(self) -> tuple[int, int]:
+        """(rows, columns) of the grid."""
+        return (int(self.region.shape[0]), int(self.region.shape[1]))
 
     @cached_property
     def lab(self) -> FloatMap:
-        """Grid of CIE Lab colours (L 0–100, a and b about −128–127)."""
-        return rgb_to_lab(self.frame.rgb[:: self.stride, :: self.stride])
+        """N×3 CIE Lab colours of the region's points (L 0–100, a and b about −128–127)."""
+        rgb = self.frame.rgb[:: self.stride, :: self.stride]
+        return rgb_to_lab(rgb[self.rows, self.columns])
+
+    @cached_property
+    def points(self) -> NDArray[np.float32]:
+        """N×3 camera-frame positions of the region's points."""
+        return self._points_at(self.rows, self.columns)
 
     @cached_property
     def heights(self) -> FloatMap:
-        """Grid of heights above the support surface in metres (NaN without depth)."""
-        flat = self.points.reshape(-1, 3)
-        return self.plane.distances(flat).reshape(self.points.shape[:2]).astype(np.float32)
+        """N heights of the region's points above the support surface (metres)."""
+        return self.plane.distances(self.points).astype(np.float32)
 
     @cached_property
     def upness(self) -> FloatMap:
-        """Grid of |cos| of the angle between the surface normal and the support's normal."""
-        points = cv2.blur(np.nan_to_num(self.points, nan=0.0), (3, 3))
-        across = np.gradient(points, axis=1)
-        down = np.gradient(points, axis=0)
+        """N |cos| of the angle between the surface normal at each point and the support's."""
+        rows, columns = self.rows, self.columns
+        height, width = self.grid_shape
+        step = 2
+        across = self._points_at(rows, np.minimum(columns + step, width - 1)) - self._points_at(
+            rows, np.maximum(columns - step, 0)
+        )
+        down = self._points_at(np.minimum(rows + step, height - 1), columns) - self._points_at(
+            np.maximum(rows - step, 0), columns
+        )
         normals = np.cross(across, down)
-        lengths = np.linalg.norm(normals, axis=2)
+        lengths = np.linalg.norm(normals, axis=1)
         with np.errstate(invalid="ignore", divide="ignore"):
             cosine = np.abs(normals @ np.asarray(self.plane.normal, dtype=np.float32)) / lengths
-        cosine[~np.isfinite(self.points[..., 2]) | (lengths == 0)] = 0.0
-        return np.clip(np.nan_to_num(cosine), 0.0, 1.0).astype(np.float32)
+        return np.clip(np.nan_to_num(cosine, nan=0.0), 0.0, 1.0).astype(np.float32)
+
+    def to_map(self, values: FloatMap) -> FloatMap:
+        """Per-point values as an H×W map (each grid value fills its cell; 0 off the region)."""
+        grid = np.zeros(self.grid_shape, dtype=np.float32)
+        grid[self.rows, self.columns] = values
+        return self.expand(grid)
 
     def expand(self, grid_map: FloatMap) -> FloatMap:
-        """A grid map brought to the frame's size (each grid value fills its cell)."""
+        """A grid map brought to the frame's size."""
         height, width = self.frame.shape
-        rows, columns = grid_map.shape
+        rows, columns = self.grid_shape
         size = (columns * self.stride, rows * self.stride)
         full = cv2.resize(grid_map, size, interpolation=cv2.INTER_NEAREST)
         return np.ascontiguousarray(full[:height, :width], dtype=np.float32)
 
-    def grid_mask(self, segment: SegmentedObject) -> NDArray[np.bool_]:
-        """The segment's mask on the grid."""
-        return segment.mask[:: self.stride, :: self.stride]
+    def members(self, segment: SegmentedObject) -> NDArray[np.intp]:
+        """Indices (into the per-point arrays) of the segment's region points."""
+        indices = self._index[segment.mask[:: self.stride, :: self.stride]]
+        return indices[indices >= 0]
+
+    def _points_at(self, rows: NDArray[np.intp], columns: NDArray[np.intp]) -> NDArray[np.float32]:
+        """Back-projected camera-frame points of grid cells (NaN without depth)."""
+        v, u = rows * self.stride, columns * self.stride
+        z = self.frame.depth[v, u].astype(np.float32)
+        intrinsics = self.frame.intrinsics
+        x = (u - intrinsics.cx) * z / intrinsics.fx
+        y = (v - intrinsics.cy) * z / intrinsics.fy
+        return np.stack([x, y, z], axis=-1).astype(np.float32)
 
 
 def rgb_to_lab(rgb: NDArray[np.uint8]) -> FloatMap:
@@ -128,12 +168,11 @@ class ColourSaliency:
 
     def saliency(self, context: FrameContext) -> FloatMap:
         """1 on a prototype colour, falling linearly to 0 at ``scale``."""
-        lab = context.lab
-        return context.expand(self._closeness(lab.reshape(-1, 3)).reshape(lab.shape[:2]))
+        return context.to_map(self._closeness(context.lab))
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
-        """The mean closeness over the object's grid pixels."""
-        return _mean(self._closeness(context.lab[context.grid_mask(segment)]))
+        """The mean closeness over the object's points."""
+        return _mean(self._closeness(context.lab[context.members(segment)]))
 
     def _closeness(self, lab: FloatMap) -> FloatMap:
         """1 − (weighted Lab distance to the nearest prototype) / scale, clipped to [0, 1]."""
@@ -168,13 +207,11 @@ class LocationSaliency:
             raise PerceptionError(f"unknown location {self.word!r} (known: {', '.join(LOCATIONS)})")
 
     def saliency(self, context: FrameContext) -> FloatMap:
-        """The location's map over the whole image."""
-        rows, columns = context.lab.shape[:2]
-        across, down = np.meshgrid(
-            np.linspace(0.0, 1.0, columns, dtype=np.float32),
-            np.linspace(0.0, 1.0, rows, dtype=np.float32),
-        )
-        return context.expand(self._value(across, down))
+        """The location's map over the candidate points."""
+        rows, columns = context.grid_shape
+        across = (context.columns / max(columns - 1, 1)).astype(np.float32)
+        down = (context.rows / max(rows - 1, 1)).astype(np.float32)
+        return context.to_map(self._value(across, down))
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
         """The map's value at the object's pixel centroid."""
@@ -217,15 +254,14 @@ class HeightSaliency:
             raise PerceptionError(f"unknown height word {self.word!r} (known: tall, short)")
 
     def saliency(self, context: FrameContext) -> FloatMap:
-        """Height / full height, in [0, 1] for tall and [1, 0] for short; 0 off the objects."""
-        heights = np.nan_to_num(context.heights, nan=0.0)
-        relative = np.clip(heights / self.full_height, 0.0, 1.0)
+        """Height / full height, in [0, 1] for tall and [1, 0] for short."""
+        relative = np.clip(np.nan_to_num(context.heights) / self.full_height, 0.0, 1.0)
         values = relative if self.word == "tall" else 1.0 - relative
-        return context.expand(np.where(heights > 0.01, values, 0.0).astype(np.float32))
+        return context.to_map(values.astype(np.float32))
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
         """The object's top (95th percentile of its heights) relative to the full height."""
-        heights = context.heights[context.grid_mask(segment)]
+        heights = context.heights[context.members(segment)]
         heights = heights[np.isfinite(heights)]
         top = float(np.percentile(heights, 95)) if heights.size else 0.0
         relative = float(np.clip(top / self.full_height, 0.0, 1.0))
@@ -249,15 +285,13 @@ class OrientationSaliency:
             )
 
     def saliency(self, context: FrameContext) -> FloatMap:
-        """|cos| of the normal angle for horizontal, 1 − |cos| for vertical (0 without depth)."""
+        """|cos| of the normal angle for horizontal, 1 − |cos| for vertical."""
         upness = context.upness
-        values = upness if self.word == "horizontal" else 1.0 - upness
-        seen = np.isfinite(context.points[..., 2])
-        return context.expand(np.where(seen, values, 0.0).astype(np.float32))
+        return context.to_map(upness if self.word == "horizontal" else 1.0 - upness)
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
         """The mean over the object's pixels."""
-        upness = _mean(context.upness[context.grid_mask(segment)])
+        upness = _mean(context.upness[context.members(segment)])
         return upness if self.word == "horizontal" else 1.0 - upness
 
 
@@ -268,12 +302,14 @@ def _mean(values: FloatMap) -> float:
 def combined_saliency(
     operators: Sequence[SaliencyOperator], context: FrameContext, smoothing: int = 9
 ) -> FloatMap | None:
-    """The product of the operators' maps, box-filtered over ``smoothing`` pixels (so a region
-    that is salient throughout beats a lone salient pixel), or None without operators."""
+    """The product of the operators' maps, box-filtered over about ``smoothing`` pixels (so an
+    area salient throughout beats a lone salient point), or None without operators."""
     combined: FloatMap | None = None
     for operator in operators:
         values = operator.saliency(context)
         combined = values.copy() if combined is None else combined * values
     if combined is None or smoothing <= 1:
         return combined
-    return np.asarray(cv2.blur(combined, (smoothing, smoothing)), dtype=np.float32)
+    grid = combined[:: context.stride, :: context.stride]
+    size = max(smoothing // context.stride, 1)
+    return context.expand(np.asarray(cv2.blur(grid, (size, size)), dtype=np.float32))

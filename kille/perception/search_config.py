@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import cache
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -70,9 +71,8 @@ class SearchConfig:
 
     @classmethod
     def default(cls) -> SearchConfig:
-        """The packaged configuration."""
-        text = resources.files("kille.perception").joinpath(CONFIG_RESOURCE).read_text("utf-8")
-        return cls.from_yaml(text, f"kille/perception/{CONFIG_RESOURCE}")
+        """The packaged configuration (read once per process)."""
+        return _packaged_config()
 
     @classmethod
     def load(cls, path: str | Path) -> SearchConfig:
@@ -115,6 +115,12 @@ class SearchConfig:
     def processor_of(self, word: str) -> str | None:
         """The name of the processor that advertises ``word``, if any."""
         return self.processors.get(word)
+
+
+@cache
+def _packaged_config() -> SearchConfig:
+    text = resources.files("kille.perception").joinpath(CONFIG_RESOURCE).read_text("utf-8")
+    return SearchConfig.from_yaml(text, f"kille/perception/{CONFIG_RESOURCE}")
 
 
 def _config(data: Mapping[str, Any]) -> SearchConfig:

@@ -218,7 +218,7 @@ class SearchManager:
         prepared = self._segmenter.prepare(frame)
         self._preparation_seconds = time.process_time() - start
         for search in self._searches.values():
-            context = FrameContext(frame, prepared.plane, prepared.stride)
+            context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
             search.judged = self._judge_frame(search, context, prepared)
         plane = prepared.plane
         for search in reversed(list(self._searches.values())):  # landmarks open later

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -60,3 +61,14 @@ def test_bad_configs_name_the_file(tmp_path: Path, text: str, message: str) -> N
     with pytest.raises(PerceptionError, match=message) as caught:
         SearchConfig.load(path)
     assert "bad.yaml" in str(caught.value)
+
+
+def test_the_documented_config_loads() -> None:
+    doc = Path(__file__).resolve().parents[2] / "docs" / "visual-search.md"
+    blocks = re.findall(r"```yaml\n(.*?)```", doc.read_text("utf-8"), re.S)
+    assert blocks
+    for block in blocks:
+        config = SearchConfig.from_yaml(block, "docs/visual-search.md")
+        assert config.processor_of("teal") == "colour"
+        assert config.threshold_of("left") == 0.6 and config.threshold_of("red") == 0.5
+        assert config.relations.words == {"left_of", "right_of", "next_to", "on"}
