@@ -1,21 +1,26 @@
 """Writing domains as YAML: every OpenDial domain converts and reads back as the same domain."""
 
+import tempfile
 from pathlib import Path
 
 import pytest
 import yaml
 from domain_helpers import OPENDIAL, load_text, write
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from test_loader import FULL as FULL_YAML
 from test_opendial_reader import FULL as FULL_XML
 
 from kille.engine.domain import (
     TRUE,
+    BasicCondition,
     BasicEffect,
     Case,
     Domain,
     EffectMode,
     Model,
     Outcome,
+    Relation,
     Rule,
     RuleKind,
 )
@@ -156,3 +161,19 @@ def test_multi_case_rules_and_empty_outcomes(tmp_path: Path) -> None:
     assert "          - if: {var: x, equals: a}\n            then: []\n" in text
     assert "          - then: {}\n" in text
     assert same_domain(_round_trip(original, tmp_path), original)
+
+
+ALPHABET = "".join(chr(c) for c in range(32, 127) if chr(c) not in "{}") + "éß€–\t\n"
+TEXT = st.text(alphabet=ALPHABET, min_size=1, max_size=12).filter(lambda text: text.strip() != "")
+
+
+@settings(max_examples=200, derandomize=True, deadline=None, database=None)
+@given(variable=TEXT, value=TEXT, condition=TEXT)
+def test_any_text_reads_back_exactly(variable: str, value: str, condition: str) -> None:
+    outcome = Outcome((BasicEffect(variable, EffectMode.SET, value),), Number(1.0), "1")
+    case = Case(BasicCondition("x", Relation.CONTAINS, condition), (outcome,))
+    rule = Rule("r", RuleKind.PROBABILITY, (case,))
+    domain = Domain(name="any", models=(Model("m", ("x",), (rule,)),))
+    with tempfile.TemporaryDirectory() as scratch:
+        read_back = _round_trip(domain, Path(scratch))
+    assert same_domain(read_back, domain)
