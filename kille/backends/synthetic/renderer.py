@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
@@ -17,6 +18,8 @@ from kille.backends.synthetic.shapes import Shape, make_shape
 from kille.backends.synthetic.textures import TEXEL, TEXTURE_SIZE, make_texture
 
 Float = NDArray[np.float32]
+MAX_BLUR_LEVEL = 3
+"""Textures are pre-filtered at most at this level (a pixel covering 8 texels or more)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,7 +59,7 @@ class Renderer:
         self._rays = pixel_rays(scene.camera)
         self._shapes: dict[str, Shape] = {o.id: make_shape(o.shape, o.size) for o in scene.objects}
         self._objects = {o.id: o for o in scene.objects}
-        self._textures: dict[str, Float] = {}
+        self._textures: dict[tuple[str, int], Float] = {}
         self._labels = {o.id: index + 1 for index, o in enumerate(scene.objects)}
         self._static = self._cast_static()
         self._static_rgb: tuple[Lighting, Float] | None = None
@@ -98,10 +101,11 @@ class Renderer:
         candidates = np.where(candidates > 0, candidates, np.inf)
         which = np.argmin(candidates, axis=0)
         depth = np.take_along_axis(candidates, which[None], axis=0)[0].astype(np.float32)
-        table_texture = make_texture(
-            scene.table.texture.style, scene.table.colour, scene.table.texture.seed,
-            scene.table.texture.palette,
-        )  # fmt: skip
+        texture = scene.table.texture
+        image = make_texture(texture.style, scene.table.colour, texture.seed, texture.palette)
+        middle = (sum(scene.table.x) / 2, sum(scene.table.y) / 2, 0.0)
+        level = blur_level(self.camera_point(middle)[2], scene.camera.intrinsics.fx)
+        table_texture = _prefilter(image.astype(np.float32), level)
         albedo = np.empty(depth.shape + (3,), dtype=np.float32)
         albedo[which == 0] = _sample(table_texture, table_xy[which == 0])
         albedo[which == 1] = scene.room.floor_colour
@@ -121,14 +125,14 @@ class Renderer:
         buffers: tuple[Float, Float, NDArray[np.int16]],
     ) -> None:
         shape = self._shapes[object_id]
-        window = self._window(pose, shape.bounding_radius)
+        turn = rotation(pose.yaw, pose.pitch, pose.roll).astype(np.float32)
+        window = self._window(self._objects[object_id].size, pose, turn)
         if window is None:
             return
         rows, cols = window
-        turn = rotation(pose.yaw, pose.pitch, pose.roll).astype(np.float32)
         centre = np.asarray(pose.position, dtype=np.float32)
         block = self._rays[rows, cols]
-        directions = block.reshape(-1, 3) @ turn
+        directions = _rotate_rows(block, turn.T)
         origin = ((self._origin - centre) @ turn).astype(np.float32)
         t = shape.intersect(origin, directions)
         rgb, depth, labels = buffers
@@ -137,35 +141,71 @@ class Renderer:
             return
         points = (origin + t[nearer, None] * directions[nearer]).astype(np.float32)
         normals, coords = shape.surface(points)
-        colour = _sample(self._texture(object_id), coords)
-        colour *= _shade(normals @ turn.T, lighting, light)[:, None]
+        distance = self.camera_point(pose.position)[2]
+        colour = _sample(self._texture(object_id, distance), coords)
+        colour *= _shade(_rotate_rows(normals, turn), lighting, light)[:, None]
         mask = nearer.reshape(block.shape[:2])
         rgb[rows, cols][mask] = colour
         depth[rows, cols][mask] = t[nearer]
         labels[rows, cols][mask] = self._labels[object_id]
 
-    def _texture(self, object_id: str) -> Float:
-        """The object's texture, made the first time the object is seen."""
-        if object_id not in self._textures:
-            self._textures[object_id] = _texture_of(self._objects[object_id])
-        return self._textures[object_id]
+    def _texture(self, object_id: str, distance: float) -> Float:
+        """The object's texture, pre-filtered for its distance; made when first needed."""
+        level = blur_level(distance, self._scene.camera.intrinsics.fx)
+        if (object_id, level) not in self._textures:
+            if (object_id, 0) not in self._textures:
+                self._textures[object_id, 0] = _texture_of(self._objects[object_id])
+            self._textures[object_id, level] = _prefilter(self._textures[object_id, 0], level)
+        return self._textures[object_id, level]
 
-    def _window(self, pose: Pose, radius: float) -> tuple[slice, slice] | None:
+    def _window(
+        self, size: tuple[float, float, float], pose: Pose, turn: Float
+    ) -> tuple[slice, slice] | None:
+        """The image rectangle covered by the object's bounding box (None when out of view)."""
         camera = self._scene.camera
-        x, y, z = self.camera_point(pose.position)
-        if z + radius <= 0.01:
+        corners = _BOX_CORNERS * (np.asarray(size, dtype=np.float32) / 2)
+        world = corners @ turn.T + np.asarray(pose.position, dtype=np.float32)
+        points = world @ self._world_to_camera[:3, :3].T + self._world_to_camera[:3, 3]
+        if (points[:, 2] <= 0.01).all():
             return None
-        if z - radius <= 0.01:
+        if (points[:, 2] <= 0.01).any():
             return slice(0, camera.height), slice(0, camera.width)
         k = camera.intrinsics
-        u, v = x * k.fx / z + k.cx, y * k.fy / z + k.cy
-        reach = radius / (z - radius)
-        du, dv = reach * k.fx + 2, reach * k.fy + 2
-        cols = slice(max(0, int(u - du)), min(camera.width, int(u + du) + 1))
-        rows = slice(max(0, int(v - dv)), min(camera.height, int(v + dv) + 1))
+        u = points[:, 0] * k.fx / points[:, 2] + k.cx
+        v = points[:, 1] * k.fy / points[:, 2] + k.cy
+        cols = slice(max(0, int(u.min()) - 1), min(camera.width, int(u.max()) + 2))
+        rows = slice(max(0, int(v.min()) - 1), min(camera.height, int(v.max()) + 2))
         if cols.start >= cols.stop or rows.start >= rows.stop:
             return None
         return rows, cols
+
+
+_BOX_CORNERS = np.array(
+    [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=np.float32
+)
+
+
+def _rotate_rows(vectors: Float, matrix: Float) -> Float:
+    """``matrix @ v`` for every row ``v`` of an N×3 (or H×W×3) array, through OpenCV (fast)."""
+    rotated = cv2.transform(np.ascontiguousarray(vectors).reshape(-1, 1, 3), matrix)
+    return np.asarray(rotated, dtype=np.float32).reshape(-1, 3)
+
+
+def blur_level(distance: float, focal_length: float) -> int:
+    """How much to pre-filter a texture seen at ``distance`` (0 = not at all, up to 3).
+
+    A pixel then covers ``distance / focal_length`` metres, i.e. about ``2**level`` texels; the
+    texture is blurred to match, as a camera averages over a pixel's area (no aliasing).
+    """
+    texels_per_pixel = distance / focal_length / TEXEL
+    return int(np.clip(np.floor(np.log2(max(texels_per_pixel, 1.0))), 0, MAX_BLUR_LEVEL))
+
+
+def _prefilter(texture: Float, level: int) -> Float:
+    if level == 0:
+        return texture
+    blurred = cv2.GaussianBlur(texture, (0, 0), 0.5 * 2**level, borderType=cv2.BORDER_REFLECT)
+    return np.asarray(blurred, dtype=np.float32)
 
 
 def _texture_of(scene_object: SceneObject) -> Float:

@@ -21,11 +21,6 @@ Array = NDArray[np.float32]
 class Shape(Protocol):
     """What the renderer needs from a shape."""
 
-    @property
-    def bounding_radius(self) -> float:
-        """Radius of a sphere around the centre that holds the whole shape."""
-        ...
-
     def intersect(self, origin: Array, directions: Array) -> Array:
         """Ray parameter of the first hit per direction (N×3 → N), inf where the ray misses."""
         ...
@@ -58,11 +53,6 @@ class Box:
     """An axis-aligned box with half extents ``half``."""
 
     half: Array
-
-    @property
-    def bounding_radius(self) -> float:
-        """Half the box's diagonal."""
-        return float(np.linalg.norm(self.half))
 
     def intersect(self, origin: Array, directions: Array) -> Array:
         """Slab test."""
@@ -98,11 +88,6 @@ class Ellipsoid:
 
     half: Array
 
-    @property
-    def bounding_radius(self) -> float:
-        """The longest semi-axis."""
-        return float(self.half.max())
-
     def intersect(self, origin: Array, directions: Array) -> Array:
         """Quadratic in the frame where the ellipsoid is the unit sphere."""
         o = origin / self.half
@@ -131,11 +116,6 @@ class Cylinder:
     """An upright elliptic cylinder: semi-axes ``half[0]``, ``half[1]``, half height ``half[2]``."""
 
     half: Array
-
-    @property
-    def bounding_radius(self) -> float:
-        """Distance from the centre to the rim."""
-        return float(np.hypot(self.half[:2].max(), self.half[2]))
 
     def intersect(self, origin: Array, directions: Array) -> Array:
         """Side (quadratic in x, y) and both caps."""
