@@ -6,8 +6,10 @@ and processing instructions are dropped; external entities are never fetched.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import MappingProxyType
 from xml.parsers import expat
 
 from kille.engine.validation import Where
@@ -19,7 +21,7 @@ class XmlElement:
     """One element: tag, attributes, child elements, its own text, and where it starts."""
 
     tag: str
-    attributes: dict[str, str]
+    attributes: Mapping[str, str]
     children: tuple[XmlElement, ...]
     text: str
     where: Where
