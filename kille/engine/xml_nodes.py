@@ -40,9 +40,9 @@ class _Open:
     text: list[str] = field(default_factory=list)
 
     def close(self) -> XmlElement:
-        return XmlElement(
-            self.tag, self.attributes, tuple(self.children), "".join(self.text), self.where
-        )
+        attributes = MappingProxyType(self.attributes)
+        text = "".join(self.text)
+        return XmlElement(self.tag, attributes, tuple(self.children), text, self.where)
 
 
 def parse_xml_file(path: Path) -> XmlElement:
