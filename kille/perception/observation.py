@@ -111,20 +111,24 @@ class Observer:
         Raises:
             PerceptionError: The frame holds no object.
         """
-        segments = list(self.segmenter.segment(frame))
-        if not segments:
+        focus = self._largest(frame)
+        if focus is None:
             raise PerceptionError(f"no object in focus in the frame at t={frame.timestamp:.3f}")
-        return max(segments, key=lambda segment: segment.pixel_count)
+        return focus
 
     def observe(self, frames: Sequence[RGBDFrame]) -> Observation:
-        """The object in focus over consecutive frames.
+        """The object in focus over consecutive frames; a frame without one adds no view.
 
         Raises:
-            PerceptionError: No frames, or a frame without an object.
+            PerceptionError: No frames, or no object in any of them.
         """
         if not frames:
             raise PerceptionError("nothing to observe: no frames")
-        return Observation(tuple(self.view(frame, self.focus_segment(frame)) for frame in frames))
+        focused = [(frame, self._largest(frame)) for frame in frames]
+        views = [self.view(frame, focus) for frame, focus in focused if focus is not None]
+        if not views:
+            raise PerceptionError(f"no object in focus in any of the {len(frames)} frame(s)")
+        return Observation(tuple(views))
 
     def observe_all(self, frames: Sequence[RGBDFrame]) -> list[Observation]:
         """Every object of the first frame, followed through the later frames.
@@ -144,6 +148,11 @@ class Observer:
                 if segment is not None:
                     track.append(self.view(frame, segment))
         return [Observation(tuple(track)) for track in tracks]
+
+    def _largest(self, frame: RGBDFrame) -> SegmentedObject | None:
+        """The segment with the most pixels, or None when the frame holds none."""
+        segments = list(self.segmenter.segment(frame))
+        return max(segments, key=lambda segment: segment.pixel_count) if segments else None
 
     def _associate(
         self, tracks: list[list[View]], segments: list[SegmentedObject]

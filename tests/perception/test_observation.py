@@ -39,6 +39,11 @@ def test_an_object_that_jumps_further_than_the_track_distance_is_not_followed():
     assert len(observation.views) == 1
 
 
+def test_a_scan_that_misses_the_object_adds_no_view():
+    frames = [frame_with([BOOK], seed=0), frame_with([], seed=1), frame_with([BOOK], seed=2)]
+    assert len(Observer().observe(frames).views) == 2
+
+
 def test_without_frames_or_objects_there_is_nothing_to_observe():
     with pytest.raises(PerceptionError, match="no frames"):
         Observer().observe_all([])
