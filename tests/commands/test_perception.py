@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -203,3 +204,32 @@ def test_teach_and_recognise_from_recordings(capsys, tmp_path):
         capsys, "recognise", "--backend", f"replay:{probe}", "--memory", memory, "--json"
     )
     assert code == 0 and json.loads(out)["label"] == "cup"
+
+
+def test_the_json_shown_in_the_docs_is_what_the_commands_print(capsys, tmp_path):
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "perception.md").read_text()
+    shown = [json.loads(line) for line in doc.splitlines() if line.startswith("{")]
+    perceived, recognised = (next(s for s in shown if key in s) for key in ("objects", "label"))
+    code, out, _ = _run(
+        capsys, "perceive", "--backend", "synthetic:small", "--segmenter", "tabletop", "--json"
+    )
+    printed = json.loads(out)["objects"]
+    assert code == 0 and len(printed) == len(perceived["objects"])
+    for now, documented in zip(printed, perceived["objects"], strict=True):
+        assert set(now) == set(documented)
+        assert now["centroid"] == pytest.approx(documented["centroid"], abs=0.01)
+    _teach(capsys, tmp_path, "book-1", "book", scans="1")
+    code, out, _ = _run(
+        capsys,
+        "recognise",
+        "--backend",
+        "synthetic:small",
+        "--show",
+        "book-1",
+        "--memory",
+        str(tmp_path),
+        "--scans",
+        "1",
+        "--json",
+    )
+    assert set(json.loads(out)) == set(recognised)
