@@ -74,6 +74,32 @@ def test_determiners_decide_the_reply(text: str, reply: str, referents: tuple[st
     assert sorted(found) == sorted(referents)
 
 
+EXPECTED_BY_CLASS = {
+    "existential": ("Yes.", "Yes.", NONE),
+    "referential": ("Yes.", UNIQUE_REPLY, NONE),
+    "universal": ("Yes.", "Yes.", NONE),
+}
+DETERMINERS = [
+    ("a", "existential", "object"),
+    ("some", "existential", "objects"),
+    ("any", "existential", "objects"),
+    ("the", "referential", "object"),
+    ("your", "referential", "object"),
+    ("every", "universal", "object"),
+    ("each", "universal", "object"),
+    ("all", "universal", "objects"),
+    ("all the", "universal", "objects"),
+]
+
+
+@pytest.mark.parametrize(("determiner", "kind", "noun"), DETERMINERS)
+def test_each_determiner_has_three_outcomes(determiner: str, kind: str, noun: str) -> None:
+    one, several, none = EXPECTED_BY_CLASS[kind]
+    assert ground(f"Do you see {determiner} red {noun}?")[0] == one
+    assert ground(f"Do you see {determiner} short {noun}?")[0] == several
+    assert ground(f"Do you see {determiner} white {noun}?")[0] == none.format("white object")
+
+
 def test_the_paper_sentence_with_three_constraints() -> None:
     assert ground("Do you see a tall green object on the right?") == (
         NONE.format("tall green object on the right"),

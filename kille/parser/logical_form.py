@@ -74,14 +74,6 @@ class Description:
         words += [relation_string(relation) for relation in self.relations]
         return f"{QUANTIFIER_CODES[self.quantifier]},[{','.join(words)}],{term_atom(self.type)}"
 
-    def landmarks(self) -> tuple[Description, ...]:
-        """Every description this one mentions, depth first, itself excluded."""
-        found: list[Description] = []
-        for relation in self.relations:
-            found.append(relation.landmark)
-            found.extend(relation.landmark.landmarks())
-        return tuple(found)
-
 
 def relation_string(relation: Relation) -> str:
     """``next_to(def,[],cup)``."""

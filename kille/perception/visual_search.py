@@ -8,7 +8,7 @@ objects that satisfy the search, with their confidences. Several searches run si
 
 With attention, the maps of a search's operators are multiplied and the segmentation grows the
 most salient cluster first; without, clusters come in row order from the top of the image and are
-checked in a random order. Every token records the CPU time from the start of the frame's
+checked in a random order. Every token records the thread's CPU time from the start of the frame's
 processing until it was judged, so the time to find a referent can be compared between the modes.
 """
 
@@ -214,9 +214,9 @@ class SearchManager:
 
     def process(self, frame: RGBDFrame) -> None:
         """Run every search on the frame, then judge their relations to each other's tokens."""
-        start = time.process_time()
+        start = time.thread_time()
         prepared = self._segmenter.prepare(frame)
-        self._preparation_seconds = time.process_time() - start
+        self._preparation_seconds = time.thread_time() - start
         for search in self._searches.values():
             context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
             search.judged = self._judge_frame(search, context, prepared)
@@ -255,11 +255,11 @@ class SearchManager:
     def _judge_frame(
         self, search: _Search, context: FrameContext, prepared: PreparedFrame
     ) -> tuple[SearchToken, ...]:
-        start = time.process_time()
+        start = time.thread_time()
         judged: list[tuple[SegmentedObject, dict[str, float], float]] = []
         for segment in self._segments(search, context, prepared):
             confidences = {op.word: op.confidence(context, segment) for op in search.operators}
-            judged.append((segment, confidences, time.process_time() - start))
+            judged.append((segment, confidences, time.thread_time() - start))
         tracks = search.tracker.update([segment for segment, _, _ in judged])
         return tuple(
             SearchToken(

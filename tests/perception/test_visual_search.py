@@ -108,6 +108,7 @@ def test_with_attention_the_target_is_judged_first() -> None:
     manager.process(scene_frame())
     (token,) = manager.tokens(search)
     assert token.order == 1 and token.seconds > 0
+    assert manager.preparation_seconds > 0
 
 
 def test_without_attention_clusters_come_in_row_order_and_are_checked_randomly() -> None:
