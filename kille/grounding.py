@@ -108,6 +108,14 @@ class Grounder:
             self._apply(self.parser.events)
         return events
 
+    def look(self, frame: RGBDFrame) -> dict[str, tuple[SearchToken, ...]]:
+        """Run the searches as they stand mid-utterance; entity id → its satisfying tokens.
+
+        "Do you see the red" already finds the red objects before the noun arrives.
+        """
+        self.manager.process(frame)
+        return {entity: self.manager.tokens(search) for entity, search in self._searches.items()}
+
     def commit(self, frame: RGBDFrame) -> GroundingResult:
         """End the utterance, run the searches on the frame and answer."""
         events = self.parser.commit()

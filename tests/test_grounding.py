@@ -154,6 +154,19 @@ def test_acts_without_referents_are_not_grounded() -> None:
     assert result.outcome == "nothing-to-ground" and result.referents == ()
 
 
+def test_searches_narrow_while_the_words_arrive() -> None:
+    grounder = Grounder(SearchManager())
+    for word in ["do", "you", "see", "the"]:
+        grounder.add(word)
+    assert len(grounder.look(frame())["e1"]) == 3  # "the ..." is any object so far
+    grounder.add("short")
+    assert sorted(t.name for t in grounder.look(frame())["e1"]) == ["blue-1", "red-1"]
+    grounder.add("red")
+    assert [t.name for t in grounder.look(frame())["e1"]] == ["red-1"]  # before the noun
+    grounder.add("object")
+    assert grounder.commit(frame()).reply == "Yes."
+
+
 def test_revoked_words_leave_the_searches() -> None:
     grounder = Grounder(SearchManager())
     for word in ["do", "you", "see", "the", "red"]:
