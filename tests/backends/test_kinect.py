@@ -141,3 +141,69 @@ def _same_depth(copy: np.ndarray, original: np.ndarray) -> bool:
     if not np.array_equal(np.isnan(copy), np.isnan(original)):
         return False
     return bool(np.nanmax(np.abs(copy - original) - 0.0015 * original**2) < 2e-4)
+
+
+class FakeBinding:
+    """Stands in for libfreenect's binding: the calls KinectBackend makes, with canned frames."""
+
+    DEPTH_11BIT, DEPTH_REGISTERED, VIDEO_RGB = 0, 4, 0
+
+    def __init__(self, devices: int = 1, frames: int = 2) -> None:
+        self.devices = devices
+        self.frames = frames
+        self.calls: list[str] = []
+
+    def init(self) -> object:
+        return object()
+
+    def num_devices(self, context: object) -> int:
+        return self.devices
+
+    def shutdown(self, context: object) -> None:
+        self.calls.append("shutdown")
+
+    def sync_get_depth(self, index: int, mode: int) -> tuple[np.ndarray, int] | None:
+        self.calls.append(f"depth {index} {mode}")
+        if self.frames == 0:
+            return None
+        self.frames -= 1
+        millimetres = np.full((480, 640), 850, dtype=np.uint16)
+        millimetres[:, :10] = 0
+        return millimetres, 1
+
+    def sync_get_video(self, index: int, mode: int) -> tuple[np.ndarray, int]:
+        return np.full((480, 640, 3), 7, dtype=np.uint8), 2
+
+    def sync_stop(self) -> None:
+        self.calls.append("stop")
+
+
+def test_registered_depth_is_read_in_millimetres(monkeypatch: pytest.MonkeyPatch) -> None:
+    binding = FakeBinding()
+    monkeypatch.setitem(sys.modules, "freenect", binding)
+    with open_backend("kinect:0") as backend:
+        frame = backend.read()
+        assert np.isnan(frame.depth[:, :10]).all()
+        assert np.allclose(frame.depth[:, 10:], 0.85)
+        assert frame.rgb[0, 0, 0] == 7 and frame.intrinsics.fx == 525.0
+        backend.read()
+        with pytest.raises(DeviceError, match="delivers no frames"):
+            backend.read()
+    assert binding.calls[:2] == ["shutdown", "depth 0 4"] and binding.calls[-1] == "stop"
+
+
+def test_an_index_beyond_the_attached_kinects_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "freenect", FakeBinding(devices=1))
+    with pytest.raises(DeviceError, match="no Kinect with index 1: 1 Kinect"):
+        open_backend("kinect:1")
+
+
+def test_devices_tells_when_frames_cannot_be_read_yet(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setattr(usb.core, "find", lambda **kwargs: iter([_usb_device(0x02AE, 2, 4)]))
+    monkeypatch.setitem(sys.modules, "freenect", None)
+    assert main(["devices"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("Kinect camera")
+    assert out[1].startswith("cannot read frames yet: the freenect binding is not installed")
