@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -103,7 +104,10 @@ def test_frames_through_libfreenect_replaying_a_dump_with_fakenect(tmp_path: Pat
     with SyntheticBackend("small", seed=2) as scene:
         scene.show("book-1")
         frames = [scene.read() for _ in range(5)]
-    write_dump(frames, tmp_path / "dump")
+    # fakenect plays the dump at its recorded pace and stops at its end: one second of it (the
+    # five frames over and over) leaves the two reads plenty of time on a busy machine
+    played = [replace(frames[i % 5], timestamp=i / 30) for i in range(30)]
+    write_dump(played, tmp_path / "dump")
     shim = tmp_path / "camera_to_world.so"
     (tmp_path / "shim.c").write_text(SHIM)
     subprocess.run(
