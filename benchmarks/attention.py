@@ -18,7 +18,7 @@ import argparse
 import itertools
 import statistics
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -56,7 +56,10 @@ class Target:
     @property
     def utterance(self) -> str:
         """The question the tutor asks about it."""
-        adjectives = [w for w in self.words if w not in LOCATION_WORDS]
+        adjectives = sorted(
+            (w for w in self.words if w not in LOCATION_WORDS),
+            key=lambda word: word not in ("tall", "short"),  # "tall red", not "red tall"
+        )
         places = [LOCATION_WORDS[w] for w in self.words if w in LOCATION_WORDS]
         return " ".join(["Do you see the", *adjectives, "object", *places]) + "?"
 
@@ -135,12 +138,15 @@ def _picks_out(judgement: dict[str, set[str]], words: Sequence[str]) -> set[str]
     return found
 
 
-def time_to_target(target: Target, frame: RGBDFrame, attention: bool, seed: int) -> float | None:
-    """CPU seconds until the search judged the target (None if it was not identified)."""
+def time_to_target(
+    target: Target, frame: RGBDFrame, attention: bool, seed: int
+) -> tuple[float, int] | None:
+    """CPU seconds until the search judged the target, and its position in the judging order
+    (None if it was not identified)."""
     grounder = Grounder(SearchManager(attention=attention, random_state=seed))
     result = grounder.ground(target.utterance, frame)
-    times = [token.seconds for token in result.tokens if token.label == target.label]
-    return times[0] if times else None
+    found = [(t.seconds, t.order) for t in result.tokens if t.label == target.label]
+    return found[0] if found else None
 
 
 @dataclass
@@ -150,6 +156,7 @@ class Trials:
     attention: list[list[list[float]]]
     plain: list[list[list[float]]]
     misses: int = 0
+    first: dict[bool, int] = field(default_factory=lambda: {True: 0, False: 0})
 
 
 def run_size(count: int, repetitions: int, first_seed: int) -> tuple[Trials, list[list[Target]]]:
@@ -168,14 +175,15 @@ def run_size(count: int, repetitions: int, first_seed: int) -> tuple[Trials, lis
         trials.attention.append([])
         trials.plain.append([])
         for target in targets:
-            times = {True: [], False: []}
+            times: dict[bool, list[float]] = {True: [], False: []}
             for repetition, frame in enumerate(frames):
                 for attention in (True, False):
-                    seconds = time_to_target(target, frame, attention, seed * 100 + repetition)
-                    if seconds is None:
+                    found = time_to_target(target, frame, attention, seed * 100 + repetition)
+                    if found is None:
                         trials.misses += 1
-                    else:
-                        times[attention].append(seconds)
+                        continue
+                    times[attention].append(found[0])
+                    trials.first[attention] += found[1] == 1
             trials.attention[-1].append(times[True])
             trials.plain[-1].append(times[False])
     return trials, described
@@ -204,7 +212,12 @@ def report(count: int, trials: Trials, described: list[list[Target]]) -> float:
     every_b = [t for scene in trials.plain for times in scene for t in times]
     ratio = statistics.mean(every_b) / statistics.mean(every_a)
     print(f"{'all':10} {_stats(every_a):>17} {_stats(every_b):>17} {ratio:6.2f}")
-    print(f"misses (target not identified): {trials.misses}")
+    total = len(every_a) + len(every_b)
+    print(f"misses (target not identified): {trials.misses} of {total + trials.misses}")
+    print(
+        f"target judged first: with attention {trials.first[True] / len(every_a):.0%},"
+        f" without {trials.first[False] / len(every_b):.0%}"
+    )
     print("descriptions: " + "; ".join(t.utterance for t in described[0]) + " ...")
     return ratio
 
