@@ -24,6 +24,7 @@ import os
 import tempfile
 import zipfile
 from pathlib import Path
+from types import UnionType
 from typing import Any
 
 import numpy as np
@@ -236,7 +237,7 @@ def _keypoint_count(entry: Any, path: Path) -> int:
         isinstance(entry, dict)
         and isinstance(entry.get("label"), str)
         and entry["label"].strip()
-        and isinstance(entry.get("keypoints"), int)
+        and _is_number(entry.get("keypoints"), int)
         and entry["keypoints"] >= 0
     ):
         raise ModelFileError(
@@ -268,6 +269,11 @@ def _check_shapes(
         )
 
 
+def _is_number(value: Any, kind: type | UnionType) -> bool:
+    """A JSON number of the kind (``true`` and ``false`` are not numbers here)."""
+    return isinstance(value, kind) and not isinstance(value, bool)
+
+
 def _example(entry: Any, path: Path) -> RelationExample:
     offset = entry.get("offset") if isinstance(entry, dict) else None
     if not (
@@ -276,7 +282,7 @@ def _example(entry: Any, path: Path) -> RelationExample:
         and entry["description"].strip()
         and isinstance(offset, list)
         and len(offset) == 3
-        and all(isinstance(v, int | float) and np.isfinite(v) for v in offset)
+        and all(_is_number(v, int | float) and np.isfinite(v) for v in offset)
     ):
         raise ModelFileError(
             f"bad relation example {entry!r}: needs 'description' and a 3-number 'offset'",

@@ -103,6 +103,17 @@ def _corrupt(directory, name, mutate):
             "bad instance entry",
         ),
         (
+            lambda p: p.write_text(
+                json.dumps(
+                    {
+                        **json.loads(p.read_text()),
+                        "instances": [{"label": "cup", "keypoints": True}],
+                    }
+                )
+            ),
+            "bad instance entry",
+        ),
+        (
             lambda p: p.write_bytes(b"\xff\xfe\x00"),
             "cannot read|not valid JSON",
         ),
