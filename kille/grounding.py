@@ -24,7 +24,7 @@ from kille.parser.events import (
     UtteranceComplete,
 )
 from kille.parser.incremental import IncrementalParser, words_of
-from kille.parser.logical_form import Description, DialogueAct
+from kille.parser.logical_form import Constraint, Description, DialogueAct
 from kille.perception.visual_search import (
     AMBIGUOUS,
     FOUND,
@@ -97,15 +97,17 @@ class Grounder:
     def add(self, word: str) -> tuple[Event, ...]:
         """Add a word; its events start and narrow searches at once."""
         events = self.parser.add(word)
-        self._apply(events)
+        if any(isinstance(event, EventRevoked) for event in events):
+            self._rebuild()  # "red or blue" replaced "red"
+        else:
+            self._apply(events)
         return events
 
     def revoke(self) -> tuple[Event, ...]:
         """Take back the last word; the searches are rebuilt from the events that stand."""
         events = self.parser.revoke()
         if any(isinstance(event, EventRevoked) for event in events):
-            self._end_searches()
-            self._apply(self.parser.events)
+            self._rebuild()
         return events
 
     def look(self, frame: RGBDFrame) -> dict[str, tuple[SearchToken, ...]]:
@@ -138,12 +140,17 @@ class Grounder:
             if isinstance(event, EntityOpened):
                 self._searches[event.entity] = manager.start_search()
             elif isinstance(event, ModifierAttached):
-                manager.add_constraint(self._searches[event.entity], event.constraint.value)
+                add_modifier(manager, self._searches[event.entity], event.constraint)
             elif isinstance(event, HeadNoun):
                 manager.set_type(self._searches[event.entity], event.noun)
             elif isinstance(event, RelationAttached):
                 search = self._searches[event.entity]
                 manager.add_relation(search, event.relation, self._searches[event.landmark])
+
+    def _rebuild(self) -> None:
+        """Searches anew from the events that stand."""
+        self._end_searches()
+        self._apply(self.parser.events)
 
     def _end_searches(self) -> None:
         for search in self._searches.values():
@@ -177,7 +184,7 @@ class Grounder:
         preferred reading), else a new search built from the description."""
         landmarks = [self._search_matching(r.landmark) for r in description.relations]
         expected = SearchConstraints(
-            tuple(c.value for c in description.modifiers),
+            tuple(c.describe() for c in description.modifiers),
             description.type,
             tuple((r.relation, s) for r, s in zip(description.relations, landmarks, strict=True)),
         )
@@ -211,12 +218,19 @@ def is_groundable(description: Description) -> bool:
     return description.noun is not None or bool(description.modifiers or description.relations)
 
 
+def add_modifier(manager: SearchManager, search: int, constraint: Constraint) -> bool:
+    """Narrow a search by a constraint (by any of its words when it has alternatives)."""
+    if constraint.alternatives:
+        return manager.add_alternatives(search, constraint.words)
+    return manager.add_constraint(search, constraint.value)
+
+
 def search_for(manager: SearchManager, description: Description, searches: dict[str, int]) -> int:
     """Start a search for the description and, recursively, for its landmarks."""
     search = manager.start_search()
     searches[description.entity] = search
     for constraint in description.modifiers:
-        manager.add_constraint(search, constraint.value)
+        add_modifier(manager, search, constraint)
     manager.set_type(search, description.type)
     for relation in description.relations:
         landmark = search_for(manager, relation.landmark, searches)
@@ -234,7 +248,7 @@ def exists(manager: SearchManager, description: Description, frame: RGBDFrame) -
 
 def phrase_of(description: Description) -> str:
     """The description in words, without determiner: "tall green object on the right"."""
-    words = [c.value for c in description.modifiers if c.kind != "location"]
+    words = [c.describe() for c in description.modifiers if c.kind != "location"]
     words.append(description.type)
     words += [
         LOCATION_PHRASES.get(c.value, c.value)

@@ -144,6 +144,16 @@ def test_vision_resolves_pp_attachment() -> None:
     assert result.referents == ("red-1",)
 
 
+def test_alternatives_accept_any_of_their_words() -> None:
+    reply, found = ground("Do you see a red or blue object?")
+    assert reply == "Yes." and sorted(found) == ["blue-1", "red-1"]
+    assert ground("Do you see the red or white object?") == ("Yes.", ("red-1",))
+    assert ground("Is there a white or black object?") == (
+        NONE.format("white or black object"),
+        (),
+    )
+
+
 def test_words_without_processor_are_named() -> None:
     assert ground("Is there a blue box?") == ("I do not know what a box looks like.", ())
     assert ground("Do you see a big object?") == ("I do not know how to see 'big'.", ())

@@ -14,10 +14,11 @@ from dataclasses import dataclass
 
 from kille.parser.events import (
     EntityOpened,
+    EventRevoked,
     HeadNoun,
+    Increment,
     ModifierAttached,
     RelationAttached,
-    WordEvent,
 )
 from kille.parser.logical_form import Constraint
 from kille.parser.units import LexicalUnit
@@ -43,15 +44,16 @@ class Chunker:
         self._previous: str | None = None
         self._preposition: LexicalUnit | None = None
         self._held: LexicalUnit | None = None
+        self._modifier: ModifierAttached | None = None
 
     @property
     def expects_plural(self) -> bool:
         """True inside a noun phrase whose determiner is plural ("these ...", "all ...")."""
         return self._phrase is not None and self._phrase.plural
 
-    def feed(self, unit: LexicalUnit) -> list[WordEvent]:
+    def feed(self, unit: LexicalUnit) -> list[Increment]:
         """The events this unit causes."""
-        events: list[WordEvent] = []
+        events: list[Increment] = []
         if self._held is not None:
             events += self._resolve_held(unit)
             if unit.category == "LOC":
@@ -65,14 +67,14 @@ class Chunker:
         self._previous = unit.category
         return events
 
-    def flush(self) -> list[WordEvent]:
+    def flush(self) -> list[Increment]:
         """Events still held back when the utterance ends."""
         if self._held is None:
             return []
         held, self._held = self._held, None
         return self._open_landmark(held)
 
-    def _dispatch(self, unit: LexicalUnit) -> list[WordEvent]:
+    def _dispatch(self, unit: LexicalUnit) -> list[Increment]:
         category = unit.category
         if category in DETERMINER_CATEGORIES:
             return self._determiner(unit)
@@ -86,10 +88,12 @@ class Chunker:
             return []
         if category == "LOC":
             return self._locate(unit)
+        if category == "OR":
+            return []  # the next adjective joins the last one
         self._phrase = None
         return []
 
-    def _determiner(self, unit: LexicalUnit) -> list[WordEvent]:
+    def _determiner(self, unit: LexicalUnit) -> list[Increment]:
         if self._previous == "DET" and unit.category == "DET" and self._phrase is not None:
             return []  # "all the": one determiner of two words
         if self._preposition is not None:
@@ -97,20 +101,33 @@ class Chunker:
             return []
         return self._open(unit, unit.text)
 
-    def _adjective(self, unit: LexicalUnit) -> list[WordEvent]:
-        events: list[WordEvent] = []
+    def _adjective(self, unit: LexicalUnit) -> list[Increment]:
+        if self._previous == "OR" and self._modifier is not None:
+            return self._alternative(unit, self._modifier)
+        events: list[Increment] = []
         constraint = Constraint(str(unit.entry.kind), unit.entry.lemma)
         if self._phrase is None and self._previous == "COP" and self._latest is not None:
-            return [ModifierAttached(unit.position, self._latest, constraint)]  # "the cup is red"
+            self._modifier = ModifierAttached(unit.position, self._latest, constraint)
+            return [self._modifier]  # "the cup is red"
         if self._phrase is None or self._phrase.phase == "head":
             events += self._open_bare(unit)
         assert self._phrase is not None
         self._phrase.phase = "modifier"
-        events.append(ModifierAttached(unit.position, self._phrase.entity, constraint))
+        self._modifier = ModifierAttached(unit.position, self._phrase.entity, constraint)
+        events.append(self._modifier)
         return events
 
-    def _noun(self, unit: LexicalUnit) -> list[WordEvent]:
-        events: list[WordEvent] = []
+    def _alternative(self, unit: LexicalUnit, last: ModifierAttached) -> list[Increment]:
+        """ "red or blue": the last modifier is revoked and comes back with an alternative."""
+        words = last.constraint.words
+        if unit.entry.lemma in words:
+            return []
+        joined = Constraint(last.constraint.kind, words[0], (*words[1:], unit.entry.lemma))
+        self._modifier = ModifierAttached(last.position, last.entity, joined)
+        return [EventRevoked(unit.position, last), self._modifier]
+
+    def _noun(self, unit: LexicalUnit) -> list[Increment]:
+        events: list[Increment] = []
         compound = self._phrase is not None and self._phrase.phase == "head"
         if self._phrase is None or (self._phrase.phase == "head" and self._previous != "NOUN"):
             events += self._open_bare(unit)
@@ -124,7 +141,7 @@ class Chunker:
         events.append(HeadNoun(unit.position, self._phrase.entity, noun, unit.new_word))
         return events
 
-    def _locate(self, unit: LexicalUnit) -> list[WordEvent]:
+    def _locate(self, unit: LexicalUnit) -> list[Increment]:
         self._preposition = None
         self._phrase = None
         if self._latest is None:
@@ -132,20 +149,20 @@ class Chunker:
         constraint = Constraint("location", unit.entry.lemma)
         return [ModifierAttached(unit.position, self._latest, constraint)]
 
-    def _resolve_held(self, unit: LexicalUnit) -> list[WordEvent]:
+    def _resolve_held(self, unit: LexicalUnit) -> list[Increment]:
         held, self._held = self._held, None
         assert held is not None
         if unit.category == "LOC":
             return self._locate(unit)
         return self._open_landmark(held)
 
-    def _open_landmark(self, determiner: LexicalUnit) -> list[WordEvent]:
+    def _open_landmark(self, determiner: LexicalUnit) -> list[Increment]:
         return self._open(determiner, determiner.text)
 
-    def _open_bare(self, unit: LexicalUnit) -> list[WordEvent]:
+    def _open_bare(self, unit: LexicalUnit) -> list[Increment]:
         return self._open(unit, None)
 
-    def _open(self, unit: LexicalUnit, determiner: str | None) -> list[WordEvent]:
+    def _open(self, unit: LexicalUnit, determiner: str | None) -> list[Increment]:
         """Open a new entity; after a preposition, relate the nearest entity before it to it."""
         trajector, preposition = self._latest, self._preposition
         self._count += 1
@@ -156,7 +173,7 @@ class Chunker:
         self._phrase = _OpenPhrase(entity, "determiner", [], number == "plural")
         self._latest = entity
         self._preposition = None
-        events: list[WordEvent] = [
+        events: list[Increment] = [
             EntityOpened(unit.position, entity, quantifier, number, determiner)
         ]
         if preposition is not None and trajector is not None:

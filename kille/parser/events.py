@@ -40,7 +40,7 @@ class ModifierAttached:
 
     def describe(self) -> str:
         """One line for people."""
-        return f"modify {self.entity}: {self.constraint.kind}={self.constraint.value}"
+        return f"modify {self.entity}: {self.constraint.kind}={self.constraint.describe()}"
 
 
 @dataclass(frozen=True)
@@ -120,4 +120,5 @@ class EventRevoked:
 
 
 WordEvent = EntityOpened | ModifierAttached | HeadNoun | RelationAttached | WordNotUnderstood
+Increment = WordEvent | EventRevoked
 Event = WordEvent | UtteranceComplete | EventRevoked

@@ -21,6 +21,7 @@ from kille.parser.events import (
     Event,
     EventRevoked,
     HeadNoun,
+    Increment,
     UtteranceComplete,
     WordEvent,
     WordNotUnderstood,
@@ -70,7 +71,8 @@ class IncrementalParser:
         return tuple(events)
 
     def revoke(self) -> tuple[Event, ...]:
-        """Take back the last word (a recogniser revision); return what it took back."""
+        """Take back the last word (a recogniser revision); return what it took back, and the
+        events it had revoked in turn, which stand again ("red or blue" → "red")."""
         if not self._state.words:
             return ()
         kept = self._state.words[:-1]
@@ -78,15 +80,18 @@ class IncrementalParser:
         self._state = _UtteranceState.fresh()
         for word in kept:
             self._add_word(word)
-        undone = before[len(self._state.events) :]
-        return tuple(EventRevoked(len(kept), event) for event in reversed(undone))
+        after = self._state.events
+        undone = [event for event in before if event not in after]
+        restored: list[Event] = [event for event in after if event not in before]
+        revoked: list[Event] = [EventRevoked(len(kept), event) for event in reversed(undone)]
+        return tuple(revoked + restored)
 
     def commit(self) -> tuple[Event, ...]:
         """End the utterance: flush held words, build its acts, learn new nouns, start afresh."""
         state = self._state
         events: list[Event] = list(self._drain(final=True))
         flushed = state.chunker.flush()
-        state.events += flushed
+        state.record(flushed)
         events += flushed
         readings = self._readings()
         learned = self._learn(readings[0])
@@ -100,15 +105,15 @@ class IncrementalParser:
         trace.append(("", self.commit()))
         return trace
 
-    def _add_word(self, word: str) -> list[WordEvent]:
+    def _add_word(self, word: str) -> list[Increment]:
         self._state.words.append(word)
         self._state.buffer.append((word, len(self._state.words) - 1))
         return self._drain(final=False)
 
-    def _drain(self, final: bool) -> list[WordEvent]:
+    def _drain(self, final: bool) -> list[Increment]:
         """Turn buffered words into units, longest lexicon form first; wait on open prefixes."""
         state = self._state
-        events: list[WordEvent] = []
+        events: list[Increment] = []
         while state.buffer:
             words = [word for word, _ in state.buffer]
             if not final and self.lexicon.is_prefix(" ".join(words)):
@@ -125,10 +130,10 @@ class IncrementalParser:
                 length = 1
                 events += self._feed_unknown(words[0], position)
             del state.buffer[:length]
-        state.events += events
+        state.record(events)
         return events
 
-    def _feed(self, entries: Iterable[LexicalEntry], text: str, position: int) -> list[WordEvent]:
+    def _feed(self, entries: Iterable[LexicalEntry], text: str, position: int) -> list[Increment]:
         acceptable = self._state.acceptable()
         for entry in entries:
             if entry.category in acceptable:
@@ -137,7 +142,7 @@ class IncrementalParser:
                     return self._state.chunker.feed(unit)
         return self._fail(WordNotUnderstood(position, text, "does not fit here"))
 
-    def _feed_unknown(self, word: str, position: int) -> list[WordEvent]:
+    def _feed_unknown(self, word: str, position: int) -> list[Increment]:
         if "NOUN" not in self._state.acceptable():
             return self._fail(WordNotUnderstood(position, word, "unknown word"))
         plural = self._state.chunker.expects_plural
@@ -148,7 +153,7 @@ class IncrementalParser:
             return self._fail(WordNotUnderstood(position, word, "unknown word"))
         return self._state.chunker.feed(unit)
 
-    def _fail(self, failure: WordNotUnderstood) -> list[WordEvent]:
+    def _fail(self, failure: WordNotUnderstood) -> list[Increment]:
         if self._state.failure is None:
             self._state.failure = failure
         return [failure]
@@ -191,6 +196,14 @@ class _UtteranceState:
     @classmethod
     def fresh(cls) -> _UtteranceState:
         return cls(lalr_parser().parse_interactive(""), Chunker())
+
+    def record(self, increments: list[Increment]) -> None:
+        """Keep the new events; drop the ones revoked."""
+        for increment in increments:
+            if isinstance(increment, EventRevoked):
+                self.events.remove(increment.event)
+            else:
+                self.events.append(increment)
 
     def acceptable(self) -> frozenset[str]:
         """The grammar terminals the parser can take next."""

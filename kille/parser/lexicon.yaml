@@ -95,3 +95,4 @@ function_words:
   POSITIVE: [correct, right]
   NEGATIVE: [wrong, incorrect]
   PLEASE: [please]
+  OR: [or]

@@ -29,10 +29,26 @@ class Constraint:
     Attributes:
         kind: The property's dimension: colour, height, size, orientation or location.
         value: The word's canonical value (``centre`` for "center").
+        alternatives: Further values any of which will do ("red or blue": value red,
+            alternatives blue).
     """
 
     kind: str
     value: str
+    alternatives: tuple[str, ...] = ()
+
+    @property
+    def words(self) -> tuple[str, ...]:
+        """Every value that satisfies the constraint."""
+        return (self.value, *self.alternatives)
+
+    def canonical(self) -> str:
+        """``red``, or ``or(red,blue)`` for alternatives."""
+        return f"or({','.join(self.words)})" if self.alternatives else self.value
+
+    def describe(self) -> str:
+        """``red``, or ``red or blue``."""
+        return " or ".join(self.words)
 
 
 @dataclass(frozen=True)
@@ -70,7 +86,7 @@ class Description:
 
     def canonical(self) -> str:
         """``quantifier,[modifiers],noun`` as in ``def,[red,on(def,[],box)],shoe``."""
-        words = [constraint.value for constraint in self.modifiers]
+        words = [constraint.canonical() for constraint in self.modifiers]
         words += [relation_string(relation) for relation in self.relations]
         return f"{QUANTIFIER_CODES[self.quantifier]},[{','.join(words)}],{term_atom(self.type)}"
 

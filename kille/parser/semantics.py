@@ -315,7 +315,7 @@ def _attach(pps: Sequence[Prepositional], index: int, frontier: list[int]) -> li
 
 
 def _property(described: Description, constraints: tuple[Constraint, ...]) -> DialogueAct:
-    values = ",".join(constraint.value for constraint in constraints)
+    values = ",".join(constraint.canonical() for constraint in constraints)
     return DialogueAct("AssertProperty", (described.canonical(), f"[{values}]"), (described,))
 
 
@@ -390,8 +390,10 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
         )
 
     def modifier(self, tokens: list[Token]) -> tuple[int, Constraint]:
-        entry = self._unit(tokens[0]).entry
-        return int(tokens[0].start_pos or 0), Constraint(str(entry.kind), entry.lemma)
+        entries = [self._unit(t).entry for t in tokens if t.type == "ADJ"]
+        lemmas = tuple(dict.fromkeys(entry.lemma for entry in entries))
+        constraint = Constraint(str(entries[0].kind), lemmas[0], lemmas[1:])
+        return int(tokens[0].start_pos or 0), constraint
 
     def modifiers(self, constraints: list[tuple[int, Constraint]]) -> _Modifiers:
         return _Modifiers(constraints[0][0], tuple(c for _, c in constraints))

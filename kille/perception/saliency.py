@@ -295,6 +295,32 @@ class OrientationSaliency:
         return upness if self.word == "horizontal" else 1.0 - upness
 
 
+@dataclass(frozen=True)
+class AnyOfSaliency:
+    """Alternatives ("red or blue"): the most salient of the operators counts.
+
+    For colours this is the paper's rule: the distance to the nearest salient colour.
+
+    Attributes:
+        operators: The alternatives' operators.
+    """
+
+    operators: tuple[SaliencyOperator, ...]
+
+    @property
+    def word(self) -> str:
+        """``red or blue``."""
+        return " or ".join(operator.word for operator in self.operators)
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """The pointwise maximum of the alternatives' maps."""
+        return np.maximum.reduce([operator.saliency(context) for operator in self.operators])
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """The best alternative's confidence."""
+        return max(operator.confidence(context, segment) for operator in self.operators)
+
+
 def _mean(values: FloatMap) -> float:
     return float(values.mean()) if values.size else 0.0
 

@@ -15,7 +15,7 @@ processing until it was judged, so the time to find a referent can be compared b
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,7 +24,12 @@ from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
 from kille.perception.plane import Plane
 from kille.perception.relation_constraints import relation_confidence
-from kille.perception.saliency import FrameContext, SaliencyOperator, combined_saliency
+from kille.perception.saliency import (
+    AnyOfSaliency,
+    FrameContext,
+    SaliencyOperator,
+    combined_saliency,
+)
 from kille.perception.search_config import SearchConfig
 from kille.perception.seeded_segmentation import PreparedFrame, SeededSegmenter
 from kille.perception.segment import SegmentedObject
@@ -166,6 +171,22 @@ class SearchManager:
             return True
         search.unsupported.append(word)
         return False
+
+    def add_alternatives(self, search_id: int, words: Sequence[str]) -> bool:
+        """Narrow the search by any of several words ("red or blue"): the best one counts.
+
+        Returns:
+            False when a word has no processor (see :meth:`unsupported`).
+        """
+        search = self._search(search_id)
+        missing = [word for word in words if word not in self.config.operators]
+        if missing:
+            search.unsupported.extend(missing)
+            return False
+        operator = AnyOfSaliency(tuple(self.config.operators[word]() for word in words))
+        search.operators.append(operator)
+        search.words.append(operator.word)
+        return True
 
     def set_type(self, search_id: int, noun: str) -> bool:
         """Set the search's noun (replacing the earlier one); False if no detector handles it."""

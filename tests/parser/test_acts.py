@@ -62,6 +62,11 @@ GENERALISATIONS = [
     ("No, I said a teddy bear.", "Correct(teddy_bear)"),
     ("Forget the book.", "Forget(book)"),
     ("There are some green cups.", "AssertExists(indef,[green],cup)"),
+    ("Pick up the red or blue object.", "Instruct(pickup,def,[or(red,blue)],object)"),
+    (
+        "Is there a tall red or green or yellow can?",
+        "AskExists(indef,[tall,or(red,green,yellow)],can)",
+    ),
 ]
 
 

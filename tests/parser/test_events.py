@@ -198,3 +198,20 @@ def test_events_and_act_use_the_same_entity_ids(parser: IncrementalParser) -> No
     mug = act.referents[0]
     assert opened == ["e1", "e2"]
     assert mug.entity == "e1" and mug.relations[0].landmark.entity == "e2"
+
+
+def test_or_joins_the_next_adjective_to_the_last(parser: IncrementalParser) -> None:
+    events = word_events(parser, "Do you see the red or blue object?")
+    assert events[5] == ("or", [])
+    assert events[6] == (
+        "blue",
+        ["revoke [modify e1: colour=red]", "modify e1: colour=red or blue"],
+    )
+    assert events[-1] == ("", ["complete: AskSee(def,[or(red,blue)],object)"])
+
+
+def test_standing_events_hold_only_the_joined_modifier(parser: IncrementalParser) -> None:
+    for word in "do you see a tall red or green".split():
+        parser.add(word)
+    modifiers = [e.constraint for e in parser.events if isinstance(e, ModifierAttached)]
+    assert [c.words for c in modifiers] == [("tall",), ("red", "green")]

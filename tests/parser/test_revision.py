@@ -65,3 +65,15 @@ def test_a_recogniser_revision_replaces_a_noun(parser: IncrementalParser) -> Non
     assert isinstance(revoked, EventRevoked) and isinstance(revoked.event, HeadNoun)
     (head,) = parser.add("box")
     assert isinstance(head, HeadNoun) and head.noun == "box"
+
+
+def test_revoking_an_alternative_restores_the_single_modifier(parser: IncrementalParser) -> None:
+    for word in ["do", "you", "see", "the", "red", "or", "blue"]:
+        parser.add(word)
+    changes = parser.revoke()
+    assert [type(e).__name__ for e in changes] == ["EventRevoked", "ModifierAttached"]
+    restored = changes[1]
+    assert isinstance(restored, ModifierAttached) and restored.constraint.words == ("red",)
+    parser.revoke()  # "or"
+    parser.add("object")
+    assert str(completion(parser.commit()).act) == "AskSee(def,[red],object)"

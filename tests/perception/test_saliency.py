@@ -8,6 +8,7 @@ from search_scenes import scene_frame
 
 from kille.errors import PerceptionError
 from kille.perception.saliency import (
+    AnyOfSaliency,
     ColourSaliency,
     FrameContext,
     HeightSaliency,
@@ -138,6 +139,16 @@ def test_several_colours_use_the_nearest_prototype(context: FrameContext) -> Non
     red = ColourSaliency("red", (lab((200, 30, 30)),))
     red_or_blue = ColourSaliency("red", (lab((200, 30, 30)), lab((40, 70, 170))))
     assert np.all(red_or_blue.saliency(context) >= red.saliency(context) - 1e-6)
+
+
+def test_alternatives_take_the_best_operator(context: FrameContext) -> None:
+    config = SearchConfig.default()
+    red, blue = config.operators["red"](), config.operators["blue"]()
+    either = AnyOfSaliency((red, blue))
+    assert either.word == "red or blue"
+    np.testing.assert_allclose(
+        either.saliency(context), np.maximum(red.saliency(context), blue.saliency(context))
+    )
 
 
 def test_lab_conversion_matches_known_values() -> None:
