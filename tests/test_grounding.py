@@ -12,6 +12,7 @@ from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.grounding import UNIQUE_REPLY, Grounder, phrase_of
 from kille.parser.logical_form import Constraint, Description, Relation
+from kille.perception.search_config import SearchConfig
 from kille.perception.visual_search import SearchManager
 
 
@@ -156,7 +157,14 @@ def test_alternatives_accept_any_of_their_words() -> None:
 
 def test_words_without_processor_are_named() -> None:
     assert ground("Is there a blue box?") == ("I do not know what a box looks like.", ())
-    assert ground("Do you see a big object?") == ("I do not know how to see 'big'.", ())
+    colours_only = SearchConfig.from_yaml(
+        "version: 1\nprocessors:\n  colour: {operator: colour, words: {red: [[200, 30, 30]]}}\n"
+        "  objects: {detector: clusters, words: [object]}\n",
+        "colours-only",
+    )
+    result = Grounder(SearchManager(colours_only)).ground("Do you see a big red object?", frame())
+    assert (result.reply, result.outcome) == ("I do not know how to see 'big'.", "unsupported")
+    assert ground("Do you see a big object?") == ("Yes.", ("green-1",))
 
 
 def test_acts_without_referents_are_not_grounded() -> None:

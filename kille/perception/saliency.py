@@ -296,6 +296,40 @@ class OrientationSaliency:
 
 
 @dataclass(frozen=True)
+class SizeSaliency:
+    """Object size: the diagonal of its points' extent, relative to a size that counts as big.
+
+    Size is a property of a segmented object, not of a pixel, so the map is flat (1 on every
+    candidate point): it does not steer the clustering, only the judging.
+
+    Attributes:
+        word: ``big``/``large`` (big is salient) or ``small``/``little``.
+        full_size: Diagonal (metres) mapped to 1 for big (0 for small).
+    """
+
+    word: str
+    full_size: float = 0.4
+
+    def __post_init__(self) -> None:
+        if self.word not in ("big", "large", "small", "little"):
+            raise PerceptionError(
+                f"unknown size word {self.word!r} (known: big, large, small, little)"
+            )
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """1 on every candidate point."""
+        return context.to_map(np.ones(len(context.rows), dtype=np.float32))
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """Extent diagonal / full size, in [0, 1] for big and [1, 0] for small."""
+        points = context.points[context.members(segment)]
+        points = points[np.isfinite(points).all(axis=1)]
+        diagonal = float(np.linalg.norm(np.ptp(points, axis=0))) if len(points) > 1 else 0.0
+        relative = min(diagonal / self.full_size, 1.0)
+        return relative if self.word in ("big", "large") else 1.0 - relative
+
+
+@dataclass(frozen=True)
 class AnyOfSaliency:
     """Alternatives ("red or blue"): the most salient of the operators counts.
 

@@ -23,6 +23,7 @@ from kille.perception.saliency import (
     LocationSaliency,
     OrientationSaliency,
     SaliencyOperator,
+    SizeSaliency,
     rgb_to_lab,
 )
 
@@ -164,6 +165,12 @@ def _operator_factories(spec: Mapping[str, Any]) -> dict[str, OperatorFactory]:
         return {
             str(word): _colour_factory(str(word), prototypes, scale, weight)
             for word, prototypes in spec["words"].items()
+        }
+    if kind == "size":
+        full_size = float(spec.get("full_size", 0.4))
+        return {
+            str(word): _bind(lambda w: SizeSaliency(w, full_size), str(word))
+            for word in _checked(SizeSaliency, spec["words"])
         }
     if kind == "height":
         full_height = float(spec.get("full_height", 0.3))

@@ -33,6 +33,10 @@ processors:
     operator: height
     full_height: 0.3       # metres above the table that count as fully tall
     words: [tall, short]
+  size:
+    operator: size
+    full_size: 0.4         # metres of extent diagonal that count as fully big (no steering map)
+    words: [big, large, small, little]
   orientation:
     operator: orientation
     words: [horizontal, vertical]

@@ -14,6 +14,7 @@ from kille.perception.saliency import (
     HeightSaliency,
     LocationSaliency,
     OrientationSaliency,
+    SizeSaliency,
     combined_saliency,
     rgb_to_lab,
 )
@@ -23,7 +24,7 @@ from kille.perception.visual_search import SearchManager
 
 WORDS = [
     "red", "green", "blue", "yellow", "left", "right", "top", "bottom", "centre", "middle",
-    "tall", "short", "horizontal", "vertical",
+    "tall", "short", "horizontal", "vertical", "big", "small",
 ]  # fmt: skip
 
 FIRST_FOUND = {
@@ -55,6 +56,8 @@ SATISFIED = {
     "short": ({"red-box", "blue-box", "yellow-board"}, {"green-can"}),
     "horizontal": ({"yellow-board"}, {"green-can"}),
     "vertical": ({"green-can"}, {"yellow-board"}),
+    "big": ({"green-can"}, {"red-box", "blue-box"}),
+    "small": ({"red-box", "blue-box"}, {"green-can"}),
 }
 
 
@@ -164,6 +167,7 @@ def test_lab_conversion_matches_known_values() -> None:
         lambda: LocationSaliency("up"),
         lambda: HeightSaliency("wide"),
         lambda: OrientationSaliency("diagonal"),
+        lambda: SizeSaliency("huge"),
     ],
 )
 def test_operators_refuse_words_they_do_not_handle(make: object) -> None:
