@@ -36,7 +36,17 @@ from kille.perception.visual_search import (
 
 #: The acts whose referring expressions are looked for (verification, as in the paper).
 GROUNDED_ACTS = frozenset(
-    {"AskSee", "AskExists", "AssertExists", "AssertProperty", "AskWhere", "AskWhat", "Instruct"}
+    {
+        "AskSee",
+        "AskExists",
+        "AssertExists",
+        "AssertProperty",
+        "AskProperty",
+        "AskRelation",
+        "AskWhere",
+        "AskWhat",
+        "Instruct",
+    }
 )
 UNIQUE_REPLY = (
     "I was not able to identify a single referent. Please use a uniquely-identifying description."

@@ -155,6 +155,16 @@ def test_alternatives_accept_any_of_their_words() -> None:
     )
 
 
+def test_questions_about_properties_and_relations_are_verified() -> None:
+    assert ground("Is the red object on the left?") == ("Yes.", ("red-1",))
+    assert ground("Is the blue object on the left?") == (
+        NONE.format("blue object on the left"),
+        (),
+    )
+    assert ground("Is the blue object to the right of the red object?") == ("Yes.", ("blue-1",))
+    assert ground("The green object is tall.") == ("Yes.", ("green-1",))
+
+
 def test_words_without_processor_are_named() -> None:
     assert ground("Is there a blue box?") == ("I do not know what a box looks like.", ())
     colours_only = SearchConfig.from_yaml(

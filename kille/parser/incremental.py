@@ -33,11 +33,20 @@ from kille.parser.semantics import ActBuilder
 from kille.parser.units import LexicalUnit
 
 PUNCTUATION = '.,;:!?"()'
+CONTRACTIONS = {"'s": "is", "'re": "are", "\u2019s": "is", "\u2019re": "are"}
 
 
 def words_of(text: str) -> list[str]:
-    """Split typed text into words: lower case, punctuation around words dropped, hyphens kept."""
-    words = (word.strip(PUNCTUATION).lower() for word in text.split())
+    """Split typed text into words: lower case, punctuation around words dropped, hyphens kept,
+    "that's" read as "that is"."""
+    words: list[str] = []
+    for raw in text.split():
+        word = raw.strip(PUNCTUATION).lower()
+        ending = next((e for e in CONTRACTIONS if word.endswith(e) and len(word) > len(e)), None)
+        if ending is None:
+            words.append(word)
+        else:
+            words += [word[: -len(ending)], CONTRACTIONS[ending]]
     return [word for word in words if word]
 
 

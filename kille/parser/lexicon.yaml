@@ -20,6 +20,7 @@ demonstratives:
   these: {number: plural}
   those: {number: plural}
   they: {number: plural}
+  them: {number: plural}
 
 possessives: [your, my]
 
@@ -59,6 +60,8 @@ nouns:
   object: {}
   thing: {}
   item: {}
+  anything: {}
+  something: {}
   box: {plural: boxes}
   cup: {}
   mug: {}
@@ -84,7 +87,8 @@ function_words:
   YOU: [you]
   SEE: [see]
   THERE: [there]
-  PICK: {pick up: pickup, grab: pickup, lift: pickup, take: take, get: take}
+  PICK: {pick up: pickup, grab: pickup, lift: pickup, take: take, get: take, give me: give,
+         hand me: give, bring me: give}
   PUT: {put: put, place: put}
   FORGET: [forget]
   I: [i]

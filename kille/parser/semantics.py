@@ -26,7 +26,7 @@ from kille.parser.logical_form import (
 )
 from kille.parser.units import LexicalUnit
 
-GENERIC_NOUNS = frozenset({"object", "thing", "item"})
+GENERIC_NOUNS = frozenset({"object", "thing", "item", "anything", "something"})
 
 
 @dataclass(frozen=True)
@@ -211,6 +211,17 @@ class ActBuilder:
     ) -> tuple[DialogueAct, ...]:
         return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
 
+    def _complement_negated(
+        self, subject: NounPhrase | Reference, _not: Token, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "This is not a cup": Deny(cup); a described subject is named (Deny(cup,def,[],box))."""
+        noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
+        acts = []
+        for described in self._subjects(subject):
+            arguments = (noun,) if _is_pronoun(subject) else (noun, described.canonical())
+            acts.append(DialogueAct("Deny", arguments, (described,)))
+        return tuple(acts)
+
     def _complement_denial(
         self, subject: NounPhrase | Reference, *_words: Token
     ) -> tuple[DialogueAct, ...]:
@@ -224,17 +235,17 @@ class ActBuilder:
         return tuple(_about("AskWhat", d) for d in self._subjects(subject))
 
     def _act_ask_where(
-        self, _where: Token, _cop: Token, subject: Reference
+        self, _where: Token, _cop: Token, subject: NounPhrase | Reference
     ) -> tuple[DialogueAct, ...]:
-        readings = self.reference_readings(subject)
+        readings = self._subjects(subject)
         if len(readings) == 1 and _is_all_objects(readings[0]):
             return (DialogueAct("AskWhere", (), (readings[0],)),)
         return tuple(_about("AskWhere", d) for d in readings)
 
     def _act_ask_see(
-        self, _do: Token, _you: Token, _see: Token, subject: Reference
+        self, _do: Token, _you: Token, _see: Token, subject: NounPhrase | Reference
     ) -> tuple[DialogueAct, ...]:
-        return tuple(_about("AskSee", d) for d in self.reference_readings(subject))
+        return tuple(_about("AskSee", d) for d in self._subjects(subject))
 
     def _act_ask_exists(
         self, _cop: Token, _there: Token, subject: Reference
@@ -247,16 +258,35 @@ class ActBuilder:
         return tuple(_about("AssertExists", d) for d in self.reference_readings(subject))
 
     def _act_ask_is(
-        self, _cop: Token, subject: NounPhrase, predicate: NounPhrase
+        self, _cop: Token, subject: NounPhrase, complement: Tree[object]
     ) -> tuple[DialogueAct, ...]:
-        noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
-        return (DialogueAct("AskIs", (noun,), (self.describe(subject), self.describe(predicate))),)
+        """A copular question: the statement's act, asked (Teach → AskIs, AssertProperty →
+        AskProperty, TeachRelation → AskRelation)."""
+        questions = {
+            "Teach": "AskIs",
+            "AssertProperty": "AskProperty",
+            "TeachRelation": "AskRelation",
+        }
+        statements = self._act_copular(subject, _cop, complement)
+        return tuple(
+            _asked(act, questions[act.kind]) if act.kind in questions else not_understood()
+            for act in statements
+        )
 
-    def _act_pick(self, verb: Token, subject: Reference) -> tuple[DialogueAct, ...]:
+    def _act_correction(self, _no: Token, copular: Tree[object]) -> tuple[DialogueAct, ...]:
+        """ "No, this is a book": naming the object in focus again is a correction."""
+        acts = self._act_copular(*copular.children)  # type: ignore[arg-type]
+        return tuple(
+            DialogueAct("Correct", act.arguments, act.referents)
+            if act.kind == "Teach" and len(act.arguments) == 1
+            else act
+            for act in acts
+        )
+
+    def _act_pick(self, verb: Token, subject: NounPhrase | Reference) -> tuple[DialogueAct, ...]:
         lemma = self._units[int(verb.start_pos or 0)].entry.lemma
         return tuple(
-            DialogueAct("Instruct", (lemma, d.canonical()), (d,))
-            for d in self.reference_readings(subject)
+            DialogueAct("Instruct", (lemma, d.canonical()), (d,)) for d in self._subjects(subject)
         )
 
     def _act_put(
@@ -314,9 +344,22 @@ def _attach(pps: Sequence[Prepositional], index: int, frontier: list[int]) -> li
     return found
 
 
+def _asked(statement: DialogueAct, kind: str) -> DialogueAct:
+    """The question of a statement; a relation asked about is carried by the subject's
+    description, so vision verifies it."""
+    if kind != "AskRelation":
+        return replace(statement, kind=kind)
+    subject, landmark = statement.referents
+    relation = Relation(statement.arguments[1], landmark)
+    verified = replace(subject, relations=subject.relations + (relation,))
+    return DialogueAct(kind, statement.arguments, (verified, landmark))
+
+
 def _property(described: Description, constraints: tuple[Constraint, ...]) -> DialogueAct:
+    """AssertProperty; its referent carries the properties, so vision verifies them."""
     values = ",".join(constraint.canonical() for constraint in constraints)
-    return DialogueAct("AssertProperty", (described.canonical(), f"[{values}]"), (described,))
+    verified = replace(described, modifiers=described.modifiers + constraints)
+    return DialogueAct("AssertProperty", (described.canonical(), f"[{values}]"), (verified,))
 
 
 def _about(kind: str, described: Description) -> DialogueAct:

@@ -42,7 +42,7 @@ processors:
     words: [horizontal, vertical]
   objects:
     detector: clusters     # every segmented cluster is a candidate of these nouns
-    words: [object, thing, item]
+    words: [object, thing, item, anything, something]
 # Relations between a referent and a landmark, from their centroids (metres).
 relations:
   words: [left_of, right_of, in_front_of, behind, next_to, close_to, 'on', under, above, below]
