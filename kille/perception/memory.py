@@ -118,6 +118,10 @@ class ObjectMemory:
             raise PerceptionError(f"unknown matcher {matcher!r} (known: {', '.join(MATCHERS)})")
         if not 0.0 <= colour_weight <= 1.0:
             raise PerceptionError(f"colour_weight must be in [0, 1], got {colour_weight}")
+        if not 0.0 < ratio <= 1.0:
+            raise PerceptionError(f"ratio must be in (0, 1], got {ratio}")
+        if neighbours < 2:
+            raise PerceptionError(f"neighbours must be at least 2, got {neighbours}")
         self.matcher = matcher
         self.colour_weight = colour_weight
         self.ratio = ratio

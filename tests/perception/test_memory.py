@@ -110,6 +110,10 @@ def test_bad_requests_are_errors(taught, probes):
         ObjectMemory(matcher="magic")
     with pytest.raises(PerceptionError, match="colour_weight"):
         ObjectMemory(colour_weight=2.0)
+    with pytest.raises(PerceptionError, match="ratio"):
+        ObjectMemory(ratio=0.0)
+    with pytest.raises(PerceptionError, match="neighbours"):
+        ObjectMemory(neighbours=1)
 
 
 def test_an_empty_memory_recognises_nothing(probes):
