@@ -45,6 +45,7 @@ GROUNDED_ACTS = frozenset(
         "AskRelation",
         "AskWhere",
         "AskWhat",
+        "AskAttribute",
         "Instruct",
     }
 )
@@ -185,9 +186,20 @@ class Grounder:
         for landmark_reply, _tokens, landmark_outcome in results[1:]:
             if outcome == FOUND and landmark_outcome != FOUND:
                 reply, outcome = landmark_reply, landmark_outcome
+        if act.kind == "AskAttribute" and outcome == FOUND:
+            reply = self._attribute_reply(act.arguments[0], tokens)
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
         return GroundingResult(act, reply, names, seconds, outcome, tokens)
+
+    def _attribute_reply(self, processor: str, tokens: tuple[SearchToken, ...]) -> str:
+        """ "It is red." (the best word of the processor for each referent)."""
+        best = [self.manager.rank_words(token, processor)[0][0] for token in tokens]
+        if not best:
+            return f"I do not know how to tell its {processor}."
+        words = list(dict.fromkeys(best))
+        listed = words[0] if len(words) == 1 else f"{', '.join(words[:-1])} and {words[-1]}"
+        return f"{'It is' if len(tokens) == 1 else 'They are'} {listed}."
 
     def _search_matching(self, description: Description) -> int:
         """The incremental search for the description if it looks for exactly this (the

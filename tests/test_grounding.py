@@ -165,6 +165,14 @@ def test_questions_about_properties_and_relations_are_verified() -> None:
     assert ground("The green object is tall.") == ("Yes.", ("green-1",))
 
 
+def test_what_colour_names_the_best_colour_word() -> None:
+    assert ground("What colour is the tall object?") == ("It is green.", ("green-1",))
+    reply, found = ground("What color are the short objects?")
+    assert reply in {"They are red and blue.", "They are blue and red."}
+    assert sorted(found) == ["blue-1", "red-1"]
+    assert ground("What colour is the short object?")[0] == UNIQUE_REPLY
+
+
 def test_words_without_processor_are_named() -> None:
     assert ground("Is there a blue box?") == ("I do not know what a box looks like.", ())
     colours_only = SearchConfig.from_yaml(

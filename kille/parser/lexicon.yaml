@@ -100,3 +100,4 @@ function_words:
   NEGATIVE: [wrong, incorrect]
   PLEASE: [please]
   OR: [or]
+  DIMENSION: {colour: colour, color: colour}

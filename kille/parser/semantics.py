@@ -234,6 +234,16 @@ class ActBuilder:
             return (DialogueAct("AskWhat", (), tuple(self._subjects(subject))),)
         return tuple(_about("AskWhat", d) for d in self._subjects(subject))
 
+    def _act_ask_attribute(
+        self, _what: Token, dimension: Token, _cop: Token, subject: NounPhrase | Reference
+    ) -> tuple[DialogueAct, ...]:
+        """ "What colour is the cup?": AskAttribute(colour,def,[],cup)."""
+        kind = self._units[int(dimension.start_pos or 0)].entry.lemma
+        return tuple(
+            DialogueAct("AskAttribute", (kind, d.canonical()), (d,))
+            for d in self._subjects(subject)
+        )
+
     def _act_ask_where(
         self, _where: Token, _cop: Token, subject: NounPhrase | Reference
     ) -> tuple[DialogueAct, ...]:

@@ -135,6 +135,7 @@ class SearchManager:
         self._searches: dict[int, _Search] = {}
         self._next_id = 1
         self._preparation_seconds = 0.0
+        self._prepared: PreparedFrame | None = None
 
     def fresh_copy(self) -> SearchManager:
         """A manager with the same configuration and mode, and no searches."""
@@ -233,10 +234,26 @@ class SearchManager:
         above it); not counted in the tokens' times, as all searches share it."""
         return self._preparation_seconds
 
+    def rank_words(self, token: SearchToken, processor: str) -> list[tuple[str, float]]:
+        """The words a processor advertises, by their confidence for a token of the last frame
+        (best first): what colour is it?
+
+        Raises:
+            PerceptionError: No frame was processed yet.
+        """
+        if self._prepared is None:
+            raise PerceptionError("no frame processed yet")
+        prepared = self._prepared
+        context = FrameContext(prepared.frame, prepared.plane, prepared.stride, prepared.above)
+        words = [w for w in self.config.operators if self.config.processor_of(w) == processor]
+        ranked = [(w, self.config.operators[w]().confidence(context, token.segment)) for w in words]
+        return sorted(ranked, key=lambda pair: -pair[1])
+
     def process(self, frame: RGBDFrame) -> None:
         """Run every search on the frame, then judge their relations to each other's tokens."""
         start = time.thread_time()
         prepared = self._segmenter.prepare(frame)
+        self._prepared = prepared
         self._preparation_seconds = time.thread_time() - start
         for search in self._searches.values():
             context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)

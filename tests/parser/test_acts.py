@@ -64,6 +64,7 @@ GENERALISATIONS = [
     ("There are some green cups.", "AssertExists(indef,[green],cup)"),
     ("Pick up the red or blue object.", "Instruct(pickup,def,[or(red,blue)],object)"),
     ("Where is it?", "AskWhere(dem,[],object)"),
+    ("What colour is the big box?", "AskAttribute(colour,def,[big],box)"),
     ("Do you see them?", "AskSee(dem,[],object)"),
     ("This is not a cup.", "Deny(cup)"),
     ("The red object is not a cup.", "Deny(cup,def,[red],object)"),

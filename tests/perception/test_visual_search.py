@@ -48,6 +48,20 @@ def test_constraints_accumulate() -> None:
     assert manager.constraints(search) == SearchConstraints(("short", "left"), None, ())
 
 
+def test_rank_words_orders_a_processors_words_for_a_token() -> None:
+    manager = SearchManager()
+    search = manager.start_search()
+    manager.add_constraint(search, "tall")
+    manager.process(scene_frame())
+    (tall,) = manager.tokens(search)
+    ranked = manager.rank_words(tall, "colour")
+    assert ranked[0][0] == "green"
+    assert [c for _, c in ranked] == sorted((c for _, c in ranked), reverse=True)
+    assert manager.rank_words(tall, "height")[0][0] == "tall"
+    with pytest.raises(PerceptionError, match="no frame"):
+        SearchManager().rank_words(tall, "colour")
+
+
 def test_word_without_processor_satisfies_nothing_and_is_named() -> None:
     manager = SearchManager()
     search = manager.start_search()
