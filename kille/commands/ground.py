@@ -6,9 +6,10 @@ import argparse
 import json
 from pathlib import Path
 
+from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.grounding import Grounder, GroundingResult
-from kille.parser.incremental import IncrementalParser
+from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.perception.search_config import SearchConfig
 from kille.perception.visual_search import SearchManager
@@ -30,6 +31,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     command.add_argument("--config", type=Path, help="a visual-search config YAML instead")
     command.add_argument("--lexicon", type=Path, help="a lexicon YAML instead of the packaged one")
     command.add_argument("--json", action="store_true", help="print {reply, referents, seconds}")
+    command.add_argument(
+        "--incremental",
+        action="store_true",
+        help="after each word, run the searches and list the candidates (text output only)",
+    )
     command.set_defaults(handler=run_ground)
 
 
@@ -41,12 +47,28 @@ def run_ground(args: argparse.Namespace) -> int:
     grounder = Grounder(manager, IncrementalParser(lexicon))
     with open_backend(args.backend, Path.cwd()) as backend:
         frame = backend.read()
-    result = grounder.ground(args.text, frame)
+    if args.incremental and not args.json:
+        result = ground_printing_candidates(grounder, args.text, frame)
+    else:
+        result = grounder.ground(args.text, frame)
     if args.json:
         print(json.dumps(result_json(result)))
     else:
         print_result(result)
     return 0
+
+
+def ground_printing_candidates(grounder: Grounder, text: str, frame: RGBDFrame) -> GroundingResult:
+    """Ground word by word, printing each open entity's satisfying objects after every word."""
+    for word in words_of(text):
+        grounder.add(word)
+        found = grounder.look(frame)
+        candidates = "; ".join(
+            f"{entity}: {', '.join(t.name for t in tokens) or '-'}"
+            for entity, tokens in found.items()
+        )
+        print(f"{word:<12} {candidates}")
+    return grounder.commit(frame)
 
 
 def result_json(result: GroundingResult) -> dict[str, object]:

@@ -57,3 +57,16 @@ def test_text_output(backend: str, capsys: pytest.CaptureFixture[str]) -> None:
 def test_unknown_backend_is_an_error(backend: str, capsys: pytest.CaptureFixture[str]) -> None:
     assert cli.main(["ground", "--backend", "nowhere:x", "Do you see it?"]) == 1
     assert "unknown backend" in capsys.readouterr().err
+
+
+def test_incremental_output_narrows_word_by_word(
+    backend: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["ground", "--backend", backend, "--incremental", "Do you see the blue object?"]
+    assert cli.main(argv) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[3].split(maxsplit=1) == ["the", "e1: red-1, blue-1"] or lines[3].split(
+        maxsplit=1
+    ) == ["the", "e1: blue-1, red-1"]
+    assert lines[4].split(maxsplit=1) == ["blue", "e1: blue-1"]
+    assert lines[6] == "Yes."
