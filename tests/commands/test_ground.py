@@ -65,8 +65,7 @@ def test_incremental_output_narrows_word_by_word(
     argv = ["ground", "--backend", backend, "--incremental", "Do you see the blue object?"]
     assert cli.main(argv) == 0
     lines = capsys.readouterr().out.splitlines()
-    assert lines[3].split(maxsplit=1) == ["the", "e1: red-1, blue-1"] or lines[3].split(
-        maxsplit=1
-    ) == ["the", "e1: blue-1, red-1"]
+    word, candidates = lines[3].split(maxsplit=1)
+    assert word == "the" and set(candidates.removeprefix("e1: ").split(", ")) == {"red-1", "blue-1"}
     assert lines[4].split(maxsplit=1) == ["blue", "e1: blue-1"]
     assert lines[6] == "Yes."
