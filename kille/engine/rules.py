@@ -11,11 +11,13 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from itertools import product
 
 from kille.engine.conditions import Bindings, groundings
 from kille.engine.domain import (
     BasicCondition,
+    BasicEffect,
     ComplexCondition,
     Condition,
     EffectMode,
@@ -121,18 +123,22 @@ class AnchoredRule:
 
 
 def _fill(
-    effects: Iterable[object], slots: Bindings, priority: int, functions: Functions
+    effects: Iterable[BasicEffect], slots: Bindings, priority: int, functions: Functions
 ) -> list[GroundEffect]:
     filled: list[GroundEffect] = []
     for effect in effects:
-        variable = template(effect.variable).fill(slots)  # type: ignore[attr-defined]
-        mode: EffectMode = effect.mode  # type: ignore[attr-defined]
-        raw = effect.value  # type: ignore[attr-defined]
+        variable = template(effect.variable).fill(slots)
+        mode, raw = effect.mode, effect.value
         value: Value = None
-        if mode is not EffectMode.CLEAR and raw is not None:
+        if mode is not EffectMode.CLEAR and raw is not None and not _reads_none(raw, slots):
             value = _call(template(raw).fill(slots), functions)
         filled.append(GroundEffect(variable, mode, value, priority))
     return filled
+
+
+def _reads_none(raw: str, slots: Bindings) -> bool:
+    """Whether the value reads a variable that is None (the effect then sets None)."""
+    return any(slot in slots and slots[slot] is None for slot in template(raw).slots)
 
 
 def _call(text: str, functions: Functions) -> Value:
@@ -186,18 +192,44 @@ def condition_slots(condition: Condition) -> set[str]:
     return condition_slots(condition.condition)
 
 
+@dataclass(frozen=True)
+class _Reads:
+    """What a rule reads, worked out once per rule."""
+
+    variables: tuple[str, ...]
+    patterns: tuple[str, ...]
+    bound_by_conditions: frozenset[str]
+    effect_slots: tuple[str, ...]
+    parameters: frozenset[str]
+
+
+@lru_cache(maxsize=4096)
+def _reads(rule: Rule) -> _Reads:
+    read = [name for case in rule.cases for name in condition_variables(case.condition)]
+    patterns = tuple(name for name in dict.fromkeys(read) if template(name).slots)
+    bound = frozenset().union(*(condition_slots(c.condition) for c in rule.cases))
+    effect_slots, parameters = _effect_references(rule)
+    return _Reads(tuple(read), patterns, bound, tuple(effect_slots), frozenset(parameters))
+
+
+class StateNames:
+    """The variable names of a state, sorted and as a set (computed once per round)."""
+
+    def __init__(self, names: Iterable[str]) -> None:
+        self.sorted = sorted(set(names))
+        self.known = frozenset(self.sorted)
+
+
 def anchor(
-    rule: Rule, model_id: str, state_variables: Iterable[str], is_parameter: Callable[[str], bool]
+    rule: Rule, model_id: str, state: StateNames, is_parameter: Callable[[str], bool]
 ) -> list[AnchoredRule]:
     """Anchor ``rule`` in a state with the given variables: one anchored rule per consistent
     match of its variable-name templates."""
-    names = sorted(set(state_variables))
-    known = set(names)
-    read = [name for case in rule.cases for name in condition_variables(case.condition)]
-    patterns = [name for name in dict.fromkeys(read) if template(name).slots]
-    anchorings = _anchorings(patterns, names)
-    bound_by_conditions = set().union(*(condition_slots(c.condition) for c in rule.cases))
-    effect_slots, weight_parameters = _effect_references(rule)
+    names, known = state.sorted, state.known
+    reads = _reads(rule)
+    read, bound_by_conditions = reads.variables, reads.bound_by_conditions
+    effect_slots, weight_parameters = reads.effect_slots, reads.parameters
+    anchorings = _anchorings(list(reads.patterns), names) if reads.patterns else [{}]
     anchored = []
     for bindings in anchorings:
         inputs: dict[str, None] = {}

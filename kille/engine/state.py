@@ -155,6 +155,11 @@ class InformationState:
         cluster = self.merge(names)
         return names, cluster.project(names)
 
+    @property
+    def rng(self) -> np.random.Generator:
+        """The state's seeded generator (every draw of a run comes from it)."""
+        return self._rng
+
     def cluster(self, variable: str) -> Cluster | None:
         """The cluster holding a variable, if it is in one."""
         return self._clusters[self._owner[variable]] if variable in self._owner else None
@@ -249,6 +254,28 @@ class InformationState:
         self._densities[name] = fitted
         self._priors[name] = fitted
 
+    def remove_many(self, variables: list[str]) -> None:
+        """Take several variables out, summing each cluster down once."""
+        by_cluster: dict[int, list[str]] = {}
+        for variable in variables:
+            if variable in self._owner:
+                by_cluster.setdefault(self._owner[variable], []).append(variable)
+            else:
+                self.remove(variable)
+        for cluster_id, names in by_cluster.items():
+            cluster = self._clusters[cluster_id]
+            rest = tuple(v for v in cluster.variables if v not in names)
+            for name in names:
+                del self._owner[name]
+                if name not in self.parameters:
+                    self._priors.pop(name, None)
+            if not rest:
+                del self._clusters[cluster_id]
+                continue
+            cluster.rows = cluster.project(rest)
+            cluster.variables = rest
+            self._settle_single(cluster)
+
     def merge(self, variables: Iterable[str]) -> Cluster:
         """One cluster holding all the given variables (the product of their clusters)."""
         for variable in variables:
@@ -271,9 +298,7 @@ class InformationState:
         was a column of ``old`` takes its new values; one held elsewhere is summed out there.
         """
         base = old.variables if old is not None else ()
-        for variable in outputs:
-            if variable not in base and self.has(variable):
-                self.remove(variable)
+        self.remove_many([v for v in outputs if v not in base and self.has(v)])
         columns = base + tuple(f"{v}'" for v in outputs)
         keep = tuple(v for v in base if v not in outputs) + outputs
         picks = [columns.index(f"{v}'" if v in outputs else v) for v in keep]
@@ -414,9 +439,7 @@ class InformationState:
 
     def _split(self, cluster: Cluster) -> None:
         """Move out every variable that is independent of the rest of its cluster."""
-        if len(cluster.variables) == 1:
-            self._settle_single(cluster)
-            return
+        self._split_constants(cluster)
         for variable in list(cluster.variables):
             if len(cluster.variables) == 1:
                 break
@@ -431,10 +454,32 @@ class InformationState:
                 for row, w in cluster.rows.items()
             ):
                 cluster.rows, cluster.variables = others, rest
-                single = Cluster((variable,), {(v,): p for v, p in alone.items()})
-                self._add_cluster(single)
-                self._settle_single(single)
+                self._detach(variable, alone)
         self._settle_single(cluster)
+
+    def _split_constants(self, cluster: Cluster) -> None:
+        """Move out, in one pass, the variables that have a single value."""
+        if len(cluster.variables) == 1:
+            return
+        first = next(iter(cluster.rows))
+        constant = [
+            i for i in range(len(first)) if all(row[i] == first[i] for row in cluster.rows)
+        ]
+        if not constant:
+            return
+        if len(constant) == len(first):
+            constant = constant[1:]
+        kept = [i for i in range(len(first)) if i not in constant]
+        moved = [cluster.variables[i] for i in constant]
+        cluster.rows = cluster.project(tuple(cluster.variables[i] for i in kept))
+        cluster.variables = tuple(cluster.variables[i] for i in kept)
+        for index, variable in zip(constant, moved, strict=True):
+            self._detach(variable, {first[index]: 1.0})
+
+    def _detach(self, variable: str, distribution: dict[Value, float]) -> None:
+        single = Cluster((variable,), {(v,): p for v, p in distribution.items()})
+        self._add_cluster(single)
+        self._settle_single(single)
 
     def _settle_single(self, cluster: Cluster) -> None:
         if len(cluster.variables) != 1:

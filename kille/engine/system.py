@@ -17,7 +17,7 @@ import numpy as np
 
 from kille.engine.conditions import values_equal
 from kille.engine.domain import Domain, EffectMode, Model, RuleKind
-from kille.engine.rules import AnchoredRule, Effects, GroundEffect, anchor
+from kille.engine.rules import AnchoredRule, Effects, GroundEffect, StateNames, anchor
 from kille.engine.settings import EngineSettings
 from kille.engine.state import Cluster, InformationState, Marginal, Row
 from kille.engine.templates import template
@@ -65,6 +65,7 @@ class DialogueSystem:
         self._actions: dict[str, dict[str, Value]] = {}
         self._new: dict[str, None] = {}
         self._depth = 0
+        self._anchored: dict[AnchoredRule, AnchoredRule] = {}
 
     # ----------------------------------------------------------------- public API
 
@@ -182,13 +183,14 @@ class DialogueSystem:
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: list[tuple[AnchoredRule, tuple[str, ...]]] = []
+        names = StateNames(self.state.variables())
         for model in self.domain.models:
             if not _triggered(model, updated):
                 continue
             changed = False
-            names = self.state.variables()
             for rule in model.rules:
-                for anchored in anchor(rule, model.id, names, self.state.parameters.__contains__):
+                for fresh in anchor(rule, model.id, names, self.state.parameters.__contains__):
+                    anchored = self._anchored.setdefault(fresh, fresh)
                     outputs = self._output_variables(anchored)
                     if outputs is None:
                         continue
@@ -229,13 +231,15 @@ class DialogueSystem:
         for _, outputs, _ in parts:
             self.state.observe_predictions(outputs, self.settings.none_prob)
             self._new.update(dict.fromkeys(outputs))
-        for variable in dict.fromkeys(v for _, outputs, _ in parts for v in outputs):
-            self._tidy(variable)
+        self._tidy(*(v for _, outputs, _ in parts for v in outputs))
 
-    def _tidy(self, variable: str) -> None:
-        cluster = self.state.cluster(variable)
-        if cluster is not None:
-            self.state.tidy(cluster, self.settings.prune_threshold)
+    def _tidy(self, *variables: str) -> None:
+        done: set[int] = set()
+        for variable in variables:
+            cluster = self.state.cluster(variable)
+            if cluster is not None and id(cluster) not in done:
+                done.add(id(cluster))
+                self.state.tidy(cluster, self.settings.prune_threshold)
 
     def _independent_parts(
         self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
@@ -246,44 +250,65 @@ class DialogueSystem:
             | {f"var:{v}" for v in outputs}
             for rule, outputs in rules
         ]
-        groups: list[tuple[set[str], list[int]]] = []
-        for index, rule_keys in enumerate(keys):
-            touching = [g for g in groups if g[0] & rule_keys]
-            merged_keys, members = set(rule_keys), []
-            for group in touching:
-                groups.remove(group)
-                merged_keys |= group[0]
-                members.extend(group[1])
-            groups.append((merged_keys, sorted(members + [index])))
-        return [[rules[i] for i in members] for _, members in groups]
+        return [[rules[i] for i in members] for members in connected(keys)]
 
     def _table(
         self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
     ) -> tuple[Cluster | None, tuple[str, ...], dict[Row, float]]:
+        """The joint table of the rules' inputs and new output values: exact, or sampled when
+        it would have more than ``max_table_size`` rows."""
         inputs = tuple(dict.fromkeys(v for rule, _ in rules for v in rule.inputs + rule.parameters))
         cluster = self.state.merge(inputs) if inputs else None
         columns = cluster.variables if cluster is not None else ()
         outputs = tuple(dict.fromkeys(v for _, outs in rules for v in outs))
         groups = _components(rules)
-        table: dict[Row, float] = {}
-        rows = cluster.rows.items() if cluster is not None else [((), 1.0)]
+        rows = list(cluster.rows.items()) if cluster is not None else [((), 1.0)]
+        order = [v for group in groups for v in dict.fromkeys(v for _, outs in group for v in outs)]
+        positions = [order.index(v) for v in outputs]
+        per_row = []
+        size = 0
         for row, weight in rows:
             values = dict(zip(columns, row, strict=True))
+            distributions = [self._group_output(group, values)[0] for group in groups]
+            per_row.append((row, weight, distributions))
+            size += int(np.prod([len(d) for d in distributions]))
+        if size > self.settings.max_table_size:
+            return cluster, outputs, self._sampled_table(per_row, positions)
+        table: dict[Row, float] = {}
+        for row, weight, distributions in per_row:
             joint: dict[tuple[Value, ...], float] = {(): 1.0}
-            order: list[str] = []
-            for group in groups:
-                distribution, variables = self._group_output(group, values)
-                order.extend(variables)
+            for distribution in distributions:
                 joint = {
                     left + right: lp * rp
                     for left, lp in joint.items()
                     for right, rp in distribution.items()
                 }
-            positions = [order.index(v) for v in outputs]
             for output_values, p in joint.items():
                 key = row + tuple(output_values[i] for i in positions)
                 table[key] = table.get(key, 0.0) + weight * p
         return cluster, outputs, table
+
+    def _sampled_table(
+        self,
+        per_row: list[tuple[Row, float, list[dict[tuple[Value, ...], float]]]],
+        positions: list[int],
+    ) -> dict[Row, float]:
+        """``sample_count`` draws of an input row and each group's output values."""
+        count = self.settings.sample_count
+        rng = self.state.rng
+        weights = np.asarray([weight for _, weight, _ in per_row])
+        picks = rng.choice(len(per_row), size=count, p=weights / weights.sum())
+        table: dict[Row, float] = {}
+        for index in picks:
+            row, _, distributions = per_row[index]
+            drawn: tuple[Value, ...] = ()
+            for distribution in distributions:
+                options = list(distribution)
+                chances = np.asarray([distribution[o] for o in options])
+                drawn += options[int(rng.choice(len(options), p=chances / chances.sum()))]
+            key = row + tuple(drawn[i] for i in positions)
+            table[key] = table.get(key, 0.0) + 1.0 / count
+        return table
 
     def _group_output(
         self, group: list[tuple[AnchoredRule, tuple[str, ...]]], values: Mapping[str, Value]
@@ -453,18 +478,32 @@ def _components(
     rules: list[tuple[AnchoredRule, tuple[str, ...]]],
 ) -> list[list[tuple[AnchoredRule, tuple[str, ...]]]]:
     """Group rules that write a common variable (their outcomes must be combined jointly)."""
-    groups: list[tuple[set[str], list[tuple[AnchoredRule, tuple[str, ...]]]]] = []
-    for rule in rules:
-        outputs = set(rule[1])
-        touching = [g for g in groups if g[0] & outputs]
-        merged_outputs, merged_rules = set(outputs), []
-        for group in touching:
-            groups.remove(group)
-            merged_outputs |= group[0]
-            merged_rules.extend(group[1])
-        merged_rules.append(rule)
-        groups.append((merged_outputs, merged_rules))
-    return [members for _, members in groups]
+    return [[rules[i] for i in members] for members in connected([set(o) for _, o in rules])]
+
+
+def connected(keys: list[set[str]]) -> list[list[int]]:
+    """Indices of items grouped by shared keys (union-find), groups and members in order."""
+    parent = list(range(len(keys)))
+
+    def root(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    owner: dict[str, int] = {}
+    for index, item_keys in enumerate(keys):
+        for key in item_keys:
+            if key in owner:
+                a, b = root(owner[key]), root(index)
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+            else:
+                owner[key] = index
+    groups: dict[int, list[int]] = {}
+    for index in range(len(keys)):
+        groups.setdefault(root(index), []).append(index)
+    return list(groups.values())
 
 
 def _triggered(model: Model, updated: set[str]) -> bool:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 from kille.engine.values import Value, format_value
 from kille.errors import TemplateError
@@ -30,9 +30,23 @@ class Template:
     raw: str
     slots: tuple[str, ...]
     underspecified: bool
-    _full: tuple[re.Pattern[str], ...] = field(repr=False, compare=False)
-    _partial: tuple[re.Pattern[str], ...] = field(repr=False, compare=False)
+    _variants: tuple[str, ...] = field(repr=False, compare=False)
     _groups: tuple[str, ...] = field(repr=False, compare=False)
+
+    @cached_property
+    def _full(self) -> tuple[re.Pattern[str], ...]:
+        return tuple(re.compile(v, re.IGNORECASE | re.DOTALL) for v in self._variants)
+
+    @cached_property
+    def _partial(self) -> tuple[re.Pattern[str], ...]:
+        delims = re.escape(_DELIMITERS)
+        return tuple(
+            re.compile(
+                rf"(?:^|(?<=[{delims}])|(?=[{delims}]))(?:{v})(?:$|(?=[{delims}])|(?<=[{delims}]))",
+                re.IGNORECASE | re.DOTALL,
+            )
+            for v in self._variants
+        )
 
     def match(self, text: str) -> dict[str, str] | None:
         """Bindings of a full, case-insensitive match of ``text``, or None."""
@@ -119,20 +133,14 @@ def template(raw: str) -> Template:
     underspecified = bool(slots) or "*" in raw or _has_complex(raw)
     groups: list[str] = []
     regex = _compile_part(raw, groups) if underspecified else re.escape(raw)
-    variants = [regex, regex.replace(">.+)", ">.+?)")] if slots else [regex]
-    delims = re.escape(_DELIMITERS)
-    try:
-        full = tuple(re.compile(v, re.IGNORECASE | re.DOTALL) for v in variants)
-        partial = tuple(
-            re.compile(
-                rf"(?:^|(?<=[{delims}])|(?=[{delims}]))(?:{v})(?:$|(?=[{delims}])|(?<=[{delims}]))",
-                re.IGNORECASE | re.DOTALL,
-            )
-            for v in variants
-        )
-    except re.error as error:
-        raise TemplateError(f"cannot read template '{raw}': {error}") from None
-    return Template(raw, slots, underspecified, full, partial, tuple(groups))
+    variants = (regex, regex.replace(">.+)", ">.+?)")) if slots else (regex,)
+    result = Template(raw, slots, underspecified, variants, tuple(groups))
+    if underspecified:
+        try:
+            result._full  # noqa: B018 - compile now, so a bad template fails at load time
+        except re.error as error:
+            raise TemplateError(f"cannot read template '{raw}': {error}") from None
+    return result
 
 
 def _check_balance(raw: str) -> None:

@@ -269,3 +269,20 @@ def test_bad_evidence_is_refused(tmp_path: Path) -> None:
     system = make_system(CHAIN, tmp_path)
     with pytest.raises(EngineError, match="more than 1"):
         system.add_content("a_u", {"x": 0.7, "y": 0.6})
+
+
+def test_a_value_reading_a_none_variable_is_none(tmp_path: Path) -> None:
+    domain = """
+    initial_state:
+      go: true
+      a_u: {Ask: 0.6}
+    models:
+      - id: copy
+        trigger: go
+        rules:
+          - id: copy
+            then: {set: {"a_u^p": "{a_u}"}}
+    """
+    system = make_system(domain, tmp_path)
+    assert system.query("a_u^p").prob("Ask") == pytest.approx(0.6)
+    assert system.query("a_u^p").prob("None") == pytest.approx(0.4)
