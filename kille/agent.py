@@ -1,0 +1,230 @@
+"""The KILLE agent: the wiring the paper's ROSDial and Kille Core do.
+
+One turn: the tutor's words go one by one to the incremental parser, whose events start and narrow
+visual searches at once (:class:`~kille.grounding.Grounder`); when the utterance ends, what the
+searches found and the dialogue act (``a_u``) enter the information state; the dialogue rules fire,
+the planner chooses an action (``a_m``), :class:`~kille.agent_actions.PerceptionActions` carries it
+out on perception and writes the results back as facts; more rules fire, and the reply is the
+system utterance variable (``u_m``). Every word of a reply is written in the YAML rules.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from kille.agent_actions import PerceptionActions, write_facts
+from kille.backends.base import Backend
+from kille.backends.frame import RGBDFrame
+from kille.engine import DialogueSystem, load_domain
+from kille.grounding import Grounder, GroundingResult, phrase_of, search_for
+from kille.parser.events import EntityOpened
+from kille.parser.incremental import IncrementalParser, words_of
+from kille.parser.lexicon import Lexicon
+from kille.parser.logical_form import DialogueAct, not_understood
+from kille.perception.perceiver import Perception
+from kille.perception.visual_search import SearchManager
+
+RULES = Path(__file__).resolve().parent.parent / "dialogue_rules" / "kille.yaml"
+"""The dialogue rules of the paper's games."""
+
+LEXICON_FILE = "lexicon.yaml"
+"""The lexicon (with the nouns taught) in a memory folder."""
+
+DEFAULT_SCANS = 5
+"""Consecutive scans per observation (the paper takes 10; 5 keeps replies quick)."""
+
+MAX_WORDS = 60
+"""Longer utterances are not parsed: nobody teaches a robot in 60 words, and a flood of text
+must not stall the session."""
+
+_SAFE_ACT = re.compile(r"^[\w\s,()\[\]'\-]*$")
+
+
+@dataclass(frozen=True)
+class Turn:
+    """One exchange.
+
+    Attributes:
+        user: What the tutor said (None for a turn the agent takes on its own).
+        act: The dialogue act the utterance became (None for the agent's own turns).
+        replies: What the agent said, in order (usually one).
+    """
+
+    user: str | None
+    act: str | None
+    replies: tuple[str, ...]
+
+    @property
+    def reply(self) -> str | None:
+        """The last thing said this turn, or None."""
+        return self.replies[-1] if self.replies else None
+
+
+class ReplyRecorder:
+    """A module that collects each new value of the system utterance variable."""
+
+    def __init__(self) -> None:
+        self.replies: list[str] = []
+
+    def start(self, system: DialogueSystem) -> None:
+        """Forget earlier replies."""
+        self.replies.clear()
+
+    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
+        """Keep the system utterance when it was updated."""
+        variable = system.settings.system
+        if variable in updated:
+            value = system.query(variable).best()
+            if value is not None:
+                self.replies.append(str(value))
+
+    def take(self) -> tuple[str, ...]:
+        """The replies since the last call."""
+        replies = tuple(self.replies)
+        self.replies.clear()
+        return replies
+
+
+class Agent:
+    """A tutor's conversation partner: a backend, perception, the parser and the engine.
+
+    Args:
+        backend: An open backend (the agent does not close it; see :meth:`switch_backend`).
+        rules: The dialogue domain (YAML or OpenDial XML).
+        memory: A folder learned models are loaded from and saved to after every learning event,
+            or None to keep them in memory only.
+        scans: Consecutive scans per observation.
+    """
+
+    def __init__(
+        self,
+        backend: Backend,
+        rules: str | Path = RULES,
+        memory: str | Path | None = None,
+        scans: int = DEFAULT_SCANS,
+    ) -> None:
+        self.backend = backend
+        self.memory = Path(memory) if memory is not None else None
+        self.perception = Perception()
+        lexicon = Lexicon.default()
+        if self.memory is not None:
+            self.perception.load(self.memory)
+            if (self.memory / LEXICON_FILE).exists():
+                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
+        self.parser = IncrementalParser(lexicon)
+        self.searches = SearchManager()
+        self.grounder = Grounder(self.searches, self.parser)
+        self.actions = PerceptionActions(self.perception, self.frames, self.save, scans)
+        self.recorder = ReplyRecorder()
+        self.system = DialogueSystem(load_domain(rules))
+        self.system.attach(self.actions)
+        self.system.attach(self.recorder)
+        self._frame: RGBDFrame | None = None
+        self.system.start()
+        self.recorder.take()
+
+    # ------------------------------------------------------------------ senses
+
+    def frames(self, count: int) -> list[RGBDFrame]:
+        """The next ``count`` frames of the backend (the last one is kept for grounding)."""
+        frames = [self.backend.read() for _ in range(max(count, 1))]
+        self._frame = frames[-1]
+        return frames
+
+    def frame(self) -> RGBDFrame:
+        """The newest frame read, reading one when there is none yet."""
+        return self._frame if self._frame is not None else self.frames(1)[0]
+
+    def switch_backend(self, backend: Backend) -> None:
+        """Take frames from another open backend from now on."""
+        self.backend = backend
+        self._frame = None
+
+    # ------------------------------------------------------------------ turns
+
+    def say(self, text: str) -> Turn:
+        """The tutor says ``text``; the agent answers (always: unreadable input gets a polite
+        reply from the rules)."""
+        words = words_of(text)
+        if len(words) > MAX_WORDS:
+            words = []
+        for word in words:
+            self.grounder.add(word)
+        grounding = self.grounder.commit(self._grounding_frame())
+        act = _safe(grounding.act)
+        write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
+        self.system.add_content("a_u", {str(act): 1.0})
+        replies = self.recorder.take()
+        if not replies:
+            self.system.add_content("unanswered", str(act))
+            replies = self.recorder.take()
+        return Turn(text, str(act), replies)
+
+    def notice_scene_change(self) -> Turn:
+        """Something changed in view: let the rules decide whether to look and speak."""
+        self.system.add_content("scene", "Changed")
+        return Turn(None, None, self.recorder.take())
+
+    def _grounding_frame(self) -> RGBDFrame:
+        """A fresh frame when the utterance refers to things, else the last one (cheap)."""
+        if any(isinstance(event, EntityOpened) for event in self.parser.events):
+            return self.frames(1)[0]
+        return self.frame()
+
+    def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
+        """What the utterance's searches found, for the rules (empty when nothing was sought)."""
+        if grounding.outcome == "nothing-to-ground":
+            return {}
+        main = grounding.act.referents[0]
+        facts: dict[str, object] = {
+            "search_outcome": grounding.outcome,
+            "search_phrase": phrase_of(main),
+            "search_noun": main.type,
+            "search_referents": frozenset(grounding.referents),
+            "search_unsupported": self._unsupported_word(grounding.act),
+        }
+        if grounding.act.kind == "AskAttribute" and grounding.tokens:
+            processor = grounding.act.arguments[0]
+            words = [self.searches.rank_words(t, processor)[0][0] for t in grounding.tokens]
+            facts["search_attribute"] = " and ".join(dict.fromkeys(words))
+        return facts
+
+    def _unsupported_word(self, act: DialogueAct) -> str | None:
+        """The first word of the main description no visual processor handles."""
+        probe = self.searches.fresh_copy()
+        search = search_for(probe, replace(act.referents[0], relations=()), {})
+        unsupported = probe.unsupported(search)
+        return unsupported[0] if unsupported else None
+
+    # ------------------------------------------------------------------ memory
+
+    def save(self) -> None:
+        """Write what was learned (models and taught nouns) into the memory folder, if any."""
+        if self.memory is None:
+            return
+        self.perception.save(self.memory)
+        self.parser.lexicon.save(self.memory / LEXICON_FILE)
+
+    def save_to(self, directory: str | Path) -> None:
+        """Write what was learned into ``directory``."""
+        self.perception.save(directory)
+        self.parser.lexicon.save(Path(directory) / LEXICON_FILE)
+
+    def load_from(self, directory: str | Path) -> None:
+        """Replace what was learned by what ``directory`` holds."""
+        self.perception.load(directory)
+        if (Path(directory) / LEXICON_FILE).exists():
+            self.parser.lexicon = Lexicon.load(Path(directory) / LEXICON_FILE)
+
+
+def _safe(act: DialogueAct) -> DialogueAct:
+    """The act, or NotUnderstood when its text holds characters a rule template would read as
+    syntax (slots, wildcards, arithmetic)."""
+    text = str(act)
+    if _SAFE_ACT.match(text) and "*" not in text:
+        return act
+    return not_understood()
+
+

@@ -1,0 +1,311 @@
+"""The agent's hands: each value of the action variable ``a_m`` becomes one perception call.
+
+:class:`PerceptionActions` is a dialogue-engine module. When the planner sets ``a_m`` to an action
+such as ``Learn(cup)``, it carries the action out on :class:`~kille.perception.perceiver.Perception`
+and writes what came of it back into the information state as facts (``docs/state-variables.md``),
+last of all ``percept``, the outcome the reply rules are triggered by. It never speaks: every word
+the agent says comes from the dialogue rules.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from kille.backends.frame import RGBDFrame
+from kille.engine import DialogueSystem
+from kille.errors import PerceptionError
+from kille.perception.memory import Recognition
+from kille.perception.observation import Observation
+from kille.perception.perceiver import Perception
+
+ACTION_VARIABLE = "a_m"
+"""The variable whose values are perception actions."""
+
+_ACTION = re.compile(r"^(?P<name>\w+)(?:\((?P<arguments>.*)\))?$", re.DOTALL)
+
+Facts = dict[str, object]
+"""Fact variable → a value or a distribution (as :meth:`DialogueSystem.add_content` takes)."""
+
+
+@dataclass(frozen=True)
+class Action:
+    """An action value split into its name and arguments: ``Learn(cup)`` → Learn, (cup,)."""
+
+    name: str
+    arguments: tuple[str, ...]
+
+    @classmethod
+    def parse(cls, text: str) -> Action | None:
+        """The action written as ``Name`` or ``Name(a,b)``, or None for other text."""
+        match = _ACTION.match(text.strip())
+        if match is None:
+            return None
+        inner = match.group("arguments")
+        arguments = tuple(part.strip() for part in inner.split(",")) if inner else ()
+        return cls(match.group("name"), arguments)
+
+
+def label_of(argument: str) -> str:
+    """A label as perception stores it: the parser's ``teddy_bear`` is ``teddy bear``."""
+    return argument.replace("_", " ").strip()
+
+
+def label_distribution(recognition: Recognition) -> dict[str, float]:
+    """The ranking's scores normalised into a distribution over labels."""
+    total = sum(score for _, score in recognition.ranking)
+    if total <= 0:
+        return {}
+    return {label: score / total for label, score in recognition.ranking}
+
+
+def recognition_facts(recognition: Recognition) -> Facts:
+    """``focus_label`` (a distribution), ``focus_best``, ``focus_second``, ``focus_score`` and
+    ``focus_ratio`` (second score / best score)."""
+    ranking = recognition.ranking
+    best_score = ranking[0][1] if ranking else 0.0
+    second = ranking[1] if len(ranking) > 1 else None
+    ratio = second[1] / best_score if second is not None and best_score > 0 else 0.0
+    return {
+        "focus_label": label_distribution(recognition),
+        "focus_best": recognition.label,
+        "focus_second": second[0] if second is not None else None,
+        "focus_score": round(best_score, 4),
+        "focus_ratio": round(ratio, 4),
+    }
+
+
+class PerceptionActions:
+    """Carries out ``a_m`` actions on perception and writes the results back as facts.
+
+    Args:
+        perception: The agent's perception.
+        camera: ``camera(n)`` returns the next ``n`` frames of the current backend.
+        learned: Called after every change to what was learned (the agent saves its memory).
+        scans: Consecutive scans an observation takes.
+    """
+
+    def __init__(
+        self,
+        perception: Perception,
+        camera: Callable[[int], list[RGBDFrame]],
+        learned: Callable[[], None],
+        scans: int = 5,
+    ) -> None:
+        self.perception = perception
+        self.camera = camera
+        self.learned = learned
+        self.scans = scans
+        self._handlers: dict[str, Callable[[tuple[str, ...]], Facts]] = {
+            "Learn": self._learn,
+            "Reinforce": self._reinforce,
+            "Unlearn": self._unlearn,
+            "Rename": self._rename,
+            "Forget": self._forget,
+            "Describe": self._describe,
+            "Observe": self._observe,
+            "LearnRelation": self._learn_relation,
+            "DescribeRelations": self._describe_relations,
+        }
+
+    @property
+    def actions(self) -> tuple[str, ...]:
+        """The action names this module carries out."""
+        return tuple(self._handlers)
+
+    def start(self, system: DialogueSystem) -> None:
+        """Nothing to prepare."""
+
+    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
+        """Run the action the planner chose, if ``a_m`` was updated and names one."""
+        if ACTION_VARIABLE not in updated:
+            return
+        value = system.query(ACTION_VARIABLE).best()
+        action = Action.parse(str(value)) if isinstance(value, str) else None
+        if action is None or action.name not in self._handlers:
+            return
+        facts = self.run(action)
+        write_facts(system, facts)
+
+    def run(self, action: Action) -> Facts:
+        """Carry out one action; a perception failure becomes the fact ``percept: Failed(...)``."""
+        try:
+            return self._handlers[action.name](action.arguments)
+        except PerceptionError:
+            return {"percept": f"Failed({action.name})"}
+
+    # ------------------------------------------------------------------ learning
+
+    def _learn(self, arguments: tuple[str, ...]) -> Facts:
+        label = label_of(_first(arguments))
+        try:
+            self.perception.observe(self.camera(self.scans))
+        except PerceptionError:
+            return {"percept": "NothingInFocus"}
+        self.perception.learn(label)
+        self.learned()
+        return {**self._reliability_facts(label), "percept": f"Learned({label})"}
+
+    def _reinforce(self, arguments: tuple[str, ...]) -> Facts:
+        label = label_of(_first(arguments))
+        self.perception.learn(label)
+        self.learned()
+        return {**self._reliability_facts(label), "percept": f"Reinforced({label})"}
+
+    def _unlearn(self, arguments: tuple[str, ...]) -> Facts:
+        try:
+            instance = self.perception.unlearn_last()
+        except PerceptionError:
+            return {"percept": "NothingToUnlearn"}
+        self.learned()
+        return {"percept": f"Unlearned({instance.label})"}
+
+    def _rename(self, arguments: tuple[str, ...]) -> Facts:
+        label = label_of(arguments[-1] if arguments else "")
+        try:
+            self.perception.rename_last(label)
+        except PerceptionError:
+            return {"percept": "NothingToUnlearn"}
+        self.learned()
+        return {**self._reliability_facts(label), "percept": f"Renamed({label})"}
+
+    def _forget(self, arguments: tuple[str, ...]) -> Facts:
+        label = label_of(_first(arguments))
+        try:
+            count = self.perception.forget(label)
+        except PerceptionError:
+            count = 0
+        if count == 0:
+            return {"percept": f"Unknown({label})"}
+        self.learned()
+        return {"forgotten": float(count), "percept": f"Forgot({label})"}
+
+    def _reliability_facts(self, label: str) -> Facts:
+        reliability = self.perception.reliability(label)
+        return {
+            "instances": float(reliability.instances),
+            "accuracy": round(reliability.accuracy, 4),
+        }
+
+    # ------------------------------------------------------------------ describing
+
+    def _describe(self, arguments: tuple[str, ...]) -> Facts:
+        try:
+            self.perception.observe(self.camera(self.scans))
+        except PerceptionError:
+            return {"percept": "NothingInFocus"}
+        recognition = self.perception.recognise()
+        if recognition.label is None:
+            return {"percept": "NothingKnown"}
+        facts = recognition_facts(recognition)
+        facts.update(self._reliability_facts(recognition.label))
+        facts["percept"] = f"Recognised({recognition.label})"
+        return facts
+
+    def _observe(self, arguments: tuple[str, ...]) -> Facts:
+        observations = self._scene()
+        facts: Facts = {"visible_count": float(len(observations))}
+        labels: list[str] = []
+        for index, (_, recognition) in enumerate(observations, start=1):
+            facts[f"object({index})"] = recognition.label
+            facts[f"score({index})"] = round(recognition.score, 4)
+            if recognition.label is not None:
+                labels.append(recognition.label)
+        facts["visible"] = frozenset(labels)
+        facts["relation_examples"] = float(len(self.perception.relations.examples_))
+        facts["percept"] = "SceneObserved"
+        return facts
+
+    def _scene(self) -> list[tuple[Observation, Recognition]]:
+        """Every object in view with its recognition, left to right."""
+        observations = self.perception.observe_all(self.camera(self.scans))
+        observations.sort(key=lambda observation: observation.location[0])
+        if not self.perception.memory.instances_:
+            empty = Recognition(None, 0.0, (), (0.0, 0.0, 0.0))
+            return [(observation, empty) for observation in observations]
+        return [(o, self.perception.recognise(o)) for o in observations]
+
+    # ------------------------------------------------------------------ relations
+
+    def _learn_relation(self, arguments: tuple[str, ...]) -> Facts:
+        if len(arguments) != 3:
+            return {"percept": "Failed(LearnRelation)"}
+        description, target, landmark = arguments[0], label_of(arguments[1]), label_of(arguments[2])
+        scene = self._scene()
+        found = _pick(scene, target, landmark)
+        if isinstance(found, str):
+            return {"percept": f"NotInView({found})"}
+        self.perception.learn_relation(description, found[0], found[1])
+        self.learned()
+        return {"percept": f"RelationLearned({description})"}
+
+    def _describe_relations(self, arguments: tuple[str, ...]) -> Facts:
+        if not self.perception.relations.examples_:
+            return {"percept": "NoRelationsKnown"}
+        scene = [(o, r) for o, r in self._scene() if r.label is not None]
+        if len(scene) < 2:
+            return {"visible_count": float(len(scene)), "percept": "TooFewObjects"}
+        target = label_of(arguments[0]) if arguments and arguments[0] else None
+        first, second = _pair(scene, target)
+        description = self.perception.describe_relation(first[0], second[0])
+        return {
+            "relation": description,
+            "relation_target": first[1].label,
+            "relation_landmark": second[1].label,
+            "percept": "RelationDescribed",
+        }
+
+
+def write_facts(system: DialogueSystem, facts: Facts) -> None:
+    """Enter the facts into the state, ``percept`` last (the reply rules are triggered by it)."""
+    for variable, value in facts.items():
+        if variable != "percept":
+            system.add_content(variable, value)
+    if "percept" in facts:
+        system.add_content("percept", facts["percept"])
+
+
+def _first(arguments: tuple[str, ...]) -> str:
+    if not arguments or not arguments[0]:
+        raise PerceptionError("the action needs a label")
+    return arguments[0]
+
+
+def _best_with(
+    scene: Sequence[tuple[Observation, Recognition]], label: str, exclude: Observation | None
+) -> Observation | None:
+    """The observation scoring best for ``label`` (other than ``exclude``)."""
+    best: tuple[float, Observation] | None = None
+    for observation, recognition in scene:
+        if observation is exclude:
+            continue
+        score = dict(recognition.ranking).get(label)
+        if recognition.label == label and score is not None and (best is None or score > best[0]):
+            best = (score, observation)
+    return best[1] if best else None
+
+
+def _pick(
+    scene: Sequence[tuple[Observation, Recognition]], target: str, landmark: str
+) -> tuple[Observation, Observation] | str:
+    """The target's and the landmark's observations, or the label not in view."""
+    target_observation = _best_with(scene, target, None)
+    if target_observation is None:
+        return target
+    landmark_observation = _best_with(scene, landmark, target_observation)
+    if landmark_observation is None:
+        return landmark
+    return target_observation, landmark_observation
+
+
+def _pair(
+    scene: Sequence[tuple[Observation, Recognition]], target: str | None
+) -> tuple[tuple[Observation, Recognition], tuple[Observation, Recognition]]:
+    """The two best recognised objects, the one labelled ``target`` first when there is one."""
+    ranked = sorted(scene, key=lambda item: -item[1].score)[:2]
+    if target is not None and ranked[1][1].label == target and ranked[0][1].label != target:
+        ranked.reverse()
+    return ranked[0], ranked[1]
+
+

@@ -1,0 +1,37 @@
+"""``kille run FILE [--json]``: play a scenario against the agent and check its replies."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from kille.scenario import TranscriptLine, run_scenario
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """Add the ``run`` command."""
+    command = subparsers.add_parser(
+        "run", help="play a scenario file against the agent and check the replies"
+    )
+    command.add_argument("file", type=Path, help="the scenario (YAML, see docs/scenarios.md)")
+    command.add_argument("--json", action="store_true", help="print the transcript as JSON")
+    command.set_defaults(handler=run_command)
+
+
+def run_command(args: argparse.Namespace) -> int:
+    """Run the scenario; 0 when every expectation held, 1 otherwise."""
+    echo = None if args.json else print_line
+    outcome = run_scenario(args.file, echo)
+    if args.json:
+        print(json.dumps(outcome.as_json(), ensure_ascii=False))
+    elif outcome.failure is not None:
+        print(f"FAILED: {outcome.failure}")
+    else:
+        print(f"passed: {args.file}")
+    return 0 if outcome.passed else 1
+
+
+def print_line(line: TranscriptLine) -> None:
+    """``user: ...`` or ``kille: ...``."""
+    print(f"{line.speaker}: {line.text}", flush=True)

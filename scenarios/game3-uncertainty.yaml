@@ -1,0 +1,18 @@
+# Game 3: describing an object with (un)certainty.
+backend: synthetic:tabletop
+memory: fresh
+scans: 3
+steps:
+  - show: book-1
+  - user: This is a book.
+  - show: book-2
+  - user: This is a book.
+  - show: cup-1
+  - user: This is a mug.
+  - show: cup-2
+  - user: This is a mug.
+  - expect: OK, I learned a mug.
+  # a banana looks a little like both
+  - show: banana-1
+  - user: What is this?
+  - expect: "^The object is thought to be a book, but it might also be a mug\\.$"

@@ -1,0 +1,16 @@
+# Game 7: unlearning later.
+backend: synthetic:tabletop
+memory: fresh
+scans: 3
+steps:
+  - show: book-1
+  - user: This is a book.
+  - show: cup-1
+  - user: This is a cup.
+  - user: Forget a book.
+  - expect: "^OK\\. I forgot a book\\.$"
+  - show: book-1
+  - user: What is this?
+  - expect: cup
+  - user: Forget a book.
+  - expect: I do not know any book
