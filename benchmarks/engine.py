@@ -14,6 +14,7 @@ import tracemalloc
 from pathlib import Path
 
 from kille.engine import DialogueSystem, load_domain
+from kille.engine.distributions import Categorical
 from kille.engine.domain import (
     TRUE,
     BasicCondition,
@@ -28,7 +29,6 @@ from kille.engine.domain import (
     RuleKind,
     VariableSpec,
 )
-from kille.engine.distributions import Categorical
 from kille.engine.expressions import Number
 
 STEP_BY_STEP = (
@@ -72,17 +72,21 @@ def many_rules(count: int) -> Domain:
             id=f"r{i}",
             kind=RuleKind.PROBABILITY,
             cases=(
-                Case(
-                    BasicCondition("u_u", Relation.CONTAINS, f"word{i}"),
-                    (Outcome((BasicEffect(f"out{i}", EffectMode.SET, "yes"),), Number(0.9), "0.9"),),
-                ),
-                Case(TRUE, (Outcome((BasicEffect(f"out{i}", EffectMode.SET, "no"),), Number(1), "1"),)),
+                Case(BasicCondition("u_u", Relation.CONTAINS, f"word{i}"), (outcome(i, "yes", 0.9),)),
+                Case(TRUE, (outcome(i, "no", 1.0),)),
             ),
         )
         for i in range(count)
     )
     initial = (VariableSpec("u_u", Categorical((("start", 1.0),))),)
-    return Domain(name=f"rules-{count}", initial_state=initial, models=(Model("m", ("u_u",), rules),))
+    models = (Model("m", ("u_u",), rules),)
+    return Domain(name=f"rules-{count}", initial_state=initial, models=models)
+
+
+def outcome(index: int, value: str, probability: float) -> Outcome:
+    """``out<index>`` takes ``value`` with that probability."""
+    effect = BasicEffect(f"out{index}", EffectMode.SET, value)
+    return Outcome((effect,), Number(probability), str(probability))
 
 
 def time_per_update(count: int, repeats: int) -> float:
