@@ -72,7 +72,10 @@ def many_rules(count: int) -> Domain:
             id=f"r{i}",
             kind=RuleKind.PROBABILITY,
             cases=(
-                Case(BasicCondition("u_u", Relation.CONTAINS, f"word{i}"), (outcome(i, "yes", 0.9),)),
+                Case(
+                    BasicCondition("u_u", Relation.CONTAINS, f"word{i}"),
+                    (outcome(i, "yes", 0.9),),
+                ),
                 Case(TRUE, (outcome(i, "no", 1.0),)),
             ),
         )
