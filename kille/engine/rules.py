@@ -32,6 +32,8 @@ from kille.engine.values import Value, split_top_level
 from kille.errors import EngineError, KilleError
 
 Functions = Mapping[str, Callable[..., object]]
+CACHE_SIZE = 4096
+"""Outputs kept per anchored rule (one per distinct input assignment) before the cache restarts."""
 _CALL = re.compile(r"^\s*([A-Za-z_][\w.]*)\((.*)\)\s*$", re.DOTALL)
 
 
@@ -88,6 +90,8 @@ class AnchoredRule:
                 rule=self.rule.id,
             ) from None
         if cacheable:
+            if len(self._cache) >= CACHE_SIZE:
+                self._cache.clear()
             self._cache[values] = result
         return result
 

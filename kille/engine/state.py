@@ -29,6 +29,7 @@ from kille.engine.distributions import (
     fit_like,
 )
 from kille.engine.values import Value, format_value, parse_value, sort_key
+from kille.errors import EngineError
 
 if TYPE_CHECKING:
     from kille.engine.settings import EngineSettings
@@ -135,10 +136,6 @@ class InformationState:
         """Every variable of the state, sorted."""
         return sorted(set(self._owner) | set(self._densities))
 
-    def is_continuous(self, variable: str) -> bool:
-        """Whether the variable holds numbers drawn from a density."""
-        return variable in self._priors
-
     def query(self, variable: str) -> Marginal:
         """The marginal distribution of ``variable`` (None with probability 1 if absent)."""
         if variable in self._densities:
@@ -216,21 +213,7 @@ class InformationState:
 
     def remove(self, variable: str) -> None:
         """Take a variable out of the state (summing it out of its cluster)."""
-        self._densities.pop(variable, None)
-        if variable not in self._owner:
-            self._priors.pop(variable, None)
-            return
-        cluster_id = self._owner.pop(variable)
-        cluster = self._clusters[cluster_id]
-        rest = tuple(v for v in cluster.variables if v != variable)
-        if variable not in self.parameters:
-            self._priors.pop(variable, None)
-        if not rest:
-            del self._clusters[cluster_id]
-            return
-        cluster.rows = cluster.project(rest)
-        cluster.variables = rest
-        self._settle_single(cluster)
+        self.remove_many([variable])
 
     def sample_parameters(self, names: list[str], count: int) -> list[dict[str, Value]]:
         """``count`` joint draws of parameters (from their densities or their samples)."""
@@ -258,10 +241,11 @@ class InformationState:
         """Take several variables out, summing each cluster down once."""
         by_cluster: dict[int, list[str]] = {}
         for variable in variables:
+            self._densities.pop(variable, None)
             if variable in self._owner:
                 by_cluster.setdefault(self._owner[variable], []).append(variable)
-            else:
-                self.remove(variable)
+            elif variable not in self.parameters:
+                self._priors.pop(variable, None)
         for cluster_id, names in by_cluster.items():
             cluster = self._clusters[cluster_id]
             rest = tuple(v for v in cluster.variables if v not in names)
@@ -408,7 +392,7 @@ class InformationState:
     def _bounded(self, rows: dict[Row, float]) -> dict[Row, float]:
         total = sum(rows.values())
         if total <= 0:
-            raise ValueError("a cluster lost all its probability mass")
+            raise EngineError("the evidence has probability zero in the current state")
         if len(rows) > self.settings.max_table_size:
             count_ = self.settings.sample_count
             keys = list(rows)
@@ -429,8 +413,9 @@ class InformationState:
             if variable in self._priors:
                 continue
             column = cluster.index(variable)
-            rare = {format_value(v) for v, p in cluster.marginal(variable).items() if p < threshold}
-            if rare and len(rare) < len(cluster.rows):
+            marginal = cluster.marginal(variable)
+            rare = {format_value(v) for v, p in marginal.items() if p < threshold}
+            if rare and len(rare) < len(marginal):
                 kept = {
                     r: w for r, w in cluster.rows.items() if format_value(r[column]) not in rare
                 }

@@ -17,7 +17,7 @@ import numpy as np
 
 from kille.engine.conditions import values_equal
 from kille.engine.domain import Domain, EffectMode, Model, RuleKind
-from kille.engine.rules import AnchoredRule, Effects, GroundEffect, StateNames, anchor
+from kille.engine.rules import CACHE_SIZE, AnchoredRule, Effects, GroundEffect, StateNames, anchor
 from kille.engine.settings import EngineSettings
 from kille.engine.state import Cluster, InformationState, Marginal, Row
 from kille.engine.templates import template
@@ -190,6 +190,8 @@ class DialogueSystem:
             changed = False
             for rule in model.rules:
                 for fresh in anchor(rule, model.id, names, self.state.parameters.__contains__):
+                    if len(self._anchored) >= CACHE_SIZE:
+                        self._anchored.clear()
                     anchored = self._anchored.setdefault(fresh, fresh)
                     outputs = self._output_variables(anchored)
                     if outputs is None:
