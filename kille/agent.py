@@ -226,5 +226,3 @@ def _safe(act: DialogueAct) -> DialogueAct:
     if _SAFE_ACT.match(text) and "*" not in text:
         return act
     return not_understood()
-
-

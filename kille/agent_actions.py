@@ -307,5 +307,3 @@ def _pair(
     if target is not None and ranked[1][1].label == target and ranked[0][1].label != target:
         ranked.reverse()
     return ranked[0], ranked[1]
-
-

@@ -340,8 +340,6 @@ def apply_scene_step(backend: Any, step: Step) -> None:
         backend.move(str(value["id"]), *delta)
 
 
-def run_scenario(
-    path: str | Path, echo: Callable[[TranscriptLine], None] | None = None
-) -> Outcome:
+def run_scenario(path: str | Path, echo: Callable[[TranscriptLine], None] | None = None) -> Outcome:
     """Load and run a scenario file."""
     return ScenarioRunner(load_scenario(path), echo).run()

@@ -1,4 +1,7 @@
-"""``kille console --domain FILE``: talk to a dialogue domain line by line.
+"""``kille console``: talk to the KILLE agent, or with ``--domain FILE`` to a bare dialogue domain.
+
+Without ``--domain`` the console runs the agent (``kille.agent_console``) on ``--backend`` (the
+bundled synthetic scene by default), with ``--memory DIR`` and ``--rules FILE``. With ``--domain``:
 
 Each line is the user's input as an n-best list, ``move left (0.7) ; move right (0.2)`` (an
 utterance without a number has probability 1). The system's reply (the most likely value of the
@@ -13,12 +16,16 @@ import argparse
 import re
 import sys
 from collections.abc import Iterator
+from pathlib import Path
 from typing import TextIO
 
+from kille.agent import DEFAULT_SCANS, RULES
+from kille.backends.base import Backend
 from kille.engine.loader import load_domain
 from kille.engine.system import DialogueSystem
 from kille.engine.values import format_value, split_top_level
 from kille.errors import KilleError, ParseError
+from kille.scenario import loop_spec
 
 HELP = """\
 Type what the user says, as an n-best list:  move left (0.7) ; move right (0.2)
@@ -35,11 +42,17 @@ _HYPOTHESIS = re.compile(
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Add ``kille console``."""
-    parser = subparsers.add_parser("console", help="talk to a dialogue domain interactively")
-    parser.add_argument("--domain", required=True, help="the domain file (YAML or OpenDial XML)")
+    parser = subparsers.add_parser(
+        "console", help="talk to the KILLE agent (or, with --domain, to a dialogue domain)"
+    )
+    parser.add_argument("--domain", help="only the engine: a domain file (YAML or OpenDial XML)")
     parser.add_argument(
         "--no-planner", action="store_true", help="do not let the planner choose actions"
     )
+    parser.add_argument("--backend", default="synthetic:tabletop", help="the agent's camera")
+    parser.add_argument("--memory", type=Path, help="load learned models from and save them to DIR")
+    parser.add_argument("--rules", type=Path, default=RULES, help="the agent's dialogue rules")
+    parser.add_argument("--scans", type=int, default=DEFAULT_SCANS, help="scans per observation")
     parser.set_defaults(handler=run_console)
 
 
@@ -172,6 +185,8 @@ class Console:
 
 def run_console(args: argparse.Namespace) -> int:
     """Run the console on stdin/stdout until :quit or end of input."""
+    if args.domain is None:
+        return run_agent_console(args)
     system = DialogueSystem(load_domain(args.domain), planner=not args.no_planner)
     console = Console(system, sys.stdout)
     interactive = sys.stdin.isatty()
@@ -183,6 +198,36 @@ def run_console(args: argparse.Namespace) -> int:
     for line in _lines(interactive):
         if not console.handle(line):
             break
+    return 0
+
+
+def run_agent_console(args: argparse.Namespace) -> int:
+    """The agent's console: what the tutor types is said to the agent."""
+    from kille.agent import Agent
+    from kille.agent_console import AgentConsole
+    from kille.backends.registry import open_backend
+
+    def opener(spec: str) -> Backend:
+        return open_backend(spec, Path.cwd())
+
+    backend = opener(loop_spec(args.backend))
+    try:
+        agent = Agent(backend, args.rules, args.memory, args.scans)
+    except KilleError:
+        backend.close()
+        raise
+    console = AgentConsole(agent, sys.stdout, opener)
+    interactive = sys.stdin.isatty()
+    if interactive:
+        import readline  # noqa: F401  (importing it gives input() line editing and history)
+
+        print(f"kille console: the agent on {args.backend}. Type :help for help.")
+    try:
+        for line in _lines(interactive):
+            if not console.handle(line):
+                break
+    finally:
+        console.close()
     return 0
 
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 from pathlib import Path
 
-from kille.scenario import TranscriptLine, run_scenario
+from kille.scenario import ScenarioRunner, TranscriptLine, load_scenario
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -16,13 +17,19 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     command.add_argument("file", type=Path, help="the scenario (YAML, see docs/scenarios.md)")
     command.add_argument("--json", action="store_true", help="print the transcript as JSON")
+    command.add_argument(
+        "--memory", type=Path, help="load and save learned models in DIR (overrides the file's)"
+    )
     command.set_defaults(handler=run_command)
 
 
 def run_command(args: argparse.Namespace) -> int:
     """Run the scenario; 0 when every expectation held, 1 otherwise."""
     echo = None if args.json else print_line
-    outcome = run_scenario(args.file, echo)
+    scenario = load_scenario(args.file)
+    if args.memory is not None:
+        scenario = replace(scenario, memory=args.memory)
+    outcome = ScenarioRunner(scenario, echo).run()
     if args.json:
         print(json.dumps(outcome.as_json(), ensure_ascii=False))
     elif outcome.failure is not None:

@@ -1,0 +1,165 @@
+"""The agent's console: talk to KILLE, change the scene, look at what it sees and knows.
+
+Each line is what the tutor says, or a command starting with ``:`` (``:help`` lists them). The
+console writes ``kille: REPLY`` for every reply. It never stops on bad input: errors a user can
+cause (an unknown object id, a corrupt model folder, a bad backend spec) are printed and the
+session goes on.
+"""
+
+from __future__ import annotations
+
+import shlex
+from collections.abc import Callable
+from functools import partial
+from pathlib import Path
+from typing import TextIO
+
+from kille.agent import Agent, Turn
+from kille.backends.base import Backend
+from kille.engine.values import format_value
+from kille.errors import KilleError
+from kille.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
+from kille.view_snapshot import save_view
+
+HELP = """\
+Type what you say to the robot, e.g.  This is a cup.   What is this?   Where are the objects?
+Commands:
+  :show ID | :show none        present a scene object in the focus area (synthetic scenes)
+  :place ID X Y [YAW]          stand it on the table at (X, Y) metres
+  :move ID DX DY [DZ]          shift it by (DX, DY, DZ) metres
+  :rotate ID DEGREES           turn it about its vertical axis
+  :remove ID                   take it off the table
+  :backend SPEC                take frames from another backend (synthetic:..., replay:..., kinect)
+  :view FILE.png [WORD ...]    save the current view with the segmentation and the saliency of
+                               the words (e.g. red tall) drawn
+  :state                       every variable of the information state
+  :var NAME                    one variable
+  :save DIR | :load DIR        save or load what was learned
+  :help                        this text
+  :quit                        leave (end of input does too)"""
+
+Opener = Callable[[str], Backend]
+
+
+class AgentConsole:
+    """The console's logic, writing to ``out`` (testable without a terminal).
+
+    Args:
+        agent: The agent.
+        out: Where replies and command output go.
+        opener: Opens a backend from a spec (for ``:backend``).
+    """
+
+    def __init__(self, agent: Agent, out: TextIO, opener: Opener) -> None:
+        self.agent = agent
+        self.out = out
+        self.opener = opener
+
+    def handle(self, line: str) -> bool:
+        """Process one input line; False when the user asked to quit."""
+        text = line.strip()
+        try:
+            if text.startswith(":"):
+                return self._command(text)
+            self._turn(self.agent.say(text))
+        except KilleError as error:
+            self._say(f"error: {error}")
+        except ValueError as error:
+            self._say(f"error: {error}. Type :help for the commands.")
+        return True
+
+    def close(self) -> None:
+        """Release the backend."""
+        self.agent.backend.close()
+
+    def _command(self, text: str) -> bool:
+        name, *arguments = shlex.split(text)
+        if name in (":quit", ":q", ":exit"):
+            return False
+        handler = self._commands().get(name)
+        if handler is None:
+            self._say(f"Unknown command '{name}'. Type :help for the commands.")
+        else:
+            handler(arguments)
+        return True
+
+    def _commands(self) -> dict[str, Callable[[list[str]], None]]:
+        commands: dict[str, Callable[[list[str]], None]] = {
+            ":help": lambda _: self._say(HELP),
+            ":backend": self._backend,
+            ":view": self._view,
+            ":state": lambda _: self._state(),
+            ":var": self._variable,
+            ":save": lambda a: self._models(a, self.agent.save_to, "saved what I learned in"),
+            ":load": lambda a: self._models(a, self.agent.load_from, "loaded what was learned in"),
+        }
+        for kind in SCENE_STEPS:
+            commands[f":{kind}"] = partial(self._scene, kind)
+        return commands
+
+    def _scene(self, kind: str, arguments: list[str]) -> None:
+        backend = self.agent.backend
+        if "scene-control" not in backend.capabilities:
+            self._say("error: this backend cannot change the scene")
+            return
+        apply_scene_step(backend, Step(kind, _scene_value(kind, arguments), 0))
+        self._turn(self.agent.notice_scene_change())
+
+    def _backend(self, arguments: list[str]) -> None:
+        if len(arguments) != 1:
+            raise ValueError("usage: :backend SPEC")
+        replacement = self.opener(loop_spec(arguments[0]))
+        old = self.agent.backend
+        self.agent.switch_backend(replacement)
+        old.close()
+        self._say(f"now reading frames from {arguments[0]}")
+
+    def _view(self, arguments: list[str]) -> None:
+        if not arguments:
+            raise ValueError("usage: :view FILE.png [WORD ...]")
+        path = save_view(self.agent.frames(1)[0], arguments[0], arguments[1:])
+        self._say(f"wrote {path}")
+
+    def _state(self) -> None:
+        for variable in self.agent.system.variables():
+            self._say(self._describe(variable))
+
+    def _variable(self, arguments: list[str]) -> None:
+        if len(arguments) != 1:
+            raise ValueError("usage: :var NAME (for example :var a_u)")
+        self._say(self._describe(arguments[0]))
+
+    def _describe(self, variable: str) -> str:
+        marginal = self.agent.system.query(variable)
+        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
+        return f"{variable}: {shown or 'None (1.000)'}"
+
+    def _models(self, arguments: list[str], act: Callable[[Path], None], done: str) -> None:
+        if len(arguments) != 1:
+            raise ValueError("usage: :save DIR or :load DIR")
+        act(Path(arguments[0]))
+        self._say(f"{done} {arguments[0]}")
+
+    def _turn(self, turn: Turn) -> None:
+        for reply in turn.replies:
+            self._say(f"kille: {reply}")
+
+    def _say(self, text: str) -> None:
+        print(text, file=self.out, flush=True)
+
+
+def _scene_value(kind: str, arguments: list[str]) -> object:
+    """A console scene command's arguments as the scenario step's value."""
+    if kind in ("show", "remove"):
+        if len(arguments) != 1:
+            raise ValueError(f"usage: :{kind} ID")
+        return arguments[0]
+    numbers = [float(a) for a in arguments[1:]]
+    if kind == "place" and len(numbers) in (2, 3):
+        yaw = numbers[2] if len(numbers) == 3 else None
+        return {"id": arguments[0], "x": numbers[0], "y": numbers[1], "yaw": yaw}
+    if kind == "move" and len(numbers) in (2, 3):
+        return {"id": arguments[0], "by": [*numbers, 0.0][:3]}
+    if kind == "rotate" and len(numbers) == 1:
+        return {"id": arguments[0], "degrees": numbers[0]}
+    raise ValueError(f"wrong arguments for :{kind} (see :help)")
