@@ -122,6 +122,7 @@ class Agent:
         self.system.attach(self.actions)
         self.system.attach(self.recorder)
         self._frame: RGBDFrame | None = None
+        self._heard = 0
         self.system.start()
         self.recorder.take()
 
@@ -147,13 +148,25 @@ class Agent:
     def say(self, text: str) -> Turn:
         """The tutor says ``text``; the agent answers (always: unreadable input gets a polite
         reply from the rules)."""
-        words = words_of(text)
-        if len(words) > MAX_WORDS:
-            words = []
-        for word in words:
+        for word in words_of(text):
+            self.hear(word)
+        return self.end_utterance(text)
+
+    def hear(self, word: str) -> None:
+        """The next word of the tutor's utterance: parsed at once, its searches started."""
+        self._heard += 1
+        if self._heard <= MAX_WORDS:
             self.grounder.add(word)
+
+    def end_utterance(self, text: str | None = None) -> Turn:
+        """The utterance is over: ground it, let the rules answer, return the reply.
+
+        Args:
+            text: The utterance as typed, for the turn's record.
+        """
         grounding = self.grounder.commit(self._grounding_frame())
-        act = _safe(grounding.act)
+        act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
+        self._heard = 0
         write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
         self.system.add_content("a_u", {str(act): 1.0})
         replies = self.recorder.take()

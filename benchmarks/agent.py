@@ -1,0 +1,85 @@
+"""How long the agent takes to answer: from the end of an utterance to its reply.
+
+The words of each utterance are heard one by one first (parsing and starting the searches happen
+while the tutor speaks); the clock runs from the end of the utterance until the reply: grounding
+on the frame, the rules, the planner, the perception action with its scans, and the reply rules.
+On the bundled synthetic scene. Prints the median, 90th percentile and maximum (target: median
+at most 250 ms).
+
+    .venv/bin/python benchmarks/agent.py [--rounds 3] [--scans 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from typing import Any
+
+from kille.agent import DEFAULT_SCANS, Agent
+from kille.backends.registry import open_backend
+from kille.parser.incremental import words_of
+
+SESSION = (
+    ("show", "cup-1"),
+    ("user", "This is a cup."),
+    ("show", "book-1"),
+    ("user", "This is a book."),
+    ("show", "cup-2"),
+    ("user", "What is this?"),
+    ("user", "That is correct."),
+    ("show", "shoe-box-1"),
+    ("user", "This is a box."),
+    ("user", "That is not what I said."),
+    ("user", "This is a box."),
+    ("user", "I said a shoe."),
+    ("user", "Is this a cup?"),
+    ("user", "Do you see a blue object?"),
+    ("user", "Do you see the red object on the right?"),
+    ("user", "Pick up the purple object."),
+    ("user", "What colour is the tall object on the right?"),
+    ("user", "Forget a shoe."),
+)
+
+
+def run_session(agent: Agent, backend: Any) -> list[tuple[str, float]]:
+    """Play the session; (utterance, seconds from its end to the reply) for each one."""
+    timings: list[tuple[str, float]] = []
+    for kind, value in SESSION:
+        if kind == "show":
+            backend.show(value)
+            agent.notice_scene_change()
+            continue
+        for word in words_of(value):
+            agent.hear(word)
+        start = time.perf_counter()
+        turn = agent.end_utterance(value)
+        timings.append((value, time.perf_counter() - start))
+        assert turn.reply, value
+    return timings
+
+
+def main() -> None:
+    """Run the session a few times on fresh agents and print the figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--scans", type=int, default=DEFAULT_SCANS)
+    args = parser.parse_args()
+    timings: list[tuple[str, float]] = []
+    with open_backend("synthetic:tabletop") as backend:
+        backend.read()  # textures of the scene are made on the first frame
+        for _ in range(args.rounds):
+            timings += run_session(Agent(backend, scans=args.scans), backend)
+    seconds = sorted(t for _, t in timings)
+    p90 = seconds[min(len(seconds) - 1, int(0.9 * len(seconds)))]
+    print(f"{len(seconds)} replies, {args.scans} scans per observation, synthetic:tabletop")
+    print(
+        f"end of utterance to reply: median {statistics.median(seconds) * 1000:.0f} ms,"
+        f" p90 {p90 * 1000:.0f} ms, max {seconds[-1] * 1000:.0f} ms"
+    )
+    slowest = max(timings, key=lambda item: item[1])
+    print(f"slowest: {slowest[0]!r} ({slowest[1] * 1000:.0f} ms)")
+
+
+if __name__ == "__main__":
+    main()
