@@ -22,6 +22,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.parse",
     "kille.commands.ground",
     "kille.commands.backends",
+    "kille.commands.net",
     "kille.commands.run",
 )
 

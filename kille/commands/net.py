@@ -1,0 +1,148 @@
+"""``kille router`` and ``kille node camera|perception``: kille's parts as processes over Zenoh,
+in ROS 2's wire layout (``docs/distributed.md``)."""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+import threading
+from pathlib import Path
+from typing import Any
+
+from kille.backends.registry import open_backend
+from kille.net.config import MODES, NetConfig, load_net_config
+from kille.net.wire import DISTROS, KEY_STYLES
+
+DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """Add ``router`` and ``node``."""
+    router = subparsers.add_parser("router", help="run a Zenoh router for kille's processes")
+    _network_options(router)
+    router.set_defaults(handler=run_router)
+
+    node = subparsers.add_parser("node", help="run one of kille's parts as a process")
+    nodes = node.add_subparsers(dest="node", metavar="NODE", required=True)
+
+    camera = nodes.add_parser("camera", help="publish a backend's frames as ROS 2 images")
+    _network_options(camera)
+    camera.add_argument("--backend", required=True, help="backend spec, e.g. synthetic:tabletop")
+    camera.add_argument("--show", metavar="ID", help="first present this object (scene control)")
+    camera.add_argument("--rate", type=float, default=30.0, help="frames per second (30)")
+    camera.add_argument("--frames", type=int, help="stop after this many frames")
+    camera.add_argument("--frame-id", default="kille_camera", help="header frame id")
+    camera.set_defaults(handler=run_camera)
+
+    perception = nodes.add_parser("perception", help="detect, learn and recognise over topics")
+    _network_options(perception)
+    perception.add_argument(
+        "--memory", required=True, type=Path, help="memory directory (loaded, autosaved)"
+    )
+    perception.add_argument("--scans", type=int, default=10, help="frames a command observes")
+    perception.set_defaults(handler=run_perception)
+
+
+def _network_options(parser: argparse.ArgumentParser) -> None:
+    group = parser.add_argument_group("network (flags override the --config file)")
+    group.add_argument("--config", type=Path, help="YAML settings file")
+    group.add_argument("--mode", choices=MODES, help="zenoh mode (peer; router for `router`)")
+    group.add_argument(
+        "--listen", action="append", metavar="ENDPOINT", help="listen here (repeatable)"
+    )
+    group.add_argument(
+        "--connect", action="append", metavar="ENDPOINT", help="connect here (repeatable)"
+    )
+    group.add_argument(
+        "--shared-memory",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="zenoh shared memory between local processes (default on)",
+    )
+    group.add_argument("--domain-id", type=int, help="ROS_DOMAIN_ID (0)")
+    group.add_argument("--distro", choices=tuple(DISTROS), help="ROS 2 distro (jazzy)")
+    group.add_argument("--key-style", choices=KEY_STYLES, help="rmw_zenoh (default) or ros2dds")
+    group.add_argument("--bridge-namespace", help="zenoh-bridge-ros2dds namespace (ros2dds)")
+
+
+def _net_config(args: argparse.Namespace, **defaults: Any) -> NetConfig:
+    overrides = {
+        "mode": args.mode,
+        "listen": args.listen,
+        "connect": args.connect,
+        "shared_memory": args.shared_memory,
+        "domain_id": args.domain_id,
+        "distro": args.distro,
+        "key_style": args.key_style,
+        "bridge_namespace": args.bridge_namespace,
+    }
+    return load_net_config(args.config, defaults, **overrides)
+
+
+def _stop_on_signals() -> threading.Event:
+    stop = threading.Event()
+
+    def request_stop(signum: int, frame: object) -> None:
+        stop.set()
+
+    signal.signal(signal.SIGTERM, request_stop)
+    signal.signal(signal.SIGINT, request_stop)
+    return stop
+
+
+def _announce(what: str, zid: str) -> None:
+    print(f"kille: {what} ready, zid {zid}", flush=True)
+
+
+def run_router(args: argparse.Namespace) -> int:
+    """Run a Zenoh router until SIGTERM or SIGINT."""
+    import zenoh
+
+    from kille.net.session import zenoh_config
+
+    config = _net_config(args, mode="router", listen=[DEFAULT_ROUTER_ENDPOINT])
+    stop = _stop_on_signals()
+    session = zenoh.open(zenoh_config(config))
+    try:
+        _announce(f"router on {', '.join(config.listen)}", str(session.zid()))
+        stop.wait()
+    finally:
+        session.close()
+    return 0
+
+
+def run_camera(args: argparse.Namespace) -> int:
+    """Publish frames until the source ends, ``--frames`` were sent, or a signal."""
+    from kille.commands.perception import _present
+    from kille.net.camera_node import CameraNode
+    from kille.net.session import ZenohSession
+
+    config = _net_config(args)
+    stop = _stop_on_signals()
+    with open_backend(args.backend) as backend:
+        if args.show is not None:
+            _present(backend, args.show, args.backend)
+        with ZenohSession(config, "kille_camera") as session:
+            camera = CameraNode(session, backend, args.rate, args.frame_id)
+            _announce("camera", session.zid)
+            published = camera.run(stop, args.frames)
+    print(f"kille: camera published {published} frame(s)", file=sys.stderr, flush=True)
+    return 0
+
+
+def run_perception(args: argparse.Namespace) -> int:
+    """Serve perception until SIGTERM or SIGINT."""
+    from kille.net.perception_node import PerceptionNode
+    from kille.net.session import ZenohSession
+
+    config = _net_config(args)
+    stop = _stop_on_signals()
+    with ZenohSession(config, "kille_perception") as session:
+        node = PerceptionNode(session, args.memory, scans=args.scans).start()
+        _announce("perception", session.zid)
+        try:
+            stop.wait()
+        finally:
+            node.stop()
+    return 0

@@ -1,0 +1,142 @@
+"""RGB-D frames as ROS 2 messages and back: ``sensor_msgs/Image`` colour (``rgb8``) and depth
+(``32FC1`` metres, NaN for no reading), and ``sensor_msgs/CameraInfo`` for the intrinsics.
+
+Colour in ``bgr8`` and depth in ``16UC1`` (millimetres, 0 for no reading) are read as well, so
+frames from a ROS 2 camera driver can feed kille's perception.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.net.topics import CAMERA_INFO, IMAGE
+from kille.net.wire import WireError, WireFormat
+
+NS_PER_SECOND = 1_000_000_000
+
+
+@dataclass(frozen=True)
+class FrameMessages:
+    """One frame as the three messages the camera publishes (same stamp and frame id)."""
+
+    rgb: Any
+    depth: Any
+    camera_info: Any
+
+
+def header(wire: WireFormat, stamp_ns: int, frame_id: str) -> Any:
+    """A ``std_msgs/Header`` with ``stamp_ns`` nanoseconds since the epoch."""
+    time_class = wire.types["builtin_interfaces/msg/Time"]
+    stamp = time_class(sec=stamp_ns // NS_PER_SECOND, nanosec=stamp_ns % NS_PER_SECOND)
+    return wire.types["std_msgs/msg/Header"](stamp=stamp, frame_id=frame_id)
+
+
+def stamp_ns(message: Any) -> int:
+    """A message header's stamp in nanoseconds."""
+    stamp = message.header.stamp
+    return int(stamp.sec) * NS_PER_SECOND + int(stamp.nanosec)
+
+
+def frame_to_messages(
+    wire: WireFormat, frame: RGBDFrame, stamp: int, frame_id: str = "kille_camera"
+) -> FrameMessages:
+    """The colour, depth and camera-info messages of ``frame``, stamped ``stamp`` ns."""
+    height, width = frame.shape
+    image = wire.types[IMAGE]
+    rgb = image(
+        header=header(wire, stamp, frame_id),
+        height=height,
+        width=width,
+        encoding="rgb8",
+        is_bigendian=0,
+        step=width * 3,
+        data=np.ascontiguousarray(frame.rgb).reshape(-1),
+    )
+    depth = image(
+        header=header(wire, stamp, frame_id),
+        height=height,
+        width=width,
+        encoding="32FC1",
+        is_bigendian=0,
+        step=width * 4,
+        data=np.ascontiguousarray(frame.depth, dtype="<f4").view(np.uint8).reshape(-1),
+    )
+    return FrameMessages(rgb, depth, camera_info(wire, frame, stamp, frame_id))
+
+
+def camera_info(wire: WireFormat, frame: RGBDFrame, stamp: int, frame_id: str) -> Any:
+    """A ``sensor_msgs/CameraInfo`` of a distortion-free pinhole camera with the frame's
+    intrinsics."""
+    height, width = frame.shape
+    k = frame.intrinsics
+    matrix = np.array([k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0])
+    projection = np.array([k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0])
+    roi = wire.types["sensor_msgs/msg/RegionOfInterest"](
+        x_offset=0, y_offset=0, height=0, width=0, do_rectify=False
+    )
+    return wire.types[CAMERA_INFO](
+        header=header(wire, stamp, frame_id),
+        height=height,
+        width=width,
+        distortion_model="plumb_bob",
+        d=np.zeros(5),
+        k=matrix,
+        r=np.eye(3).reshape(-1),
+        p=projection,
+        binning_x=0,
+        binning_y=0,
+        roi=roi,
+    )
+
+
+def messages_to_frame(messages: FrameMessages) -> RGBDFrame:
+    """The frame the three messages describe; its timestamp is the stamp in seconds.
+
+    Raises:
+        WireError: An unsupported encoding, or sizes that do not fit together.
+    """
+    rgb = _colour(messages.rgb)
+    depth = _depth(messages.depth)
+    if depth.shape != rgb.shape[:2]:
+        raise WireError(f"colour is {rgb.shape[:2]} and depth {depth.shape}: not one frame")
+    k = messages.camera_info.k
+    intrinsics = Intrinsics(float(k[0]), float(k[4]), float(k[2]), float(k[5]))
+    return RGBDFrame(rgb, depth, intrinsics, stamp_ns(messages.rgb) / NS_PER_SECOND)
+
+
+def _rows(image: Any, channels: int, itemsize: int) -> NDArray[np.uint8]:
+    """The image's bytes as rows × (width · channels · itemsize), row padding removed."""
+    row = image.width * channels * itemsize
+    if image.step < row or len(image.data) < image.step * image.height:
+        raise WireError(
+            f"{image.encoding} image of {image.width}×{image.height} has step {image.step}"
+            f" and {len(image.data)} bytes"
+        )
+    data = np.asarray(image.data, dtype=np.uint8)[: image.step * image.height]
+    return data.reshape(image.height, image.step)[:, :row]
+
+
+def _colour(image: Any) -> NDArray[np.uint8]:
+    if image.encoding not in ("rgb8", "bgr8"):
+        raise WireError(f"colour encoding {image.encoding!r} is not rgb8 or bgr8")
+    pixels = _rows(image, 3, 1).reshape(image.height, image.width, 3)
+    return np.ascontiguousarray(pixels if image.encoding == "rgb8" else pixels[:, :, ::-1])
+
+
+def _depth(image: Any) -> NDArray[np.float32]:
+    order = ">" if image.is_bigendian else "<"
+    if image.encoding == "32FC1":
+        raw = np.ascontiguousarray(_rows(image, 1, 4)).view(f"{order}f4")
+        metres = raw.astype(np.float32).reshape(image.height, image.width)
+        metres[~(metres > 0)] = np.nan
+        return metres
+    if image.encoding in ("16UC1", "mono16"):
+        raw = np.ascontiguousarray(_rows(image, 1, 2)).view(f"{order}u2")
+        millimetres = raw.reshape(image.height, image.width).astype(np.float32)
+        return np.where(millimetres > 0, millimetres / 1000.0, np.nan).astype(np.float32)
+    raise WireError(f"depth encoding {image.encoding!r} is not 32FC1, 16UC1 or mono16")

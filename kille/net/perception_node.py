@@ -1,0 +1,269 @@
+"""The perception node: frames in, detections and command results out, memory on its own disk.
+
+It subscribes to the camera's colour, depth and camera-info topics, pairs them by stamp, keeps the
+latest frames for commands, and publishes a Detection3DArray per frame (from a worker thread that
+always takes the newest frame, so a slow moment skips frames instead of queueing them). Commands
+(:mod:`kille.net.perception_commands`) run one at a time on another worker thread against the
+latest frames; after every learning command the memory is saved into its directory, and the known
+labels are republished on a transient-local topic (late joiners get them).
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+import threading
+from collections import deque
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from kille.backends.frame import RGBDFrame
+from kille.errors import KilleError, PerceptionError
+from kille.net.detections import detections_message
+from kille.net.frames import FrameMessages, messages_to_frame, stamp_ns
+from kille.net.perception_commands import (
+    LEARNING_COMMANDS,
+    CommandError,
+    PerceptionCommand,
+    failure_json,
+    result_json,
+)
+from kille.net.session import Publisher, Received, Session
+from kille.net.topics import (
+    CAMERA_DEPTH,
+    CAMERA_INFO_TOPIC,
+    CAMERA_RGB,
+    PERCEPTION_COMMAND,
+    PERCEPTION_DETECTIONS,
+    PERCEPTION_LABELS,
+    PERCEPTION_RESULT,
+    STRING,
+    Topic,
+)
+from kille.perception.depth_band import DepthBandSegmenter
+from kille.perception.observation import Observation, Segmenter
+from kille.perception.perceiver import SCANS, Perception
+
+PENDING_STAMPS = 8
+"""Stamps with incomplete colour/depth/info triples kept while waiting for the rest."""
+
+
+class FramePairer:
+    """Joins colour, depth and camera-info messages of one stamp into a frame."""
+
+    def __init__(self) -> None:
+        self._parts: dict[int, dict[str, Any]] = {}
+        self._lock = threading.Lock()
+
+    def add(self, part: str, message: Any) -> RGBDFrame | None:
+        """Add ``message`` as ``part`` (``rgb``, ``depth`` or ``camera_info``); returns the
+        frame once its three parts are in."""
+        stamp = stamp_ns(message)
+        with self._lock:
+            parts = self._parts.setdefault(stamp, {})
+            parts[part] = message
+            if len(parts) < 3:
+                self._drop_oldest()
+                return None
+            del self._parts[stamp]
+        return messages_to_frame(FrameMessages(parts["rgb"], parts["depth"], parts["camera_info"]))
+
+    def _drop_oldest(self) -> None:
+        while len(self._parts) > PENDING_STAMPS:
+            del self._parts[min(self._parts)]
+
+
+class PerceptionNode:
+    """Perception behind topics.
+
+    Args:
+        session: Where the topics live.
+        memory: The directory the learned memory is loaded from and saved to.
+        perception: The perception to use (default: kille's defaults).
+        scans: Latest frames a command observes over.
+        frame_id: The frame id of published detections.
+    """
+
+    def __init__(
+        self,
+        session: Session,
+        memory: Path,
+        perception: Perception | None = None,
+        scans: int = SCANS,
+        frame_id: str = "kille_camera",
+    ) -> None:
+        if scans < 1:
+            raise PerceptionError(f"scans must be at least 1, got {scans}")
+        self.session = session
+        self.memory = memory
+        self.perception = (perception or Perception()).load(memory)
+        self.frame_id = frame_id
+        self.frames: deque[RGBDFrame] = deque(maxlen=scans)
+        self._segmenter: Segmenter = DepthBandSegmenter()
+        self._pairer = FramePairer()
+        self._frames_lock = threading.Lock()
+        self._newest = threading.Condition()
+        self._newest_frame: RGBDFrame | None = None
+        self._commands: queue.Queue[PerceptionCommand | None] = queue.Queue()
+        self._stopping = threading.Event()
+        self._threads: list[threading.Thread] = []
+        self._publishers: dict[str, Publisher] = {}
+
+    def start(self) -> PerceptionNode:
+        """Declare the topics and start the workers; returns self."""
+        for topic in (PERCEPTION_DETECTIONS, PERCEPTION_RESULT, PERCEPTION_LABELS):
+            self._publishers[topic.name] = self.session.publisher(
+                topic.name, topic.msgtype, topic.qos
+            )
+        self._publish_labels()
+        for part, topic in (("rgb", CAMERA_RGB), ("depth", CAMERA_DEPTH)):
+            self._subscribe(topic, self._frame_part(part))
+        self._subscribe(CAMERA_INFO_TOPIC, self._frame_part("camera_info"))
+        self._subscribe(PERCEPTION_COMMAND, self._on_command)
+        for work in (self._detect_loop, self._command_loop):
+            thread = threading.Thread(target=work, name=f"perception-{work.__name__}", daemon=True)
+            thread.start()
+            self._threads.append(thread)
+        return self
+
+    def stop(self) -> None:
+        """Stop the workers (the session is the caller's to close)."""
+        self._stopping.set()
+        self._commands.put(None)
+        with self._newest:
+            self._newest.notify_all()
+        for thread in self._threads:
+            thread.join(timeout=5)
+
+    def handle(self, command: PerceptionCommand) -> str:
+        """Carry out one command on the latest frames; returns the result as JSON."""
+        try:
+            fields = self._carry_out(command)
+        except KilleError as error:
+            return failure_json(command.id, command.name, str(error))
+        if command.name in LEARNING_COMMANDS:
+            self.perception.save(self.memory)
+            self._publish_labels()
+        return result_json(command, **fields)
+
+    def _subscribe(self, topic: Topic, callback: Callable[[Received], None]) -> None:
+        self.session.subscribe(topic.name, topic.msgtype, callback, topic.qos)
+
+    def _frame_part(self, part: str) -> Callable[[Received], None]:
+        def add(received: Received) -> None:
+            frame = self._pairer.add(part, received.message)
+            if frame is not None:
+                self._add_frame(frame)
+
+        return add
+
+    def _add_frame(self, frame: RGBDFrame) -> None:
+        with self._frames_lock:
+            self.frames.append(frame)
+        with self._newest:
+            self._newest_frame = frame
+            self._newest.notify()
+
+    def _on_command(self, received: Received) -> None:
+        try:
+            self._commands.put(PerceptionCommand.from_json(received.message.data))
+        except CommandError as error:
+            self._publish_result(failure_json(_id_of(received.message.data), "", str(error)))
+
+    def _detect_loop(self) -> None:
+        while not self._stopping.is_set():
+            with self._newest:
+                while self._newest_frame is None and not self._stopping.is_set():
+                    self._newest.wait(timeout=0.5)
+                frame, self._newest_frame = self._newest_frame, None
+            if frame is not None:
+                self._publish_detections(frame)
+
+    def _publish_detections(self, frame: RGBDFrame) -> None:
+        stamp = round(frame.timestamp * 1e9)
+        segments = list(self._segmenter.segment(frame))
+        message = detections_message(self.session.wire, frame, segments, stamp, self.frame_id)
+        self._publishers[PERCEPTION_DETECTIONS.name].put(message)
+
+    def _command_loop(self) -> None:
+        while True:
+            command = self._commands.get()
+            if command is None:
+                return
+            self._publish_result(self.handle(command))
+
+    def _publish_result(self, text: str) -> None:
+        self._publishers[PERCEPTION_RESULT.name].put(self._string(text))
+
+    def _publish_labels(self) -> None:
+        labels = self.perception.memory.labels
+        self._publishers[PERCEPTION_LABELS.name].put(self._string(json.dumps({"labels": labels})))
+
+    def _string(self, text: str) -> Any:
+        return self.session.wire.types[STRING](data=text)
+
+    def _latest_frames(self) -> list[RGBDFrame]:
+        with self._frames_lock:
+            frames = list(self.frames)
+        if not frames:
+            raise PerceptionError("no camera frame has arrived yet")
+        return frames
+
+    def _carry_out(self, command: PerceptionCommand) -> dict[str, Any]:
+        perception, arguments = self.perception, command.arguments
+        if command.name == "learn":
+            observation = perception.observe(self._latest_frames())
+            instance = perception.learn(arguments["label"], observation)
+            reliability = perception.reliability(instance.label)
+            return {
+                "label": instance.label,
+                "features": len(instance.features),
+                "examples": reliability.instances,
+                "reliability": round(reliability.accuracy, 4),
+            }
+        if command.name == "recognise":
+            if not perception.memory.instances_:
+                raise PerceptionError("nothing learned yet")
+            recognition = perception.recognise(perception.observe(self._latest_frames()))
+            return {
+                "label": recognition.label,
+                "score": round(recognition.score, 4),
+                "ranking": [[label, round(score, 4)] for label, score in recognition.ranking],
+                "location": [round(v, 4) for v in recognition.location],
+            }
+        if command.name == "unlearn":
+            return {"label": perception.unlearn_last().label}
+        if command.name == "forget":
+            return {"label": arguments["label"], "removed": perception.forget(arguments["label"])}
+        if command.name == "rename":
+            return {"label": perception.rename_last(arguments["label"]).label}
+        return self._learn_relation(arguments)
+
+    def _learn_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
+        target = self._find(arguments["target"])
+        landmark = self._find(arguments["landmark"])
+        example = self.perception.learn_relation(arguments["relation"], target, landmark)
+        return {
+            "relation": example.description,
+            "target": arguments["target"],
+            "landmark": arguments["landmark"],
+            "examples": len(self.perception.relations.examples_),
+        }
+
+    def _find(self, label: str) -> Observation:
+        """The object in view that is most like ``label``."""
+        observations = self.perception.observe_all(self._latest_frames())
+        scored = [(self.perception.recognise(o), o) for o in observations]
+        best = [(dict(r.ranking).get(label, 0.0), o) for r, o in scored if label in dict(r.ranking)]
+        if not best:
+            raise PerceptionError(f"no object in view looks like a {label!r}")
+        return max(best, key=lambda pair: pair[0])[1]
+
+
+def _id_of(text: str) -> str:
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError:
+        return ""
+    return str(document.get("id", "")) if isinstance(document, dict) else ""

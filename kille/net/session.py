@@ -1,0 +1,333 @@
+"""Publish and subscribe typed messages: over Zenoh between processes, or inside one process.
+
+Both implementations sit behind :class:`Session`, so a node never knows which it has:
+
+>>> with InProcessSession(InProcessBus(), node="demo") as session:  # doctest: +SKIP
+...     say = session.publisher("/kille/say", "std_msgs/msg/String")
+...     session.subscribe("/kille/say", "std_msgs/msg/String", lambda received: print(received))
+...     say.put(session.wire.types["std_msgs/msg/String"](data="hello"))
+
+Sensor streams use :data:`~kille.net.wire.SENSOR_QOS` (best effort, congestion control DROP: a
+slow subscriber loses frames instead of stalling the camera); commands and results use
+:data:`~kille.net.wire.COMMAND_QOS` (reliable). A transient-local QoS keeps the last ``depth``
+samples for late joiners (a Zenoh publication cache).
+"""
+
+from __future__ import annotations
+
+import sys
+import threading
+import time
+from abc import ABC, abstractmethod
+from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import TracebackType
+from typing import Any, Self
+
+import zenoh
+import zenoh.ext
+
+from kille.net.config import NetConfig
+from kille.net.wire import (
+    COMMAND_QOS,
+    Attachment,
+    EntityInfo,
+    QoS,
+    WireError,
+    WireFormat,
+    publisher_gid,
+)
+
+
+@dataclass(frozen=True)
+class Received:
+    """One message as a subscriber gets it.
+
+    Attributes:
+        message: The typed message.
+        sequence: The publisher's sequence number (0 when the sample carried no attachment).
+        timestamp_ns: The publisher's clock when it sent the message (0 when unknown).
+    """
+
+    message: Any
+    sequence: int
+    timestamp_ns: int
+
+
+Callback = Callable[[Received], None]
+
+
+class Publisher(ABC):
+    """Sends messages of one type on one topic."""
+
+    def __init__(self, topic: str, msgtype: str) -> None:
+        self.topic = topic
+        self.msgtype = msgtype
+        self._sequence = 0
+
+    def put(self, message: Any) -> None:
+        """Send ``message`` (an instance of the publisher's message type)."""
+        self._sequence += 1
+        self._send(message, Attachment(self._sequence, time.time_ns(), self._gid()))
+
+    @abstractmethod
+    def _send(self, message: Any, attachment: Attachment) -> None: ...
+
+    @abstractmethod
+    def _gid(self) -> bytes: ...
+
+
+class Session(ABC):
+    """A node's connection to the others.
+
+    Args:
+        wire: How messages are named and encoded.
+        node: The node's name (liveliness tokens, error messages).
+    """
+
+    def __init__(self, wire: WireFormat, node: str) -> None:
+        self.wire = wire
+        self.node = node
+
+    @abstractmethod
+    def publisher(self, topic: str, msgtype: str, qos: QoS = COMMAND_QOS) -> Publisher:
+        """A publisher of ``msgtype`` on ``topic``."""
+
+    @abstractmethod
+    def subscribe(
+        self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
+    ) -> None:
+        """Call ``callback`` with every message on ``topic`` (from another thread for Zenoh)."""
+
+    @abstractmethod
+    def close(self) -> None:
+        """Leave the network; publishers and subscriptions stop."""
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.close()
+
+
+def _deliver(callback: Callback, received: Received, topic: str) -> None:
+    """Run a subscriber's callback; a failure is reported and the subscription lives on."""
+    try:
+        callback(received)
+    except Exception as error:  # a node's bug must not kill the transport thread
+        print(f"kille: {topic}: subscriber failed: {error!r}", file=sys.stderr, flush=True)
+
+
+class InProcessBus:
+    """The shared medium of in-process sessions: subscriptions by topic."""
+
+    def __init__(self) -> None:
+        self._subscribers: dict[str, list[tuple[str, Callback]]] = defaultdict(list)
+        self._latched: dict[str, list[bytes]] = defaultdict(list)
+        self._lock = threading.Lock()
+
+    def add(self, topic: str, msgtype: str, callback: Callback) -> list[bytes]:
+        """Register a subscriber; returns the latched payloads it should get first."""
+        with self._lock:
+            self._subscribers[topic].append((msgtype, callback))
+            return list(self._latched[topic])
+
+    def send(self, topic: str, payload: bytes, qos: QoS) -> list[tuple[str, Callback]]:
+        """Record ``payload`` (transient-local topics) and return who should receive it."""
+        with self._lock:
+            if qos.transient_local:
+                self._latched[topic] = [*self._latched[topic], payload][-qos.depth :]
+            return list(self._subscribers[topic])
+
+
+class InProcessSession(Session):
+    """Sessions of one process sharing an :class:`InProcessBus`; delivery is synchronous.
+
+    Messages still travel as CDR bytes, so what works here fits the wire.
+    """
+
+    def __init__(self, bus: InProcessBus, node: str, wire: WireFormat | None = None) -> None:
+        super().__init__(wire or WireFormat(), node)
+        self._bus = bus
+        self._closed = False
+
+    def publisher(self, topic: str, msgtype: str, qos: QoS = COMMAND_QOS) -> Publisher:
+        """A publisher that hands messages to the bus's subscribers at once."""
+        self.wire.message_class(msgtype)
+        return _InProcessPublisher(self, topic, msgtype, qos)
+
+    def subscribe(
+        self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
+    ) -> None:
+        """Subscribe; a transient-local topic first replays what it holds."""
+        for payload in self._bus.add(topic, msgtype, self._guarded(callback)):
+            _deliver(callback, Received(self.wire.deserialize(payload, msgtype), 0, 0), topic)
+
+    def close(self) -> None:
+        """Stop delivering to this session's subscribers."""
+        self._closed = True
+
+    def _guarded(self, callback: Callback) -> Callback:
+        def guarded(received: Received) -> None:
+            if not self._closed:
+                callback(received)
+
+        return guarded
+
+    def _send(
+        self, topic: str, msgtype: str, qos: QoS, message: Any, attachment: Attachment
+    ) -> None:
+        if self._closed:
+            raise WireError(f"session of node {self.node!r} is closed")
+        payload = self.wire.serialize(message, msgtype)
+        for wanted, callback in self._bus.send(topic, payload, qos):
+            if wanted != msgtype:
+                continue
+            received = Received(
+                self.wire.deserialize(payload, msgtype),
+                attachment.sequence,
+                attachment.timestamp_ns,
+            )
+            _deliver(callback, received, topic)
+
+
+class _InProcessPublisher(Publisher):
+    def __init__(self, session: InProcessSession, topic: str, msgtype: str, qos: QoS) -> None:
+        super().__init__(topic, msgtype)
+        self._session = session
+        self._qos = qos
+
+    def _send(self, message: Any, attachment: Attachment) -> None:
+        self._session._send(self.topic, self.msgtype, self._qos, message, attachment)
+
+    def _gid(self) -> bytes:
+        return bytes(16)
+
+
+class ZenohSession(Session):
+    """A Zenoh session speaking rmw_zenoh's layout, announcing its node and entities.
+
+    Args:
+        config: Endpoints, shared memory, and the wire format.
+        node: The node's name.
+        namespace: The node's ROS namespace (empty for none).
+    """
+
+    def __init__(self, config: NetConfig, node: str, namespace: str = "") -> None:
+        super().__init__(config.wire, node)
+        self.config = config
+        self.namespace = namespace
+        self._session = zenoh.open(zenoh_config(config))
+        self.zid = str(self._session.zid())
+        self._entities = 0
+        self._keep: list[Any] = []
+        self._declare_token(config.wire.node_token(self.zid, 0, node, namespace))
+
+    def publisher(self, topic: str, msgtype: str, qos: QoS = COMMAND_QOS) -> Publisher:
+        """A publisher; congestion control DROP on every QoS, as rmw_zenoh does."""
+        token = self._announce(topic, msgtype, qos, publisher=True)
+        key = self.wire.key(topic, msgtype)
+        options: dict[str, Any] = {
+            "congestion_control": zenoh.CongestionControl.DROP,
+            "reliability": zenoh.Reliability.RELIABLE
+            if qos.reliable
+            else zenoh.Reliability.BEST_EFFORT,
+        }
+        if qos.transient_local:
+            declared: Any = zenoh.ext.declare_advanced_publisher(
+                self._session,
+                key,
+                cache=zenoh.ext.CacheConfig(qos.depth),
+                publisher_detection=True,
+                **options,
+            )
+        else:
+            declared = self._session.declare_publisher(key, **options)
+        self._keep.append(declared)
+        return _ZenohPublisher(declared, topic, msgtype, self.wire, token)
+
+    def subscribe(
+        self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
+    ) -> None:
+        """Subscribe; with a transient-local QoS, late-joiner history is asked for."""
+        self._announce(topic, msgtype, qos, publisher=False)
+        key = self.wire.key(topic, msgtype)
+        handler = self._handler(topic, msgtype, callback)
+        if qos.transient_local:
+            history = zenoh.ext.HistoryConfig(detect_late_publishers=True, max_samples=qos.depth)
+            declared: Any = zenoh.ext.declare_advanced_subscriber(
+                self._session, key, handler, history=history
+            )
+        else:
+            declared = self._session.declare_subscriber(key, handler)
+        self._keep.append(declared)
+
+    def close(self) -> None:
+        """Undeclare everything and close the Zenoh session."""
+        self._keep.clear()
+        if not self._session.is_closed():
+            self._session.close()
+
+    def _handler(
+        self, topic: str, msgtype: str, callback: Callback
+    ) -> Callable[[zenoh.Sample], None]:
+        def handle(sample: zenoh.Sample) -> None:
+            try:
+                received = self._decode(sample, msgtype)
+            except WireError as error:
+                print(f"kille: {topic}: dropped a sample: {error}", file=sys.stderr, flush=True)
+                return
+            _deliver(callback, received, topic)
+
+        return handle
+
+    def _decode(self, sample: zenoh.Sample, msgtype: str) -> Received:
+        message = self.wire.deserialize(sample.payload.to_bytes(), msgtype)
+        attachment = sample.attachment
+        if attachment is None:
+            return Received(message, 0, 0)
+        header = Attachment.decode(attachment.to_bytes())
+        return Received(message, header.sequence, header.timestamp_ns)
+
+    def _announce(self, topic: str, msgtype: str, qos: QoS, *, publisher: bool) -> str:
+        self._entities += 1
+        entity = EntityInfo(
+            self.zid, 0, self._entities, self.node, topic, msgtype, qos, publisher, self.namespace
+        )
+        token = self.wire.entity_token(entity)
+        self._declare_token(token)
+        return token
+
+    def _declare_token(self, key: str) -> None:
+        self._keep.append(self._session.liveliness().declare_token(key))
+
+
+class _ZenohPublisher(Publisher):
+    def __init__(
+        self, declared: Any, topic: str, msgtype: str, wire: WireFormat, token: str
+    ) -> None:
+        super().__init__(topic, msgtype)
+        self._declared = declared
+        self._wire = wire
+        self._gid_bytes = publisher_gid(token)
+
+    def _send(self, message: Any, attachment: Attachment) -> None:
+        payload = self._wire.serialize(message, self.msgtype)
+        self._declared.put(payload, attachment=attachment.encode())
+
+    def _gid(self) -> bytes:
+        return self._gid_bytes
+
+
+def zenoh_config(config: NetConfig) -> zenoh.Config:
+    """A Zenoh configuration from kille's settings (starting from Zenoh's defaults)."""
+    zconfig = zenoh.Config()
+    for path, value in config.zenoh_json().items():
+        zconfig.insert_json5(path, value)
+    return zconfig

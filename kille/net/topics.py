@@ -1,0 +1,42 @@
+"""The ROS topics of kille's processes and the message type each carries.
+
+Listed in ``docs/distributed.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from kille.net.wire import COMMAND_QOS, SENSOR_QOS, QoS
+
+
+@dataclass(frozen=True)
+class Topic:
+    """A ROS topic with its message type and QoS.
+
+    Attributes:
+        name: The ROS name, e.g. ``/kille/camera/rgb``.
+        msgtype: The message type, e.g. ``sensor_msgs/msg/Image``.
+        qos: Publishers and subscribers of the topic use this QoS.
+    """
+
+    name: str
+    msgtype: str
+    qos: QoS
+
+
+STRING = "std_msgs/msg/String"
+IMAGE = "sensor_msgs/msg/Image"
+CAMERA_INFO = "sensor_msgs/msg/CameraInfo"
+DETECTIONS = "vision_msgs/msg/Detection3DArray"
+
+CAMERA_RGB = Topic("/kille/camera/rgb", IMAGE, SENSOR_QOS)
+CAMERA_DEPTH = Topic("/kille/camera/depth", IMAGE, SENSOR_QOS)
+CAMERA_INFO_TOPIC = Topic("/kille/camera/camera_info", CAMERA_INFO, SENSOR_QOS)
+PERCEPTION_DETECTIONS = Topic("/kille/perception/detections", DETECTIONS, SENSOR_QOS)
+PERCEPTION_COMMAND = Topic("/kille/perception/command", STRING, COMMAND_QOS)
+PERCEPTION_RESULT = Topic("/kille/perception/result", STRING, COMMAND_QOS)
+PERCEPTION_LABELS = Topic(
+    "/kille/perception/labels", STRING, QoS(reliable=True, depth=1, transient_local=True)
+)
+"""The labels perception knows, as JSON; late joiners get the latest (a publication cache)."""
