@@ -1,0 +1,1 @@
+"""Evaluation protocols of the papers, run on the whole agent with a simulated tutor."""

@@ -1,0 +1,282 @@
+"""The paper's first experiment: learning to recognise ten objects over four rounds (Table 1).
+
+In each round the simulated tutor presents the categories in a fixed order and teaches each
+("This is a cup."), then presents them again in the same order and asks "What is this?". The
+reply names what the agent recognised; the recognition ranking behind it gives the score of every
+known category. Reported: the average score matrix over the rounds (objects tested × categories
+recognised as), the C-NI score per object, accuracy per round and every confusion.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.agent import DEFAULT_SCANS
+from kille.evaluation.progress import Progress
+from kille.evaluation.reporting import Cell, Report, bar_chart, heat_map, write_csv
+from kille.evaluation.tutor import (
+    CATEGORIES,
+    Answer,
+    SimulatedTutor,
+    evaluation_scene,
+    instance_id,
+    paper_name,
+)
+
+MODELS = "models"
+"""The sub-folder of an objects report holding the final learned models (for rotation and
+generalisation)."""
+
+PAPER_DIAGONAL = {
+    "apple": 0.343, "banana": 0.357, "teddy bear": 0.260, "book": 0.496, "cap": 0.146,
+    "car": 0.414, "cup": 0.330, "paint can": 0.221, "shoe": 0.319, "shoe-box": 0.376,
+}  # fmt: skip
+"""The paper's Table 1: each object's average score for its own category."""
+
+PAPER_CNI = {
+    "apple": 0.116, "banana": 0.155, "teddy bear": 0.123, "book": 0.250, "cap": -0.062,
+    "car": 0.231, "cup": 0.185, "paint can": 0.075, "shoe": 0.196, "shoe-box": 0.044,
+}  # fmt: skip
+"""The paper's Table 1: C-NI per object."""
+
+PAPER_RECOGNISED_AS = {"cap": "banana"}
+"""The paper's one off-diagonal row maximum; every other object was recognised as itself."""
+
+
+@dataclass(frozen=True)
+class ObjectsSetting:
+    """What an objects run does.
+
+    Attributes:
+        seed: Seeds sensor noise, jitter and the presentation conditions.
+        rounds: Rounds of teaching then querying.
+        categories: The categories, in the order of presentation (instance 1 of each).
+        scans: Consecutive scans per observation of the agent.
+    """
+
+    seed: int = 0
+    rounds: int = 4
+    categories: tuple[str, ...] = CATEGORIES
+    scans: int = DEFAULT_SCANS
+
+
+@dataclass(frozen=True)
+class Query:
+    """One "What is this?" of a round."""
+
+    round: int
+    answer: Answer
+
+
+def objects_steps(setting: ObjectsSetting, queries: bool = True) -> int:
+    """Dialogue turns of the protocol (for the progress bar)."""
+    return setting.rounds * len(setting.categories) * (2 if queries else 1)
+
+
+def train_and_query(
+    tutor: SimulatedTutor, setting: ObjectsSetting, progress: Progress, queries: bool = True
+) -> list[Query]:
+    """The rounds: teach every category, then (when ``queries``) ask about every one."""
+    results: list[Query] = []
+    for round_number in range(1, setting.rounds + 1):
+        for category in setting.categories:
+            tutor.teach(instance_id(category, 1), category)
+            progress.advance()
+        if not queries:
+            continue
+        for category in setting.categories:
+            answer = tutor.ask(instance_id(category, 1), category)
+            results.append(Query(round_number, answer))
+            progress.advance()
+    return results
+
+
+def run_objects(
+    setting: ObjectsSetting, out: Path, progress: Progress | None = None
+) -> list[Query]:
+    """Run the protocol, write the report, CSV files, plots and final models into ``out``."""
+    progress = progress or Progress(objects_steps(setting), "objects", enabled=False)
+    out.mkdir(parents=True, exist_ok=True)
+    with SimulatedTutor(evaluation_scene(setting.seed), setting.seed, scans=setting.scans) as tutor:
+        queries = train_and_query(tutor, setting, progress)
+        tutor.agent.save_to(out / MODELS)
+    progress.close()
+    write_objects_report(setting, queries, out)
+    return queries
+
+
+def score_matrix(queries: Sequence[Query], categories: Sequence[str]) -> NDArray[np.float64]:
+    """Mean recognition score over the rounds: row = object tested, column = category."""
+    matrix = np.zeros((len(categories), len(categories)))
+    counts = np.zeros(len(categories))
+    for query in queries:
+        row = categories.index(query.answer.category)
+        matrix[row] += [query.answer.score(category) for category in categories]
+        counts[row] += 1
+    return matrix / np.maximum(counts, 1)[:, None]
+
+
+def mean_cni(queries: Sequence[Query], category: str) -> float:
+    """The object's C-NI averaged over its queries."""
+    values = [q.answer.correct_next_incorrect for q in queries if q.answer.category == category]
+    return float(np.mean(values)) if values else 0.0
+
+
+def round_accuracy(queries: Sequence[Query], round_number: int) -> tuple[float, float]:
+    """Fraction of a round's queries answered correctly in the reply, and by the ranking's top."""
+    chosen = [q.answer for q in queries if q.round == round_number]
+    if not chosen:
+        return 0.0, 0.0
+    replies = sum(answer.correct for answer in chosen) / len(chosen)
+    top = sum(bool(a.ranking) and a.ranking[0][0] == a.category for a in chosen) / len(chosen)
+    return replies, top
+
+
+def write_objects_report(setting: ObjectsSetting, queries: Sequence[Query], out: Path) -> None:
+    """report.md, queries.csv, matrix.csv and the plots of an objects run."""
+    categories = list(setting.categories)
+    matrix = score_matrix(queries, categories)
+    _write_raw(queries, categories, matrix, out)
+    names = [paper_name(c) for c in categories]
+    heat_map(out / "score_matrix.png", matrix, names, names, "Average recognition scores")
+    cni = [mean_cni(queries, c) for c in categories]
+    bar_chart(
+        out / "cni.png",
+        names,
+        {"kille": cni, "paper": [PAPER_CNI.get(c, 0.0) for c in categories]},
+        "C-NI per object",
+        "C-NI",
+    )
+    report = Report("Learning to recognise objects (Table 1)")
+    report.text(_setting_text(setting, len(queries)))
+    _matrix_section(report, matrix, names)
+    _per_object_section(report, matrix, categories, cni)
+    _rounds_section(report, queries, setting.rounds)
+    _confusions_section(report, queries)
+    _targets_section(report, matrix, cni, names)
+    report.write(out / "report.md")
+
+
+def _write_raw(
+    queries: Sequence[Query], categories: list[str], matrix: NDArray[np.float64], out: Path
+) -> None:
+    headers = ["round", "object", "category", "reply", "answered", "correct", "cni"]
+    rows = [
+        [
+            q.round,
+            q.answer.object_id,
+            q.answer.category,
+            q.answer.reply,
+            q.answer.label,
+            int(q.answer.correct),
+            q.answer.correct_next_incorrect,
+            *(q.answer.score(c) for c in categories),
+        ]
+        for q in queries
+    ]
+    write_csv(out / "queries.csv", headers + [f"score:{c}" for c in categories], rows)
+    write_csv(
+        out / "matrix.csv",
+        ["object", *categories],
+        [[c, *(float(v) for v in matrix[i])] for i, c in enumerate(categories)],
+    )
+
+
+def _setting_text(setting: ObjectsSetting, count: int) -> str:
+    return (
+        f"Seed {setting.seed}; {setting.rounds} rounds over {len(setting.categories)} categories "
+        f"(instance 1 of each, this order: {', '.join(setting.categories)}); {setting.scans} "
+        f"scans per observation; {count} queries. Every presentation is held up in the "
+        "presentation area with jitter (5 mm, 4° per frame), a few degrees of yaw, the light's "
+        "intensity, ambient level and direction drawn afresh, and the sensor's depth and colour "
+        'noise. The whole agent runs: the tutor says "This is a <category>." and "What is '
+        "this?\", and the answer is read from the agent's reply. Scores are the agent's "
+        "recognition ranking (harmonic mean of matched/model and matched/perceived keypoints per "
+        "category, colour included, averaged over the scans) behind that reply."
+    )
+
+
+def _matrix_section(report: Report, matrix: NDArray[np.float64], names: list[str]) -> None:
+    report.heading("Average recognition scores (objects tested × recognised as)")
+    rows = []
+    for index, name in enumerate(names):
+        best = int(np.argmax(matrix[index]))
+        cells = [f"**{v:.3f}**" if j == best else f"{v:.3f}" for j, v in enumerate(matrix[index])]
+        rows.append([name, *cells])
+    report.table(["→", *names], rows)
+    report.text("The row maximum is in bold. Raw scores: `queries.csv`; this matrix: `matrix.csv`.")
+    report.image("score_matrix.png", "score matrix heat map")
+
+
+def _per_object_section(
+    report: Report, matrix: NDArray[np.float64], categories: list[str], cni: list[float]
+) -> None:
+    report.heading("Per object, beside the paper")
+    rows: list[list[Cell]] = []
+    report.text(
+        "C-NI (Correct − Next Incorrect) is computed per query as the score of the object's "
+        "own category minus the highest score of any other category in the same ranking, then "
+        "averaged over the rounds. The paper's numbers are its Table 1 (a human tutor, SIFT "
+        "without colour, 10 scans)."
+    )
+    for index, category in enumerate(categories):
+        recognised = categories[int(np.argmax(matrix[index]))]
+        rows.append(
+            [
+                paper_name(category),
+                float(matrix[index, index]),
+                PAPER_DIAGONAL.get(category),
+                paper_name(recognised),
+                paper_name(PAPER_RECOGNISED_AS.get(category, category)),
+                cni[index],
+                PAPER_CNI.get(category),
+            ]
+        )
+    report.table(
+        ["object", "own score", "paper", "recognised as", "paper", "C-NI", "paper C-NI"], rows
+    )
+    report.image("cni.png", "C-NI per object, kille and paper")
+
+
+def _rounds_section(report: Report, queries: Sequence[Query], rounds: int) -> None:
+    report.heading("Accuracy per round")
+    rows: list[list[Cell]] = []
+    for round_number in range(1, rounds + 1):
+        replies, top = round_accuracy(queries, round_number)
+        rows.append([round_number, replies, top])
+    report.table(["round", "reply names the object", "ranking's top is the object"], rows)
+
+
+def _confusions_section(report: Report, queries: Sequence[Query]) -> None:
+    report.heading("Confusions")
+    wrong = [q for q in queries if not q.answer.correct]
+    if not wrong:
+        report.text("None: every reply named the object shown.")
+        return
+    report.table(
+        ["round", "object", "answered", "reply"],
+        [[q.round, paper_name(q.answer.category), q.answer.label, q.answer.reply] for q in wrong],
+    )
+    report.text(
+        "The paper: the cap was taken for a banana in every round; the shoe-box for a car in "
+        "rounds 1 and 2 and for an apple in round 3; the apple for a banana in round 2."
+    )
+
+
+def _targets_section(
+    report: Report, matrix: NDArray[np.float64], cni: list[float], names: list[str]
+) -> None:
+    report.heading("Target")
+    diagonal = sum(int(np.argmax(matrix[i]) == i) for i in range(len(names)))
+    positive = sum(value > 0 for value in cni)
+    met = diagonal == len(names) and positive == len(names)
+    report.text(
+        f"Row maximum on the diagonal: {diagonal} of {len(names)} (paper: 9 of 10). "
+        f"Positive C-NI: {positive} of {len(names)} (paper: 9 of 10). "
+        f"Target (all on the diagonal, every C-NI positive): {'met' if met else 'NOT met'}."
+    )
