@@ -12,3 +12,4 @@ imports:
   - relations.yaml      # games 2 and 5
   - grounding.yaml      # questions and instructions about the objects on the table
   - conversation.yaml   # anything else
+  - surface.yaml        # articles: "an apple"

@@ -6,8 +6,11 @@ models:
     trigger: a_u
     rules:
       - id: learn
-        if: {var: a_u, equals: "Teach({L})"}
-        then: {util: 1, set: {a_m: "Learn({L})"}}
+        cases:
+          - if: {var: a_u, equals: "Teach({L},(def|indef|all|dem),*)"}
+            then: {util: 1, set: {u_m: "I learn what you show me. Please hold it in front of me and say: This is a {L}."}}
+          - if: {var: a_u, equals: "Teach({L})"}
+            then: {util: 1, set: {a_m: "Learn({L})"}}
       - id: forget
         if: {var: a_u, equals: "Forget({L})"}
         then: {util: 1, set: {a_m: "Forget({L})"}}
@@ -31,6 +34,8 @@ models:
             then: {util: 1, set: {a_m: "Learn({N})"}}
       - id: denial
         cases:
+          - if: {var: a_u, equals: "Deny({N},(def|indef|all|dem),*)"}
+            then: {util: 1, set: {u_m: "OK. What is it then?"}}
           - if: [{var: a_u, equals: "Deny({N})"}, {var: percept, equals: "Recognised({N})"}]
             then: {util: 1, set: {u_m: "OK, sorry. What is it?"}}
           - if: {var: a_u, equals: "Deny({N})"}

@@ -63,28 +63,29 @@ class Turn:
 
 
 class ReplyRecorder:
-    """A module that collects each new value of the system utterance variable."""
+    """A module that notes whether the system utterance variable was updated.
+
+    Rules may rework an utterance after the planner chose it (``surface.yaml`` fixes articles),
+    so the reply is the variable's value once the state has settled.
+    """
 
     def __init__(self) -> None:
-        self.replies: list[str] = []
+        self.spoke = False
 
     def start(self, system: DialogueSystem) -> None:
-        """Forget earlier replies."""
-        self.replies.clear()
+        """Nothing said yet."""
+        self.spoke = False
 
     def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
-        """Keep the system utterance when it was updated."""
-        variable = system.settings.system
-        if variable in updated:
-            value = system.query(variable).best()
-            if value is not None:
-                self.replies.append(str(value))
+        """Note that the system utterance was updated."""
+        if system.settings.system in updated:
+            self.spoke = True
 
-    def take(self) -> tuple[str, ...]:
-        """The replies since the last call."""
-        replies = tuple(self.replies)
-        self.replies.clear()
-        return replies
+    def take(self, system: DialogueSystem) -> tuple[str, ...]:
+        """The reply since the last call (none or one)."""
+        spoke, self.spoke = self.spoke, False
+        value = system.query(system.settings.system).best() if spoke else None
+        return () if value is None else (str(value),)
 
 
 class Agent:
@@ -124,7 +125,7 @@ class Agent:
         self._frame: RGBDFrame | None = None
         self._heard = 0
         self.system.start()
-        self.recorder.take()
+        self.recorder.take(self.system)
 
     # ------------------------------------------------------------------ senses
 
@@ -169,16 +170,16 @@ class Agent:
         self._heard = 0
         write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
         self.system.add_content("a_u", {str(act): 1.0})
-        replies = self.recorder.take()
+        replies = self.recorder.take(self.system)
         if not replies:
             self.system.add_content("unanswered", str(act))
-            replies = self.recorder.take()
+            replies = self.recorder.take(self.system)
         return Turn(text, str(act), replies)
 
     def notice_scene_change(self) -> Turn:
         """Something changed in view: let the rules decide whether to look and speak."""
         self.system.add_content("scene", "Changed")
-        return Turn(None, None, self.recorder.take())
+        return Turn(None, None, self.recorder.take(self.system))
 
     def _grounding_frame(self) -> RGBDFrame:
         """A fresh frame when the utterance refers to things, else the last one (cheap)."""
@@ -187,9 +188,9 @@ class Agent:
         return self.frame()
 
     def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
-        """What the utterance's searches found, for the rules (empty when nothing was sought)."""
+        """What the utterance's searches found, for the rules."""
         if grounding.outcome == "nothing-to-ground":
-            return {}
+            return {"search_outcome": grounding.outcome}
         main = grounding.act.referents[0]
         facts: dict[str, object] = {
             "search_outcome": grounding.outcome,
