@@ -1,0 +1,74 @@
+"""Distributed-mode settings: safe defaults, YAML files, flags over files, clear errors."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from kille.net.config import NetConfig, NetConfigError, load_net_config
+from kille.net.session import zenoh_config
+
+
+def test_safe_defaults() -> None:
+    config = NetConfig()
+    settings = config.zenoh_json()
+    assert json.loads(settings["listen/endpoints"]) == ["tcp/127.0.0.1:0"]
+    assert json.loads(settings["connect/endpoints"]) == []
+    assert settings["scouting/multicast/enabled"] == "false"
+    assert json.loads(settings["connect/retry"])["period_max_ms"] == 1000
+    assert settings["transport/shared_memory/enabled"] == "true"
+
+
+def test_zenoh_accepts_the_configuration() -> None:
+    config = zenoh_config(NetConfig(shared_memory=False, connect=("tcp/127.0.0.1:7447",)))
+    assert json.loads(config.get_json("transport/shared_memory/enabled")) is False
+    assert json.loads(config.get_json("scouting/multicast/enabled")) is False
+    assert json.loads(config.get_json("connect"))["retry"]["period_max_ms"] == 1000
+
+
+def test_yaml_file_then_flags(tmp_path: Path) -> None:
+    path = tmp_path / "net.yaml"
+    path.write_text(
+        "connect: tcp/10.0.0.5:7447\ndomain_id: 3\ndistro: humble\nshared_memory: false\n"
+    )
+    config = load_net_config(path, {"mode": "peer"}, domain_id=None, distro="jazzy")
+    assert config.connect == ("tcp/10.0.0.5:7447",)
+    assert config.wire.domain_id == 3
+    assert config.wire.distro == "jazzy"
+    assert config.shared_memory is False
+
+
+def test_defaults_sit_below_the_file(tmp_path: Path) -> None:
+    path = tmp_path / "router.yaml"
+    path.write_text("listen: [tcp/127.0.0.1:9000]\n")
+    config = load_net_config(path, {"mode": "router", "listen": ["tcp/127.0.0.1:7447"]})
+    assert config.listen == ("tcp/127.0.0.1:9000",)
+    assert config.mode == "router"
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("colour: red\n", "unknown setting"),
+        ("domain_id: zero\n", "domain_id must be of type int"),
+        ("distro: noetic\n", "unknown ROS 2 distro"),
+        ("connect: [1, 2]\n", "connect must be an endpoint"),
+        ("mode: client\n", "a client needs"),
+        ("- a\n", "must be a mapping"),
+        ("a: [\n", "not YAML"),
+    ],
+)
+def test_bad_files_name_the_file(tmp_path: Path, text: str, message: str) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(NetConfigError, match=message) as caught:
+        load_net_config(path)
+    assert caught.value.path == str(path)
+    assert str(path) in str(caught.value)
+
+
+def test_missing_file(tmp_path: Path) -> None:
+    with pytest.raises(NetConfigError, match="cannot read"):
+        load_net_config(tmp_path / "none.yaml")

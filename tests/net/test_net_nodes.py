@@ -1,0 +1,232 @@
+"""Camera and perception nodes over the in-process session: frames, detections, commands,
+memory autosaved and found again."""
+
+from __future__ import annotations
+
+import json
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from kille.backends.base import FunctionBackend
+from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.backends.registry import open_backend
+from kille.net.camera_node import CameraNode
+from kille.net.frames import FrameMessages, frame_to_messages, messages_to_frame
+from kille.net.perception_commands import CommandError, PerceptionCommand
+from kille.net.perception_node import FramePairer, PerceptionNode
+from kille.net.session import InProcessBus, InProcessSession, Received
+from kille.net.topics import (
+    PERCEPTION_COMMAND,
+    PERCEPTION_DETECTIONS,
+    PERCEPTION_LABELS,
+    PERCEPTION_RESULT,
+    STRING,
+)
+from kille.net.wire import WireError, WireFormat
+
+WIRE = WireFormat()
+
+
+@pytest.fixture(scope="module")
+def cup_frames() -> list[RGBDFrame]:
+    with open_backend("synthetic:small") as backend:
+        backend.show("cup-1")  # type: ignore[attr-defined]
+        return [backend.read() for _ in range(3)]
+
+
+def small_frame() -> RGBDFrame:
+    rgb = np.arange(4 * 5 * 3, dtype=np.uint8).reshape(4, 5, 3)
+    depth = np.linspace(0.5, 2.0, 20, dtype=np.float32).reshape(4, 5)
+    depth[1, 2] = np.nan
+    return RGBDFrame(rgb, depth, Intrinsics(500.0, 510.0, 2.0, 1.5), 12.5)
+
+
+def test_frame_round_trip_through_cdr() -> None:
+    frame = small_frame()
+    messages = frame_to_messages(WIRE, frame, 12_500_000_000, "cam")
+    wired = FrameMessages(
+        *(
+            WIRE.deserialize(WIRE.serialize(m, m.__msgtype__), m.__msgtype__)
+            for m in (messages.rgb, messages.depth, messages.camera_info)
+        )
+    )
+    back = messages_to_frame(wired)
+    assert wired.rgb.encoding == "rgb8" and wired.depth.encoding == "32FC1"
+    assert wired.depth.step == 5 * 4 and wired.rgb.header.frame_id == "cam"
+    np.testing.assert_array_equal(back.rgb, frame.rgb)
+    np.testing.assert_array_equal(back.depth, frame.depth)
+    assert back.intrinsics == frame.intrinsics
+    assert back.timestamp == pytest.approx(12.5)
+
+
+def test_bgr_colour_and_millimetre_depth_are_read() -> None:
+    frame = small_frame()
+    messages = frame_to_messages(WIRE, frame, 0, "cam")
+    messages.rgb.encoding = "bgr8"
+    millimetres = np.array([[0, 1500, 2000, 0, 1]] * 4, dtype="<u2")
+    messages.depth.encoding, messages.depth.step = "16UC1", 10
+    messages.depth.data = millimetres.view(np.uint8).reshape(-1)
+    back = messages_to_frame(messages)
+    np.testing.assert_array_equal(back.rgb, frame.rgb[:, :, ::-1])
+    assert np.isnan(back.depth[0, 0]) and back.depth[0, 1] == pytest.approx(1.5)
+
+
+def test_unsupported_encoding() -> None:
+    messages = frame_to_messages(WIRE, small_frame(), 0, "cam")
+    messages.depth.encoding = "8UC1"
+    with pytest.raises(WireError, match="depth encoding '8UC1'"):
+        messages_to_frame(messages)
+
+
+def test_pairer_joins_three_parts_of_one_stamp() -> None:
+    pairer = FramePairer()
+    first = frame_to_messages(WIRE, small_frame(), 1, "cam")
+    second = frame_to_messages(WIRE, small_frame(), 2, "cam")
+    assert pairer.add("rgb", first.rgb) is None
+    assert pairer.add("depth", second.depth) is None
+    assert pairer.add("camera_info", first.camera_info) is None
+    frame = pairer.add("depth", first.depth)
+    assert frame is not None and frame.timestamp == pytest.approx(1e-9)
+
+
+def test_commands_are_checked() -> None:
+    command = PerceptionCommand.from_json('{"id": 3, "command": "learn", "label": " cup "}')
+    assert command == PerceptionCommand("learn", {"label": "cup"}, "3")
+    assert PerceptionCommand.from_json(command.to_json()) == command
+    with pytest.raises(CommandError, match="unknown command 'fly'"):
+        PerceptionCommand.from_json('{"command": "fly"}')
+    with pytest.raises(CommandError, match="needs a text field 'landmark'"):
+        PerceptionCommand.from_json(
+            '{"command": "learn-relation", "relation": "left", "target": "cup"}'
+        )
+    with pytest.raises(CommandError, match="not JSON"):
+        PerceptionCommand.from_json("learn cup")
+
+
+class Tutor:
+    """The test's side of the topics: sends commands, collects results."""
+
+    def __init__(self, bus: InProcessBus) -> None:
+        self.session = InProcessSession(bus, "tutor")
+        self.results: list[dict[str, Any]] = []
+        self.labels: list[list[str]] = []
+        self.detections: list[Received] = []
+        self._arrived = threading.Condition()
+        self.session.subscribe(PERCEPTION_RESULT.name, STRING, self._on_result)
+        self.session.subscribe(
+            PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
+        )
+        self.session.subscribe(
+            PERCEPTION_DETECTIONS.name, PERCEPTION_DETECTIONS.msgtype, self.detections.append
+        )
+        self._commands = self.session.publisher(PERCEPTION_COMMAND.name, STRING)
+
+    def ask(self, **command: str) -> dict[str, Any]:
+        expected = len(self.results) + 1
+        self._commands.put(self.session.wire.types[STRING](data=json.dumps(command)))
+        with self._arrived:
+            assert self._arrived.wait_for(lambda: len(self.results) >= expected, timeout=30)
+        return self.results[-1]
+
+    def _on_result(self, received: Received) -> None:
+        with self._arrived:
+            self.results.append(json.loads(received.message.data))
+            self._arrived.notify_all()
+
+    def _on_labels(self, received: Received) -> None:
+        self.labels.append(json.loads(received.message.data)["labels"])
+
+
+@pytest.fixture
+def bus() -> InProcessBus:
+    return InProcessBus()
+
+
+@pytest.fixture
+def camera(bus: InProcessBus, cup_frames: list[RGBDFrame]) -> Iterator[CameraNode]:
+    with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
+        yield CameraNode(InProcessSession(bus, "camera"), backend)
+
+
+def start_perception(bus: InProcessBus, memory: Path) -> PerceptionNode:
+    return PerceptionNode(InProcessSession(bus, "perception"), memory, scans=3).start()
+
+
+def test_learn_then_recognise_over_topics(
+    bus: InProcessBus, camera: CameraNode, tmp_path: Path
+) -> None:
+    perception = start_perception(bus, tmp_path / "memory")
+    tutor = Tutor(bus)
+    try:
+        early = tutor.ask(id="0", command="recognise")
+        assert early["ok"] is False and "nothing learned" in early["error"]
+        for _ in range(3):
+            camera.publish_next()
+        learned = tutor.ask(id="1", command="learn", label="cup")
+        assert learned["ok"] and learned["label"] == "cup" and learned["features"] > 0
+        recognised = tutor.ask(id="2", command="recognise")
+        assert recognised["id"] == "2" and recognised["label"] == "cup"
+        assert tutor.labels[-1] == ["cup"]
+        assert (tmp_path / "memory" / "objects.json").exists()
+        assert tutor.ask(command="rename", label="mug")["label"] == "mug"
+        assert tutor.ask(command="forget", label="mug")["removed"] == 1
+        assert tutor.labels[-1] == []
+    finally:
+        perception.stop()
+
+
+def test_detections_describe_the_objects(bus: InProcessBus, camera: CameraNode) -> None:
+    arrived = threading.Event()
+    seen: list[Received] = []
+    listener = InProcessSession(bus, "listener")
+    listener.subscribe(
+        PERCEPTION_DETECTIONS.name,
+        PERCEPTION_DETECTIONS.msgtype,
+        lambda received: (seen.append(received), arrived.set()),
+    )
+    perception = start_perception(bus, Path("/nonexistent-kille-memory"))
+    try:
+        camera.publish_next()
+        assert arrived.wait(timeout=30)
+    finally:
+        perception.stop()
+    detections = seen[0].message.detections
+    assert len(detections) >= 1
+    box = detections[0].bbox
+    assert 0.7 < box.center.position.z < 1.0
+    assert 0.02 < box.size.x < 0.3 and 0.02 < box.size.y < 0.3
+
+
+def test_memory_survives_a_new_node(bus: InProcessBus, camera: CameraNode, tmp_path: Path) -> None:
+    memory = tmp_path / "memory"
+    first = start_perception(bus, memory)
+    tutor = Tutor(bus)
+    for _ in range(3):
+        camera.publish_next()
+    assert tutor.ask(command="learn", label="cup")["ok"]
+    first.stop()
+    first.session.close()
+    second = start_perception(bus, memory)
+    try:
+        for _ in range(3):
+            camera.publish_next()
+        assert tutor.ask(command="recognise")["label"] == "cup"
+        assert tutor.labels[-1] == ["cup"]
+    finally:
+        second.stop()
+
+
+def test_bad_command_gets_a_failure(bus: InProcessBus, tmp_path: Path) -> None:
+    perception = start_perception(bus, tmp_path / "memory")
+    tutor = Tutor(bus)
+    try:
+        failed = tutor.ask(id="9", command="fly")
+    finally:
+        perception.stop()
+    assert failed == {"id": "9", "command": "", "ok": False, "error": failed["error"]}
+    assert "unknown command 'fly'" in failed["error"]

@@ -1,0 +1,142 @@
+"""Sessions: the same publish/subscribe behaviour over Zenoh (loopback) and in process."""
+
+from __future__ import annotations
+
+import socket
+import threading
+from collections.abc import Iterator
+from typing import Any
+
+import pytest
+
+from kille.net.config import NetConfig
+from kille.net.session import InProcessBus, InProcessSession, Received, Session, ZenohSession
+from kille.net.wire import QoS, WireFormat
+
+STRING = "std_msgs/msg/String"
+LATCHED = QoS(reliable=True, depth=1, transient_local=True)
+
+
+def free_endpoint() -> str:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return f"tcp/127.0.0.1:{probe.getsockname()[1]}"
+
+
+class Inbox:
+    """Collects messages and waits for them."""
+
+    def __init__(self) -> None:
+        self.items: list[Received] = []
+        self._arrived = threading.Condition()
+
+    def __call__(self, received: Received) -> None:
+        with self._arrived:
+            self.items.append(received)
+            self._arrived.notify_all()
+
+    def wait_for(self, count: int, timeout: float = 10.0) -> list[str]:
+        with self._arrived:
+            assert self._arrived.wait_for(lambda: len(self.items) >= count, timeout=timeout)
+        return [item.message.data for item in self.items]
+
+    def has_any(self, timeout: float) -> bool:
+        with self._arrived:
+            return self._arrived.wait_for(lambda: bool(self.items), timeout=timeout)
+
+
+def string(session: Session, text: str) -> Any:
+    return session.wire.types[STRING](data=text)
+
+
+@pytest.fixture
+def zenoh_pair() -> Iterator[tuple[Session, Session, str]]:
+    endpoint = free_endpoint()
+    first = ZenohSession(NetConfig(listen=(endpoint,), shared_memory=False), "first")
+    second = ZenohSession(NetConfig(connect=(endpoint,), shared_memory=False), "second")
+    try:
+        yield first, second, endpoint
+    finally:
+        second.close()
+        first.close()
+
+
+def publish_until_heard(publisher: Any, session: Session, inbox: Inbox, text: str) -> None:
+    """Zenoh declarations take a moment to spread: repeat the first message until it arrives."""
+    for _ in range(100):
+        publisher.put(string(session, text))
+        if inbox.has_any(timeout=0.1):
+            return
+    raise AssertionError("nothing arrived")
+
+
+def test_zenoh_delivers_typed_messages_with_attachment(
+    zenoh_pair: tuple[Session, Session, str],
+) -> None:
+    first, second, _ = zenoh_pair
+    inbox = Inbox()
+    second.subscribe("/kille/say", STRING, inbox)
+    say = first.publisher("/kille/say", STRING)
+    publish_until_heard(say, first, inbox, "hello")
+    say.put(string(first, "again"))
+    texts = inbox.wait_for(2)
+    assert texts[-1] == "again"
+    last = inbox.items[-1]
+    assert last.sequence == say._sequence and last.timestamp_ns > 0
+
+
+def test_zenoh_late_joiner_gets_the_latched_sample(
+    zenoh_pair: tuple[Session, Session, str],
+) -> None:
+    first, _, endpoint = zenoh_pair
+    labels = first.publisher("/kille/perception/labels", STRING, LATCHED)
+    labels.put(string(first, "old"))
+    labels.put(string(first, "cup"))
+    with ZenohSession(NetConfig(connect=(endpoint,), shared_memory=False), "late") as late:
+        inbox = Inbox()
+        late.subscribe("/kille/perception/labels", STRING, inbox, LATCHED)
+        assert inbox.wait_for(1) == ["cup"]
+
+
+def test_bridge_style_has_no_attachment() -> None:
+    endpoint = free_endpoint()
+    wire = WireFormat(key_style="ros2dds")
+    config = NetConfig(listen=(endpoint,), shared_memory=False, wire=wire)
+    with ZenohSession(config, "bridge") as session:
+        inbox = Inbox()
+        session.subscribe("/kille/say", STRING, inbox)
+        say = session.publisher("/kille/say", STRING)
+        publish_until_heard(say, session, inbox, "hi")
+    assert inbox.items[0].message.data == "hi"
+
+
+def test_in_process_delivery_and_latching() -> None:
+    bus = InProcessBus()
+    talker, listener = InProcessSession(bus, "talker"), InProcessSession(bus, "listener")
+    inbox = Inbox()
+    listener.subscribe("/kille/say", STRING, inbox)
+    talker.publisher("/kille/say", STRING).put(string(talker, "hello"))
+    assert inbox.wait_for(1) == ["hello"]
+    assert inbox.items[0].sequence == 1
+    latched = talker.publisher("/kille/labels", STRING, LATCHED)
+    latched.put(string(talker, "a"))
+    latched.put(string(talker, "b"))
+    late = Inbox()
+    listener.subscribe("/kille/labels", STRING, late, LATCHED)
+    assert late.wait_for(1) == ["b"]
+
+
+def test_a_failing_subscriber_does_not_stop_delivery(capsys: pytest.CaptureFixture[str]) -> None:
+    bus = InProcessBus()
+    session = InProcessSession(bus, "node")
+
+    def broken(received: Received) -> None:
+        raise RuntimeError("bug")
+
+    inbox = Inbox()
+    session.subscribe("/t", STRING, broken)
+    session.subscribe("/t", STRING, inbox)
+    session.publisher("/t", STRING).put(string(session, "x"))
+    assert inbox.wait_for(1) == ["x"]
+    assert "subscriber failed" in capsys.readouterr().err
+
