@@ -238,7 +238,12 @@ class PerceptionActions:
             return {"percept": f"NotInView({found})"}
         self.perception.learn_relation(description, found[0], found[1])
         self.learned()
-        return {"percept": f"RelationLearned({description})"}
+        return {
+            "relation_target": target,
+            "relation_landmark": landmark,
+            "relation_examples": float(len(self.perception.relations.examples_)),
+            "percept": f"RelationLearned({description})",
+        }
 
     def _describe_relations(self, arguments: tuple[str, ...]) -> Facts:
         if not self.perception.relations.examples_:
