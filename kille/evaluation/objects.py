@@ -96,6 +96,18 @@ def train_and_query(
     return results
 
 
+def prepare_models(
+    tutor: SimulatedTutor, setting: ObjectsSetting, models: Path | None, progress: Progress
+) -> None:
+    """Give the tutor's agent the final models of an objects run: load them from ``models``
+    (the ``models`` folder of an objects report), or teach the rounds afresh when None."""
+    if models is not None:
+        tutor.agent.load_from(models)
+        progress.advance(objects_steps(setting, queries=False))
+        return
+    train_and_query(tutor, setting, progress, queries=False)
+
+
 def run_objects(
     setting: ObjectsSetting, out: Path, progress: Progress | None = None
 ) -> list[Query]:

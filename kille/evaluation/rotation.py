@@ -1,0 +1,151 @@
+"""The paper's second experiment: the final object models tested at 45° steps of rotation.
+
+The agent's models are those after the last round of the objects protocol (loaded from an objects
+report's ``models`` folder, or taught afresh with the same setting). The tutor then presents each
+object turned clockwise by 0°, 45°, … 315° about its vertical axis and asks "What is this?".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.evaluation.objects import ObjectsSetting, objects_steps, prepare_models
+from kille.evaluation.progress import Progress
+from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
+from kille.evaluation.tutor import Answer, SimulatedTutor, evaluation_scene, instance_id, paper_name
+
+ANGLES = (0, 45, 90, 135, 180, 225, 270, 315)
+"""Degrees of clockwise rotation tested (0° is the side the models were taught)."""
+
+PAPER_WRONG_AT_45 = 6
+"""The paper: objects of ten misrecognised at 45°."""
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One object at one angle."""
+
+    angle: int
+    answer: Answer
+
+
+def rotation_steps(setting: ObjectsSetting, angles: Sequence[int] = ANGLES) -> int:
+    """Dialogue turns of the protocol (teaching included) for the progress bar."""
+    return objects_steps(setting, queries=False) + len(angles) * len(setting.categories)
+
+
+def run_rotation(
+    setting: ObjectsSetting,
+    out: Path,
+    models: Path | None = None,
+    angles: Sequence[int] = ANGLES,
+    progress: Progress | None = None,
+) -> list[Trial]:
+    """Run the protocol and write report.md, rotation.csv and the plot into ``out``."""
+    progress = progress or Progress(rotation_steps(setting, angles), "rotation", enabled=False)
+    out.mkdir(parents=True, exist_ok=True)
+    trials: list[Trial] = []
+    with SimulatedTutor(evaluation_scene(setting.seed), setting.seed, scans=setting.scans) as tutor:
+        prepare_models(tutor, setting, models, progress)
+        for angle in angles:
+            for category in setting.categories:
+                answer = tutor.ask(instance_id(category, 1), category, degrees=angle)
+                trials.append(Trial(angle, answer))
+                progress.advance()
+    progress.close()
+    write_rotation_report(setting, trials, angles, models, out)
+    return trials
+
+
+def own_score_matrix(
+    trials: Sequence[Trial], categories: Sequence[str], angles: Sequence[int]
+) -> NDArray[np.float64]:
+    """The score of each object's own category (rows) at each angle (columns)."""
+    matrix = np.zeros((len(categories), len(angles)))
+    for trial in trials:
+        row, column = categories.index(trial.answer.category), list(angles).index(trial.angle)
+        matrix[row, column] = trial.answer.score(trial.answer.category)
+    return matrix
+
+
+def wrong_at(trials: Sequence[Trial], angle: int) -> int:
+    """How many objects the reply misrecognised at ``angle``."""
+    return sum(not t.answer.correct for t in trials if t.angle == angle)
+
+
+def write_rotation_report(
+    setting: ObjectsSetting,
+    trials: Sequence[Trial],
+    angles: Sequence[int],
+    models: Path | None,
+    out: Path,
+) -> None:
+    """report.md, rotation.csv and rotation.png."""
+    categories = list(setting.categories)
+    write_csv(
+        out / "rotation.csv",
+        ["angle", "object", "category", "reply", "answered", "correct", "own_score", "cni"],
+        [
+            [
+                t.angle,
+                t.answer.object_id,
+                t.answer.category,
+                t.answer.reply,
+                t.answer.label,
+                int(t.answer.correct),
+                t.answer.score(t.answer.category),
+                t.answer.correct_next_incorrect,
+            ]
+            for t in trials
+        ],
+    )
+    names = [paper_name(c) for c in categories]
+    columns = [f"{a}°" for a in angles]
+    matrix = own_score_matrix(trials, categories, angles)
+    heat_map(out / "rotation.png", matrix, names, columns, "Own-category score by rotation")
+    report = Report("Recognition under rotation")
+    source = f"loaded from `{models}`" if models is not None else "taught afresh"
+    report.text(
+        f"Seed {setting.seed}; the final models of {setting.rounds} rounds of the objects "
+        f"protocol ({source}); each object presented turned clockwise by each angle and "
+        'queried with "What is this?" (presentation jitter, light and sensor noise as in the '
+        "objects protocol). A cell is what the reply named and the score of the object's own "
+        "category; ✗ marks a misrecognition. Raw results: `rotation.csv`."
+    )
+    report.heading("Recognised as, by angle")
+    report.table(["object", *columns], _label_rows(trials, categories, angles))
+    report.image("rotation.png", "own-category score by angle")
+    report.heading("Misrecognised objects per angle")
+    rows: list[list[Cell]] = [["kille", *(wrong_at(trials, a) for a in angles)]]
+    rows.append(["paper", *(PAPER_WRONG_AT_45 if a == 45 else None for a in angles)])
+    report.table(["", *columns], rows)
+    report.heading("Target")
+    if 45 in angles:
+        wrong = wrong_at(trials, 45)
+        verdict = "met" if wrong <= 2 else "NOT met"
+        report.text(
+            f"At 45°: {wrong} of {len(categories)} misrecognised (paper: {PAPER_WRONG_AT_45} of "
+            f"10; target: at most 2): {verdict}."
+        )
+    report.write(out / "report.md")
+
+
+def _label_rows(
+    trials: Sequence[Trial], categories: Sequence[str], angles: Sequence[int]
+) -> list[list[Cell]]:
+    cells = {(t.answer.category, t.angle): t.answer for t in trials}
+    rows: list[list[Cell]] = []
+    for category in categories:
+        row: list[Cell] = [paper_name(category)]
+        for angle in angles:
+            answer = cells[(category, angle)]
+            mark = "" if answer.correct else " ✗"
+            label = paper_name(answer.label) if answer.label else "?"
+            row.append(f"{label} {answer.score(category):.3f}{mark}")
+        rows.append(row)
+    return rows
