@@ -1,0 +1,232 @@
+"""kille's parts as processes on loopback: a router, a camera and perception, with the test as
+the tutor. Commands flow, a killed perception rejoins with its memory, a killed router does not
+stop running flows. Every process is stopped by its PID in teardown."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from kille.net.config import NetConfig
+from kille.net.session import Received, ZenohSession
+from kille.net.topics import (
+    PERCEPTION_COMMAND,
+    PERCEPTION_DETECTIONS,
+    PERCEPTION_LABELS,
+    PERCEPTION_RESULT,
+    STRING,
+)
+
+KILLE = [sys.executable, "-c", "from kille.cli import entry_point; entry_point()"]
+READY_TIMEOUT = 30.0
+
+
+def free_endpoint() -> str:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return f"tcp/127.0.0.1:{probe.getsockname()[1]}"
+
+
+class Processes:
+    """Starts ``kille`` processes and kills every one of them by PID."""
+
+    def __init__(self, logs: Path) -> None:
+        self.logs = logs
+        self.running: dict[str, subprocess.Popen[str]] = {}
+        self.ready: dict[str, threading.Event] = {}
+
+    def start(self, name: str, *arguments: str) -> None:
+        """Launch ``kille ARGUMENTS``; :meth:`wait_ready` waits for its ready line."""
+        log = (self.logs / f"{name}.log").open("a")
+        process = subprocess.Popen(
+            [*KILLE, *arguments], stdout=subprocess.PIPE, stderr=log, text=True
+        )
+        self.running[name] = process
+        self.ready[name] = threading.Event()
+        threading.Thread(target=self._watch, args=(process, self.ready[name]), daemon=True).start()
+
+    def wait_ready(self, *names: str) -> None:
+        for name in names:
+            if not self.ready[name].wait(READY_TIMEOUT):
+                log = (self.logs / f"{name}.log").read_text()
+                raise AssertionError(f"{name} did not get ready: {log}")
+
+    def kill(self, name: str) -> None:
+        process = self.running.pop(name)
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait(timeout=10)
+
+    def stop_all(self) -> None:
+        for name in list(self.running):
+            process = self.running.pop(name)
+            try:
+                os.kill(process.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            process.wait(timeout=10)
+
+    @staticmethod
+    def _watch(process: subprocess.Popen[str], ready: threading.Event) -> None:
+        assert process.stdout is not None
+        for line in process.stdout:
+            if "ready" in line:
+                ready.set()
+
+
+@pytest.fixture
+def processes(tmp_path: Path) -> Iterator[Processes]:
+    started = Processes(tmp_path)
+    try:
+        yield started
+    finally:
+        started.stop_all()
+
+
+class Tutor:
+    """The test's side: a Zenoh peer sending commands and collecting what comes back."""
+
+    def __init__(self, endpoint: str, shared_memory: bool) -> None:
+        config = NetConfig(connect=(endpoint,), shared_memory=shared_memory)
+        self.session = ZenohSession(config, "kille_tutor")
+        self.results: list[dict[str, Any]] = []
+        self.labels: list[list[str]] = []
+        self.detections = 0
+        self._changed = threading.Condition()
+        self.session.subscribe(PERCEPTION_RESULT.name, STRING, self._on_result)
+        self.session.subscribe(
+            PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
+        )
+        self.session.subscribe(
+            PERCEPTION_DETECTIONS.name,
+            PERCEPTION_DETECTIONS.msgtype,
+            self._on_detections,
+            PERCEPTION_DETECTIONS.qos,
+        )
+        self._commands = self.session.publisher(PERCEPTION_COMMAND.name, STRING)
+
+    def ask(self, command: str, timeout: float = 15.0, **arguments: str) -> dict[str, Any]:
+        """Send the command (again every second until its result arrives: the first may go out
+        before the route exists) and return the first successful result, or the last failure."""
+        deadline = time.monotonic() + timeout
+        attempt = 0
+        while time.monotonic() < deadline:
+            attempt += 1
+            command_id = f"{command}-{attempt}-{time.monotonic_ns()}"
+            text = json.dumps({"id": command_id, "command": command, **arguments})
+            self._commands.put(self.session.wire.types[STRING](data=text))
+            result = self._result(command_id, min(1.0, deadline - time.monotonic()))
+            if result is not None and result["ok"]:
+                return result
+        raise AssertionError(f"no successful {command} result: {self.results[-3:]}")
+
+    def detections_after(self, seconds: float) -> int:
+        """How many detection messages arrive within ``seconds``."""
+        before = self.detections
+        time.sleep(seconds)
+        return self.detections - before
+
+    def wait_for_labels(self, labels: list[str], after: int = 0, timeout: float = 10.0) -> None:
+        """Wait until ``labels`` is announced (counting announcements from number ``after``)."""
+        with self._changed:
+            assert self._changed.wait_for(lambda: labels in self.labels[after:], timeout=timeout)
+
+    def _result(self, command_id: str, timeout: float) -> dict[str, Any] | None:
+        def found() -> dict[str, Any] | None:
+            return next((r for r in self.results if r["id"] == command_id), None)
+
+        with self._changed:
+            self._changed.wait_for(lambda: found() is not None, timeout=max(timeout, 0.0))
+            return found()
+
+    def _on_result(self, received: Received) -> None:
+        with self._changed:
+            self.results.append(json.loads(received.message.data))
+            self._changed.notify_all()
+
+    def _on_labels(self, received: Received) -> None:
+        with self._changed:
+            self.labels.append(json.loads(received.message.data)["labels"])
+            self._changed.notify_all()
+
+    def _on_detections(self, received: Received) -> None:
+        self.detections += 1
+
+
+def network_flags(endpoint: str, shared_memory: bool) -> list[str]:
+    memory_flag = "--shared-memory" if shared_memory else "--no-shared-memory"
+    return ["--connect", endpoint, memory_flag]
+
+
+def start_perception(processes: Processes, flags: list[str], memory: Path) -> None:
+    processes.start(
+        "perception", "node", "perception", *flags, "--memory", str(memory), "--scans", "3"
+    )
+
+
+def start_all(processes: Processes, endpoint: str, flags: list[str], memory: Path) -> None:
+    """Router, camera and perception, started together (they find each other when ready)."""
+    processes.start("router", "router", "--listen", endpoint, flags[-1])
+    processes.start(
+        "camera",
+        "node",
+        "camera",
+        *flags,
+        "--backend",
+        "synthetic:small",
+        "--show",
+        "cup-1",
+        "--rate",
+        "10",
+    )
+    start_perception(processes, flags, memory)
+    processes.wait_ready("router", "camera", "perception")
+
+
+def test_teach_and_recognise_over_shared_memory(processes: Processes, tmp_path: Path) -> None:
+    endpoint = free_endpoint()
+    flags = network_flags(endpoint, shared_memory=True)
+    start_all(processes, endpoint, flags, tmp_path / "memory")
+    tutor = Tutor(endpoint, shared_memory=True)
+    try:
+        assert tutor.ask("learn", label="cup")["label"] == "cup"
+        assert tutor.ask("recognise")["label"] == "cup"
+        tutor.wait_for_labels(["cup"])
+        assert tutor.detections > 0
+    finally:
+        tutor.session.close()
+
+
+def test_processes_recover_from_kills(processes: Processes, tmp_path: Path) -> None:
+    endpoint = free_endpoint()
+    flags = network_flags(endpoint, shared_memory=False)
+    memory = tmp_path / "memory"
+    start_all(processes, endpoint, flags, memory)
+    tutor = Tutor(endpoint, shared_memory=False)
+    try:
+        assert tutor.ask("learn", label="cup")["ok"]
+
+        processes.kill("perception")
+        time.sleep(0.3)  # what was already in flight
+        assert tutor.detections_after(0.5) == 0
+        heard = len(tutor.labels)
+        start_perception(processes, flags, memory)
+        processes.wait_ready("perception")
+        assert tutor.ask("recognise")["label"] == "cup"
+        tutor.wait_for_labels(["cup"], after=heard)
+
+        processes.kill("router")
+        assert tutor.detections_after(1.0) > 0
+        assert tutor.ask("recognise")["label"] == "cup"
+    finally:
+        tutor.session.close()
