@@ -10,6 +10,8 @@ models:
           - if:
               not: {var: a_u, equals: "(AskSee|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct)(*)"}
             then: []
+          - if: {var: search_outcome, equals: no-view}
+            then: {util: 1, set: {u_m: "I cannot make out the table and what stands on it."}}
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "AskAttribute(*)"}, {var: search_attribute, equals: "{V}"}]
             then: {util: 1, set: {u_m: "It is {V}."}}
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Instruct(*)"}]

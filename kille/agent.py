@@ -18,8 +18,9 @@ from kille.agent_actions import PerceptionActions, write_facts
 from kille.backends.base import Backend
 from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem, load_domain
+from kille.errors import PerceptionError
 from kille.grounding import Grounder, GroundingResult, phrase_of, search_for
-from kille.parser.events import EntityOpened
+from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.parser.logical_form import DialogueAct, not_understood
@@ -124,6 +125,7 @@ class Agent:
         self.system.attach(self.recorder)
         self._frame: RGBDFrame | None = None
         self._heard = 0
+        self._words: list[str] = []
         self.system.start()
         self.recorder.take(self.system)
 
@@ -157,6 +159,7 @@ class Agent:
         """The next word of the tutor's utterance: parsed at once, its searches started."""
         self._heard += 1
         if self._heard <= MAX_WORDS:
+            self._words.append(word)
             self.grounder.add(word)
 
     def end_utterance(self, text: str | None = None) -> Turn:
@@ -165,7 +168,8 @@ class Agent:
         Args:
             text: The utterance as typed, for the turn's record.
         """
-        grounding = self.grounder.commit(self._grounding_frame())
+        words, self._words = self._words, []
+        grounding = self._ground(words)
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
         write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
@@ -181,6 +185,16 @@ class Agent:
         self.system.add_content("scene", "Changed")
         return Turn(None, None, self.recorder.take(self.system))
 
+    def _ground(self, words: list[str]) -> GroundingResult:
+        """Commit the utterance and run its searches; a frame vision cannot read (no table in
+        view) gives the outcome ``no-view`` and the act parsed anew from the words."""
+        try:
+            return self.grounder.commit(self._grounding_frame())
+        except PerceptionError:
+            trace = IncrementalParser(self.parser.lexicon).parse(" ".join(words))
+            complete = next(e for e in trace[-1][1] if isinstance(e, UtteranceComplete))
+            return GroundingResult(complete.act, "", (), None, "no-view")
+
     def _grounding_frame(self) -> RGBDFrame:
         """A fresh frame when the utterance refers to things, else the last one (cheap)."""
         if any(isinstance(event, EntityOpened) for event in self.parser.events):
@@ -189,7 +203,7 @@ class Agent:
 
     def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
         """What the utterance's searches found, for the rules."""
-        if grounding.outcome == "nothing-to-ground":
+        if grounding.outcome in ("nothing-to-ground", "no-view"):
             return {"search_outcome": grounding.outcome}
         main = grounding.act.referents[0]
         facts: dict[str, object] = {
