@@ -24,6 +24,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.backends",
     "kille.commands.net",
     "kille.commands.run",
+    "kille.commands.evaluate",
 )
 
 

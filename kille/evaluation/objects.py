@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.agent import DEFAULT_SCANS
+from kille.errors import ModelFileError
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, bar_chart, heat_map, write_csv
 from kille.evaluation.tutor import (
@@ -27,6 +28,7 @@ from kille.evaluation.tutor import (
     instance_id,
     paper_name,
 )
+from kille.perception.model_files import MEMORY_FILE
 
 MODELS = "models"
 """The sub-folder of an objects report holding the final learned models (for rotation and
@@ -100,8 +102,18 @@ def prepare_models(
     tutor: SimulatedTutor, setting: ObjectsSetting, models: Path | None, progress: Progress
 ) -> None:
     """Give the tutor's agent the final models of an objects run: load them from ``models``
-    (the ``models`` folder of an objects report), or teach the rounds afresh when None."""
+    (the ``models`` folder of an objects report), or teach the rounds afresh when None.
+
+    Raises:
+        ModelFileError: ``models`` holds no object memory, or a corrupt one.
+    """
     if models is not None:
+        if not (models / MEMORY_FILE).is_file():
+            raise ModelFileError(
+                f"no learned objects here (an objects report's '{MODELS}' folder holds "
+                f"{MEMORY_FILE})",
+                path=models,
+            )
         tutor.agent.load_from(models)
         progress.advance(objects_steps(setting, queries=False))
         return

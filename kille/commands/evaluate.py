@@ -1,0 +1,176 @@
+"""``kille eval objects | rotation | generalisation | relations | attention``: the papers'
+experiments run on the whole agent with a simulated tutor, written as reports (docs/evaluation.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from kille.evaluation.attention import REPETITIONS as ATTENTION_REPETITIONS
+from kille.evaluation.attention import SCENES as ATTENTION_SCENES
+from kille.evaluation.attention import SIZES, AttentionSetting, run_attention
+from kille.evaluation.generalisation import (
+    NEW_INSTANCES,
+    generalisation_steps,
+    run_generalisation,
+)
+from kille.evaluation.objects import ObjectsSetting, objects_steps, run_objects
+from kille.evaluation.progress import Progress
+from kille.evaluation.relations import (
+    TEACHING_REPEATS,
+    TEST_REPEATS,
+    RelationsSetting,
+    relations_steps,
+    run_relations,
+)
+from kille.evaluation.rotation import ANGLES, rotation_steps, run_rotation
+from kille.evaluation.tutor import CATEGORIES
+
+DEFAULT_OUT = Path("eval-results")
+"""Reports go to eval-results/<protocol> unless --out says otherwise."""
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """Add ``eval`` and its protocols."""
+    command = subparsers.add_parser(
+        "eval", help="run a paper's experiment with a simulated tutor and write a report"
+    )
+    protocols = command.add_subparsers(dest="protocol", metavar="PROTOCOL", required=True)
+    objects = _protocol(protocols, "objects", "ten categories taught and queried over rounds")
+    _object_options(objects)
+    objects.set_defaults(handler=objects_command)
+    rotation = _protocol(protocols, "rotation", "the final models tested at 45° steps")
+    _object_options(rotation)
+    _models_option(rotation)
+    rotation.add_argument(
+        "--angles", type=int, nargs="+", default=list(ANGLES), help="degrees (default: 0 … 315)"
+    )
+    rotation.set_defaults(handler=rotation_command)
+    general = _protocol(protocols, "generalisation", "the final models on new instances")
+    _object_options(general)
+    _models_option(general)
+    general.add_argument(
+        "--instances", type=_positive, default=NEW_INSTANCES, help="new instances per category"
+    )
+    general.set_defaults(handler=generalisation_command)
+    relations = _protocol(protocols, "relations", "six descriptions taught, judged by two")
+    relations.add_argument(
+        "--repeats", type=_positive, default=TEACHING_REPEATS, help="teaching presentations per "
+        "location (default 3)",
+    )  # fmt: skip
+    relations.add_argument(
+        "--test-repeats", type=_positive, default=TEST_REPEATS, help="test placements per "
+        "location (default 2)",
+    )  # fmt: skip
+    _scans_option(relations)
+    relations.set_defaults(handler=relations_command)
+    attention = _protocol(protocols, "attention", "time to find a described object")
+    attention.add_argument("--sizes", type=_positive, nargs="+", default=list(SIZES))
+    attention.add_argument("--repetitions", type=_positive, default=ATTENTION_REPETITIONS)
+    attention.add_argument("--scenes", type=_positive, default=ATTENTION_SCENES)
+    attention.set_defaults(handler=attention_command)
+
+
+def _protocol(
+    protocols: argparse._SubParsersAction[argparse.ArgumentParser], name: str, text: str
+) -> argparse.ArgumentParser:
+    parser = protocols.add_parser(name, help=text)
+    parser.add_argument("--seed", type=int, default=0, help="seed of the whole run (default 0)")
+    parser.add_argument(
+        "--out", type=Path, help=f"folder of the report (default {DEFAULT_OUT}/{name})"
+    )
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    return parser
+
+
+def _object_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--rounds", type=_positive, default=4, help="rounds (default 4)")
+    parser.add_argument(
+        "--categories",
+        type=int,
+        choices=range(1, len(CATEGORIES) + 1),
+        metavar="N",
+        default=len(CATEGORIES),
+        help="the first N of the ten categories (default 10)",
+    )
+    _scans_option(parser)
+
+
+def _scans_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scans", type=_positive, default=5, help="scans per observation")
+
+
+def _models_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--models",
+        type=Path,
+        help="an objects report's models folder (default: teach the objects rounds afresh)",
+    )
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
+    return value
+
+
+def _objects_setting(args: argparse.Namespace) -> ObjectsSetting:
+    return ObjectsSetting(args.seed, args.rounds, CATEGORIES[: args.categories], args.scans)
+
+
+def _out(args: argparse.Namespace) -> Path:
+    return args.out if args.out is not None else DEFAULT_OUT / args.protocol
+
+
+def _progress(args: argparse.Namespace, total: int) -> Progress:
+    return Progress(total, args.protocol, enabled=not args.no_progress)
+
+
+def _done(out: Path, started: float) -> int:
+    print(f"wrote {out / 'report.md'} ({time.monotonic() - started:.0f} s)")
+    return 0
+
+
+def objects_command(args: argparse.Namespace) -> int:
+    """``kille eval objects``."""
+    started = time.monotonic()
+    setting = _objects_setting(args)
+    run_objects(setting, _out(args), _progress(args, objects_steps(setting)))
+    return _done(_out(args), started)
+
+
+def rotation_command(args: argparse.Namespace) -> int:
+    """``kille eval rotation``."""
+    started = time.monotonic()
+    setting = _objects_setting(args)
+    progress = _progress(args, rotation_steps(setting, args.angles))
+    run_rotation(setting, _out(args), args.models, tuple(args.angles), progress)
+    return _done(_out(args), started)
+
+
+def generalisation_command(args: argparse.Namespace) -> int:
+    """``kille eval generalisation``."""
+    started = time.monotonic()
+    setting = _objects_setting(args)
+    progress = _progress(args, generalisation_steps(setting, args.instances))
+    run_generalisation(setting, _out(args), args.models, args.instances, progress)
+    return _done(_out(args), started)
+
+
+def relations_command(args: argparse.Namespace) -> int:
+    """``kille eval relations``."""
+    started = time.monotonic()
+    setting = RelationsSetting(args.seed, args.repeats, args.test_repeats, args.scans)
+    run_relations(setting, _out(args), _progress(args, relations_steps(setting)))
+    return _done(_out(args), started)
+
+
+def attention_command(args: argparse.Namespace) -> int:
+    """``kille eval attention``."""
+    started = time.monotonic()
+    setting = AttentionSetting(args.seed, tuple(args.sizes), args.repetitions, args.scenes)
+    run_attention(setting, _out(args), _progress(args, len(setting.sizes) * setting.scenes))
+    return _done(_out(args), started)
