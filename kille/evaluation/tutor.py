@@ -84,6 +84,7 @@ def _new_instance(first: SceneObject, number: int) -> SceneObject:
         id=instance_id(first.category, number),
         colour=(colour[0], colour[1], colour[2]),
         texture=texture,
+        place=None,
     )
 
 
