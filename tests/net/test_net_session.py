@@ -139,4 +139,3 @@ def test_a_failing_subscriber_does_not_stop_delivery(capsys: pytest.CaptureFixtu
     session.publisher("/t", STRING).put(string(session, "x"))
     assert inbox.wait_for(1) == ["x"]
     assert "subscriber failed" in capsys.readouterr().err
-
