@@ -69,4 +69,5 @@ models:
           - {var: score(2), greater: 0.1}
           - {var: object(1), equals: "{A}"}
           - {var: object(2), equals: "{B}"}
+          - {not: {var: object(1), equals: {var: object(2)}}}
         then: {util: 1, set: {u_m: "One of the objects is {A}, the other one is {B}. Please tell me where things are."}}
