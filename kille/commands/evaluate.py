@@ -40,6 +40,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     protocols = command.add_subparsers(dest="protocol", metavar="PROTOCOL", required=True)
     objects = _protocol(protocols, "objects", "ten categories taught and queried over rounds")
     _object_options(objects)
+    objects.add_argument(
+        "--models",
+        type=Path,
+        help="also save the final models in DIR (for rotation, generalisation)",
+    )
     objects.set_defaults(handler=objects_command)
     rotation = _protocol(protocols, "rotation", "the final models tested at 45° steps")
     _object_options(rotation)
@@ -106,7 +111,7 @@ def _models_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--models",
         type=Path,
-        help="an objects report's models folder (default: teach the objects rounds afresh)",
+        help="models saved by 'kille eval objects --models DIR' (default: run objects afresh)",
     )
 
 
@@ -138,7 +143,7 @@ def objects_command(args: argparse.Namespace) -> int:
     """``kille eval objects``."""
     started = time.monotonic()
     setting = _objects_setting(args)
-    run_objects(setting, _out(args), _progress(args, objects_steps(setting)))
+    run_objects(setting, _out(args), args.models, _progress(args, objects_steps(setting)))
     return _done(_out(args), started)
 
 

@@ -36,7 +36,7 @@ class Trial:
 
 def generalisation_steps(setting: ObjectsSetting, instances: int = NEW_INSTANCES) -> int:
     """Dialogue turns of the protocol (teaching included) for the progress bar."""
-    return objects_steps(setting, queries=False) + instances * len(setting.categories)
+    return objects_steps(setting) + instances * len(setting.categories)
 
 
 def run_generalisation(
@@ -110,7 +110,7 @@ def write_generalisation_report(
         digits=0,
     )
     report = Report("Generalisation to new instances")
-    source = f"loaded from `{models}`" if models is not None else "taught afresh"
+    source = f"loaded from `{models}`" if models is not None else "run afresh"
     report.text(
         f"Seed {setting.seed}; the final models of {setting.rounds} rounds of the objects "
         f"protocol ({source}, taught on instance 1 of each category); {instances} new instances "

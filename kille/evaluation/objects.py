@@ -30,10 +30,6 @@ from kille.evaluation.tutor import (
 )
 from kille.perception.model_files import MEMORY_FILE
 
-MODELS = "models"
-"""The sub-folder of an objects report holding the final learned models (for rotation and
-generalisation)."""
-
 PAPER_DIAGONAL = {
     "apple": 0.343, "banana": 0.357, "teddy bear": 0.260, "book": 0.496, "cap": 0.146,
     "car": 0.414, "cup": 0.330, "paint can": 0.221, "shoe": 0.319, "shoe-box": 0.376,
@@ -75,22 +71,20 @@ class Query:
     answer: Answer
 
 
-def objects_steps(setting: ObjectsSetting, queries: bool = True) -> int:
+def objects_steps(setting: ObjectsSetting) -> int:
     """Dialogue turns of the protocol (for the progress bar)."""
-    return setting.rounds * len(setting.categories) * (2 if queries else 1)
+    return setting.rounds * len(setting.categories) * 2
 
 
 def train_and_query(
-    tutor: SimulatedTutor, setting: ObjectsSetting, progress: Progress, queries: bool = True
+    tutor: SimulatedTutor, setting: ObjectsSetting, progress: Progress
 ) -> list[Query]:
-    """The rounds: teach every category, then (when ``queries``) ask about every one."""
+    """The rounds: teach every category, then ask about every one."""
     results: list[Query] = []
     for round_number in range(1, setting.rounds + 1):
         for category in setting.categories:
             tutor.teach(instance_id(category, 1), category)
             progress.advance()
-        if not queries:
-            continue
         for category in setting.categories:
             answer = tutor.ask(instance_id(category, 1), category)
             results.append(Query(round_number, answer))
@@ -102,7 +96,8 @@ def prepare_models(
     tutor: SimulatedTutor, setting: ObjectsSetting, models: Path | None, progress: Progress
 ) -> None:
     """Give the tutor's agent the final models of an objects run: load them from ``models``
-    (the ``models`` folder of an objects report), or teach the rounds afresh when None.
+    (saved by ``kille eval objects --models DIR``), or run the objects protocol afresh when
+    None (queries included, so that the models are those of an objects run with the setting).
 
     Raises:
         ModelFileError: ``models`` holds no object memory, or a corrupt one.
@@ -110,25 +105,29 @@ def prepare_models(
     if models is not None:
         if not (models / MEMORY_FILE).is_file():
             raise ModelFileError(
-                f"no learned objects here (an objects report's '{MODELS}' folder holds "
-                f"{MEMORY_FILE})",
+                f"no learned objects here (kille eval objects --models DIR writes {MEMORY_FILE})",
                 path=models,
             )
         tutor.agent.load_from(models)
-        progress.advance(objects_steps(setting, queries=False))
+        progress.advance(objects_steps(setting))
         return
-    train_and_query(tutor, setting, progress, queries=False)
+    train_and_query(tutor, setting, progress)
 
 
 def run_objects(
-    setting: ObjectsSetting, out: Path, progress: Progress | None = None
+    setting: ObjectsSetting,
+    out: Path,
+    models: Path | None = None,
+    progress: Progress | None = None,
 ) -> list[Query]:
-    """Run the protocol, write the report, CSV files, plots and final models into ``out``."""
+    """Run the protocol, write the report, CSV files and plots into ``out`` and the final
+    models into ``models`` (when given)."""
     progress = progress or Progress(objects_steps(setting), "objects", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
     with SimulatedTutor(evaluation_scene(setting.seed), setting.seed, scans=setting.scans) as tutor:
         queries = train_and_query(tutor, setting, progress)
-        tutor.agent.save_to(out / MODELS)
+        if models is not None:
+            tutor.agent.save_to(models)
     progress.close()
     write_objects_report(setting, queries, out)
     return queries

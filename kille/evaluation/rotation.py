@@ -1,8 +1,9 @@
 """The paper's second experiment: the final object models tested at 45° steps of rotation.
 
-The agent's models are those after the last round of the objects protocol (loaded from an objects
-report's ``models`` folder, or taught afresh with the same setting). The tutor then presents each
-object turned clockwise by 0°, 45°, … 315° about its vertical axis and asks "What is this?".
+The agent's models are those after the last round of the objects protocol (saved by an objects
+run with ``--models``, or the objects protocol run afresh with the same setting). The tutor then
+presents each object turned clockwise by 0°, 45°, … 315° about its vertical axis and asks "What
+is this?".
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ class Trial:
 
 def rotation_steps(setting: ObjectsSetting, angles: Sequence[int] = ANGLES) -> int:
     """Dialogue turns of the protocol (teaching included) for the progress bar."""
-    return objects_steps(setting, queries=False) + len(angles) * len(setting.categories)
+    return objects_steps(setting) + len(angles) * len(setting.categories)
 
 
 def run_rotation(
@@ -109,7 +110,7 @@ def write_rotation_report(
     matrix = own_score_matrix(trials, categories, angles)
     heat_map(out / "rotation.png", matrix, names, columns, "Own-category score by rotation")
     report = Report("Recognition under rotation")
-    source = f"loaded from `{models}`" if models is not None else "taught afresh"
+    source = f"loaded from `{models}`" if models is not None else "run afresh"
     report.text(
         f"Seed {setting.seed}; the final models of {setting.rounds} rounds of the objects "
         f"protocol ({source}); each object presented turned clockwise by each angle and "

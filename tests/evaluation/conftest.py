@@ -14,5 +14,6 @@ def objects_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The folder of ``kille eval objects`` with 2 rounds over 3 categories."""
     out = tmp_path_factory.mktemp("objects")
     arguments = ["--rounds", "2", "--categories", "3", "--scans", "3", "--seed", "1"]
-    assert main(["eval", "objects", *arguments, "--out", str(out), "--no-progress"]) == 0
+    folders = ["--out", str(out), "--models", str(out / "models")]
+    assert main(["eval", "objects", *arguments, *folders, "--no-progress"]) == 0
     return out

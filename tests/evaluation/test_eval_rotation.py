@@ -8,8 +8,10 @@ import numpy as np
 from eval_tables import is_png, report_table
 
 from kille.cli import main
+from kille.evaluation.objects import ObjectsSetting, prepare_models
+from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import read_csv
-from kille.evaluation.tutor import CATEGORIES, paper_name
+from kille.evaluation.tutor import CATEGORIES, SimulatedTutor, evaluation_scene, paper_name
 
 CATEGORIES_RUN = list(CATEGORIES[:3])
 REDUCED = ["--rounds", "2", "--categories", "3", "--scans", "3", "--seed", "1", "--no-progress"]
@@ -66,3 +68,14 @@ def test_models_folder_without_objects_is_an_error(tmp_path: Path, capsys: objec
     arguments = ["--models", str(tmp_path / "nothing"), "--out", str(tmp_path / "out")]
     assert main(["eval", "rotation", *REDUCED, *arguments]) == 1
     assert "nothing" in capsys.readouterr().err  # type: ignore[attr-defined]
+
+
+def test_models_run_afresh_are_those_an_objects_run_saves(
+    objects_run: Path, tmp_path: Path
+) -> None:
+    setting = ObjectsSetting(seed=1, rounds=2, categories=tuple(CATEGORIES_RUN), scans=3)
+    with SimulatedTutor(evaluation_scene(1), 1, scans=3) as tutor:
+        prepare_models(tutor, setting, None, Progress(1, "test", enabled=False))
+        tutor.agent.save_to(tmp_path)
+    saved = (objects_run / "models" / "objects.json").read_text(encoding="utf-8")
+    assert (tmp_path / "objects.json").read_text(encoding="utf-8") == saved
