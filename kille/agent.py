@@ -30,6 +30,9 @@ from kille.perception.visual_search import SearchManager
 RULES = Path(__file__).resolve().parent.parent / "dialogue_rules" / "kille.yaml"
 """The dialogue rules of the paper's games."""
 
+USER_ACT = "a_u"
+"""The variable the tutor's dialogue act is written to."""
+
 LEXICON_FILE = "lexicon.yaml"
 """The lexicon (with the nouns taught) in a memory folder."""
 
@@ -173,7 +176,7 @@ class Agent:
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
         write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
-        self.system.add_content("a_u", {str(act): 1.0})
+        self.system.add_content(USER_ACT, {str(act): 1.0})
         replies = self.recorder.take(self.system)
         if not replies:
             self.system.add_content("unanswered", str(act))
@@ -230,10 +233,8 @@ class Agent:
 
     def save(self) -> None:
         """Write what was learned (models and taught nouns) into the memory folder, if any."""
-        if self.memory is None:
-            return
-        self.perception.save(self.memory)
-        self.parser.lexicon.save(self.memory / LEXICON_FILE)
+        if self.memory is not None:
+            self.save_to(self.memory)
 
     def save_to(self, directory: str | Path) -> None:
         """Write what was learned into ``directory``."""

@@ -160,10 +160,14 @@ def _steps(data: object, node: yaml.Node | None, source: Path) -> tuple[Step, ..
     if not isinstance(data, list) or not isinstance(node, yaml.SequenceNode) or not data:
         line = node.start_mark.line + 1 if node is not None else None
         raise ScenarioError("'steps' must be a non-empty list", path=source, line=line)
-    return tuple(
-        _step(item, item_node.start_mark.line + 1, source)
-        for item, item_node in zip(data, node.value, strict=True)
-    )
+    steps = []
+    for number, (item, item_node) in enumerate(zip(data, node.value, strict=True), start=1):
+        line = item_node.start_mark.line + 1
+        try:
+            steps.append(_step(item, line, source))
+        except ScenarioError as error:
+            raise ScenarioError(f"step {number}: {error.message}", path=source, line=line) from None
+    return tuple(steps)
 
 
 def _step(item: object, line: int, source: Path) -> Step:

@@ -95,7 +95,7 @@ def test_replays_loop() -> None:
         ("steps:\n  - user: hi\n", 1, "'backend' must be a text"),
         ("backend: synthetic:tabletop\nsteps: []\n", 2, "'steps' must be a non-empty list"),
         ("backend: synthetic:tabletop\nscans: 0\nsteps:\n  - user: hi\n", 2, "'scans'"),
-        ("backend: synthetic:tabletop\nsteps:\n  - user: hi\n  - say: hi\n", 4, "exactly one of"),
+        ("backend: synthetic:tabletop\nsteps:\n  - user: hi\n  - say: hi\n", 4, "step 2: a step"),
         ("backend: synthetic:tabletop\nsteps:\n  - user: a\n    expect: b\n", 3, "exactly one"),
         ("backend: synthetic:tabletop\nsteps:\n  - expect: '('\n", 3, "bad regular expression"),
         ("backend: synthetic:tabletop\nsteps:\n  - place: {id: cup-1}\n", 3, "'place' needs"),
