@@ -11,6 +11,7 @@ system utterance variable (``u_m``). Every word of a reply is written in the YAM
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -18,7 +19,7 @@ from kille.agent_actions import PerceptionActions, write_facts
 from kille.backends.base import Backend
 from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem, load_domain
-from kille.errors import PerceptionError
+from kille.errors import KilleError, PerceptionError
 from kille.grounding import Grounder, GroundingResult, phrase_of, search_for
 from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
@@ -158,6 +159,24 @@ class Agent:
             self.hear(word)
         return self.end_utterance(text)
 
+    def say_nbest(self, hypotheses: Mapping[str, float]) -> Turn:
+        """A recogniser's n-best list: the best hypothesis is heard word by word and grounded,
+        the others are parsed, and ``a_u`` takes each act with its hypothesis' probability (the
+        planner then weighs the actions by them).
+
+        Raises:
+            KilleError: The probabilities are negative or add up to more than 1.
+        """
+        if not hypotheses:
+            return self.say("")
+        if any(p < 0 for p in hypotheses.values()) or sum(hypotheses.values()) > 1 + 1e-6:
+            raise KilleError("n-best probabilities must be at least 0 and add up to at most 1")
+        best = max(hypotheses, key=lambda text: hypotheses[text])
+        alternatives = {text: p for text, p in hypotheses.items() if text != best}
+        for word in words_of(best):
+            self.hear(word)
+        return self.end_utterance(best, alternatives, hypotheses[best])
+
     def hear(self, word: str) -> None:
         """The next word of the tutor's utterance: parsed at once, its searches started."""
         self._heard += 1
@@ -165,18 +184,29 @@ class Agent:
             self._words.append(word)
             self.grounder.add(word)
 
-    def end_utterance(self, text: str | None = None) -> Turn:
+    def end_utterance(
+        self,
+        text: str | None = None,
+        alternatives: Mapping[str, float] | None = None,
+        confidence: float = 1.0,
+    ) -> Turn:
         """The utterance is over: ground it, let the rules answer, return the reply.
 
         Args:
             text: The utterance as typed, for the turn's record.
+            alternatives: Other hypotheses of the recogniser with their probabilities.
+            confidence: The probability of the words heard.
         """
         words, self._words = self._words, []
         grounding = self._ground(words)
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
         write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
-        self.system.add_content(USER_ACT, {str(act): 1.0})
+        acts = {str(act): confidence}
+        for alternative, probability in (alternatives or {}).items():
+            other = str(_safe(self._parse(words_of(alternative)[:MAX_WORDS])))
+            acts[other] = acts.get(other, 0.0) + probability
+        self.system.add_content(USER_ACT, acts)
         replies = self.recorder.take(self.system)
         if not replies:
             self.system.add_content("unanswered", str(act))
@@ -194,9 +224,12 @@ class Agent:
         try:
             return self.grounder.commit(self._grounding_frame())
         except PerceptionError:
-            trace = IncrementalParser(self.parser.lexicon).parse(" ".join(words))
-            complete = next(e for e in trace[-1][1] if isinstance(e, UtteranceComplete))
-            return GroundingResult(complete.act, "", (), None, "no-view")
+            return GroundingResult(self._parse(words), "", (), None, "no-view")
+
+    def _parse(self, words: list[str]) -> DialogueAct:
+        """The act of an utterance, parsed apart from the incremental one (and its searches)."""
+        trace = IncrementalParser(self.parser.lexicon).parse(" ".join(words))
+        return next(e.act for e in trace[-1][1] if isinstance(e, UtteranceComplete))
 
     def _grounding_frame(self) -> RGBDFrame:
         """A fresh frame when the utterance refers to things, else the last one (cheap)."""

@@ -1,6 +1,7 @@
 """The agent's console: talk to KILLE, change the scene, look at what it sees and knows.
 
-Each line is what the tutor says, or a command starting with ``:`` (``:help`` lists them). The
+Each line is what the tutor says (or a recogniser's n-best list, ``this is a book (0.6) ; this
+is a box (0.3)``), or a command starting with ``:`` (``:help`` lists them). The
 console writes ``kille: REPLY`` for every reply. It never stops on bad input: errors a user can
 cause (an unknown object id, a corrupt model folder, a bad backend spec) are printed and the
 session goes on.
@@ -8,6 +9,7 @@ session goes on.
 
 from __future__ import annotations
 
+import re
 import shlex
 from collections.abc import Callable
 from functools import partial
@@ -16,6 +18,7 @@ from typing import TextIO
 
 from kille.agent import Agent, Turn
 from kille.backends.base import Backend
+from kille.commands.console import parse_nbest
 from kille.engine.values import format_value
 from kille.errors import KilleError
 from kille.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
@@ -23,6 +26,7 @@ from kille.view_snapshot import save_view
 
 HELP = """\
 Type what you say to the robot, e.g.  This is a cup.   What is this?   Where are the objects?
+or what a recogniser heard, as an n-best list:  This is a book (0.6) ; This is a box (0.3)
 Commands:
   :show ID | :show none        present a scene object in the focus area (synthetic scenes)
   :place ID X Y [YAW]          stand it on the table at (X, Y) metres
@@ -39,6 +43,9 @@ Commands:
   :quit                        leave (end of input does too)"""
 
 Opener = Callable[[str], Backend]
+
+NBEST = re.compile(r"\(\s*[-+]?(?:\d+\.?\d*|\.\d+)\s*\)\s*(?:;|$)")
+"""A line with a probability in parentheses is a recogniser's n-best list."""
 
 
 class AgentConsole:
@@ -61,7 +68,10 @@ class AgentConsole:
         try:
             if text.startswith(":"):
                 return self._command(text)
-            self._turn(self.agent.say(text))
+            if NBEST.search(text):
+                self._turn(self.agent.say_nbest(parse_nbest(text)))
+            else:
+                self._turn(self.agent.say(text))
         except KilleError as error:
             self._say(f"error: {error}")
         except ValueError as error:

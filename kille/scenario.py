@@ -34,13 +34,14 @@ class Step:
         kind: ``user``, ``expect``, ``backend`` or a scene step.
         value: The step's value as written (text, or a mapping for place and move).
         line: Its line in the scenario file.
-        heard: For ``user``: what the agent hears instead (a simulated mishearing).
+        heard: For ``user``: what the agent hears instead (a simulated mishearing): a text, or
+            a recogniser's n-best list (hypothesis → probability).
     """
 
     kind: str
     value: Any
     line: int
-    heard: str | None = None
+    heard: str | dict[str, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -190,8 +191,24 @@ def _step(item: object, line: int, source: Path) -> Step:
         except re.error as error:
             message = f"bad regular expression: {error}"
             raise ScenarioError(message, path=source, line=line) from None
-    heard = item.get("heard")
-    return Step(kind, value, line, str(heard) if heard is not None else None)
+    return Step(kind, value, line, _heard(item.get("heard"), source, line))
+
+
+def _heard(value: object, source: Path, line: int) -> str | dict[str, float] | None:
+    if value is None or isinstance(value, str):
+        return value
+    if isinstance(value, dict) and value and all(_probability(p) for p in value.values()):
+        if sum(value.values()) <= 1 + 1e-6:
+            return {str(text): float(p) for text, p in value.items()}
+    raise ScenarioError(
+        "'heard' is a text or an n-best list {text: probability} adding up to at most 1",
+        path=source,
+        line=line,
+    )
+
+
+def _probability(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool) and 0 <= value <= 1
 
 
 def _check_value(kind: str, value: object, source: Path, line: int) -> None:
@@ -286,7 +303,10 @@ class ScenarioRunner:
 
     def _say(self, agent: Agent, step: Step) -> None:
         self._line(TranscriptLine("user", str(step.value), step.line))
-        turn = agent.say(step.heard if step.heard is not None else str(step.value))
+        if isinstance(step.heard, dict):
+            turn = agent.say_nbest(step.heard)
+        else:
+            turn = agent.say(step.heard if step.heard is not None else str(step.value))
         self._record(turn, step.line)
 
     def _record(self, turn: Turn, line: int) -> None:

@@ -107,3 +107,22 @@ def test_a_corrupt_memory_folder_is_an_error_naming_the_file(
     assert main(["console", "--memory", str(tmp_path)]) == 1
     assert "objects.json" in capsys.readouterr().err
     assert (tmp_path / "objects.json").read_bytes() == before
+
+
+def test_an_nbest_line_weighs_the_acts(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = run_console(
+        monkeypatch,
+        capsys,
+        ":show book-1",
+        "This is a box (0.4) ; This is a book (0.5)",
+        ":var a_u",
+        "hello (2)",
+        "Is this a book? (0.9)",
+    )
+    lines = out.splitlines()
+    assert "kille: OK, I learned a book." in lines
+    assert "a_u: Teach(book) (0.500), Teach(box) (0.400), None (0.100)" in lines
+    assert "error: the probability of 'hello' must lie in [0, 1], not 2" in lines
+    assert lines[-1] == "kille: Yes, this is a book."

@@ -102,6 +102,8 @@ def test_replays_loop() -> None:
         ("backend: synthetic:tabletop\nsteps:\n  - move: {id: cup-1, by: [1]}\n", 3, "'move'"),
         ("backend: synthetic:tabletop\nsteps:\n  - expect: heard\n    heard: x\n", 3, "exactly"),
         ("backend: synthetic:tabletop\nmemory: [a]\nsteps:\n  - user: hi\n", 2, "'memory'"),
+        ("backend: x\nsteps:\n  - user: a\n    heard: {a: 0.8, b: 0.7}\n", 3, "step 1: 'heard'"),
+        ("backend: x\nsteps:\n  - user: a\n    heard: [a]\n", 3, "n-best list"),
     ],
 )
 def test_bad_scenarios_name_the_file_and_line(
