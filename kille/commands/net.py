@@ -1,5 +1,5 @@
-"""``kille router`` and ``kille node camera|perception``: kille's parts as processes over Zenoh,
-in ROS 2's wire layout (``docs/distributed.md``)."""
+"""``kille router`` and ``kille node camera|perception|dialogue|console``: kille's parts as
+processes over Zenoh, in ROS 2's wire layout (``docs/distributed.md``)."""
 
 from __future__ import annotations
 
@@ -42,6 +42,19 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     perception.add_argument("--scans", type=int, default=10, help="frames a command observes")
     perception.set_defaults(handler=run_perception)
+
+    dialogue = nodes.add_parser("dialogue", help="the agent's engine, parser and rules")
+    _network_options(dialogue)
+    dialogue.add_argument("--rules", type=Path, help="dialogue domain (default: kille's rules)")
+    dialogue.add_argument("--memory", type=Path, help="keep the lexicon in this directory")
+    dialogue.set_defaults(handler=run_dialogue)
+
+    console = nodes.add_parser("console", help="the tutor's side: type, read the replies")
+    _network_options(console)
+    console.add_argument(
+        "--timeout", type=float, default=30.0, help="seconds to wait for a reply (30)"
+    )
+    console.set_defaults(handler=run_console)
 
 
 def _network_options(parser: argparse.ArgumentParser) -> None:
@@ -145,4 +158,40 @@ def run_perception(args: argparse.Namespace) -> int:
             stop.wait()
         finally:
             node.stop()
+    return 0
+
+
+def run_dialogue(args: argparse.Namespace) -> int:
+    """Answer utterances until SIGTERM or SIGINT."""
+    from kille.agent import RULES
+    from kille.net.dialogue_node import DialogueNode
+    from kille.net.session import ZenohSession
+
+    config = _net_config(args)
+    stop = _stop_on_signals()
+    with ZenohSession(config, "kille_dialogue") as session:
+        node = DialogueNode(session, args.rules or RULES, args.memory).start()
+        _announce("dialogue", session.zid)
+        try:
+            stop.wait()
+        finally:
+            node.stop()
+    return 0
+
+
+def run_console(args: argparse.Namespace) -> int:
+    """Send each typed line to the dialogue node and print its replies, until end of input."""
+    from kille.net.console_client import ConsoleClient
+    from kille.net.session import ZenohSession
+
+    config = _net_config(args)
+    with ZenohSession(config, "kille_console") as session:
+        client = ConsoleClient(session, args.timeout)
+        _announce("console", session.zid)
+        for line in sys.stdin:
+            text = line.strip()
+            if not text:
+                continue
+            for reply in client.say(text):
+                print(f"kille: {reply}", flush=True)
     return 0

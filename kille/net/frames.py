@@ -7,6 +7,7 @@ frames from a ROS 2 camera driver can feed kille's perception.
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 from typing import Any
 
@@ -140,3 +141,32 @@ def _depth(image: Any) -> NDArray[np.float32]:
         millimetres = raw.reshape(image.height, image.width).astype(np.float32)
         return np.where(millimetres > 0, millimetres / 1000.0, np.nan).astype(np.float32)
     raise WireError(f"depth encoding {image.encoding!r} is not 32FC1, 16UC1 or mono16")
+
+
+PENDING_STAMPS = 8
+"""Stamps with incomplete colour/depth/info triples kept while waiting for the rest."""
+
+
+class FramePairer:
+    """Joins colour, depth and camera-info messages of one stamp into a frame."""
+
+    def __init__(self) -> None:
+        self._parts: dict[int, dict[str, Any]] = {}
+        self._lock = threading.Lock()
+
+    def add(self, part: str, message: Any) -> RGBDFrame | None:
+        """Add ``message`` as ``part`` (``rgb``, ``depth`` or ``camera_info``); returns the
+        frame once its three parts are in."""
+        stamp = stamp_ns(message)
+        with self._lock:
+            parts = self._parts.setdefault(stamp, {})
+            parts[part] = message
+            if len(parts) < 3:
+                self._drop_oldest()
+                return None
+            del self._parts[stamp]
+        return messages_to_frame(FrameMessages(parts["rgb"], parts["depth"], parts["camera_info"]))
+
+    def _drop_oldest(self) -> None:
+        while len(self._parts) > PENDING_STAMPS:
+            del self._parts[min(self._parts)]

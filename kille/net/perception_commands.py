@@ -8,6 +8,7 @@ A command names what to do and, optionally, an ``id`` its result repeats::
     {"command": "forget", "label": "cup"}       # every instance of a label
     {"command": "rename", "label": "mug"}       # relabel the most recently learned instance
     {"command": "learn-relation", "relation": "left of", "target": "book", "landmark": "cup"}
+    {"command": "act", "action": "Learn(cup)"}  # an agent action; the result carries its facts
 
 A result: ``{"id": "1", "command": "learn", "ok": true, ...}`` or ``{..., "ok": false, "error":
 "..."}``; the fields of each are listed in ``docs/distributed.md``.
@@ -30,6 +31,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "rename": ("label",),
     "learn-relation": ("relation", "target", "landmark"),
     "recognise": (),
+    "act": ("action",),
 }
 """Every command and the text fields it requires."""
 
@@ -86,6 +88,43 @@ def _text(document: dict[str, Any], key: str) -> str:
 def result_json(command: PerceptionCommand, **fields: Any) -> str:
     """A successful result of ``command`` with ``fields``."""
     return json.dumps({"id": command.id, "command": command.name, "ok": True, **fields})
+
+
+def encode_facts(facts: dict[str, object]) -> dict[str, Any]:
+    """Facts as JSON values: text, numbers and None as they are, a set as ``{"set": [...]}``,
+    a distribution as ``{"distribution": {...}}``."""
+    return {name: _encode_value(value) for name, value in facts.items()}
+
+
+def decode_facts(document: Any) -> dict[str, object]:
+    """The facts :func:`encode_facts` wrote.
+
+    Raises:
+        CommandError: Not an object of encoded facts.
+    """
+    if not isinstance(document, dict):
+        raise CommandError("facts are a JSON object")
+    return {str(name): _decode_value(value) for name, value in document.items()}
+
+
+def _encode_value(value: object) -> Any:
+    if isinstance(value, frozenset | set):
+        return {"set": sorted(str(item) for item in value)}
+    if isinstance(value, dict):
+        return {"distribution": {str(k): float(v) for k, v in value.items()}}
+    if value is None or isinstance(value, str | int | float):
+        return value
+    raise CommandError(f"a fact value of type {type(value).__name__} has no JSON form")
+
+
+def _decode_value(value: Any) -> object:
+    if isinstance(value, dict) and set(value) == {"set"} and isinstance(value["set"], list):
+        return frozenset(str(item) for item in value["set"])
+    if isinstance(value, dict) and set(value) == {"distribution"}:
+        return {str(k): float(v) for k, v in dict(value["distribution"]).items()}
+    if value is None or isinstance(value, str | int | float) and not isinstance(value, bool):
+        return float(value) if isinstance(value, int) else value
+    raise CommandError(f"cannot read the fact value {value!r}")
 
 
 def failure_json(command_id: str, name: str, error: str) -> str:

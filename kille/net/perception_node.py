@@ -18,14 +18,16 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from kille.agent_actions import Action, PerceptionActions
 from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
 from kille.net.detections import detections_message
-from kille.net.frames import FrameMessages, messages_to_frame, stamp_ns
+from kille.net.frames import FramePairer
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
     CommandError,
     PerceptionCommand,
+    encode_facts,
     failure_json,
     result_json,
 )
@@ -44,34 +46,6 @@ from kille.net.topics import (
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
-
-PENDING_STAMPS = 8
-"""Stamps with incomplete colour/depth/info triples kept while waiting for the rest."""
-
-
-class FramePairer:
-    """Joins colour, depth and camera-info messages of one stamp into a frame."""
-
-    def __init__(self) -> None:
-        self._parts: dict[int, dict[str, Any]] = {}
-        self._lock = threading.Lock()
-
-    def add(self, part: str, message: Any) -> RGBDFrame | None:
-        """Add ``message`` as ``part`` (``rgb``, ``depth`` or ``camera_info``); returns the
-        frame once its three parts are in."""
-        stamp = stamp_ns(message)
-        with self._lock:
-            parts = self._parts.setdefault(stamp, {})
-            parts[part] = message
-            if len(parts) < 3:
-                self._drop_oldest()
-                return None
-            del self._parts[stamp]
-        return messages_to_frame(FrameMessages(parts["rgb"], parts["depth"], parts["camera_info"]))
-
-    def _drop_oldest(self) -> None:
-        while len(self._parts) > PENDING_STAMPS:
-            del self._parts[min(self._parts)]
 
 
 class PerceptionNode:
@@ -109,6 +83,8 @@ class PerceptionNode:
         self._stopping = threading.Event()
         self._threads: list[threading.Thread] = []
         self._publishers: dict[str, Publisher] = {}
+        self._changed = False
+        self._actions = PerceptionActions(self.perception, self._camera, self._learned, scans)
 
     def start(self) -> PerceptionNode:
         """Declare the topics and start the workers; returns self."""
@@ -138,11 +114,12 @@ class PerceptionNode:
 
     def handle(self, command: PerceptionCommand) -> str:
         """Carry out one command on the latest frames; returns the result as JSON."""
+        self._changed = command.name in LEARNING_COMMANDS
         try:
             fields = self._carry_out(command)
         except KilleError as error:
             return failure_json(command.id, command.name, str(error))
-        if command.name in LEARNING_COMMANDS:
+        if self._changed:
             self.perception.save(self.memory)
             self._publish_labels()
         return result_json(command, **fields)
@@ -210,8 +187,26 @@ class PerceptionNode:
             raise PerceptionError("no camera frame has arrived yet")
         return frames
 
+    def _camera(self, count: int) -> list[RGBDFrame]:
+        """The latest ``count`` frames (the agent's actions ask for frames this way)."""
+        return self._latest_frames()[-max(count, 1) :]
+
+    def _learned(self) -> None:
+        self._changed = True
+
+    def _act(self, text: str) -> dict[str, Any]:
+        """Run an agent action (``Learn(cup)``) as the in-process agent would; its facts."""
+        action = Action.parse(text)
+        if action is None or action.name not in self._actions.actions:
+            raise CommandError(
+                f"unknown action {text!r}; known: {', '.join(self._actions.actions)}"
+            )
+        return {"facts": encode_facts(self._actions.run(action))}
+
     def _carry_out(self, command: PerceptionCommand) -> dict[str, Any]:
         perception, arguments = self.perception, command.arguments
+        if command.name == "act":
+            return self._act(arguments["action"])
         if command.name == "learn":
             observation = perception.observe(self._latest_frames())
             instance = perception.learn(arguments["label"], observation)

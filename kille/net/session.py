@@ -71,6 +71,20 @@ class Publisher(ABC):
         self._sequence += 1
         self._send(message, Attachment(self._sequence, time.time_ns(), self._gid()))
 
+    def wait_for_subscribers(self, timeout: float) -> bool:
+        """Wait until someone subscribes to the topic (messages sent before are lost); whether
+        someone did within ``timeout`` seconds."""
+        deadline = time.monotonic() + timeout
+        while not self.has_subscribers():
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(0.01)
+        return True
+
+    @abstractmethod
+    def has_subscribers(self) -> bool:
+        """Whether a subscriber matches the topic now."""
+
     @abstractmethod
     def _send(self, message: Any, attachment: Attachment) -> None: ...
 
@@ -138,6 +152,11 @@ class InProcessBus:
             self._subscribers[topic].append((msgtype, callback))
             return list(self._latched[topic])
 
+    def subscribers(self, topic: str) -> list[tuple[str, Callback]]:
+        """The subscriptions of ``topic`` (message type and callback)."""
+        with self._lock:
+            return list(self._subscribers[topic])
+
     def send(self, topic: str, payload: bytes, qos: QoS) -> list[tuple[str, Callback]]:
         """Record ``payload`` (transient-local topics) and return who should receive it."""
         with self._lock:
@@ -180,6 +199,9 @@ class InProcessSession(Session):
 
         return guarded
 
+    def _has_subscribers(self, topic: str, msgtype: str) -> bool:
+        return any(wanted == msgtype for wanted, _ in self._bus.subscribers(topic))
+
     def _send(
         self, topic: str, msgtype: str, qos: QoS, message: Any, attachment: Attachment
     ) -> None:
@@ -202,6 +224,10 @@ class _InProcessPublisher(Publisher):
         super().__init__(topic, msgtype)
         self._session = session
         self._qos = qos
+
+    def has_subscribers(self) -> bool:
+        """Whether the bus has a subscriber of the topic and type."""
+        return self._session._has_subscribers(self.topic, self.msgtype)
 
     def _send(self, message: Any, attachment: Attachment) -> None:
         self._session._send(self.topic, self.msgtype, self._qos, message, attachment)
@@ -316,6 +342,10 @@ class _ZenohPublisher(Publisher):
         self._declared = declared
         self._wire = wire
         self._gid_bytes = publisher_gid(token)
+
+    def has_subscribers(self) -> bool:
+        """Whether Zenoh knows a subscriber matching the key."""
+        return bool(self._declared.matching_status)
 
     def _send(self, message: Any, attachment: Attachment) -> None:
         payload = self._wire.serialize(message, self.msgtype)

@@ -40,3 +40,9 @@ PERCEPTION_LABELS = Topic(
     "/kille/perception/labels", STRING, QoS(reliable=True, depth=1, transient_local=True)
 )
 """The labels perception knows, as JSON; late joiners get the latest (a publication cache)."""
+DIALOGUE_HEAR = Topic("/kille/hear", STRING, COMMAND_QOS)
+"""What the tutor says, one whole utterance per message."""
+DIALOGUE_SAY = Topic("/kille/say", STRING, COMMAND_QOS)
+"""What the agent says, one reply per message."""
+DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)
+"""Each turn as JSON: ``{"user": ..., "act": ..., "replies": [...]}``."""

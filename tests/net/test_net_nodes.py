@@ -16,9 +16,9 @@ from kille.backends.base import FunctionBackend
 from kille.backends.frame import Intrinsics, RGBDFrame
 from kille.backends.registry import open_backend
 from kille.net.camera_node import CameraNode
-from kille.net.frames import FrameMessages, frame_to_messages, messages_to_frame
+from kille.net.frames import FrameMessages, FramePairer, frame_to_messages, messages_to_frame
 from kille.net.perception_commands import CommandError, PerceptionCommand
-from kille.net.perception_node import FramePairer, PerceptionNode
+from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession, Received
 from kille.net.topics import (
     PERCEPTION_COMMAND,

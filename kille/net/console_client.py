@@ -1,0 +1,57 @@
+"""The tutor's side of the dialogue node: say an utterance, get the turn's replies."""
+
+from __future__ import annotations
+
+import json
+import threading
+from typing import Any
+
+from kille.errors import KilleError
+from kille.net.session import Received, Session
+from kille.net.topics import DIALOGUE_HEAR, DIALOGUE_TURN, STRING
+
+
+class ConsoleClient:
+    """Publishes utterances on ``/kille/hear`` and waits for their turns on
+    ``/kille/dialogue/turn``.
+
+    Args:
+        session: Where the topics live.
+        timeout: Seconds :meth:`say` waits for the turn.
+    """
+
+    def __init__(self, session: Session, timeout: float = 30.0) -> None:
+        self.session = session
+        self.timeout = timeout
+        self.turns: list[dict[str, Any]] = []
+        self._arrived = threading.Condition()
+        session.subscribe(DIALOGUE_TURN.name, STRING, self._on_turn, DIALOGUE_TURN.qos)
+        self._hear = session.publisher(DIALOGUE_HEAR.name, STRING, DIALOGUE_HEAR.qos)
+
+    def say(self, text: str) -> list[str]:
+        """Say ``text``; the replies of its turn.
+
+        Raises:
+            KilleError: No turn came back within the timeout (no dialogue node running?).
+        """
+        if not self._hear.wait_for_subscribers(self.timeout):
+            raise KilleError(f"nobody listens on {DIALOGUE_HEAR.name}: is a dialogue node running?")
+        with self._arrived:
+            expected = len(self.turns) + 1
+            self._hear.put(self.session.wire.types[STRING](data=text))
+            if not self._arrived.wait_for(lambda: len(self.turns) >= expected, self.timeout):
+                raise KilleError(
+                    f"no reply on {DIALOGUE_TURN.name} within {self.timeout:g} s:"
+                    " is a dialogue node running and connected?"
+                )
+            return [str(reply) for reply in self.turns[expected - 1].get("replies", [])]
+
+    def _on_turn(self, received: Received) -> None:
+        try:
+            turn = json.loads(received.message.data)
+        except json.JSONDecodeError:
+            return
+        if isinstance(turn, dict):
+            with self._arrived:
+                self.turns.append(turn)
+                self._arrived.notify_all()

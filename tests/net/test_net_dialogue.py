@@ -1,0 +1,116 @@
+"""The dialogue node over the in-process session: the agent's turns with perception in another
+node, replies on /kille/say, nouns from perception's labels in the lexicon."""
+
+from __future__ import annotations
+
+import json
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from kille.agent_actions import Action, PerceptionActions
+from kille.backends.base import FunctionBackend
+from kille.backends.frame import RGBDFrame
+from kille.backends.registry import open_backend
+from kille.net.camera_node import CameraNode
+from kille.net.console_client import ConsoleClient
+from kille.net.dialogue_node import DialogueNode
+from kille.net.perception_commands import CommandError, decode_facts, encode_facts
+from kille.net.perception_node import PerceptionNode
+from kille.net.remote_actions import RemoteActions
+from kille.net.session import InProcessBus, InProcessSession
+from kille.net.topics import DIALOGUE_SAY, PERCEPTION_LABELS, STRING
+
+
+@pytest.fixture(scope="module")
+def cup_frames() -> list[RGBDFrame]:
+    with open_backend("synthetic:small") as backend:
+        backend.show("cup-1")  # type: ignore[attr-defined]
+        return [backend.read() for _ in range(3)]
+
+
+class Streaming:
+    """A camera node publishing in a thread while a test runs."""
+
+    def __init__(self, camera: CameraNode) -> None:
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=camera.run, args=(self.stop,), daemon=True)
+
+
+@pytest.fixture
+def world(cup_frames: list[RGBDFrame], tmp_path: Path) -> Iterator[tuple[InProcessBus, Path]]:
+    bus = InProcessBus()
+    memory = tmp_path / "perception"
+    perception = PerceptionNode(InProcessSession(bus, "perception"), memory, scans=3).start()
+    with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
+        streaming = Streaming(CameraNode(InProcessSession(bus, "camera"), backend, rate=30))
+        streaming.thread.start()
+        try:
+            yield bus, memory
+        finally:
+            streaming.stop.set()
+            streaming.thread.join()
+            perception.stop()
+
+
+def test_teach_and_ask_through_the_nodes(world: tuple[InProcessBus, Path], tmp_path: Path) -> None:
+    bus, memory = world
+    said: list[str] = []
+    InProcessSession(bus, "listener").subscribe(
+        DIALOGUE_SAY.name, STRING, lambda received: said.append(received.message.data)
+    )
+    dialogue = DialogueNode(InProcessSession(bus, "dialogue"), memory=tmp_path / "dialogue")
+    dialogue.start()
+    console = ConsoleClient(InProcessSession(bus, "console"), timeout=30)
+    try:
+        assert console.say("This is a cup.") == ["OK, I learned a cup."]
+        assert "a cup" in console.say("What is this?")[0]
+    finally:
+        dialogue.stop()
+    assert said[0] == "OK, I learned a cup."
+    assert (memory / "objects.json").exists()
+    assert (tmp_path / "dialogue" / "lexicon.yaml").exists()
+
+
+def test_perception_labels_join_the_lexicon(tmp_path: Path) -> None:
+    bus = InProcessBus()
+    labels = InProcessSession(bus, "perception").publisher(
+        PERCEPTION_LABELS.name, STRING, PERCEPTION_LABELS.qos
+    )
+    labels.put(labels_message(["teddy bear"]))
+    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+    try:
+        assert dialogue.agent.parser.lexicon.knows_noun("teddy bear")
+    finally:
+        dialogue.stop()
+
+
+def labels_message(labels: list[str]) -> object:
+    session = InProcessSession(InProcessBus(), "maker")
+    return session.wire.types[STRING](data=json.dumps({"labels": labels}))
+
+
+def test_no_perception_is_a_failed_percept() -> None:
+    dialogue = DialogueNode(InProcessSession(InProcessBus(), "dialogue"))
+    modules = dialogue.agent.system.modules
+    remote = next(module for module in modules if isinstance(module, RemoteActions))
+    assert not any(isinstance(module, PerceptionActions) for module in modules)
+    remote.client.timeout = 0.2
+    assert remote.run(Action("Learn", ("cup",)), "Learn(cup)") == {"percept": "Failed(Learn)"}
+
+
+def test_facts_round_trip_through_json() -> None:
+    facts = {
+        "percept": "Recognised(cup)",
+        "focus_label": {"cup": 0.75, "book": 0.25},
+        "visible": frozenset({"cup", "book"}),
+        "focus_second": None,
+        "instances": 2.0,
+    }
+    assert decode_facts(json.loads(json.dumps(encode_facts(facts)))) == facts
+    with pytest.raises(CommandError, match="no JSON form"):
+        encode_facts({"x": object()})
+    with pytest.raises(CommandError, match="cannot read"):
+        decode_facts({"x": [1]})
