@@ -5,7 +5,13 @@ from __future__ import annotations
 import pytest
 from agent_helpers import blank_agent
 
-from kille.agent_actions import Action, label_distribution, label_of, recognition_facts
+from kille.agent_actions import (
+    Action,
+    label_distribution,
+    label_of,
+    recognition_facts,
+    write_facts,
+)
 from kille.perception.memory import Recognition
 
 
@@ -76,3 +82,49 @@ def test_an_before_vowels() -> None:
     )
     agent.system.add_content("percept", "Forgot(apple)")
     assert agent.system.query("u_m").best() == "OK. I forgot an apple."
+
+
+@pytest.mark.parametrize(
+    ("facts", "reply"),
+    [
+        (
+            {"instances": 2.0, "accuracy": 0.0, "percept": "Learned(cup)"},
+            "OK, I learned a cup. I cannot recognise a cup reliably yet: "
+            "please show me another cup.",
+        ),
+        ({"instances": 2.0, "accuracy": 1.0, "percept": "Learned(cup)"}, "OK, I learned a cup."),
+        (
+            {"focus_score": 0.01, "focus_ratio": 0.9, "percept": "Recognised(cup)"},
+            "I do not know what this is. What is it?",
+        ),
+        (
+            {"focus_score": 0.3, "focus_ratio": 0.1, "accuracy": 1.0, "percept": "Recognised(cup)"},
+            "This is a cup.",
+        ),
+        (
+            {
+                "relation": {"to the left of": 0.7, "behind": 0.3},
+                "relation_target": "cup",
+                "relation_landmark": "box",
+                "percept": "RelationDescribed",
+            },
+            "The cup is to the left of the box.",
+        ),
+        (
+            {
+                "visible_count": 2.0,
+                "relation_examples": 0.0,
+                "object(1)": "cup",
+                "score(1)": 0.4,
+                "object(2)": "cup",
+                "score(2)": 0.4,
+                "percept": "SceneObserved",
+            },
+            None,
+        ),
+    ],
+)
+def test_reply_rules_read_the_facts(facts: dict[str, object], reply: str | None) -> None:
+    agent, _ = blank_agent()
+    write_facts(agent.system, facts)
+    assert agent.recorder.take(agent.system) == ((reply,) if reply else ())
