@@ -101,6 +101,12 @@ def _object_options(parser: argparse.ArgumentParser) -> None:
         help="the first N of the ten categories (default 10)",
     )
     _scans_option(parser)
+    parser.add_argument(
+        "--colour-weight",
+        type=float,
+        help="weight of colour in recognition, 0 to 1 (0: SIFT only, as in the paper; default: "
+        "the agent's)",
+    )
 
 
 def _scans_option(parser: argparse.ArgumentParser) -> None:
@@ -123,7 +129,8 @@ def _positive(text: str) -> int:
 
 
 def _objects_setting(args: argparse.Namespace) -> ObjectsSetting:
-    return ObjectsSetting(args.seed, args.rounds, CATEGORIES[: args.categories], args.scans)
+    categories = CATEGORIES[: args.categories]
+    return ObjectsSetting(args.seed, args.rounds, categories, args.scans, args.colour_weight)
 
 
 def _out(args: argparse.Namespace) -> Path:

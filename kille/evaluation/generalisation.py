@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from kille.evaluation.objects import ObjectsSetting, objects_steps, prepare_models
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
-from kille.evaluation.tutor import Answer, SimulatedTutor, evaluation_scene, instance_id, paper_name
+from kille.evaluation.tutor import Answer, instance_id, paper_name
 
 NEW_INSTANCES = 3
 """New instances tested per category, as in the paper."""
@@ -50,9 +50,8 @@ def run_generalisation(
     steps = generalisation_steps(setting, instances)
     progress = progress or Progress(steps, "generalisation", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
-    scene = evaluation_scene(setting.seed, extra_instances=max(instances - 2, 0))
     trials: list[Trial] = []
-    with SimulatedTutor(scene, setting.seed, scans=setting.scans) as tutor:
+    with setting.tutor(extra_instances=max(instances - 2, 0)) as tutor:
         prepare_models(tutor, setting, models, progress)
         for category in setting.categories:
             for number in range(2, 2 + instances):

@@ -28,6 +28,7 @@ from kille.evaluation.tutor import (
     instance_id,
     paper_name,
 )
+from kille.perception.memory import ObjectMemory
 from kille.perception.model_files import MEMORY_FILE
 
 PAPER_DIAGONAL = {
@@ -55,12 +56,20 @@ class ObjectsSetting:
         rounds: Rounds of teaching then querying.
         categories: The categories, in the order of presentation (instance 1 of each).
         scans: Consecutive scans per observation of the agent.
+        colour_weight: The weight of colour in recognition (0: SIFT only, as in the paper), or
+            None for the agent's default.
     """
 
     seed: int = 0
     rounds: int = 4
     categories: tuple[str, ...] = CATEGORIES
     scans: int = DEFAULT_SCANS
+    colour_weight: float | None = None
+
+    def tutor(self, extra_instances: int = 0) -> SimulatedTutor:
+        """A simulated tutor with this setting's agent, in the evaluation scene."""
+        scene = evaluation_scene(self.seed, extra_instances)
+        return SimulatedTutor(scene, self.seed, scans=self.scans, colour_weight=self.colour_weight)
 
 
 @dataclass(frozen=True)
@@ -124,7 +133,7 @@ def run_objects(
     models into ``models`` (when given)."""
     progress = progress or Progress(objects_steps(setting), "objects", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
-    with SimulatedTutor(evaluation_scene(setting.seed), setting.seed, scans=setting.scans) as tutor:
+    with setting.tutor() as tutor:
         queries = train_and_query(tutor, setting, progress)
         if models is not None:
             tutor.agent.save_to(models)
@@ -214,14 +223,24 @@ def _setting_text(setting: ObjectsSetting, count: int) -> str:
     return (
         f"Seed {setting.seed}; {setting.rounds} rounds over {len(setting.categories)} categories "
         f"(instance 1 of each, this order: {', '.join(setting.categories)}); {setting.scans} "
-        f"scans per observation; {count} queries. Every presentation is held up in the "
-        "presentation area with jitter (5 mm, 4° per frame), a few degrees of yaw, the light's "
-        "intensity, ambient level and direction drawn afresh, and the sensor's depth and colour "
+        f"scans per observation; colour weight {_colour(setting)}; {count} queries. Every "
+        "presentation is held up in the presentation area with jitter (5 mm, 4° per frame), "
+        "a few degrees of yaw, the light's intensity, ambient level and direction drawn "
+        "afresh, and the sensor's depth and colour "
         'noise. The whole agent runs: the tutor says "This is a <category>." and "What is '
         "this?\", and the answer is read from the agent's reply. Scores are the agent's "
         "recognition ranking (harmonic mean of matched/model and matched/perceived keypoints per "
-        "category, colour included, averaged over the scans) behind that reply."
+        "category, blended with colour similarity by the colour weight, averaged over the scans) "
+        "behind that reply."
     )
+
+
+def _colour(setting: ObjectsSetting) -> str:
+    if setting.colour_weight is None:
+        return f"{ObjectMemory().colour_weight} (the agent's default)"
+    if setting.colour_weight == 0:
+        return "0.0 (SIFT only, as in the paper)"
+    return f"{setting.colour_weight}"
 
 
 def _matrix_section(report: Report, matrix: NDArray[np.float64], names: list[str]) -> None:

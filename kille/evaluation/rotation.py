@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from kille.evaluation.objects import ObjectsSetting, objects_steps, prepare_models
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
-from kille.evaluation.tutor import Answer, SimulatedTutor, evaluation_scene, instance_id, paper_name
+from kille.evaluation.tutor import Answer, instance_id, paper_name
 
 ANGLES = (0, 45, 90, 135, 180, 225, 270, 315)
 """Degrees of clockwise rotation tested (0° is the side the models were taught)."""
@@ -51,7 +51,7 @@ def run_rotation(
     progress = progress or Progress(rotation_steps(setting, angles), "rotation", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
     trials: list[Trial] = []
-    with SimulatedTutor(evaluation_scene(setting.seed), setting.seed, scans=setting.scans) as tutor:
+    with setting.tutor() as tutor:
         prepare_models(tutor, setting, models, progress)
         for angle in angles:
             for category in setting.categories:

@@ -19,6 +19,7 @@ from kille.agent import DEFAULT_SCANS, Agent
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene import Lighting, Scene, SceneObject, Texture
 from kille.backends.synthetic.scene_reader import load_scene
+from kille.perception.memory import ObjectMemory
 
 CATEGORIES = (
     "apple",
@@ -148,14 +149,23 @@ class SimulatedTutor:
         vary: Whether presentations vary (jitter, light, a few degrees of yaw); False keeps every
             presentation at the scene's defaults.
         scans: Consecutive scans per observation of the agent.
+        colour_weight: The weight of colour in the agent's recognition scores (0: SIFT only, as
+            in the paper), or None for the agent's default.
     """
 
     def __init__(
-        self, scene: Scene, seed: int, vary: bool = True, scans: int = DEFAULT_SCANS
+        self,
+        scene: Scene,
+        seed: int,
+        vary: bool = True,
+        scans: int = DEFAULT_SCANS,
+        colour_weight: float | None = None,
     ) -> None:
         self.backend = SyntheticBackend(scene)
         self.backend.__enter__()
         self.agent = Agent(self.backend, scans=scans)
+        if colour_weight is not None:
+            self.agent.perception.memory = ObjectMemory(colour_weight=colour_weight)
         self.vary = vary
         self._rng = np.random.default_rng([seed, 17])
         self._default_light = scene.lighting

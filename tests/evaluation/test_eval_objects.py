@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from eval_tables import is_png, number, report_table
 
+from kille.cli import main
+from kille.evaluation.objects import ObjectsSetting
 from kille.evaluation.reporting import read_csv
 from kille.evaluation.tutor import CATEGORIES, paper_name
 
@@ -77,3 +79,12 @@ def test_report_compares_with_the_paper(objects_run: Path) -> None:
     text = (objects_run / "report.md").read_text(encoding="utf-8")
     assert "| apple | " in text and "0.343" in text and "0.116" in text
     assert "Row maximum on the diagonal:" in text and "(paper: 9 of 10)" in text
+
+
+def test_colour_weight_zero_is_sift_only(tmp_path: Path) -> None:
+    arguments = ["--rounds", "1", "--categories", "2", "--scans", "2", "--colour-weight", "0"]
+    assert main(["eval", "objects", *arguments, "--out", str(tmp_path), "--no-progress"]) == 0
+    assert "colour weight 0.0 (SIFT only" in (tmp_path / "report.md").read_text(encoding="utf-8")
+    setting = ObjectsSetting(colour_weight=0.0)
+    with setting.tutor() as tutor:
+        assert tutor.agent.perception.memory.colour_weight == 0.0
