@@ -23,11 +23,13 @@ models:
               - {var: "phrase({R})", equals: "{P}"}
             then: {util: 1, set: {a_m: "LearnRelation({P},{A},{B})"}}
       - id: describe-relations
+        # the target of the last relation taught first: with one description taught, both
+        # orders of a pair are described equally well, and the taught one is right
         cases:
+          - if: [{var: a_u, equals: "AskWhere(|(*,[],*))"}, {var: relation_target, equals: "{T}"}]
+            then: {util: 1, set: {a_m: "DescribeRelations({T})"}}
           - if: {var: a_u, equals: "AskWhere(*,[],{N})"}
             then: {util: 1, set: {a_m: "DescribeRelations({N})"}}
-          - if: [{var: a_u, equals: AskWhere}, {var: relation_target, equals: "{T}"}]
-            then: {util: 1, set: {a_m: "DescribeRelations({T})"}}
           - if: {var: a_u, equals: AskWhere}
             then: {util: 1, set: {a_m: DescribeRelations}}
 

@@ -253,9 +253,12 @@ class PerceptionActions:
             return {"visible_count": float(len(scene)), "percept": "TooFewObjects"}
         target = label_of(arguments[0]) if arguments and arguments[0] else None
         first, second = _pair(scene, target)
-        description = self.perception.describe_relation(first[0], second[0])
+        forward = self.perception.describe_relation(first[0], second[0])
+        backward = self.perception.describe_relation(second[0], first[0])
+        if max(backward.values()) > max(forward.values()) + 1e-9:
+            first, second, forward = second, first, backward
         return {
-            "relation": description,
+            "relation": forward,
             "relation_target": first[1].label,
             "relation_landmark": second[1].label,
             "percept": "RelationDescribed",
@@ -307,7 +310,8 @@ def _pick(
 def _pair(
     scene: Sequence[tuple[Observation, Recognition]], target: str | None
 ) -> tuple[tuple[Observation, Recognition], tuple[Observation, Recognition]]:
-    """The two best recognised objects, the one labelled ``target`` first when there is one."""
+    """The two best recognised objects, the one labelled ``target`` first when there is one
+    (the order the description prefers when both orders are described equally well)."""
     ranked = sorted(scene, key=lambda item: -item[1].score)[:2]
     if target is not None and ranked[1][1].label == target and ranked[0][1].label != target:
         ranked.reverse()

@@ -17,3 +17,5 @@ steps:
   - expect: "OK[.,] this relation is called “to the right of”\\."
   - user: Where are the objects?
   - expect: "^The book is to the right of the mug\\.$"
+  - user: Where is the mug?
+  - expect: "^The book is to the right of the mug\\.$"

@@ -15,3 +15,5 @@ steps:
   - expect: "^This is a cup\\.$"
   - user: That is correct.
   - expect: Thank you
+  - user: Is this a cup?
+  - expect: "^Yes, this is a cup\\.$"
