@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.evaluation.objects import ObjectsSetting, objects_steps, prepare_models
+from kille.evaluation.objects import ObjectsSetting, colour_text, objects_steps, prepare_models
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
 from kille.evaluation.tutor import Answer, instance_id, paper_name
@@ -114,7 +114,10 @@ def write_generalisation_report(
         f"Seed {setting.seed}; the final models of {setting.rounds} rounds of the objects "
         f"protocol ({source}, taught on instance 1 of each category); {instances} new instances "
         "per category (2 and 3 of the bundled scene, further ones generated alike) queried with "
-        '"What is this?". Raw results: `generalisation.csv`.'
+        '"What is this?". Raw results: `generalisation.csv`. Colour weight '
+        f"{colour_text(setting)}: instances of a category share a colour (within a few grey "
+        "levels) and a texture style, not the texture itself, so colour carries much of the "
+        "generalisation; `--colour-weight 0` measures SIFT alone, as in the paper."
     )
     report.heading("Correct per category, beside the paper")
     rows: list[list[Cell]] = []

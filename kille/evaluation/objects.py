@@ -66,6 +66,13 @@ class ObjectsSetting:
     scans: int = DEFAULT_SCANS
     colour_weight: float | None = None
 
+    @property
+    def effective_colour_weight(self) -> float:
+        """The colour weight the agent recognises with."""
+        if self.colour_weight is None:
+            return ObjectMemory().colour_weight
+        return self.colour_weight
+
     def tutor(self, extra_instances: int = 0) -> SimulatedTutor:
         """A simulated tutor with this setting's agent, in the evaluation scene."""
         scene = evaluation_scene(self.seed, extra_instances)
@@ -223,7 +230,7 @@ def _setting_text(setting: ObjectsSetting, count: int) -> str:
     return (
         f"Seed {setting.seed}; {setting.rounds} rounds over {len(setting.categories)} categories "
         f"(instance 1 of each, this order: {', '.join(setting.categories)}); {setting.scans} "
-        f"scans per observation; colour weight {_colour(setting)}; {count} queries. Every "
+        f"scans per observation; colour weight {colour_text(setting)}; {count} queries. Every "
         "presentation is held up in the presentation area with jitter (5 mm, 4° per frame), "
         "a few degrees of yaw, the light's intensity, ambient level and direction drawn "
         "afresh, and the sensor's depth and colour "
@@ -235,7 +242,8 @@ def _setting_text(setting: ObjectsSetting, count: int) -> str:
     )
 
 
-def _colour(setting: ObjectsSetting) -> str:
+def colour_text(setting: ObjectsSetting) -> str:
+    """The setting's colour weight for a report."""
     if setting.colour_weight is None:
         return f"{ObjectMemory().colour_weight} (the agent's default)"
     if setting.colour_weight == 0:

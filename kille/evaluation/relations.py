@@ -339,15 +339,19 @@ Templates = tuple[list[str], np.ndarray, np.ndarray, np.ndarray]
 
 
 def _templates(classifier: object, examples: Sequence[tuple[str, tuple]]) -> Templates:
-    """Each description's probability over the x–z plane around the landmark (mean y)."""
+    """Each description's probability over the x–z plane around the landmark, at the mean y
+    of that description's examples."""
     xs = np.linspace(-0.45, 0.45, 61)
     zs = np.linspace(-0.25, 0.25, 41)
     grid_x, grid_z = np.meshgrid(xs, zs)
-    y = float(np.mean([o[1] for _, o in examples]))
-    points = np.column_stack([grid_x.ravel(), np.full(grid_x.size, y), grid_z.ravel()])
-    probabilities = classifier.predict_proba(points)  # type: ignore[attr-defined]
     names = [str(c) for c in classifier.classes_]  # type: ignore[attr-defined]
-    return names, xs, zs, probabilities.reshape(len(zs), len(xs), len(names))
+    planes = []
+    for index, name in enumerate(names):
+        y = float(np.mean([o[1] for d, o in examples if d == name]))
+        points = np.column_stack([grid_x.ravel(), np.full(grid_x.size, y), grid_z.ravel()])
+        probabilities = classifier.predict_proba(points)  # type: ignore[attr-defined]
+        planes.append(probabilities[:, index].reshape(len(zs), len(xs)))
+    return names, xs, zs, np.stack(planes, axis=-1)
 
 
 # ---------------------------------------------------------------------------- report
@@ -521,7 +525,8 @@ def _offsets_section(report: Report, means: dict[str, tuple], templates: bool) -
     if templates:
         report.text(
             "Spatial templates: the learned classifier's probability of each description over "
-            "the x–z plane around the landmark (at the examples' mean y), with the examples."
+            "the x–z plane around the landmark (at the mean y of its examples), with its "
+            "examples; the red square is the landmark."
         )
         report.image("templates.png", "spatial templates per description")
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.evaluation.objects import ObjectsSetting, objects_steps, prepare_models
+from kille.evaluation.objects import ObjectsSetting, colour_text, objects_steps, prepare_models
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
 from kille.evaluation.tutor import Answer, instance_id, paper_name
@@ -116,7 +116,12 @@ def write_rotation_report(
         f"protocol ({source}); each object presented turned clockwise by each angle and "
         'queried with "What is this?" (presentation jitter, light and sensor noise as in the '
         "objects protocol). A cell is what the reply named and the score of the object's own "
-        "category; ✗ marks a misrecognition. Raw results: `rotation.csv`."
+        "category; ✗ marks a misrecognition. Raw results: `rotation.csv`.\n\n"
+        f"Colour weight {colour_text(setting)}: an instance's score blends SIFT matching with "
+        "colour-histogram similarity, and colour does not change when an object turns, so where "
+        "the SIFT matches of the taught side vanish the colour term alone (at most "
+        f"{setting.effective_colour_weight}) can still rank the right category first. The "
+        "paper's SIFT had no colour; `--colour-weight 0` measures SIFT alone."
     )
     report.heading("Recognised as, by angle")
     report.table(["object", *columns], _label_rows(trials, categories, angles))
