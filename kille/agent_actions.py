@@ -23,6 +23,10 @@ from kille.perception.perceiver import Perception
 ACTION_VARIABLE = "a_m"
 """The variable whose values are perception actions."""
 
+ORDER_MARGIN = 0.05
+"""How much better the other order of a pair must be described to be said instead of the
+preferred one (the asked-about or last taught target first)."""
+
 _ACTION = re.compile(r"^(?P<name>\w+)(?:\((?P<arguments>.*)\))?$", re.DOTALL)
 
 Facts = dict[str, object]
@@ -255,7 +259,7 @@ class PerceptionActions:
         first, second = _pair(scene, target)
         forward = self.perception.describe_relation(first[0], second[0])
         backward = self.perception.describe_relation(second[0], first[0])
-        if max(backward.values()) > max(forward.values()) + 1e-9:
+        if max(backward.values()) > max(forward.values()) + ORDER_MARGIN:
             first, second, forward = second, first, backward
         return {
             "relation": forward,
