@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import queue
 import threading
+import time
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
@@ -46,6 +47,9 @@ from kille.net.topics import (
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
+
+FRAME_WAIT = 2.0
+"""Seconds a command waits for a first camera frame (just after a start, frames may be due)."""
 
 
 class PerceptionNode:
@@ -181,11 +185,16 @@ class PerceptionNode:
         return self.session.wire.types[STRING](data=text)
 
     def _latest_frames(self) -> list[RGBDFrame]:
-        with self._frames_lock:
-            frames = list(self.frames)
-        if not frames:
-            raise PerceptionError("no camera frame has arrived yet")
-        return frames
+        """The frames kept, waiting up to :data:`FRAME_WAIT` seconds for a first one."""
+        deadline = time.monotonic() + FRAME_WAIT
+        while True:
+            with self._frames_lock:
+                frames = list(self.frames)
+            if frames:
+                return frames
+            if time.monotonic() >= deadline:
+                raise PerceptionError(f"no camera frame has arrived within {FRAME_WAIT:g} s")
+            time.sleep(0.02)
 
     def _camera(self, count: int) -> list[RGBDFrame]:
         """The latest ``count`` frames (the agent's actions ask for frames this way)."""

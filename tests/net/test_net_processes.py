@@ -19,6 +19,7 @@ from typing import Any
 import pytest
 
 from kille.net.config import NetConfig
+from kille.net.console_client import ConsoleClient
 from kille.net.session import Received, ZenohSession
 from kille.net.topics import (
     PERCEPTION_COMMAND,
@@ -130,6 +131,14 @@ class Tutor:
                 return result
         raise AssertionError(f"no successful {command} result: {self.results[-3:]}")
 
+    def wait_for_detections(self, timeout: float = 10.0) -> None:
+        """Wait for the next detection message (frames flow through perception again)."""
+        before = self.detections
+        deadline = time.monotonic() + timeout
+        while self.detections == before:
+            assert time.monotonic() < deadline, "no detections"
+            time.sleep(0.05)
+
     def detections_after(self, seconds: float) -> int:
         """How many detection messages arrive within ``seconds``."""
         before = self.detections
@@ -207,14 +216,25 @@ def test_teach_and_recognise_over_shared_memory(processes: Processes, tmp_path: 
         tutor.session.close()
 
 
-def test_processes_recover_from_kills(processes: Processes, tmp_path: Path) -> None:
+def start_dialogue(processes: Processes, flags: list[str]) -> None:
+    processes.start("dialogue", "node", "dialogue", *flags)
+
+
+def test_session_across_processes_recovers_from_kills(processes: Processes, tmp_path: Path) -> None:
+    """Teach and ask through the dialogue node; SIGKILL perception, the dialogue node and the
+    router in turn; the session goes on with nothing learned lost (TCP, no shared memory)."""
     endpoint = free_endpoint()
     flags = network_flags(endpoint, shared_memory=False)
     memory = tmp_path / "memory"
+    start_dialogue(processes, flags)
     start_all(processes, endpoint, flags, memory)
+    processes.wait_ready("dialogue")
     tutor = Tutor(endpoint, shared_memory=False)
+    console = ConsoleClient(tutor.session, timeout=30)
     try:
-        assert tutor.ask("learn", label="cup")["ok"]
+        tutor.wait_for_detections()
+        assert console.say("This is a cup.") == ["OK, I learned a cup."]
+        assert "this is a cup" in console.say("What is this?")[0]
 
         processes.kill("perception")
         time.sleep(0.3)  # what was already in flight
@@ -222,11 +242,17 @@ def test_processes_recover_from_kills(processes: Processes, tmp_path: Path) -> N
         heard = len(tutor.labels)
         start_perception(processes, flags, memory)
         processes.wait_ready("perception")
-        assert tutor.ask("recognise")["label"] == "cup"
         tutor.wait_for_labels(["cup"], after=heard)
+        tutor.wait_for_detections()
+        assert console.say("Is this a cup?") == ["Yes, this is a cup."]
 
-        processes.kill("router")
+        processes.kill("dialogue")
+        start_dialogue(processes, flags)
+        processes.wait_ready("dialogue")
+        assert "this is a cup" in console.say("What is this?")[0]
+
+        processes.kill("router")  # newcomers would now wait for it; running flows go on
         assert tutor.detections_after(1.0) > 0
-        assert tutor.ask("recognise")["label"] == "cup"
+        assert console.say("Is this a cup?") == ["Yes, this is a cup."]
     finally:
         tutor.session.close()
