@@ -1,16 +1,22 @@
-"""Distributed mode: 30 Hz RGB + depth from the camera through perception over Zenoh on loopback.
+"""Distributed mode: 30 Hz RGB + depth from the camera through perception over Zenoh on loopback,
+and the time from an utterance to its reply across processes.
 
-A router and a perception node run as ``kille`` processes; this script is the camera (kille's
-camera node on pre-rendered 640x480 frames of the bundled ``tabletop`` scene, so rendering does not
-set the pace) and listens to perception's detections. Each Detection3DArray carries its frame's
-stamp, so the latency printed is camera publish → perception (colour, depth and camera info over
-the router or the direct peer link, CDR decoding, pairing, depth-band segmentation) → detections
-back at the camera. Frames lost: frames published minus frames whose detections arrived.
+A router, a perception node and a dialogue node run as ``kille`` processes; this script is the
+camera (kille's camera node on pre-rendered 640x480 frames of the bundled ``tabletop`` scene, so
+rendering does not set the pace), listens to perception's detections and is the tutor's console.
 
-Prints frames published, frames lost, and latency p50 / p99 / max in milliseconds (targets: 0 lost,
-p99 at most 10 ms). TCP by default; ``--shared-memory`` for Zenoh's shared memory path.
+- Frames: each Detection3DArray carries its frame's stamp, so the latency printed is camera
+  publish -> perception (colour, depth and camera info over the network, CDR decoding, pairing,
+  depth-band segmentation) -> detections back at the camera. Frames lost: frames published minus
+  frames whose detections arrived. The dialogue node receives the frames too. Targets: 0 lost,
+  p99 at most 10 ms.
+- Turns: after "This is a cup.", the median time of "What is this?" from the console to its reply
+  (the dialogue node grounds on a streamed frame, perception observes 5 scans and recognises), and
+  the same with kille's in-process agent on the same frames. Target: within 50 ms of in process.
 
-Run: ``python benchmarks/net.py [--frames 300] [--rate 30] [--shared-memory]``
+TCP by default; ``--shared-memory`` for Zenoh's shared memory path.
+
+Run: ``python benchmarks/net.py [--frames 300] [--rate 30] [--turns 10] [--shared-memory]``
 """
 
 from __future__ import annotations
@@ -19,19 +25,24 @@ import argparse
 import os
 import signal
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
+from kille.agent import DEFAULT_SCANS, Agent
 from kille.backends.base import FunctionBackend
+from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.net.camera_node import CameraNode
 from kille.net.config import NetConfig
+from kille.net.console_client import ConsoleClient
 from kille.net.frames import stamp_ns
 from kille.net.session import Received, ZenohSession
 from kille.net.topics import PERCEPTION_DETECTIONS
@@ -71,43 +82,41 @@ class DetectionClock:
         self.first.set()
 
 
-def measure(frames: int, rate: float, shared_memory: bool) -> None:
-    """Run the processes, publish ``frames`` frames at ``rate`` and print the figures."""
-    with open_backend("synthetic:tabletop") as backend:
-        backend.show("cup-1")  # type: ignore[attr-defined]
-        rendered = [backend.read() for _ in range(PRERENDERED)]
+def measure(frames: int, rate: float, turns: int, shared_memory: bool) -> None:
+    """Run the processes, then print the frame figures and the turn figures."""
+    rendered = prerendered_frames()
     endpoint = free_endpoint()
     memory_flag = "--shared-memory" if shared_memory else "--no-shared-memory"
+    network = ["--connect", endpoint, memory_flag]
     running: list[subprocess.Popen[str]] = []
     with tempfile.TemporaryDirectory() as memory:
         try:
             running.append(start(["router", "--listen", endpoint, memory_flag]))
-            running.append(
-                start(
-                    [
-                        "node",
-                        "perception",
-                        "--connect",
-                        endpoint,
-                        memory_flag,
-                        "--memory",
-                        str(Path(memory) / "memory"),
-                    ]
-                )
-            )
+            perception = ["node", "perception", *network, "--scans", str(DEFAULT_SCANS)]
+            running.append(start([*perception, "--memory", str(Path(memory) / "memory")]))
+            running.append(start(["node", "dialogue", *network]))
             config = NetConfig(connect=(endpoint,), shared_memory=shared_memory)
             with (
                 ZenohSession(config, "kille_camera") as session,
                 FunctionBackend.from_frames(rendered, loop=True) as source,
             ):
-                report(session, CameraNode(session, source, rate), frames)
+                camera = CameraNode(session, source, rate)
+                report_frames(session, camera, frames)
+                report_turns(session, camera, turns, rendered)
         finally:
             for process in running:
                 os.kill(process.pid, signal.SIGKILL)
                 process.wait()
 
 
-def report(session: ZenohSession, camera: CameraNode, frames: int) -> None:
+def prerendered_frames() -> list[RGBDFrame]:
+    """A few frames of the table-top scene with a cup presented."""
+    with open_backend("synthetic:tabletop") as backend:
+        backend.show("cup-1")  # type: ignore[attr-defined]
+        return [backend.read() for _ in range(PRERENDERED)]
+
+
+def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> None:
     """Warm up until detections flow, then publish ``frames`` frames and print the figures."""
     clock = DetectionClock()
     topic = PERCEPTION_DETECTIONS
@@ -118,8 +127,7 @@ def report(session: ZenohSession, camera: CameraNode, frames: int) -> None:
         time.sleep(camera.period)
     time.sleep(0.5)
     first_stamp = time.time_ns()
-    warm_up = camera.published
-    camera.run(stop, warm_up + frames)
+    camera.run(stop, camera.published + frames)
     time.sleep(1.0)
     latencies = (
         np.array([latency for stamp, latency in clock.latency_ns.items() if stamp >= first_stamp])
@@ -135,15 +143,50 @@ def report(session: ZenohSession, camera: CameraNode, frames: int) -> None:
         )
 
 
+def report_turns(
+    session: ZenohSession, camera: CameraNode, turns: int, rendered: list[RGBDFrame]
+) -> None:
+    """Teach a cup, then time ``turns`` "What is this?" turns across the processes (the camera
+    streaming meanwhile) and in process, and print both medians."""
+    stop = threading.Event()
+    streaming = threading.Thread(target=camera.run, args=(stop,), daemon=True)
+    streaming.start()
+    try:
+        console = ConsoleClient(session, timeout=30)
+        remote = time_turns(console.say, turns)
+    finally:
+        stop.set()
+        streaming.join()
+    with FunctionBackend.from_frames(rendered, loop=True) as source:
+        agent = Agent(source)
+        local = time_turns(lambda text: list(agent.say(text).replies), turns)
+    print(
+        f"utterance -> reply ('What is this?', median of {turns}): across processes"
+        f" {remote:.0f} ms, in process {local:.0f} ms, difference {remote - local:+.0f} ms"
+    )
+
+
+def time_turns(say: Callable[[str], list[str]], turns: int) -> float:
+    """Teach a cup, then the median time of ``turns`` "What is this?" turns in milliseconds."""
+    say("This is a cup.")
+    times = []
+    for _ in range(turns):
+        start_time = time.perf_counter()
+        say("What is this?")
+        times.append((time.perf_counter() - start_time) * 1000)
+    return statistics.median(times) if times else 0.0
+
+
 def main() -> None:
     """Parse the options and measure."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--rate", type=float, default=30.0)
+    parser.add_argument("--turns", type=int, default=10)
     parser.add_argument("--shared-memory", action="store_true", help="shared memory, not TCP")
     args = parser.parse_args()
     print(f"transport: {'shared memory' if args.shared_memory else 'TCP'} on loopback")
-    measure(args.frames, args.rate, args.shared_memory)
+    measure(args.frames, args.rate, args.turns, args.shared_memory)
 
 
 if __name__ == "__main__":
