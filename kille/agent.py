@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from kille.agent_actions import PerceptionActions, write_facts
-from kille.backends.base import Backend
+from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem, load_domain
 from kille.errors import KilleError, PerceptionError
@@ -128,6 +128,7 @@ class Agent:
         self.system.attach(self.actions)
         self.system.attach(self.recorder)
         self._frame: RGBDFrame | None = None
+        self._scene_changed = False
         self._heard = 0
         self._words: list[str] = []
         self.system.start()
@@ -139,6 +140,7 @@ class Agent:
         """The next ``count`` frames of the backend (the last one is kept for grounding)."""
         frames = [self.backend.read() for _ in range(max(count, 1))]
         self._frame = frames[-1]
+        self._scene_changed = False
         return frames
 
     def frame(self) -> RGBDFrame:
@@ -214,7 +216,12 @@ class Agent:
         return Turn(text, str(act), replies)
 
     def notice_scene_change(self) -> Turn:
-        """Something changed in view: let the rules decide whether to look and speak."""
+        """Something changed in view: let the rules decide whether to look and speak.
+
+        Call it after changing a synthetic scene: until then the agent may answer questions
+        from the last frame it read.
+        """
+        self._scene_changed = True
         self.system.add_content("scene", "Changed")
         return Turn(None, None, self.recorder.take(self.system))
 
@@ -232,10 +239,14 @@ class Agent:
         return next(e.act for e in trace[-1][1] if isinstance(e, UtteranceComplete))
 
     def _grounding_frame(self) -> RGBDFrame:
-        """A fresh frame when the utterance refers to things, else the last one (cheap)."""
-        if any(isinstance(event, EntityOpened) for event in self.parser.events):
+        """The frame to ground the utterance in: a fresh one when it refers to things, unless the
+        backend's scene changes only when told (scene control) and has not changed since the
+        last frame was read."""
+        refers = any(isinstance(event, EntityOpened) for event in self.parser.events)
+        scripted = SCENE_CONTROL in self.backend.capabilities and not self._scene_changed
+        if self._frame is None or (refers and not scripted):
             return self.frames(1)[0]
-        return self.frame()
+        return self._frame
 
     def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
         """What the utterance's searches found, for the rules."""

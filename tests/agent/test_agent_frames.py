@@ -1,0 +1,34 @@
+"""Which frame an utterance is grounded in: fresh from a live source, the last one read from a
+scripted scene that has not changed."""
+
+from __future__ import annotations
+
+from agent_helpers import CountingCamera
+
+from kille.agent import Agent
+from kille.backends.base import SCENE_CONTROL, FunctionBackend
+
+
+def agent_on(capabilities: frozenset[str]) -> tuple[Agent, CountingCamera]:
+    camera = CountingCamera()
+    return Agent(FunctionBackend(camera, capabilities).open(), scans=2), camera
+
+
+def test_a_live_source_is_read_for_every_utterance_that_refers() -> None:
+    agent, camera = agent_on(frozenset({"live"}))
+    agent.say("Do you see a red object?")
+    agent.say("Do you see a blue object?")
+    assert camera.reads == 2
+    agent.say("Yes.")  # refers to nothing: no frame needed
+    assert camera.reads == 2
+
+
+def test_a_scripted_scene_is_read_again_only_after_it_changed() -> None:
+    agent, camera = agent_on(frozenset({SCENE_CONTROL}))
+    agent.say("Do you see a red object?")
+    agent.say("Do you see a blue object?")
+    assert camera.reads == 1
+    agent.notice_scene_change()  # the agent observes the new scene: two scans
+    assert camera.reads == 3
+    agent.say("Do you see a red object?")
+    assert camera.reads == 3
