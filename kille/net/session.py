@@ -261,6 +261,7 @@ class ZenohSession(Session):
         key = self.wire.key(topic, msgtype)
         options: dict[str, Any] = {
             "congestion_control": zenoh.CongestionControl.DROP,
+            "express": not qos.reliable,
             "reliability": zenoh.Reliability.RELIABLE
             if qos.reliable
             else zenoh.Reliability.BEST_EFFORT,
