@@ -42,9 +42,10 @@ SESSION = (
 )
 
 
-def run_session(agent: Agent, backend: Any) -> list[tuple[str, float]]:
-    """Play the session; (utterance, seconds from its end to the reply) for each one."""
-    timings: list[tuple[str, float]] = []
+def run_session(agent: Agent, backend: Any) -> list[tuple[str, float, float]]:
+    """Play the session; (utterance, wall seconds, CPU seconds of this process) from the end of
+    each utterance to the reply."""
+    timings: list[tuple[str, float, float]] = []
     for kind, value in SESSION:
         if kind == "show":
             backend.show(value)
@@ -52,9 +53,9 @@ def run_session(agent: Agent, backend: Any) -> list[tuple[str, float]]:
             continue
         for word in words_of(value):
             agent.hear(word)
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         turn = agent.end_utterance(value)
-        timings.append((value, time.perf_counter() - start))
+        timings.append((value, time.perf_counter() - start, time.process_time() - cpu))
         assert turn.reply, value
     return timings
 
@@ -65,20 +66,28 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--scans", type=int, default=DEFAULT_SCANS)
     args = parser.parse_args()
-    timings: list[tuple[str, float]] = []
+    timings: list[tuple[str, float, float]] = []
     with open_backend("synthetic:tabletop") as backend:
         backend.read()  # textures of the scene are made on the first frame
         for _ in range(args.rounds):
             timings += run_session(Agent(backend, scans=args.scans), backend)
-    seconds = sorted(t for _, t in timings)
-    p90 = seconds[min(len(seconds) - 1, int(0.9 * len(seconds)))]
-    print(f"{len(seconds)} replies, {args.scans} scans per observation, synthetic:tabletop")
-    print(
-        f"end of utterance to reply: median {statistics.median(seconds) * 1000:.0f} ms,"
-        f" p90 {p90 * 1000:.0f} ms, max {seconds[-1] * 1000:.0f} ms"
+    print(f"{len(timings)} replies, {args.scans} scans per observation, synthetic:tabletop")
+    print(f"end of utterance to reply, wall: {summary([t[1] for t in timings])}")
+    print(f"                           CPU:  {summary([t[2] for t in timings])}")
+    print("median wall time per utterance:")
+    for utterance in dict.fromkeys(t[0] for t in timings):
+        seconds = [t[1] for t in timings if t[0] == utterance]
+        print(f"  {statistics.median(seconds) * 1000:6.0f} ms  {utterance}")
+
+
+def summary(seconds: list[float]) -> str:
+    """Median, 90th percentile and maximum in milliseconds."""
+    ordered = sorted(seconds)
+    p90 = ordered[min(len(ordered) - 1, int(0.9 * len(ordered)))]
+    return (
+        f"median {statistics.median(ordered) * 1000:.0f} ms, p90 {p90 * 1000:.0f} ms,"
+        f" max {ordered[-1] * 1000:.0f} ms"
     )
-    slowest = max(timings, key=lambda item: item[1])
-    print(f"slowest: {slowest[0]!r} ({slowest[1] * 1000:.0f} ms)")
 
 
 if __name__ == "__main__":

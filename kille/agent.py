@@ -37,8 +37,9 @@ USER_ACT = "a_u"
 LEXICON_FILE = "lexicon.yaml"
 """The lexicon (with the nouns taught) in a memory folder."""
 
-DEFAULT_SCANS = 5
-"""Consecutive scans per observation (the paper takes 10; 5 keeps replies quick)."""
+DEFAULT_SCANS = 3
+"""Consecutive scans per observation. The paper averages over 10; on the synthetic scene a scan
+costs about 40 ms (rendering, segmentation, SIFT), and 3 keep the reply within 250 ms."""
 
 MAX_WORDS = 60
 """Longer utterances are not parsed: nobody teaches a robot in 60 words, and a flood of text
