@@ -20,6 +20,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     command.add_argument(
         "--memory", type=Path, help="load and save learned models in DIR (overrides the file's)"
     )
+    command.add_argument(
+        "--connect",
+        action="append",
+        metavar="ENDPOINT",
+        help="play against running kille processes reached here (docs/distributed.md)",
+    )
     command.set_defaults(handler=run_command)
 
 
@@ -29,7 +35,12 @@ def run_command(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.file)
     if args.memory is not None:
         scenario = replace(scenario, memory=args.memory)
-    outcome = ScenarioRunner(scenario, echo).run()
+    if args.connect:
+        from kille.net.remote_scenario import run_remote
+
+        outcome = run_remote(scenario, args.connect, echo)
+    else:
+        outcome = ScenarioRunner(scenario, echo).run()
     if args.json:
         print(json.dumps(outcome.as_json(), ensure_ascii=False))
     elif outcome.failure is not None:

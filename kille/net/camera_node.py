@@ -1,15 +1,31 @@
-"""The camera node: frames from any backend as ROS 2 images, best effort, at a steady rate."""
+"""The camera node: frames from any backend as ROS 2 images, best effort, at a steady rate.
+
+A backend that controls its scene (the synthetic one) also takes scene steps on
+``/kille/camera/command`` (``{"id": "1", "step": "show", "value": "cup-1"}``, the steps of
+scenario files), carried out between two frames; the outcome goes to ``/kille/camera/result``.
+"""
 
 from __future__ import annotations
 
+import json
+import queue
 import threading
 import time
+from typing import Any
 
-from kille.backends.base import Backend, EndOfStream
-from kille.errors import PerceptionError
+from kille.backends.base import SCENE_CONTROL, Backend, EndOfStream
+from kille.errors import KilleError, PerceptionError
 from kille.net.frames import frame_to_messages
-from kille.net.session import Session
-from kille.net.topics import CAMERA_DEPTH, CAMERA_INFO_TOPIC, CAMERA_RGB
+from kille.net.session import Received, Session
+from kille.net.topics import (
+    CAMERA_COMMAND,
+    CAMERA_DEPTH,
+    CAMERA_INFO_TOPIC,
+    CAMERA_RESULT,
+    CAMERA_RGB,
+    STRING,
+)
+from kille.scenario import SCENE_STEPS, Step, apply_scene_step
 
 
 class CameraNode:
@@ -36,6 +52,9 @@ class CameraNode:
             session.publisher(topic.name, topic.msgtype, topic.qos)
             for topic in (CAMERA_RGB, CAMERA_DEPTH, CAMERA_INFO_TOPIC)
         ]
+        self._steps: queue.Queue[dict[str, Any]] = queue.Queue()
+        self._results = session.publisher(CAMERA_RESULT.name, STRING, CAMERA_RESULT.qos)
+        session.subscribe(CAMERA_COMMAND.name, STRING, self._on_command, CAMERA_COMMAND.qos)
 
     def publish_next(self) -> None:
         """Read one frame and publish it, stamped with the wall clock.
@@ -43,6 +62,7 @@ class CameraNode:
         Raises:
             EndOfStream: The backend has no more frames.
         """
+        self._apply_scene_steps()
         frame = self.backend.read()
         messages = frame_to_messages(self.session.wire, frame, time.time_ns(), self.frame_id)
         rgb, depth, info = self._publishers
@@ -67,3 +87,38 @@ class CameraNode:
             else:
                 deadline = time.monotonic()
         return self.published
+
+    def _on_command(self, received: Received) -> None:
+        try:
+            command = json.loads(received.message.data)
+        except json.JSONDecodeError:
+            command = None
+        if not isinstance(command, dict):
+            self._answer({}, "a scene step is a JSON object")
+            return
+        self._steps.put(command)
+
+    def _apply_scene_steps(self) -> None:
+        """Carry out the scene steps that arrived since the last frame."""
+        while not self._steps.empty():
+            command = self._steps.get()
+            try:
+                self._apply(command)
+            except (KilleError, KeyError, TypeError, ValueError) as error:
+                self._answer(command, str(error) or type(error).__name__)
+            else:
+                self._answer(command, None)
+
+    def _apply(self, command: dict[str, Any]) -> None:
+        if SCENE_CONTROL not in self.backend.capabilities:
+            raise PerceptionError("this camera's backend cannot change its scene")
+        kind = command.get("step")
+        if kind not in SCENE_STEPS:
+            raise PerceptionError(f"unknown scene step {kind!r}; known: {', '.join(SCENE_STEPS)}")
+        apply_scene_step(self.backend, Step(str(kind), command.get("value"), 0))
+
+    def _answer(self, command: dict[str, Any], error: str | None) -> None:
+        result: dict[str, Any] = {"id": str(command.get("id", "")), "ok": error is None}
+        if error is not None:
+            result["error"] = error
+        self._results.put(self.session.wire.types[STRING](data=json.dumps(result)))

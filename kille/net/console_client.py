@@ -6,14 +6,15 @@ import json
 import threading
 from typing import Any
 
+from kille.agent import Turn
 from kille.errors import KilleError
-from kille.net.session import Received, Session
-from kille.net.topics import DIALOGUE_HEAR, DIALOGUE_TURN, STRING
+from kille.net.session import Publisher, Received, Session
+from kille.net.topics import DIALOGUE_EVENT, DIALOGUE_HEAR, DIALOGUE_TURN, SCENE_CHANGED, STRING
 
 
 class ConsoleClient:
-    """Publishes utterances on ``/kille/hear`` and waits for their turns on
-    ``/kille/dialogue/turn``.
+    """Publishes utterances on ``/kille/hear`` (and events on ``/kille/dialogue/event``) and waits
+    for their turns on ``/kille/dialogue/turn``.
 
     Args:
         session: Where the topics live.
@@ -27,6 +28,7 @@ class ConsoleClient:
         self._arrived = threading.Condition()
         session.subscribe(DIALOGUE_TURN.name, STRING, self._on_turn, DIALOGUE_TURN.qos)
         self._hear = session.publisher(DIALOGUE_HEAR.name, STRING, DIALOGUE_HEAR.qos)
+        self._events = session.publisher(DIALOGUE_EVENT.name, STRING, DIALOGUE_EVENT.qos)
 
     def say(self, text: str) -> list[str]:
         """Say ``text``; the replies of its turn.
@@ -34,17 +36,31 @@ class ConsoleClient:
         Raises:
             KilleError: No turn came back within the timeout (no dialogue node running?).
         """
-        if not self._hear.wait_for_subscribers(self.timeout):
-            raise KilleError(f"nobody listens on {DIALOGUE_HEAR.name}: is a dialogue node running?")
+        return list(self.turn(text).replies)
+
+    def turn(self, text: str) -> Turn:
+        """Say ``text``; its whole turn (utterance, act, replies)."""
+        return self._exchange(self._hear, text)
+
+    def notice_scene_change(self) -> Turn:
+        """Tell the agent the scene changed; its own turn (perhaps without a reply)."""
+        return self._exchange(self._events, SCENE_CHANGED)
+
+    def _exchange(self, publisher: Publisher, text: str) -> Turn:
+        if not publisher.wait_for_subscribers(self.timeout):
+            raise KilleError(f"nobody listens on {publisher.topic}: is a dialogue node running?")
         with self._arrived:
             expected = len(self.turns) + 1
-            self._hear.put(self.session.wire.types[STRING](data=text))
+            publisher.put(self.session.wire.types[STRING](data=text))
             if not self._arrived.wait_for(lambda: len(self.turns) >= expected, self.timeout):
                 raise KilleError(
                     f"no reply on {DIALOGUE_TURN.name} within {self.timeout:g} s:"
                     " is a dialogue node running and connected?"
                 )
-            return [str(reply) for reply in self.turns[expected - 1].get("replies", [])]
+            document = self.turns[expected - 1]
+        replies = tuple(str(reply) for reply in document.get("replies", []))
+        user, act = document.get("user"), document.get("act")
+        return Turn(None if user is None else str(user), None if act is None else str(act), replies)
 
     def _on_turn(self, received: Received) -> None:
         try:

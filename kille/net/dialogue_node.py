@@ -1,7 +1,9 @@
 """The dialogue node: the agent's engine, parser and rules, with perception in another process.
 
 Utterances arrive whole as ``std_msgs/String`` on ``/kille/hear``; each reply goes out on
-``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``. The
+``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``.
+``scene-changed`` on ``/kille/dialogue/event`` lets the agent look and speak on its own (a turn
+without an utterance). The
 agent is kille's own :class:`~kille.agent.Agent`: its visual searches read frames from the camera
 topics (:class:`~kille.net.network_camera.NetworkCamera`) and its perception actions run on the
 perception node (:class:`~kille.net.remote_actions.RemoteActions`). The nouns perception knows
@@ -23,7 +25,15 @@ from kille.net.network_camera import NetworkCamera
 from kille.net.perception_client import PerceptionClient
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import Publisher, Received, Session
-from kille.net.topics import DIALOGUE_HEAR, DIALOGUE_SAY, DIALOGUE_TURN, PERCEPTION_LABELS, STRING
+from kille.net.topics import (
+    DIALOGUE_EVENT,
+    DIALOGUE_HEAR,
+    DIALOGUE_SAY,
+    DIALOGUE_TURN,
+    PERCEPTION_LABELS,
+    SCENE_CHANGED,
+    STRING,
+)
 from kille.parser.lexicon import Lexicon
 
 
@@ -50,7 +60,7 @@ class DialogueNode:
         remote = RemoteActions(PerceptionClient(session), self.agent.actions.actions)
         modules = self.agent.system.modules
         modules[modules.index(self.agent.actions)] = remote
-        self._utterances: queue.Queue[str | None] = queue.Queue()
+        self._utterances: queue.Queue[tuple[str, str] | None] = queue.Queue()
         self._lock = threading.Lock()
         self._taught: queue.Queue[str] = queue.Queue()
         self._worker = threading.Thread(target=self._serve, name="dialogue", daemon=True)
@@ -65,6 +75,7 @@ class DialogueNode:
             PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
         )
         self.session.subscribe(DIALOGUE_HEAR.name, STRING, self._on_utterance, DIALOGUE_HEAR.qos)
+        self.session.subscribe(DIALOGUE_EVENT.name, STRING, self._on_event, DIALOGUE_EVENT.qos)
         self._worker.start()
         return self
 
@@ -81,15 +92,30 @@ class DialogueNode:
             turn = self.agent.say(text)
             if self.memory is not None:
                 self.agent.parser.lexicon.save(self.memory / LEXICON_FILE)
+        self._publish(turn)
+        return turn
+
+    def notice_scene_change(self) -> Turn:
+        """The scene changed: the agent's own turn (perhaps silent) is published."""
+        with self._lock:
+            self._learn_nouns()
+            turn = self.agent.notice_scene_change()
+        self._publish(turn)
+        return turn
+
+    def _publish(self, turn: Turn) -> None:
         assert self._say is not None and self._turns is not None
         for reply in turn.replies:
             self._say.put(self.session.wire.types[STRING](data=reply))
         document = {"user": turn.user, "act": turn.act, "replies": list(turn.replies)}
         self._turns.put(self.session.wire.types[STRING](data=json.dumps(document)))
-        return turn
 
     def _on_utterance(self, received: Received) -> None:
-        self._utterances.put(str(received.message.data))
+        self._utterances.put(("say", str(received.message.data)))
+
+    def _on_event(self, received: Received) -> None:
+        if received.message.data == SCENE_CHANGED:
+            self._utterances.put(("scene", ""))
 
     def _on_labels(self, received: Received) -> None:
         try:
@@ -113,11 +139,12 @@ class DialogueNode:
 
     def _serve(self) -> None:
         while True:
-            text = self._utterances.get()
-            if text is None:
+            item = self._utterances.get()
+            if item is None:
                 return
+            kind, text = item
             try:
-                self.answer(text)
+                self.answer(text) if kind == "say" else self.notice_scene_change()
             except (KilleError, OSError) as error:
                 print(f"kille: dialogue: {text!r} failed: {error}", file=sys.stderr, flush=True)
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 import queue
 import threading
-import time
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
@@ -49,7 +48,7 @@ from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
 
 FRAME_WAIT = 2.0
-"""Seconds a command waits for a first camera frame (just after a start, frames may be due)."""
+"""Seconds a command waits for fresh camera frames before it makes do with the frames kept."""
 
 
 class PerceptionNode:
@@ -80,7 +79,8 @@ class PerceptionNode:
         self.frames: deque[RGBDFrame] = deque(maxlen=scans)
         self._segmenter: Segmenter = DepthBandSegmenter()
         self._pairer = FramePairer()
-        self._frames_lock = threading.Lock()
+        self._frames_arrived = threading.Condition()
+        self._frames_added = 0
         self._newest = threading.Condition()
         self._newest_frame: RGBDFrame | None = None
         self._commands: queue.Queue[PerceptionCommand | None] = queue.Queue()
@@ -140,8 +140,10 @@ class PerceptionNode:
         return add
 
     def _add_frame(self, frame: RGBDFrame) -> None:
-        with self._frames_lock:
+        with self._frames_arrived:
             self.frames.append(frame)
+            self._frames_added += 1
+            self._frames_arrived.notify_all()
         with self._newest:
             self._newest_frame = frame
             self._newest.notify()
@@ -184,21 +186,27 @@ class PerceptionNode:
     def _string(self, text: str) -> Any:
         return self.session.wire.types[STRING](data=text)
 
-    def _latest_frames(self) -> list[RGBDFrame]:
-        """The frames kept, waiting up to :data:`FRAME_WAIT` seconds for a first one."""
-        deadline = time.monotonic() + FRAME_WAIT
-        while True:
-            with self._frames_lock:
-                frames = list(self.frames)
-            if frames:
-                return frames
-            if time.monotonic() >= deadline:
-                raise PerceptionError(f"no camera frame has arrived within {FRAME_WAIT:g} s")
-            time.sleep(0.02)
+    def _fresh_frames(self, count: int | None = None) -> list[RGBDFrame]:
+        """``count`` frames (default: all kept) that arrived after this call, as the in-process
+        agent reads the next frames of its backend: what a command sees follows a scene change
+        made before it. The first frame to arrive is skipped (it may have been on its way
+        already). After :data:`FRAME_WAIT` seconds the frames kept do.
+
+        Raises:
+            PerceptionError: No frame at all.
+        """
+        wanted = min(count or self.frames.maxlen or 1, self.frames.maxlen or 1)
+        with self._frames_arrived:
+            target = self._frames_added + wanted + 1
+            self._frames_arrived.wait_for(lambda: self._frames_added >= target, FRAME_WAIT)
+            frames = list(self.frames)[-wanted:]
+        if not frames:
+            raise PerceptionError(f"no camera frame has arrived within {FRAME_WAIT:g} s")
+        return frames
 
     def _camera(self, count: int) -> list[RGBDFrame]:
         """The latest ``count`` frames (the agent's actions ask for frames this way)."""
-        return self._latest_frames()[-max(count, 1) :]
+        return self._fresh_frames(max(count, 1))
 
     def _learned(self) -> None:
         self._changed = True
@@ -217,7 +225,7 @@ class PerceptionNode:
         if command.name == "act":
             return self._act(arguments["action"])
         if command.name == "learn":
-            observation = perception.observe(self._latest_frames())
+            observation = perception.observe(self._fresh_frames())
             instance = perception.learn(arguments["label"], observation)
             reliability = perception.reliability(instance.label)
             return {
@@ -229,7 +237,7 @@ class PerceptionNode:
         if command.name == "recognise":
             if not perception.memory.instances_:
                 raise PerceptionError("nothing learned yet")
-            recognition = perception.recognise(perception.observe(self._latest_frames()))
+            recognition = perception.recognise(perception.observe(self._fresh_frames()))
             return {
                 "label": recognition.label,
                 "score": round(recognition.score, 4),
@@ -245,8 +253,9 @@ class PerceptionNode:
         return self._learn_relation(arguments)
 
     def _learn_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
-        target = self._find(arguments["target"])
-        landmark = self._find(arguments["landmark"])
+        observations = self.perception.observe_all(self._fresh_frames())
+        target = self._find(observations, arguments["target"])
+        landmark = self._find(observations, arguments["landmark"])
         example = self.perception.learn_relation(arguments["relation"], target, landmark)
         return {
             "relation": example.description,
@@ -255,9 +264,8 @@ class PerceptionNode:
             "examples": len(self.perception.relations.examples_),
         }
 
-    def _find(self, label: str) -> Observation:
+    def _find(self, observations: list[Observation], label: str) -> Observation:
         """The object in view that is most like ``label``."""
-        observations = self.perception.observe_all(self._latest_frames())
         scored = [(self.perception.recognise(o), o) for o in observations]
         best = [(dict(r.ranking).get(label, 0.0), o) for r, o in scored if label in dict(r.ranking)]
         if not best:

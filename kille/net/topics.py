@@ -33,6 +33,10 @@ DETECTIONS = "vision_msgs/msg/Detection3DArray"
 CAMERA_RGB = Topic("/kille/camera/rgb", IMAGE, SENSOR_QOS)
 CAMERA_DEPTH = Topic("/kille/camera/depth", IMAGE, SENSOR_QOS)
 CAMERA_INFO_TOPIC = Topic("/kille/camera/camera_info", CAMERA_INFO, SENSOR_QOS)
+CAMERA_COMMAND = Topic("/kille/camera/command", STRING, COMMAND_QOS)
+"""Scene steps for a camera whose backend controls its scene (``{"id", "step", "value"}``)."""
+CAMERA_RESULT = Topic("/kille/camera/result", STRING, COMMAND_QOS)
+"""What came of each scene step (``{"id", "ok", "error"}``)."""
 PERCEPTION_DETECTIONS = Topic("/kille/perception/detections", DETECTIONS, SENSOR_QOS)
 PERCEPTION_COMMAND = Topic("/kille/perception/command", STRING, COMMAND_QOS)
 PERCEPTION_RESULT = Topic("/kille/perception/result", STRING, COMMAND_QOS)
@@ -46,3 +50,7 @@ DIALOGUE_SAY = Topic("/kille/say", STRING, COMMAND_QOS)
 """What the agent says, one reply per message."""
 DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)
 """Each turn as JSON: ``{"user": ..., "act": ..., "replies": [...]}``."""
+DIALOGUE_EVENT = Topic("/kille/dialogue/event", STRING, COMMAND_QOS)
+"""Events for the agent other than utterances: ``scene-changed`` (it may look and speak)."""
+SCENE_CHANGED = "scene-changed"
+"""The event on :data:`DIALOGUE_EVENT` that tells the agent something changed in view."""

@@ -149,8 +149,17 @@ def bus() -> InProcessBus:
 
 @pytest.fixture
 def camera(bus: InProcessBus, cup_frames: list[RGBDFrame]) -> Iterator[CameraNode]:
+    """A camera node streaming at 30 Hz while the test runs."""
     with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
-        yield CameraNode(InProcessSession(bus, "camera"), backend)
+        node = CameraNode(InProcessSession(bus, "camera"), backend)
+        stop = threading.Event()
+        streaming = threading.Thread(target=node.run, args=(stop,), daemon=True)
+        streaming.start()
+        try:
+            yield node
+        finally:
+            stop.set()
+            streaming.join()
 
 
 def start_perception(bus: InProcessBus, memory: Path) -> PerceptionNode:
@@ -165,8 +174,6 @@ def test_learn_then_recognise_over_topics(
     try:
         early = tutor.ask(id="0", command="recognise")
         assert early["ok"] is False and "nothing learned" in early["error"]
-        for _ in range(3):
-            camera.publish_next()
         learned = tutor.ask(id="1", command="learn", label="cup")
         assert learned["ok"] and learned["label"] == "cup" and learned["features"] > 0
         recognised = tutor.ask(id="2", command="recognise")
@@ -191,7 +198,6 @@ def test_detections_describe_the_objects(bus: InProcessBus, camera: CameraNode) 
     )
     perception = start_perception(bus, Path("/nonexistent-kille-memory"))
     try:
-        camera.publish_next()
         assert arrived.wait(timeout=30)
     finally:
         perception.stop()
@@ -206,15 +212,11 @@ def test_memory_survives_a_new_node(bus: InProcessBus, camera: CameraNode, tmp_p
     memory = tmp_path / "memory"
     first = start_perception(bus, memory)
     tutor = Tutor(bus)
-    for _ in range(3):
-        camera.publish_next()
     assert tutor.ask(command="learn", label="cup")["ok"]
     first.stop()
     first.session.close()
     second = start_perception(bus, memory)
     try:
-        for _ in range(3):
-            camera.publish_next()
         assert tutor.ask(command="recognise")["label"] == "cup"
         assert tutor.labels[-1] == ["cup"]
     finally:

@@ -1,0 +1,151 @@
+"""Scenario files against distributed processes (``kille run FILE --connect ENDPOINT``).
+
+The same scenario file, played against a running camera, perception and dialogue node instead of
+an in-process agent: ``user`` steps go to the dialogue node, scene steps to the camera node (its
+backend must control its scene, as the synthetic one does), and after a scene change the agent
+gets its chance to speak, as in process. The processes keep their own settings: the scenario's
+``backend``, ``memory``, ``rules`` and ``scans`` belong to them, and ``backend`` steps and
+recogniser n-best lists (``heard:`` as a mapping) cannot be played this way.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import threading
+from collections.abc import Callable
+from typing import Any
+
+from kille.errors import KilleError, ScenarioError
+from kille.net.config import NetConfig
+from kille.net.console_client import ConsoleClient
+from kille.net.session import Received, Session, ZenohSession
+from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT, STRING
+from kille.scenario import (
+    SCENE_STEPS,
+    Outcome,
+    Scenario,
+    ScenarioRunner,
+    Step,
+    TranscriptLine,
+)
+
+
+class SceneClient:
+    """Sends scene steps to the camera node and waits for each outcome.
+
+    Args:
+        session: Where the topics live.
+        timeout: Seconds a step waits for its outcome.
+    """
+
+    def __init__(self, session: Session, timeout: float = 10.0) -> None:
+        self.session = session
+        self.timeout = timeout
+        self._numbers = itertools.count(1)
+        self._results: dict[str, dict[str, Any]] = {}
+        self._arrived = threading.Condition()
+        session.subscribe(CAMERA_RESULT.name, STRING, self._on_result, CAMERA_RESULT.qos)
+        self._commands = session.publisher(CAMERA_COMMAND.name, STRING, CAMERA_COMMAND.qos)
+
+    def apply(self, step: Step) -> None:
+        """Carry out one scene step on the camera's backend.
+
+        Raises:
+            KilleError: No camera listens, no outcome in time, or the camera could not do it.
+        """
+        if not self._commands.wait_for_subscribers(self.timeout):
+            raise KilleError(f"nobody listens on {CAMERA_COMMAND.name}: is a camera node running?")
+        command_id = f"{self.session.node}-{next(self._numbers)}"
+        text = json.dumps({"id": command_id, "step": step.kind, "value": step.value})
+        self._commands.put(self.session.wire.types[STRING](data=text))
+        with self._arrived:
+            if not self._arrived.wait_for(lambda: command_id in self._results, self.timeout):
+                raise KilleError(f"the camera did not answer within {self.timeout:g} s")
+            result = self._results.pop(command_id)
+        if not result.get("ok"):
+            raise KilleError(str(result.get("error", "the camera could not do it")))
+
+    def _on_result(self, received: Received) -> None:
+        try:
+            result = json.loads(received.message.data)
+        except json.JSONDecodeError:
+            return
+        if isinstance(result, dict):
+            with self._arrived:
+                self._results[str(result.get("id", ""))] = result
+                self._arrived.notify_all()
+
+
+class RemoteScenarioRunner(ScenarioRunner):
+    """Plays a scenario against running processes.
+
+    Args:
+        scenario: The scenario.
+        session: A session connected to the processes.
+        echo: Called with each transcript line as it happens.
+        timeout: Seconds to wait for each reply or scene step.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        session: Session,
+        echo: Callable[[TranscriptLine], None] | None = None,
+        timeout: float = 30.0,
+    ) -> None:
+        super().__init__(scenario, echo)
+        self.dialogue = ConsoleClient(session, timeout)
+        self.scene = SceneClient(session, timeout)
+
+    def run(self) -> Outcome:
+        """Run every step until the first expectation that fails.
+
+        Raises:
+            ScenarioError: A step that cannot be played remotely, or a process that does not
+                answer (the message names the file and line).
+        """
+        for step in self.scenario.steps:
+            try:
+                self._remote_step(step)
+            except ScenarioError:
+                raise
+            except KilleError as error:
+                raise ScenarioError(
+                    f"step '{step.kind}': {error.message}", path=self.scenario.path, line=step.line
+                ) from None
+            if self.outcome.failure is not None:
+                break
+        return self.outcome
+
+    def _remote_step(self, step: Step) -> None:
+        if step.kind in SCENE_STEPS:
+            self.scene.apply(step)
+            self._scene_changed = True
+            return
+        if self._scene_changed:
+            self._scene_changed = False
+            self._record(self.dialogue.notice_scene_change(), step.line)
+        if step.kind == "backend" or isinstance(step.heard, dict):
+            what = "'backend' steps" if step.kind == "backend" else "n-best lists"
+            raise ScenarioError(
+                f"{what} cannot be played against running processes",
+                path=self.scenario.path,
+                line=step.line,
+            )
+        if step.kind == "user":
+            self._line(TranscriptLine("user", str(step.value), step.line))
+            heard = step.heard if isinstance(step.heard, str) else str(step.value)
+            self._record(self.dialogue.turn(heard), step.line)
+        else:
+            self._expect(step)
+
+
+def run_remote(
+    scenario: Scenario,
+    connect: list[str],
+    echo: Callable[[TranscriptLine], None] | None = None,
+) -> Outcome:
+    """Play ``scenario`` against the processes reached through the ``connect`` endpoints."""
+    with ZenohSession(NetConfig(connect=tuple(connect)), "kille_scenario") as session:
+        return RemoteScenarioRunner(scenario, session, echo).run()

@@ -1,0 +1,131 @@
+"""Scenario files against nodes (what ``kille run --connect`` does), and scene steps sent to the
+camera node; over the in-process session."""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from kille.backends.base import FunctionBackend
+from kille.backends.frame import RGBDFrame
+from kille.backends.registry import open_backend
+from kille.errors import KilleError, ScenarioError
+from kille.net.camera_node import CameraNode
+from kille.net.dialogue_node import DialogueNode
+from kille.net.perception_node import PerceptionNode
+from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient
+from kille.net.session import InProcessBus, InProcessSession
+from kille.scenario import Step, load_scenario
+
+SCENARIO = """\
+backend: synthetic:small
+steps:
+  - show: cup-1
+  - user: This is a cup.
+  - expect: OK, I learned a cup.
+  - user: What is this?
+  - expect: this is a cup
+"""
+
+
+class Nodes:
+    """Camera (streaming a synthetic scene), perception and dialogue on one bus."""
+
+    def __init__(self, bus: InProcessBus, memory: Path) -> None:
+        self.backend = open_backend("synthetic:small")
+        self.camera = CameraNode(InProcessSession(bus, "camera"), self.backend, rate=15)
+        self.perception = PerceptionNode(InProcessSession(bus, "perception"), memory, scans=3)
+        self.dialogue = DialogueNode(InProcessSession(bus, "dialogue"))
+        self.stop = threading.Event()
+        self.streaming = threading.Thread(target=self.camera.run, args=(self.stop,), daemon=True)
+
+    def start(self) -> None:
+        self.perception.start()
+        self.dialogue.start()
+        self.streaming.start()
+
+    def close(self) -> None:
+        self.stop.set()
+        self.streaming.join()
+        self.dialogue.stop()
+        self.perception.stop()
+        self.backend.close()
+
+
+@pytest.fixture
+def bus(tmp_path: Path) -> Iterator[InProcessBus]:
+    shared = InProcessBus()
+    nodes = Nodes(shared, tmp_path / "memory")
+    nodes.start()
+    try:
+        yield shared
+    finally:
+        nodes.close()
+
+
+def scenario_file(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "scenario.yaml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_a_scenario_plays_against_the_nodes(bus: InProcessBus, tmp_path: Path) -> None:
+    scenario = load_scenario(scenario_file(tmp_path, SCENARIO))
+    lines: list[str] = []
+    runner = RemoteScenarioRunner(
+        scenario, InProcessSession(bus, "runner"), lambda line: lines.append(line.text)
+    )
+    outcome = runner.run()
+    assert outcome.passed, outcome.failure
+    assert lines[:2] == ["This is a cup.", "OK, I learned a cup."]
+
+
+def test_a_failed_expectation_names_the_line(bus: InProcessBus, tmp_path: Path) -> None:
+    text = SCENARIO.replace("expect: this is a cup", "expect: this is a banana")
+    path = scenario_file(tmp_path, text)
+    outcome = RemoteScenarioRunner(load_scenario(path), InProcessSession(bus, "runner")).run()
+    assert outcome.failure is not None and f"{path}:7: expected /this is a banana/" in (
+        outcome.failure
+    )
+
+
+def test_backend_steps_cannot_be_played_remotely(bus: InProcessBus, tmp_path: Path) -> None:
+    path = scenario_file(tmp_path, SCENARIO.replace("  - show: cup-1\n", "  - backend: x\n"))
+    runner = RemoteScenarioRunner(load_scenario(path), InProcessSession(bus, "runner"))
+    with pytest.raises(ScenarioError, match="'backend' steps cannot be played") as caught:
+        runner.run()
+    assert caught.value.line == 3
+
+
+def test_unknown_object_is_an_error_of_the_step(bus: InProcessBus) -> None:
+    scene = SceneClient(InProcessSession(bus, "runner"))
+    scene.apply(Step("show", "cup-2", 0))
+    with pytest.raises(KilleError):
+        scene.apply(Step("show", "unicorn-1", 0))
+    with pytest.raises(KilleError, match="unknown scene step 'fly'"):
+        scene.apply(Step("fly", None, 0))
+
+
+def test_a_camera_without_scene_control_says_so(cup_frames: list[RGBDFrame]) -> None:
+    bus = InProcessBus()
+    with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
+        camera = CameraNode(InProcessSession(bus, "camera"), backend)
+        scene = SceneClient(InProcessSession(bus, "runner"), timeout=5)
+        stop = threading.Event()
+        streaming = threading.Thread(target=camera.run, args=(stop,), daemon=True)
+        streaming.start()
+        try:
+            with pytest.raises(KilleError, match="cannot change its scene"):
+                scene.apply(Step("show", "cup-1", 0))
+        finally:
+            stop.set()
+            streaming.join()
+
+
+@pytest.fixture(scope="module")
+def cup_frames() -> list[RGBDFrame]:
+    with open_backend("synthetic:small") as backend:
+        return [backend.read()]
