@@ -18,6 +18,7 @@ from typing import Any
 
 import pytest
 
+from kille.cli import main
 from kille.net.config import NetConfig
 from kille.net.console_client import ConsoleClient
 from kille.net.session import Received, ZenohSession
@@ -183,6 +184,10 @@ def start_perception(processes: Processes, flags: list[str], memory: Path) -> No
     )
 
 
+def start_dialogue(processes: Processes, flags: list[str]) -> None:
+    processes.start("dialogue", "node", "dialogue", *flags)
+
+
 def start_all(processes: Processes, endpoint: str, flags: list[str], memory: Path) -> None:
     """Router, camera and perception, started together (they find each other when ready)."""
     processes.start("router", "router", "--listen", endpoint, flags[-1])
@@ -202,22 +207,30 @@ def start_all(processes: Processes, endpoint: str, flags: list[str], memory: Pat
     processes.wait_ready("router", "camera", "perception")
 
 
-def test_teach_and_recognise_over_shared_memory(processes: Processes, tmp_path: Path) -> None:
+SCENARIO = """\
+backend: synthetic:small
+steps:
+  - user: This is a cup.
+  - expect: OK, I learned a cup.
+  - user: Is this a cup?
+  - expect: Yes, this is a cup.
+"""
+
+
+def test_kille_run_connect_over_shared_memory(
+    processes: Processes, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``kille run FILE --connect`` plays a scenario across the processes (shared memory)."""
     endpoint = free_endpoint()
     flags = network_flags(endpoint, shared_memory=True)
+    start_dialogue(processes, flags)
     start_all(processes, endpoint, flags, tmp_path / "memory")
-    tutor = Tutor(endpoint, shared_memory=True)
-    try:
-        assert tutor.ask("learn", label="cup")["label"] == "cup"
-        assert tutor.ask("recognise")["label"] == "cup"
-        tutor.wait_for_labels(["cup"])
-        assert tutor.detections > 0
-    finally:
-        tutor.session.close()
-
-
-def start_dialogue(processes: Processes, flags: list[str]) -> None:
-    processes.start("dialogue", "node", "dialogue", *flags)
+    processes.wait_ready("dialogue")
+    scenario = tmp_path / "scenario.yaml"
+    scenario.write_text(SCENARIO, encoding="utf-8")
+    assert main(["run", str(scenario), "--connect", endpoint]) == 0
+    output = capsys.readouterr().out
+    assert "kille: OK, I learned a cup." in output and "passed:" in output
 
 
 def test_session_across_processes_recovers_from_kills(processes: Processes, tmp_path: Path) -> None:
