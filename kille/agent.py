@@ -37,9 +37,12 @@ USER_ACT = "a_u"
 LEXICON_FILE = "lexicon.yaml"
 """The lexicon (with the nouns taught) in a memory folder."""
 
-DEFAULT_SCANS = 3
+DEFAULT_SCANS = 5
 """Consecutive scans per observation. The paper averages over 10; on the synthetic scene a scan
-costs about 40 ms (rendering, segmentation, SIFT), and 3 keep the reply within 250 ms."""
+costs about 40 ms (rendering, segmentation, SIFT), and 5 keep the median reply within 250 ms."""
+
+RECENT_FRAMES = 10
+"""Frames of an unchanged scripted scene the agent keeps (the paper's 10 scans)."""
 
 MAX_WORDS = 60
 """Longer utterances are not parsed: nobody teaches a robot in 60 words, and a flood of text
@@ -128,7 +131,7 @@ class Agent:
         self.system = DialogueSystem(load_domain(rules))
         self.system.attach(self.actions)
         self.system.attach(self.recorder)
-        self._frame: RGBDFrame | None = None
+        self._recent: list[RGBDFrame] = []
         self._scene_changed = False
         self._heard = 0
         self._words: list[str] = []
@@ -138,20 +141,33 @@ class Agent:
     # ------------------------------------------------------------------ senses
 
     def frames(self, count: int) -> list[RGBDFrame]:
-        """The next ``count`` frames of the backend (the last one is kept for grounding)."""
-        frames = [self.backend.read() for _ in range(max(count, 1))]
-        self._frame = frames[-1]
+        """The latest ``count`` frames.
+
+        A live source is read anew. A scene that changes only when told (scene control) is read
+        only for the frames not yet read since it last changed: as a camera that keeps
+        delivering frames, the agent already has them when the tutor stops speaking.
+        """
+        count = max(count, 1)
+        if not self._unchanged():
+            self._recent = []
+        missing = count - len(self._recent)
+        self._recent += [self.backend.read() for _ in range(max(missing, 0))]
+        self._recent = self._recent[-max(count, RECENT_FRAMES):]
         self._scene_changed = False
-        return frames
+        return self._recent[-count:]
 
     def frame(self) -> RGBDFrame:
         """The newest frame read, reading one when there is none yet."""
-        return self._frame if self._frame is not None else self.frames(1)[0]
+        return self._recent[-1] if self._recent else self.frames(1)[0]
+
+    def _unchanged(self) -> bool:
+        """Whether the frames read so far still show the scene (scripted and not changed)."""
+        return SCENE_CONTROL in self.backend.capabilities and not self._scene_changed
 
     def switch_backend(self, backend: Backend) -> None:
         """Take frames from another open backend from now on."""
         self.backend = backend
-        self._frame = None
+        self._recent = []
 
     # ------------------------------------------------------------------ turns
 
@@ -240,14 +256,11 @@ class Agent:
         return next(e.act for e in trace[-1][1] if isinstance(e, UtteranceComplete))
 
     def _grounding_frame(self) -> RGBDFrame:
-        """The frame to ground the utterance in: a fresh one when it refers to things, unless the
-        backend's scene changes only when told (scene control) and has not changed since the
-        last frame was read."""
-        refers = any(isinstance(event, EntityOpened) for event in self.parser.events)
-        scripted = SCENE_CONTROL in self.backend.capabilities and not self._scene_changed
-        if self._frame is None or (refers and not scripted):
-            return self.frames(1)[0]
-        return self._frame
+        """The newest frame: read anew when the utterance refers to things and the source is
+        live or its scene changed; else the last one (text without referents needs none)."""
+        if any(isinstance(event, EntityOpened) for event in self.parser.events):
+            return self.frames(1)[-1]
+        return self.frame()
 
     def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
         """What the utterance's searches found, for the rules."""

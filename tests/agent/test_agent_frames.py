@@ -32,3 +32,22 @@ def test_a_scripted_scene_is_read_again_only_after_it_changed() -> None:
     assert camera.reads == 3
     agent.say("Do you see a red object?")
     assert camera.reads == 3
+
+
+def test_observations_of_an_unchanged_scripted_scene_use_the_frames_already_read() -> None:
+    agent, camera = agent_on(frozenset({SCENE_CONTROL}))
+    agent.notice_scene_change()  # observes: two scans
+    agent.say("This is a cup.")  # nothing in focus, but the two scans are there already
+    assert camera.reads == 2
+    agent.actions.scans = 4
+    agent.say("What is this?")
+    assert camera.reads == 4
+    agent.notice_scene_change()
+    assert camera.reads == 8
+
+
+def test_a_live_source_is_read_for_every_observation() -> None:
+    agent, camera = agent_on(frozenset({"live"}))
+    agent.say("This is a cup.")
+    agent.say("What is this?")
+    assert camera.reads == 2 + 2 + 2  # each utterance's frame and two scans
