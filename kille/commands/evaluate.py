@@ -8,6 +8,7 @@ import argparse
 import time
 from pathlib import Path
 
+from kille.agent import DEFAULT_SCANS
 from kille.evaluation.attention import REPETITIONS as ATTENTION_REPETITIONS
 from kille.evaluation.attention import SCENES as ATTENTION_SCENES
 from kille.evaluation.attention import SIZES, AttentionSetting, run_attention
@@ -110,7 +111,12 @@ def _object_options(parser: argparse.ArgumentParser) -> None:
 
 
 def _scans_option(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--scans", type=_positive, default=5, help="scans per observation")
+    parser.add_argument(
+        "--scans",
+        type=_positive,
+        default=DEFAULT_SCANS,
+        help=f"scans per observation (default {DEFAULT_SCANS}, the agent's; the paper took 10)",
+    )
 
 
 def _models_option(parser: argparse.ArgumentParser) -> None:

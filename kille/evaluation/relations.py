@@ -266,12 +266,29 @@ def _test(tutor: SimulatedTutor, location: Location, progress: Progress) -> Test
     return Test(location, choices, reply, described_relation(reply))
 
 
+INVERSE = {LEFT: RIGHT, RIGHT: LEFT, FRONT: BEHIND, BEHIND: FRONT, NEAR: NEAR, CLOSE: CLOSE}
+"""What the book is to the car when the car is so to the book (in the split frame of reference
+"to the left of" and "to the right of" are one axis seen from one side, likewise front/behind)."""
+
+
 def described_relation(reply: str) -> str | None:
-    """The relation in "The book is to the left of the car." (None for other replies)."""
+    """The book's relation to the car in "The book is to the left of the car." or, inverted, in
+    "The car is to the right of the book." (None for other replies)."""
     match = _DESCRIBED.match(reply.strip())
-    if match is None or match.group("target") != "book" or match.group("landmark") != "car":
+    if match is None:
         return None
-    return match.group("relation")
+    pair, relation = (match.group("target"), match.group("landmark")), match.group("relation")
+    if pair == ("book", "car"):
+        return relation
+    if pair == ("car", "book"):
+        return INVERSE.get(relation)
+    return None
+
+
+def inverted(reply: str) -> bool:
+    """Whether the reply describes the car relative to the book."""
+    match = _DESCRIBED.match(reply.strip())
+    return match is not None and match.group("target") == "car"
 
 
 # ---------------------------------------------------------------------------- statistics
@@ -442,13 +459,17 @@ def _setting_section(
 ) -> None:
     learned = sum(x.reply.startswith("OK") for x in lessons)
     answered = sum(t.system is not None for t in tests)
+    turned = sum(inverted(t.reply) for t in tests)
     report.text(
         f"Seed {setting.seed}. The agent first learns the book and the car (each shown twice: "
         f'"This is a book."). Teaching: {len(lessons)} presentations ({setting.teaching_repeats} '
         f'per location, random order), "The book is <description> the car."; the agent '
         f"learned {learned} of them (the others: it did not find both objects). Testing: "
         f'{len(tests)} placements ({setting.test_repeats} per location), "Where is the book?"; '
-        f"the agent's reply named a relation of the book to the car {answered} times.\n\n"
+        f"the agent's reply named a relation between the book and the car {answered} times, "
+        f'{turned} of them the car\'s to the book ("The car is to the right of the book."), '
+        "which the evaluators read as its inverse (the book is to the left of the car; "
+        '"close to" and "near" are their own inverses).\n\n'
         "Frame of reference (tutor and evaluators): split, as the paper found its tutor used: "
         "front/behind towards/away from the robot, left/right as the tutor sees it (the tutor "
         'sits opposite the robot, so "to the left of" is the robot\'s right). "near" and '

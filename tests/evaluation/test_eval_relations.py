@@ -60,7 +60,9 @@ def test_evaluators_have_their_own_preferences() -> None:
 
 def test_described_relation_reads_the_reply() -> None:
     assert described_relation("The book is to the left of the car.") == LEFT
-    assert described_relation("The car is behind the book.") is None
+    assert described_relation("The car is behind the book.") == FRONT
+    assert described_relation("The car is close to the book.") == CLOSE
+    assert described_relation("The cup is behind the book.") is None
     assert described_relation("I need to see two objects I know to tell where they are.") is None
 
 
