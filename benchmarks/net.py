@@ -11,8 +11,9 @@ rendering does not set the pace), listens to perception's detections and is the 
   frames whose detections arrived. The dialogue node receives the frames too. Targets: 0 lost,
   p99 at most 10 ms.
 - Turns: after "This is a cup.", the median time of "What is this?" from the console to its reply
-  (the dialogue node grounds on a streamed frame, perception observes 5 scans and recognises), and
-  the same with kille's in-process agent on the same frames. Target: within 50 ms of in process.
+  (the dialogue node grounds on the next streamed frame, perception observes the next 5 scans and
+  recognises), and the same with kille's in-process agent on the same frames delivered at the same
+  rate, as from a live camera. Target: within 50 ms of in process.
 
 TCP by default; ``--shared-memory`` for Zenoh's shared memory path.
 
@@ -157,13 +158,30 @@ def report_turns(
     finally:
         stop.set()
         streaming.join()
-    with FunctionBackend.from_frames(rendered, loop=True) as source:
+    with paced(rendered, 1 / camera.period) as source:
         agent = Agent(source)
         local = time_turns(lambda text: list(agent.say(text).replies), turns)
     print(
         f"utterance -> reply ('What is this?', median of {turns}): across processes"
         f" {remote:.0f} ms, in process {local:.0f} ms, difference {remote - local:+.0f} ms"
     )
+
+
+def paced(frames: list[RGBDFrame], rate: float) -> FunctionBackend:
+    """An open backend playing ``frames`` in a loop at ``rate`` frames per second, as a live
+    camera delivers them (the in-process agent then waits for its next frames as the remote
+    perception does)."""
+    playing = FunctionBackend.from_frames(frames, loop=True).open()
+    period = 1.0 / rate
+    due = time.monotonic()
+
+    def next_frame() -> RGBDFrame:
+        nonlocal due
+        due = max(due + period, time.monotonic())
+        time.sleep(max(due - time.monotonic(), 0.0))
+        return playing.read()
+
+    return FunctionBackend(next_frame).open()
 
 
 def time_turns(say: Callable[[str], list[str]], turns: int) -> float:
