@@ -3,10 +3,11 @@
 The words of each utterance are heard one by one first (parsing and starting the searches happen
 while the tutor speaks); the clock runs from the end of the utterance until the reply: grounding
 on the frame, the rules, the planner, the perception action with its scans, and the reply rules.
-On the bundled synthetic scene. Prints the median, 90th percentile and maximum (target: median
-at most 250 ms).
+On the bundled synthetic scene (the agent is told of each scene change, as in scenarios and the
+console; ``--fresh`` reads every observation's frames anew, as from a live source). Prints the
+median, 90th percentile and maximum (target: median at most 250 ms).
 
-    .venv/bin/python benchmarks/agent.py [--rounds 3] [--scans 5]
+    .venv/bin/python benchmarks/agent.py [--rounds 3] [--scans 5] [--fresh]
 """
 
 from __future__ import annotations
@@ -65,13 +66,20 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--scans", type=int, default=DEFAULT_SCANS)
+    parser.add_argument(
+        "--fresh", action="store_true", help="read every observation's scans anew (a live source)"
+    )
     args = parser.parse_args()
     timings: list[tuple[str, float, float]] = []
     with open_backend("synthetic:tabletop") as backend:
         backend.read()  # textures of the scene are made on the first frame
         for _ in range(args.rounds):
-            timings += run_session(Agent(backend, scans=args.scans), backend)
-    print(f"{len(timings)} replies, {args.scans} scans per observation, synthetic:tabletop")
+            agent = Agent(backend, scans=args.scans, told_of_changes=not args.fresh)
+            timings += run_session(agent, backend)
+    frames = "read anew" if args.fresh else "kept while the scene is unchanged"
+    print(
+        f"{len(timings)} replies, {args.scans} scans per observation ({frames}), synthetic:tabletop"
+    )
     print(f"end of utterance to reply, wall: {summary([t[1] for t in timings])}")
     print(f"                           CPU:  {summary([t[2] for t in timings])}")
     print("median wall time per utterance:")

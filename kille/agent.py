@@ -106,6 +106,9 @@ class Agent:
         memory: A folder learned models are loaded from and saved to after every learning event,
             or None to keep them in memory only.
         scans: Consecutive scans per observation.
+        told_of_changes: The caller calls :meth:`notice_scene_change` after every change to a
+            scene under its control (the scenario runner and the console do), so the frames
+            read since the last change still show the scene and are used again.
     """
 
     def __init__(
@@ -114,8 +117,10 @@ class Agent:
         rules: str | Path = RULES,
         memory: str | Path | None = None,
         scans: int = DEFAULT_SCANS,
+        told_of_changes: bool = False,
     ) -> None:
         self.backend = backend
+        self.told_of_changes = told_of_changes
         self.memory = Path(memory) if memory is not None else None
         self.perception = Perception()
         lexicon = Lexicon.default()
@@ -143,9 +148,10 @@ class Agent:
     def frames(self, count: int) -> list[RGBDFrame]:
         """The latest ``count`` frames.
 
-        A live source is read anew. A scene that changes only when told (scene control) is read
-        only for the frames not yet read since it last changed: as a camera that keeps
-        delivering frames, the agent already has them when the tutor stops speaking.
+        Frames are read anew, except from a scene under the caller's control when the agent is
+        told of its changes: then only the frames not yet read since the last change are read
+        (as from a camera that keeps delivering frames, the agent has them when the tutor stops
+        speaking).
         """
         count = max(count, 1)
         if not self._unchanged():
@@ -161,8 +167,9 @@ class Agent:
         return self._recent[-1] if self._recent else self.frames(1)[0]
 
     def _unchanged(self) -> bool:
-        """Whether the frames read so far still show the scene (scripted and not changed)."""
-        return SCENE_CONTROL in self.backend.capabilities and not self._scene_changed
+        """Whether the frames read so far still show the scene."""
+        scripted = self.told_of_changes and SCENE_CONTROL in self.backend.capabilities
+        return scripted and not self._scene_changed
 
     def switch_backend(self, backend: Backend) -> None:
         """Take frames from another open backend from now on."""
@@ -256,8 +263,8 @@ class Agent:
         return next(e.act for e in trace[-1][1] if isinstance(e, UtteranceComplete))
 
     def _grounding_frame(self) -> RGBDFrame:
-        """The newest frame: read anew when the utterance refers to things and the source is
-        live or its scene changed; else the last one (text without referents needs none)."""
+        """The newest frame (see :meth:`frames`) when the utterance refers to things, else the
+        last one read (text without referents needs none)."""
         if any(isinstance(event, EntityOpened) for event in self.parser.events):
             return self.frames(1)[-1]
         return self.frame()

@@ -267,7 +267,8 @@ class ScenarioRunner:
         """Run every step until the first expectation that fails."""
         backend = self._open(self.scenario.backend, self.scenario.steps[0].line)
         try:
-            agent = Agent(backend, self.scenario.rules, self.scenario.memory, self.scenario.scans)
+            scenario = self.scenario
+            agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True)
             for step in self.scenario.steps:
                 backend = self._play(agent, step, backend)
                 if self.outcome.failure is not None:

@@ -212,7 +212,7 @@ def run_agent_console(args: argparse.Namespace) -> int:
 
     backend = opener(loop_spec(args.backend))
     try:
-        agent = Agent(backend, args.rules, args.memory, args.scans)
+        agent = Agent(backend, args.rules, args.memory, args.scans, told_of_changes=True)
     except KilleError:
         backend.close()
         raise

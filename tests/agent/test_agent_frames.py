@@ -9,9 +9,10 @@ from kille.agent import Agent
 from kille.backends.base import SCENE_CONTROL, FunctionBackend
 
 
-def agent_on(capabilities: frozenset[str]) -> tuple[Agent, CountingCamera]:
+def agent_on(capabilities: frozenset[str], told: bool = True) -> tuple[Agent, CountingCamera]:
     camera = CountingCamera()
-    return Agent(FunctionBackend(camera, capabilities).open(), scans=2), camera
+    backend = FunctionBackend(camera, capabilities).open()
+    return Agent(backend, scans=2, told_of_changes=told), camera
 
 
 def test_a_live_source_is_read_for_every_utterance_that_refers() -> None:
@@ -51,3 +52,10 @@ def test_a_live_source_is_read_for_every_observation() -> None:
     agent.say("This is a cup.")
     agent.say("What is this?")
     assert camera.reads == 2 + 2 + 2  # each utterance's frame and two scans
+
+
+def test_an_agent_not_told_of_changes_reads_every_observation_anew() -> None:
+    agent, camera = agent_on(frozenset({SCENE_CONTROL}), told=False)
+    agent.say("This is a cup.")
+    agent.say("What is this?")
+    assert camera.reads == 2 + 2 + 2
