@@ -25,14 +25,20 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 from sklearn.metrics import cohen_kappa_score
 
 from kille.agent import DEFAULT_SCANS
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.evaluation.progress import Progress
-from kille.evaluation.reporting import Cell, Report, bar_chart, heat_map, write_csv
+from kille.evaluation.reporting import (
+    Cell,
+    Report,
+    bar_chart,
+    heat_map,
+    probability_maps,
+    write_csv,
+)
 from kille.evaluation.tutor import SimulatedTutor, evaluation_scene
 
 LEFT, RIGHT, FRONT, BEHIND, NEAR, CLOSE = (
@@ -406,7 +412,9 @@ def write_relations_report(
             "metres",
         )
     if templates is not None:
-        _plot_templates(out / "templates.png", templates, examples)
+        names, xs, zs, maps = templates
+        points = {n: [(o[0], o[2]) for d, o in examples if d == n] for n in names}
+        probability_maps(out / "templates.png", names, (xs, zs), maps, points, ("x (m)", "z (m)"))
     report = Report("Learning to describe spatial relations (Tables 2, 3; Figure 4)")
     _setting_section(report, setting, lessons, tests)
     _table2_section(report, counts, len(tests))
@@ -550,23 +558,3 @@ def _offsets_section(report: Report, means: dict[str, tuple], templates: bool) -
             "examples; the red square is the landmark."
         )
         report.image("templates.png", "spatial templates per description")
-
-
-def _plot_templates(
-    path: Path, templates: Templates, examples: Sequence[tuple[str, tuple]]
-) -> None:
-    names, xs, zs, probabilities = templates
-    figure, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.0), squeeze=False)
-    for index, name in enumerate(names):
-        axis = axes[0][index]
-        extent = (xs[0], xs[-1], zs[0], zs[-1])
-        axis.imshow(probabilities[:, :, index], origin="lower", extent=extent, vmin=0, vmax=1)
-        points = np.array([o for d, o in examples if d == name]).reshape(-1, 3)
-        axis.scatter(points[:, 0], points[:, 2], s=8, c="white", edgecolors="black")
-        axis.scatter([0], [0], marker="s", c="red", s=20)
-        axis.set_title(name)
-        axis.set_xlabel("x (m)")
-    axes[0][0].set_ylabel("z (m)")
-    figure.tight_layout()
-    figure.savefig(path, dpi=90)
-    plt.close(figure)

@@ -143,3 +143,30 @@ def bar_chart(
     figure.tight_layout()
     figure.savefig(path, dpi=100)
     plt.close(figure)
+
+
+def probability_maps(
+    path: Path,
+    names: Sequence[str],
+    axes_values: tuple[NDArray[np.float64], NDArray[np.float64]],
+    maps: NDArray[np.float64],
+    points: dict[str, list[tuple[float, float]]],
+    labels: tuple[str, str],
+) -> None:
+    """One panel per name: its probability map (rows: second axis, columns: first axis, last
+    index: the name) with its points and the origin (a red square)."""
+    first, second = axes_values
+    figure, panels = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.0), squeeze=False)
+    extent = (float(first[0]), float(first[-1]), float(second[0]), float(second[-1]))
+    for index, name in enumerate(names):
+        panel = panels[0][index]
+        panel.imshow(maps[:, :, index], origin="lower", extent=extent, vmin=0, vmax=1)
+        shown = np.array(points.get(name, []), dtype=np.float64).reshape(-1, 2)
+        panel.scatter(shown[:, 0], shown[:, 1], s=8, c="white", edgecolors="black")
+        panel.scatter([0], [0], marker="s", c="red", s=20)
+        panel.set_title(name)
+        panel.set_xlabel(labels[0])
+    panels[0][0].set_ylabel(labels[1])
+    figure.tight_layout()
+    figure.savefig(path, dpi=90)
+    plt.close(figure)
