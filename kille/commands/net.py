@@ -7,6 +7,8 @@ import argparse
 import signal
 import sys
 import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +17,7 @@ from kille.net.config import MODES, NetConfig, load_net_config
 from kille.net.wire import DISTROS, KEY_STYLES
 
 DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT)
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -93,15 +96,20 @@ def _net_config(args: argparse.Namespace, **defaults: Any) -> NetConfig:
     return load_net_config(args.config, defaults, **overrides)
 
 
-def _stop_on_signals() -> threading.Event:
+@contextmanager
+def _stop_on_signals() -> Iterator[threading.Event]:
+    """An event set by SIGTERM or SIGINT while the block runs (the old handlers come back)."""
     stop = threading.Event()
 
     def request_stop(signum: int, frame: object) -> None:
         stop.set()
 
-    signal.signal(signal.SIGTERM, request_stop)
-    signal.signal(signal.SIGINT, request_stop)
-    return stop
+    previous = {number: signal.signal(number, request_stop) for number in STOP_SIGNALS}
+    try:
+        yield stop
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 def _announce(what: str, zid: str) -> None:
@@ -115,31 +123,32 @@ def run_router(args: argparse.Namespace) -> int:
     from kille.net.session import zenoh_config
 
     config = _net_config(args, mode="router", listen=[DEFAULT_ROUTER_ENDPOINT])
-    stop = _stop_on_signals()
-    session = zenoh.open(zenoh_config(config))
-    try:
-        _announce(f"router on {', '.join(config.listen)}", str(session.zid()))
-        stop.wait()
-    finally:
-        session.close()
+    with _stop_on_signals() as stop:
+        session = zenoh.open(zenoh_config(config))
+        try:
+            _announce(f"router on {', '.join(config.listen)}", str(session.zid()))
+            stop.wait()
+        finally:
+            session.close()
     return 0
 
 
 def run_camera(args: argparse.Namespace) -> int:
     """Publish frames until the source ends, ``--frames`` were sent, or a signal."""
-    from kille.commands.perception import _present
     from kille.net.camera_node import CameraNode
     from kille.net.session import ZenohSession
 
     config = _net_config(args)
-    stop = _stop_on_signals()
-    with open_backend(args.backend) as backend:
+    with (
+        _stop_on_signals() as stop,
+        open_backend(args.backend) as backend,
+        ZenohSession(config, "kille_camera") as session,
+    ):
+        camera = CameraNode(session, backend, args.rate, args.frame_id)
         if args.show is not None:
-            _present(backend, args.show, args.backend)
-        with ZenohSession(config, "kille_camera") as session:
-            camera = CameraNode(session, backend, args.rate, args.frame_id)
-            _announce("camera", session.zid)
-            published = camera.run(stop, args.frames)
+            camera.apply("show", args.show)
+        _announce("camera", session.zid)
+        published = camera.run(stop, args.frames)
     print(f"kille: camera published {published} frame(s)", file=sys.stderr, flush=True)
     return 0
 
@@ -150,8 +159,7 @@ def run_perception(args: argparse.Namespace) -> int:
     from kille.net.session import ZenohSession
 
     config = _net_config(args)
-    stop = _stop_on_signals()
-    with ZenohSession(config, "kille_perception") as session:
+    with _stop_on_signals() as stop, ZenohSession(config, "kille_perception") as session:
         node = PerceptionNode(session, args.memory, scans=args.scans).start()
         _announce("perception", session.zid)
         try:
@@ -168,8 +176,7 @@ def run_dialogue(args: argparse.Namespace) -> int:
     from kille.net.session import ZenohSession
 
     config = _net_config(args)
-    stop = _stop_on_signals()
-    with ZenohSession(config, "kille_dialogue") as session:
+    with _stop_on_signals() as stop, ZenohSession(config, "kille_dialogue") as session:
         node = DialogueNode(session, args.rules or RULES, args.memory).start()
         _announce("dialogue", session.zid)
         try:

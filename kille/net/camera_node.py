@@ -14,7 +14,7 @@ import time
 from typing import Any
 
 from kille.backends.base import SCENE_CONTROL, Backend, EndOfStream
-from kille.errors import KilleError, PerceptionError
+from kille.errors import BackendError, KilleError
 from kille.net.frames import frame_to_messages
 from kille.net.session import Received, Session
 from kille.net.topics import (
@@ -42,7 +42,7 @@ class CameraNode:
         self, session: Session, backend: Backend, rate: float = 30.0, frame_id: str = "kille_camera"
     ) -> None:
         if rate <= 0:
-            raise PerceptionError(f"the camera rate must be positive, got {rate}")
+            raise BackendError(f"the camera rate must be positive, got {rate}")
         self.session = session
         self.backend = backend
         self.period = 1.0 / rate
@@ -109,13 +109,22 @@ class CameraNode:
             else:
                 self._answer(command, None)
 
-    def _apply(self, command: dict[str, Any]) -> None:
+    def apply(self, kind: str, value: object) -> None:
+        """Carry out a scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values
+        as in scenario files) on the backend now.
+
+        Raises:
+            BackendError: The backend does not control its scene.
+            KilleError: An unknown step or object.
+        """
         if SCENE_CONTROL not in self.backend.capabilities:
-            raise PerceptionError("this camera's backend cannot change its scene")
-        kind = command.get("step")
+            raise BackendError("this camera's backend cannot change its scene")
         if kind not in SCENE_STEPS:
-            raise PerceptionError(f"unknown scene step {kind!r}; known: {', '.join(SCENE_STEPS)}")
-        apply_scene_step(self.backend, Step(str(kind), command.get("value"), 0))
+            raise BackendError(f"unknown scene step {kind!r}; known: {', '.join(SCENE_STEPS)}")
+        apply_scene_step(self.backend, Step(kind, value, 0))
+
+    def _apply(self, command: dict[str, Any]) -> None:
+        self.apply(str(command.get("step")), command.get("value"))
 
     def _answer(self, command: dict[str, Any], error: str | None) -> None:
         result: dict[str, Any] = {"id": str(command.get("id", "")), "ok": error is None}
