@@ -8,6 +8,7 @@ A command names what to do and, optionally, an ``id`` its result repeats::
     {"command": "forget", "label": "cup"}       # every instance of a label
     {"command": "rename", "label": "mug"}       # relabel the most recently learned instance
     {"command": "learn-relation", "relation": "left of", "target": "book", "landmark": "cup"}
+    {"command": "describe-relation", "target": "book", "landmark": "cup"}
     {"command": "act", "action": "Learn(cup)"}  # an agent action; the result carries its facts
 
 A result: ``{"id": "1", "command": "learn", "ok": true, ...}`` or ``{..., "ok": false, "error":
@@ -31,6 +32,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "rename": ("label",),
     "learn-relation": ("relation", "target", "landmark"),
     "recognise": (),
+    "describe-relation": ("target", "landmark"),
     "act": ("action",),
 }
 """Every command and the text fields it requires."""

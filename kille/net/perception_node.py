@@ -246,6 +246,8 @@ class PerceptionNode:
             }
         if command.name == "unlearn":
             return {"label": perception.unlearn_last().label}
+        if command.name == "describe-relation":
+            return self._describe_relation(arguments)
         if command.name == "forget":
             return {"label": arguments["label"], "removed": perception.forget(arguments["label"])}
         if command.name == "rename":
@@ -255,7 +257,7 @@ class PerceptionNode:
     def _learn_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
         observations = self.perception.observe_all(self._fresh_frames())
         target = self._find(observations, arguments["target"])
-        landmark = self._find(observations, arguments["landmark"])
+        landmark = self._find(observations, arguments["landmark"], exclude=target)
         example = self.perception.learn_relation(arguments["relation"], target, landmark)
         return {
             "relation": example.description,
@@ -264,9 +266,24 @@ class PerceptionNode:
             "examples": len(self.perception.relations.examples_),
         }
 
-    def _find(self, observations: list[Observation], label: str) -> Observation:
-        """The object in view that is most like ``label``."""
-        scored = [(self.perception.recognise(o), o) for o in observations]
+    def _describe_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
+        if not self.perception.relations.examples_:
+            raise PerceptionError("no spatial relation learned yet")
+        observations = self.perception.observe_all(self._fresh_frames())
+        target = self._find(observations, arguments["target"])
+        landmark = self._find(observations, arguments["landmark"], exclude=target)
+        relations = self.perception.describe_relation(target, landmark)
+        return {
+            "target": arguments["target"],
+            "landmark": arguments["landmark"],
+            "relations": {name: round(p, 4) for name, p in relations.items()},
+        }
+
+    def _find(
+        self, observations: list[Observation], label: str, exclude: Observation | None = None
+    ) -> Observation:
+        """The object in view (other than ``exclude``) that is most like ``label``."""
+        scored = [(self.perception.recognise(o), o) for o in observations if o is not exclude]
         best = [(dict(r.ranking).get(label, 0.0), o) for r, o in scored if label in dict(r.ranking)]
         if not best:
             raise PerceptionError(f"no object in view looks like a {label!r}")

@@ -15,6 +15,7 @@ from kille.backends.registry import open_backend
 from kille.errors import KilleError, ScenarioError
 from kille.net.camera_node import CameraNode
 from kille.net.dialogue_node import DialogueNode
+from kille.net.perception_client import PerceptionClient
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient
 from kille.net.session import InProcessBus, InProcessSession
@@ -129,3 +130,22 @@ def test_a_camera_without_scene_control_says_so(cup_frames: list[RGBDFrame]) -> 
 def cup_frames() -> list[RGBDFrame]:
     with open_backend("synthetic:small") as backend:
         return [backend.read()]
+
+
+def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
+    session = InProcessSession(bus, "tutor")
+    scene, perception = SceneClient(session), PerceptionClient(session, timeout=30)
+    scene.apply(Step("show", "cup-1", 0))
+    assert perception.request("learn", label="cup")["ok"]
+    scene.apply(Step("show", "book-1", 0))
+    assert perception.request("learn", label="book")["ok"]
+    scene.apply(Step("show", "none", 0))
+    scene.apply(Step("move", {"id": "book-1", "to": [-0.13, 0.82, 0.17]}, 0))
+    scene.apply(Step("move", {"id": "cup-1", "to": [0.13, 0.82, 0.17]}, 0))
+    taught = perception.request(
+        "learn-relation", relation="to the left of", target="book", landmark="cup"
+    )
+    assert taught["ok"], taught
+    assert taught["examples"] == 1
+    described = perception.request("describe-relation", target="book", landmark="cup")
+    assert described["ok"] and described["relations"] == {"to the left of": 1.0}
