@@ -65,11 +65,14 @@ class Publisher(ABC):
         self.topic = topic
         self.msgtype = msgtype
         self._sequence = 0
+        self._sequence_lock = threading.Lock()
 
     def put(self, message: Any) -> None:
-        """Send ``message`` (an instance of the publisher's message type)."""
-        self._sequence += 1
-        self._send(message, Attachment(self._sequence, time.time_ns(), self._gid()))
+        """Send ``message`` (an instance of the publisher's message type); any thread may."""
+        with self._sequence_lock:
+            self._sequence += 1
+            attachment = Attachment(self._sequence, time.time_ns(), self._gid())
+        self._send(message, attachment)
 
     def wait_for_subscribers(self, timeout: float) -> bool:
         """Wait until someone subscribes to the topic (messages sent before are lost); whether
