@@ -57,6 +57,8 @@ class DialogueNode:
         self.agent = Agent(self.camera, rules, memory=None)
         if memory is not None and (memory / LEXICON_FILE).exists():
             self.agent.parser.lexicon = Lexicon.load(memory / LEXICON_FILE)
+        # The agent attaches its own PerceptionActions; the remote stand-in takes its place, so
+        # the engine runs its modules in the same order as in process.
         remote = RemoteActions(PerceptionClient(session), self.agent.actions.actions)
         modules = self.agent.system.modules
         modules[modules.index(self.agent.actions)] = remote
