@@ -50,6 +50,7 @@ class Scenario:
 
     path: Path
     backend: str
+    backend_line: int
     memory: Path | None
     rules: Path
     scans: int
@@ -124,6 +125,7 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(
         path=source,
         backend=_text(data, "backend", source, lines),
+        backend_line=lines.get("backend", 1),
         memory=_memory(data, source, lines),
         rules=_path(data.get("rules"), base) if "rules" in data else RULES,
         scans=_scans(data, source, lines),
@@ -265,11 +267,11 @@ class ScenarioRunner:
 
     def run(self) -> Outcome:
         """Run every step until the first expectation that fails."""
-        backend = self._open(self.scenario.backend, self.scenario.steps[0].line)
+        scenario = self.scenario
+        backend = self._open(scenario.backend, scenario.backend_line)
         try:
-            scenario = self.scenario
             agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True)
-            for step in self.scenario.steps:
+            for step in scenario.steps:
                 backend = self._play(agent, step, backend)
                 if self.outcome.failure is not None:
                     break
@@ -281,7 +283,7 @@ class ScenarioRunner:
         try:
             return open_backend(loop_spec(spec), self.scenario.path.parent)
         except KilleError as error:
-            message = f"step 'backend': {error}"
+            message = f"backend: {error}"
             raise ScenarioError(message, path=self.scenario.path, line=line) from None
 
     def _play(self, agent: Agent, step: Step, backend: Backend) -> Backend:

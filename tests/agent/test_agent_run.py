@@ -121,7 +121,7 @@ def test_bad_scenarios_name_the_file_and_line(
     [
         ("  - show: no-such-thing\n", 5, "step 'show': no object 'no-such-thing'"),
         ("  - place: {id: cup-1, x: 9, y: 9}\n", 5, "step 'place': cannot place"),
-        ("  - backend: replay:missing\n", 5, "step 'backend'"),
+        ("  - backend: replay:missing\n", 5, "backend: "),
         ("  - move: {id: cup-3, to: [0, 1, 0]}\n", 5, "not in the scene"),
     ],
 )
@@ -141,6 +141,14 @@ def test_scene_steps_need_a_scene(tmp_path: Path, capsys: pytest.CaptureFixture[
     path = write(tmp_path, "backend: replay:rec\nsteps:\n  - show: cup-1\n")
     assert main(["run", str(path)]) == 1
     assert "this backend cannot change the scene" in capsys.readouterr().err
+
+
+def test_a_backend_that_cannot_open_names_its_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = write(tmp_path, "# a comment\nbackend: nosuch:thing\nsteps:\n  - user: hi\n")
+    assert main(["run", str(path)]) == 1
+    assert capsys.readouterr().err.startswith(f"kille: error: {path}:2: backend: ")
 
 
 def test_missing_file(tmp_path: Path) -> None:
