@@ -3,7 +3,7 @@
 A scenario names a backend, a memory and a list of steps: what the tutor says (``user``), what
 the reply must contain (``expect``, a case-insensitive regular expression searched in the last
 reply), scene changes for synthetic scenes (``show``, ``place``, ``move``, ``rotate``,
-``remove``) and a change of sensor source (``backend``). See ``docs/scenarios.md``.
+``remove``) and a change of sensor source (``backend``). See ``docs/agent.md``.
 """
 
 from __future__ import annotations

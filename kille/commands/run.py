@@ -15,7 +15,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     command = subparsers.add_parser(
         "run", help="play a scenario file against the agent and check the replies"
     )
-    command.add_argument("file", type=Path, help="the scenario (YAML, see docs/scenarios.md)")
+    command.add_argument("file", type=Path, help="the scenario (YAML, see docs/agent.md)")
     command.add_argument("--json", action="store_true", help="print the transcript as JSON")
     command.add_argument(
         "--memory", type=Path, help="load and save learned models in DIR (overrides the file's)"
