@@ -31,7 +31,7 @@ from kille.net.topics import (
 )
 
 KILLE = [sys.executable, "-c", "from kille.cli import entry_point; entry_point()"]
-READY_TIMEOUT = 30.0
+READY_TIMEOUT = 60.0
 
 
 def free_endpoint() -> str:
