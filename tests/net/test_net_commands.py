@@ -3,6 +3,7 @@ set number of frames and stops, signal handlers are given back."""
 
 from __future__ import annotations
 
+import io
 import signal
 import socket
 from pathlib import Path
@@ -49,3 +50,12 @@ def test_camera_show_of_an_unknown_object(capsys: pytest.CaptureFixture[str]) ->
     missing = ["node", "camera", "--backend", "synthetic:small", "--show", "unicorn-9"]
     assert main([*missing, "--frames", "1", "--listen", free_endpoint()]) == 1
     assert "unicorn-9" in capsys.readouterr().err
+
+
+def test_console_without_a_dialogue_node(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setattr("sys.stdin", io.StringIO("\nWhat is this?\n"))
+    code = main(["node", "console", "--timeout", "0.2", "--listen", free_endpoint()])
+    assert code == 1
+    assert "nobody listens on /kille/hear" in capsys.readouterr().err
