@@ -158,7 +158,7 @@ class Agent:
             self._recent = []
         missing = count - len(self._recent)
         self._recent += [self.backend.read() for _ in range(max(missing, 0))]
-        self._recent = self._recent[-max(count, RECENT_FRAMES):]
+        self._recent = self._recent[-max(count, RECENT_FRAMES) :]
         self._scene_changed = False
         return self._recent[-count:]
 
