@@ -348,8 +348,10 @@ class _ZenohPublisher(Publisher):
         self._gid_bytes = publisher_gid(token)
 
     def has_subscribers(self) -> bool:
-        """Whether Zenoh knows a subscriber matching the key."""
-        return bool(self._declared.matching_status)
+        """Whether Zenoh knows a subscriber matching the key (always True for a publication
+        cache, which cannot tell: late joiners get its samples anyway)."""
+        status = getattr(self._declared, "matching_status", None)
+        return True if status is None else bool(status.matching)
 
     def _send(self, message: Any, attachment: Attachment) -> None:
         payload = self._wire.serialize(message, self.msgtype)

@@ -139,3 +139,14 @@ def test_a_failing_subscriber_does_not_stop_delivery(capsys: pytest.CaptureFixtu
     session.publisher("/t", STRING).put(string(session, "x"))
     assert inbox.wait_for(1) == ["x"]
     assert "subscriber failed" in capsys.readouterr().err
+
+
+def test_zenoh_publisher_knows_when_someone_listens(
+    zenoh_pair: tuple[Session, Session, str],
+) -> None:
+    first, second, _ = zenoh_pair
+    say = first.publisher("/kille/say", STRING)
+    assert not say.has_subscribers()
+    assert not say.wait_for_subscribers(0.05)
+    second.subscribe("/kille/say", STRING, Inbox())
+    assert say.wait_for_subscribers(10)
