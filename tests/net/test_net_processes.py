@@ -1,6 +1,7 @@
-"""kille's parts as processes on loopback: a router, a camera and perception, with the test as
-the tutor. Commands flow, a killed perception rejoins with its memory, a killed router does not
-stop running flows. Every process is stopped by its PID in teardown."""
+"""kille's parts as processes on loopback: a router, a camera, perception and the dialogue node,
+with the test as the tutor's console. A session flows across them; a killed perception or dialogue
+process rejoins when restarted with nothing learned lost; a killed router does not stop running
+flows. Every process is stopped by its PID in teardown."""
 
 from __future__ import annotations
 
@@ -14,7 +15,6 @@ import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
 
 import pytest
 
@@ -23,10 +23,8 @@ from kille.net.config import NetConfig
 from kille.net.console_client import ConsoleClient
 from kille.net.session import Received, ZenohSession
 from kille.net.topics import (
-    PERCEPTION_COMMAND,
     PERCEPTION_DETECTIONS,
     PERCEPTION_LABELS,
-    PERCEPTION_RESULT,
     STRING,
 )
 
@@ -96,16 +94,14 @@ def processes(tmp_path: Path) -> Iterator[Processes]:
 
 
 class Tutor:
-    """The test's side: a Zenoh peer sending commands and collecting what comes back."""
+    """The test's side: a Zenoh peer watching perception's labels and detections."""
 
     def __init__(self, endpoint: str, shared_memory: bool) -> None:
         config = NetConfig(connect=(endpoint,), shared_memory=shared_memory)
         self.session = ZenohSession(config, "kille_tutor")
-        self.results: list[dict[str, Any]] = []
         self.labels: list[list[str]] = []
         self.detections = 0
         self._changed = threading.Condition()
-        self.session.subscribe(PERCEPTION_RESULT.name, STRING, self._on_result)
         self.session.subscribe(
             PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
         )
@@ -115,22 +111,6 @@ class Tutor:
             self._on_detections,
             PERCEPTION_DETECTIONS.qos,
         )
-        self._commands = self.session.publisher(PERCEPTION_COMMAND.name, STRING)
-
-    def ask(self, command: str, timeout: float = 15.0, **arguments: str) -> dict[str, Any]:
-        """Send the command (again every second until its result arrives: the first may go out
-        before the route exists) and return the first successful result, or the last failure."""
-        deadline = time.monotonic() + timeout
-        attempt = 0
-        while time.monotonic() < deadline:
-            attempt += 1
-            command_id = f"{command}-{attempt}-{time.monotonic_ns()}"
-            text = json.dumps({"id": command_id, "command": command, **arguments})
-            self._commands.put(self.session.wire.types[STRING](data=text))
-            result = self._result(command_id, min(1.0, deadline - time.monotonic()))
-            if result is not None and result["ok"]:
-                return result
-        raise AssertionError(f"no successful {command} result: {self.results[-3:]}")
 
     def wait_for_detections(self, timeout: float = 10.0) -> None:
         """Wait for the next detection message (frames flow through perception again)."""
@@ -150,19 +130,6 @@ class Tutor:
         """Wait until ``labels`` is announced (counting announcements from number ``after``)."""
         with self._changed:
             assert self._changed.wait_for(lambda: labels in self.labels[after:], timeout=timeout)
-
-    def _result(self, command_id: str, timeout: float) -> dict[str, Any] | None:
-        def found() -> dict[str, Any] | None:
-            return next((r for r in self.results if r["id"] == command_id), None)
-
-        with self._changed:
-            self._changed.wait_for(lambda: found() is not None, timeout=max(timeout, 0.0))
-            return found()
-
-    def _on_result(self, received: Received) -> None:
-        with self._changed:
-            self.results.append(json.loads(received.message.data))
-            self._changed.notify_all()
 
     def _on_labels(self, received: Received) -> None:
         with self._changed:
