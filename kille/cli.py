@@ -27,6 +27,12 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.evaluate",
 )
 
+OPTIONAL_COMMANDS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "kille.commands.net": ("net", ("router", "node")),
+    "kille.commands.evaluate": ("eval", ("eval",)),
+}
+"""Command modules that need an extra: module → (extra, the commands it registers)."""
+
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with every registered command."""
@@ -34,8 +40,33 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"kille {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
-        importlib.import_module(name).register(subparsers)
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as error:
+            if name not in OPTIONAL_COMMANDS or (error.name or "").startswith("kille"):
+                raise
+            _register_missing(subparsers, name, error.name or "?")
+            continue
+        module.register(subparsers)
     return parser
+
+
+def _register_missing(
+    subparsers: argparse._SubParsersAction[argparse.ArgumentParser], name: str, missing: str
+) -> None:
+    """Commands whose extra is not installed: they say how to install it."""
+    extra, commands = OPTIONAL_COMMANDS[name]
+
+    def explain(args: argparse.Namespace) -> int:
+        raise KilleError(
+            f"'kille {args.command}' needs the optional packages of kille[{extra}] "
+            f"(missing module '{missing}'): pip install 'kille[{extra}]'"
+        )
+
+    for command in commands:
+        stub = subparsers.add_parser(command, help=f"(needs pip install 'kille[{extra}]')")
+        stub.add_argument("arguments", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+        stub.set_defaults(handler=explain)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,32 @@
+"""The command line: commands of a missing extra say how to install it."""
+
+import importlib
+from types import ModuleType
+
+import pytest
+
+from kille import cli
+
+
+def test_a_command_of_a_missing_extra_names_the_fix(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
+    real_import = importlib.import_module
+
+    def without_net(name: str) -> ModuleType:
+        if name == "kille.commands.net":
+            raise ModuleNotFoundError("No module named 'rosbags'", name="rosbags")
+        return real_import(name)
+
+    monkeypatch.setattr(cli.importlib, "import_module", without_net)
+    assert cli.main(["node", "camera", "--backend", "synthetic:tabletop"]) == 1
+    error = capsys.readouterr().err
+    assert "kille[net]" in error and "rosbags" in error
+    assert cli.main(["domain", "check", "dialogue_rules/step-by-step.yaml"]) == 0
+
+
+def test_a_broken_kille_module_is_not_hidden(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    def broken(name: str) -> ModuleType:
+        raise ModuleNotFoundError("No module named 'kille.net.gone'", name="kille.net.gone")
+
+    monkeypatch.setattr(cli.importlib, "import_module", broken)
+    with pytest.raises(ModuleNotFoundError):
+        cli.build_parser()
