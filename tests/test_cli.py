@@ -11,10 +11,10 @@ from kille import cli
 def test_a_command_of_a_missing_extra_names_the_fix(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
     real_import = importlib.import_module
 
-    def without_net(name: str) -> ModuleType:
+    def without_net(name: str, package: str | None = None) -> ModuleType:
         if name == "kille.commands.net":
             raise ModuleNotFoundError("No module named 'rosbags'", name="rosbags")
-        return real_import(name)
+        return real_import(name, package)
 
     monkeypatch.setattr(cli.importlib, "import_module", without_net)
     assert cli.main(["node", "camera", "--backend", "synthetic:tabletop"]) == 1
@@ -24,7 +24,7 @@ def test_a_command_of_a_missing_extra_names_the_fix(monkeypatch, capsys) -> None
 
 
 def test_a_broken_kille_module_is_not_hidden(monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    def broken(name: str) -> ModuleType:
+    def broken(name: str, package: str | None = None) -> ModuleType:
         raise ModuleNotFoundError("No module named 'kille.net.gone'", name="kille.net.gone")
 
     monkeypatch.setattr(cli.importlib, "import_module", broken)
