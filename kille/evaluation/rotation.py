@@ -116,7 +116,9 @@ def write_rotation_report(
         f"protocol ({source}); each object presented turned clockwise by each angle and "
         'queried with "What is this?" (presentation jitter, light and sensor noise as in the '
         "objects protocol). A cell is what the reply named and the score of the object's own "
-        "category; ✗ marks a misrecognition. Raw results: `rotation.csv`.\n\n"
+        'category; ✗ marks a misrecognition, ? a reply that named no category ("I do not know '
+        "what this is.\", the rules' answer when the best score is below 0.02). Raw results: "
+        "`rotation.csv`.\n\n"
         f"Colour weight {colour_text(setting)}: an instance's score blends SIFT matching with "
         "colour-histogram similarity, and colour does not change when an object turns, so where "
         "the SIFT matches of the taught side vanish the colour term alone (at most "
