@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
-from kille.engine.values import Value, format_value
+from kille.engine.values import Value, balanced, format_value
 from kille.errors import TemplateError
 
 _SLOT = re.compile(r"\{([^{}]+)\}")
@@ -59,7 +59,7 @@ class Template:
             if found is None:
                 return None
             bindings = self._bindings(found)
-            if all(_balanced(value) for value in bindings.values()):
+            if all(balanced(value) for value in bindings.values()):
                 return bindings
             fallback = fallback or bindings
         return fallback
@@ -70,7 +70,7 @@ class Template:
         fallback: list[dict[str, str]] = []
         for pattern in self._partial:
             results = [self._bindings(found) for found in pattern.finditer(text)]
-            if all(_balanced(value) for result in results for value in result.values()):
+            if all(balanced(value) for result in results for value in result.values()):
                 return results
             fallback = fallback or results
         return fallback
@@ -102,18 +102,6 @@ class Template:
 
     def __str__(self) -> str:
         return self.raw
-
-
-def _balanced(text: str) -> bool:
-    depth = 0
-    for char in text:
-        if char in "([":
-            depth += 1
-        elif char in ")]":
-            depth -= 1
-            if depth < 0:
-                return False
-    return depth == 0
 
 
 def _slot_order(raw: str) -> list[str]:

@@ -35,7 +35,7 @@ def parse_value(text: object) -> Value:
     number = _parse_number(raw)
     if number is not None:
         return number
-    if raw.startswith("[") and raw.endswith("]") and _balanced(raw[1:-1]):
+    if raw.startswith("[") and raw.endswith("]") and balanced(raw[1:-1]):
         inner = raw[1:-1].strip()
         if not inner:
             return frozenset()
@@ -53,7 +53,8 @@ def _parse_number(raw: str) -> float | None:
     return number if math.isfinite(number) else None
 
 
-def _balanced(text: str) -> bool:
+def balanced(text: str) -> bool:
+    """Whether parentheses and brackets in ``text`` open and close in order."""
     depth = 0
     for char in text:
         if char in "([":
