@@ -31,11 +31,20 @@ from kille.evaluation.tutor import (
 from kille.perception.memory import ObjectMemory
 from kille.perception.model_files import MEMORY_FILE
 
-PAPER_DIAGONAL = {
-    "apple": 0.343, "banana": 0.357, "teddy bear": 0.260, "book": 0.496, "cap": 0.146,
-    "car": 0.414, "cup": 0.330, "paint can": 0.221, "shoe": 0.319, "shoe-box": 0.376,
-}  # fmt: skip
-"""The paper's Table 1: each object's average score for its own category."""
+PAPER_TABLE1 = {
+    "apple": (0.343, 0.227, 0.076, 0.046, 0.099, 0.058, 0.126, 0.074, 0.053, 0.166),
+    "banana": (0.201, 0.357, 0.058, 0.035, 0.085, 0.087, 0.148, 0.066, 0.046, 0.124),
+    "teddy bear": (0.080, 0.121, 0.260, 0.074, 0.089, 0.091, 0.120, 0.099, 0.074, 0.136),
+    "book": (0.142, 0.233, 0.074, 0.496, 0.114, 0.197, 0.246, 0.130, 0.085, 0.220),
+    "cap": (0.122, 0.208, 0.076, 0.049, 0.146, 0.096, 0.103, 0.083, 0.061, 0.114),
+    "car": (0.104, 0.183, 0.053, 0.067, 0.077, 0.414, 0.119, 0.076, 0.069, 0.149),
+    "cup": (0.099, 0.145, 0.063, 0.066, 0.091, 0.052, 0.330, 0.094, 0.054, 0.120),
+    "paint can": (0.119, 0.140, 0.075, 0.076, 0.083, 0.147, 0.121, 0.221, 0.062, 0.111),
+    "shoe": (0.078, 0.123, 0.070, 0.056, 0.079, 0.116, 0.124, 0.076, 0.319, 0.103),
+    "shoe-box": (0.190, 0.332, 0.099, 0.188, 0.145, 0.305, 0.313, 0.166, 0.111, 0.376),
+}
+"""The paper's Table 1: average recognition scores, rows and columns in :data:`CATEGORIES`
+order."""
 
 PAPER_CNI = {
     "apple": 0.116, "banana": 0.155, "teddy bear": 0.123, "book": 0.250, "cap": -0.062,
@@ -43,8 +52,11 @@ PAPER_CNI = {
 }  # fmt: skip
 """The paper's Table 1: C-NI per object."""
 
-PAPER_RECOGNISED_AS = {"cap": "banana"}
-"""The paper's one off-diagonal row maximum; every other object was recognised as itself."""
+
+def paper_matrix(categories: Sequence[str]) -> NDArray[np.float64]:
+    """The paper's Table 1 restricted to ``categories`` (rows and columns in their order)."""
+    columns = [CATEGORIES.index(c) for c in categories]
+    return np.array([[PAPER_TABLE1[c][j] for j in columns] for c in categories])
 
 
 @dataclass(frozen=True)
@@ -160,8 +172,17 @@ def score_matrix(queries: Sequence[Query], categories: Sequence[str]) -> NDArray
     return matrix / np.maximum(counts, 1)[:, None]
 
 
+def matrix_cni(matrix: NDArray[np.float64]) -> list[float]:
+    """C-NI per object as the paper's Table 1 gives it: the object's average score for its own
+    category minus its highest average score for another category."""
+    return [
+        float(row[i] - max((v for j, v in enumerate(row) if j != i), default=0.0))
+        for i, row in enumerate(matrix)
+    ]
+
+
 def mean_cni(queries: Sequence[Query], category: str) -> float:
-    """The object's C-NI averaged over its queries."""
+    """The object's C-NI per query (own score − best other score), averaged over its queries."""
     values = [q.answer.correct_next_incorrect for q in queries if q.answer.category == category]
     return float(np.mean(values)) if values else 0.0
 
@@ -183,7 +204,7 @@ def write_objects_report(setting: ObjectsSetting, queries: Sequence[Query], out:
     _write_raw(queries, categories, matrix, out)
     names = [paper_name(c) for c in categories]
     heat_map(out / "score_matrix.png", matrix, names, names, "Average recognition scores")
-    cni = [mean_cni(queries, c) for c in categories]
+    cni = matrix_cni(matrix)
     bar_chart(
         out / "cni.png",
         names,
@@ -194,7 +215,9 @@ def write_objects_report(setting: ObjectsSetting, queries: Sequence[Query], out:
     report = Report("Learning to recognise objects (Table 1)")
     report.text(_setting_text(setting, len(queries)))
     _matrix_section(report, matrix, names)
-    _per_object_section(report, matrix, categories, cni)
+    _paper_matrix_section(report, categories)
+    per_query = [mean_cni(queries, c) for c in categories]
+    _per_object_section(report, matrix, categories, cni, per_query)
     _rounds_section(report, queries, setting.rounds)
     _confusions_section(report, queries)
     _targets_section(report, matrix, cni, names)
@@ -263,33 +286,52 @@ def _matrix_section(report: Report, matrix: NDArray[np.float64], names: list[str
     report.image("score_matrix.png", "score matrix heat map")
 
 
+def _paper_matrix_section(report: Report, categories: list[str]) -> None:
+    report.heading("The paper's Table 1 (a human tutor, SIFT without colour)")
+    matrix = paper_matrix(categories)
+    rows = []
+    for index, category in enumerate(categories):
+        best = int(np.argmax(matrix[index]))
+        cells = [f"**{v:.3f}**" if j == best else f"{v:.3f}" for j, v in enumerate(matrix[index])]
+        rows.append([paper_name(category), *cells])
+    report.table(["→", *(paper_name(c) for c in categories)], rows)
+
+
 def _per_object_section(
-    report: Report, matrix: NDArray[np.float64], categories: list[str], cni: list[float]
+    report: Report,
+    matrix: NDArray[np.float64],
+    categories: list[str],
+    cni: list[float],
+    per_query: list[float],
 ) -> None:
     report.heading("Per object, beside the paper")
     rows: list[list[Cell]] = []
     report.text(
-        "C-NI (Correct − Next Incorrect) is computed per query as the score of the object's "
-        "own category minus the highest score of any other category in the same ranking, then "
-        "averaged over the rounds. The paper's numbers are its Table 1 (a human tutor, SIFT "
-        "without colour, 10 scans)."
+        "C-NI (Correct − Next Incorrect) is the object's average score for its own category "
+        "minus its highest average score for any other category (a row of the matrix above): "
+        "computed so from the paper's own Table 1 it gives the paper's C-NI column within "
+        '0.001. "C-NI per query" is the stricter mean over the rounds of the same difference '
+        "within each ranking. The paper's numbers are its Table 1 (a human tutor, SIFT without "
+        "colour, 10 scans)."
     )
+    paper = paper_matrix(CATEGORIES)
     for index, category in enumerate(categories):
         recognised = categories[int(np.argmax(matrix[index]))]
+        row = CATEGORIES.index(category)
         rows.append(
             [
                 paper_name(category),
                 float(matrix[index, index]),
-                PAPER_DIAGONAL.get(category),
+                float(paper[row, row]),
                 paper_name(recognised),
-                paper_name(PAPER_RECOGNISED_AS.get(category, category)),
+                paper_name(CATEGORIES[int(np.argmax(paper[row]))]),
                 cni[index],
                 PAPER_CNI.get(category),
+                per_query[index],
             ]
         )
-    report.table(
-        ["object", "own score", "paper", "recognised as", "paper", "C-NI", "paper C-NI"], rows
-    )
+    headers = ["object", "own score", "paper", "recognised as", "paper", "C-NI", "paper C-NI"]
+    report.table([*headers, "C-NI per query"], rows)
     report.image("cni.png", "C-NI per object, kille and paper")
 
 

@@ -9,7 +9,7 @@ import pytest
 from eval_tables import is_png, number, report_table
 
 from kille.cli import main
-from kille.evaluation.objects import ObjectsSetting
+from kille.evaluation.objects import PAPER_CNI, ObjectsSetting, matrix_cni, paper_matrix
 from kille.evaluation.reporting import read_csv
 from kille.evaluation.tutor import CATEGORIES, paper_name
 
@@ -47,19 +47,24 @@ def test_matrix_in_report_is_the_mean_of_the_raw_scores(objects_run: Path) -> No
         assert bold == [int(np.argmax(values))]
 
 
-def test_cni_is_own_score_minus_best_other_averaged(objects_run: Path) -> None:
+def test_cni_is_own_minus_best_other_score(objects_run: Path) -> None:
     rows = read_csv(objects_run / "queries.csv")
     table = report_table(objects_run / "report.md", "Per object")
-    assert table[0][:7] == [
-        "object", "own score", "paper", "recognised as", "paper", "C-NI", "paper C-NI"
+    assert table[0] == [
+        "object", "own score", "paper", "recognised as", "paper", "C-NI", "paper C-NI",
+        "C-NI per query",
     ]  # fmt: skip
     for index, category in enumerate(CATEGORIES_RUN):
-        values = []
-        for row in (r for r in rows if r["category"] == category):
-            scores = _scores(row)
-            values.append(scores[index] - max(s for i, s in enumerate(scores) if i != index))
-            assert float(row["cni"]) == pytest.approx(values[-1])
-        assert number(table[index + 1][5]) == pytest.approx(np.mean(values), abs=5e-4)
+        scores = np.array([_scores(r) for r in rows if r["category"] == category])
+        mean = scores.mean(axis=0)
+        expected = mean[index] - max(v for i, v in enumerate(mean) if i != index)
+        assert number(table[index + 1][5]) == pytest.approx(expected, abs=5e-4)
+        per_query = [s[index] - max(v for i, v in enumerate(s) if i != index) for s in scores]
+        for row, value in zip(
+            (r for r in rows if r["category"] == category), per_query, strict=True
+        ):
+            assert float(row["cni"]) == pytest.approx(value)
+        assert number(table[index + 1][7]) == pytest.approx(np.mean(per_query), abs=5e-4)
 
 
 def test_accuracy_per_round_counts_the_replies(objects_run: Path) -> None:
@@ -88,3 +93,18 @@ def test_colour_weight_zero_is_sift_only(tmp_path: Path) -> None:
     setting = ObjectsSetting(colour_weight=0.0)
     with setting.tutor() as tutor:
         assert tutor.agent.perception.memory.colour_weight == 0.0
+
+
+def test_paper_table1_as_transcribed() -> None:
+    matrix = paper_matrix(CATEGORIES)
+    recognised = [CATEGORIES[int(np.argmax(row))] for row in matrix]
+    assert recognised == [c if c != "cap" else "banana" for c in CATEGORIES]
+    for category, value in zip(CATEGORIES, matrix_cni(matrix), strict=True):
+        assert value == pytest.approx(PAPER_CNI[category], abs=1.5e-3)
+
+
+def test_report_shows_the_papers_matrix_for_the_categories_run(objects_run: Path) -> None:
+    table = report_table(objects_run / "report.md", "The paper's Table 1")
+    assert table[0][1:] == [paper_name(c) for c in CATEGORIES_RUN]
+    expected = paper_matrix(CATEGORIES_RUN)
+    np.testing.assert_allclose([[number(c) for c in row[1:]] for row in table[1:]], expected)
