@@ -23,6 +23,7 @@ Run: ``python benchmarks/net.py [--frames 300] [--rate 30] [--turns 10] [--share
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import signal
 import socket
@@ -49,6 +50,26 @@ from kille.net.session import Received, ZenohSession
 from kille.net.topics import PERCEPTION_DETECTIONS
 
 KILLE = [sys.executable, "-c", "from kille.cli import entry_point; entry_point()"]
+LISTENER = """
+import json, sys, time
+from kille.net.config import NetConfig
+from kille.net.frames import stamp_ns
+from kille.net.session import ZenohSession
+from kille.net.topics import CAMERA_DEPTH, CAMERA_RGB
+arrivals = {}
+def clock(name):
+    def record(received):
+        arrivals.setdefault(stamp_ns(received.message), {})[name] = time.time_ns()
+    return record
+config = NetConfig(connect=(sys.argv[1],), shared_memory=sys.argv[2] == "1")
+with ZenohSession(config, "kille_listener") as session:
+    for topic in (CAMERA_RGB, CAMERA_DEPTH):
+        session.subscribe(topic.name, topic.msgtype, clock(topic.name), topic.qos)
+    print("ready", flush=True)
+    sys.stdin.readline()
+print(json.dumps({s: max(t.values()) - s for s, t in arrivals.items() if len(t) == 2}), flush=True)
+"""
+"""A process that only receives the camera's colour and depth images: the transport hop."""
 PRERENDERED = 10
 
 
@@ -96,18 +117,46 @@ def measure(frames: int, rate: float, turns: int, shared_memory: bool) -> None:
             perception = ["node", "perception", *network, "--scans", str(DEFAULT_SCANS)]
             running.append(start([*perception, "--memory", str(Path(memory) / "memory")]))
             running.append(start(["node", "dialogue", *network]))
+            listener = start_listener(endpoint, shared_memory)
+            running.append(listener)
             config = NetConfig(connect=(endpoint,), shared_memory=shared_memory)
             with (
                 ZenohSession(config, "kille_camera") as session,
                 FunctionBackend.from_frames(rendered, loop=True) as source,
             ):
                 camera = CameraNode(session, source, rate)
-                report_frames(session, camera, frames)
+                first_stamp = report_frames(session, camera, frames)
+                report_transport(listener, first_stamp)
                 report_turns(session, camera, turns, rendered)
         finally:
             for process in running:
                 os.kill(process.pid, signal.SIGKILL)
                 process.wait()
+
+
+def start_listener(endpoint: str, shared_memory: bool) -> subprocess.Popen[str]:
+    """Start the image listener process and wait until it is subscribed."""
+    command = [sys.executable, "-c", LISTENER, endpoint, "1" if shared_memory else "0"]
+    process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    assert process.stdout is not None
+    if "ready" not in process.stdout.readline():
+        raise RuntimeError(f"the image listener exited with {process.wait()}")
+    return process
+
+
+def report_transport(listener: subprocess.Popen[str], first_stamp: int) -> None:
+    """Print when colour and depth of each measured frame reached the listener process."""
+    assert listener.stdin is not None and listener.stdout is not None
+    listener.stdin.write("\n")
+    listener.stdin.flush()
+    arrivals = json.loads(listener.stdout.readline())
+    latencies = np.array([v for k, v in arrivals.items() if int(k) >= first_stamp]) / 1e6
+    if latencies.size:
+        p50, p99 = np.percentile(latencies, [50, 99])
+        print(
+            f"frame transport camera -> another process (colour and depth): {latencies.size} "
+            f"frames, p50 {p50:.2f} ms, p99 {p99:.2f} ms, max {latencies.max():.2f} ms"
+        )
 
 
 def prerendered_frames() -> list[RGBDFrame]:
@@ -117,8 +166,9 @@ def prerendered_frames() -> list[RGBDFrame]:
         return [backend.read() for _ in range(PRERENDERED)]
 
 
-def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> None:
-    """Warm up until detections flow, then publish ``frames`` frames and print the figures."""
+def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> int:
+    """Warm up until detections flow, publish ``frames`` frames and print the figures; return
+    the time the measured frames started (ns)."""
     clock = DetectionClock()
     topic = PERCEPTION_DETECTIONS
     session.subscribe(topic.name, topic.msgtype, clock, topic.qos)
@@ -142,6 +192,7 @@ def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> Non
             f"frame latency camera -> perception -> detections: p50 {p50:.2f} ms,"
             f" p99 {p99:.2f} ms, max {latencies.max():.2f} ms"
         )
+    return first_stamp
 
 
 def report_turns(
