@@ -80,6 +80,17 @@ def recognition_facts(recognition: Recognition) -> Facts:
     }
 
 
+def chosen_action(
+    system: DialogueSystem, updated: set[str], names: tuple[str, ...]
+) -> Action | None:
+    """The action the planner just chose, if ``a_m`` was updated and names one of ``names``."""
+    if ACTION_VARIABLE not in updated:
+        return None
+    value = system.query(ACTION_VARIABLE).best()
+    action = Action.parse(str(value)) if isinstance(value, str) else None
+    return action if action is not None and action.name in names else None
+
+
 class PerceptionActions:
     """Carries out ``a_m`` actions on perception and writes the results back as facts.
 
@@ -123,14 +134,9 @@ class PerceptionActions:
 
     def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
         """Run the action the planner chose, if ``a_m`` was updated and names one."""
-        if ACTION_VARIABLE not in updated:
-            return
-        value = system.query(ACTION_VARIABLE).best()
-        action = Action.parse(str(value)) if isinstance(value, str) else None
-        if action is None or action.name not in self._handlers:
-            return
-        facts = self.run(action)
-        write_facts(system, facts)
+        action = chosen_action(system, updated, self.actions)
+        if action is not None:
+            write_facts(system, self.run(action))
 
     def run(self, action: Action) -> Facts:
         """Carry out one action; a perception failure becomes the fact ``percept: Failed(...)``."""

@@ -10,7 +10,7 @@ the facts that come back are written into the state. No reply from perception be
 
 from __future__ import annotations
 
-from kille.agent_actions import ACTION_VARIABLE, Action, Facts, write_facts
+from kille.agent_actions import ACTION_VARIABLE, Action, Facts, chosen_action, write_facts
 from kille.engine import DialogueSystem
 from kille.errors import KilleError
 from kille.net.perception_client import PerceptionClient
@@ -34,13 +34,9 @@ class RemoteActions:
 
     def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
         """Run the action the planner chose, if ``a_m`` was updated and names one."""
-        if ACTION_VARIABLE not in updated:
-            return
-        value = system.query(ACTION_VARIABLE).best()
-        action = Action.parse(str(value)) if isinstance(value, str) else None
-        if action is None or action.name not in self.actions:
-            return
-        write_facts(system, self.run(action, str(value)))
+        action = chosen_action(system, updated, self.actions)
+        if action is not None:
+            write_facts(system, self.run(action, str(system.query(ACTION_VARIABLE).best())))
 
     def run(self, action: Action, text: str) -> Facts:
         """The facts of one action run remotely."""
