@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from kille.evaluation.objects import ObjectsSetting, colour_text, objects_steps, prepare_models
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
-from kille.evaluation.tutor import Answer, instance_id, paper_name
+from kille.evaluation.tutor import ANSWER_COLUMNS, Answer, instance_id, paper_name
 
 NEW_INSTANCES = 3
 """New instances tested per category, as in the paper."""
@@ -84,19 +84,8 @@ def write_generalisation_report(
     categories = list(setting.categories)
     write_csv(
         out / "generalisation.csv",
-        ["object", "category", "reply", "answered", "correct", "own_score", "cni"],
-        [
-            [
-                t.answer.object_id,
-                t.answer.category,
-                t.answer.reply,
-                t.answer.label,
-                int(t.answer.correct),
-                t.answer.score(t.answer.category),
-                t.answer.correct_next_incorrect,
-            ]
-            for t in trials
-        ],
+        ANSWER_COLUMNS,
+        [t.answer.csv_row() for t in trials],
     )
     names = [paper_name(c) for c in categories]
     counts = confusion_counts(trials, categories)

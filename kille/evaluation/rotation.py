@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from kille.evaluation.objects import ObjectsSetting, colour_text, objects_steps, prepare_models
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
-from kille.evaluation.tutor import Answer, instance_id, paper_name
+from kille.evaluation.tutor import ANSWER_COLUMNS, Answer, instance_id, paper_name
 
 ANGLES = (0, 45, 90, 135, 180, 225, 270, 315)
 """Degrees of clockwise rotation tested (0° is the side the models were taught)."""
@@ -90,20 +90,8 @@ def write_rotation_report(
     categories = list(setting.categories)
     write_csv(
         out / "rotation.csv",
-        ["angle", "object", "category", "reply", "answered", "correct", "own_score", "cni"],
-        [
-            [
-                t.angle,
-                t.answer.object_id,
-                t.answer.category,
-                t.answer.reply,
-                t.answer.label,
-                int(t.answer.correct),
-                t.answer.score(t.answer.category),
-                t.answer.correct_next_incorrect,
-            ]
-            for t in trials
-        ],
+        ["angle", *ANSWER_COLUMNS],
+        [[t.angle, *t.answer.csv_row()] for t in trials],
     )
     names = [paper_name(c) for c in categories]
     columns = [f"{a}°" for a in angles]

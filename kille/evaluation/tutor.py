@@ -139,6 +139,22 @@ class Answer:
         others = [score for label, score in self.ranking if label != self.category]
         return self.score(self.category) - max(others, default=0.0)
 
+    def csv_row(self) -> list[str | int | float | None]:
+        """The answer's cells, in the order of :data:`ANSWER_COLUMNS`."""
+        return [
+            self.object_id,
+            self.category,
+            self.reply,
+            self.label,
+            int(self.correct),
+            self.score(self.category),
+            self.correct_next_incorrect,
+        ]
+
+
+ANSWER_COLUMNS = ["object", "category", "reply", "answered", "correct", "own_score", "cni"]
+"""The CSV columns of an :class:`Answer`."""
+
 
 class SimulatedTutor:
     """Shows objects to an agent and teaches or queries it in dialogue.
