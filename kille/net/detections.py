@@ -49,7 +49,9 @@ def _detection(
 
 def _extent(frame: RGBDFrame, segment: SegmentedObject) -> tuple[float, float, float]:
     """Width, height and depth of the object's points, in metres."""
-    rows, columns = np.nonzero(segment.mask)
+    top, left = segment.box.y, segment.box.x
+    rows, columns = np.nonzero(segment.mask[segment.box.slices()])
+    rows, columns = rows + top, columns + left
     z = frame.depth[rows, columns].astype(np.float64)
     x = (columns - frame.intrinsics.cx) * z / frame.intrinsics.fx
     y = (rows - frame.intrinsics.cy) * z / frame.intrinsics.fy

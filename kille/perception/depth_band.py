@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
-from kille.perception.segment import SegmentedObject, segment_from_mask
+from kille.perception.segment import Box, SegmentedObject, segment_from_mask
 
 
 class DepthBandSegmenter:
@@ -46,26 +46,51 @@ class DepthBandSegmenter:
 
     def band_mask(self, frame: RGBDFrame) -> NDArray[np.bool_]:
         """Pixels with a reading inside the band, cut at depth jumps and cleaned of speckle."""
-        depth = frame.depth
-        with np.errstate(invalid="ignore"):
-            mask = (depth >= self.near) & (depth <= self.far)
-        mask &= ~_depth_edges(depth, mask, self.depth_jump)
-        if self.opening > 1:
-            kernel = np.ones((self.opening, self.opening), np.uint8)
-            mask = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_OPEN, kernel).astype(bool)
+        mask = np.zeros(frame.shape, dtype=bool)
+        region = self._band_region(frame)
+        if region is not None:
+            mask[region.slices()] = self._clean_band(frame.depth[region.slices()])
         return mask
 
     def segment(self, frame: RGBDFrame) -> list[SegmentedObject]:
         """Every object in the band, largest first (ids 0, 1, ...)."""
-        mask = self.band_mask(frame)
+        region = self._band_region(frame)
+        if region is None:
+            return []
+        band = self._clean_band(frame.depth[region.slices()])
         count, labels, stats, _ = cv2.connectedComponentsWithStats(
-            mask.astype(np.uint8), connectivity=8
+            band.astype(np.uint8), connectivity=8
         )
         areas = stats[1:, cv2.CC_STAT_AREA]
         keep = [
             int(i) + 1 for i in np.argsort(-areas, kind="stable") if areas[i] >= self.min_pixels
         ]
-        return [segment_from_mask(frame, labels == label, n) for n, label in enumerate(keep)]
+        objects = []
+        for n, label in enumerate(keep):
+            mask = np.zeros(frame.shape, dtype=bool)
+            mask[region.slices()] = labels == label
+            objects.append(segment_from_mask(frame, mask, n))
+        return objects
+
+    def _band_region(self, frame: RGBDFrame) -> Box | None:
+        """The bounding box of the band's pixels, grown so that cleaning the box alone gives what
+        cleaning the whole frame would (None: nothing in the band)."""
+        with np.errstate(invalid="ignore"):
+            in_band = (frame.depth >= self.near) & (frame.depth <= self.far)
+        x, y, width, height = cv2.boundingRect(in_band.view(np.uint8))
+        if width == 0 or height == 0:
+            return None
+        return Box(x, y, width, height).expanded(max(self.opening, 1), frame.shape)
+
+    def _clean_band(self, depth: NDArray[np.float32]) -> NDArray[np.bool_]:
+        """The band's pixels of ``depth``, cut at depth jumps and cleaned of speckle."""
+        with np.errstate(invalid="ignore"):
+            mask = (depth >= self.near) & (depth <= self.far)
+        mask &= ~_depth_edges(depth, mask, self.depth_jump)
+        if self.opening > 1:
+            kernel = np.ones((self.opening, self.opening), np.uint8)
+            mask = cv2.morphologyEx(mask.view(np.uint8), cv2.MORPH_OPEN, kernel).astype(bool)
+        return mask
 
     def focus(self, frame: RGBDFrame) -> SegmentedObject:
         """The object in focus: the largest object in the band.

@@ -63,3 +63,17 @@ def test_missing_readings_inside_the_object_stay_out_of_its_mask():
     focus = DepthBandSegmenter(opening=0).focus(frame)
     assert focus.pixel_count == 6400 - 100
     assert np.isfinite(frame.depth[focus.mask]).all()
+
+
+def test_objects_at_the_image_corners_keep_every_pixel():
+    frame = frame_with(
+        [Patch(600, 0, 40, 30, 0.8, seed=1), Patch(300, 450, 50, 30, 0.9, seed=2)],
+        background_depth=1.6,
+    )
+    segmenter = DepthBandSegmenter()
+    objects = segmenter.segment(frame)
+    assert [o.box for o in objects] == [Box(300, 450, 50, 30), Box(600, 0, 40, 30)]
+    assert [o.pixel_count for o in objects] == [1500, 1200]
+    mask = segmenter.band_mask(frame)
+    assert mask.shape == frame.shape and mask.sum() == 2700
+    assert (mask == (objects[0].mask | objects[1].mask)).all()
