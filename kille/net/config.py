@@ -31,6 +31,8 @@ from kille.net.wire import KEY_STYLES, WireFormat
 Mode = Literal["peer", "client", "router"]
 MODES: tuple[Mode, ...] = ("peer", "client", "router")
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
+TX_QUEUE_BATCHES = 16
+"""Batches Zenoh queues per link for data samples (its maximum)."""
 
 
 class NetConfigError(KilleError):
@@ -84,6 +86,10 @@ class NetConfig:
             "scouting/multicast/enabled": "false",
             "timestamping/enabled": "true",
             "transport/shared_memory/enabled": json.dumps(self.shared_memory),
+            # A 2 MB frame is 32 batches of 64 KB; Zenoh's default queue of 2 batches makes
+            # the publisher wait on the socket batch by batch (4 ms a frame on loopback TCP,
+            # 2 ms with 16, the most Zenoh allows).
+            "transport/link/tx/queue/size/data": str(TX_QUEUE_BATCHES),
         }
 
 
