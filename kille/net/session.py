@@ -15,6 +15,7 @@ samples for late joiners (a Zenoh publication cache).
 
 from __future__ import annotations
 
+import itertools
 import sys
 import threading
 import time
@@ -95,6 +96,14 @@ class Publisher(ABC):
     def _gid(self) -> bytes: ...
 
 
+class Subscription(ABC):
+    """A subscription that can be ended before its session closes."""
+
+    @abstractmethod
+    def undeclare(self) -> None:
+        """Stop delivering to the callback (again: nothing happens)."""
+
+
 class Session(ABC):
     """A node's connection to the others.
 
@@ -114,8 +123,9 @@ class Session(ABC):
     @abstractmethod
     def subscribe(
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
-    ) -> None:
-        """Call ``callback`` with every message on ``topic`` (from another thread for Zenoh)."""
+    ) -> Subscription:
+        """Call ``callback`` with every message on ``topic`` (from another thread for Zenoh)
+        until the session closes or the subscription is undeclared."""
 
     @abstractmethod
     def close(self) -> None:
@@ -155,6 +165,11 @@ class InProcessBus:
             self._subscribers[topic].append((msgtype, callback))
             return list(self._latched[topic])
 
+    def remove(self, topic: str, callback: Callback) -> None:
+        """Unregister a subscriber (one not registered: nothing happens)."""
+        with self._lock:
+            self._subscribers[topic] = [s for s in self._subscribers[topic] if s[1] is not callback]
+
     def subscribers(self, topic: str) -> list[tuple[str, Callback]]:
         """The subscriptions of ``topic`` (message type and callback)."""
         with self._lock:
@@ -186,10 +201,12 @@ class InProcessSession(Session):
 
     def subscribe(
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
-    ) -> None:
+    ) -> Subscription:
         """Subscribe; a transient-local topic first replays what it holds."""
-        for payload in self._bus.add(topic, msgtype, self._guarded(callback)):
+        guarded = self._guarded(callback)
+        for payload in self._bus.add(topic, msgtype, guarded):
             _deliver(callback, Received(self.wire.deserialize(payload, msgtype), 0, 0), topic)
+        return _InProcessSubscription(self._bus, topic, guarded)
 
     def close(self) -> None:
         """Stop delivering to this session's subscribers."""
@@ -220,6 +237,17 @@ class InProcessSession(Session):
                 attachment.timestamp_ns,
             )
             _deliver(callback, received, topic)
+
+
+class _InProcessSubscription(Subscription):
+    def __init__(self, bus: InProcessBus, topic: str, callback: Callback) -> None:
+        self._bus = bus
+        self._topic = topic
+        self._callback = callback
+
+    def undeclare(self) -> None:
+        """Leave the bus."""
+        self._bus.remove(self._topic, self._callback)
 
 
 class _InProcessPublisher(Publisher):
@@ -254,13 +282,14 @@ class ZenohSession(Session):
         self.namespace = namespace
         self._session = zenoh.open(zenoh_config(config))
         self.zid = str(self._session.zid())
-        self._entities = 0
+        self._entity_ids = itertools.count(1)
         self._keep: list[Any] = []
+        self._keep_lock = threading.Lock()
         self._declare_token(config.wire.node_token(self.zid, 0, node, namespace))
 
     def publisher(self, topic: str, msgtype: str, qos: QoS = COMMAND_QOS) -> Publisher:
         """A publisher; congestion control DROP on every QoS, as rmw_zenoh does."""
-        token = self._announce(topic, msgtype, qos, publisher=True)
+        token_key, _ = self._announce(topic, msgtype, qos, publisher=True)
         key = self.wire.key(topic, msgtype)
         options: dict[str, Any] = {
             "congestion_control": zenoh.CongestionControl.DROP,
@@ -279,14 +308,14 @@ class ZenohSession(Session):
             )
         else:
             declared = self._session.declare_publisher(key, **options)
-        self._keep.append(declared)
-        return _ZenohPublisher(declared, topic, msgtype, self.wire, token)
+        self._hold(declared)
+        return _ZenohPublisher(declared, topic, msgtype, self.wire, token_key)
 
     def subscribe(
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
-    ) -> None:
+    ) -> Subscription:
         """Subscribe; with a transient-local QoS, late-joiner history is asked for."""
-        self._announce(topic, msgtype, qos, publisher=False)
+        _, token = self._announce(topic, msgtype, qos, publisher=False)
         key = self.wire.key(topic, msgtype)
         handler = self._handler(topic, msgtype, callback)
         if qos.transient_local:
@@ -296,11 +325,13 @@ class ZenohSession(Session):
             )
         else:
             declared = self._session.declare_subscriber(key, handler)
-        self._keep.append(declared)
+        self._hold(declared)
+        return _ZenohSubscription(self, declared, token)
 
     def close(self) -> None:
         """Undeclare everything and close the Zenoh session."""
-        self._keep.clear()
+        with self._keep_lock:
+            self._keep.clear()
         if not self._session.is_closed():
             self._session.close()
 
@@ -325,17 +356,50 @@ class ZenohSession(Session):
         header = Attachment.decode(attachment.to_bytes())
         return Received(message, header.sequence, header.timestamp_ns)
 
-    def _announce(self, topic: str, msgtype: str, qos: QoS, *, publisher: bool) -> str:
-        self._entities += 1
+    def _announce(self, topic: str, msgtype: str, qos: QoS, *, publisher: bool) -> tuple[str, Any]:
+        """Declare the entity's liveliness token; returns its key and the token."""
         entity = EntityInfo(
-            self.zid, 0, self._entities, self.node, topic, msgtype, qos, publisher, self.namespace
+            self.zid,
+            0,
+            next(self._entity_ids),
+            self.node,
+            topic,
+            msgtype,
+            qos,
+            publisher,
+            self.namespace,
         )
-        token = self.wire.entity_token(entity)
-        self._declare_token(token)
-        return token
+        key = self.wire.entity_token(entity)
+        return key, self._declare_token(key)
 
-    def _declare_token(self, key: str) -> None:
-        self._keep.append(self._session.liveliness().declare_token(key))
+    def _declare_token(self, key: str) -> Any:
+        return self._hold(self._session.liveliness().declare_token(key))
+
+    def _hold(self, declared: Any) -> Any:
+        """Keep a Zenoh entity alive until it is forgotten or the session closes."""
+        with self._keep_lock:
+            self._keep.append(declared)
+        return declared
+
+    def _forget(self, *declared: Any) -> None:
+        """Undeclare Zenoh entities of this session (ones already gone: nothing happens)."""
+        for entity in declared:
+            with self._keep_lock:
+                held = any(kept is entity for kept in self._keep)
+                self._keep = [kept for kept in self._keep if kept is not entity]
+            if held and not self._session.is_closed():
+                entity.undeclare()
+
+
+class _ZenohSubscription(Subscription):
+    def __init__(self, session: ZenohSession, declared: Any, token: Any) -> None:
+        self._session = session
+        self._declared = declared
+        self._token = token
+
+    def undeclare(self) -> None:
+        """Undeclare the Zenoh subscriber and its liveliness token."""
+        self._session._forget(self._declared, self._token)
 
 
 class _ZenohPublisher(Publisher):

@@ -5,23 +5,27 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from kille.agent_actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
+from kille.errors import BackendError
 from kille.net.camera_node import CameraNode
 from kille.net.console_client import ConsoleClient
 from kille.net.dialogue_node import DialogueNode
+from kille.net.network_camera import NetworkCamera
 from kille.net.perception_commands import CommandError, decode_facts, encode_facts
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
-from kille.net.topics import DIALOGUE_SAY, PERCEPTION_LABELS, STRING
+from kille.net.topics import CAMERA_RGB, DIALOGUE_SAY, PERCEPTION_LABELS, STRING
 
 
 @pytest.fixture(scope="module")
@@ -114,3 +118,34 @@ def test_facts_round_trip_through_json() -> None:
         encode_facts({"x": object()})
     with pytest.raises(CommandError, match="cannot read"):
         decode_facts({"x": [1]})
+
+
+def test_network_camera_takes_frames_only_while_read(cup_frames: list[RGBDFrame]) -> None:
+    bus = InProcessBus()
+    probe = InProcessSession(bus, "probe").publisher(CAMERA_RGB.name, CAMERA_RGB.msgtype)
+    with FunctionBackend.from_frames(cup_frames[:1], loop=True) as backend:
+        streaming = Streaming(CameraNode(InProcessSession(bus, "camera"), backend, rate=50))
+        streaming.thread.start()
+        try:
+            with NetworkCamera(InProcessSession(bus, "dialogue"), linger=0.2) as camera:
+                assert not camera.subscribed and not probe.has_subscribers()
+                first, second = camera.read(), camera.read()
+                assert camera.subscribed and probe.has_subscribers()
+                assert second.timestamp > first.timestamp
+                np.testing.assert_array_equal(first.rgb, cup_frames[0].rgb)
+                deadline = time.monotonic() + 5
+                while camera.subscribed and time.monotonic() < deadline:
+                    time.sleep(0.02)
+                assert not camera.subscribed and not probe.has_subscribers()
+                assert camera.read().timestamp > second.timestamp
+            assert not probe.has_subscribers()
+        finally:
+            streaming.stop.set()
+            streaming.thread.join()
+
+
+def test_network_camera_without_a_camera_says_so() -> None:
+    with NetworkCamera(InProcessSession(InProcessBus(), "dialogue"), timeout=0.1) as camera:
+        with pytest.raises(BackendError, match="is a camera node running"):
+            camera.read()
+        assert camera.subscribed

@@ -41,8 +41,11 @@ class Inbox:
         return [item.message.data for item in self.items]
 
     def has_any(self, timeout: float) -> bool:
+        return self.has_more(0, timeout)
+
+    def has_more(self, count: int, timeout: float) -> bool:
         with self._arrived:
-            return self._arrived.wait_for(lambda: bool(self.items), timeout=timeout)
+            return self._arrived.wait_for(lambda: len(self.items) > count, timeout=timeout)
 
 
 def string(session: Session, text: str) -> Any:
@@ -150,3 +153,37 @@ def test_zenoh_publisher_knows_when_someone_listens(
     assert not say.wait_for_subscribers(0.05)
     second.subscribe("/kille/say", STRING, Inbox())
     assert say.wait_for_subscribers(10)
+
+
+def test_in_process_undeclared_subscription_gets_nothing() -> None:
+    bus = InProcessBus()
+    talker, listener = InProcessSession(bus, "talker"), InProcessSession(bus, "listener")
+    kept, ended = Inbox(), Inbox()
+    listener.subscribe("/kille/say", STRING, kept)
+    subscription = listener.subscribe("/kille/say", STRING, ended)
+    say = talker.publisher("/kille/say", STRING)
+    say.put(string(talker, "one"))
+    subscription.undeclare()
+    subscription.undeclare()
+    say.put(string(talker, "two"))
+    assert kept.wait_for(2) == ["one", "two"]
+    assert [item.message.data for item in ended.items] == ["one"]
+
+
+def test_zenoh_undeclared_subscription_leaves_the_publisher_alone(
+    zenoh_pair: tuple[Session, Session, str],
+) -> None:
+    first, second, _ = zenoh_pair
+    inbox = Inbox()
+    subscription = second.subscribe("/kille/say", STRING, inbox)
+    say = first.publisher("/kille/say", STRING)
+    publish_until_heard(say, first, inbox, "hello")
+    subscription.undeclare()
+    for _ in range(100):
+        if not say.has_subscribers():
+            break
+        threading.Event().wait(0.05)
+    assert not say.has_subscribers()
+    heard = len(inbox.items)
+    say.put(string(first, "unheard"))
+    assert not inbox.has_more(heard, timeout=0.3)
