@@ -14,6 +14,7 @@ from typing import Any
 
 from kille.backends.registry import open_backend
 from kille.net.config import MODES, NetConfig, load_net_config
+from kille.net.frames import DEPTH_ENCODINGS
 from kille.net.wire import DISTROS, KEY_STYLES
 
 DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
@@ -36,6 +37,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     camera.add_argument("--rate", type=float, default=30.0, help="frames per second (30)")
     camera.add_argument("--frames", type=int, help="stop after this many frames")
     camera.add_argument("--frame-id", default="kille_camera", help="header frame id")
+    camera.add_argument(
+        "--depth-encoding",
+        choices=DEPTH_ENCODINGS,
+        default=DEPTH_ENCODINGS[0],
+        help="depth in millimetres (16UC1, default) or metres (32FC1)",
+    )
     camera.set_defaults(handler=run_camera)
 
     perception = nodes.add_parser("perception", help="detect, learn and recognise over topics")
@@ -144,7 +151,7 @@ def run_camera(args: argparse.Namespace) -> int:
         open_backend(args.backend) as backend,
         ZenohSession(config, "kille_camera") as session,
     ):
-        camera = CameraNode(session, backend, args.rate, args.frame_id)
+        camera = CameraNode(session, backend, args.rate, args.frame_id, args.depth_encoding)
         if args.show is not None:
             camera.apply("show", args.show)
         _announce("camera", session.zid)

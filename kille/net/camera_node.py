@@ -15,7 +15,7 @@ from typing import Any
 
 from kille.backends.base import SCENE_CONTROL, Backend, EndOfStream
 from kille.errors import BackendError, KilleError
-from kille.net.frames import frame_to_messages
+from kille.net.frames import DEPTH_ENCODINGS, frame_to_messages
 from kille.net.session import Received, Session
 from kille.net.topics import (
     CAMERA_COMMAND,
@@ -36,13 +36,24 @@ class CameraNode:
         backend: An open backend.
         rate: Frames per second (the backend is read no faster; a slow backend sets the pace).
         frame_id: The frame id in the headers.
+        depth_encoding: ``16UC1`` (millimetres, default) or ``32FC1`` (metres).
     """
 
     def __init__(
-        self, session: Session, backend: Backend, rate: float = 30.0, frame_id: str = "kille_camera"
+        self,
+        session: Session,
+        backend: Backend,
+        rate: float = 30.0,
+        frame_id: str = "kille_camera",
+        depth_encoding: str = DEPTH_ENCODINGS[0],
     ) -> None:
         if rate <= 0:
             raise BackendError(f"the camera rate must be positive, got {rate}")
+        if depth_encoding not in DEPTH_ENCODINGS:
+            raise BackendError(
+                f"unknown depth encoding {depth_encoding!r}; known: {', '.join(DEPTH_ENCODINGS)}"
+            )
+        self.depth_encoding = depth_encoding
         self.session = session
         self.backend = backend
         self.period = 1.0 / rate
@@ -64,7 +75,9 @@ class CameraNode:
         """
         self._apply_scene_steps()
         frame = self.backend.read()
-        messages = frame_to_messages(self.session.wire, frame, time.time_ns(), self.frame_id)
+        messages = frame_to_messages(
+            self.session.wire, frame, time.time_ns(), self.frame_id, self.depth_encoding
+        )
         rgb, depth, info = self._publishers
         info.put(messages.camera_info)
         depth.put(messages.depth)

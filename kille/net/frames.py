@@ -1,8 +1,10 @@
-"""RGB-D frames as ROS 2 messages and back: ``sensor_msgs/Image`` colour (``rgb8``) and depth
-(``32FC1`` metres, NaN for no reading), and ``sensor_msgs/CameraInfo`` for the intrinsics.
+"""RGB-D frames as ROS 2 messages and back: ``sensor_msgs/Image`` colour (``rgb8``) and depth,
+and ``sensor_msgs/CameraInfo`` for the intrinsics.
 
-Colour in ``bgr8`` and depth in ``16UC1`` (millimetres, 0 for no reading) are read as well, so
-frames from a ROS 2 camera driver can feed kille's perception.
+Depth goes out as ``16UC1`` (millimetres, 0 for no reading: what a Kinect measures and what ROS
+camera drivers publish raw, half the bytes of ``32FC1``) or ``32FC1`` (metres, NaN for no
+reading). Colour in ``bgr8`` and depth in ``mono16`` are read as well, so frames from a ROS 2
+camera driver can feed kille's perception.
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ from kille.net.topics import CAMERA_INFO, IMAGE
 from kille.net.wire import WireError, WireFormat
 
 NS_PER_SECOND = 1_000_000_000
+DEPTH_ENCODINGS = ("32FC1", "16UC1")
+"""How the camera node may encode depth (the first is the default)."""
 
 
 @dataclass(frozen=True)
@@ -44,9 +48,17 @@ def stamp_ns(message: Any) -> int:
 
 
 def frame_to_messages(
-    wire: WireFormat, frame: RGBDFrame, stamp: int, frame_id: str = "kille_camera"
+    wire: WireFormat,
+    frame: RGBDFrame,
+    stamp: int,
+    frame_id: str = "kille_camera",
+    depth_encoding: str = DEPTH_ENCODINGS[0],
 ) -> FrameMessages:
-    """The colour, depth and camera-info messages of ``frame``, stamped ``stamp`` ns."""
+    """The colour, depth and camera-info messages of ``frame``, stamped ``stamp`` ns.
+
+    Raises:
+        WireError: An unknown depth encoding.
+    """
     height, width = frame.shape
     image = wire.types[IMAGE]
     rgb = image(
@@ -58,16 +70,27 @@ def frame_to_messages(
         step=width * 3,
         data=np.ascontiguousarray(frame.rgb).reshape(-1),
     )
+    pixels = _depth_pixels(frame.depth, depth_encoding)
     depth = image(
         header=header(wire, stamp, frame_id),
         height=height,
         width=width,
-        encoding="32FC1",
+        encoding=depth_encoding,
         is_bigendian=0,
-        step=width * 4,
-        data=np.ascontiguousarray(frame.depth, dtype="<f4").view(np.uint8).reshape(-1),
+        step=width * pixels.itemsize,
+        data=pixels.view(np.uint8).reshape(-1),
     )
     return FrameMessages(rgb, depth, camera_info(wire, frame, stamp, frame_id))
+
+
+def _depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.generic]:
+    """Depth in metres (NaN for no reading) as the pixels of ``encoding``, little-endian."""
+    if encoding == "32FC1":
+        return np.ascontiguousarray(metres, dtype="<f4")
+    if encoding == "16UC1":
+        millimetres = np.nan_to_num(metres * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
+        return np.rint(np.clip(millimetres, 0, np.iinfo(np.uint16).max)).astype("<u2")
+    raise WireError(f"depth encoding {encoding!r} is not one of {', '.join(DEPTH_ENCODINGS)}")
 
 
 def camera_info(wire: WireFormat, frame: RGBDFrame, stamp: int, frame_id: str) -> Any:

@@ -46,18 +46,37 @@ def small_frame() -> RGBDFrame:
     return RGBDFrame(rgb, depth, Intrinsics(500.0, 510.0, 2.0, 1.5), 12.5)
 
 
-def test_frame_round_trip_through_cdr() -> None:
-    frame = small_frame()
-    messages = frame_to_messages(WIRE, frame, 12_500_000_000, "cam")
-    wired = FrameMessages(
+def wired(messages: FrameMessages) -> FrameMessages:
+    """The messages after serialising and reading them back."""
+    return FrameMessages(
         *(
             WIRE.deserialize(WIRE.serialize(m, m.__msgtype__), m.__msgtype__)
             for m in (messages.rgb, messages.depth, messages.camera_info)
         )
     )
-    back = messages_to_frame(wired)
-    assert wired.rgb.encoding == "rgb8" and wired.depth.encoding == "32FC1"
-    assert wired.depth.step == 5 * 4 and wired.rgb.header.frame_id == "cam"
+
+
+def test_millimetre_depth_round_trip_through_cdr() -> None:
+    frame = small_frame()
+    messages = wired(frame_to_messages(WIRE, frame, 12_500_000_000, "cam", "16UC1"))
+    back = messages_to_frame(messages)
+    assert messages.depth.encoding == "16UC1" and messages.depth.step == 5 * 2
+    np.testing.assert_array_equal(back.rgb, frame.rgb)
+    np.testing.assert_allclose(back.depth, frame.depth, atol=0.0005)
+    assert np.isnan(back.depth[1, 2]) and np.isnan(back.depth).sum() == 1
+
+
+def test_unknown_depth_encoding_for_the_camera() -> None:
+    with pytest.raises(WireError, match="depth encoding 'mono8'"):
+        frame_to_messages(WIRE, small_frame(), 0, "cam", "mono8")
+
+
+def test_frame_round_trip_through_cdr() -> None:
+    frame = small_frame()
+    messages = wired(frame_to_messages(WIRE, frame, 12_500_000_000, "cam"))
+    back = messages_to_frame(messages)
+    assert messages.rgb.encoding == "rgb8" and messages.depth.encoding == "32FC1"
+    assert messages.depth.step == 5 * 4 and messages.rgb.header.frame_id == "cam"
     np.testing.assert_array_equal(back.rgb, frame.rgb)
     np.testing.assert_array_equal(back.depth, frame.depth)
     assert back.intrinsics == frame.intrinsics
