@@ -8,8 +8,12 @@ rendering does not set the pace), listens to perception's detections and is the 
 - Frames: each Detection3DArray carries its frame's stamp, so the latency printed is camera
   publish -> perception (colour, depth and camera info over the network, CDR decoding, pairing,
   depth-band segmentation) -> detections back at the camera. Frames lost: frames published minus
-  frames whose detections arrived. The dialogue node receives the frames too. Targets: 0 lost,
-  p99 at most 10 ms.
+  frames whose detections arrived. The dialogue node is running but takes frames only while it
+  grounds an utterance (kille.net.network_camera), so between turns perception alone takes them;
+  the latency while the turns ran (dialogue taking frames, perception recognising) is printed
+  too. Targets: 0 lost, p99 at most 10 ms.
+- Transport: then a listener process subscribes beside perception and another ``--frames``
+  frames are sent; the time from publishing to colour and depth decoded in the listener.
 - Turns: after "This is a cup.", the median time of "What is this?" from the console to its reply
   (the dialogue node grounds on the next streamed frame, perception observes the next 5 scans and
   recognises), and the same with kille's in-process agent on the same frames delivered at the same
@@ -117,17 +121,17 @@ def measure(frames: int, rate: float, turns: int, shared_memory: bool) -> None:
             perception = ["node", "perception", *network, "--scans", str(DEFAULT_SCANS)]
             running.append(start([*perception, "--memory", str(Path(memory) / "memory")]))
             running.append(start(["node", "dialogue", *network]))
-            listener = start_listener(endpoint, shared_memory)
-            running.append(listener)
             config = NetConfig(connect=(endpoint,), shared_memory=shared_memory)
             with (
                 ZenohSession(config, "kille_camera") as session,
                 FunctionBackend.from_frames(rendered, loop=True) as source,
             ):
                 camera = CameraNode(session, source, rate)
-                first_stamp = report_frames(session, camera, frames)
-                report_transport(listener, first_stamp)
-                report_turns(session, camera, turns, rendered)
+                clock = report_frames(session, camera, frames)
+                listener = start_listener(endpoint, shared_memory)
+                running.append(listener)
+                report_transport(listener, camera, frames)
+                report_turns(session, camera, turns, rendered, clock)
         finally:
             for process in running:
                 os.kill(process.pid, signal.SIGKILL)
@@ -144,19 +148,23 @@ def start_listener(endpoint: str, shared_memory: bool) -> subprocess.Popen[str]:
     return process
 
 
-def report_transport(listener: subprocess.Popen[str], first_stamp: int) -> None:
-    """Print when colour and depth of each measured frame reached the listener process."""
+def report_transport(listener: subprocess.Popen[str], camera: CameraNode, frames: int) -> None:
+    """Publish ``frames`` frames and print when their colour and depth reached the listener
+    process (perception takes them too)."""
     assert listener.stdin is not None and listener.stdout is not None
+    time.sleep(0.5)
+    first_stamp = time.time_ns()
+    camera.run(threading.Event(), camera.published + frames)
+    time.sleep(0.5)
     listener.stdin.write("\n")
     listener.stdin.flush()
     arrivals = json.loads(listener.stdout.readline())
     latencies = np.array([v for k, v in arrivals.items() if int(k) >= first_stamp]) / 1e6
-    if latencies.size:
-        p50, p99 = np.percentile(latencies, [50, 99])
-        print(
-            f"frame transport camera -> another process (colour and depth): {latencies.size} "
-            f"frames, p50 {p50:.2f} ms, p99 {p99:.2f} ms, max {latencies.max():.2f} ms"
-        )
+    print_latency(
+        "frame transport camera -> another process (colour and depth; perception takes them"
+        f" too), {latencies.size} frames",
+        latencies,
+    )
 
 
 def prerendered_frames() -> list[RGBDFrame]:
@@ -166,9 +174,9 @@ def prerendered_frames() -> list[RGBDFrame]:
         return [backend.read() for _ in range(PRERENDERED)]
 
 
-def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> int:
+def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> DetectionClock:
     """Warm up until detections flow, publish ``frames`` frames and print the figures; return
-    the time the measured frames started (ns)."""
+    the clock (it goes on timing detections)."""
     clock = DetectionClock()
     topic = PERCEPTION_DETECTIONS
     session.subscribe(topic.name, topic.msgtype, clock, topic.qos)
@@ -186,22 +194,30 @@ def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> int
     )
     lost = frames - latencies.size
     print(f"frames published {frames} at {1 / camera.period:.0f} Hz, frames lost {lost}")
+    print_latency("frame latency camera -> perception -> detections", latencies)
+    return clock
+
+
+def print_latency(what: str, latencies: np.ndarray) -> None:
+    """Print p50, p99 and max of ``latencies`` (milliseconds)."""
     if latencies.size:
         p50, p99 = np.percentile(latencies, [50, 99])
-        print(
-            f"frame latency camera -> perception -> detections: p50 {p50:.2f} ms,"
-            f" p99 {p99:.2f} ms, max {latencies.max():.2f} ms"
-        )
-    return first_stamp
+        print(f"{what}: p50 {p50:.2f} ms, p99 {p99:.2f} ms, max {latencies.max():.2f} ms")
 
 
 def report_turns(
-    session: ZenohSession, camera: CameraNode, turns: int, rendered: list[RGBDFrame]
+    session: ZenohSession,
+    camera: CameraNode,
+    turns: int,
+    rendered: list[RGBDFrame],
+    clock: DetectionClock,
 ) -> None:
     """Teach a cup, then time ``turns`` "What is this?" turns across the processes (the camera
-    streaming meanwhile) and in process, and print both medians."""
+    streaming meanwhile) and in process, and print both medians; also the frame latency while
+    the turns ran (the dialogue node takes frames then)."""
     stop = threading.Event()
     streaming = threading.Thread(target=camera.run, args=(stop,), daemon=True)
+    first_stamp = time.time_ns()
     streaming.start()
     try:
         console = ConsoleClient(session, timeout=30)
@@ -209,6 +225,8 @@ def report_turns(
     finally:
         stop.set()
         streaming.join()
+    during = [latency for stamp, latency in clock.latency_ns.items() if stamp >= first_stamp]
+    print_latency("frame latency while the turns ran", np.array(during) / 1e6)
     with paced(rendered, 1 / camera.period) as source:
         agent = Agent(source)
         local = time_turns(lambda text: list(agent.say(text).replies), turns)
