@@ -49,8 +49,7 @@ def groundings(condition: Condition, lookup: Lookup, bindings: Bindings) -> list
 def _most_specific(found: list[Bindings]) -> list[Bindings]:
     """Drop groundings that another grounding extends (``{}`` beside ``{X: a}``)."""
     return [
-        g for g in found
-        if not any(other is not g and g.items() < other.items() for other in found)
+        g for g in found if not any(other is not g and g.items() < other.items() for other in found)
     ]
 
 

@@ -86,7 +86,9 @@ class AnchoredRule:
             result = self._compute(values, parameters, functions)
         except KilleError as error:
             raise EngineError(
-                error.message, path=self.rule.location.path, line=self.rule.location.line,
+                error.message,
+                path=self.rule.location.path,
+                line=self.rule.location.line,
                 rule=self.rule.id,
             ) from None
         if cacheable:

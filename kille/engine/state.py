@@ -447,9 +447,7 @@ class InformationState:
         if len(cluster.variables) == 1:
             return
         first = next(iter(cluster.rows))
-        constant = [
-            i for i in range(len(first)) if all(row[i] == first[i] for row in cluster.rows)
-        ]
+        constant = [i for i in range(len(first)) if all(row[i] == first[i] for row in cluster.rows)]
         if not constant:
             return
         if len(constant) == len(first):

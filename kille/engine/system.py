@@ -381,9 +381,7 @@ class DialogueSystem:
 
     def _joint_actions(self) -> list[dict[str, Value]]:
         variables = sorted(self._actions)
-        options = [
-            [*sorted(self._actions[v].values(), key=sort_key), None] for v in variables
-        ]
+        options = [[*sorted(self._actions[v].values(), key=sort_key), None] for v in variables]
         return [dict(zip(variables, combo, strict=True)) for combo in product(*options)]
 
     def _plan(self) -> None:
