@@ -4,17 +4,28 @@ from __future__ import annotations
 
 import json
 import threading
+from collections.abc import Mapping
 from typing import Any
 
 from kille.agent import Turn
 from kille.errors import KilleError
 from kille.net.session import Publisher, Received, Session
-from kille.net.topics import DIALOGUE_EVENT, DIALOGUE_HEAR, DIALOGUE_TURN, SCENE_CHANGED, STRING
+from kille.net.topics import (
+    DIALOGUE_EVENT,
+    DIALOGUE_HEAR,
+    DIALOGUE_HEAR_NBEST,
+    DIALOGUE_HEAR_WORD,
+    DIALOGUE_TURN,
+    SCENE_CHANGED,
+    STRING,
+)
+from kille.parser.incremental import words_of
 
 
 class ConsoleClient:
-    """Publishes utterances on ``/kille/hear`` (and events on ``/kille/dialogue/event``) and waits
-    for their turns on ``/kille/dialogue/turn``.
+    """Publishes utterances on ``/kille/hear`` (word by word on ``/kille/hear/word``, n-best lists
+    on ``/kille/hear/nbest``; events on ``/kille/dialogue/event``) and waits for their turns on
+    ``/kille/dialogue/turn``.
 
     Args:
         session: Where the topics live.
@@ -28,6 +39,8 @@ class ConsoleClient:
         self._arrived = threading.Condition()
         session.subscribe(DIALOGUE_TURN.name, STRING, self._on_turn, DIALOGUE_TURN.qos)
         self._hear = session.publisher(DIALOGUE_HEAR.name, STRING, DIALOGUE_HEAR.qos)
+        self._words = session.publisher(DIALOGUE_HEAR_WORD.name, STRING, DIALOGUE_HEAR_WORD.qos)
+        self._nbest = session.publisher(DIALOGUE_HEAR_NBEST.name, STRING, DIALOGUE_HEAR_NBEST.qos)
         self._events = session.publisher(DIALOGUE_EVENT.name, STRING, DIALOGUE_EVENT.qos)
 
     def say(self, text: str) -> list[str]:
@@ -40,24 +53,41 @@ class ConsoleClient:
 
     def turn(self, text: str) -> Turn:
         """Say ``text``; its whole turn (utterance, act, replies)."""
-        return self._exchange(self._hear, text)
+        return self._exchange(self._hear, [text])
+
+    def turn_by_words(self, text: str) -> Turn:
+        """Say ``text`` one word per message, as an incremental recogniser would; its turn."""
+        return self._exchange(self._words, [*words_of(text), ""])
+
+    def turn_nbest(self, hypotheses: Mapping[str, float]) -> Turn:
+        """Send a recogniser's n-best list ``{text: probability}``; its turn."""
+        return self._exchange(self._nbest, [json.dumps(dict(hypotheses))])
 
     def notice_scene_change(self) -> Turn:
         """Tell the agent the scene changed; its own turn (perhaps without a reply)."""
-        return self._exchange(self._events, SCENE_CHANGED)
+        return self._exchange(self._events, [SCENE_CHANGED])
 
-    def _exchange(self, publisher: Publisher, text: str) -> Turn:
+    def _exchange(self, publisher: Publisher, messages: list[str]) -> Turn:
+        """Publish ``messages`` and wait for the one turn they make.
+
+        Raises:
+            KilleError: Nobody listens, no turn in time, or the dialogue node could not take
+                the input (its message).
+        """
         if not publisher.wait_for_subscribers(self.timeout):
             raise KilleError(f"nobody listens on {publisher.topic}: is a dialogue node running?")
         with self._arrived:
             expected = len(self.turns) + 1
-            publisher.put(self.session.wire.types[STRING](data=text))
+            for text in messages:
+                publisher.put(self.session.wire.types[STRING](data=text))
             if not self._arrived.wait_for(lambda: len(self.turns) >= expected, self.timeout):
                 raise KilleError(
                     f"no reply on {DIALOGUE_TURN.name} within {self.timeout:g} s:"
                     " is a dialogue node running and connected?"
                 )
             document = self.turns[expected - 1]
+        if "error" in document:
+            raise KilleError(f"the dialogue node could not take it: {document['error']}")
         replies = tuple(str(reply) for reply in document.get("replies", []))
         user, act = document.get("user"), document.get("act")
         return Turn(None if user is None else str(user), None if act is None else str(act), replies)

@@ -1,11 +1,14 @@
 """The dialogue node: the agent's engine, parser and rules, with perception in another process.
 
-Utterances arrive whole as ``std_msgs/String`` on ``/kille/hear``; each reply goes out on
-``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``.
-``scene-changed`` on ``/kille/dialogue/event`` lets the agent look and speak on its own (a turn
-without an utterance). The
-agent is kille's own :class:`~kille.agent.Agent`: its visual searches read frames from the camera
-topics (:class:`~kille.net.network_camera.NetworkCamera`) and its perception actions run on the
+Utterances arrive as ``std_msgs/String``: whole on ``/kille/hear``, word by word on
+``/kille/hear/word`` (each word parsed and its searches narrowed as it arrives; an empty message
+ends the utterance), or as a recogniser's n-best list on ``/kille/hear/nbest``. Each reply goes
+out on ``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``
+(with an ``error`` instead when the input could not be taken). ``scene-changed`` on
+``/kille/dialogue/event`` lets the agent look and speak on its own (a turn without an
+utterance). The agent is kille's own :class:`~kille.agent.Agent`: its visual searches read
+frames from the camera topics while it grounds an utterance
+(:class:`~kille.net.network_camera.NetworkCamera`) and its perception actions run on the
 perception node (:class:`~kille.net.remote_actions.RemoteActions`). The nouns perception knows
 (its transient-local labels topic) join the lexicon, so a restarted dialogue process that kept no
 disk of its own still understands every object it was taught.
@@ -17,7 +20,9 @@ import json
 import queue
 import sys
 import threading
+from collections.abc import Callable, Mapping
 from pathlib import Path
+from typing import Any
 
 from kille.agent import LEXICON_FILE, RULES, Agent, Turn
 from kille.errors import KilleError, ModelFileError
@@ -28,13 +33,20 @@ from kille.net.session import Publisher, Received, Session
 from kille.net.topics import (
     DIALOGUE_EVENT,
     DIALOGUE_HEAR,
+    DIALOGUE_HEAR_NBEST,
+    DIALOGUE_HEAR_WORD,
     DIALOGUE_SAY,
     DIALOGUE_TURN,
     PERCEPTION_LABELS,
     SCENE_CHANGED,
     STRING,
 )
+from kille.parser.incremental import words_of
 from kille.parser.lexicon import Lexicon
+
+Work = tuple[str, Any]
+"""What the worker does next: ``("say", text)``, ``("word", word)``, ``("nbest", document)`` or
+``("scene", None)``."""
 
 
 class DialogueNode:
@@ -62,8 +74,9 @@ class DialogueNode:
         remote = RemoteActions(PerceptionClient(session), self.agent.actions.actions)
         modules = self.agent.system.modules
         modules[modules.index(self.agent.actions)] = remote
-        self._utterances: queue.Queue[tuple[str, str] | None] = queue.Queue()
+        self._utterances: queue.Queue[Work | None] = queue.Queue()
         self._lock = threading.Lock()
+        self._words: list[str] = []
         self._taught: queue.Queue[str] = queue.Queue()
         self._worker = threading.Thread(target=self._serve, name="dialogue", daemon=True)
         self._say: Publisher | None = None
@@ -76,7 +89,12 @@ class DialogueNode:
         self.session.subscribe(
             PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
         )
-        self.session.subscribe(DIALOGUE_HEAR.name, STRING, self._on_utterance, DIALOGUE_HEAR.qos)
+        for topic, kind in (
+            (DIALOGUE_HEAR, "say"),
+            (DIALOGUE_HEAR_WORD, "word"),
+            (DIALOGUE_HEAR_NBEST, "nbest"),
+        ):
+            self.session.subscribe(topic.name, STRING, self._queue(kind), topic.qos)
         self.session.subscribe(DIALOGUE_EVENT.name, STRING, self._on_event, DIALOGUE_EVENT.qos)
         self._worker.start()
         return self
@@ -89,35 +107,69 @@ class DialogueNode:
 
     def answer(self, text: str) -> Turn:
         """One turn: the agent hears ``text``; the replies and the turn are published."""
+        return self._take_turn(lambda: self.agent.say(text))
+
+    def answer_nbest(self, hypotheses: Mapping[str, float]) -> Turn:
+        """One turn from a recogniser's n-best list (see :meth:`kille.agent.Agent.say_nbest`).
+
+        Raises:
+            KilleError: The probabilities are negative or add up to more than 1.
+        """
+        return self._take_turn(lambda: self.agent.say_nbest(hypotheses))
+
+    def hear(self, word: str) -> Turn | None:
+        """One word of an utterance heard incrementally: parsed and searched for at once. An
+        empty word ends the utterance; its turn is published and returned."""
+        if not word.strip():
+            return self._take_turn(self._end_words)
         with self._lock:
             self._learn_nouns()
-            turn = self.agent.say(text)
-            if self.memory is not None:
-                self.agent.parser.lexicon.save(self.memory / LEXICON_FILE)
-        self._publish(turn)
-        return turn
+            for piece in words_of(word):
+                self._words.append(piece)
+                self.agent.hear(piece)
+        return None
 
     def notice_scene_change(self) -> Turn:
         """The scene changed: the agent's own turn (perhaps silent) is published."""
+        return self._take_turn(self.agent.notice_scene_change)
+
+    def _take_turn(self, take: Callable[[], Turn]) -> Turn:
+        """Run one turn of the agent and publish it; an utterance still being heard word by word
+        is ended first (its turn is published before)."""
         with self._lock:
             self._learn_nouns()
-            turn = self.agent.notice_scene_change()
-        self._publish(turn)
-        return turn
+            turns = [self._end_words()] if self._words and take != self._end_words else []
+            turns.append(take())
+            if self.memory is not None:
+                self.agent.parser.lexicon.save(self.memory / LEXICON_FILE)
+        for turn in turns:
+            self._publish(turn)
+        return turns[-1]
+
+    def _end_words(self) -> Turn:
+        """End the utterance heard word by word (lock held)."""
+        words, self._words = self._words, []
+        return self.agent.end_utterance(" ".join(words))
 
     def _publish(self, turn: Turn) -> None:
-        assert self._say is not None and self._turns is not None
+        assert self._say is not None
         for reply in turn.replies:
             self._say.put(self.session.wire.types[STRING](data=reply))
-        document = {"user": turn.user, "act": turn.act, "replies": list(turn.replies)}
+        self._publish_turn({"user": turn.user, "act": turn.act, "replies": list(turn.replies)})
+
+    def _publish_turn(self, document: dict[str, Any]) -> None:
+        assert self._turns is not None
         self._turns.put(self.session.wire.types[STRING](data=json.dumps(document)))
 
-    def _on_utterance(self, received: Received) -> None:
-        self._utterances.put(("say", str(received.message.data)))
+    def _queue(self, kind: str) -> Callable[[Received], None]:
+        def queue_input(received: Received) -> None:
+            self._utterances.put((kind, str(received.message.data)))
+
+        return queue_input
 
     def _on_event(self, received: Received) -> None:
         if received.message.data == SCENE_CHANGED:
-            self._utterances.put(("scene", ""))
+            self._utterances.put(("scene", None))
 
     def _on_labels(self, received: Received) -> None:
         try:
@@ -146,9 +198,37 @@ class DialogueNode:
                 return
             kind, text = item
             try:
-                self.answer(text) if kind == "say" else self.notice_scene_change()
+                self._do(kind, text)
             except (KilleError, OSError) as error:
                 print(f"kille: dialogue: {text!r} failed: {error}", file=sys.stderr, flush=True)
+                self._publish_turn({"user": text, "act": None, "replies": [], "error": str(error)})
+
+    def _do(self, kind: str, text: str | None) -> None:
+        if kind == "say":
+            self.answer(str(text))
+        elif kind == "word":
+            self.hear(str(text))
+        elif kind == "nbest":
+            self.answer_nbest(nbest_list(str(text)))
+        else:
+            self.notice_scene_change()
+
+
+def nbest_list(text: str) -> dict[str, float]:
+    """An n-best list from its JSON text ``{"hypothesis": probability, ...}``.
+
+    Raises:
+        KilleError: Not JSON, or not a mapping of texts to numbers.
+    """
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise KilleError(f"an n-best list must be JSON: {error}") from None
+    if not isinstance(document, dict) or not all(
+        isinstance(p, int | float) and not isinstance(p, bool) for p in document.values()
+    ):
+        raise KilleError('an n-best list is a JSON object {"text": probability, ...}')
+    return {str(hypothesis): float(p) for hypothesis, p in document.items()}
 
 
 def _make_directory(directory: Path) -> None:

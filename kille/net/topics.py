@@ -38,6 +38,8 @@ CAMERA_COMMAND = Topic("/kille/camera/command", STRING, COMMAND_QOS)
 CAMERA_RESULT = Topic("/kille/camera/result", STRING, COMMAND_QOS)
 """What came of each scene step (``{"id", "ok", "error"}``)."""
 PERCEPTION_DETECTIONS = Topic("/kille/perception/detections", DETECTIONS, SENSOR_QOS)
+PERCEPTION_RECOGNITIONS = Topic("/kille/perception/recognitions", DETECTIONS, COMMAND_QOS)
+"""Every recognition perception makes: the object's box with a hypothesis per known label."""
 PERCEPTION_COMMAND = Topic("/kille/perception/command", STRING, COMMAND_QOS)
 PERCEPTION_RESULT = Topic("/kille/perception/result", STRING, COMMAND_QOS)
 PERCEPTION_LABELS = Topic(
@@ -46,6 +48,11 @@ PERCEPTION_LABELS = Topic(
 """The labels perception knows, as JSON; late joiners get the latest (a publication cache)."""
 DIALOGUE_HEAR = Topic("/kille/hear", STRING, COMMAND_QOS)
 """What the tutor says, one whole utterance per message."""
+DIALOGUE_HEAR_WORD = Topic("/kille/hear/word", STRING, COMMAND_QOS)
+"""What the tutor says as an incremental recogniser hears it: one word per message, parsed and
+searched for at once; an empty message ends the utterance."""
+DIALOGUE_HEAR_NBEST = Topic("/kille/hear/nbest", STRING, COMMAND_QOS)
+"""A recogniser's n-best list for one utterance, as JSON ``{"text": probability, ...}``."""
 DIALOGUE_SAY = Topic("/kille/say", STRING, COMMAND_QOS)
 """What the agent says, one reply per message."""
 DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)

@@ -16,7 +16,7 @@ from kille.agent_actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
-from kille.errors import BackendError
+from kille.errors import BackendError, KilleError
 from kille.net.camera_node import CameraNode
 from kille.net.console_client import ConsoleClient
 from kille.net.dialogue_node import DialogueNode
@@ -25,7 +25,7 @@ from kille.net.perception_commands import CommandError, decode_facts, encode_fac
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
-from kille.net.topics import CAMERA_RGB, DIALOGUE_SAY, PERCEPTION_LABELS, STRING
+from kille.net.topics import CAMERA_RGB, DIALOGUE_SAY, DIALOGUE_TURN, PERCEPTION_LABELS, STRING
 
 
 @pytest.fixture(scope="module")
@@ -149,3 +149,57 @@ def test_network_camera_without_a_camera_says_so() -> None:
         with pytest.raises(BackendError, match="is a camera node running"):
             camera.read()
         assert camera.subscribed
+
+
+def test_words_one_by_one_make_the_same_turn_as_the_whole_utterance(
+    world: tuple[InProcessBus, Path],
+) -> None:
+    bus, _ = world
+    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+    console = ConsoleClient(InProcessSession(bus, "console"), timeout=30)
+    try:
+        taught = console.turn_by_words("This is a cup.")
+        assert taught.user == "this is a cup" and taught.replies == ("OK, I learned a cup.",)
+        asked = console.turn_by_words("What is this?")
+        assert asked.act == console.turn("What is this?").act
+        assert "a cup" in asked.replies[0]
+    finally:
+        dialogue.stop()
+
+
+def test_an_utterance_left_unfinished_is_answered_before_the_next(
+    world: tuple[InProcessBus, Path],
+) -> None:
+    bus, _ = world
+    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+    try:
+        for word in ("this", "is", "a", "cup"):
+            assert dialogue.hear(word) is None
+        turns: list[str] = []
+        InProcessSession(bus, "listener").subscribe(
+            DIALOGUE_TURN.name, STRING, lambda received: turns.append(received.message.data)
+        )
+        dialogue.answer("What is this?")
+        first, second = (json.loads(turn) for turn in turns)
+        assert first["user"] == "this is a cup" and first["replies"] == ["OK, I learned a cup."]
+        assert second["user"] == "What is this?"
+    finally:
+        dialogue.stop()
+
+
+def test_n_best_lists_and_their_errors(world: tuple[InProcessBus, Path]) -> None:
+    bus, _ = world
+    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+    console = ConsoleClient(InProcessSession(bus, "console"), timeout=30)
+    try:
+        turn = console.turn_nbest({"This is a box.": 0.35, "This is a cup.": 0.45})
+        assert turn.replies == ("OK, I learned a cup.",)
+        with pytest.raises(KilleError, match="add up to at most 1"):
+            console.turn_nbest({"This is a cup.": 0.9, "This is a cap.": 0.9})
+        with pytest.raises(KilleError, match="n-best list is a JSON object"):
+            console._exchange(console._nbest, ['["This is a cup."]'])
+        with pytest.raises(KilleError, match="must be JSON"):
+            console._exchange(console._nbest, ["{not json"])
+        assert "a cup" in console.say("What is this?")[0]
+    finally:
+        dialogue.stop()
