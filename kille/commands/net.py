@@ -155,7 +155,10 @@ def run_camera(args: argparse.Namespace) -> int:
         if args.show is not None:
             camera.apply("show", args.show)
         _announce("camera", session.zid)
-        published = camera.run(stop, args.frames)
+        try:
+            published = camera.run(stop, args.frames)
+        finally:
+            camera.close()
     print(f"kille: camera published {published} frame(s)", file=sys.stderr, flush=True)
     return 0
 

@@ -1,8 +1,10 @@
 """The camera node: frames from any backend as ROS 2 images, best effort, at a steady rate.
 
-A backend that controls its scene (the synthetic one) also takes scene steps on
-``/kille/camera/command`` (``{"id": "1", "step": "show", "value": "cup-1"}``, the steps of
-scenario files), carried out between two frames; the outcome goes to ``/kille/camera/result``.
+Steps on ``/kille/camera/command``, carried out between two frames, with the outcome on
+``/kille/camera/result``: the scene steps of scenario files for a backend that controls its scene
+(the synthetic one), ``{"id": "1", "step": "show", "value": "cup-1"}``, and ``backend`` steps
+that switch to another source, ``{"step": "backend", "value": "replay:session.bag", "base":
+"/home/tutor/scenarios"}`` (relative paths from ``base``, on the camera's machine).
 """
 
 from __future__ import annotations
@@ -11,9 +13,11 @@ import json
 import queue
 import threading
 import time
+from pathlib import Path
 from typing import Any
 
 from kille.backends.base import SCENE_CONTROL, Backend, EndOfStream
+from kille.backends.registry import open_backend
 from kille.errors import BackendError, KilleError
 from kille.net.frames import DEPTH_ENCODINGS, frame_to_messages
 from kille.net.session import Received, Session
@@ -30,6 +34,9 @@ from kille.scenario import SCENE_STEPS, Step, apply_scene_step
 
 class CameraNode:
     """Publishes an open backend's frames on the camera topics.
+
+    A backend the node opened itself (a ``backend`` step) is the node's to close
+    (:meth:`close`); the first one stays the caller's.
 
     Args:
         session: Where the topics live.
@@ -56,6 +63,7 @@ class CameraNode:
         self.depth_encoding = depth_encoding
         self.session = session
         self.backend = backend
+        self._opened: Backend | None = None
         self.period = 1.0 / rate
         self.frame_id = frame_id
         self.published = 0
@@ -122,14 +130,36 @@ class CameraNode:
             else:
                 self._answer(command, None)
 
-    def apply(self, kind: str, value: object) -> None:
-        """Carry out a scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values
-        as in scenario files) on the backend now.
+    def switch(self, spec: str, base: Path | None = None) -> None:
+        """Take frames from the backend ``spec`` from now on; the one replaced is closed if the
+        node opened it. A backend that cannot be opened leaves the current one in place.
 
         Raises:
-            BackendError: The backend does not control its scene.
-            KilleError: An unknown step or object.
+            KilleError: The backend cannot be opened (the message says why).
         """
+        replacement = open_backend(spec, base)
+        replaced, self.backend = self._opened, replacement
+        self._opened = replacement
+        if replaced is not None:
+            replaced.close()
+
+    def close(self) -> None:
+        """Close the backend the node opened, if any."""
+        if self._opened is not None:
+            self._opened.close()
+
+    def apply(self, kind: str, value: object, base: Path | None = None) -> None:
+        """Carry out a step now: a scene step (``show``, ``place``, ``move``, ``rotate``,
+        ``remove``; values as in scenario files) or ``backend`` (a backend spec, relative paths
+        from ``base``).
+
+        Raises:
+            BackendError: A scene step for a backend that does not control its scene.
+            KilleError: An unknown step, object or backend.
+        """
+        if kind == "backend":
+            self.switch(str(value), base)
+            return
         if SCENE_CONTROL not in self.backend.capabilities:
             raise BackendError("this camera's backend cannot change its scene")
         if kind not in SCENE_STEPS:
@@ -137,7 +167,10 @@ class CameraNode:
         apply_scene_step(self.backend, Step(kind, value, 0))
 
     def _apply(self, command: dict[str, Any]) -> None:
-        self.apply(str(command.get("step")), command.get("value"))
+        base = command.get("base")
+        self.apply(
+            str(command.get("step")), command.get("value"), None if base is None else Path(base)
+        )
 
     def _answer(self, command: dict[str, Any], error: str | None) -> None:
         result: dict[str, Any] = {"id": str(command.get("id", "")), "ok": error is None}

@@ -1,11 +1,12 @@
 """Scenario files against distributed processes (``kille run FILE --connect ENDPOINT``).
 
 The same scenario file, played against a running camera, perception and dialogue node instead of
-an in-process agent: ``user`` steps go to the dialogue node, scene steps to the camera node (its
-backend must control its scene, as the synthetic one does), and after a scene change the agent
-gets its chance to speak, as in process. The processes keep their own settings: the scenario's
-``backend``, ``memory``, ``rules`` and ``scans`` belong to them, and ``backend`` steps and
-recogniser n-best lists (``heard:`` as a mapping) cannot be played this way.
+an in-process agent: ``user`` steps go to the dialogue node (n-best ``heard:`` lists on its n-best
+topic), scene steps and ``backend`` steps to the camera node (scene steps need a backend that
+controls its scene, as the synthetic one does; a ``backend`` step's relative paths are resolved
+from the scenario's folder, which must then be on the camera's machine too), and after a scene
+change the agent gets its chance to speak, as in process. The processes keep their own settings:
+the scenario's top-level ``backend``, ``memory``, ``rules`` and ``scans`` belong to them.
 """
 
 from __future__ import annotations
@@ -14,8 +15,10 @@ import itertools
 import json
 import threading
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
+from kille.agent import Turn
 from kille.errors import KilleError, ScenarioError
 from kille.net.config import NetConfig
 from kille.net.console_client import ConsoleClient
@@ -28,6 +31,7 @@ from kille.scenario import (
     ScenarioRunner,
     Step,
     TranscriptLine,
+    loop_spec,
 )
 
 
@@ -48,8 +52,9 @@ class SceneClient:
         session.subscribe(CAMERA_RESULT.name, STRING, self._on_result, CAMERA_RESULT.qos)
         self._commands = session.publisher(CAMERA_COMMAND.name, STRING, CAMERA_COMMAND.qos)
 
-    def apply(self, step: Step) -> None:
-        """Carry out one scene step on the camera's backend.
+    def apply(self, step: Step, base: Path | None = None) -> None:
+        """Carry out one scene or ``backend`` step on the camera (a backend's relative paths
+        from ``base``).
 
         Raises:
             KilleError: No camera listens, no outcome in time, or the camera could not do it.
@@ -57,7 +62,10 @@ class SceneClient:
         if not self._commands.wait_for_subscribers(self.timeout):
             raise KilleError(f"nobody listens on {CAMERA_COMMAND.name}: is a camera node running?")
         command_id = f"{self.session.node}-{next(self._numbers)}"
-        text = json.dumps({"id": command_id, "step": step.kind, "value": step.value})
+        command = {"id": command_id, "step": step.kind, "value": step.value}
+        if base is not None:
+            command["base"] = str(base.resolve())
+        text = json.dumps(command)
         self._commands.put(self.session.wire.types[STRING](data=text))
         with self._arrived:
             if not self._arrived.wait_for(lambda: command_id in self._results, self.timeout):
@@ -126,19 +134,19 @@ class RemoteScenarioRunner(ScenarioRunner):
         if self._scene_changed:
             self._scene_changed = False
             self._record(self.dialogue.notice_scene_change(), step.line)
-        if step.kind == "backend" or isinstance(step.heard, dict):
-            what = "'backend' steps" if step.kind == "backend" else "n-best lists"
-            raise ScenarioError(
-                f"{what} cannot be played against running processes",
-                path=self.scenario.path,
-                line=step.line,
-            )
-        if step.kind == "user":
+        if step.kind == "backend":
+            spec = loop_spec(str(step.value))
+            self.scene.apply(Step("backend", spec, step.line), self.scenario.path.parent)
+        elif step.kind == "user":
             self._line(TranscriptLine("user", str(step.value), step.line))
-            heard = step.heard if isinstance(step.heard, str) else str(step.value)
-            self._record(self.dialogue.turn(heard), step.line)
+            self._record(self._turn(step), step.line)
         else:
             self._expect(step)
+
+    def _turn(self, step: Step) -> Turn:
+        if isinstance(step.heard, dict):
+            return self.dialogue.turn_nbest(step.heard)
+        return self.dialogue.turn(step.heard if step.heard is not None else str(step.value))
 
 
 def run_remote(

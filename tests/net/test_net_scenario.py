@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -36,6 +37,7 @@ class Nodes:
     """Camera (streaming a synthetic scene), perception and dialogue on one bus."""
 
     def __init__(self, bus: InProcessBus, memory: Path) -> None:
+        self.bus = bus
         self.backend = open_backend("synthetic:small")
         self.camera = CameraNode(InProcessSession(bus, "camera"), self.backend, rate=15)
         self.perception = PerceptionNode(InProcessSession(bus, "perception"), memory, scans=3)
@@ -53,18 +55,23 @@ class Nodes:
         self.streaming.join()
         self.dialogue.stop()
         self.perception.stop()
+        self.camera.close()
         self.backend.close()
 
 
 @pytest.fixture
-def bus(tmp_path: Path) -> Iterator[InProcessBus]:
-    shared = InProcessBus()
-    nodes = Nodes(shared, tmp_path / "memory")
-    nodes.start()
+def nodes(tmp_path: Path) -> Iterator[Nodes]:
+    running = Nodes(InProcessBus(), tmp_path / "memory")
+    running.start()
     try:
-        yield shared
+        yield running
     finally:
-        nodes.close()
+        running.close()
+
+
+@pytest.fixture
+def bus(nodes: Nodes) -> InProcessBus:
+    return nodes.bus
 
 
 def scenario_file(tmp_path: Path, text: str) -> Path:
@@ -93,12 +100,40 @@ def test_a_failed_expectation_names_the_line(bus: InProcessBus, tmp_path: Path) 
     )
 
 
-def test_backend_steps_cannot_be_played_remotely(bus: InProcessBus, tmp_path: Path) -> None:
-    path = scenario_file(tmp_path, SCENARIO.replace("  - show: cup-1\n", "  - backend: x\n"))
-    runner = RemoteScenarioRunner(load_scenario(path), InProcessSession(bus, "runner"))
-    with pytest.raises(ScenarioError, match="'backend' steps cannot be played") as caught:
+def test_backend_steps_switch_the_cameras_source(nodes: Nodes, tmp_path: Path) -> None:
+    switch = "  - backend: synthetic:tabletop\n  - show: car-2\n"
+    text = SCENARIO.replace("  - show: cup-1\n", switch).replace("a cup", "a car")
+    path = scenario_file(tmp_path, text)
+    outcome = RemoteScenarioRunner(load_scenario(path), InProcessSession(nodes.bus, "r")).run()
+    assert outcome.passed, outcome.failure
+    assert nodes.camera.backend is not nodes.backend and nodes.backend.is_open
+    scene = nodes.camera.backend.scene  # type: ignore[attr-defined]
+    assert "car-2" in {item.id for item in scene.objects}
+
+
+def test_a_backend_that_cannot_be_opened_keeps_the_old_one(nodes: Nodes, tmp_path: Path) -> None:
+    text = SCENARIO.replace("  - show: cup-1\n", "  - backend: replay:no-such-recording\n")
+    path = scenario_file(tmp_path, text)
+    runner = RemoteScenarioRunner(load_scenario(path), InProcessSession(nodes.bus, "runner"))
+    with pytest.raises(ScenarioError, match="no such recording") as caught:
         runner.run()
-    assert caught.value.line == 3
+    assert caught.value.line == 3 and str(tmp_path / "no-such-recording") in str(caught.value)
+    assert nodes.camera.backend is nodes.backend
+    scene = SceneClient(InProcessSession(nodes.bus, "runner"))
+    scene.apply(Step("show", "cup-1", 0))
+
+
+def test_recogniser_n_best_lists_reach_the_dialogue_node(bus: InProcessBus) -> None:
+    path = Path(__file__).parents[2] / "scenarios" / "recogniser-nbest.yaml"
+    scenario = load_scenario(path)
+    scenario = replace(scenario, steps=scenario.steps[:3])  # the book; "small" has no shoe box
+    lines: list[str] = []
+    runner = RemoteScenarioRunner(
+        scenario, InProcessSession(bus, "runner"), lambda line: lines.append(line.text)
+    )
+    outcome = runner.run()
+    assert outcome.passed, outcome.failure
+    assert lines[1] == "OK, I learned a book."
 
 
 def test_unknown_object_is_an_error_of_the_step(bus: InProcessBus) -> None:
