@@ -1,4 +1,9 @@
-"""Segmented objects as ``vision_msgs/Detection3DArray``: a 3-D box per object, camera frame."""
+"""Objects as ``vision_msgs/Detection3DArray``: a 3-D box per object, camera frame.
+
+Two kinds: the objects segmented in every frame (no class hypotheses: recognising every frame would
+cost more than a frame lasts), and each recognition perception makes, with every known label as a
+hypothesis scored as the memory scores it.
+"""
 
 from __future__ import annotations
 
@@ -7,52 +12,64 @@ from typing import Any
 
 import numpy as np
 
-from kille.backends.frame import RGBDFrame
-from kille.net.frames import header
+from kille.net.frames import NS_PER_SECOND, header
 from kille.net.topics import DETECTIONS
 from kille.net.wire import WireFormat
+from kille.perception.memory import Recognition
+from kille.perception.observation import Observation
 from kille.perception.segment import SegmentedObject
 
 
 def detections_message(
-    wire: WireFormat,
-    frame: RGBDFrame,
-    segments: Sequence[SegmentedObject],
-    stamp: int,
-    frame_id: str,
+    wire: WireFormat, segments: Sequence[SegmentedObject], stamp: int, frame_id: str
 ) -> Any:
-    """One Detection3DArray for the objects segmented in ``frame`` (stamped like the frame).
+    """One Detection3DArray for the objects segmented in a frame (stamped like the frame).
 
     Each detection's box is centred on the object's centroid and spans its points; the
-    detection id is the segment's index; no class hypotheses are attached (recognition answers
-    commands, see :mod:`kille.net.perception_commands`).
+    detection id is the segment's index; no class hypotheses are attached.
     """
-    detections = [_detection(wire, frame, segment, stamp, frame_id) for segment in segments]
+    detections = [_detection(wire, segment, stamp, frame_id) for segment in segments]
     return wire.types[DETECTIONS](header=header(wire, stamp, frame_id), detections=detections)
 
 
-def _detection(
-    wire: WireFormat, frame: RGBDFrame, segment: SegmentedObject, stamp: int, frame_id: str
+def recognition_message(
+    wire: WireFormat, observation: Observation, recognition: Recognition, frame_id: str
 ) -> Any:
+    """A Detection3DArray of one detection: the recognised object's box (of the observation's
+    representative view, stamped with its frame) and a hypothesis per known label, best first,
+    placed where the matched keypoints are."""
+    view = observation.representative
+    stamp = round(view.timestamp * NS_PER_SECOND)
+    detection = _detection(wire, view.segment, stamp, frame_id)
+    position = _pose(wire, recognition.location)
     types = wire.types
-    centre = types["geometry_msgs/msg/Point"](*segment.centroid)
-    orientation = types["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0)
-    size = types["geometry_msgs/msg/Vector3"](*_extent(frame, segment))
+    detection.results = [
+        types["vision_msgs/msg/ObjectHypothesisWithPose"](
+            hypothesis=types["vision_msgs/msg/ObjectHypothesis"](class_id=label, score=score),
+            pose=types["geometry_msgs/msg/PoseWithCovariance"](
+                pose=position, covariance=np.zeros(36)
+            ),
+        )
+        for label, score in recognition.ranking
+    ]
+    return types[DETECTIONS](header=header(wire, stamp, frame_id), detections=[detection])
+
+
+def _detection(wire: WireFormat, segment: SegmentedObject, stamp: int, frame_id: str) -> Any:
+    types = wire.types
     box = types["vision_msgs/msg/BoundingBox3D"](
-        center=types["geometry_msgs/msg/Pose"](position=centre, orientation=orientation),
-        size=size,
+        center=_pose(wire, segment.centroid),
+        size=types["geometry_msgs/msg/Vector3"](*segment.extent),
     )
     return types["vision_msgs/msg/Detection3D"](
         header=header(wire, stamp, frame_id), results=[], bbox=box, id=str(segment.id)
     )
 
 
-def _extent(frame: RGBDFrame, segment: SegmentedObject) -> tuple[float, float, float]:
-    """Width, height and depth of the object's points, in metres."""
-    top, left = segment.box.y, segment.box.x
-    rows, columns = np.nonzero(segment.mask[segment.box.slices()])
-    rows, columns = rows + top, columns + left
-    z = frame.depth[rows, columns].astype(np.float64)
-    x = (columns - frame.intrinsics.cx) * z / frame.intrinsics.fx
-    y = (rows - frame.intrinsics.cy) * z / frame.intrinsics.fy
-    return (float(np.ptp(x)), float(np.ptp(y)), float(np.ptp(z)))
+def _pose(wire: WireFormat, position: tuple[float, float, float]) -> Any:
+    """A ``geometry_msgs/Pose`` at ``position``, unrotated."""
+    types = wire.types
+    return types["geometry_msgs/msg/Pose"](
+        position=types["geometry_msgs/msg/Point"](*position),
+        orientation=types["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0),
+    )

@@ -21,7 +21,7 @@ from typing import Any
 from kille.agent_actions import Action, PerceptionActions
 from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
-from kille.net.detections import detections_message
+from kille.net.detections import detections_message, recognition_message
 from kille.net.frames import FramePairer
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
@@ -39,11 +39,13 @@ from kille.net.topics import (
     PERCEPTION_COMMAND,
     PERCEPTION_DETECTIONS,
     PERCEPTION_LABELS,
+    PERCEPTION_RECOGNITIONS,
     PERCEPTION_RESULT,
     STRING,
     Topic,
 )
 from kille.perception.depth_band import DepthBandSegmenter
+from kille.perception.memory import Recognition
 from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
 
@@ -89,10 +91,17 @@ class PerceptionNode:
         self._publishers: dict[str, Publisher] = {}
         self._changed = False
         self._actions = PerceptionActions(self.perception, self._camera, self._learned, scans)
+        self.perception.recognition_listeners.append(self._publish_recognition)
 
     def start(self) -> PerceptionNode:
         """Declare the topics and start the workers; returns self."""
-        for topic in (PERCEPTION_DETECTIONS, PERCEPTION_RESULT, PERCEPTION_LABELS):
+        topics = (
+            PERCEPTION_DETECTIONS,
+            PERCEPTION_RECOGNITIONS,
+            PERCEPTION_RESULT,
+            PERCEPTION_LABELS,
+        )
+        for topic in topics:
             self._publishers[topic.name] = self.session.publisher(
                 topic.name, topic.msgtype, topic.qos
             )
@@ -166,8 +175,14 @@ class PerceptionNode:
     def _publish_detections(self, frame: RGBDFrame) -> None:
         stamp = round(frame.timestamp * 1e9)
         segments = list(self._segmenter.segment(frame))
-        message = detections_message(self.session.wire, frame, segments, stamp, self.frame_id)
+        message = detections_message(self.session.wire, segments, stamp, self.frame_id)
         self._publishers[PERCEPTION_DETECTIONS.name].put(message)
+
+    def _publish_recognition(self, observation: Observation, recognition: Recognition) -> None:
+        publisher = self._publishers.get(PERCEPTION_RECOGNITIONS.name)
+        if publisher is not None and recognition.label is not None:
+            wire = self.session.wire
+            publisher.put(recognition_message(wire, observation, recognition, self.frame_id))
 
     def _command_loop(self) -> None:
         while True:

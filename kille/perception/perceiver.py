@@ -8,7 +8,7 @@ a :class:`~kille.perception.relations.RelationModel` learns spatial descriptions
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from kille.backends.frame import RGBDFrame
@@ -47,6 +47,8 @@ class Perception:
         self.memory = memory or ObjectMemory()
         self.relations = relations or RelationModel()
         self.last_observation: Observation | None = None
+        self.recognition_listeners: list[Callable[[Observation, Recognition], None]] = []
+        """Called with every observation recognised and its recognition."""
 
     def observe(self, frames: Sequence[RGBDFrame]) -> Observation:
         """Observe the object in focus over ``frames``; it becomes the last observation."""
@@ -74,8 +76,12 @@ class Perception:
         return self.memory.rename_last(label)
 
     def recognise(self, observation: Observation | None = None) -> Recognition:
-        """Recognise ``observation`` (default: the last one)."""
-        return self.memory.recognise(self._observation(observation))
+        """Recognise ``observation`` (default: the last one) and tell the listeners."""
+        observed = self._observation(observation)
+        recognition = self.memory.recognise(observed)
+        for listener in self.recognition_listeners:
+            listener(observed, recognition)
+        return recognition
 
     def reliability(self, label: str) -> Reliability:
         """How reliably the memory recognises ``label``."""

@@ -48,6 +48,7 @@ class SegmentedObject:
         centroid: Mean camera-frame position (x, y, z) of the object's points, in metres.
         pixel_count: Number of True pixels in the mask.
         mean_depth: Mean depth of the object's pixels, in metres.
+        extent: Width, height and depth (x, y, z) its points span, in metres.
     """
 
     id: int
@@ -56,6 +57,7 @@ class SegmentedObject:
     centroid: tuple[float, float, float]
     pixel_count: int
     mean_depth: float
+    extent: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def segment_from_mask(frame: RGBDFrame, mask: NDArray[np.bool_], object_id: int) -> SegmentedObject:
@@ -86,6 +88,7 @@ def segment_from_mask(frame: RGBDFrame, mask: NDArray[np.bool_], object_id: int)
         centroid=(float(x.mean()), float(y.mean()), float(z.mean())),
         pixel_count=int(rows.size),
         mean_depth=float(z.mean()),
+        extent=(float(np.ptp(x)), float(np.ptp(y)), float(np.ptp(z))),
     )
 
 

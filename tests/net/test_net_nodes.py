@@ -24,6 +24,7 @@ from kille.net.topics import (
     PERCEPTION_COMMAND,
     PERCEPTION_DETECTIONS,
     PERCEPTION_LABELS,
+    PERCEPTION_RECOGNITIONS,
     PERCEPTION_RESULT,
     STRING,
 )
@@ -204,6 +205,36 @@ def test_learn_then_recognise_over_topics(
         assert tutor.labels[-1] == []
     finally:
         perception.stop()
+
+
+def test_recognitions_carry_every_label_as_a_hypothesis(
+    bus: InProcessBus, camera: CameraNode, tmp_path: Path
+) -> None:
+    recognitions: list[Received] = []
+    InProcessSession(bus, "listener").subscribe(
+        PERCEPTION_RECOGNITIONS.name, PERCEPTION_RECOGNITIONS.msgtype, recognitions.append
+    )
+    perception = start_perception(bus, tmp_path / "memory")
+    tutor = Tutor(bus)
+    try:
+        assert tutor.ask(command="learn", label="cup")["ok"]
+        assert tutor.ask(command="learn", label="mug")["ok"]
+        assert not recognitions
+        answer = tutor.ask(command="recognise")
+        acted = tutor.ask(command="act", action="Describe")
+    finally:
+        perception.stop()
+    assert acted["ok"] and len(recognitions) == 2
+    (detection,) = recognitions[0].message.detections
+    hypotheses = [(r.hypothesis.class_id, r.hypothesis.score) for r in detection.results]
+    assert hypotheses == [
+        (label, pytest.approx(score, abs=1e-4)) for label, score in answer["ranking"]
+    ]
+    assert detection.results[0].pose.pose.position.z == pytest.approx(
+        answer["location"][2], abs=1e-3
+    )
+    assert 0.7 < detection.bbox.center.position.z < 1.0 and detection.bbox.size.x > 0.02
+    assert recognitions[0].message.header.stamp.sec > 0
 
 
 def test_detections_describe_the_objects(bus: InProcessBus, camera: CameraNode) -> None:
