@@ -54,8 +54,10 @@ def test_slots_are_bound_by_matching() -> None:
 def test_var2_compares_with_another_variable() -> None:
     same = BasicCondition("w", Relation.EQUAL, other_variable="x")
     assert groundings(same, lookup_in(STATE), {}) == [{}]
-    assert groundings(BasicCondition("w", Relation.UNEQUAL, other_variable="x"),
-                      lookup_in(STATE), {}) == []
+    assert (
+        groundings(BasicCondition("w", Relation.UNEQUAL, other_variable="x"), lookup_in(STATE), {})
+        == []
+    )
 
 
 def test_and_or_not_nesting() -> None:

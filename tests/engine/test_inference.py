@@ -72,7 +72,10 @@ def test_answers_do_not_depend_on_the_hash_seed(tmp_path: Path) -> None:
     for seed in ("1", "2", "3"):
         environment = {**os.environ, "PYTHONHASHSEED": seed}
         done = subprocess.run(
-            [sys.executable, "-c", script], capture_output=True, text=True, env=environment,
+            [sys.executable, "-c", script],
+            capture_output=True,
+            text=True,
+            env=environment,
             check=True,
         )
         outputs.add(done.stdout)
