@@ -40,6 +40,7 @@ from kille.net.topics import (
     PERCEPTION_DETECTIONS,
     PERCEPTION_LABELS,
     PERCEPTION_RECOGNITIONS,
+    PERCEPTION_RELATIONS,
     PERCEPTION_RESULT,
     STRING,
     Topic,
@@ -98,6 +99,7 @@ class PerceptionNode:
         topics = (
             PERCEPTION_DETECTIONS,
             PERCEPTION_RECOGNITIONS,
+            PERCEPTION_RELATIONS,
             PERCEPTION_RESULT,
             PERCEPTION_LABELS,
         )
@@ -233,7 +235,12 @@ class PerceptionNode:
             raise CommandError(
                 f"unknown action {text!r}; known: {', '.join(self._actions.actions)}"
             )
-        return {"facts": encode_facts(self._actions.run(action))}
+        facts = self._actions.run(action)
+        relations = facts.get("relation")
+        if isinstance(relations, dict):
+            target, landmark = facts.get("relation_target"), facts.get("relation_landmark")
+            self._publish_relations(str(target), str(landmark), relations)
+        return {"facts": encode_facts(facts)}
 
     def _carry_out(self, command: PerceptionCommand) -> dict[str, Any]:
         perception, arguments = self.perception, command.arguments
@@ -288,11 +295,19 @@ class PerceptionNode:
         target = self._find(observations, arguments["target"])
         landmark = self._find(observations, arguments["landmark"], exclude=target)
         relations = self.perception.describe_relation(target, landmark)
-        return {
-            "target": arguments["target"],
-            "landmark": arguments["landmark"],
+        return self._publish_relations(arguments["target"], arguments["landmark"], relations)
+
+    def _publish_relations(
+        self, target: str, landmark: str, relations: dict[str, float]
+    ) -> dict[str, Any]:
+        """Publish a relation estimate on the relations topic; returns it."""
+        estimate = {
+            "target": target,
+            "landmark": landmark,
             "relations": {name: round(p, 4) for name, p in relations.items()},
         }
+        self._publishers[PERCEPTION_RELATIONS.name].put(self._string(json.dumps(estimate)))
+        return estimate
 
     def _find(
         self, observations: list[Observation], label: str, exclude: Observation | None = None

@@ -40,6 +40,8 @@ CAMERA_RESULT = Topic("/kille/camera/result", STRING, COMMAND_QOS)
 PERCEPTION_DETECTIONS = Topic("/kille/perception/detections", DETECTIONS, SENSOR_QOS)
 PERCEPTION_RECOGNITIONS = Topic("/kille/perception/recognitions", DETECTIONS, COMMAND_QOS)
 """Every recognition perception makes: the object's box with a hypothesis per known label."""
+PERCEPTION_RELATIONS = Topic("/kille/perception/relations", STRING, COMMAND_QOS)
+"""Every relation estimate perception makes, as JSON ``{"target", "landmark", "relations"}``."""
 PERCEPTION_COMMAND = Topic("/kille/perception/command", STRING, COMMAND_QOS)
 PERCEPTION_RESULT = Topic("/kille/perception/result", STRING, COMMAND_QOS)
 PERCEPTION_LABELS = Topic(

@@ -3,6 +3,7 @@ camera node; over the in-process session."""
 
 from __future__ import annotations
 
+import json
 import threading
 from collections.abc import Iterator
 from dataclasses import replace
@@ -20,6 +21,7 @@ from kille.net.perception_client import PerceptionClient
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient
 from kille.net.session import InProcessBus, InProcessSession
+from kille.net.topics import PERCEPTION_RELATIONS, STRING
 from kille.scenario import Step, load_scenario
 
 SCENARIO = """\
@@ -170,6 +172,12 @@ def cup_frames() -> list[RGBDFrame]:
 def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
     session = InProcessSession(bus, "tutor")
     scene, perception = SceneClient(session), PerceptionClient(session, timeout=30)
+    estimates: list[dict[str, object]] = []
+    session.subscribe(
+        PERCEPTION_RELATIONS.name,
+        STRING,
+        lambda received: estimates.append(json.loads(received.message.data)),
+    )
     scene.apply(Step("show", "cup-1", 0))
     assert perception.request("learn", label="cup")["ok"]
     scene.apply(Step("show", "book-1", 0))
@@ -184,3 +192,9 @@ def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
     assert taught["examples"] == 1
     described = perception.request("describe-relation", target="book", landmark="cup")
     assert described["ok"] and described["relations"] == {"to the left of": 1.0}
+    assert estimates == [
+        {"target": "book", "landmark": "cup", "relations": {"to the left of": 1.0}}
+    ]
+    acted = perception.request("act", action="DescribeRelations")
+    assert acted["ok"] and len(estimates) == 2
+    assert {estimates[1]["target"], estimates[1]["landmark"]} == {"book", "cup"}
