@@ -19,13 +19,18 @@ from kille.net.topics import (
     SCENE_CHANGED,
     STRING,
 )
+from kille.net.wire import GID_SIZE
 from kille.parser.incremental import words_of
+
+NO_GID = bytes(GID_SIZE).hex()
+"""The gid of a message that came without an attachment."""
 
 
 class ConsoleClient:
     """Publishes utterances on ``/kille/hear`` (word by word on ``/kille/hear/word``, n-best lists
     on ``/kille/hear/nbest``; events on ``/kille/dialogue/event``) and waits for their turns on
-    ``/kille/dialogue/turn``.
+    ``/kille/dialogue/turn``. Turns are matched to what this client sent by their ``reply_to``,
+    so several consoles (and other ROS 2 nodes) may talk to one dialogue node at once.
 
     Args:
         session: Where the topics live.
@@ -77,20 +82,38 @@ class ConsoleClient:
         if not publisher.wait_for_subscribers(self.timeout):
             raise KilleError(f"nobody listens on {publisher.topic}: is a dialogue node running?")
         with self._arrived:
-            expected = len(self.turns) + 1
+            start = len(self.turns)
+            sequence = 0
             for text in messages:
-                publisher.put(self.session.wire.types[STRING](data=text))
-            if not self._arrived.wait_for(lambda: len(self.turns) >= expected, self.timeout):
+                sequence = publisher.put(self.session.wire.types[STRING](data=text))
+            wanted = {"gid": publisher.gid.hex(), "sequence": sequence}
+            if not self._arrived.wait_for(
+                lambda: self._answer(start, wanted) is not None, self.timeout
+            ):
                 raise KilleError(
                     f"no reply on {DIALOGUE_TURN.name} within {self.timeout:g} s:"
                     " is a dialogue node running and connected?"
                 )
-            document = self.turns[expected - 1]
+            document = self._answer(start, wanted)
+            assert document is not None
         if "error" in document:
             raise KilleError(f"the dialogue node could not take it: {document['error']}")
         replies = tuple(str(reply) for reply in document.get("replies", []))
         user, act = document.get("user"), document.get("act")
         return Turn(None if user is None else str(user), None if act is None else str(act), replies)
+
+    def _answer(self, start: int, wanted: dict[str, Any]) -> dict[str, Any] | None:
+        """The first turn since ``start`` in reply to ``wanted``; a turn that does not know what
+        it answers (the node got no attachment: bridge style) is taken in order."""
+        for document in self.turns[start:]:
+            reply_to = document.get("reply_to")
+            if (
+                reply_to == wanted
+                or not isinstance(reply_to, dict)
+                or reply_to.get("gid") == NO_GID
+            ):
+                return document
+        return None
 
     def _on_turn(self, received: Received) -> None:
         try:

@@ -21,6 +21,7 @@ import queue
 import sys
 import threading
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -44,9 +45,38 @@ from kille.net.topics import (
 from kille.parser.incremental import words_of
 from kille.parser.lexicon import Lexicon
 
-Work = tuple[str, Any]
-"""What the worker does next: ``("say", text)``, ``("word", word)``, ``("nbest", document)`` or
-``("scene", None)``."""
+
+@dataclass(frozen=True)
+class Source:
+    """Which message a turn answers: its publisher's gid and the message's sequence number
+    (the turn's ``reply_to``, so a client waits for the answer to its own message)."""
+
+    gid: bytes
+    sequence: int
+
+    @classmethod
+    def of(cls, received: Received) -> Source:
+        """The source of a received message."""
+        return cls(received.gid, received.sequence)
+
+    def as_json(self) -> dict[str, Any]:
+        """``{"gid": hex, "sequence": n}``."""
+        return {"gid": self.gid.hex(), "sequence": self.sequence}
+
+
+@dataclass(frozen=True)
+class Heard:
+    """Input waiting for the dialogue worker.
+
+    Attributes:
+        kind: ``say``, ``word``, ``nbest`` or ``scene``.
+        text: The message's text.
+        source: The message it came in.
+    """
+
+    kind: str
+    text: str
+    source: Source
 
 
 class DialogueNode:
@@ -74,9 +104,10 @@ class DialogueNode:
         remote = RemoteActions(PerceptionClient(session), self.agent.actions.actions)
         modules = self.agent.system.modules
         modules[modules.index(self.agent.actions)] = remote
-        self._utterances: queue.Queue[Work | None] = queue.Queue()
+        self._utterances: queue.Queue[Heard | None] = queue.Queue()
         self._lock = threading.Lock()
         self._words: list[str] = []
+        self._words_source: Source | None = None
         self._taught: queue.Queue[str] = queue.Queue()
         self._worker = threading.Thread(target=self._serve, name="dialogue", daemon=True)
         self._say: Publisher | None = None
@@ -105,71 +136,79 @@ class DialogueNode:
         self._worker.join(timeout=10)
         self.camera.close()
 
-    def answer(self, text: str) -> Turn:
-        """One turn: the agent hears ``text``; the replies and the turn are published."""
-        return self._take_turn(lambda: self.agent.say(text))
+    def answer(self, text: str, source: Source | None = None) -> Turn:
+        """One turn: the agent hears ``text``; the replies and the turn (in reply to ``source``)
+        are published."""
+        return self._take_turn(lambda: self.agent.say(text), source)
 
-    def answer_nbest(self, hypotheses: Mapping[str, float]) -> Turn:
+    def answer_nbest(self, hypotheses: Mapping[str, float], source: Source | None = None) -> Turn:
         """One turn from a recogniser's n-best list (see :meth:`kille.agent.Agent.say_nbest`).
 
         Raises:
             KilleError: The probabilities are negative or add up to more than 1.
         """
-        return self._take_turn(lambda: self.agent.say_nbest(hypotheses))
+        return self._take_turn(lambda: self.agent.say_nbest(hypotheses), source)
 
-    def hear(self, word: str) -> Turn | None:
+    def hear(self, word: str, source: Source | None = None) -> Turn | None:
         """One word of an utterance heard incrementally: parsed and searched for at once. An
         empty word ends the utterance; its turn is published and returned."""
         if not word.strip():
-            return self._take_turn(self._end_words)
+            return self._take_turn(self._end_words, source)
         with self._lock:
             self._learn_nouns()
+            self._words_source = source
             for piece in words_of(word):
                 self._words.append(piece)
                 self.agent.hear(piece)
         return None
 
-    def notice_scene_change(self) -> Turn:
+    def notice_scene_change(self, source: Source | None = None) -> Turn:
         """The scene changed: the agent's own turn (perhaps silent) is published."""
-        return self._take_turn(self.agent.notice_scene_change)
+        return self._take_turn(self.agent.notice_scene_change, source)
 
-    def _take_turn(self, take: Callable[[], Turn]) -> Turn:
+    def _take_turn(self, take: Callable[[], Turn], source: Source | None) -> Turn:
         """Run one turn of the agent and publish it; an utterance still being heard word by word
-        is ended first (its turn is published before)."""
+        is ended first (its turn is published before, in reply to its last word)."""
+        turns: list[tuple[Turn, Source | None]] = []
         with self._lock:
             self._learn_nouns()
-            turns = [self._end_words()] if self._words and take != self._end_words else []
-            turns.append(take())
+            if self._words and take != self._end_words:
+                turns.append((self._end_words(), self._words_source))
+            turns.append((take(), source))
             if self.memory is not None:
                 self.agent.parser.lexicon.save(self.memory / LEXICON_FILE)
-        for turn in turns:
-            self._publish(turn)
-        return turns[-1]
+        for turn, replying_to in turns:
+            self._publish(turn, replying_to)
+        return turns[-1][0]
 
     def _end_words(self) -> Turn:
         """End the utterance heard word by word (lock held)."""
         words, self._words = self._words, []
         return self.agent.end_utterance(" ".join(words))
 
-    def _publish(self, turn: Turn) -> None:
+    def _publish(self, turn: Turn, source: Source | None) -> None:
         assert self._say is not None
         for reply in turn.replies:
             self._say.put(self.session.wire.types[STRING](data=reply))
-        self._publish_turn({"user": turn.user, "act": turn.act, "replies": list(turn.replies)})
+        document = {"user": turn.user, "act": turn.act, "replies": list(turn.replies)}
+        self._publish_turn(document, source)
 
-    def _publish_turn(self, document: dict[str, Any]) -> None:
+    def _publish_turn(self, document: dict[str, Any], source: Source | None) -> None:
         assert self._turns is not None
+        if source is not None:
+            document["reply_to"] = source.as_json()
         self._turns.put(self.session.wire.types[STRING](data=json.dumps(document)))
 
     def _queue(self, kind: str) -> Callable[[Received], None]:
         def queue_input(received: Received) -> None:
-            self._utterances.put((kind, str(received.message.data)))
+            text = str(received.message.data)
+            self._utterances.put(Heard(kind, text, Source.of(received)))
 
         return queue_input
 
     def _on_event(self, received: Received) -> None:
         if received.message.data == SCENE_CHANGED:
-            self._utterances.put(("scene", None))
+            self._utterances.put(Heard("scene", "", Source.of(received)))
 
     def _on_labels(self, received: Received) -> None:
         try:
@@ -196,22 +235,28 @@ class DialogueNode:
             item = self._utterances.get()
             if item is None:
                 return
-            kind, text = item
             try:
-                self._do(kind, text)
+                self._do(item)
             except (KilleError, OSError) as error:
+                text = item.text
                 print(f"kille: dialogue: {text!r} failed: {error}", file=sys.stderr, flush=True)
-                self._publish_turn({"user": text, "act": None, "replies": [], "error": str(error)})
+                document: dict[str, Any] = {
+                    "user": text,
+                    "act": None,
+                    "replies": [],
+                    "error": str(error),
+                }
+                self._publish_turn(document, item.source)
 
-    def _do(self, kind: str, text: str | None) -> None:
-        if kind == "say":
-            self.answer(str(text))
-        elif kind == "word":
-            self.hear(str(text))
-        elif kind == "nbest":
-            self.answer_nbest(nbest_list(str(text)))
+    def _do(self, item: Heard) -> None:
+        if item.kind == "say":
+            self.answer(item.text, item.source)
+        elif item.kind == "word":
+            self.hear(item.text, item.source)
+        elif item.kind == "nbest":
+            self.answer_nbest(nbest_list(item.text), item.source)
         else:
-            self.notice_scene_change()
+            self.notice_scene_change(item.source)
 
 
 def nbest_list(text: str) -> dict[str, float]:

@@ -32,6 +32,7 @@ import zenoh.ext
 from kille.net.config import NetConfig
 from kille.net.wire import (
     COMMAND_QOS,
+    GID_SIZE,
     Attachment,
     EntityInfo,
     QoS,
@@ -49,14 +50,17 @@ class Received:
         message: The typed message.
         sequence: The publisher's sequence number (0 when the sample carried no attachment).
         timestamp_ns: The publisher's clock when it sent the message (0 when unknown).
+        gid: The publisher's 16-byte gid (zeros when unknown).
     """
 
     message: Any
     sequence: int
     timestamp_ns: int
+    gid: bytes = bytes(GID_SIZE)
 
 
 Callback = Callable[[Received], None]
+_IN_PROCESS_PUBLISHERS = itertools.count(1)
 
 
 class Publisher(ABC):
@@ -68,12 +72,14 @@ class Publisher(ABC):
         self._sequence = 0
         self._sequence_lock = threading.Lock()
 
-    def put(self, message: Any) -> None:
-        """Send ``message`` (an instance of the publisher's message type); any thread may."""
+    def put(self, message: Any) -> int:
+        """Send ``message`` (an instance of the publisher's message type); any thread may.
+        Returns the message's sequence number."""
         with self._sequence_lock:
             self._sequence += 1
-            attachment = Attachment(self._sequence, time.time_ns(), self._gid())
+            attachment = Attachment(self._sequence, time.time_ns(), self.gid)
         self._send(message, attachment)
+        return attachment.sequence
 
     def wait_for_subscribers(self, timeout: float) -> bool:
         """Wait until someone subscribes to the topic (messages sent before are lost); whether
@@ -89,11 +95,13 @@ class Publisher(ABC):
     def has_subscribers(self) -> bool:
         """Whether a subscriber matches the topic now."""
 
+    @property
     @abstractmethod
-    def _send(self, message: Any, attachment: Attachment) -> None: ...
+    def gid(self) -> bytes:
+        """The publisher's 16-byte gid (in every sample's attachment)."""
 
     @abstractmethod
-    def _gid(self) -> bytes: ...
+    def _send(self, message: Any, attachment: Attachment) -> None: ...
 
 
 class Subscription(ABC):
@@ -235,6 +243,7 @@ class InProcessSession(Session):
                 self.wire.deserialize(payload, msgtype),
                 attachment.sequence,
                 attachment.timestamp_ns,
+                attachment.gid,
             )
             _deliver(callback, received, topic)
 
@@ -255,16 +264,19 @@ class _InProcessPublisher(Publisher):
         super().__init__(topic, msgtype)
         self._session = session
         self._qos = qos
+        self._gid_bytes = publisher_gid(f"{session.node}/{topic}/{next(_IN_PROCESS_PUBLISHERS)}")
 
     def has_subscribers(self) -> bool:
         """Whether the bus has a subscriber of the topic and type."""
         return self._session._has_subscribers(self.topic, self.msgtype)
 
+    @property
+    def gid(self) -> bytes:
+        """A gid made up for the publisher (unique in the process)."""
+        return self._gid_bytes
+
     def _send(self, message: Any, attachment: Attachment) -> None:
         self._session._send(self.topic, self.msgtype, self._qos, message, attachment)
-
-    def _gid(self) -> bytes:
-        return bytes(16)
 
 
 class ZenohSession(Session):
@@ -354,7 +366,7 @@ class ZenohSession(Session):
         if attachment is None:
             return Received(message, 0, 0)
         header = Attachment.decode(attachment.to_bytes())
-        return Received(message, header.sequence, header.timestamp_ns)
+        return Received(message, header.sequence, header.timestamp_ns, header.gid)
 
     def _announce(self, topic: str, msgtype: str, qos: QoS, *, publisher: bool) -> tuple[str, Any]:
         """Declare the entity's liveliness token; returns its key and the token."""
@@ -417,12 +429,14 @@ class _ZenohPublisher(Publisher):
         status = getattr(self._declared, "matching_status", None)
         return True if status is None else bool(status.matching)
 
+    @property
+    def gid(self) -> bytes:
+        """The hash of the publisher's liveliness token."""
+        return self._gid_bytes
+
     def _send(self, message: Any, attachment: Attachment) -> None:
         payload = self._wire.serialize(message, self.msgtype)
         self._declared.put(payload, attachment=attachment.encode())
-
-    def _gid(self) -> bytes:
-        return self._gid_bytes
 
 
 def zenoh_config(config: NetConfig) -> zenoh.Config:

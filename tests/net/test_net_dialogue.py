@@ -203,3 +203,29 @@ def test_n_best_lists_and_their_errors(world: tuple[InProcessBus, Path]) -> None
         assert "a cup" in console.say("What is this?")[0]
     finally:
         dialogue.stop()
+
+
+def test_two_consoles_at_once_each_get_their_own_turns(world: tuple[InProcessBus, Path]) -> None:
+    bus, _ = world
+    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+    first = ConsoleClient(InProcessSession(bus, "first"), timeout=30)
+    second = ConsoleClient(InProcessSession(bus, "second"), timeout=30)
+    answers: dict[str, str] = {}
+
+    def ask(console: ConsoleClient, text: str) -> None:
+        answers[text] = console.turn(text).user or ""
+
+    try:
+        first.say("This is a cup.")
+        threads = [
+            threading.Thread(target=ask, args=(console, text))
+            for console, text in ((first, "What is this?"), (second, "Hello."))
+        ]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+    finally:
+        dialogue.stop()
+    assert answers == {"What is this?": "What is this?", "Hello.": "Hello."}
+    assert len({turn["reply_to"]["gid"] for turn in first.turns}) == 2

@@ -85,7 +85,7 @@ def test_zenoh_delivers_typed_messages_with_attachment(
     texts = inbox.wait_for(2)
     assert texts[-1] == "again"
     last = inbox.items[-1]
-    assert last.sequence == say._sequence and last.timestamp_ns > 0
+    assert last.sequence == say._sequence and last.timestamp_ns > 0 and last.gid == say.gid
 
 
 def test_zenoh_late_joiner_gets_the_latched_sample(
@@ -121,6 +121,9 @@ def test_in_process_delivery_and_latching() -> None:
     talker.publisher("/kille/say", STRING).put(string(talker, "hello"))
     assert inbox.wait_for(1) == ["hello"]
     assert inbox.items[0].sequence == 1
+    other = talker.publisher("/kille/say", STRING)
+    assert other.put(string(talker, "again")) == 1
+    assert inbox.wait_for(2) and inbox.items[1].gid == other.gid != inbox.items[0].gid
     latched = talker.publisher("/kille/labels", STRING, LATCHED)
     latched.put(string(talker, "a"))
     latched.put(string(talker, "b"))
