@@ -129,14 +129,18 @@ def main() -> None:
     times = sorted(per_turn(systems, warmup=5))
     p90 = times[int(0.9 * (len(times) - 1))]
     print(f"step-by-step domain, {systems} fresh systems x {len(TURNS)} turns, planner attached")
-    print(f"  per turn: median {statistics.median(times):.2f} ms, p90 {p90:.2f} ms, "
-          f"max {times[-1]:.2f} ms   (target: median <= 2 ms, p90 <= 5 ms)")
+    print(
+        f"  per turn: median {statistics.median(times):.2f} ms, p90 {p90:.2f} ms, "
+        f"max {times[-1]:.2f} ms   (target: median <= 2 ms, p90 <= 5 ms)"
+    )
     print("time per update by number of triggered rules")
     for count in (10, 100, 1000):
         print(f"  {count:5d} rules: {time_per_update(count, repeats=20):8.2f} ms")
     early, late = memory_growth(turns)
-    print(f"memory over {turns} turns: {early:.0f} KiB after 1,000, {late:.0f} KiB at the end "
-          f"(growth {late - early:+.0f} KiB)")
+    print(
+        f"memory over {turns} turns: {early:.0f} KiB after 1,000, {late:.0f} KiB at the end "
+        f"(growth {late - early:+.0f} KiB)"
+    )
 
 
 if __name__ == "__main__":
