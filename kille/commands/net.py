@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from kille.backends.registry import open_backend
+from kille.errors import KilleError
 from kille.net.config import MODES, NetConfig, load_net_config
 from kille.net.frames import DEPTH_ENCODINGS
 from kille.net.wire import DISTROS, KEY_STYLES
@@ -63,6 +64,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     _network_options(console)
     console.add_argument(
         "--timeout", type=float, default=30.0, help="seconds to wait for a reply (30)"
+    )
+    console.add_argument(
+        "--by-word",
+        action="store_true",
+        help="send each line word by word, as an incremental recogniser would",
     )
     console.set_defaults(handler=run_console)
 
@@ -209,6 +215,11 @@ def run_console(args: argparse.Namespace) -> int:
             text = line.strip()
             if not text:
                 continue
-            for reply in client.say(text):
+            try:
+                turn = client.turn_by_words(text) if args.by_word else client.turn(text)
+            except KilleError as error:  # the dialogue node may be restarting: keep the console
+                print(f"kille: {error}", file=sys.stderr, flush=True)
+                continue
+            for reply in turn.replies:
                 print(f"kille: {reply}", flush=True)
     return 0

@@ -26,6 +26,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         metavar="ENDPOINT",
         help="play against running kille processes reached here (docs/distributed.md)",
     )
+    command.add_argument(
+        "--net-config",
+        type=Path,
+        metavar="FILE",
+        help="network settings (YAML, docs/distributed.md) for playing against processes",
+    )
     command.set_defaults(handler=run_command)
 
 
@@ -35,10 +41,10 @@ def run_command(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.file)
     if args.memory is not None:
         scenario = replace(scenario, memory=args.memory)
-    if args.connect:
+    if args.connect or args.net_config:
         from kille.net.remote_scenario import run_remote
 
-        outcome = run_remote(scenario, args.connect, echo)
+        outcome = run_remote(scenario, args.connect or [], echo, args.net_config)
     else:
         outcome = ScenarioRunner(scenario, echo).run()
     if args.json:

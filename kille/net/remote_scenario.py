@@ -20,7 +20,7 @@ from typing import Any
 
 from kille.agent import Turn
 from kille.errors import KilleError, ScenarioError
-from kille.net.config import NetConfig
+from kille.net.config import NetConfigError, load_net_config
 from kille.net.console_client import ConsoleClient
 from kille.net.session import Received, Session, ZenohSession
 from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT, STRING
@@ -153,7 +153,16 @@ def run_remote(
     scenario: Scenario,
     connect: list[str],
     echo: Callable[[TranscriptLine], None] | None = None,
+    settings: Path | None = None,
 ) -> Outcome:
-    """Play ``scenario`` against the processes reached through the ``connect`` endpoints."""
-    with ZenohSession(NetConfig(connect=tuple(connect)), "kille_scenario") as session:
+    """Play ``scenario`` against the processes reached through the ``connect`` endpoints (with
+    the network ``settings`` file's, if given).
+
+    Raises:
+        NetConfigError: The settings file cannot be used, or no endpoint is named.
+    """
+    config = load_net_config(settings, connect=tuple(connect) or None)
+    if not config.connect:
+        raise NetConfigError("no endpoint to connect to: give --connect or connect in the file")
+    with ZenohSession(config, "kille_scenario") as session:
         return RemoteScenarioRunner(scenario, session, echo).run()

@@ -55,7 +55,10 @@ def test_camera_show_of_an_unknown_object(capsys: pytest.CaptureFixture[str]) ->
 def test_console_without_a_dialogue_node(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    monkeypatch.setattr("sys.stdin", io.StringIO("\nWhat is this?\n"))
+    monkeypatch.setattr("sys.stdin", io.StringIO("\nWhat is this?\nIs this a cup?\n"))
     code = main(["node", "console", "--timeout", "0.2", "--listen", free_endpoint()])
-    assert code == 1
-    assert "nobody listens on /kille/hear" in capsys.readouterr().err
+    assert code == 0  # the console goes on: the dialogue node may be restarting
+    assert capsys.readouterr().err.count("nobody listens on /kille/hear:") == 2
+    monkeypatch.setattr("sys.stdin", io.StringIO("What is this?\n"))
+    assert main(["node", "console", "--by-word", "--timeout", "0.2"]) == 0
+    assert "nobody listens on /kille/hear/word" in capsys.readouterr().err

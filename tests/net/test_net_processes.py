@@ -180,6 +180,7 @@ steps:
   - user: This is a cup.
   - expect: OK, I learned a cup.
   - user: Is this a cup?
+    heard: {"Is this a cap?": 0.3, "Is this a cup?": 0.6}
   - expect: Yes, this is a cup.
 """
 
@@ -187,7 +188,8 @@ steps:
 def test_kille_run_connect_over_shared_memory(
     processes: Processes, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """``kille run FILE --connect`` plays a scenario across the processes (shared memory)."""
+    """``kille run FILE --net-config FILE`` plays a scenario across the processes (shared
+    memory), n-best list included."""
     endpoint = free_endpoint()
     flags = network_flags(endpoint, shared_memory=True)
     start_dialogue(processes, flags)
@@ -195,7 +197,9 @@ def test_kille_run_connect_over_shared_memory(
     processes.wait_ready("dialogue")
     scenario = tmp_path / "scenario.yaml"
     scenario.write_text(SCENARIO, encoding="utf-8")
-    assert main(["run", str(scenario), "--connect", endpoint]) == 0
+    settings = tmp_path / "net.yaml"
+    settings.write_text(f"connect: [{endpoint}]\nshared_memory: true\n", encoding="utf-8")
+    assert main(["run", str(scenario), "--net-config", str(settings)]) == 0
     output = capsys.readouterr().out
     assert "kille: OK, I learned a cup." in output and "passed:" in output
 
@@ -233,6 +237,6 @@ def test_session_across_processes_recovers_from_kills(processes: Processes, tmp_
 
         processes.kill("router")  # newcomers would now wait for it; running flows go on
         assert tutor.detections_after(1.0) > 0
-        assert console.say("Is this a cup?") == ["Yes, this is a cup."]
+        assert console.turn_by_words("Is this a cup?").replies == ("Yes, this is a cup.",)
     finally:
         tutor.session.close()

@@ -16,10 +16,11 @@ from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.errors import KilleError, ScenarioError
 from kille.net.camera_node import CameraNode
+from kille.net.config import NetConfigError
 from kille.net.dialogue_node import DialogueNode
 from kille.net.perception_client import PerceptionClient
 from kille.net.perception_node import PerceptionNode
-from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient
+from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient, run_remote
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import PERCEPTION_RELATIONS, STRING
 from kille.scenario import Step, load_scenario
@@ -198,3 +199,15 @@ def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
     acted = perception.request("act", action="DescribeRelations")
     assert acted["ok"] and len(estimates) == 2
     assert {estimates[1]["target"], estimates[1]["landmark"]} == {"book", "cup"}
+
+
+def test_playing_remotely_needs_an_endpoint(tmp_path: Path) -> None:
+    settings = tmp_path / "net.yaml"
+    settings.write_text("shared_memory: false\n", encoding="utf-8")
+    scenario = load_scenario(scenario_file(tmp_path, SCENARIO))
+    with pytest.raises(NetConfigError, match="no endpoint to connect to"):
+        run_remote(scenario, [], settings=settings)
+    settings.write_text("shared_memory: maybe\n", encoding="utf-8")
+    with pytest.raises(NetConfigError, match="shared_memory must be of type bool") as caught:
+        run_remote(scenario, ["tcp/127.0.0.1:1"], settings=settings)
+    assert caught.value.path == str(settings)
