@@ -43,7 +43,7 @@ class CameraNode:
         backend: An open backend.
         rate: Frames per second (the backend is read no faster; a slow backend sets the pace).
         frame_id: The frame id in the headers.
-        depth_encoding: ``16UC1`` (millimetres, default) or ``32FC1`` (metres).
+        depth_encoding: ``32FC1`` (metres, default) or ``16UC1`` (millimetres).
     """
 
     def __init__(

@@ -1,9 +1,8 @@
 """RGB-D frames as ROS 2 messages and back: ``sensor_msgs/Image`` colour (``rgb8``) and depth,
 and ``sensor_msgs/CameraInfo`` for the intrinsics.
 
-Depth goes out as ``16UC1`` (millimetres, 0 for no reading: what a Kinect measures and what ROS
-camera drivers publish raw, half the bytes of ``32FC1``) or ``32FC1`` (metres, NaN for no
-reading). Colour in ``bgr8`` and depth in ``mono16`` are read as well, so frames from a ROS 2
+Depth goes out as ``32FC1`` (metres, NaN for no reading; the default) or ``16UC1`` (millimetres, 0
+for no reading: what a Kinect measures and what ROS camera drivers publish raw, half the bytes). Colour in ``bgr8`` and depth in ``mono16`` are read as well, so frames from a ROS 2
 camera driver can feed kille's perception.
 """
 

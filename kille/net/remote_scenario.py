@@ -110,7 +110,7 @@ class RemoteScenarioRunner(ScenarioRunner):
         """Run every step until the first expectation that fails.
 
         Raises:
-            ScenarioError: A step that cannot be played remotely, or a process that does not
+            ScenarioError: A step a process could not carry out, or a process that does not
                 answer (the message names the file and line).
         """
         for step in self.scenario.steps:
