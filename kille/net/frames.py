@@ -2,8 +2,9 @@
 and ``sensor_msgs/CameraInfo`` for the intrinsics.
 
 Depth goes out as ``32FC1`` (metres, NaN for no reading; the default) or ``16UC1`` (millimetres, 0
-for no reading: what a Kinect measures and what ROS camera drivers publish raw, half the bytes). Colour in ``bgr8`` and depth in ``mono16`` are read as well, so frames from a ROS 2
-camera driver can feed kille's perception.
+for no reading: what a Kinect measures and what ROS camera drivers publish raw, half the bytes).
+Colour in ``bgr8`` and depth in ``mono16`` are read as well, so frames from a ROS 2 camera driver
+can feed kille's perception.
 """
 
 from __future__ import annotations
