@@ -169,17 +169,15 @@ class DialogueNode:
     def _take_turn(self, take: Callable[[], Turn], source: Source | None) -> Turn:
         """Run one turn of the agent and publish it; an utterance still being heard word by word
         is ended first (its turn is published before, in reply to its last word)."""
-        turns: list[tuple[Turn, Source | None]] = []
         with self._lock:
             self._learn_nouns()
             if self._words and take != self._end_words:
-                turns.append((self._end_words(), self._words_source))
-            turns.append((take(), source))
+                self._publish(self._end_words(), self._words_source)
+            turn = take()
             if self.memory is not None:
                 self.agent.parser.lexicon.save(self.memory / LEXICON_FILE)
-        for turn, replying_to in turns:
-            self._publish(turn, replying_to)
-        return turns[-1][0]
+        self._publish(turn, source)
+        return turn
 
     def _end_words(self) -> Turn:
         """End the utterance heard word by word (lock held)."""
