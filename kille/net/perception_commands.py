@@ -9,6 +9,7 @@ A command names what to do and, optionally, an ``id`` its result repeats::
     {"command": "rename", "label": "mug"}       # relabel the most recently learned instance
     {"command": "learn-relation", "relation": "left of", "target": "book", "landmark": "cup"}
     {"command": "describe-relation", "target": "book", "landmark": "cup"}
+    {"command": "search", "text": "Is there a red object on the left?"}  # a visual search
     {"command": "act", "action": "Learn(cup)"}  # an agent action; the result carries its facts
 
 A result: ``{"id": "1", "command": "learn", "ok": true, ...}`` or ``{..., "ok": false, "error":
@@ -33,6 +34,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "learn-relation": ("relation", "target", "landmark"),
     "recognise": (),
     "describe-relation": ("target", "landmark"),
+    "search": ("text",),
     "act": ("action",),
 }
 """Every command and the text fields it requires."""

@@ -21,6 +21,7 @@ from typing import Any
 from kille.agent_actions import Action, PerceptionActions
 from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
+from kille.grounding import Grounder
 from kille.net.detections import detections_message, recognition_message
 from kille.net.frames import FramePairer
 from kille.net.perception_commands import (
@@ -45,10 +46,13 @@ from kille.net.topics import (
     STRING,
     Topic,
 )
+from kille.parser.incremental import IncrementalParser
+from kille.parser.lexicon import Lexicon
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
+from kille.perception.visual_search import SearchManager, SearchToken
 
 FRAME_WAIT = 2.0
 """Seconds a command waits for fresh camera frames before it makes do with the frames kept."""
@@ -81,6 +85,7 @@ class PerceptionNode:
         self.frame_id = frame_id
         self.frames: deque[RGBDFrame] = deque(maxlen=scans)
         self._segmenter: Segmenter = DepthBandSegmenter()
+        self._searches = SearchManager()
         self._pairer = FramePairer()
         self._frames_arrived = threading.Condition()
         self._frames_added = 0
@@ -270,6 +275,8 @@ class PerceptionNode:
             return {"label": perception.unlearn_last().label}
         if command.name == "describe-relation":
             return self._describe_relation(arguments)
+        if command.name == "search":
+            return self._search(arguments["text"])
         if command.name == "forget":
             return {"label": arguments["label"], "removed": perception.forget(arguments["label"])}
         if command.name == "rename":
@@ -286,6 +293,21 @@ class PerceptionNode:
             "target": arguments["target"],
             "landmark": arguments["landmark"],
             "examples": len(self.perception.relations.examples_),
+        }
+
+    def _search(self, text: str) -> dict[str, Any]:
+        """Ground ``text`` (a question or instruction about what is in view) on the newest
+        frame, as the dialogue node grounds what it hears; what the search found."""
+        lexicon = Lexicon.default()
+        for label in self.perception.memory.labels:
+            lexicon.add_noun(label)
+        grounder = Grounder(self._searches, IncrementalParser(lexicon))
+        result = grounder.ground(text, self._fresh_frames(1)[-1])
+        return {
+            "act": str(result.act),
+            "outcome": result.outcome,
+            "reply": result.reply,
+            "objects": [_token_json(token) for token in result.tokens],
         }
 
     def _describe_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
@@ -318,6 +340,17 @@ class PerceptionNode:
         if not best:
             raise PerceptionError(f"no object in view looks like a {label!r}")
         return max(best, key=lambda pair: pair[0])[1]
+
+
+def _token_json(token: SearchToken) -> dict[str, Any]:
+    """An object a search found: its tracker id, pixel box, centroid (metres, camera frame) and
+    the weakest of its confidences."""
+    return {
+        "track": token.track,
+        "box": token.segment.box.as_list(),
+        "centroid": [round(v, 4) for v in token.segment.centroid],
+        "confidence": round(token.confidence, 4),
+    }
 
 
 def _id_of(text: str) -> str:

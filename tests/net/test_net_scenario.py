@@ -211,3 +211,17 @@ def test_playing_remotely_needs_an_endpoint(tmp_path: Path) -> None:
     with pytest.raises(NetConfigError, match="shared_memory must be of type bool") as caught:
         run_remote(scenario, ["tcp/127.0.0.1:1"], settings=settings)
     assert caught.value.path == str(settings)
+
+
+def test_visual_search_over_topics(bus: InProcessBus) -> None:
+    perception = PerceptionClient(InProcessSession(bus, "tutor"), timeout=30)
+    found = perception.request("search", text="Is there an object on the left?")
+    assert found["ok"] and found["outcome"] == "found", found
+    assert found["act"] == "AskExists(indef,[left],object)" and found["reply"] == "Yes."
+    (book,) = found["objects"]  # book-1, the only object left of the image's centre
+    assert book["centroid"][0] < -0.05 and 0.5 < book["centroid"][2] < 2.0 and book["box"][2] > 0
+    assert 0 < book["confidence"] <= 1
+    missing = perception.request("search", text="Is there a red object?")
+    assert missing["outcome"] == "not-found" and missing["objects"] == []
+    empty = perception.request("search", text=" ")
+    assert not empty["ok"] and "needs a text field 'text'" in empty["error"]
