@@ -26,6 +26,7 @@ from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.parser.logical_form import DialogueAct, not_understood
 from kille.perception.perceiver import Perception
+from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.visual_search import SearchManager
 
 RULES = Path(__file__).resolve().parent.parent / "dialogue_rules" / "kille.yaml"
@@ -129,7 +130,7 @@ class Agent:
             if (self.memory / LEXICON_FILE).exists():
                 lexicon = Lexicon.load(self.memory / LEXICON_FILE)
         self.parser = IncrementalParser(lexicon)
-        self.searches = SearchManager()
+        self.searches = SearchManager(learned=LearnedNouns(self.perception))
         self.grounder = Grounder(self.searches, self.parser)
         self.actions = PerceptionActions(self.perception, self.frames, self.save, scans)
         self.recorder = ReplyRecorder()

@@ -52,6 +52,7 @@ from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
+from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.visual_search import SearchManager, SearchToken
 
 FRAME_WAIT = 2.0
@@ -85,7 +86,7 @@ class PerceptionNode:
         self.frame_id = frame_id
         self.frames: deque[RGBDFrame] = deque(maxlen=scans)
         self._segmenter: Segmenter = DepthBandSegmenter()
-        self._searches = SearchManager()
+        self._searches = SearchManager(learned=LearnedNouns(self.perception))
         self._pairer = FramePairer()
         self._frames_arrived = threading.Condition()
         self._frames_added = 0

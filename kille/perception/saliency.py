@@ -8,10 +8,10 @@ clustering first (Schlangen et al., "Incremental Vision").
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Protocol
+from typing import Any, Protocol
 
 import cv2
 import numpy as np
@@ -55,6 +55,8 @@ class FrameContext:
         self.rows, self.columns = np.nonzero(self.region)
         self._index = np.full(self.region.shape, -1, dtype=np.intp)
         self._index[self.rows, self.columns] = np.arange(len(self.rows))
+        self.memo: dict[Hashable, Any] = {}
+        """What operators compute once per frame and object (keys of their own choosing)."""
 
     @property
     def grid_shape(self) -> tuple[int, int]:

@@ -22,6 +22,7 @@ import numpy as np
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.plane import Plane
 from kille.perception.relation_constraints import relation_confidence
 from kille.perception.saliency import (
@@ -106,10 +107,17 @@ class _Search:
     operators: list[SaliencyOperator] = field(default_factory=list)
     words: list[str] = field(default_factory=list)
     noun: str | None = None
+    noun_operator: SaliencyOperator | None = None
     relations: list[tuple[str, int]] = field(default_factory=list)
     unsupported: list[str] = field(default_factory=list)
     tracker: Tracker = field(default_factory=Tracker)
     judged: tuple[SearchToken, ...] = ()
+
+    @property
+    def all_operators(self) -> list[SaliencyOperator]:
+        """The modifiers' operators and a taught noun's."""
+        noun = [] if self.noun_operator is None else [self.noun_operator]
+        return [*self.operators, *noun]
 
 
 class SearchManager:
@@ -120,6 +128,8 @@ class SearchManager:
         attention: Seed the segmentation with the searches' saliency (False: row order, random
             checking order).
         random_state: Seed of the checking order without attention.
+        learned: Nouns the tutor taught (:mod:`kille.perception.learned_nouns`), checked by
+            recognition; without, only the configuration's generic nouns are known.
     """
 
     def __init__(
@@ -127,9 +137,11 @@ class SearchManager:
         config: SearchConfig | None = None,
         attention: bool = True,
         random_state: int | None = 0,
+        learned: LearnedNouns | None = None,
     ) -> None:
         self.config = config if config is not None else SearchConfig.default()
         self.attention = attention
+        self.learned = learned
         self._rng = np.random.default_rng(random_state)
         self._segmenter = SeededSegmenter(TabletopSegmenter(**self.config.segmentation))
         self._searches: dict[int, _Search] = {}
@@ -139,7 +151,8 @@ class SearchManager:
 
     def fresh_copy(self) -> SearchManager:
         """A manager with the same configuration and mode, and no searches."""
-        return SearchManager(self.config, self.attention, int(self._rng.integers(2**31)))
+        seed = int(self._rng.integers(2**31))
+        return SearchManager(self.config, self.attention, seed, self.learned)
 
     @property
     def searches(self) -> tuple[int, ...]:
@@ -167,7 +180,7 @@ class SearchManager:
             search.operators.append(self.config.operators[word]())
             search.words.append(word)
             return True
-        if word in self.config.nouns:
+        if word in self.config.nouns or self._taught(word):
             self.set_type(search_id, word)
             return True
         search.unsupported.append(word)
@@ -195,10 +208,17 @@ class SearchManager:
         if search.noun is not None and search.noun in search.unsupported:
             search.unsupported.remove(search.noun)
         search.noun = noun
+        search.noun_operator = None
         if noun in self.config.nouns:
+            return True
+        if self.learned is not None and self._taught(noun):
+            search.noun_operator = self.learned.operator(noun)
             return True
         search.unsupported.append(noun)
         return False
+
+    def _taught(self, noun: str) -> bool:
+        return self.learned is not None and self.learned.knows(noun)
 
     def add_relation(self, search_id: int, relation: str, landmark: int) -> bool:
         """Require the search's objects to stand in ``relation`` to an object of ``landmark``.
@@ -255,8 +275,8 @@ class SearchManager:
         prepared = self._segmenter.prepare(frame)
         self._prepared = prepared
         self._preparation_seconds = time.thread_time() - start
+        context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
         for search in self._searches.values():
-            context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
             search.judged = self._judge_frame(search, context, prepared)
         plane = prepared.plane
         for search in reversed(list(self._searches.values())):  # landmarks open later
@@ -287,7 +307,7 @@ class SearchManager:
             for index in self._rng.permutation(len(found)):
                 yield found[int(index)]
             return
-        saliency = combined_saliency(search.operators, context)
+        saliency = combined_saliency(search.all_operators, context)
         yield from self._segmenter.segments(prepared, saliency)
 
     def _judge_frame(
@@ -296,7 +316,7 @@ class SearchManager:
         start = time.thread_time()
         judged: list[tuple[SegmentedObject, dict[str, float], float]] = []
         for segment in self._segments(search, context, prepared):
-            confidences = {op.word: op.confidence(context, segment) for op in search.operators}
+            confidences = {op.word: op.confidence(context, segment) for op in search.all_operators}
             judged.append((segment, confidences, time.thread_time() - start))
         tracks = search.tracker.update([segment for segment, _, _ in judged])
         return tuple(

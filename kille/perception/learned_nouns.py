@@ -1,0 +1,103 @@
+"""Taught nouns as visual-search words: an object is a "cup" when the object memory would call it
+one.
+
+The cluster detector knows generic nouns only ("object", "thing"); a noun the tutor taught is
+checked by recognising each candidate object against the object memory (SIFT and colour, as
+"What is this?" is answered). Its saliency map back-projects the colour histograms of the
+label's instances, so with attention the objects of the taught colours are grown first.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from kille.perception.observation import Observation
+from kille.perception.perceiver import Perception
+from kille.perception.saliency import FloatMap, FrameContext
+from kille.perception.segment import SegmentedObject
+
+MIN_SCORE = 0.18
+"""The recognition score below which an object is not called by a taught noun (it is unknown).
+On the bundled scene the right label of an object on the table scores 0.19–0.57, the best wrong
+one 0.11–0.21."""
+
+
+class LearnedNouns:
+    """The nouns a perception's object memory was taught, for
+    :class:`~kille.perception.visual_search.SearchManager`.
+
+    Args:
+        perception: Whose memory names the objects (read anew at every use: learning counts at
+            once).
+        min_score: See :data:`MIN_SCORE`.
+    """
+
+    def __init__(self, perception: Perception, min_score: float = MIN_SCORE) -> None:
+        self.perception = perception
+        self.min_score = min_score
+
+    def knows(self, noun: str) -> bool:
+        """Whether the memory has an instance called ``noun``."""
+        return any(instance.label == noun for instance in self.perception.memory.instances_)
+
+    def operator(self, noun: str) -> LearnedNounOperator:
+        """The search operator for ``noun``."""
+        return LearnedNounOperator(noun, self)
+
+    def ranking(self, context: FrameContext, segment: SegmentedObject) -> dict[str, float]:
+        """Every known label's score for the segment (recognised once per frame and object)."""
+        key = ("learned-nouns", segment.box, segment.pixel_count)
+        if key not in context.memo:
+            view = self.perception.observer.view(context.frame, segment)
+            recognition = self.perception.memory.recognise(Observation((view,)))
+            context.memo[key] = dict(recognition.ranking)
+        ranking: dict[str, float] = context.memo[key]
+        return ranking
+
+    def colour_likelihood(self, noun: str, context: FrameContext) -> FloatMap:
+        """Per region point in [0, 1]: how common its hue and saturation are on the instances
+        called ``noun`` (their mean histogram, scaled to a maximum of 1)."""
+        memory, observer = self.perception.memory, self.perception.observer
+        histograms = [i.colour for i in memory.instances_ if i.label == noun]
+        if not histograms or context.rows.size == 0:
+            return np.zeros(context.rows.size, dtype=np.float32)
+        mean = np.mean(histograms, axis=0).reshape(observer.hue_bins, observer.saturation_bins)
+        peak = float(mean.max())
+        if peak <= 0:
+            return np.zeros(context.rows.size, dtype=np.float32)
+        rgb = context.frame.rgb[:: context.stride, :: context.stride][context.rows, context.columns]
+        hsv = cv2.cvtColor(np.ascontiguousarray(rgb[:, None, :]), cv2.COLOR_RGB2HSV)[:, 0, :]
+        hue_bins, saturation_bins = observer.hue_bins, observer.saturation_bins
+        hue = np.minimum(hsv[:, 0].astype(np.intp) * hue_bins // 180, hue_bins - 1)
+        saturation = hsv[:, 1].astype(np.intp) * saturation_bins // 256
+        return (mean[hue, saturation] / peak).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class LearnedNounOperator:
+    """A taught noun as a search operator (see :class:`LearnedNouns`).
+
+    Attributes:
+        word: The noun.
+        nouns: The memory's nouns.
+    """
+
+    word: str
+    nouns: LearnedNouns
+
+    def saliency(self, context: FrameContext) -> FloatMap:
+        """The back-projected colour histograms of the noun's instances."""
+        return context.to_map(self.nouns.colour_likelihood(self.word, context))
+
+    def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
+        """In [0, 1], at least 0.5 exactly when the noun is the object's best label and scores at
+        least ``min_score``: the smaller of own / (own + best rival) and own / (2 min_score)."""
+        ranking = self.nouns.ranking(context, segment)
+        own = ranking.get(self.word, 0.0)
+        if own <= 0:
+            return 0.0
+        rival = max((score for label, score in ranking.items() if label != self.word), default=0.0)
+        return float(min(own / (own + rival), own / (2 * self.nouns.min_score), 1.0))
