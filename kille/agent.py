@@ -25,8 +25,8 @@ from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.parser.logical_form import DialogueAct, not_understood
-from kille.perception.perceiver import Perception
 from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.perceiver import Perception
 from kille.perception.visual_search import SearchManager
 
 RULES = Path(__file__).resolve().parent.parent / "dialogue_rules" / "kille.yaml"

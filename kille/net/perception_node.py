@@ -49,10 +49,10 @@ from kille.net.topics import (
 from kille.parser.incremental import IncrementalParser
 from kille.parser.lexicon import Lexicon
 from kille.perception.depth_band import DepthBandSegmenter
+from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation, Segmenter
 from kille.perception.perceiver import SCANS, Perception
-from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.visual_search import SearchManager, SearchToken
 
 FRAME_WAIT = 2.0

@@ -10,6 +10,7 @@ label's instances, so with attention the objects of the taught colours are grown
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import cv2
 import numpy as np
@@ -23,6 +24,28 @@ MIN_SCORE = 0.18
 """The recognition score below which an object is not called by a taught noun (it is unknown).
 On the bundled scene the right label of an object on the table scores 0.19–0.57, the best wrong
 one 0.11–0.21."""
+
+
+class NounRecogniser(Protocol):
+    """What a search needs to check taught nouns (here from a local memory; the distributed
+    dialogue node asks the perception node, :mod:`kille.net.noun_ranking`)."""
+
+    @property
+    def min_score(self) -> float:
+        """See :data:`MIN_SCORE`."""
+        ...
+
+    def knows(self, noun: str) -> bool:
+        """Whether ``noun`` was taught."""
+        ...
+
+    def ranking(self, context: FrameContext, segment: SegmentedObject) -> dict[str, float]:
+        """Every taught label's recognition score for the segment."""
+        ...
+
+    def colour_likelihood(self, noun: str, context: FrameContext) -> FloatMap:
+        """Per region point in [0, 1]: how typical its colour is of ``noun``."""
+        ...
 
 
 class LearnedNouns:
@@ -42,10 +65,6 @@ class LearnedNouns:
     def knows(self, noun: str) -> bool:
         """Whether the memory has an instance called ``noun``."""
         return any(instance.label == noun for instance in self.perception.memory.instances_)
-
-    def operator(self, noun: str) -> LearnedNounOperator:
-        """The search operator for ``noun``."""
-        return LearnedNounOperator(noun, self)
 
     def ranking(self, context: FrameContext, segment: SegmentedObject) -> dict[str, float]:
         """Every known label's score for the segment (recognised once per frame and object)."""
@@ -82,11 +101,11 @@ class LearnedNounOperator:
 
     Attributes:
         word: The noun.
-        nouns: The memory's nouns.
+        nouns: Who knows the taught nouns.
     """
 
     word: str
-    nouns: LearnedNouns
+    nouns: NounRecogniser
 
     def saliency(self, context: FrameContext) -> FloatMap:
         """The back-projected colour histograms of the noun's instances."""

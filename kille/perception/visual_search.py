@@ -22,7 +22,7 @@ import numpy as np
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
-from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.learned_nouns import LearnedNounOperator, NounRecogniser
 from kille.perception.plane import Plane
 from kille.perception.relation_constraints import relation_confidence
 from kille.perception.saliency import (
@@ -137,7 +137,7 @@ class SearchManager:
         config: SearchConfig | None = None,
         attention: bool = True,
         random_state: int | None = 0,
-        learned: LearnedNouns | None = None,
+        learned: NounRecogniser | None = None,
     ) -> None:
         self.config = config if config is not None else SearchConfig.default()
         self.attention = attention
@@ -212,7 +212,7 @@ class SearchManager:
         if noun in self.config.nouns:
             return True
         if self.learned is not None and self._taught(noun):
-            search.noun_operator = self.learned.operator(noun)
+            search.noun_operator = LearnedNounOperator(noun, self.learned)
             return True
         search.unsupported.append(noun)
         return False

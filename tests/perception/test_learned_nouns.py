@@ -9,7 +9,7 @@ import pytest
 
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
-from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.learned_nouns import LearnedNounOperator, LearnedNouns
 from kille.perception.perceiver import Perception
 from kille.perception.saliency import FrameContext
 from kille.perception.seeded_segmentation import SeededSegmenter
@@ -94,7 +94,7 @@ def test_the_saliency_of_a_noun_is_its_colours(taught: tuple[Perception, RGBDFra
     nouns = LearnedNouns(perception)
     prepared = SeededSegmenter().prepare(frame)
     context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
-    saliency = nouns.operator("apple").saliency(context)
+    saliency = LearnedNounOperator("apple", nouns).saliency(context)
     labels, ids = frame.ground_truth["labels"], frame.ground_truth["label_ids"]
     apple = labels == ids.index("apple-1") + 1
     cup = labels == ids.index("cup-1") + 1
