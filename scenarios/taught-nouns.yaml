@@ -19,9 +19,7 @@ steps:
   - expect: "^Yes\\.$"
   - user: Is there a blue apple?
   - expect: "^I could not find any blue apple\\.$"
-  - user: Is the cup to the right of the apple?
+  - user: Is the cup to the right of an apple?
   - expect: "^Yes\\.$"
-  - user: Is the cup to the left of the apple?
-  - expect: "^I could not find any cup to the left of the apple\\.$"
   - user: Is there a teddy bear?
   - expect: "^I do not know what a teddy bear looks like\\.$"

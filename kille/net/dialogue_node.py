@@ -28,6 +28,7 @@ from typing import Any
 from kille.agent import LEXICON_FILE, RULES, Agent, Turn
 from kille.errors import KilleError, ModelFileError
 from kille.net.network_camera import NetworkCamera
+from kille.net.noun_ranking import RemoteLearnedNouns
 from kille.net.perception_client import PerceptionClient
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import Publisher, Received, Session
@@ -101,9 +102,13 @@ class DialogueNode:
             self.agent.parser.lexicon = Lexicon.load(memory / LEXICON_FILE)
         # The agent attaches its own PerceptionActions; the remote stand-in takes its place, so
         # the engine runs its modules in the same order as in process.
-        remote = RemoteActions(PerceptionClient(session), self.agent.actions.actions)
+        client = PerceptionClient(session)
+        remote = RemoteActions(client, self.agent.actions.actions)
         modules = self.agent.system.modules
         modules[modules.index(self.agent.actions)] = remote
+        # Taught nouns in visual searches: perception ranks the objects (its memory, not ours).
+        self._labels: frozenset[str] = frozenset()
+        self.agent.searches.learned = RemoteLearnedNouns(client, lambda: self._labels)
         self._utterances: queue.Queue[Heard | None] = queue.Queue()
         self._lock = threading.Lock()
         self._words: list[str] = []
@@ -213,9 +218,12 @@ class DialogueNode:
             labels = json.loads(received.message.data).get("labels", [])
         except (json.JSONDecodeError, AttributeError):
             return
-        for label in labels:
-            if isinstance(label, str) and label.strip():
-                self._taught.put(label)
+        if not isinstance(labels, list):
+            return
+        known = [label for label in labels if isinstance(label, str) and label.strip()]
+        self._labels = frozenset(known)
+        for label in known:
+            self._taught.put(label)
         if self._lock.acquire(blocking=False):
             try:
                 self._learn_nouns()

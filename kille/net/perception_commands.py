@@ -10,6 +10,7 @@ A command names what to do and, optionally, an ``id`` its result repeats::
     {"command": "learn-relation", "relation": "left of", "target": "book", "landmark": "cup"}
     {"command": "describe-relation", "target": "book", "landmark": "cup"}
     {"command": "search", "text": "Is there a red object on the left?"}  # a visual search
+    {"command": "rank", "stamp": "...", "box": "x,y,w,h", "mask": "..."}  # see noun_ranking
     {"command": "act", "action": "Learn(cup)"}  # an agent action; the result carries its facts
 
 A result: ``{"id": "1", "command": "learn", "ok": true, ...}`` or ``{..., "ok": false, "error":
@@ -35,6 +36,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "recognise": (),
     "describe-relation": ("target", "landmark"),
     "search": ("text",),
+    "rank": ("stamp", "box", "mask"),
     "act": ("action",),
 }
 """Every command and the text fields it requires."""

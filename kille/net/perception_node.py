@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 import queue
 import threading
-from collections import deque
+from collections import OrderedDict, deque
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -24,6 +24,7 @@ from kille.errors import KilleError, PerceptionError
 from kille.grounding import Grounder
 from kille.net.detections import detections_message, recognition_message
 from kille.net.frames import FramePairer
+from kille.net.noun_ranking import frame_stamp, segment_from_arguments
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
     CommandError,
@@ -57,6 +58,8 @@ from kille.perception.visual_search import SearchManager, SearchToken
 
 FRAME_WAIT = 2.0
 """Seconds a command waits for fresh camera frames before it makes do with the frames kept."""
+RECENT_FRAMES = 30
+"""Frames kept by stamp for ``rank`` commands (a second at 30 Hz)."""
 
 
 class PerceptionNode:
@@ -85,6 +88,7 @@ class PerceptionNode:
         self.perception = (perception or Perception()).load(memory)
         self.frame_id = frame_id
         self.frames: deque[RGBDFrame] = deque(maxlen=scans)
+        self._by_stamp: OrderedDict[int, RGBDFrame] = OrderedDict()
         self._segmenter: Segmenter = DepthBandSegmenter()
         self._searches = SearchManager(learned=LearnedNouns(self.perception))
         self._pairer = FramePairer()
@@ -159,6 +163,9 @@ class PerceptionNode:
     def _add_frame(self, frame: RGBDFrame) -> None:
         with self._frames_arrived:
             self.frames.append(frame)
+            self._by_stamp[frame_stamp(frame)] = frame
+            while len(self._by_stamp) > RECENT_FRAMES:
+                self._by_stamp.popitem(last=False)
             self._frames_added += 1
             self._frames_arrived.notify_all()
         with self._newest:
@@ -181,7 +188,7 @@ class PerceptionNode:
                 self._publish_detections(frame)
 
     def _publish_detections(self, frame: RGBDFrame) -> None:
-        stamp = round(frame.timestamp * 1e9)
+        stamp = frame_stamp(frame)
         segments = list(self._segmenter.segment(frame))
         message = detections_message(self.session.wire, segments, stamp, self.frame_id)
         self._publishers[PERCEPTION_DETECTIONS.name].put(message)
@@ -278,6 +285,8 @@ class PerceptionNode:
             return self._describe_relation(arguments)
         if command.name == "search":
             return self._search(arguments["text"])
+        if command.name == "rank":
+            return self._rank(arguments)
         if command.name == "forget":
             return {"label": arguments["label"], "removed": perception.forget(arguments["label"])}
         if command.name == "rename":
@@ -310,6 +319,23 @@ class PerceptionNode:
             "reply": result.reply,
             "objects": [_token_json(token) for token in result.tokens],
         }
+
+    def _rank(self, arguments: dict[str, str]) -> dict[str, Any]:
+        """Every label's score for an object of a recent frame (:mod:`kille.net.noun_ranking`)."""
+        try:
+            stamp = int(arguments["stamp"])
+        except ValueError:
+            raise CommandError(f"stamp {arguments['stamp']!r} is not a number") from None
+        with self._frames_arrived:
+            frame = self._by_stamp.get(stamp)
+        if frame is None:
+            raise PerceptionError(
+                f"no frame with stamp {stamp} (the last {RECENT_FRAMES} frames are kept)"
+            )
+        segment = segment_from_arguments(arguments, frame)
+        view = self.perception.observer.view(frame, segment)
+        recognition = self.perception.memory.recognise(Observation((view,)))
+        return {"ranking": [[label, round(score, 4)] for label, score in recognition.ranking]}
 
     def _describe_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
         if not self.perception.relations.examples_:

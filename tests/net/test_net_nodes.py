@@ -15,8 +15,10 @@ import pytest
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import Intrinsics, RGBDFrame
 from kille.backends.registry import open_backend
+from kille.errors import PerceptionError
 from kille.net.camera_node import CameraNode
 from kille.net.frames import FrameMessages, FramePairer, frame_to_messages, messages_to_frame
+from kille.net.noun_ranking import segment_arguments, segment_from_arguments
 from kille.net.perception_commands import CommandError, PerceptionCommand
 from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession, Received
@@ -29,6 +31,7 @@ from kille.net.topics import (
     STRING,
 )
 from kille.net.wire import WireError, WireFormat
+from kille.perception.depth_band import DepthBandSegmenter
 
 WIRE = WireFormat()
 
@@ -282,3 +285,34 @@ def test_bad_command_gets_a_failure(bus: InProcessBus, tmp_path: Path) -> None:
         perception.stop()
     assert failed == {"id": "9", "command": "", "ok": False, "error": failed["error"]}
     assert "unknown command 'fly'" in failed["error"]
+
+
+def test_a_segment_travels_as_box_and_mask(cup_frames: list[RGBDFrame]) -> None:
+    frame = cup_frames[0]
+    (segment, *_) = DepthBandSegmenter().segment(frame)
+    arguments = segment_arguments(frame, segment)
+    assert len(arguments["mask"]) < segment.box.width * segment.box.height // 4
+    back = segment_from_arguments(arguments, frame)
+    assert back.box == segment.box and (back.mask == segment.mask).all()
+    assert back.centroid == pytest.approx(segment.centroid)
+    with pytest.raises(PerceptionError, match="does not fit"):
+        segment_from_arguments({**arguments, "box": "630,0,40,40"}, frame)
+    with pytest.raises(PerceptionError, match="cannot read the segment"):
+        segment_from_arguments({**arguments, "mask": "not base64!"}, frame)
+
+
+def test_rank_names_the_labels_of_an_object_of_a_recent_frame(
+    bus: InProcessBus, camera: CameraNode, tmp_path: Path
+) -> None:
+    perception = start_perception(bus, tmp_path / "memory")
+    tutor = Tutor(bus)
+    try:
+        assert tutor.ask(command="learn", label="cup")["ok"]
+        frame = perception.frames[-1]
+        (segment, *_) = DepthBandSegmenter().segment(frame)
+        ranked = tutor.ask(command="rank", **segment_arguments(frame, segment))
+        stale = tutor.ask(command="rank", **{**segment_arguments(frame, segment), "stamp": "1"})
+    finally:
+        perception.stop()
+    assert ranked["ok"] and ranked["ranking"][0][0] == "cup" and ranked["ranking"][0][1] > 0.18
+    assert not stale["ok"] and "no frame with stamp 1" in stale["error"]

@@ -225,3 +225,12 @@ def test_visual_search_over_topics(bus: InProcessBus) -> None:
     assert missing["outcome"] == "not-found" and missing["objects"] == []
     empty = perception.request("search", text=" ")
     assert not empty["ok"] and "needs a text field 'text'" in empty["error"]
+
+
+def test_taught_nouns_scenario_plays_against_the_nodes(bus: InProcessBus) -> None:
+    """The dialogue node's searches ask perception to rank the objects on the table."""
+    scenario = load_scenario(Path(__file__).parents[2] / "scenarios" / "taught-nouns.yaml")
+    switch = Step("backend", "synthetic:tabletop", 1)
+    scenario = replace(scenario, steps=(switch, *scenario.steps))
+    outcome = RemoteScenarioRunner(scenario, InProcessSession(bus, "runner")).run()
+    assert outcome.passed, outcome.failure
