@@ -6,6 +6,11 @@ own saliency, so here the frame is prepared once (support plane from the table-t
 points above it on the subsampling grid) and each search then only clusters: the searches share
 the preparation and their times measure their own work. The clustering is the table-top
 segmenter's hook, :func:`kille.perception.clustering.euclidean_clusters`, seeded by saliency.
+
+The table does not move between frames of a session, so the support plane found for one frame is
+kept while it still holds: while at least :data:`PLANE_KEPT_FRACTION` of the points it had when
+it was fitted lie on it in the new frame (checking costs about 1 ms, fitting about 30 ms). A
+moved camera, a switched source or a table mostly covered gets a plane fitted anew.
 """
 
 from __future__ import annotations
@@ -23,6 +28,9 @@ from kille.perception.clustering import euclidean_clusters
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
 from kille.perception.tabletop import TabletopSegmenter
+
+PLANE_KEPT_FRACTION = 0.95
+"""Share of its fitted inliers a kept support plane must still have in a new frame."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,6 +64,7 @@ class SeededSegmenter:
 
     def __init__(self, segmenter: TabletopSegmenter | None = None) -> None:
         self.segmenter = segmenter if segmenter is not None else TabletopSegmenter()
+        self._plane: Plane | None = None
 
     def prepare(self, frame: RGBDFrame) -> PreparedFrame:
         """Fit the support plane and find the points above it.
@@ -64,8 +73,8 @@ class SeededSegmenter:
             PerceptionError: The frame has no usable plane.
         """
         settings = self.segmenter
-        plane = settings.plane(frame)
         points = frame.points()
+        plane = self._support_plane(frame, points)
         with np.errstate(invalid="ignore"):
             usable = np.isfinite(points[..., 2]) & (points[..., 2] <= settings.max_depth)
         distances = plane.distances(np.nan_to_num(points.reshape(-1, 3))).reshape(frame.shape)
@@ -73,6 +82,21 @@ class SeededSegmenter:
         above = full_above[:: settings.stride, :: settings.stride]
         grid_points = points[:: settings.stride, :: settings.stride][above]
         return PreparedFrame(frame, plane, settings.stride, above, grid_points, full_above)
+
+    def _support_plane(self, frame: RGBDFrame, points: NDArray[np.float32]) -> Plane:
+        """The plane kept from an earlier frame while it still holds (checked on the grid of the
+        frame's ``points``), else one fitted anew."""
+        kept = self._plane
+        if kept is not None:
+            settings = self.segmenter
+            grid = points[:: settings.stride, :: settings.stride].reshape(-1, 3)
+            with np.errstate(invalid="ignore"):
+                usable = np.isfinite(grid[:, 2]) & (grid[:, 2] <= settings.max_depth)
+            on_plane = np.abs(kept.distances(grid[usable])) < settings.plane_threshold
+            if np.count_nonzero(on_plane) >= PLANE_KEPT_FRACTION * kept.inliers:
+                return kept
+        self._plane = self.segmenter.plane(frame)
+        return self._plane
 
     def segments(
         self, prepared: PreparedFrame, saliency: NDArray[np.floating] | None = None

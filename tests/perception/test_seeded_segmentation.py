@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from search_scenes import scene_frame
@@ -45,3 +47,16 @@ def test_a_saliency_map_of_the_wrong_shape_is_an_error() -> None:
     prepared = segmenter.prepare(scene_frame())
     with pytest.raises(PerceptionError, match="saliency map"):
         next(segmenter.segments(prepared, np.ones((4, 4))))
+
+
+def test_the_support_plane_is_kept_while_it_holds() -> None:
+    segmenter = SeededSegmenter()
+    frame = scene_frame()
+    first = segmenter.prepare(frame).plane
+    noisy = replace(frame, depth=frame.depth + np.float32(0.001))
+    assert segmenter.prepare(noisy).plane is first
+    lowered = replace(frame, depth=frame.depth * np.float32(1.1))  # the camera moved back
+    refitted = segmenter.prepare(lowered).plane
+    assert refitted is not first and refitted.offset == pytest.approx(first.offset * 1.1, rel=0.02)
+    fresh = SeededSegmenter().prepare(lowered).plane
+    assert refitted.normal == pytest.approx(fresh.normal) and refitted.offset == fresh.offset
