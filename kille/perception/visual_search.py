@@ -150,9 +150,12 @@ class SearchManager:
         self._prepared: PreparedFrame | None = None
 
     def fresh_copy(self) -> SearchManager:
-        """A manager with the same configuration and mode, and no searches."""
+        """A manager with the same configuration, mode, taught nouns and segmenter (its kept
+        support plane), and no searches."""
         seed = int(self._rng.integers(2**31))
-        return SearchManager(self.config, self.attention, seed, self.learned)
+        copy = SearchManager(self.config, self.attention, seed, self.learned)
+        copy._segmenter = self._segmenter  # the same camera: the support plane found holds
+        return copy
 
     @property
     def searches(self) -> tuple[int, ...]:
