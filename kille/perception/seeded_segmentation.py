@@ -74,25 +74,24 @@ class SeededSegmenter:
         """
         settings = self.segmenter
         points = frame.points()
-        plane = self._support_plane(frame, points)
         with np.errstate(invalid="ignore"):
             usable = np.isfinite(points[..., 2]) & (points[..., 2] <= settings.max_depth)
+        plane = self._support_plane(frame, points, usable)
         distances = plane.distances(np.nan_to_num(points.reshape(-1, 3))).reshape(frame.shape)
         full_above = usable & (distances > settings.plane_threshold)
         above = full_above[:: settings.stride, :: settings.stride]
         grid_points = points[:: settings.stride, :: settings.stride][above]
         return PreparedFrame(frame, plane, settings.stride, above, grid_points, full_above)
 
-    def _support_plane(self, frame: RGBDFrame, points: NDArray[np.float32]) -> Plane:
+    def _support_plane(
+        self, frame: RGBDFrame, points: NDArray[np.float32], usable: NDArray[np.bool_]
+    ) -> Plane:
         """The plane kept from an earlier frame while it still holds (checked on the grid of the
-        frame's ``points``), else one fitted anew."""
-        kept = self._plane
+        frame's ``usable`` ``points``), else one fitted anew."""
+        kept, stride = self._plane, self.segmenter.stride
         if kept is not None:
-            settings = self.segmenter
-            grid = points[:: settings.stride, :: settings.stride].reshape(-1, 3)
-            with np.errstate(invalid="ignore"):
-                usable = np.isfinite(grid[:, 2]) & (grid[:, 2] <= settings.max_depth)
-            on_plane = np.abs(kept.distances(grid[usable])) < settings.plane_threshold
+            grid = points[::stride, ::stride][usable[::stride, ::stride]]
+            on_plane = np.abs(kept.distances(grid)) < self.segmenter.plane_threshold
             if np.count_nonzero(on_plane) >= PLANE_KEPT_FRACTION * kept.inliers:
                 return kept
         self._plane = self.segmenter.plane(frame)

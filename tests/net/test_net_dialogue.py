@@ -59,6 +59,16 @@ def world(cup_frames: list[RGBDFrame], tmp_path: Path) -> Iterator[tuple[InProce
             perception.stop()
 
 
+@pytest.fixture
+def dialogue(world: tuple[InProcessBus, Path]) -> Iterator[DialogueNode]:
+    """A dialogue node answering on the world's bus."""
+    node = DialogueNode(InProcessSession(world[0], "dialogue")).start()
+    try:
+        yield node
+    finally:
+        node.stop()
+
+
 def test_teach_and_ask_through_the_nodes(world: tuple[InProcessBus, Path], tmp_path: Path) -> None:
     bus, memory = world
     said: list[str] = []
@@ -152,62 +162,53 @@ def test_network_camera_without_a_camera_says_so() -> None:
 
 
 def test_words_one_by_one_make_the_same_turn_as_the_whole_utterance(
-    world: tuple[InProcessBus, Path],
+    world: tuple[InProcessBus, Path], dialogue: DialogueNode
 ) -> None:
     bus, _ = world
-    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
     console = ConsoleClient(InProcessSession(bus, "console"), timeout=30)
-    try:
-        taught = console.turn_by_words("This is a cup.")
-        assert taught.user == "this is a cup" and taught.replies == ("OK, I learned a cup.",)
-        asked = console.turn_by_words("What is this?")
-        assert asked.act == console.turn("What is this?").act
-        assert "a cup" in asked.replies[0]
-    finally:
-        dialogue.stop()
+    taught = console.turn_by_words("This is a cup.")
+    assert taught.user == "this is a cup" and taught.replies == ("OK, I learned a cup.",)
+    asked = console.turn_by_words("What is this?")
+    assert asked.act == console.turn("What is this?").act
+    assert "a cup" in asked.replies[0]
 
 
 def test_an_utterance_left_unfinished_is_answered_before_the_next(
-    world: tuple[InProcessBus, Path],
+    world: tuple[InProcessBus, Path], dialogue: DialogueNode
 ) -> None:
     bus, _ = world
-    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
-    try:
-        for word in ("this", "is", "a", "cup"):
-            assert dialogue.hear(word) is None
-        turns: list[str] = []
-        InProcessSession(bus, "listener").subscribe(
-            DIALOGUE_TURN.name, STRING, lambda received: turns.append(received.message.data)
-        )
-        dialogue.answer("What is this?")
-        first, second = (json.loads(turn) for turn in turns)
-        assert first["user"] == "this is a cup" and first["replies"] == ["OK, I learned a cup."]
-        assert second["user"] == "What is this?"
-    finally:
-        dialogue.stop()
+    for word in ("this", "is", "a", "cup"):
+        assert dialogue.hear(word) is None
+    turns: list[str] = []
+    InProcessSession(bus, "listener").subscribe(
+        DIALOGUE_TURN.name, STRING, lambda received: turns.append(received.message.data)
+    )
+    dialogue.answer("What is this?")
+    first, second = (json.loads(turn) for turn in turns)
+    assert first["user"] == "this is a cup" and first["replies"] == ["OK, I learned a cup."]
+    assert second["user"] == "What is this?"
 
 
-def test_n_best_lists_and_their_errors(world: tuple[InProcessBus, Path]) -> None:
+def test_n_best_lists_and_their_errors(
+    world: tuple[InProcessBus, Path], dialogue: DialogueNode
+) -> None:
     bus, _ = world
-    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
     console = ConsoleClient(InProcessSession(bus, "console"), timeout=30)
-    try:
-        turn = console.turn_nbest({"This is a box.": 0.35, "This is a cup.": 0.45})
-        assert turn.replies == ("OK, I learned a cup.",)
-        with pytest.raises(KilleError, match="add up to at most 1"):
-            console.turn_nbest({"This is a cup.": 0.9, "This is a cap.": 0.9})
-        with pytest.raises(KilleError, match="n-best list is a JSON object"):
-            console._exchange(console._nbest, ['["This is a cup."]'])
-        with pytest.raises(KilleError, match="must be JSON"):
-            console._exchange(console._nbest, ["{not json"])
-        assert "a cup" in console.say("What is this?")[0]
-    finally:
-        dialogue.stop()
+    turn = console.turn_nbest({"This is a box.": 0.35, "This is a cup.": 0.45})
+    assert turn.replies == ("OK, I learned a cup.",)
+    with pytest.raises(KilleError, match="add up to at most 1"):
+        console.turn_nbest({"This is a cup.": 0.9, "This is a cap.": 0.9})
+    with pytest.raises(KilleError, match="n-best list is a JSON object"):
+        console._exchange(console._nbest, ['["This is a cup."]'])
+    with pytest.raises(KilleError, match="must be JSON"):
+        console._exchange(console._nbest, ["{not json"])
+    assert "a cup" in console.say("What is this?")[0]
 
 
-def test_two_consoles_at_once_each_get_their_own_turns(world: tuple[InProcessBus, Path]) -> None:
+def test_two_consoles_at_once_each_get_their_own_turns(
+    world: tuple[InProcessBus, Path], dialogue: DialogueNode
+) -> None:
     bus, _ = world
-    dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
     first = ConsoleClient(InProcessSession(bus, "first"), timeout=30)
     second = ConsoleClient(InProcessSession(bus, "second"), timeout=30)
     answers: dict[str, str] = {}
@@ -215,17 +216,14 @@ def test_two_consoles_at_once_each_get_their_own_turns(world: tuple[InProcessBus
     def ask(console: ConsoleClient, text: str) -> None:
         answers[text] = console.turn(text).user or ""
 
-    try:
-        first.say("This is a cup.")
-        threads = [
-            threading.Thread(target=ask, args=(console, text))
-            for console, text in ((first, "What is this?"), (second, "Hello."))
-        ]
-        for thread in threads:
-            thread.start()
-        for thread in threads:
-            thread.join()
-    finally:
-        dialogue.stop()
+    first.say("This is a cup.")
+    threads = [
+        threading.Thread(target=ask, args=(console, text))
+        for console, text in ((first, "What is this?"), (second, "Hello."))
+    ]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
     assert answers == {"What is this?": "What is this?", "Hello.": "Hello."}
     assert len({turn["reply_to"]["gid"] for turn in first.turns}) == 2
