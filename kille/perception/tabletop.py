@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
@@ -12,6 +14,30 @@ from kille.errors import PerceptionError
 from kille.perception.clustering import euclidean_clusters
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
+
+PLANE_KEPT_FRACTION = 0.95
+"""Share of its fitted inliers a support plane kept from an earlier frame must still have."""
+
+
+@dataclass(frozen=True, eq=False)
+class PreparedFrame:
+    """A frame ready for clustering: its support plane and the grid points above it.
+
+    Attributes:
+        frame: The RGB-D frame.
+        plane: The support surface.
+        stride: Pixel step of the grid.
+        above: bool grid (H/stride × W/stride): usable points clear of the plane, on its near side.
+        points: The grid points above the plane (N×3), in row-major grid order.
+        full_above: bool H×W: the same test at full resolution (object masks are cut to it).
+    """
+
+    frame: RGBDFrame
+    plane: Plane
+    stride: int
+    above: NDArray[np.bool_]
+    points: NDArray[np.float32]
+    full_above: NDArray[np.bool_]
 
 
 class TabletopSegmenter:
@@ -68,7 +94,89 @@ class TabletopSegmenter:
             PerceptionError: The frame has fewer than three usable points.
         """
         points = frame.points()[:: self.stride, :: self.stride].reshape(-1, 3)
-        remaining = points[self._usable(points)]
+        return self._planes(points[self._usable(points)])
+
+    def plane(self, frame: RGBDFrame) -> Plane:
+        """The supporting plane: of the planes parallel to the dominant one, the nearest.
+
+        Raises:
+            PerceptionError: The frame has fewer than three usable points.
+        """
+        return self._support(self.planes(frame))
+
+    def prepare(self, frame: RGBDFrame, kept: Plane | None = None) -> PreparedFrame:
+        """The frame's support plane and the points above it, ready for :meth:`segments`.
+
+        Args:
+            frame: The RGB-D frame.
+            kept: A support plane found for an earlier frame: it is used again while at least
+                :data:`PLANE_KEPT_FRACTION` of the points it was fitted on still lie on it.
+
+        Raises:
+            PerceptionError: The frame has no usable plane.
+        """
+        points = frame.points()
+        flat = points.reshape(-1, 3)
+        usable = self._usable(flat)
+        grid_usable = usable.reshape(frame.shape)[:: self.stride, :: self.stride]
+        candidates = points[:: self.stride, :: self.stride][grid_usable]
+        plane = kept if kept is not None and self._holds(kept, candidates) else None
+        if plane is None:
+            plane = self._support(self._planes(candidates))
+        full_above = np.zeros(len(flat), dtype=bool)
+        full_above[usable] = plane.distances(flat[usable]) > self.plane_threshold
+        full_above = full_above.reshape(frame.shape)
+        above = full_above[:: self.stride, :: self.stride]
+        grid_points = points[:: self.stride, :: self.stride][above]
+        return PreparedFrame(frame, plane, self.stride, above, grid_points, full_above)
+
+    def segments(
+        self, prepared: PreparedFrame, saliency: NDArray[np.floating] | None = None
+    ) -> Iterator[SegmentedObject]:
+        """Yield the objects of a prepared frame one cluster at a time, ids 0, 1, … in the order
+        found.
+
+        Args:
+            prepared: The frame from :meth:`prepare`.
+            saliency: Optional H×W map in [0, 1]; clusters then grow from the most salient
+                point first (see :func:`kille.perception.clustering.euclidean_clusters`).
+                Without it, seeds go in row order from the top of the image.
+
+        Raises:
+            PerceptionError: ``saliency`` does not match the frame.
+        """
+        grid_saliency = None
+        if saliency is not None:
+            if np.shape(saliency) != prepared.frame.shape:
+                raise PerceptionError(
+                    f"saliency map has shape {np.shape(saliency)}, frame {prepared.frame.shape}"
+                )
+            stride = prepared.stride
+            grid_saliency = np.asarray(saliency)[::stride, ::stride][prepared.above]
+        positions = np.flatnonzero(prepared.above)
+        clusters = euclidean_clusters(
+            prepared.points, self.cluster_radius, self.min_points, saliency=grid_saliency
+        )
+        for object_id, cluster in enumerate(clusters):
+            mask = _full_mask(positions[cluster], prepared)
+            yield segment_from_mask(prepared.frame, mask & prepared.full_above, object_id)
+
+    def segment(
+        self, frame: RGBDFrame, saliency: NDArray[np.floating] | None = None
+    ) -> Iterator[SegmentedObject]:
+        """Yield the objects on the table, ids 0, 1, ... in the order they are found.
+
+        Args:
+            frame: The RGB-D frame.
+            saliency: Optional H×W map in [0, 1]; objects then come most salient first.
+
+        Raises:
+            PerceptionError: The frame has no usable plane, or ``saliency`` has the wrong shape.
+        """
+        yield from self.segments(self.prepare(frame), saliency)
+
+    def _planes(self, remaining: NDArray[np.float32]) -> list[Plane]:
+        """Planes found one after another in the usable grid points, largest first."""
         needed = self.min_plane_fraction * len(remaining)
         found: list[Plane] = []
         rng = np.random.default_rng(self.random_state)
@@ -82,74 +190,30 @@ class TabletopSegmenter:
             remaining = remaining[np.abs(plane.distances(remaining)) >= self.plane_threshold]
         return found
 
-    def plane(self, frame: RGBDFrame) -> Plane:
-        """The supporting plane: of the planes parallel to the dominant one, the nearest.
-
-        Raises:
-            PerceptionError: The frame has fewer than three usable points.
-        """
-        planes = self.planes(frame)
+    def _support(self, planes: list[Plane]) -> Plane:
+        """Of the planes parallel to the dominant (first) one, the nearest."""
         dominant = np.asarray(planes[0].normal)
         limit = np.cos(np.radians(self.parallel_degrees))
         parallel = [p for p in planes if abs(float(np.dot(p.normal, dominant))) >= limit]
         return min(parallel, key=lambda p: p.offset)
 
-    def segment(
-        self, frame: RGBDFrame, saliency: NDArray[np.floating] | None = None
-    ) -> Iterator[SegmentedObject]:
-        """Yield the objects on the table, ids 0, 1, ... in the order they are found.
-
-        Args:
-            frame: The RGB-D frame.
-            saliency: Optional H×W map in [0, 1]; objects then come most salient first (see
-                :func:`kille.perception.clustering.euclidean_clusters`).
-
-        Raises:
-            PerceptionError: The frame has no usable plane, or ``saliency`` has the wrong shape.
-        """
-        if saliency is not None and np.shape(saliency) != frame.shape:
-            raise PerceptionError(
-                f"saliency map has shape {np.shape(saliency)}, frame {frame.shape}"
-            )
-        plane = self.plane(frame)
-        full_points = frame.points()
-        above_full = self._above(full_points.reshape(-1, 3), plane).reshape(frame.shape)
-        grid_above = above_full[:: self.stride, :: self.stride]
-        grid_points = full_points[:: self.stride, :: self.stride][grid_above]
-        grid_saliency = None
-        if saliency is not None:
-            grid_saliency = np.asarray(saliency)[:: self.stride, :: self.stride][grid_above]
-        flat_positions = np.flatnonzero(grid_above)
-        clusters = euclidean_clusters(
-            grid_points, self.cluster_radius, self.min_points, saliency=grid_saliency
-        )
-        for object_id, cluster in enumerate(clusters):
-            mask = self._full_mask(flat_positions[cluster], grid_above.shape, frame.shape)
-            yield segment_from_mask(frame, mask & above_full, object_id)
+    def _holds(self, plane: Plane, candidates: NDArray[np.float32]) -> bool:
+        """Whether enough of the usable grid points still lie on a plane fitted earlier."""
+        on_plane = np.abs(plane.distances(candidates)) < self.plane_threshold
+        return bool(np.count_nonzero(on_plane) >= PLANE_KEPT_FRACTION * plane.inliers)
 
     def _usable(self, points: NDArray[np.float32]) -> NDArray[np.bool_]:
         """Points with a reading no farther than ``max_depth``."""
         with np.errstate(invalid="ignore"):
             return np.isfinite(points[:, 2]) & (points[:, 2] <= self.max_depth)
 
-    def _above(self, points: NDArray[np.float32], plane: Plane) -> NDArray[np.bool_]:
-        """Usable points on the camera's side of the plane, clear of it."""
-        usable = self._usable(points)
-        above = np.zeros(len(points), dtype=bool)
-        above[usable] = plane.distances(points[usable]) > self.plane_threshold
-        return above
 
-    def _full_mask(
-        self, flat_positions: NDArray[np.intp], grid_shape: tuple[int, ...], shape: tuple[int, int]
-    ) -> NDArray[np.bool_]:
-        """A full-resolution mask covering the grid cells of one cluster."""
-        rows, columns = np.unravel_index(flat_positions, grid_shape)
-        top, left = int(rows.min()), int(columns.min())
-        cells = np.zeros((int(rows.max()) - top + 1, int(columns.max()) - left + 1), dtype=bool)
-        cells[rows - top, columns - left] = True
-        block = cells.repeat(self.stride, axis=0).repeat(self.stride, axis=1)
-        mask = np.zeros(shape, dtype=bool)
-        y, x = top * self.stride, left * self.stride
-        height, width = min(block.shape[0], shape[0] - y), min(block.shape[1], shape[1] - x)
-        mask[y : y + height, x : x + width] = block[:height, :width]
-        return mask
+def _full_mask(positions: NDArray[np.intp], prepared: PreparedFrame) -> NDArray[np.bool_]:
+    """The full-resolution mask of the grid cells of one cluster."""
+    grid = np.zeros_like(prepared.above, dtype=np.uint8)
+    grid.flat[positions] = 1
+    height, width = prepared.frame.shape
+    stride = prepared.stride
+    rows, columns = prepared.above.shape
+    upsampled = cv2.resize(grid, (columns * stride, rows * stride), interpolation=cv2.INTER_NEAREST)
+    return upsampled[:height, :width].astype(bool)

@@ -32,9 +32,9 @@ from kille.perception.saliency import (
     combined_saliency,
 )
 from kille.perception.search_config import SearchConfig
-from kille.perception.seeded_segmentation import PreparedFrame, SeededSegmenter
+from kille.perception.seeded_segmentation import SeededSegmenter
 from kille.perception.segment import SegmentedObject
-from kille.perception.tabletop import TabletopSegmenter
+from kille.perception.tabletop import PreparedFrame, TabletopSegmenter
 from kille.perception.tracking import Tracker, overlap
 
 FOUND = "found"
