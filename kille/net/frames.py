@@ -47,6 +47,12 @@ def stamp_ns(message: Any) -> int:
     return int(stamp.sec) * NS_PER_SECOND + int(stamp.nanosec)
 
 
+def frame_stamp(frame: RGBDFrame) -> int:
+    """The camera stamp (ns) of a frame read from messages, the same in every process that
+    received them."""
+    return round(frame.timestamp * NS_PER_SECOND)
+
+
 def frame_to_messages(
     wire: WireFormat,
     frame: RGBDFrame,

@@ -61,7 +61,7 @@ class NetworkCamera(Backend):
     def _release(self) -> None:
         with self._arrived:
             self._stop_timer()
-            subscriptions, self._subscriptions = self._subscriptions, []
+            subscriptions = self._take_subscriptions()
         self._undeclare(subscriptions)
 
     def read(self) -> RGBDFrame:
@@ -118,9 +118,15 @@ class NetworkCamera(Backend):
         with self._arrived:
             if self._readers or timer != self._timers_started:
                 return
-            subscriptions, self._subscriptions = self._subscriptions, []
-            self._fresh = False
+            subscriptions = self._take_subscriptions()
         self._undeclare(subscriptions)
+
+    def _take_subscriptions(self) -> list[Subscription]:
+        """Forget the subscriptions (lock held; the caller undeclares them outside it) and the
+        frame not yet read, which would be stale by the next subscription."""
+        subscriptions, self._subscriptions = self._subscriptions, []
+        self._fresh = False
+        return subscriptions
 
     @staticmethod
     def _undeclare(subscriptions: list[Subscription]) -> None:

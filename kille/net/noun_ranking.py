@@ -17,17 +17,11 @@ import numpy as np
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
-from kille.net.frames import NS_PER_SECOND
+from kille.net.frames import frame_stamp
 from kille.net.perception_client import PerceptionClient
 from kille.perception.learned_nouns import MIN_SCORE
 from kille.perception.saliency import FloatMap, FrameContext
 from kille.perception.segment import Box, SegmentedObject, segment_from_mask
-
-
-def frame_stamp(frame: RGBDFrame) -> int:
-    """The camera stamp (ns) of a frame that came over the network, as both processes compute
-    it."""
-    return round(frame.timestamp * NS_PER_SECOND)
 
 
 def segment_arguments(frame: RGBDFrame, segment: SegmentedObject) -> dict[str, str]:
@@ -52,14 +46,14 @@ def segment_from_arguments(arguments: dict[str, str], frame: RGBDFrame) -> Segme
         packed = np.frombuffer(base64.b64decode(arguments["mask"], validate=True), np.uint8)
     except (ValueError, KeyError) as error:
         raise PerceptionError(f"cannot read the segment: {error}") from None
-    frame_height, frame_width = frame.shape
-    if width < 1 or height < 1 or x < 0 or y < 0 or x + width > frame_width:
+    box = Box(x, y, width, height)
+    if width < 1 or height < 1 or box.expanded(0, frame.shape) != box:
         raise PerceptionError(f"box {x},{y},{width},{height} does not fit the frame")
-    if y + height > frame_height or packed.size * 8 < width * height:
-        raise PerceptionError(f"box {x},{y},{width},{height} does not fit the frame or the mask")
+    if packed.size * 8 < width * height:
+        raise PerceptionError(f"the mask has fewer bits than box {x},{y},{width},{height}")
     mask = np.zeros(frame.shape, dtype=bool)
     bits = np.unpackbits(packed, count=width * height).astype(bool)
-    mask[Box(x, y, width, height).slices()] = bits.reshape(height, width)
+    mask[box.slices()] = bits.reshape(height, width)
     return segment_from_mask(frame, mask, 0)
 
 

@@ -23,8 +23,8 @@ from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
 from kille.grounding import Grounder
 from kille.net.detections import detections_message, recognition_message
-from kille.net.frames import FramePairer
-from kille.net.noun_ranking import frame_stamp, segment_from_arguments
+from kille.net.frames import FramePairer, frame_stamp
+from kille.net.noun_ranking import segment_from_arguments
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
     CommandError,
@@ -90,7 +90,8 @@ class PerceptionNode:
         self.frames: deque[RGBDFrame] = deque(maxlen=scans)
         self._by_stamp: OrderedDict[int, RGBDFrame] = OrderedDict()
         self._segmenter: Segmenter = DepthBandSegmenter()
-        self._searches = SearchManager(learned=LearnedNouns(self.perception))
+        self._nouns = LearnedNouns(self.perception)
+        self._searches = SearchManager(learned=self._nouns)
         self._pairer = FramePairer()
         self._frames_arrived = threading.Condition()
         self._frames_added = 0
@@ -332,10 +333,8 @@ class PerceptionNode:
             raise PerceptionError(
                 f"no frame with stamp {stamp} (the last {RECENT_FRAMES} frames are kept)"
             )
-        segment = segment_from_arguments(arguments, frame)
-        view = self.perception.observer.view(frame, segment)
-        recognition = self.perception.memory.recognise(Observation((view,)))
-        return {"ranking": [[label, round(score, 4)] for label, score in recognition.ranking]}
+        scores = self._nouns.scores(frame, segment_from_arguments(arguments, frame))
+        return {"ranking": [[label, round(score, 4)] for label, score in scores.items()]}
 
     def _describe_relation(self, arguments: dict[str, str]) -> dict[str, Any]:
         if not self.perception.relations.examples_:

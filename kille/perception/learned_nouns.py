@@ -15,6 +15,7 @@ from typing import Protocol
 import cv2
 import numpy as np
 
+from kille.backends.frame import RGBDFrame
 from kille.perception.observation import Observation
 from kille.perception.perceiver import Perception
 from kille.perception.saliency import FloatMap, FrameContext
@@ -70,11 +71,14 @@ class LearnedNouns:
         """Every known label's score for the segment (recognised once per frame and object)."""
         key = ("learned-nouns", segment.box, segment.pixel_count)
         if key not in context.memo:
-            view = self.perception.observer.view(context.frame, segment)
-            recognition = self.perception.memory.recognise(Observation((view,)))
-            context.memo[key] = dict(recognition.ranking)
+            context.memo[key] = self.scores(context.frame, segment)
         ranking: dict[str, float] = context.memo[key]
         return ranking
+
+    def scores(self, frame: RGBDFrame, segment: SegmentedObject) -> dict[str, float]:
+        """Every known label's score for one segmented object of one frame, best first."""
+        view = self.perception.observer.view(frame, segment)
+        return dict(self.perception.memory.recognise(Observation((view,))).ranking)
 
     def colour_likelihood(self, noun: str, context: FrameContext) -> FloatMap:
         """Per region point in [0, 1]: how common its hue and saturation are on the instances
