@@ -11,9 +11,6 @@ the scenario's top-level ``backend``, ``memory``, ``rules`` and ``scans`` belong
 
 from __future__ import annotations
 
-import itertools
-import json
-import threading
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -22,8 +19,9 @@ from kille.agent import Turn
 from kille.errors import KilleError, ScenarioError
 from kille.net.config import NetConfigError, load_net_config
 from kille.net.console_client import ConsoleClient
-from kille.net.session import Received, Session, ZenohSession
-from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT, STRING
+from kille.net.requests import Requester
+from kille.net.session import Session, ZenohSession
+from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT
 from kille.scenario import (
     SCENE_STEPS,
     Outcome,
@@ -44,13 +42,8 @@ class SceneClient:
     """
 
     def __init__(self, session: Session, timeout: float = 10.0) -> None:
-        self.session = session
         self.timeout = timeout
-        self._numbers = itertools.count(1)
-        self._results: dict[str, dict[str, Any]] = {}
-        self._arrived = threading.Condition()
-        session.subscribe(CAMERA_RESULT.name, STRING, self._on_result, CAMERA_RESULT.qos)
-        self._commands = session.publisher(CAMERA_COMMAND.name, STRING, CAMERA_COMMAND.qos)
+        self._requests = Requester(session, CAMERA_COMMAND, CAMERA_RESULT)
 
     def apply(self, step: Step, base: Path | None = None) -> None:
         """Carry out one scene or ``backend`` step on the camera (a backend's relative paths
@@ -59,30 +52,16 @@ class SceneClient:
         Raises:
             KilleError: No camera listens, no outcome in time, or the camera could not do it.
         """
-        if not self._commands.wait_for_subscribers(self.timeout):
+        if not self._requests.has_listener(self.timeout):
             raise KilleError(f"nobody listens on {CAMERA_COMMAND.name}: is a camera node running?")
-        command_id = f"{self.session.node}-{next(self._numbers)}"
-        command = {"id": command_id, "step": step.kind, "value": step.value}
+        command: dict[str, Any] = {"step": step.kind, "value": step.value}
         if base is not None:
             command["base"] = str(base.resolve())
-        text = json.dumps(command)
-        self._commands.put(self.session.wire.types[STRING](data=text))
-        with self._arrived:
-            if not self._arrived.wait_for(lambda: command_id in self._results, self.timeout):
-                raise KilleError(f"the camera did not answer within {self.timeout:g} s")
-            result = self._results.pop(command_id)
+        result = self._requests.request(command, self.timeout)
+        if result is None:
+            raise KilleError(f"the camera did not answer within {self.timeout:g} s")
         if not result.get("ok"):
             raise KilleError(str(result.get("error", "the camera could not do it")))
-
-    def _on_result(self, received: Received) -> None:
-        try:
-            result = json.loads(received.message.data)
-        except json.JSONDecodeError:
-            return
-        if isinstance(result, dict):
-            with self._arrived:
-                self._results[str(result.get("id", ""))] = result
-                self._arrived.notify_all()
 
 
 class RemoteScenarioRunner(ScenarioRunner):
