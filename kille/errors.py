@@ -105,3 +105,12 @@ class ParseError(KilleError):
 
 class ScenarioError(KilleError):
     """A scenario file is malformed."""
+
+
+def yaml_place(error: Exception) -> tuple[int | None, int | None]:
+    """The 1-based line and column a PyYAML error points at (where the problem is, else its
+    context), or None for each when it has no mark."""
+    mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
+    if mark is None:
+        return None, None
+    return mark.line + 1, mark.column + 1

@@ -19,7 +19,7 @@ import yaml
 from kille.agent import DEFAULT_SCANS, RULES, Agent, Turn
 from kille.backends.base import Backend
 from kille.backends.registry import open_backend
-from kille.errors import KilleError, ScenarioError
+from kille.errors import KilleError, ScenarioError, yaml_place
 
 SCENE_STEPS = ("show", "place", "move", "rotate", "remove")
 STEP_KINDS = ("user", "expect", "backend", *SCENE_STEPS)
@@ -107,8 +107,7 @@ def load_scenario(path: str | Path) -> Scenario:
     except OSError as error:
         raise ScenarioError(f"cannot read the scenario: {error.strerror}", path=source) from None
     except yaml.MarkedYAMLError as error:
-        mark = error.problem_mark
-        line = mark.line + 1 if mark is not None else None
+        line, _ = yaml_place(error)
         raise ScenarioError(f"not YAML: {error.problem}", path=source, line=line) from None
     if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
         raise ScenarioError("a scenario is a mapping with 'backend' and 'steps'", path=source)

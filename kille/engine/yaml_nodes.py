@@ -16,7 +16,7 @@ from yaml.constructor import SafeConstructor
 
 from kille.engine.validation import Where
 from kille.engine.values import format_number
-from kille.errors import DomainError
+from kille.errors import DomainError, yaml_place
 
 _CORE = "tag:yaml.org,2002:"
 _TEXT_TAGS = {_CORE + name for name in ("str", "timestamp", "value", "merge", "binary")}
@@ -47,9 +47,7 @@ def compose_text(text: str, path: str) -> YamlNode:
     try:
         node = yaml.compose(text, Loader=SAFE_LOADER)
     except yaml.MarkedYAMLError as error:
-        mark = error.problem_mark or error.context_mark
-        line = mark.line + 1 if mark is not None else None
-        column = mark.column + 1 if mark is not None else None
+        line, column = yaml_place(error)
         problem = error.problem or error.context or "syntax error"
         raise DomainError(
             f"not valid YAML: {problem}", path=path, line=line, column=column

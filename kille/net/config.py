@@ -25,7 +25,7 @@ from typing import Any, Literal
 
 import yaml
 
-from kille.errors import KilleError
+from kille.errors import KilleError, yaml_place
 from kille.net.wire import KEY_STYLES, WireFormat
 
 Mode = Literal["peer", "client", "router"]
@@ -122,8 +122,7 @@ def _read_yaml(path: Path) -> dict[str, Any]:
     except OSError as error:
         raise NetConfigError(f"cannot read the settings: {error.strerror}", path=path) from None
     except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        line = mark.line + 1 if mark is not None else None
+        line, _ = yaml_place(error)
         raise NetConfigError(f"not YAML: {error}", path=path, line=line) from None
     if document is None:
         return {}

@@ -17,7 +17,7 @@ from typing import Any
 
 import yaml
 
-from kille.errors import ParseError
+from kille.errors import ParseError, yaml_place
 from kille.parser.grammar import TERMINALS
 
 LEXICON_VERSION = 1
@@ -176,8 +176,7 @@ def _parse_yaml(text: str, source: str) -> Mapping[str, Any]:
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        line = mark.line + 1 if mark is not None else None
+        line, _ = yaml_place(error)
         raise ParseError(f"not valid YAML: {error}", path=source, line=line) from error
     if not isinstance(data, dict):
         raise ParseError("a lexicon must be a YAML mapping", path=source)

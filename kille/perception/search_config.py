@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from kille.errors import PerceptionError
+from kille.errors import PerceptionError, yaml_place
 from kille.perception.saliency import (
     ColourSaliency,
     HeightSaliency,
@@ -95,8 +95,7 @@ class SearchConfig:
         try:
             data = yaml.safe_load(text)
         except yaml.YAMLError as error:
-            mark = getattr(error, "problem_mark", None)
-            line = mark.line + 1 if mark is not None else None
+            line, _ = yaml_place(error)
             raise PerceptionError(f"not valid YAML: {error}", path=source, line=line) from error
         if not isinstance(data, dict) or data.get("version") != CONFIG_VERSION:
             message = f"not a visual-search config of version {CONFIG_VERSION}"

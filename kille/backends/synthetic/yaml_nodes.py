@@ -11,7 +11,7 @@ from pathlib import Path
 
 import yaml
 
-from kille.errors import SceneError
+from kille.errors import SceneError, yaml_place
 
 _TRUE = {"true", "yes", "on"}
 _FALSE = {"false", "no", "off"}
@@ -41,9 +41,7 @@ class NodeReader:
         try:
             node = yaml.compose(text, Loader=yaml.SafeLoader)
         except yaml.YAMLError as error:
-            mark = getattr(error, "problem_mark", None)
-            line = mark.line + 1 if mark is not None else None
-            column = mark.column + 1 if mark is not None else None
+            line, column = yaml_place(error)
             problem = getattr(error, "problem", None) or str(error)
             raise SceneError(
                 f"not valid YAML: {problem}", path=path, line=line, column=column
