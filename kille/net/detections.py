@@ -40,10 +40,9 @@ def recognition_message(
     placed where the matched keypoints are."""
     view = observation.representative
     stamp = round(view.timestamp * NS_PER_SECOND)
-    detection = _detection(wire, view.segment, stamp, frame_id)
     position = _pose(wire, recognition.location)
     types = wire.types
-    detection.results = [
+    hypotheses = [
         types["vision_msgs/msg/ObjectHypothesisWithPose"](
             hypothesis=types["vision_msgs/msg/ObjectHypothesis"](class_id=label, score=score),
             pose=types["geometry_msgs/msg/PoseWithCovariance"](
@@ -52,17 +51,27 @@ def recognition_message(
         )
         for label, score in recognition.ranking
     ]
+    detection = _detection(wire, view.segment, stamp, frame_id, hypotheses)
     return types[DETECTIONS](header=header(wire, stamp, frame_id), detections=[detection])
 
 
-def _detection(wire: WireFormat, segment: SegmentedObject, stamp: int, frame_id: str) -> Any:
+def _detection(
+    wire: WireFormat,
+    segment: SegmentedObject,
+    stamp: int,
+    frame_id: str,
+    hypotheses: Sequence[Any] = (),
+) -> Any:
     types = wire.types
     box = types["vision_msgs/msg/BoundingBox3D"](
         center=_pose(wire, segment.centroid),
         size=types["geometry_msgs/msg/Vector3"](*segment.extent),
     )
     return types["vision_msgs/msg/Detection3D"](
-        header=header(wire, stamp, frame_id), results=[], bbox=box, id=str(segment.id)
+        header=header(wire, stamp, frame_id),
+        results=list(hypotheses),
+        bbox=box,
+        id=str(segment.id),
     )
 
 
