@@ -391,11 +391,13 @@ def _effects(node: YamlNode, mode: EffectMode) -> list[BasicEffect]:
     effects: list[BasicEffect] = []
     for name, key, value in node.entries(mode.value):
         variable = check_template(name, key.where, "effect variable")
-        values = (
-            value.sequence(mode.value)
-            if value.is_sequence and mode is not EffectMode.SET
-            else [value]
-        )
+        if mode is EffectMode.SET and value.is_mapping:  # {values: [...]}: several <set>s
+            value = value.mapping("several values", ("values",), ("values",))["values"]
+            values = value.sequence("the values")
+        elif value.is_sequence and mode is not EffectMode.SET:
+            values = value.sequence(mode.value)
+        else:
+            values = [value]
         for item in values:
             text = check_template(_template_text(item), item.where, "effect value")
             effects.append(BasicEffect(variable, mode, text))

@@ -34,7 +34,6 @@ from kille.engine.domain import (
 from kille.engine.loader import FORMAT_VERSION, RELATION_KEYS
 from kille.engine.values import format_number, format_value
 from kille.engine.yaml_nodes import SAFE_LOADER, scalar_text
-from kille.errors import DomainError
 
 WIDTH = 100
 """Longest line the writer aims for."""
@@ -58,12 +57,7 @@ class BlockList(list[object]):
 
 
 def write_yaml(domain: Domain) -> str:
-    """The domain as YAML text, imports merged in.
-
-    Raises:
-        DomainError: for the one construct YAML cannot say: an outcome setting one variable to
-            two values.
-    """
+    """The domain as YAML text, imports merged in."""
     data = Block(version=str(FORMAT_VERSION), name=domain.name)
     settings = _settings(domain)
     if settings:
@@ -172,27 +166,23 @@ def _outcome(outcome: Outcome, rule: Rule) -> dict[str, object]:
     elif outcome.weight_text != "1":
         data["prob"] = outcome.weight_text
     for mode, effects in groupby(outcome.effects, key=lambda effect: effect.mode):
-        data[_MODE_KEYS[mode]] = _effects(mode, list(effects), rule)
+        data[_MODE_KEYS[mode]] = _effects(mode, list(effects))
     return data
 
 
-def _effects(mode: EffectMode, effects: list[BasicEffect], rule: Rule) -> object:
+def _effects(mode: EffectMode, effects: list[BasicEffect]) -> object:
     if mode is EffectMode.CLEAR:
         names = [effect.variable for effect in effects]
         return names[0] if len(names) == 1 else names
     grouped: dict[str, object] = {}
     for variable, same in groupby(effects, key=lambda effect: effect.variable):
         values = [effect.value or "None" for effect in same]
-        if mode is EffectMode.SET and len(values) > 1:
-            where = rule.location
-            raise DomainError(
-                f"an outcome sets '{variable}' to several values; YAML cannot say that",
-                path=where.path,
-                line=where.line,
-                column=where.column,
-                rule=rule.id,
-            )
-        grouped[variable] = values[0] if len(values) == 1 else values
+        if len(values) == 1:
+            grouped[variable] = values[0]
+        elif mode is EffectMode.SET:  # OpenDial's several <set>s of one variable
+            grouped[variable] = {"values": values}
+        else:
+            grouped[variable] = values
     return grouped
 
 
@@ -246,6 +236,9 @@ def _flow(value: object) -> str:
 
 
 def _fits(value: object, used: int) -> bool:
+    """Written on the line: a scalar always (it cannot be broken), else what fits the width."""
+    if not isinstance(value, dict | list):
+        return True
     return not _is_block(value) and used + len(_flow(value)) <= WIDTH
 
 

@@ -28,7 +28,6 @@ from kille.engine.domain_compare import comparable, same_domain
 from kille.engine.expressions import Number
 from kille.engine.loader import load_domain
 from kille.engine.writer import write_yaml
-from kille.errors import DomainError
 
 
 def _round_trip(domain: Domain, directory: Path) -> Domain:
@@ -121,12 +120,21 @@ def test_plain_values_stay_plain() -> None:
     assert "then: {prob: 0.5, set: {a_u: Request(Left)}}" in text
 
 
-def test_an_outcome_setting_one_variable_twice_cannot_be_written() -> None:
+def test_an_outcome_setting_one_variable_twice_round_trips(tmp_path: Path) -> None:
     effects = (BasicEffect("v", EffectMode.SET, "a"), BasicEffect("v", EffectMode.SET, "b"))
     rule = Rule("r", RuleKind.PROBABILITY, (Case(TRUE, (Outcome(effects, Number(1.0), "1"),)),))
-    with pytest.raises(DomainError, match="sets 'v' to several values") as caught:
-        write_yaml(Domain(models=(Model("m", ("x",), (rule,)),)))
-    assert caught.value.rule == "r"
+    domain = Domain(models=(Model("m", ("x",), (rule,)),))
+    text = write_yaml(domain)
+    assert "set: {v: {values: [a, b]}}" in text
+    assert comparable(_round_trip(domain, tmp_path)) == comparable(domain)
+
+
+def test_long_values_are_written_on_their_line(tmp_path: Path) -> None:
+    value = "Say(" + "a very long sentence " * 20 + ")"
+    effects = (BasicEffect("u_m", EffectMode.SET, value),)
+    rule = Rule("r", RuleKind.PROBABILITY, (Case(TRUE, (Outcome(effects, Number(1.0), "1"),)),))
+    domain = Domain(models=(Model("m", ("x",), (rule,)),))
+    assert comparable(_round_trip(domain, tmp_path)) == comparable(domain)
 
 
 def test_imports_are_merged_and_named_in_a_comment(tmp_path: Path) -> None:
