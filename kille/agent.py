@@ -19,13 +19,15 @@ from kille.agent_actions import PerceptionActions, write_facts
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem, load_domain
-from kille.errors import KilleError, PerceptionError
+from kille.errors import KilleError, ModelFileError, ParseError, PerceptionError
 from kille.grounding import Grounder, GroundingResult, phrase_of, search_for
+from kille.memory_folder import MANIFEST_FILE, MemoryFolder
 from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.parser.logical_form import DialogueAct, not_understood
 from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.model_files import MEMORY_FILE
 from kille.perception.perceiver import Perception
 from kille.perception.visual_search import SearchManager
 
@@ -119,17 +121,17 @@ class Agent:
         memory: str | Path | None = None,
         scans: int = DEFAULT_SCANS,
         told_of_changes: bool = False,
+        salvage: bool = False,
     ) -> None:
         self.backend = backend
         self.told_of_changes = told_of_changes
         self.memory = Path(memory) if memory is not None else None
         self.perception = Perception()
-        lexicon = Lexicon.default()
+        self.parser = IncrementalParser(Lexicon.default())
+        self.skipped: list[Path] = []
+        """Damaged memory files the last load skipped (``salvage``)."""
         if self.memory is not None:
-            self.perception.load(self.memory)
-            if (self.memory / LEXICON_FILE).exists():
-                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
-        self.parser = IncrementalParser(lexicon)
+            self._load(MemoryFolder(self.memory, salvage))
         self.searches = SearchManager(learned=LearnedNouns(self.perception))
         self.grounder = Grounder(self.searches, self.parser)
         self.actions = PerceptionActions(self.perception, self.frames, self.save, scans)
@@ -303,15 +305,52 @@ class Agent:
             self.save_to(self.memory)
 
     def save_to(self, directory: str | Path) -> None:
-        """Write what was learned into ``directory``."""
-        self.perception.save(directory)
-        self.parser.lexicon.save(Path(directory) / LEXICON_FILE)
+        """Write what was learned into ``directory``, models and nouns in one step."""
+        lexicon = self.parser.lexicon.dump().encode("utf-8")
+        self.perception.save(MemoryFolder(directory), {LEXICON_FILE: lexicon})
 
-    def load_from(self, directory: str | Path) -> None:
-        """Replace what was learned by what ``directory`` holds."""
-        self.perception.load(directory)
-        if (Path(directory) / LEXICON_FILE).exists():
-            self.parser.lexicon = Lexicon.load(Path(directory) / LEXICON_FILE)
+    def load_from(self, directory: str | Path, salvage: bool = False) -> list[Path]:
+        """Replace what was learned by the memory ``directory`` holds, once all of it was read;
+        returns the damaged files skipped (only when ``salvage``).
+
+        Raises:
+            ModelFileError: The folder is missing, holds no memory, or a file of it is damaged
+                or invalid; nothing was changed.
+        """
+        folder = MemoryFolder(directory, salvage)
+        if not folder.directory.is_dir():
+            raise ModelFileError("no such folder", path=folder.directory)
+        if not folder.holds_memory():
+            raise ModelFileError(
+                f"holds no memory (no {MANIFEST_FILE}, {MEMORY_FILE} or {LEXICON_FILE})",
+                path=folder.directory,
+            )
+        self._load(folder)
+        return self.skipped
+
+    def _load(self, folder: MemoryFolder) -> None:
+        """Read the lexicon, then the models (which replace the old ones only when read whole),
+        then put the lexicon in place: a failure changes nothing."""
+        lexicon = read_lexicon(folder)
+        self.perception.load(folder)
+        self.parser.lexicon = lexicon if lexicon is not None else Lexicon.default()
+        self.skipped = list(folder.skipped)
+
+
+def read_lexicon(folder: MemoryFolder) -> Lexicon | None:
+    """The memory's lexicon, checked; None when it has none (or salvaging skipped it)."""
+    path = folder.directory / LEXICON_FILE
+    data = folder.read(LEXICON_FILE)
+    if data is None:
+        return None
+    try:
+        return Lexicon.parse(data.decode("utf-8"), str(path))
+    except UnicodeDecodeError as error:
+        raise ModelFileError(f"cannot read: {error}", path=path) from error
+    except ParseError as error:
+        raise ModelFileError(
+            error.message, path=error.path, line=error.line, column=error.column
+        ) from error
 
 
 def _safe(act: DialogueAct) -> DialogueAct:

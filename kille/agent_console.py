@@ -38,7 +38,9 @@ Commands:
                                the words (e.g. red tall) drawn
   :state                       every variable of the information state
   :var NAME                    one variable
-  :save DIR | :load DIR        save or load what was learned
+  :save DIR                    save what was learned into DIR
+  :load DIR [--salvage]        replace what was learned by DIR's memory (nothing changes if it
+                               cannot be read whole; --salvage skips damaged files)
   :help                        this text
   :quit                        leave (end of input does too)"""
 
@@ -100,8 +102,8 @@ class AgentConsole:
             ":view": self._view,
             ":state": lambda _: self._state(),
             ":var": self._variable,
-            ":save": lambda a: self._models(a, self.agent.save_to, "saved what I learned in"),
-            ":load": lambda a: self._models(a, self.agent.load_from, "loaded what was learned in"),
+            ":save": self._save,
+            ":load": self._load,
         }
         for kind in SCENE_STEPS:
             commands[f":{kind}"] = partial(self._scene, kind)
@@ -144,11 +146,21 @@ class AgentConsole:
         shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
         return f"{variable}: {shown or 'None (1.000)'}"
 
-    def _models(self, arguments: list[str], act: Callable[[Path], None], done: str) -> None:
+    def _save(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
-            raise ValueError("usage: :save DIR or :load DIR")
-        act(Path(arguments[0]))
-        self._say(f"{done} {arguments[0]}")
+            raise ValueError("usage: :save DIR")
+        self.agent.save_to(Path(arguments[0]))
+        self._say(f"saved what I learned in {arguments[0]}")
+
+    def _load(self, arguments: list[str]) -> None:
+        salvage = "--salvage" in arguments
+        folders = [a for a in arguments if a != "--salvage"]
+        if len(folders) != 1:
+            raise ValueError("usage: :load DIR [--salvage]")
+        skipped = self.agent.load_from(Path(folders[0]), salvage)
+        for path in skipped:
+            self._say(f"skipped the damaged file {path}")
+        self._say(f"loaded what was learned in {folders[0]}")
 
     def _turn(self, turn: Turn) -> None:
         for reply in turn.replies:

@@ -7,8 +7,6 @@ by default every candidate point is equally salient) is laid over the image as a
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
@@ -18,6 +16,7 @@ from numpy.typing import NDArray
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.files import write_atomically
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.saliency import FrameContext, combined_saliency
 from kille.perception.search_config import SearchConfig
@@ -67,10 +66,10 @@ def save_view(
     ok, encoded = cv2.imencode(".png", draw_view(frame, words, config))
     if not ok:
         raise PerceptionError("the view could not be encoded as PNG", path=target)
-    descriptor, temporary = tempfile.mkstemp(dir=target.parent or ".", suffix=".png.tmp")
-    with os.fdopen(descriptor, "wb") as handle:
-        handle.write(encoded.tobytes())
-    os.replace(temporary, target)
+    try:
+        write_atomically(target, encoded.tobytes())
+    except OSError as error:
+        raise PerceptionError(f"cannot write the view: {error.strerror}", path=target) from error
     return target
 
 

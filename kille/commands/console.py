@@ -51,6 +51,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     parser.add_argument("--backend", default="synthetic:tabletop", help="the agent's camera")
     parser.add_argument("--memory", type=Path, help="load learned models from and save them to DIR")
+    parser.add_argument(
+        "--salvage",
+        action="store_true",
+        help="load the --memory files that pass their check, skipping damaged ones; read a memory"
+        " saved without a manifest (by an older kille) as it is",
+    )
     parser.add_argument("--rules", type=Path, default=RULES, help="the agent's dialogue rules")
     parser.add_argument("--scans", type=int, default=DEFAULT_SCANS, help="scans per observation")
     parser.set_defaults(handler=run_console)
@@ -212,7 +218,11 @@ def run_agent_console(args: argparse.Namespace) -> int:
 
     backend = opener(loop_spec(args.backend))
     try:
-        agent = Agent(backend, args.rules, args.memory, args.scans, told_of_changes=True)
+        agent = Agent(
+            backend, args.rules, args.memory, args.scans, told_of_changes=True, salvage=args.salvage
+        )
+        for path in agent.skipped:
+            print(f"kille: skipped the damaged file {path}", file=sys.stderr)
     except KilleError:
         backend.close()
         raise

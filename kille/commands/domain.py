@@ -9,11 +9,10 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
 from pathlib import Path
 
+from kille import files
 from kille.engine.domain import Domain, RuleKind
 from kille.engine.loader import load_domain
 from kille.engine.writer import write_yaml
@@ -75,15 +74,7 @@ def write_atomically(path: Path, text: str) -> None:
     Raises:
         DomainError: when the file cannot be written (the old file, if any, is left as it was).
     """
-    directory = path.parent if str(path.parent) else Path(".")
     try:
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=directory)
+        files.write_atomically(path, text)
     except OSError as error:
-        raise DomainError(f"cannot write: {error.strerror}", path=path) from None
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(temporary, path)
-    except OSError as error:
-        Path(temporary).unlink(missing_ok=True)
         raise DomainError(f"cannot write: {error.strerror}", path=path) from None

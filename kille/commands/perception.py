@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from itertools import islice
 from pathlib import Path
 from typing import Any
@@ -13,6 +14,7 @@ from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.errors import BackendError, PerceptionError
+from kille.memory_folder import MemoryFolder
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.memory import MATCHERS, ObjectMemory, Recognition
 from kille.perception.observation import Observer, Segmenter
@@ -40,13 +42,21 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     _scan_option(teach)
     teach.add_argument("--label", required=True, help="the object's name, e.g. cup")
     teach.add_argument("--memory", required=True, type=Path, help="memory directory (created)")
+    _salvage_option(teach)
     teach.set_defaults(handler=run_teach)
 
     recognise = subparsers.add_parser("recognise", help="name the object in focus")
     _backend_options(recognise)
     _scan_option(recognise)
     recognise.add_argument("--memory", required=True, type=Path, help="memory directory")
-    recognise.add_argument("--matcher", choices=MATCHERS, default="indexed")
+    _salvage_option(recognise)
+    recognise.add_argument(
+        "--matcher",
+        choices=MATCHERS,
+        default="indexed",
+        help="indexed: one FLANN index over every stored instance (fast, the default);"
+        " pairwise: match against each instance in turn (the paper's method)",
+    )
     recognise.add_argument(
         "--colour-weight", type=float, default=0.25, help="weight of colour in [0, 1] (0.25)"
     )
@@ -56,6 +66,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     forget = subparsers.add_parser("forget", help="forget every instance of a label")
     forget.add_argument("--memory", required=True, type=Path, help="memory directory")
     forget.add_argument("--label", required=True, help="the label to forget")
+    _salvage_option(forget)
     forget.set_defaults(handler=run_forget)
 
 
@@ -68,6 +79,24 @@ def _backend_options(parser: argparse.ArgumentParser) -> None:
         metavar="ID",
         help="first present this object in the focus area (backends that control their scene)",
     )
+
+
+def _salvage_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--salvage",
+        action="store_true",
+        help="skip memory files that fail their check; read a memory saved without a manifest"
+        " (by an older kille) as it is",
+    )
+
+
+def _memory(args: argparse.Namespace, perception: Perception) -> MemoryFolder:
+    """Load ``--memory`` into ``perception``, naming on stderr the damaged files skipped."""
+    folder = MemoryFolder(args.memory, args.salvage)
+    perception.load(folder)
+    for path in folder.skipped:
+        print(f"kille: skipped the damaged file {path}", file=sys.stderr)
+    return folder
 
 
 def _scan_option(parser: argparse.ArgumentParser) -> None:
@@ -102,10 +131,11 @@ def run_perceive(args: argparse.Namespace) -> int:
 
 def run_teach(args: argparse.Namespace) -> int:
     """Learn the object in focus into the memory directory."""
-    perception = Perception().load(args.memory)
+    perception = Perception()
+    folder = _memory(args, perception)
     observation = perception.observe(_read_frames(args, args.scans))
     instance = perception.learn(args.label)
-    perception.save(args.memory)
+    perception.save(folder)
     reliability = perception.reliability(instance.label)
     print(
         f"learned {instance.label!r} from {len(observation.views)} scan(s):"
@@ -119,7 +149,8 @@ def run_teach(args: argparse.Namespace) -> int:
 def run_recognise(args: argparse.Namespace) -> int:
     """Recognise the object in focus against the memory directory."""
     memory = ObjectMemory(matcher=args.matcher, colour_weight=args.colour_weight)
-    perception = Perception(memory=memory).load(args.memory)
+    perception = Perception(memory=memory)
+    _memory(args, perception)
     if not perception.memory.instances_:
         raise PerceptionError(f"the memory at {args.memory} knows no objects: teach some first")
     recognition = perception.recognise(perception.observe(_read_frames(args, args.scans)))
@@ -136,9 +167,10 @@ def run_forget(args: argparse.Namespace) -> int:
     """Forget a label in the memory directory."""
     if not args.memory.is_dir():
         raise PerceptionError(f"no memory directory at {args.memory}")
-    perception = Perception().load(args.memory)
+    perception = Perception()
+    folder = _memory(args, perception)
     removed = perception.forget(args.label)
-    perception.save(args.memory)
+    perception.save(folder)
     print(f"forgot {removed} instance(s) of {args.label!r}")
     return 0
 

@@ -8,8 +8,6 @@ matplotlib's Agg backend, so no display is needed.
 from __future__ import annotations
 
 import csv
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -19,6 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from numpy.typing import NDArray  # noqa: E402
+
+from kille.files import write_atomically  # noqa: E402
 
 Cell = str | int | float | None
 
@@ -88,10 +88,7 @@ class Report:
     def write(self, path: Path) -> None:
         """Write the report atomically."""
         path.parent.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=".report-", suffix=".md")
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write("\n\n".join(self.parts) + "\n")
-        os.replace(temporary, path)
+        write_atomically(path, "\n\n".join(self.parts) + "\n")
 
 
 def heat_map(

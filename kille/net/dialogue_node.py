@@ -25,8 +25,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from kille.agent import LEXICON_FILE, RULES, Agent, Turn
+from kille.agent import LEXICON_FILE, RULES, Agent, Turn, read_lexicon
 from kille.errors import KilleError, ModelFileError
+from kille.memory_folder import MemoryFolder
 from kille.net.network_camera import NetworkCamera
 from kille.net.noun_ranking import RemoteLearnedNouns
 from kille.net.perception_client import PerceptionClient
@@ -44,7 +45,6 @@ from kille.net.topics import (
     STRING,
 )
 from kille.parser.incremental import words_of
-from kille.parser.lexicon import Lexicon
 
 
 @dataclass(frozen=True)
@@ -98,8 +98,12 @@ class DialogueNode:
             _make_directory(memory)
         self.camera = NetworkCamera(session).open()
         self.agent = Agent(self.camera, rules, memory=None)
-        if memory is not None and (memory / LEXICON_FILE).exists():
-            self.agent.parser.lexicon = Lexicon.load(memory / LEXICON_FILE)
+        self._saved_lexicon = ""
+        if memory is not None:
+            lexicon = read_lexicon(MemoryFolder(memory))
+            if lexicon is not None:
+                self.agent.parser.lexicon = lexicon
+                self._saved_lexicon = lexicon.dump()
         # The agent attaches its own PerceptionActions; the remote stand-in takes its place, so
         # the engine runs its modules in the same order as in process.
         client = PerceptionClient(session)
@@ -179,8 +183,10 @@ class DialogueNode:
             if self._words and take != self._end_words:
                 self._publish(self._end_words(), self._words_source)
             turn = take()
-            if self.memory is not None:
-                self.agent.parser.lexicon.save(self.memory / LEXICON_FILE)
+            lexicon = self.agent.parser.lexicon.dump()
+            if self.memory is not None and lexicon != self._saved_lexicon:
+                MemoryFolder(self.memory).write({LEXICON_FILE: lexicon.encode("utf-8")})
+                self._saved_lexicon = lexicon
         self._publish(turn, source)
         return turn
 

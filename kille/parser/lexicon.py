@@ -6,8 +6,6 @@ nouns a tutor taught survive a session (docs/parser.md describes the format).
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache
@@ -18,6 +16,7 @@ from typing import Any
 import yaml
 
 from kille.errors import ParseError, yaml_place
+from kille.files import write_atomically
 from kille.parser.grammar import TERMINALS
 
 LEXICON_VERSION = 1
@@ -107,21 +106,33 @@ class Lexicon:
             text = Path(path).read_text("utf-8")
         except OSError as error:
             raise ParseError(f"cannot read lexicon: {error.strerror}", path=path) from error
-        return cls(_parse_yaml(text, str(path)), str(path))
+        return cls.parse(text, str(path))
 
-    def save(self, path: str | Path) -> None:
-        """Write the lexicon, learned nouns included, as YAML (atomically: temp file + rename)."""
-        target = Path(path)
+    @classmethod
+    def parse(cls, text: str, source: str) -> Lexicon:
+        """A lexicon from the YAML ``text`` of the file ``source`` (named in errors).
+
+        Raises:
+            ParseError: The text is not a valid lexicon.
+        """
+        return cls(_parse_yaml(text, source), source)
+
+    def dump(self) -> str:
+        """The lexicon, learned nouns included, as YAML text."""
         document = dict(self._data)
         document["nouns"] = {noun: _noun_spec(noun, plural) for noun, plural in self._nouns.items()}
-        handle, temp_name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
+        return yaml.safe_dump(document, sort_keys=False, allow_unicode=True)
+
+    def save(self, path: str | Path) -> None:
+        """Write the lexicon as YAML, whole (a temporary file and a rename).
+
+        Raises:
+            ParseError: The file cannot be written.
+        """
         try:
-            with os.fdopen(handle, "w", encoding="utf-8") as stream:
-                yaml.safe_dump(document, stream, sort_keys=False, allow_unicode=True)
-            os.replace(temp_name, target)
-        except BaseException:
-            Path(temp_name).unlink(missing_ok=True)
-            raise
+            write_atomically(path, self.dump())
+        except OSError as error:
+            raise ParseError(f"cannot write lexicon: {error.strerror}", path=path) from error
 
     def lookup(self, form: str) -> tuple[LexicalEntry, ...]:
         """Every entry of a form (lower case, single spaces); empty when the form is unknown."""
@@ -178,6 +189,8 @@ def _parse_yaml(text: str, source: str) -> Mapping[str, Any]:
     except yaml.YAMLError as error:
         line, _ = yaml_place(error)
         raise ParseError(f"not valid YAML: {error}", path=source, line=line) from error
+    except RecursionError as error:
+        raise ParseError("not a lexicon: nested too deeply", path=source) from error
     if not isinstance(data, dict):
         raise ParseError("a lexicon must be a YAML mapping", path=source)
     return data

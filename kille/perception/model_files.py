@@ -10,9 +10,10 @@ A memory directory holds:
 - ``relations.json``: format name, version and the taught relation examples (the classifier is
   refitted on load; no model object is ever serialised).
 
-Every file is written to a temporary file in the same directory and moved into place with
-``os.replace``. Loading never writes; a file that is corrupt, inconsistent or of an unknown version
-raises :class:`~kille.errors.ModelFileError` naming it. See ``docs/model-format.md``.
+Files are written and read through :class:`~kille.memory_folder.MemoryFolder`: whole, and checked
+against the folder's ``manifest.json``. Loading never writes; a file that is damaged, corrupt,
+inconsistent or of an unknown version raises :class:`~kille.errors.ModelFileError` naming it. See
+``docs/model-format.md``.
 """
 
 from __future__ import annotations
@@ -20,8 +21,6 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import os
-import tempfile
 import zipfile
 from pathlib import Path
 from types import UnionType
@@ -31,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.errors import ModelFileError
+from kille.memory_folder import MemoryFolder, as_folder
 from kille.perception.features import DESCRIPTOR_SIZE, ObjectFeatures
 from kille.perception.memory import ObjectMemory, StoredInstance
 from kille.perception.relations import RelationExample, RelationModel
@@ -43,17 +43,22 @@ VERSION = 1
 _ARRAYS = ("descriptors", "pixels", "points", "responses", "colours")
 
 
-def save_memory(memory: ObjectMemory, directory: str | Path) -> Path:
+def save_memory(memory: ObjectMemory, directory: str | Path | MemoryFolder) -> Path:
     """Write the memory's instances into ``directory`` (created if missing).
 
     Returns:
         The path of the JSON index.
     """
-    folder = _ensure_directory(directory)
+    folder = as_folder(directory)
+    folder.write(memory_files(memory), remove=stale_arrays(folder, memory_files(memory)))
+    return folder.directory / MEMORY_FILE
+
+
+def memory_files(memory: ObjectMemory) -> dict[str, bytes]:
+    """The files that store ``memory``: name → bytes, the arrays first, then their index."""
     data = _instance_arrays(memory.instances_)
     digest = hashlib.sha256(data).hexdigest()
     array_name = f"objects-{digest[:16]}.npz"
-    _write_atomically(folder / array_name, data)
     index = {
         "format": MEMORY_FORMAT,
         "version": VERSION,
@@ -61,34 +66,51 @@ def save_memory(memory: ObjectMemory, directory: str | Path) -> Path:
         "sha256": digest,
         "instances": [{"label": i.label, "keypoints": len(i.features)} for i in memory.instances_],
     }
-    path = folder / MEMORY_FILE
-    _write_atomically(path, (json.dumps(index, indent=2) + "\n").encode("utf-8"))
-    _remove_stale_arrays(folder, keep=array_name)
-    return path
+    return {array_name: data, MEMORY_FILE: _json_bytes(index)}
 
 
-def load_memory(directory: str | Path, memory: ObjectMemory | None = None) -> ObjectMemory:
+def stale_arrays(folder: MemoryFolder, files: dict[str, bytes]) -> list[str]:
+    """The array files of ``folder`` that ``files`` supersede."""
+    return [n for n in folder.names() if n.startswith("objects-") and n not in files]
+
+
+def load_memory(
+    directory: str | Path | MemoryFolder, memory: ObjectMemory | None = None
+) -> ObjectMemory:
     """Fill ``memory`` (a new default one if None) from ``directory``; no file: an empty memory.
 
     Raises:
-        ModelFileError: A file is corrupt, inconsistent or of an unknown version.
+        ModelFileError: A file is damaged, corrupt, inconsistent or of an unknown version.
     """
     memory = memory if memory is not None else ObjectMemory()
-    path = Path(directory) / MEMORY_FILE
-    if not path.exists():
+    folder = as_folder(directory)
+    path = folder.directory / MEMORY_FILE
+    index = _read_json(folder, MEMORY_FILE, MEMORY_FORMAT)
+    if index is None:
         return memory
-    index = _read_json(path, MEMORY_FORMAT)
     entries = _field(index, "instances", list, path)
-    array_path = path.parent / _field(index, "arrays", str, path)
-    arrays = _read_arrays(array_path, _field(index, "sha256", str, path))
+    array_name = _field(index, "arrays", str, path)
+    if "/" in array_name or not array_name.startswith("objects-"):
+        raise ModelFileError(f"field 'arrays' names no array file: {array_name!r}", path=path)
+    array_path = folder.directory / array_name
+    arrays = _read_arrays(folder, array_name, _field(index, "sha256", str, path))
+    if arrays is None:  # salvaging: the index is of no use without its arrays
+        folder.skipped.append(path)
+        return memory
     for instance in _instances(entries, arrays, path, array_path):
         memory.add(instance)
     return memory
 
 
-def save_relations(model: RelationModel, directory: str | Path) -> Path:
+def save_relations(model: RelationModel, directory: str | Path | MemoryFolder) -> Path:
     """Write the relation examples into ``directory`` (created if missing); returns the path."""
-    folder = _ensure_directory(directory)
+    folder = as_folder(directory)
+    folder.write(relation_files(model))
+    return folder.directory / RELATIONS_FILE
+
+
+def relation_files(model: RelationModel) -> dict[str, bytes]:
+    """The file that stores the relation examples: name → bytes."""
     document = {
         "format": RELATIONS_FORMAT,
         "version": VERSION,
@@ -96,22 +118,23 @@ def save_relations(model: RelationModel, directory: str | Path) -> Path:
             {"description": e.description, "offset": list(e.offset)} for e in model.examples_
         ],
     }
-    path = folder / RELATIONS_FILE
-    _write_atomically(path, (json.dumps(document, indent=2) + "\n").encode("utf-8"))
-    return path
+    return {RELATIONS_FILE: _json_bytes(document)}
 
 
-def load_relations(directory: str | Path, model: RelationModel | None = None) -> RelationModel:
+def load_relations(
+    directory: str | Path | MemoryFolder, model: RelationModel | None = None
+) -> RelationModel:
     """Refit ``model`` (a new default one if None) on the examples saved in ``directory``.
 
     Raises:
-        ModelFileError: The file is corrupt or of an unknown version.
+        ModelFileError: The file is damaged, corrupt or of an unknown version.
     """
     model = model if model is not None else RelationModel()
-    path = Path(directory) / RELATIONS_FILE
-    if not path.exists():
+    folder = as_folder(directory)
+    document = _read_json(folder, RELATIONS_FILE, RELATIONS_FORMAT)
+    if document is None:
         return model
-    document = _read_json(path, RELATIONS_FORMAT)
+    path = folder.directory / RELATIONS_FILE
     examples = [_example(entry, path) for entry in _field(document, "examples", list, path)]
     return model.fit(examples)
 
@@ -119,26 +142,8 @@ def load_relations(directory: str | Path, model: RelationModel | None = None) ->
 # -- writing ------------------------------------------------------------------------------
 
 
-def _ensure_directory(directory: str | Path) -> Path:
-    folder = Path(directory)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise ModelFileError(f"cannot create the memory directory: {error}", path=folder) from error
-    return folder
-
-
-def _write_atomically(path: Path, data: bytes) -> None:
-    """Write ``data`` to a temporary file beside ``path``, then move it into place."""
-    try:
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(temporary, path)
-    except OSError as error:
-        raise ModelFileError(f"cannot write: {error}", path=path) from error
+def _json_bytes(document: dict[str, Any]) -> bytes:
+    return (json.dumps(document, indent=2) + "\n").encode("utf-8")
 
 
 def _instance_arrays(instances: list[StoredInstance]) -> bytes:
@@ -160,25 +165,25 @@ def _stack(parts: list[NDArray[Any]], empty: tuple[int, ...], dtype: type) -> ND
     return np.concatenate(parts).astype(dtype) if parts else np.zeros(empty, dtype)
 
 
-def _remove_stale_arrays(folder: Path, keep: str) -> None:
-    for stale in folder.glob("objects-*.npz"):
-        if stale.name != keep:
-            stale.unlink(missing_ok=True)
-
-
 # -- reading ------------------------------------------------------------------------------
 
 
-def _read_json(path: Path, expected_format: str) -> dict[str, Any]:
-    """A JSON object of the expected format and a known version."""
+def _read_json(folder: MemoryFolder, name: str, expected_format: str) -> dict[str, Any] | None:
+    """A JSON object of the expected format and a known version; None when the file is absent."""
+    path = folder.directory / name
+    data = folder.read(name)
+    if data is None:
+        return None
     try:
-        document = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as error:
+        document = json.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as error:
         raise ModelFileError(f"cannot read: {error}", path=path) from error
     except json.JSONDecodeError as error:
         raise ModelFileError(
             f"not valid JSON: {error.msg}", path=path, line=error.lineno, column=error.colno
         ) from error
+    except RecursionError as error:
+        raise ModelFileError("not a memory file: nested too deeply", path=path) from error
     if not isinstance(document, dict) or document.get("format") != expected_format:
         raise ModelFileError(f"not a {expected_format} file (no matching 'format')", path=path)
     version = document.get("version")
@@ -197,12 +202,15 @@ def _field(document: dict[str, Any], name: str, kind: type, path: Path) -> Any:
     return value
 
 
-def _read_arrays(path: Path, digest: str) -> dict[str, NDArray[Any]]:
-    """The arrays of the .npz file, checked against the digest the JSON records."""
-    try:
-        data = path.read_bytes()
-    except OSError as error:
-        raise ModelFileError(f"cannot read the array file: {error}", path=path) from error
+def _read_arrays(folder: MemoryFolder, name: str, digest: str) -> dict[str, NDArray[Any]] | None:
+    """The arrays of the .npz file, checked against the digest the JSON records; None when
+    salvaging skipped them."""
+    path = folder.directory / name
+    data = folder.read(name)
+    if data is None:
+        if path in folder.skipped:
+            return None
+        raise ModelFileError("cannot read the array file: it is missing", path=path)
     if hashlib.sha256(data).hexdigest() != digest:
         raise ModelFileError("the array file does not match its recorded SHA-256", path=path)
     try:

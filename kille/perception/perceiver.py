@@ -8,18 +8,20 @@ a :class:`~kille.perception.relations.RelationModel` learns spatial descriptions
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import ModelFileError, PerceptionError
+from kille.memory_folder import MemoryFolder, as_folder
 from kille.perception.memory import ObjectMemory, Recognition, Reliability, StoredInstance
 from kille.perception.model_files import (
     MEMORY_FILE,
     load_memory,
     load_relations,
-    save_memory,
-    save_relations,
+    memory_files,
+    relation_files,
+    stale_arrays,
 )
 from kille.perception.observation import Observation, Observer
 from kille.perception.relations import RelationExample, RelationModel
@@ -97,18 +99,24 @@ class Perception:
         """The probability of each taught description, most probable first."""
         return self.relations.describe(target.location, landmark.location)
 
-    def save(self, directory: str | Path) -> None:
-        """Write the object memory and the relation examples into ``directory``."""
-        save_memory(self.memory, directory)
-        save_relations(self.relations, directory)
+    def save(
+        self, directory: str | Path | MemoryFolder, extra: Mapping[str, bytes] | None = None
+    ) -> None:
+        """Write the object memory and the relation examples into ``directory``, with the
+        ``extra`` files (name → bytes) of the same memory, in one step."""
+        folder = as_folder(directory)
+        files = {**memory_files(self.memory), **relation_files(self.relations), **(extra or {})}
+        folder.write(files, remove=stale_arrays(folder, files))
 
-    def load(self, directory: str | Path) -> Perception:
-        """Replace what was learned by what ``directory`` holds; returns self.
+    def load(self, directory: str | Path | MemoryFolder) -> Perception:
+        """Replace what was learned by what ``directory`` holds; returns self. Nothing is
+        replaced unless everything was read.
 
         Raises:
-            ModelFileError: A file is corrupt, of an unknown version, or its colour histograms do
-                not fit this observer's bins.
+            ModelFileError: A file is damaged, corrupt, of an unknown version, or its colour
+                histograms do not fit this observer's bins.
         """
+        directory = as_folder(directory)
         memory = load_memory(directory, _empty_like(self.memory))
         settings = self.relations
         relations = load_relations(
@@ -119,7 +127,7 @@ class Perception:
             if instance.colour.size != bins:
                 raise ModelFileError(
                     f"colour histograms have {instance.colour.size} bins, this perception {bins}",
-                    path=Path(directory) / MEMORY_FILE,
+                    path=directory.directory / MEMORY_FILE,
                 )
         self.memory, self.relations = memory, relations
         return self

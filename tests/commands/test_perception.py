@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -55,10 +56,11 @@ def _run(capsys, *argv: str) -> tuple[int, str, str]:
     return code, out, err
 
 
-def _teach(capsys, memory, object_id, label, scans="2"):
+def _teach(capsys, memory, object_id, label, scans="2", *options):
     return _run(
         capsys,
         "teach",
+        *options,
         "--backend",
         "synthetic:small",
         "--show",
@@ -171,8 +173,23 @@ def test_a_corrupt_memory_is_reported_and_left_alone(capsys, tmp_path):
     index = tmp_path / "objects.json"
     index.write_text('{"format": "kille-object-memory", "version": 3}')
     code, _, err = _teach(capsys, tmp_path, "cup-1", "cup")
+    assert code == 1 and str(index) in err and "has no manifest.json" in err and "--salvage" in err
+    code, _, err = _teach(capsys, tmp_path, "cup-1", "cup", "2", "--salvage")
     assert code == 1 and str(index) in err and "unknown kille-object-memory version 3" in err
     assert index.read_text() == '{"format": "kille-object-memory", "version": 3}'
+
+
+def test_a_damaged_memory_file_is_refused_and_salvage_reads_the_rest(capsys, tmp_path, taught_cup):
+    taught_cup = Path(shutil.copytree(taught_cup, tmp_path / "memory"))
+    relations = taught_cup / "relations.json"
+    relations.write_text(relations.read_text().replace("[]", "[ ]"))
+    before = sorted((p.name, p.read_bytes()) for p in taught_cup.iterdir())
+    code, _, err = _teach(capsys, taught_cup, "cup-1", "cup")
+    assert code == 1 and f"{relations}: damaged" in err
+    assert sorted((p.name, p.read_bytes()) for p in taught_cup.iterdir()) == before
+    code, _, err = _teach(capsys, taught_cup, "cup-1", "cup", "2", "--salvage")
+    assert code == 0 and f"skipped the damaged file {relations}" in err
+    assert (taught_cup / "relations.json.damaged").read_bytes() == dict(before)["relations.json"]
 
 
 def _record(folder, object_id, scans, seed):

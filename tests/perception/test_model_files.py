@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from kille.errors import ModelFileError
+from kille.memory_folder import MANIFEST_FILE, MemoryFolder
 from kille.perception.memory import ObjectMemory
 from kille.perception.model_files import (
     MEMORY_FILE,
@@ -83,6 +84,13 @@ def _corrupt(directory, name, mutate):
     return path, before
 
 
+def _unverified(directory):
+    """The folder without its manifest, read as it is (what ``--salvage`` does with a memory an
+    older kille saved), so the files' own checks are reached."""
+    (directory / MANIFEST_FILE).unlink(missing_ok=True)
+    return MemoryFolder(directory, salvage=True)
+
+
 @pytest.mark.parametrize(
     ("mutation", "message"),
     [
@@ -122,8 +130,11 @@ def _corrupt(directory, name, mutate):
 def test_a_corrupt_index_is_a_clear_error_and_stays_as_it_was(saved, mutation, message):
     _, directory = saved
     path, before = _corrupt(directory, MEMORY_FILE, mutation)
-    with pytest.raises(ModelFileError, match=message) as raised:
+    with pytest.raises(ModelFileError, match="damaged: its SHA-256") as raised:
         load_memory(directory)
+    assert raised.value.path == str(path)
+    with pytest.raises(ModelFileError, match=message) as raised:
+        load_memory(_unverified(directory))
     assert raised.value.path == str(path)
     assert path.read_bytes() == before
 
@@ -153,7 +164,7 @@ def test_arrays_that_disagree_with_the_index_are_detected(saved):
     index["instances"][0]["keypoints"] += 1
     path.write_text(json.dumps(index))
     with pytest.raises(ModelFileError, match="array 'descriptors'"):
-        load_memory(directory)
+        load_memory(_unverified(directory))
 
 
 def test_relations_round_trip_and_refit(tmp_path):
@@ -189,8 +200,10 @@ def test_a_corrupt_relations_file_is_a_clear_error(tmp_path, document, message):
     path = tmp_path / RELATIONS_FILE
     path.write_text(json.dumps(document))
     before = path.read_bytes()
-    with pytest.raises(ModelFileError, match=message):
+    with pytest.raises(ModelFileError, match="no manifest.json"):
         load_relations(tmp_path)
+    with pytest.raises(ModelFileError, match=message):
+        load_relations(MemoryFolder(tmp_path, salvage=True))
     assert path.read_bytes() == before
 
 

@@ -6,6 +6,7 @@ import json
 import re
 from pathlib import Path
 
+from kille.memory_folder import MemoryFolder
 from kille.perception.memory import ObjectMemory
 from kille.perception.model_files import (
     MEMORY_FILE,
@@ -34,7 +35,17 @@ def test_the_documented_index_has_the_fields_save_writes(tmp_path, taught):
 
 def test_the_documented_relations_file_loads(tmp_path):
     documented = next(e for e in _json_examples() if e["format"] == "kille-relations")
-    (tmp_path / RELATIONS_FILE).write_text(json.dumps(documented))
+    MemoryFolder(tmp_path).write({RELATIONS_FILE: json.dumps(documented).encode()})
     model = load_relations(tmp_path)
     assert [e.description for e in model.examples_] == ["to the left of", "behind"]
     assert set(model.describe((0.2, 0.0, 1.0), (0.0, 0.0, 1.0))) == {"to the left of", "behind"}
+
+
+def test_the_documented_manifest_has_the_fields_a_save_writes(tmp_path, taught):
+    documented = next(e for e in _json_examples() if e["format"] == "kille-memory-manifest")
+    memory = ObjectMemory()
+    memory.learn(taught["cup"], "cup")
+    save_memory(memory, tmp_path)
+    written = json.loads((tmp_path / "manifest.json").read_text())
+    assert set(documented) == set(written) and documented["version"] == written["version"]
+    assert set(written["files"]) == {p.name for p in tmp_path.iterdir()} - {"manifest.json"}

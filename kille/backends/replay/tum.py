@@ -19,6 +19,7 @@ from kille.backends.replay.backend import Recording
 from kille.backends.replay.intrinsics_file import read_intrinsics, write_intrinsics
 from kille.backends.replay.pairing import TUM_MAX_DIFFERENCE, pair_by_time
 from kille.errors import RecordingError
+from kille.files import write_atomically
 
 DEPTH_SCALE = 5000.0
 """TUM depth PNG units per metre."""
@@ -171,6 +172,7 @@ def _write_png(path: Path, image: NDArray[np.integer]) -> None:
 
 def _write_index(path: Path, kind: str, lines: list[str]) -> None:
     header = [f"# {kind}", "# file: written by kille record", "# timestamp filename"]
-    temporary = path.with_name(path.name + ".tmp")
-    temporary.write_text("\n".join(header + lines) + "\n", encoding="utf-8")
-    temporary.replace(path)
+    try:
+        write_atomically(path, "\n".join(header + lines) + "\n")
+    except OSError as error:
+        raise RecordingError(f"cannot write the index: {error.strerror}", path=path) from error
