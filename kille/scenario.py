@@ -16,6 +16,7 @@ from typing import Any
 
 import yaml
 
+from kille import yaml_limits
 from kille.agent import DEFAULT_SCANS, RULES, Agent, Turn
 from kille.backends.base import Backend
 from kille.backends.registry import open_backend
@@ -102,8 +103,8 @@ def load_scenario(path: str | Path) -> Scenario:
     source = Path(path)
     try:
         text = source.read_text(encoding="utf-8")
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
+        root = yaml_limits.compose(text)
+        data = yaml_limits.safe_load(text)
     except OSError as error:
         raise ScenarioError(f"cannot read the scenario: {error.strerror}", path=source) from None
     except yaml.MarkedYAMLError as error:

@@ -66,11 +66,18 @@ class Binary:
 Expression = Number | Parameter | Slot | Negation | Binary
 
 
+MAX_TOKENS = 400
+"""Tokens an expression may have (OpenDial's longest have about 20)."""
+MAX_NESTING = 100
+"""Parentheses and signs an expression may nest."""
+
+
 def parse_expression(text: str | float) -> Expression:
     """Parse an arithmetic expression.
 
     Raises:
-        ExpressionError: on a syntax error, naming the expression.
+        ExpressionError: on a syntax error, naming the expression, or past the bounds
+            (:data:`MAX_TOKENS`, :data:`MAX_NESTING`).
     """
     if isinstance(text, int | float):
         return Number(float(text))
@@ -93,6 +100,8 @@ def _tokenize(text: str) -> list[tuple[str, str]]:
         kind = found.lastgroup or "op"
         tokens.append((kind, found.group(kind)))
         position = found.end()
+        if len(tokens) > MAX_TOKENS:
+            raise ExpressionError(f"more than {MAX_TOKENS} tokens")
     if not tokens:
         raise ExpressionError("empty expression")
     return tokens
@@ -103,6 +112,7 @@ class _Parser:
         self.tokens = tokens
         self.text = text
         self.position = 0
+        self.depth = 0
 
     def peek(self) -> str | None:
         return self.tokens[self.position][1] if self.position < len(self.tokens) else None
@@ -130,12 +140,8 @@ class _Parser:
 
     def factor(self) -> Expression:
         kind, text = self.take()
-        if text == "-" and kind == "op":
-            return Negation(self.factor())
-        if text == "(":
-            node = self.expr()
-            self.expect(")")
-            return node
+        if (text == "-" and kind == "op") or text == "(":
+            return self.nested(text)
         if kind == "number":
             return Number(float(text))
         if kind == "slot":
@@ -150,6 +156,19 @@ class _Parser:
                 return Parameter(text, int(float(index)))
             return Parameter(text)
         raise ExpressionError(f"unexpected '{text}' in expression '{self.text}'")
+
+    def nested(self, opening: str) -> Expression:
+        """A negated factor or a parenthesised expression, within :data:`MAX_NESTING`."""
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise ExpressionError(f"nested more than {MAX_NESTING} levels deep")
+        if opening == "-":
+            node: Expression = Negation(self.factor())
+        else:
+            node = self.expr()
+            self.expect(")")
+        self.depth -= 1
+        return node
 
     def expect(self, symbol: str) -> None:
         kind, text = self.take()

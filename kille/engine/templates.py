@@ -20,6 +20,10 @@ from kille.engine.values import Value, balanced, format_value
 from kille.errors import TemplateError
 
 _SLOT = re.compile(r"\{([^{}]+)\}")
+MAX_LENGTH = 10_000
+"""Characters a template may have."""
+MAX_SLOTS = 100
+"""Slots and wildcards a template may have (each is a group of its regular expression)."""
 _DELIMITERS = " \t\n,.;:!?'\"()[]{}"
 
 
@@ -116,6 +120,10 @@ def template(raw: str) -> Template:
         TemplateError: when braces do not balance or the template cannot be compiled.
     """
     raw = raw.strip()
+    if len(raw) > MAX_LENGTH:
+        raise TemplateError(f"a template of more than {MAX_LENGTH:,} characters")
+    if raw.count("{") + raw.count("*") > MAX_SLOTS:
+        raise TemplateError(f"a template with more than {MAX_SLOTS} slots and wildcards")
     _check_balance(raw)
     slots = tuple(dict.fromkeys(_slot_order(raw)))
     underspecified = bool(slots) or "*" in raw or _has_complex(raw)

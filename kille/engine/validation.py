@@ -88,7 +88,8 @@ def read_weight(text: str, where: Where, what: str) -> tuple[Expression, str]:
     try:
         expression = parse_expression(text)
     except ExpressionError as error:
-        raise where.error(f"bad {what} '{text}': {error.message}") from None
+        shown = text if len(text) <= 60 else text[:57] + "..."
+        raise where.error(f"bad {what} '{shown}': {error.message}") from None
     if isinstance(expression, Negation) and isinstance(expression.operand, Number):
         expression = Number(-expression.operand.value)
     if isinstance(expression, Number):

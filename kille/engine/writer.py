@@ -33,7 +33,8 @@ from kille.engine.domain import (
 )
 from kille.engine.loader import FORMAT_VERSION, RELATION_KEYS
 from kille.engine.values import format_number, format_value
-from kille.engine.yaml_nodes import SAFE_LOADER, scalar_text
+from kille.engine.yaml_nodes import scalar_text
+from kille.yaml_limits import SAFE_LOADER
 
 WIDTH = 100
 """Longest line the writer aims for."""

@@ -58,17 +58,32 @@ def parse_xml_file(path: Path) -> XmlElement:
     return parse_xml(data, str(path))
 
 
+MAX_DEPTH = 100
+"""Levels of elements a document may nest (OpenDial's domains nest about 10)."""
+MAX_ELEMENTS = 200_000
+"""Elements a document may have."""
+
+
 def parse_xml(data: bytes | str, path: str) -> XmlElement:
     """The root element of an XML document; ``path`` names it in errors.
 
     Raises:
-        DomainError: when the document is not well-formed XML.
+        DomainError: when the document is not well-formed XML, declares an encoding Python does
+            not know, or nests deeper than :data:`MAX_DEPTH` or has more than
+            :data:`MAX_ELEMENTS` elements.
     """
     parser = expat.ParserCreate()
     stack: list[_Open] = [_Open("#document", {}, Where(path))]
+    count = 0
 
     def start(tag: str, attributes: dict[str, str]) -> None:
+        nonlocal count
         where = Where(path, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+        count += 1
+        if len(stack) > MAX_DEPTH:
+            raise where.error(f"elements nested more than {MAX_DEPTH} levels deep")
+        if count > MAX_ELEMENTS:
+            raise where.error(f"more than {MAX_ELEMENTS:,} elements")
         stack.append(_Open(tag, attributes, where))
 
     def end(tag: str) -> None:
@@ -88,4 +103,6 @@ def parse_xml(data: bytes | str, path: str) -> XmlElement:
         raise DomainError(
             f"not well-formed XML: {message}", path=path, line=error.lineno, column=error.offset + 1
         ) from None
+    except (LookupError, ValueError) as error:  # an encoding Python does not know
+        raise DomainError(f"cannot read the XML: {error}", path=path, line=1) from None
     return stack[0].children[0]

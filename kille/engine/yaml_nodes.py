@@ -14,6 +14,7 @@ from pathlib import Path
 import yaml
 from yaml.constructor import SafeConstructor
 
+from kille import yaml_limits
 from kille.engine.validation import Where
 from kille.engine.values import format_number
 from kille.errors import DomainError, yaml_place
@@ -21,8 +22,6 @@ from kille.errors import DomainError, yaml_place
 _CORE = "tag:yaml.org,2002:"
 _TEXT_TAGS = {_CORE + name for name in ("str", "timestamp", "value", "merge", "binary")}
 _CONSTRUCTOR = SafeConstructor()
-SAFE_LOADER: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-"""The safe loader, libyaml's when PyYAML was built with it (same nodes and marks, faster)."""
 
 
 def compose_file(path: Path) -> YamlNode:
@@ -45,7 +44,7 @@ def compose_text(text: str, path: str) -> YamlNode:
         DomainError: when the text is not YAML or holds no document.
     """
     try:
-        node = yaml.compose(text, Loader=SAFE_LOADER)
+        node = yaml_limits.compose(text)
     except yaml.MarkedYAMLError as error:
         line, column = yaml_place(error)
         problem = error.problem or error.context or "syntax error"

@@ -25,6 +25,7 @@ from typing import Any, Literal
 
 import yaml
 
+from kille import yaml_limits
 from kille.errors import KilleError, yaml_place
 from kille.net.wire import KEY_STYLES, WireFormat
 
@@ -118,7 +119,7 @@ def load_net_config(
 
 def _read_yaml(path: Path) -> dict[str, Any]:
     try:
-        document = yaml.safe_load(path.read_text(encoding="utf-8"))
+        document = yaml_limits.safe_load(path.read_text(encoding="utf-8"))
     except OSError as error:
         raise NetConfigError(f"cannot read the settings: {error.strerror}", path=path) from None
     except yaml.YAMLError as error:

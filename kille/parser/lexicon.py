@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from kille import yaml_limits
 from kille.errors import ParseError, yaml_place
 from kille.files import write_atomically
 from kille.parser.grammar import TERMINALS
@@ -185,7 +186,7 @@ def _noun_spec(noun: str, plural: str) -> dict[str, str]:
 
 def _parse_yaml(text: str, source: str) -> Mapping[str, Any]:
     try:
-        data = yaml.safe_load(text)
+        data = yaml_limits.safe_load(text)
     except yaml.YAMLError as error:
         line, _ = yaml_place(error)
         raise ParseError(f"not valid YAML: {error}", path=source, line=line) from error

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from kille import yaml_limits
 from kille.errors import PerceptionError, yaml_place
 from kille.perception.saliency import (
     ColourSaliency,
@@ -93,7 +94,7 @@ class SearchConfig:
     def from_yaml(cls, text: str, source: str) -> SearchConfig:
         """Parse configuration YAML; ``source`` names it in errors."""
         try:
-            data = yaml.safe_load(text)
+            data = yaml_limits.safe_load(text)
         except yaml.YAMLError as error:
             line, _ = yaml_place(error)
             raise PerceptionError(f"not valid YAML: {error}", path=source, line=line) from error

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import yaml
 
+from kille import yaml_limits
 from kille.backends.frame import KINECT_V1, Intrinsics
 from kille.errors import RecordingError
 
@@ -23,7 +24,7 @@ def read_intrinsics(folder: Path) -> Intrinsics:
     if not path.exists():
         return KINECT_V1
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml_limits.safe_load(path.read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as error:
         raise RecordingError(f"cannot read camera intrinsics: {error}", path=path) from None
     if not isinstance(data, dict) or not all(

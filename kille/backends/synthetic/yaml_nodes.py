@@ -11,6 +11,7 @@ from pathlib import Path
 
 import yaml
 
+from kille import yaml_limits
 from kille.errors import SceneError, yaml_place
 
 _TRUE = {"true", "yes", "on"}
@@ -39,7 +40,7 @@ class NodeReader:
             SceneError: The text is not YAML or is empty.
         """
         try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
+            node = yaml_limits.compose(text)
         except yaml.YAMLError as error:
             line, column = yaml_place(error)
             problem = getattr(error, "problem", None) or str(error)
