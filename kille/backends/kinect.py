@@ -154,11 +154,13 @@ class KinectBackend(Backend):
         video = freenect.sync_get_video(self.index, freenect.VIDEO_RGB)
         if depth is None or video is None:
             raise DeviceError(f"Kinect {self.index} delivers no frames (unplugged? USB error?)")
-        raw = np.asarray(depth[0], dtype=np.uint16)
+        # The binding's arrays point into libfreenect's buffers, which the next frame overwrites
+        # (or frees): copy both before anything reads them.
+        raw = np.array(depth[0], dtype=np.uint16, copy=True)
         metres = (
             millimetres_to_metres(raw) if self.depth_mode == "registered" else raw_to_metres(raw)
         )
-        rgb = np.ascontiguousarray(video[0], dtype=np.uint8)
+        rgb = np.array(video[0], dtype=np.uint8, copy=True, order="C")
         return RGBDFrame(rgb, metres, KINECT_V1, time.monotonic())
 
 

@@ -211,3 +211,70 @@ def test_devices_tells_when_frames_cannot_be_read_yet(
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("Kinect camera")
     assert out[1].startswith("cannot read frames yet: the freenect binding is not installed")
+
+
+SOAK = """
+import hashlib, sys
+import numpy as np
+from kille.backends.registry import open_backend
+from kille.perception.colour import hue_saturation_histogram
+with open_backend("kinect:0?depth=raw") as camera:
+    for _ in range(int(sys.argv[1])):
+        frame = camera.read()
+        before = hashlib.sha1(frame.rgb.tobytes() + frame.depth.tobytes()).digest()
+        hue_saturation_histogram(frame.rgb, np.isfinite(frame.depth))
+        assert hashlib.sha1(frame.rgb.tobytes() + frame.depth.tobytes()).digest() == before
+print("read", sys.argv[1])
+"""
+
+
+@pytest.mark.slow
+def test_soak_frames_own_their_memory_through_fakenect(tmp_path: Path) -> None:
+    """Four processes read 40 frames each through libfreenect (fakenect) and work on them while
+    the library delivers the next: a frame that pointed into its buffers would change or crash."""
+    with SyntheticBackend("small", seed=3) as scene:
+        scene.show("book-1")
+        frames = [scene.read() for _ in range(6)]
+    # ten seconds of playback (fakenect stops at the end of a dump): more than the reads need
+    write_dump([replace(frames[i % 6], timestamp=i / 6) for i in range(60)], tmp_path / "dump")
+    shim = tmp_path / "camera_to_world.so"
+    (tmp_path / "shim.c").write_text(SHIM)
+    subprocess.run(
+        ["gcc", "-shared", "-fPIC", "-o", str(shim), str(tmp_path / "shim.c")], check=True
+    )
+    environment = {
+        "PATH": "/usr/bin:/bin",
+        "FAKENECT_PATH": str(tmp_path / "dump"),
+        "LD_LIBRARY_PATH": str(_fakenect_library()),
+        "LD_PRELOAD": str(shim),
+        "PYTHONPATH": ":".join(sys.path),
+    }
+    processes = [
+        subprocess.Popen(
+            [sys.executable, "-c", SOAK, "40"],
+            env=environment,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for _ in range(4)
+    ]
+    for process in processes:
+        out, err = process.communicate(timeout=180)
+        assert process.returncode == 0, f"exit {process.returncode}: {err[-2000:]}"
+        assert out.strip() == "read 40"
+
+
+def test_frames_are_copied_out_of_the_binding_buffers(monkeypatch: pytest.MonkeyPatch) -> None:
+    binding = FakeBinding()
+    video = np.full((480, 640, 3), 7, dtype=np.uint8)
+    depth = np.full((480, 640), 900, dtype=np.uint16)
+    monkeypatch.setattr(binding, "sync_get_video", lambda index, mode: (video, 1))
+    monkeypatch.setattr(binding, "sync_get_depth", lambda index, mode: (depth, 1))
+    monkeypatch.setitem(sys.modules, "freenect", binding)
+    with open_backend("kinect:0?depth=raw") as camera:
+        frame = camera.read()
+    assert not np.shares_memory(frame.rgb, video) and frame.rgb.flags.owndata
+    video[:] = 0  # the library reuses its buffer for the next frame
+    depth[:] = 0
+    assert int(frame.rgb[0, 0, 0]) == 7 and np.isfinite(frame.depth).any()
