@@ -8,7 +8,7 @@ models:
       - id: answer
         cases:
           - if:
-              not: {var: a_u, equals: "(AskSee|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct)(*)"}
+              not: {var: a_u, equals: "(AskSee|Mention|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct)(*)"}
             then: []
           - if: {var: search_outcome, equals: no-view}
             then: {util: 1, set: {u_m: "I cannot make out the table and what stands on it."}}
@@ -16,6 +16,8 @@ models:
             then: {util: 1, set: {u_m: "It is {V}."}}
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Instruct(*)"}]
             then: {util: 1, set: {u_m: "Yes."}}
+          - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Mention(*)"}]
+            then: {util: 1, set: {u_m: "I see it."}}
           - if: {var: search_outcome, equals: found}
             then: {util: 1, set: {u_m: "Yes."}}
           - if: [{var: search_outcome, equals: not-found}, {var: search_phrase, equals: "{D}"}]

@@ -38,6 +38,7 @@ from kille.perception.visual_search import (
 GROUNDED_ACTS = frozenset(
     {
         "AskSee",
+        "Mention",
         "AskExists",
         "AssertExists",
         "AssertProperty",

@@ -267,6 +267,9 @@ class ActBuilder:
     ) -> tuple[DialogueAct, ...]:
         return tuple(_about("AssertExists", d) for d in self.reference_readings(subject))
 
+    def _act_mention(self, subject: Reference) -> tuple[DialogueAct, ...]:
+        return tuple(_about("Mention", d) for d in self.reference_readings(subject))
+
     def _act_ask_is(
         self, _cop: Token, subject: NounPhrase, complement: Tree[object]
     ) -> tuple[DialogueAct, ...]:

@@ -69,3 +69,10 @@ def test_incremental_output_narrows_word_by_word(
     assert word == "the" and set(candidates.removeprefix("e1: ").split(", ")) == {"red-1", "blue-1"}
     assert lines[4].split(maxsplit=1) == ["blue", "e1: blue-1"]
     assert lines[6] == "Yes."
+
+
+def test_a_bare_description_is_grounded(capsys) -> None:
+    assert cli.main(["ground", "--backend", "synthetic:tabletop", "the red object"]) == 0
+    out = capsys.readouterr().out
+    assert "act: Mention(def,[red],object)" in out and "nothing to look for" not in out
+    assert "referents: apple-1, car-1" in out

@@ -27,6 +27,8 @@ PAPER_SENTENCES = [
 ]
 
 GENERALISATIONS = [
+    ("the red cup to the left of the box", "Mention(def,[red,left_of(def,[],box)],cup)"),
+    ("a tall object", "Mention(indef,[tall],object)"),
     ("THIS IS A CUP", "Teach(cup)"),
     ("this is a cup!", "Teach(cup)"),
     ("That is an apple.", "Teach(apple)"),
