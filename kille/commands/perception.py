@@ -10,6 +10,8 @@ from itertools import islice
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
@@ -109,7 +111,8 @@ def _scan_option(parser: argparse.ArgumentParser) -> None:
 
 
 def run_perceive(args: argparse.Namespace) -> int:
-    """Print the objects of the next frame: id, box, centroid, feature count."""
+    """Print the objects of the next frame: segment number, box, centroid, feature count, and
+    the scene object it shows where the backend knows (synthetic scenes)."""
     frame = _read_frames(args, 1)[0]
     segmenter: Segmenter = (
         TabletopSegmenter() if args.segmenter == "tabletop" else DepthBandSegmenter()
@@ -118,14 +121,21 @@ def run_perceive(args: argparse.Namespace) -> int:
     objects = [_object_summary(observer, frame, s) for s in segmenter.segment(frame)]
     if args.json:
         print(json.dumps({"objects": objects}))
-    else:
-        print(f"{len(objects)} object(s)")
-        for item in objects:
-            x, y, z = item["centroid"]
-            print(
-                f"  {item['id']}: box {item['box']} centroid ({x:.3f}, {y:.3f}, {z:.3f}) m,"
-                f" {item['pixels']} pixels, {item['features']} features"
-            )
+        return 0
+    print(f"{len(objects)} object(s)")
+    for item in objects:
+        x, y, z = item["centroid"]
+        truth = f", shows {item['ground_truth']}" if item.get("ground_truth") else ""
+        print(
+            f"  segment {item['id']}: box={item['box']} centroid=({x:.3f}, {y:.3f}, {z:.3f}) m,"
+            f" {item['pixels']} pixels, {item['features']} features{truth}"
+        )
+    if not objects and isinstance(segmenter, DepthBandSegmenter):
+        print(
+            f"The depth band ({segmenter.near:g}-{segmenter.far:g} m) holds nothing: it sees"
+            " what is held up in the presentation area (--show ID on a synthetic scene). For"
+            " the objects standing on the table use --segmenter tabletop."
+        )
     return 0
 
 
@@ -199,13 +209,31 @@ def _object_summary(
     observer: Observer, frame: RGBDFrame, segment: SegmentedObject
 ) -> dict[str, Any]:
     view = observer.view(frame, segment)
-    return {
+    summary = {
         "id": segment.id,
         "box": segment.box.as_list(),
         "centroid": [round(v, 4) for v in segment.centroid],
         "pixels": segment.pixel_count,
         "features": len(view.features),
     }
+    truth = _ground_truth_id(frame, segment)
+    if truth is not None:
+        summary["ground_truth"] = truth
+    return summary
+
+
+def _ground_truth_id(frame: RGBDFrame, segment: SegmentedObject) -> str | None:
+    """The scene object most of the segment's pixels show, when the frame carries ground truth
+    (synthetic scenes); None otherwise or when they show no object (the table, the room)."""
+    labels = frame.ground_truth.get("labels")
+    ids = frame.ground_truth.get("label_ids")
+    if not isinstance(labels, np.ndarray) or not isinstance(ids, tuple):
+        return None
+    counts = np.bincount(labels[segment.mask].ravel(), minlength=len(ids) + 1)
+    best = int(np.argmax(counts[1:])) + 1 if counts[1:].any() else 0
+    if best == 0 or counts[best] * 2 < segment.pixel_count:
+        return None
+    return str(ids[best - 1])
 
 
 def _recognition_summary(recognition: Recognition) -> dict[str, Any]:

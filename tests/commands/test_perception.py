@@ -89,9 +89,9 @@ def test_perceive_prints_the_object_in_focus(capsys):
     code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:small", "--show", "book-1")
     assert code == 0
     assert out.splitlines()[0] == "1 object(s)"
-    assert "centroid (" in out and "features" in out
+    assert "centroid=(" in out and "features" in out
     code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:small")  # nothing shown
-    assert code == 0 and out.splitlines() == ["0 object(s)"]
+    assert code == 0 and out.splitlines()[0] == "0 object(s)"
 
 
 def test_teach_recognise_and_forget(capsys, tmp_path):
@@ -250,3 +250,17 @@ def test_the_json_shown_in_the_docs_is_what_the_commands_print(capsys, tmp_path)
         "--json",
     )
     assert set(json.loads(out)) == set(recognised)
+
+
+def test_perceive_says_why_it_sees_nothing_and_names_what_it_sees(capsys) -> None:
+    code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:tabletop")
+    assert code == 0 and out.startswith("0 object(s)")
+    assert "--segmenter tabletop" in out and "presentation area" in out
+    code, out, _ = _run(
+        capsys, "perceive", "--backend", "synthetic:tabletop", "--segmenter", "tabletop"
+    )
+    lines = out.splitlines()[1:]
+    assert code == 0 and all(line.startswith("  segment ") for line in lines)
+    assert {"book-1", "teddy-bear-1"} <= {line.rsplit("shows ", 1)[-1] for line in lines}
+    code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:small", "--show", "cup-1")
+    assert out.splitlines()[1].endswith("shows cup-1")
