@@ -33,10 +33,21 @@ OPTIONAL_COMMANDS: dict[str, tuple[str, tuple[str, ...]]] = {
 }
 """Command modules that need an extra: module → (extra, the commands it registers)."""
 
+DESCRIPTION = (
+    "kille: a table-top agent that learns the names of objects and spatial relations from a"
+    " tutor in dialogue. Talk to it (console, run), look through its camera (perceive, teach,"
+    " recognise, ground), parse and check dialogue domains, run it as processes (router, node)"
+    " and rerun the papers' experiments (eval)."
+)
+
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with every registered command."""
-    parser = argparse.ArgumentParser(prog="kille", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="kille",
+        description=DESCRIPTION,
+        epilog="'kille COMMAND --help' lists a command's options; the README and docs/ say more.",
+    )
     parser.add_argument("--version", action="version", version=f"kille {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
@@ -59,8 +70,9 @@ def _register_missing(
 
     def explain(args: argparse.Namespace) -> int:
         raise KilleError(
-            f"'kille {args.command}' needs the optional packages of kille[{extra}] "
-            f"(missing module '{missing}'): pip install 'kille[{extra}]'"
+            f"'kille {args.command}' needs the Python package '{missing}', which is not"
+            f" installed; it comes with kille's optional extra '{extra}': install it with"
+            f" pip install 'kille[{extra}]' (in a clone of kille: pip install -e '.[{extra}]')"
         )
 
     for command in commands:

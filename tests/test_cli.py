@@ -20,6 +20,7 @@ def test_a_command_of_a_missing_extra_names_the_fix(monkeypatch, capsys) -> None
     assert cli.main(["node", "camera", "--backend", "synthetic:tabletop"]) == 1
     error = capsys.readouterr().err
     assert "kille[net]" in error and "rosbags" in error
+    assert "pip install 'kille[net]'" in error and "is missing" not in error
     assert cli.main(["domain", "check", "dialogue_rules/step-by-step.yaml"]) == 0
 
 
@@ -30,3 +31,20 @@ def test_a_broken_kille_module_is_not_hidden(monkeypatch) -> None:  # type: igno
     monkeypatch.setattr(cli.importlib, "import_module", broken)
     with pytest.raises(ModuleNotFoundError):
         cli.build_parser()
+
+
+def test_help_texts_speak_to_users(capsys) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(SystemExit):
+        cli.main(["--help"])
+    top = capsys.readouterr().out
+    assert "main(argv)" not in top and "tutor" in top and "COMMAND --help" in top
+    with pytest.raises(SystemExit):
+        cli.main(["eval", "--help"])
+    assert "simulated tutor" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        cli.main(["recognise", "--help"])
+    matcher = capsys.readouterr().out.split("--matcher", 2)[-1]
+    assert "FLANN" in matcher and "pairwise" in matcher
+    with pytest.raises(SystemExit):
+        cli.main(["node", "camera", "--help"])
+    assert "default 32FC1" in " ".join(capsys.readouterr().out.split())

@@ -36,7 +36,12 @@ DEFAULT_OUT = Path("eval-results")
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Add ``eval`` and its protocols."""
     command = subparsers.add_parser(
-        "eval", help="run a paper's experiment with a simulated tutor and write a report"
+        "eval",
+        help="run a paper's experiment with a simulated tutor and write a report",
+        description="Rerun one of the papers' experiments on the whole agent (dialogue"
+        " included) with a simulated tutor on synthetic scenes, and write a Markdown report with"
+        " tables, the papers' figures beside ours, CSV files and plots (docs/evaluation.md)."
+        " 'kille eval PROTOCOL --help' lists a protocol's options.",
     )
     protocols = command.add_subparsers(dest="protocol", metavar="PROTOCOL", required=True)
     objects = _protocol(protocols, "objects", "ten categories taught and queried over rounds")

@@ -42,7 +42,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         "--depth-encoding",
         choices=DEPTH_ENCODINGS,
         default=DEPTH_ENCODINGS[0],
-        help="depth in millimetres (16UC1, default) or metres (32FC1)",
+        help=f"depth in metres (32FC1) or millimetres (16UC1); default {DEPTH_ENCODINGS[0]}",
     )
     camera.set_defaults(handler=run_camera)
 
