@@ -14,6 +14,7 @@ from pathlib import Path
 
 from kille import files
 from kille.engine.domain import Domain, RuleKind
+from kille.engine.lint import unwritten_reads
 from kille.engine.loader import load_domain
 from kille.engine.writer import write_yaml
 from kille.errors import DomainError
@@ -35,6 +36,8 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 def run_check(args: argparse.Namespace) -> int:
     """Load the domain and print its summary."""
     domain = load_domain(args.file)
+    for warning in unwritten_reads(domain):
+        print(warning, file=sys.stderr)
     print(f"{args.file}: ok: {summary(domain)}")
     return 0
 

@@ -82,3 +82,33 @@ def test_domain_needs_a_sub_command(capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit) as exited:
         main(["domain"])
     assert exited.value.code == 2
+
+
+def test_check_warns_of_a_read_nothing_writes_with_the_nearest_name(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "typo.yaml"
+    path.write_text(
+        "models:\n"
+        "  - id: search\n"
+        "    trigger: a_u\n"
+        "    rules:\n"
+        "      - id: find\n"
+        "        then: {set: {search_referents: [a, b]}}\n"
+        "  - id: answer\n"
+        "    trigger: search_referents\n"
+        "    rules:\n"
+        "      - id: reply\n"
+        "        if: {var: search_referent, length: 1}\n"
+        "        then: {set: {u_m: found}}\n"
+        "      - id: fact\n"
+        "        if: {var: percept, equals: cup}\n"
+        "        then: {set: {u_m: cup}}\n"
+    )
+    assert main(["domain", "check", str(path)]) == 0
+    captured = capsys.readouterr()
+    assert captured.err == (
+        f"{path}:11:13: warning: rule 'reply': reads 'search_referent', which nothing writes;"
+        " did you mean 'search_referents'?\n"
+    )
+    assert "ok:" in captured.out
