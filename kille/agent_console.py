@@ -14,12 +14,11 @@ import shlex
 from collections.abc import Callable
 from functools import partial
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 from kille.agent import Agent, Turn
 from kille.backends.base import Backend
 from kille.commands.console import parse_nbest
-from kille.engine.values import format_value
 from kille.errors import KilleError
 from kille.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
 from kille.view_snapshot import save_view
@@ -31,12 +30,16 @@ Commands:
   :show ID | :show none        present a scene object in the focus area (synthetic scenes)
   :place ID X Y [YAW]          stand it on the table at (X, Y) metres
   :move ID DX DY [DZ]          shift it by (DX, DY, DZ) metres
+  :move ID to X Y [Z]          put it at (X, Y, Z) metres, on the table or anywhere (Z: keep)
+  :objects                     the scene's objects: where each is (table, focus, off) and at
+                               which (x, y, z) metres
   :rotate ID DEGREES           turn it about its vertical axis
   :remove ID                   take it off the table
   :backend SPEC                take frames from another backend (synthetic:..., replay:..., kinect)
   :view FILE.png [WORD ...]    save the current view with the segmentation and the saliency of
                                the words (e.g. red tall) drawn
-  :state                       every variable of the information state
+  :state [--full]              every variable of the information state (distributions
+                               summarised; --full lists every value)
   :var NAME                    one variable
   :save DIR                    save what was learned into DIR
   :load DIR [--salvage]        replace what was learned by DIR's memory (nothing changes if it
@@ -59,14 +62,18 @@ class AgentConsole:
         opener: Opens a backend from a spec (for ``:backend``).
     """
 
-    def __init__(self, agent: Agent, out: TextIO, opener: Opener) -> None:
+    def __init__(self, agent: Agent, out: TextIO, opener: Opener, spec: str = "") -> None:
         self.agent = agent
         self.out = out
         self.opener = opener
+        self.spec = spec
+        """The backend spec as the user typed it (errors name bundled scenes by it)."""
 
     def handle(self, line: str) -> bool:
         """Process one input line; False when the user asked to quit."""
         text = line.strip()
+        if not text:
+            return True
         try:
             if text.startswith(":"):
                 return self._command(text)
@@ -75,7 +82,7 @@ class AgentConsole:
             else:
                 self._turn(self.agent.say(text))
         except KilleError as error:
-            self._say(f"error: {error}")
+            self._say(f"error: {self._as_typed(error)}")
         except ValueError as error:
             self._say(f"error: {error}. Type :help for the commands.")
         return True
@@ -100,7 +107,8 @@ class AgentConsole:
             ":help": lambda _: self._say(HELP),
             ":backend": self._backend,
             ":view": self._view,
-            ":state": lambda _: self._state(),
+            ":state": lambda a: self._state(a == ["--full"]),
+            ":objects": lambda _: self._objects(),
             ":var": self._variable,
             ":save": self._save,
             ":load": self._load,
@@ -114,8 +122,61 @@ class AgentConsole:
         if "scene-control" not in backend.capabilities:
             self._say("error: this backend cannot change the scene")
             return
+        if kind == "move" and len(arguments) in (4, 5) and arguments[1] == "to":
+            arguments = self._offsets(arguments[0], [float(a) for a in arguments[2:]])
         apply_scene_step(backend, Step(kind, _scene_value(kind, arguments), 0))
         self._turn(self.agent.notice_scene_change())
+
+    def _poses(self) -> dict[str, Any]:
+        poses = self.agent.frames(1)[0].ground_truth.get("poses")
+        if not isinstance(poses, dict):
+            raise ValueError("this backend does not say where its objects are")
+        return poses
+
+    def _offsets(self, object_id: str, target: list[float]) -> list[str]:
+        """``:move ID to X Y [Z]`` as the shift from where the object is now."""
+        pose = self._poses().get(object_id)
+        if pose is None:
+            raise ValueError(f"'{object_id}' is not in the scene now (:objects lists them)")
+        x, y, z = pose.position
+        goal = [*target, z][:3]
+        return [object_id, *(f"{g - c!r}" for g, c in zip(goal, (x, y, z), strict=True))]
+
+    def _objects(self) -> None:
+        frame = self.agent.frames(1)[0]
+        poses = self._poses()
+        focus = frame.ground_truth.get("focus")
+        categories = frame.ground_truth.get("categories", {})
+        assert isinstance(categories, dict)
+        table = getattr(getattr(self.agent.backend, "scene", None), "table", None)
+        for object_id, category in categories.items():
+            pose = poses.get(object_id)
+            if pose is None:
+                self._say(f"{object_id} ({category}): removed")
+                continue
+            x, y, z = pose.position
+            on_table = table is None or (
+                table.x[0] <= x <= table.x[1] and table.y[0] <= y <= table.y[1]
+            )
+            where = (
+                "in focus"
+                if object_id == focus
+                else "on the table"
+                if on_table
+                else "off the table"
+            )
+            self._say(
+                f"{object_id} ({category}): {where} at ({x:.2f}, {y:.2f}, {z:.2f}) m,"
+                f" turned {pose.yaw:.0f}°"
+            )
+
+    def _as_typed(self, error: KilleError) -> str:
+        """The error, a bundled scene's file named by the spec the user typed."""
+        text = str(error)
+        scene = getattr(getattr(self.agent.backend, "scene", None), "source", None)
+        if error.path and scene and error.path == scene and self.spec:
+            text = text.replace(error.path, self.spec, 1)
+        return text
 
     def _backend(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
@@ -124,17 +185,21 @@ class AgentConsole:
         old = self.agent.backend
         self.agent.switch_backend(replacement)
         old.close()
+        self.spec = arguments[0]
         self._say(f"now reading frames from {arguments[0]}")
 
     def _view(self, arguments: list[str]) -> None:
         if not arguments:
             raise ValueError("usage: :view FILE.png [WORD ...]")
-        path = save_view(self.agent.frames(1)[0], arguments[0], arguments[1:])
+        words = arguments[1:]
+        path = save_view(
+            self.agent.frames(1)[0], arguments[0], words, nouns=self.agent.searches.learned
+        )
         self._say(f"wrote {path}")
 
-    def _state(self) -> None:
+    def _state(self, full: bool) -> None:
         for variable in self.agent.system.variables():
-            self._say(self._describe(variable))
+            self._say(self.agent.system.query(variable).describe(full))
 
     def _variable(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
@@ -142,9 +207,7 @@ class AgentConsole:
         self._say(self._describe(arguments[0]))
 
     def _describe(self, variable: str) -> str:
-        marginal = self.agent.system.query(variable)
-        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
-        return f"{variable}: {shown or 'None (1.000)'}"
+        return self.agent.system.query(variable).describe(full=True)
 
     def _save(self, arguments: list[str]) -> None:
         if len(arguments) != 1:

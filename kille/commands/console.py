@@ -30,7 +30,8 @@ from kille.scenario import loop_spec
 HELP = """\
 Type what the user says, as an n-best list:  move left (0.7) ; move right (0.2)
 (an utterance without a number has probability 1). Commands:
-  :state       every variable of the dialogue state with its distribution
+  :state       every variable of the dialogue state, distributions summarised
+  :state --full  every variable with every value
   :var NAME    the distribution of one variable
   :help        this text
   :quit        leave (end of input does too)"""
@@ -155,7 +156,7 @@ class Console:
         if name == ":help":
             self._say(HELP)
         elif name == ":state":
-            self._state()
+            self._state(full=argument.strip() == "--full")
         elif name == ":var" and argument.strip():
             self._say(self._describe(argument.strip()))
         elif name == ":var":
@@ -164,19 +165,15 @@ class Console:
             self._say(f"Unknown command '{name}'. Type :help for the commands.")
         return True
 
-    def _state(self) -> None:
+    def _state(self, full: bool = False) -> None:
         variables = self.system.variables()
         if not variables:
             self._say("The dialogue state is empty.")
         for variable in variables:
-            self._say(self._describe(variable))
+            self._say(self._describe(variable, full))
 
-    def _describe(self, variable: str) -> str:
-        marginal = self.system.query(variable)
-        if marginal.density is not None:
-            return f"{variable} ~ {marginal.density.describe()}"
-        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
-        return f"{variable}: {shown or 'None (1.000)'}"
+    def _describe(self, variable: str, full: bool = True) -> str:
+        return self.system.query(variable).describe(full)
 
     def _reply(self) -> None:
         name = self.system.settings.system
@@ -226,7 +223,7 @@ def run_agent_console(args: argparse.Namespace) -> int:
     except KilleError:
         backend.close()
         raise
-    console = AgentConsole(agent, sys.stdout, opener)
+    console = AgentConsole(agent, sys.stdout, opener, args.backend)
     interactive = sys.stdin.isatty()
     if interactive:
         import readline  # noqa: F401  (importing it gives input() line editing and history)
@@ -242,13 +239,16 @@ def run_agent_console(args: argparse.Namespace) -> int:
 
 
 def _lines(interactive: bool) -> Iterator[str]:
-    """Input lines: typed at a prompt (until end of input or Ctrl-C), or read from a pipe."""
+    """Input lines: typed at a prompt (Ctrl-C cancels the line, Ctrl-D ends), or read from a
+    pipe."""
     if not interactive:
         yield from sys.stdin
         return
     while True:
         try:
             yield input("user> ")
-        except (EOFError, KeyboardInterrupt):
+        except KeyboardInterrupt:  # Ctrl-C drops the line being typed
+            print()
+        except EOFError:  # Ctrl-D leaves
             print()
             return

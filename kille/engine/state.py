@@ -106,6 +106,44 @@ class Marginal:
         mean = weights @ points
         return tuple(float(x) for x in mean) if points.ndim > 1 else float(mean)
 
+    def describe(self, full: bool = False, shown: int = 8) -> str:
+        """One line for a person: a density by its family, many samples of numbers by their
+        mean and quantiles, many values by the ``shown`` likeliest; ``full`` lists every value."""
+        if self.density is not None:
+            return f"{self.variable} ~ {self.density.describe()}"
+        items = self.items()
+        if not items:
+            return f"{self.variable}: None (1.000)"
+        numeric = self.mean() if len(items) > shown and not full else None
+        if numeric is not None:
+            return f"{self.variable} ~ {len(items)} samples: {self._quantiles()}"
+        listed = items if full else items[:shown]
+        text = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in listed)
+        rest = len(items) - len(listed)
+        return f"{self.variable}: {text}" + (f", ... {rest} more (--full)" if rest else "")
+
+    def _quantiles(self) -> str:
+        """Mean and 5/50/95 % quantiles of a sampled numeric (or vector) variable."""
+        values = np.asarray([v for v, _ in self._table.items()], dtype=float)
+        weights = np.asarray(list(self._table.values()), dtype=float)
+        weights /= weights.sum()
+        points = values.reshape(len(values), -1)
+        parts = []
+        for column in points.T:
+            order = np.argsort(column)
+            cumulative = np.cumsum(weights[order])
+            at = np.minimum(np.searchsorted(cumulative, [0.05, 0.5, 0.95]), len(order) - 1)
+            q = column[order][at]
+            parts.append(
+                f"mean {float(weights @ column):.3g}, 5% {q[0]:.3g}, median {q[1]:.3g},"
+                f" 95% {q[2]:.3g}"
+            )
+        return (
+            "; ".join(parts)
+            if len(parts) == 1
+            else "; ".join(f"[{n}] {part}" for n, part in enumerate(parts))
+        )
+
     def __repr__(self) -> str:
         if self.density is not None:
             return f"{self.variable} ~ {self.density.describe()}"
