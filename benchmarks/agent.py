@@ -17,7 +17,7 @@ import statistics
 import time
 from typing import Any
 
-from kille.agent import DEFAULT_SCANS, Agent
+from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.registry import open_backend
 from kille.parser.incremental import words_of
 

@@ -42,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kille.agent import DEFAULT_SCANS, Agent
+from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend

@@ -1,6 +1,6 @@
 """``kille console``: talk to the KILLE agent, or with ``--domain FILE`` to a bare dialogue domain.
 
-Without ``--domain`` the console runs the agent (``kille.agent_console``) on ``--backend`` (the
+Without ``--domain`` the console runs the agent (``kille.agent.console``) on ``--backend`` (the
 bundled synthetic scene by default), with ``--memory DIR`` and ``--rules FILE``. With ``--domain``:
 
 Each line is the user's input as an n-best list, ``move left (0.7) ; move right (0.2)`` (an
@@ -19,13 +19,13 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TextIO
 
-from kille.agent import DEFAULT_SCANS, RULES
+from kille.agent.agent import DEFAULT_SCANS, RULES
+from kille.agent.scenario import loop_spec
 from kille.backends.base import Backend
 from kille.engine.loader import load_domain
 from kille.engine.system import DialogueSystem
 from kille.engine.values import format_value, split_top_level
 from kille.errors import KilleError, ParseError
-from kille.scenario import loop_spec
 
 HELP = """\
 Type what the user says, as an n-best list:  move left (0.7) ; move right (0.2)
@@ -203,8 +203,8 @@ def run_console(args: argparse.Namespace) -> int:
 
 def run_agent_console(args: argparse.Namespace) -> int:
     """The agent's console: what the tutor types is said to the agent."""
-    from kille.agent import Agent
-    from kille.agent_console import AgentConsole
+    from kille.agent.agent import Agent
+    from kille.agent.console import AgentConsole
     from kille.backends.registry import open_backend
 
     def opener(spec: str) -> Backend:

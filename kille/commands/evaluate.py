@@ -8,7 +8,7 @@ import argparse
 import time
 from pathlib import Path
 
-from kille.agent import DEFAULT_SCANS
+from kille.agent.agent import DEFAULT_SCANS
 from kille.evaluation.attention import REPETITIONS as ATTENTION_REPETITIONS
 from kille.evaluation.attention import SCENES as ATTENTION_SCENES
 from kille.evaluation.attention import SIZES, AttentionSetting, run_attention

@@ -6,9 +6,9 @@ import argparse
 import json
 from pathlib import Path
 
+from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
-from kille.grounding import Grounder, GroundingResult
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.perception.search_config import SearchConfig

@@ -187,7 +187,7 @@ def run_perception(args: argparse.Namespace) -> int:
 
 def run_dialogue(args: argparse.Namespace) -> int:
     """Answer utterances until SIGTERM or SIGINT."""
-    from kille.agent import RULES
+    from kille.agent.agent import RULES
     from kille.net.dialogue_node import DialogueNode
     from kille.net.session import ZenohSession
 

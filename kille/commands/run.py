@@ -7,7 +7,7 @@ import json
 from dataclasses import replace
 from pathlib import Path
 
-from kille.scenario import ScenarioRunner, TranscriptLine, load_scenario
+from kille.agent.scenario import ScenarioRunner, TranscriptLine, load_scenario
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:

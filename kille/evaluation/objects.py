@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.agent import DEFAULT_SCANS
+from kille.agent.agent import DEFAULT_SCANS
 from kille.errors import ModelFileError
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, bar_chart, heat_map, write_csv

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 from sklearn.metrics import cohen_kappa_score
 
-from kille.agent import DEFAULT_SCANS
+from kille.agent.agent import DEFAULT_SCANS
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import (

@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from kille.agent import DEFAULT_SCANS, Agent
+from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene import Lighting, Scene, SceneObject, Texture
 from kille.backends.synthetic.scene_reader import load_scene

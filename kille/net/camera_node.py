@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from kille.agent.scenario import SCENE_STEPS, Step, apply_scene_step
 from kille.backends.base import SCENE_CONTROL, Backend, EndOfStream
 from kille.backends.registry import open_backend
 from kille.errors import BackendError, KilleError
@@ -29,7 +30,6 @@ from kille.net.topics import (
     CAMERA_RGB,
     STRING,
 )
-from kille.scenario import SCENE_STEPS, Step, apply_scene_step
 
 
 class CameraNode:

@@ -7,7 +7,7 @@ import threading
 from collections.abc import Mapping
 from typing import Any
 
-from kille.agent import Turn
+from kille.agent.agent import Turn
 from kille.errors import KilleError
 from kille.net.session import Publisher, Received, Session
 from kille.net.topics import (

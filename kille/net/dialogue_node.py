@@ -6,7 +6,7 @@ ends the utterance), or as a recogniser's n-best list on ``/kille/hear/nbest``. 
 out on ``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``
 (with an ``error`` instead when the input could not be taken). ``scene-changed`` on
 ``/kille/dialogue/event`` lets the agent look and speak on its own (a turn without an
-utterance). The agent is kille's own :class:`~kille.agent.Agent`: its visual searches read
+utterance). The agent is kille's own :class:`~kille.agent.agent.Agent`: its visual searches read
 frames from the camera topics while it grounds an utterance
 (:class:`~kille.net.network_camera.NetworkCamera`) and its perception actions run on the
 perception node (:class:`~kille.net.remote_actions.RemoteActions`). The nouns perception knows
@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from kille.agent import LEXICON_FILE, RULES, Agent, Turn
+from kille.agent.agent import LEXICON_FILE, RULES, Agent, Turn
 from kille.errors import KilleError, ModelFileError
 from kille.net.network_camera import NetworkCamera
 from kille.net.noun_ranking import RemoteLearnedNouns
@@ -147,7 +147,7 @@ class DialogueNode:
         return self._take_turn(lambda: self.agent.say(text), source)
 
     def answer_nbest(self, hypotheses: Mapping[str, float], source: Source | None = None) -> Turn:
-        """One turn from a recogniser's n-best list (see :meth:`kille.agent.Agent.say_nbest`).
+        """One turn from a recogniser's n-best list (see :meth:`kille.agent.agent.Agent.say_nbest`).
 
         Raises:
             KilleError: The probabilities are negative or add up to more than 1.

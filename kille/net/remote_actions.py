@@ -1,16 +1,16 @@
 """The agent's actions carried out by the perception node: the dialogue process's stand-in for
-:class:`~kille.agent_actions.PerceptionActions`.
+:class:`~kille.agent.actions.PerceptionActions`.
 
 It takes the same place among the dialogue engine's modules: when the planner sets ``a_m`` to an
 action perception carries out (``Learn(cup)``), the action goes to the perception node as an
-``act`` command, where the very same :class:`~kille.agent_actions.PerceptionActions` runs it, and
+``act`` command, where the very same :class:`~kille.agent.actions.PerceptionActions` runs it, and
 the facts that come back are written into the state. No reply from perception becomes the fact
 ``percept: Failed(<action>)``, as a failed perception call does in process.
 """
 
 from __future__ import annotations
 
-from kille.agent_actions import ACTION_VARIABLE, Action, Facts, chosen_action, write_facts
+from kille.agent.actions import ACTION_VARIABLE, Action, Facts, chosen_action, write_facts
 from kille.engine import DialogueSystem
 from kille.errors import KilleError
 from kille.net.perception_client import PerceptionClient

@@ -15,14 +15,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from kille.agent import Turn
-from kille.errors import KilleError, ScenarioError
-from kille.net.config import NetConfigError, load_net_config
-from kille.net.console_client import ConsoleClient
-from kille.net.requests import Requester
-from kille.net.session import Session, ZenohSession
-from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT
-from kille.scenario import (
+from kille.agent.agent import Turn
+from kille.agent.scenario import (
     SCENE_STEPS,
     Outcome,
     Scenario,
@@ -31,6 +25,12 @@ from kille.scenario import (
     TranscriptLine,
     loop_spec,
 )
+from kille.errors import KilleError, ScenarioError
+from kille.net.config import NetConfigError, load_net_config
+from kille.net.console_client import ConsoleClient
+from kille.net.requests import Requester
+from kille.net.session import Session, ZenohSession
+from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT
 
 
 class SceneClient:

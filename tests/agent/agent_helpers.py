@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from kille.agent import Agent
+from kille.agent.agent import Agent
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import Intrinsics, RGBDFrame
 

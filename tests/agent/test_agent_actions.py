@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from agent_helpers import blank_agent
 
-from kille.agent_actions import (
+from kille.agent.actions import (
     Action,
     label_distribution,
     label_of,

@@ -6,8 +6,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from kille.agent_actions import PerceptionActions
-from kille.scenario import run_scenario
+from kille.agent.actions import PerceptionActions
+from kille.agent.scenario import run_scenario
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from agent_helpers import CountingCamera
 
-from kille.agent import Agent
+from kille.agent.agent import Agent
 from kille.backends.base import SCENE_CONTROL, FunctionBackend
 
 

@@ -6,7 +6,7 @@ import random
 
 from agent_helpers import blank_agent
 
-from kille.agent_actions import Action, Facts
+from kille.agent.actions import Action, Facts
 
 WORDS = (
     "this is a cup the book to right of left what where forget said that not correct do you "

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
+from kille.agent.scenario import load_scenario, loop_spec
 from kille.cli import main
 from kille.errors import ScenarioError
-from kille.scenario import load_scenario, loop_spec
 
 TEACH = """\
 backend: synthetic:tabletop

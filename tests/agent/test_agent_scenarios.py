@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from kille.scenario import run_scenario
+from kille.agent.scenario import run_scenario
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kille.agent_actions import Action, PerceptionActions
+from kille.agent.actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend

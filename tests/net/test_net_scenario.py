@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from kille.agent.scenario import Step, load_scenario
 from kille.backends.base import FunctionBackend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
@@ -23,7 +24,6 @@ from kille.net.perception_node import PerceptionNode
 from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient, run_remote
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import PERCEPTION_RELATIONS, STRING
-from kille.scenario import Step, load_scenario
 
 SCENARIO = """\
 backend: synthetic:small

@@ -16,12 +16,12 @@ from functools import partial
 from pathlib import Path
 from typing import TextIO
 
-from kille.agent import Agent, Turn
+from kille.agent.agent import Agent, Turn
+from kille.agent.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
 from kille.backends.base import Backend
 from kille.commands.console import parse_nbest
 from kille.engine.values import format_value
 from kille.errors import KilleError
-from kille.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
 from kille.view_snapshot import save_view
 
 HELP = """\

@@ -1,11 +1,11 @@
 """The KILLE agent: the wiring the paper's ROSDial and Kille Core do.
 
 One turn: the tutor's words go one by one to the incremental parser, whose events start and narrow
-visual searches at once (:class:`~kille.grounding.Grounder`); when the utterance ends, what the
-searches found and the dialogue act (``a_u``) enter the information state; the dialogue rules fire,
-the planner chooses an action (``a_m``), :class:`~kille.agent_actions.PerceptionActions` carries it
-out on perception and writes the results back as facts; more rules fire, and the reply is the
-system utterance variable (``u_m``). Every word of a reply is written in the YAML rules.
+visual searches at once (:class:`~kille.agent.grounding.Grounder`); when the utterance ends, what
+the searches found and the dialogue act (``a_u``) enter the information state; the dialogue rules
+fire, the planner chooses an action (``a_m``), :class:`~kille.agent.actions.PerceptionActions`
+carries it out on perception and writes the results back as facts; more rules fire, and the reply
+is the system utterance variable (``u_m``). Every word of a reply is written in the YAML rules.
 """
 
 from __future__ import annotations
@@ -15,12 +15,12 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from kille.agent_actions import PerceptionActions, write_facts
+from kille.agent.actions import PerceptionActions, write_facts
+from kille.agent.grounding import Grounder, GroundingResult, phrase_of, search_for
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem, load_domain
 from kille.errors import KilleError, PerceptionError
-from kille.grounding import Grounder, GroundingResult, phrase_of, search_for
 from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
@@ -29,7 +29,7 @@ from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.perceiver import Perception
 from kille.perception.visual_search import SearchManager
 
-RULES = Path(__file__).resolve().parent.parent / "dialogue_rules" / "kille.yaml"
+RULES = Path(__file__).resolve().parents[2] / "dialogue_rules" / "kille.yaml"
 """The dialogue rules of the paper's games."""
 
 USER_ACT = "a_u"

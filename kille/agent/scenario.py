@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-from kille.agent import DEFAULT_SCANS, RULES, Agent, Turn
+from kille.agent.agent import DEFAULT_SCANS, RULES, Agent, Turn
 from kille.backends.base import Backend
 from kille.backends.registry import open_backend
 from kille.errors import KilleError, ScenarioError, yaml_place
