@@ -22,7 +22,7 @@ from kille.backends.base import Backend
 from kille.commands.console import parse_nbest
 from kille.engine.values import format_value
 from kille.errors import KilleError
-from kille.view_snapshot import save_view
+from kille.perception.drawing import save_view
 
 HELP = """\
 Type what you say to the robot, e.g.  This is a cup.   What is this?   Where are the objects?
