@@ -44,8 +44,8 @@ import numpy as np
 
 from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
+from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.config import NetConfig
 from kille.net.console_client import ConsoleClient

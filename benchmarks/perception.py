@@ -25,8 +25,8 @@ from pathlib import Path  # noqa: E402
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
-from kille.backends.frame import RGBDFrame  # noqa: E402
 from kille.backends.registry import open_backend  # noqa: E402
+from kille.frame import RGBDFrame  # noqa: E402
 from kille.perception.memory import ObjectMemory, StoredInstance  # noqa: E402
 from kille.perception.model_files import save_memory  # noqa: E402
 from kille.perception.observation import Observation, Observer  # noqa: E402

@@ -8,9 +8,9 @@ import pytest
 import yaml
 
 from kille.agent.grounding import UNIQUE_REPLY, Grounder, phrase_of
-from kille.backends.frame import RGBDFrame
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
+from kille.frame import RGBDFrame
 from kille.parser.logical_form import Constraint, Description, Relation
 from kille.perception.search_config import SearchConfig
 from kille.perception.visual_search import SearchManager

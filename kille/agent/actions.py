@@ -13,9 +13,9 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation
 from kille.perception.perceiver import Perception

@@ -18,9 +18,9 @@ from pathlib import Path
 from kille.agent.actions import PerceptionActions, write_facts
 from kille.agent.grounding import Grounder, GroundingResult, phrase_of, search_for
 from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem, load_domain
 from kille.errors import KilleError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon

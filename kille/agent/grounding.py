@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
-from kille.backends.frame import RGBDFrame
+from kille.frame import RGBDFrame
 from kille.parser.ambiguity import resolve_attachment
 from kille.parser.events import (
     EntityOpened,

@@ -6,8 +6,8 @@
 """
 
 from kille.backends.base import Backend, EndOfStream, FunctionBackend
-from kille.backends.frame import Intrinsics, RGBDFrame
 from kille.backends.registry import create_backend, known_schemes, open_backend, register_scheme
+from kille.frame import Intrinsics, RGBDFrame
 
 __all__ = [
     "Backend",

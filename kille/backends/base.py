@@ -13,8 +13,8 @@ from collections.abc import Callable, Iterator
 from types import TracebackType
 from typing import Self
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import BackendError
+from kille.frame import RGBDFrame
 
 SCENE_CONTROL = "scene-control"
 """The backend has methods that change the scene (``show``, ``place``, ``rotate``...)."""

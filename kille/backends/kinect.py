@@ -19,10 +19,10 @@ from typing import Any
 import numpy as np
 
 from kille.backends.base import LIVE, Backend
-from kille.backends.frame import KINECT_V1, RGBDFrame
 from kille.backends.kinect_depth import millimetres_to_metres, raw_to_metres
 from kille.backends.spec import BackendSpec
 from kille.errors import BackendError, DeviceError
+from kille.frame import KINECT_V1, RGBDFrame
 
 MICROSOFT = 0x045E
 """USB vendor id of the Kinect's devices."""

@@ -7,8 +7,8 @@ import json
 from pathlib import Path
 
 from kille.agent.grounding import Grounder, GroundingResult
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
+from kille.frame import RGBDFrame
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.perception.search_config import SearchConfig

@@ -10,9 +10,9 @@ from pathlib import Path
 from typing import Any
 
 from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.errors import BackendError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.memory import MATCHERS, ObjectMemory, Recognition
 from kille.perception.observation import Observer, Segmenter

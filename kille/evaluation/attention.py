@@ -22,11 +22,11 @@ import numpy as np
 import yaml
 
 from kille.agent.grounding import Grounder
-from kille.backends.frame import RGBDFrame
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, bar_chart, write_csv
+from kille.frame import RGBDFrame
 from kille.perception.visual_search import SearchManager
 
 SCENES = 5

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.frame import Intrinsics, RGBDFrame
 from kille.net.topics import CAMERA_INFO, IMAGE
 from kille.net.wire import WireError, WireFormat
 

@@ -13,8 +13,8 @@ import threading
 from collections.abc import Callable
 
 from kille.backends.base import LIVE, Backend
-from kille.backends.frame import RGBDFrame
 from kille.errors import BackendError
+from kille.frame import RGBDFrame
 from kille.net.frames import FramePairer
 from kille.net.session import Received, Session, Subscription
 from kille.net.topics import CAMERA_DEPTH, CAMERA_INFO_TOPIC, CAMERA_RGB

@@ -15,8 +15,8 @@ from collections.abc import Callable, Collection
 
 import numpy as np
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.net.frames import frame_stamp
 from kille.net.perception_client import PerceptionClient
 from kille.perception.learned_nouns import MIN_SCORE

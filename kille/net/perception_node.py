@@ -20,8 +20,8 @@ from typing import Any
 
 from kille.agent.actions import Action, PerceptionActions
 from kille.agent.grounding import Grounder
-from kille.backends.frame import RGBDFrame
 from kille.errors import KilleError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.net.detections import detections_message, recognition_message
 from kille.net.frames import FramePairer, frame_stamp
 from kille.net.noun_ranking import segment_from_arguments

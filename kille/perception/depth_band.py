@@ -12,8 +12,8 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.segment import Box, SegmentedObject, segment_from_mask
 
 

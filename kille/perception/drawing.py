@@ -16,8 +16,8 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.saliency import FrameContext, combined_saliency
 from kille.perception.search_config import SearchConfig

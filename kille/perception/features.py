@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
+from kille.frame import RGBDFrame
 from kille.perception.segment import SegmentedObject
 
 DESCRIPTOR_SIZE = 128

@@ -15,7 +15,7 @@ from typing import Protocol
 import cv2
 import numpy as np
 
-from kille.backends.frame import RGBDFrame
+from kille.frame import RGBDFrame
 from kille.perception.observation import Observation
 from kille.perception.perceiver import Perception
 from kille.perception.saliency import FloatMap, FrameContext

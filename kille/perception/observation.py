@@ -9,8 +9,8 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.colour import HUE_BINS, SATURATION_BINS, hue_saturation_histogram
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.features import ObjectFeatures, SiftExtractor

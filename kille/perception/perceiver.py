@@ -11,8 +11,8 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import ModelFileError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.memory import ObjectMemory, Recognition, Reliability, StoredInstance
 from kille.perception.model_files import (
     MEMORY_FILE,

@@ -20,7 +20,7 @@ from collections.abc import Iterator
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
+from kille.frame import RGBDFrame
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 from kille.perception.tabletop import PreparedFrame, TabletopSegmenter

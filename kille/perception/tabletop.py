@@ -9,8 +9,8 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.clustering import euclidean_clusters
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask

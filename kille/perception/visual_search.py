@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.learned_nouns import LearnedNounOperator, NounRecogniser
 from kille.perception.plane import Plane
 from kille.perception.relation_constraints import relation_confidence

@@ -6,7 +6,7 @@ import numpy as np
 
 from kille.agent.agent import Agent
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.frame import Intrinsics, RGBDFrame
 
 
 class CountingCamera:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from kille.backends.frame import RGBDFrame
+from kille.frame import RGBDFrame
 
 
 def make_frame(

@@ -3,8 +3,8 @@ from __future__ import annotations
 import pytest
 
 from kille.backends.base import FINITE, LOOP, EndOfStream, FunctionBackend
-from kille.backends.frame import RGBDFrame
 from kille.errors import BackendError
+from kille.frame import RGBDFrame
 
 from .conftest import make_frame
 

@@ -14,9 +14,9 @@ import pytest
 
 from kille.agent.actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.errors import BackendError, KilleError
+from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.console_client import ConsoleClient
 from kille.net.dialogue_node import DialogueNode

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import Intrinsics, RGBDFrame
 from kille.backends.registry import open_backend
 from kille.errors import PerceptionError
+from kille.frame import Intrinsics, RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.frames import FrameMessages, FramePairer, frame_to_messages, messages_to_frame
 from kille.net.noun_ranking import segment_arguments, segment_from_arguments

@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import KINECT_V1, RGBDFrame
+from kille.frame import KINECT_V1, RGBDFrame
 from kille.perception.observation import Observation, Observer
 
 HEIGHT, WIDTH = 480, 640

@@ -7,9 +7,9 @@ from typing import Any
 
 import yaml
 
-from kille.backends.frame import RGBDFrame
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
+from kille.frame import RGBDFrame
 
 
 def thing(

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
+from kille.frame import RGBDFrame
 from kille.perception.learned_nouns import LearnedNounOperator, LearnedNouns
 from kille.perception.perceiver import Perception
 from kille.perception.saliency import FrameContext

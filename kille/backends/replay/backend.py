@@ -9,8 +9,8 @@ from dataclasses import replace
 from pathlib import Path
 
 from kille.backends.base import FINITE, LOOP, RATE, Backend, EndOfStream
-from kille.backends.frame import RGBDFrame
 from kille.errors import RecordingError
+from kille.frame import RGBDFrame
 
 
 class Recording(ABC):

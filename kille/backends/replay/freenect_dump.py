@@ -14,13 +14,13 @@ from pathlib import Path
 
 import numpy as np
 
-from kille.backends.frame import KINECT_V1, RGBDFrame
 from kille.backends.kinect_depth import metres_to_raw, raw_to_metres
 from kille.backends.replay.backend import Recording
 from kille.backends.replay.intrinsics_file import read_intrinsics
 from kille.backends.replay.pairing import pair_by_time
 from kille.backends.replay.pnm import read_pnm, write_pnm
 from kille.errors import RecordingError
+from kille.frame import KINECT_V1, RGBDFrame
 
 MAX_DIFFERENCE = 1 / 30
 """Colour and depth of one dump pair when they are at most one frame period apart (seconds)."""

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import yaml
 
-from kille.backends.frame import KINECT_V1, Intrinsics
 from kille.errors import RecordingError
+from kille.frame import KINECT_V1, Intrinsics
 
 INTRINSICS_FILE = "intrinsics.yaml"
 _KEYS = ("fx", "fy", "cx", "cy")

@@ -15,10 +15,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import KINECT_V1, Intrinsics, RGBDFrame
 from kille.backends.replay.backend import Recording
 from kille.backends.replay.pairing import TUM_MAX_DIFFERENCE, pair_by_time
 from kille.errors import BackendError, RecordingError
+from kille.frame import KINECT_V1, Intrinsics, RGBDFrame
 
 IMAGE = "sensor_msgs/msg/Image"
 CAMERA_INFO = "sensor_msgs/msg/CameraInfo"

@@ -14,11 +14,11 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import KINECT_V1, RGBDFrame
 from kille.backends.replay.backend import Recording
 from kille.backends.replay.intrinsics_file import read_intrinsics, write_intrinsics
 from kille.backends.replay.pairing import TUM_MAX_DIFFERENCE, pair_by_time
 from kille.errors import RecordingError
+from kille.frame import KINECT_V1, RGBDFrame
 
 DEPTH_SCALE = 5000.0
 """TUM depth PNG units per metre."""

@@ -15,7 +15,6 @@ from pathlib import Path
 import numpy as np
 
 from kille.backends.base import GROUND_TRUTH, SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import resolve_path
 from kille.backends.spec import BackendSpec
 from kille.backends.synthetic.geometry import camera_to_world
@@ -24,6 +23,7 @@ from kille.backends.synthetic.scene import Lighting, Pose, Scene, TablePlace, bu
 from kille.backends.synthetic.scene_reader import load_scene
 from kille.backends.synthetic.sensor_model import SensorModel
 from kille.errors import SceneError
+from kille.frame import RGBDFrame
 
 _NOISE_STREAM = 1
 _JITTER_STREAM = 2

@@ -1,6 +1,6 @@
 """Rotations and the camera's frame for the synthetic renderer.
 
-Camera coordinates are those of :class:`~kille.backends.frame.RGBDFrame`: x right, y down, z
+Camera coordinates are those of :class:`~kille.frame.RGBDFrame`: x right, y down, z
 forward. World coordinates: x right, y away from the camera, z up.
 """
 

@@ -10,8 +10,8 @@ from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 
-from kille.backends.frame import Intrinsics
 from kille.errors import SceneError
+from kille.frame import Intrinsics
 
 SHAPES = ("box", "cylinder", "sphere", "ellipsoid")
 """The shapes an object can have."""

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from kille.backends.frame import Intrinsics
 from kille.backends.synthetic.scene import (
     SHAPES,
     Camera,
@@ -22,6 +21,7 @@ from kille.backends.synthetic.scene import (
 from kille.backends.synthetic.textures import STYLES
 from kille.backends.synthetic.yaml_nodes import NodeReader
 from kille.errors import SceneError
+from kille.frame import Intrinsics
 
 _TOP = {"version", "seed", "camera", "sensor", "lights", "table", "room", "focus", "objects"}
 SCENE_VERSION = 1

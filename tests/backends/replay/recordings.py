@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.frame import Intrinsics, RGBDFrame
 
 
 def gradient_frame(index: int, timestamp: float, height: int = 24, width: int = 32) -> RGBDFrame:

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from kille.backends.base import GROUND_TRUTH, SCENE_CONTROL
-from kille.backends.frame import RGBDFrame
 from kille.backends.synthetic import SyntheticBackend
 from kille.backends.synthetic.scene import bundled_scene_path
 from kille.errors import SceneError
+from kille.frame import RGBDFrame
 
 
 @pytest.fixture

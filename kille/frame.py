@@ -1,4 +1,4 @@
-"""The RGB-D frame every backend delivers and perception consumes."""
+"""The RGB-D frame and camera geometry: backends produce frames, perception consumes them."""
 
 from __future__ import annotations
 
