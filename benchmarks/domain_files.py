@@ -14,8 +14,8 @@ from collections.abc import Callable
 from functools import partial
 from pathlib import Path
 
-from kille.engine.loader import load_domain
-from kille.engine.writer import write_yaml
+from kille.engine.readers.loader import load_domain
+from kille.engine.writers.writer import write_yaml
 
 STEP_BY_STEP = (
     Path(__file__).resolve().parent.parent

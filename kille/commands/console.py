@@ -22,7 +22,7 @@ from typing import TextIO
 from kille.agent.agent import DEFAULT_SCANS, RULES
 from kille.agent.scenario import loop_spec
 from kille.backends.base import Backend
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.engine.system import DialogueSystem
 from kille.engine.values import format_value, split_top_level
 from kille.errors import KilleError, ParseError

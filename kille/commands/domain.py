@@ -15,8 +15,8 @@ import tempfile
 from pathlib import Path
 
 from kille.engine.domain import Domain, RuleKind
-from kille.engine.loader import load_domain
-from kille.engine.writer import write_yaml
+from kille.engine.readers.loader import load_domain
+from kille.engine.writers.writer import write_yaml
 from kille.errors import DomainError
 
 

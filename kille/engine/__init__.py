@@ -3,7 +3,7 @@
 >>> from kille.engine import DialogueSystem, load_domain
 """
 
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.engine.state import Marginal
 from kille.engine.system import DialogueSystem, Module
 

@@ -42,7 +42,7 @@ class DialogueSystem:
     """An information-state dialogue system running a domain's probabilistic rules.
 
     Args:
-        domain: The domain (see :func:`kille.engine.loader.load_domain`).
+        domain: The domain (see :func:`kille.engine.readers.loader.load_domain`).
         planner: Whether the planner chooses actions after each round.
         settings: Settings overriding the domain's (see ``SETTINGS_DEFAULTS``).
         functions: Functions that effect values may call by name, e.g. ``add(1, {X})``.

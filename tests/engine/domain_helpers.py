@@ -6,7 +6,7 @@ from textwrap import dedent
 import pytest
 
 from kille.engine.domain import Domain
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.errors import DomainError
 
 OPENDIAL = Path(__file__).parent / "data" / "opendial"

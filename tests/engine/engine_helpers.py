@@ -3,7 +3,7 @@
 from pathlib import Path
 from textwrap import dedent
 
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.engine.system import DialogueSystem
 
 

@@ -9,9 +9,9 @@ import pytest
 import yaml
 
 from kille.engine.domain import Domain
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.engine.system import DialogueSystem
-from kille.engine.writer import write_yaml
+from kille.engine.writers.writer import write_yaml
 
 DATA = Path(__file__).parent / "data" / "opendial"
 CASES: list[dict[str, Any]] = yaml.safe_load((DATA / "cases.yaml").read_text(encoding="utf-8"))

@@ -6,8 +6,8 @@ import pytest
 from domain_helpers import OPENDIAL, write
 
 from kille.cli import main
-from kille.engine.domain_compare import same_domain
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
+from kille.engine.writers.domain_compare import same_domain
 
 BROKEN = """
 models:

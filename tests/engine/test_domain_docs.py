@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "domain-format.md"
 _BLOCK = re.compile(r"^```yaml\n(.*?)^```", re.DOTALL | re.MULTILINE)

@@ -19,7 +19,7 @@ from kille.engine.domain import (
     RuleKind,
 )
 from kille.engine.expressions import Binary, Number, Parameter
-from kille.engine.loader import RELATION_KEYS, load_domain
+from kille.engine.readers.loader import RELATION_KEYS, load_domain
 from kille.errors import DomainError
 
 FULL = """

@@ -18,7 +18,7 @@ from kille.engine.domain import (
     RuleKind,
 )
 from kille.engine.expressions import Number, Parameter
-from kille.engine.opendial import read_opendial
+from kille.engine.readers.opendial import read_opendial
 
 
 def test_reads_domain1_initial_state_and_models() -> None:

@@ -164,7 +164,7 @@ def test_variable_name_templates_anchor_one_rule_per_match(tmp_path: Path) -> No
     path = tmp_path / "d.yaml"
     from textwrap import dedent
 
-    from kille.engine.loader import load_domain
+    from kille.engine.readers.loader import load_domain
 
     path.write_text(dedent(TEMPLATES))
     system = DialogueSystem(load_domain(path), planner=False)
@@ -254,7 +254,7 @@ def test_modules_are_triggered_and_add_content(tmp_path: Path) -> None:
     path = tmp_path / "d.yaml"
     from textwrap import dedent
 
-    from kille.engine.loader import load_domain
+    from kille.engine.readers.loader import load_domain
 
     path.write_text(dedent(CHAIN))
     system = DialogueSystem(load_domain(path), planner=False)

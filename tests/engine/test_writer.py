@@ -24,10 +24,10 @@ from kille.engine.domain import (
     Rule,
     RuleKind,
 )
-from kille.engine.domain_compare import comparable, same_domain
 from kille.engine.expressions import Number
-from kille.engine.loader import load_domain
-from kille.engine.writer import write_yaml
+from kille.engine.readers.loader import load_domain
+from kille.engine.writers.domain_compare import comparable, same_domain
+from kille.engine.writers.writer import write_yaml
 from kille.errors import DomainError
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 from types import MappingProxyType
 from xml.parsers import expat
 
-from kille.engine.validation import Where
+from kille.engine.readers.validation import Where
 from kille.errors import DomainError
 
 

@@ -1,8 +1,8 @@
 """Writing a domain as YAML (format version 1), the way a person would write it.
 
-:func:`write_yaml` gives text that :func:`kille.engine.loader.load_domain` reads back into an equal
-domain (locations aside). Small parts (conditions, outcomes) are written in flow style on one line
-when they fit; scalars are quoted only where plain YAML would read them differently.
+:func:`write_yaml` gives text that :func:`kille.engine.readers.loader.load_domain` reads back into
+an equal domain (locations aside). Small parts (conditions, outcomes) are written in flow style on
+one line when they fit; scalars are quoted only where plain YAML would read them differently.
 """
 
 from __future__ import annotations
@@ -31,9 +31,9 @@ from kille.engine.domain import (
     Rule,
     RuleKind,
 )
-from kille.engine.loader import FORMAT_VERSION, RELATION_KEYS
+from kille.engine.readers.loader import FORMAT_VERSION, RELATION_KEYS
+from kille.engine.readers.yaml_nodes import SAFE_LOADER, scalar_text
 from kille.engine.values import format_number, format_value
-from kille.engine.yaml_nodes import SAFE_LOADER, scalar_text
 from kille.errors import DomainError
 
 WIDTH = 100

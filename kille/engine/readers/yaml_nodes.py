@@ -14,7 +14,7 @@ from pathlib import Path
 import yaml
 from yaml.constructor import SafeConstructor
 
-from kille.engine.validation import Where
+from kille.engine.readers.validation import Where
 from kille.engine.values import format_number
 from kille.errors import DomainError, yaml_place
 

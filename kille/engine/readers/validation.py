@@ -1,9 +1,9 @@
 """Checks shared by the domain readers: every error names the file, line, column and rule.
 
-Both readers (YAML in :mod:`kille.engine.loader`, OpenDial XML in :mod:`kille.engine.opendial`)
-build the domain model element by element and call these checks with the :class:`Where` of the
-element at hand, so a domain is either read whole or rejected with one clear
-:class:`~kille.errors.DomainError`.
+Both readers (YAML in :mod:`kille.engine.readers.loader`, OpenDial XML in
+:mod:`kille.engine.readers.opendial`) build the domain model element by element and call these
+checks with the :class:`Where` of the element at hand, so a domain is either read whole or rejected
+with one clear :class:`~kille.errors.DomainError`.
 """
 
 from __future__ import annotations

@@ -29,8 +29,8 @@ from kille.engine.domain import (
     RuleKind,
     VariableSpec,
 )
-from kille.engine.imports import DomainParts, resolve_import
-from kille.engine.validation import (
+from kille.engine.readers.imports import DomainParts, resolve_import
+from kille.engine.readers.validation import (
     IdAllocator,
     Where,
     canonical_effects,
@@ -41,8 +41,8 @@ from kille.engine.validation import (
     coerce_setting,
     read_weight,
 )
+from kille.engine.readers.xml_nodes import XmlElement, parse_xml_file
 from kille.engine.values import Value, parse_value, split_top_level
-from kille.engine.xml_nodes import XmlElement, parse_xml_file
 
 SETTING_NAMES = {
     "horizon": "horizon",

@@ -30,9 +30,9 @@ from kille.engine.domain import (
     RuleKind,
     VariableSpec,
 )
-from kille.engine.imports import DomainParts, resolve_import
-from kille.engine.opendial import read_opendial
-from kille.engine.validation import (
+from kille.engine.readers.imports import DomainParts, resolve_import
+from kille.engine.readers.opendial import read_opendial
+from kille.engine.readers.validation import (
     IdAllocator,
     canonical_effects,
     check_outcome_probabilities,
@@ -43,12 +43,13 @@ from kille.engine.validation import (
     coerce_setting,
     read_weight,
 )
+from kille.engine.readers.yaml_nodes import YamlNode, compose_file
 from kille.engine.values import Value, parse_value, split_top_level
-from kille.engine.yaml_nodes import YamlNode, compose_file
 from kille.errors import DomainError
 
 FORMAT_VERSION = 1
-"""The version of the YAML domain format this module reads and :mod:`kille.engine.writer` writes."""
+"""The version of the YAML domain format this module reads and :mod:`~kille.engine.writers.writer`
+writes."""
 
 RELATION_KEYS = {
     "equals": Relation.EQUAL,

@@ -12,7 +12,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from kille.engine.domain import Domain, Model, VariableSpec
-from kille.engine.validation import Where
+from kille.engine.readers.validation import Where
 
 
 def resolve_import(importing: Path, href: str, chain: tuple[Path, ...], where: Where) -> Path:

@@ -1,0 +1,1 @@
+"""Readers of domain files: YAML (with line numbers), OpenDial XML, imports, validation."""

@@ -1,0 +1,1 @@
+"""Writers of domains: YAML and OpenDial XML output, and comparison of two domains."""
