@@ -1,9 +1,11 @@
-"""The dialogue system: the update loop over the information state, the planner, modules.
+"""The dialogue system: the update loop over the information state, with its modules.
 
 One update: while some variable is new, fire every model triggered by the new variables (each
 rule reads the state as it was at the start of the round), combine the probability rules' effects
-into new values of their output variables (weighed against predictions, pruned), keep the utility
-rules for the planner, run the attached modules, and let the planner choose the actions.
+into new values of their output variables (:mod:`~kille.engine.inference`; weighed against
+predictions, pruned), keep the utility rules as the pending decision, run the attached modules,
+and let the :class:`~kille.engine.planner.ForwardPlanner` choose the actions. Demonstrated
+decisions teach utility parameters through the :class:`~kille.engine.learning.WizardLearner`.
 """
 
 from __future__ import annotations
@@ -13,19 +15,16 @@ from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import Protocol
 
-import numpy as np
-
-from kille.engine.conditions import values_equal
-from kille.engine.domain import Domain, EffectMode, Model, RuleKind
-from kille.engine.rules import CACHE_SIZE, AnchoredRule, Effects, GroundEffect, StateNames, anchor
+from kille.engine.domain import Domain, Model, RuleKind
+from kille.engine.inference import Fired, independent_parts, joint_table
+from kille.engine.learning import WizardLearner
+from kille.engine.planner import Decisions, ForwardPlanner
+from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor
 from kille.engine.settings import EngineSettings
-from kille.engine.state import Cluster, InformationState, Marginal, Row
+from kille.engine.state import InformationState, Marginal
 from kille.engine.templates import template
-from kille.engine.values import Value, format_value, parse_value, sort_key
+from kille.engine.values import Value, parse_value
 from kille.errors import EngineError
-
-ACTION_THRESHOLD = 0.001
-"""The planner takes no action when the best expected utility is below this."""
 
 
 class Module(Protocol):
@@ -57,12 +56,11 @@ class DialogueSystem:
     ) -> None:
         self.domain = domain
         self.settings = EngineSettings.from_mappings(domain.settings, settings)
-        self.planner = planner
+        self.planner = ForwardPlanner() if planner else None
         self.functions: dict[str, Callable[..., object]] = dict(functions or {})
         self.modules: list[Module] = []
         self.state = InformationState(self.settings)
-        self._utilities: dict[str, AnchoredRule] = {}
-        self._actions: dict[str, dict[str, Value]] = {}
+        self.decisions = Decisions()
         self._new: dict[str, None] = {}
         self._depth = 0
         self._anchored: dict[AnchoredRule, AnchoredRule] = {}
@@ -72,7 +70,7 @@ class DialogueSystem:
     def start(self) -> None:
         """Reset the state to the domain's initial state and run the first update."""
         self.state = InformationState(self.settings)
-        self._utilities, self._actions, self._new = {}, {}, {}
+        self.decisions, self._new = Decisions(), {}
         for spec in self.domain.parameters:
             self.state.parameters.add(spec.name)
             self.state.set_distribution(spec.name, spec.distribution)
@@ -95,7 +93,7 @@ class DialogueSystem:
     def add_content(self, variable: str, distribution: object) -> None:
         """New evidence: ``variable`` takes ``distribution`` (a value, or a mapping from values
         written as in domain files to probabilities; the remainder goes to None). Then update."""
-        self._observe(variable, _table(distribution))
+        self.observe(variable, _table(distribution))
         self.update()
 
     def add_user_input(self, nbest: Mapping[str, float] | str) -> None:
@@ -104,8 +102,7 @@ class DialogueSystem:
 
     def clear_decisions(self) -> None:
         """Drop the pending action variables and utility rules."""
-        self._utilities.clear()
-        self._actions.clear()
+        self.decisions.clear()
 
     def query(self, variable: str) -> Marginal:
         """The distribution of ``variable``; a variable not in the state is None."""
@@ -117,15 +114,15 @@ class DialogueSystem:
 
     def pending_actions(self) -> dict[str, list[Value]]:
         """The action variables waiting for a decision, with their candidate values."""
-        return {var: list(values.values()) for var, values in self._actions.items()}
+        return {var: list(values.values()) for var, values in self.decisions.actions.items()}
 
     def utility(self, actions: Mapping[str, object]) -> float:
         """Expected utility of a joint assignment of the pending action variables (values written
         as in domain files; a pending action variable left out is None)."""
-        assignment: dict[str, Value] = {var: None for var in self._actions}
+        assignment: dict[str, Value] = {var: None for var in self.decisions.actions}
         for var, value in actions.items():
             assignment[var] = parse_value(value)
-        return self._expected_utility(assignment)
+        return self.decisions.expected_utility(self.state, self.functions, assignment)
 
     def learn_from_decision(self, actions: Mapping[str, object], sharpness: float = 5.0) -> None:
         """Learn from a demonstrated decision (a tutor or wizard chose ``actions``).
@@ -134,28 +131,32 @@ class DialogueSystem:
         under a softmax decision model of the given ``sharpness``; then the chosen actions enter
         the state as evidence, as if the planner had chosen them.
         """
-        chosen: dict[str, Value] = {var: None for var in self._actions}
+        chosen: dict[str, Value] = {var: None for var in self.decisions.actions}
         chosen.update({var: parse_value(value) for var, value in actions.items()})
-        names = sorted({p for rule in self._utilities.values() for p in rule.parameters})
-        if names:
-            options = self._joint_actions()
-            samples = self.state.sample_parameters(names, self.settings.sample_count)
-            likelihoods = []
-            for sample in samples:
-                utilities = np.asarray([self._expected_utility(a, sample) for a in options])
-                picked = self._expected_utility(chosen, sample)
-                top = max(float(utilities.max()), picked)
-                normaliser = np.exp(sharpness * (utilities - top)).sum()
-                likelihoods.append(float(np.exp(sharpness * (picked - top)) / normaliser))
-            weights = np.asarray(likelihoods)
-            if weights.sum() > 0:
-                for name in names:
-                    self.state.set_posterior(name, [d[name] for d in samples], weights)
+        learner = WizardLearner(sharpness, self.settings.sample_count)
+        learner.learn(self.state, self.decisions, self.functions, chosen)
         self.clear_decisions()
         for variable, value in chosen.items():
             if value is not None:
-                self._observe(variable, {value: 1.0})
+                self.observe(variable, {value: 1.0})
         self.update()
+
+    def observe(self, variable: str, table: dict[Value, float]) -> None:
+        """Evidence without an update: ``variable`` takes the distribution ``table``."""
+        self.state.commit(None, (variable,), {(v,): p for v, p in table.items()})
+        self.state.observe_predictions((variable,), self.settings.none_prob)
+        self._tidy(variable)
+        self._new[variable] = None
+
+    def simulation(self) -> DialogueSystem:
+        """A copy without planner to try actions on (the planner's look-ahead)."""
+        copy = DialogueSystem(self.domain, planner=False)
+        copy.settings = self.settings
+        copy.functions = self.functions
+        copy.state = self.state.copy()
+        copy.decisions = self.decisions.copy()
+        copy._depth = self._depth + 1
+        return copy
 
     # ----------------------------------------------------------------- the update loop
 
@@ -178,11 +179,11 @@ class DialogueSystem:
             self._round(updated, writers)
             for module in self.modules:
                 module.trigger(self, updated)
-            if self.planner and self._actions and self._depth == 0:
-                self._plan()
+            if self.planner is not None and self.decisions.actions and self._depth == 0:
+                self._plan(self.planner)
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
-        probability: list[tuple[AnchoredRule, tuple[str, ...]]] = []
+        probability: Fired = []
         names = StateNames(self.state.variables())
         for model in self.domain.models:
             if not _triggered(model, updated):
@@ -202,7 +203,7 @@ class DialogueSystem:
                         for variable in outputs:
                             writers[variable].add(anchored.name)
                     else:
-                        self._add_utility_rule(anchored)
+                        self.decisions.add(anchored, self.state, self.functions)
             if changed and model.blocking:
                 break
         if probability:
@@ -225,9 +226,12 @@ class DialogueSystem:
                 outputs.update(dict.fromkeys(e.variable for e in effects))
         return tuple(outputs) if relevant else None
 
-    def _apply(self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]) -> None:
+    def _apply(self, rules: Fired) -> None:
         """Commit the new values of every output variable, one independent part at a time."""
-        parts = [self._table(part) for part in self._independent_parts(rules)]
+        parts = [
+            joint_table(self.state, self.settings, self.functions, part)
+            for part in independent_parts(self.state, rules)
+        ]
         for cluster, outputs, table in parts:
             self.state.commit(cluster, outputs, table)
         for _, outputs, _ in parts:
@@ -243,267 +247,12 @@ class DialogueSystem:
                 done.add(id(cluster))
                 self.state.tidy(cluster, self.settings.prune_threshold)
 
-    def _independent_parts(
-        self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
-    ) -> list[list[tuple[AnchoredRule, tuple[str, ...]]]]:
-        """Rules connected through a shared cluster or variable must be combined in one table."""
-        keys = [
-            {self.state.key(v) for v in rule.inputs + rule.parameters + outputs}
-            | {f"var:{v}" for v in outputs}
-            for rule, outputs in rules
-        ]
-        return [[rules[i] for i in members] for members in connected(keys)]
-
-    def _table(
-        self, rules: list[tuple[AnchoredRule, tuple[str, ...]]]
-    ) -> tuple[Cluster | None, tuple[str, ...], dict[Row, float]]:
-        """The joint table of the rules' inputs and new output values: exact, or sampled when
-        it would have more than ``max_table_size`` rows."""
-        inputs = tuple(dict.fromkeys(v for rule, _ in rules for v in rule.inputs + rule.parameters))
-        cluster = self.state.merge(inputs) if inputs else None
-        columns = cluster.variables if cluster is not None else ()
-        outputs = tuple(dict.fromkeys(v for _, outs in rules for v in outs))
-        groups = _components(rules)
-        rows = list(cluster.rows.items()) if cluster is not None else [((), 1.0)]
-        order = [v for group in groups for v in dict.fromkeys(v for _, outs in group for v in outs)]
-        positions = [order.index(v) for v in outputs]
-        per_row = []
-        size = 0
-        for row, weight in rows:
-            values = dict(zip(columns, row, strict=True))
-            distributions = [self._group_output(group, values)[0] for group in groups]
-            per_row.append((row, weight, distributions))
-            size += int(np.prod([len(d) for d in distributions]))
-        if size > self.settings.max_table_size:
-            return cluster, outputs, self._sampled_table(per_row, positions)
-        table: dict[Row, float] = {}
-        for row, weight, distributions in per_row:
-            joint: dict[tuple[Value, ...], float] = {(): 1.0}
-            for distribution in distributions:
-                joint = {
-                    left + right: lp * rp
-                    for left, lp in joint.items()
-                    for right, rp in distribution.items()
-                }
-            for output_values, p in joint.items():
-                key = row + tuple(output_values[i] for i in positions)
-                table[key] = table.get(key, 0.0) + weight * p
-        return cluster, outputs, table
-
-    def _sampled_table(
-        self,
-        per_row: list[tuple[Row, float, list[dict[tuple[Value, ...], float]]]],
-        positions: list[int],
-    ) -> dict[Row, float]:
-        """``sample_count`` draws of an input row and each group's output values."""
-        count = self.settings.sample_count
-        rng = self.state.rng
-        weights = np.asarray([weight for _, weight, _ in per_row])
-        picks = rng.choice(len(per_row), size=count, p=weights / weights.sum())
-        table: dict[Row, float] = {}
-        for index in picks:
-            row, _, distributions = per_row[index]
-            drawn: tuple[Value, ...] = ()
-            for distribution in distributions:
-                options = list(distribution)
-                chances = np.asarray([distribution[o] for o in options])
-                drawn += options[int(rng.choice(len(options), p=chances / chances.sum()))]
-            key = row + tuple(drawn[i] for i in positions)
-            table[key] = table.get(key, 0.0) + 1.0 / count
-        return table
-
-    def _group_output(
-        self, group: list[tuple[AnchoredRule, tuple[str, ...]]], values: Mapping[str, Value]
-    ) -> tuple[dict[tuple[Value, ...], float], list[str]]:
-        variables = list(dict.fromkeys(v for _, outs in group for v in outs))
-        combined: dict[Effects, float] = {(): 1.0}
-        for rule, _ in group:
-            key = tuple(values[v] for v in rule.inputs)
-
-            def parameter(name: str, values: Mapping[str, Value] = values) -> Value:
-                return values[name] if name in values else self.state.parameter_value(name)
-
-            result = rule.output(key, parameter, self.functions) or [((), 1.0)]
-            combined = {
-                left + right: lp * rp for left, lp in combined.items() for right, rp in result
-            }
-        distribution: dict[tuple[Value, ...], float] = {}
-        for effects, p in combined.items():
-            partial: dict[tuple[Value, ...], float] = {(): p}
-            for variable in variables:
-                choices = output_values([e for e in effects if e.variable == variable])
-                partial = {
-                    left + (value,): lp * vp
-                    for left, lp in partial.items()
-                    for value, vp in choices
-                }
-            for key, q in partial.items():
-                distribution[key] = distribution.get(key, 0.0) + q
-        return distribution, variables
-
-    def _observe(self, variable: str, table: dict[Value, float]) -> None:
-        self.state.commit(None, (variable,), {(v,): p for v, p in table.items()})
-        self.state.observe_predictions((variable,), self.settings.none_prob)
-        self._tidy(variable)
-        self._new[variable] = None
-
-    # ----------------------------------------------------------------- utilities and planning
-
-    def _add_utility_rule(self, anchored: AnchoredRule) -> None:
-        self._utilities[anchored.name] = anchored
-        for values in self._supports(anchored.inputs):
-            result = anchored.output(values, self.state.parameter_value, self.functions) or []
-            for effects, _ in result:
-                for effect in effects:
-                    candidates = self._actions.setdefault(effect.variable, {})
-                    if effect.mode in (EffectMode.SET, EffectMode.ADD) and _concrete(effect.value):
-                        candidates.setdefault(format_value(effect.value), effect.value)
-
-    def _expected_utility(
-        self, assignment: Mapping[str, Value], parameters: Mapping[str, Value] | None = None
-    ) -> float:
-        """Expected utility of joint actions; parameters at their expected value unless given."""
-        fixed = parameters or {}
-
-        def parameter(name: str) -> Value:
-            return fixed[name] if name in fixed else self.state.parameter_value(name)
-
-        total = 0.0
-        for rule in self._utilities.values():
-            names, table = self.state.joint(rule.inputs)
-            for key, p in table.items():
-                values = dict(zip(names, key, strict=True))
-                inputs = tuple(values.get(v) for v in rule.inputs)
-                for effects, utility in rule.output(inputs, parameter, self.functions) or []:
-                    if all(_satisfied(effect, assignment) for effect in effects):
-                        total += p * utility
-        return total
-
-    def _joint_actions(self) -> list[dict[str, Value]]:
-        variables = sorted(self._actions)
-        options = [[*sorted(self._actions[v].values(), key=sort_key), None] for v in variables]
-        return [dict(zip(variables, combo, strict=True)) for combo in product(*options)]
-
-    def _plan(self) -> None:
-        horizon = self.settings.horizon
-        best: dict[str, Value] | None = None
-        best_value = float("-inf")
-        for assignment in self._joint_actions():
-            utility = self._q_value(assignment, horizon)
-            if utility > best_value + 1e-12:
-                best, best_value = assignment, utility
+    def _plan(self, planner: ForwardPlanner) -> None:
+        best = planner.choose(self)
         self.clear_decisions()
-        if best is None or best_value < ACTION_THRESHOLD:
-            return
-        for variable, action in best.items():
+        for variable, action in (best or {}).items():
             if action is not None:
-                self._observe(variable, {action: 1.0})
-
-    def _q_value(self, assignment: Mapping[str, Value], horizon: int) -> float:
-        value = self._expected_utility(assignment)
-        if horizon <= 1:
-            return value
-        discount = self.settings.discount
-        future = 0.0
-        simulation = self._simulation()
-        simulation.clear_decisions()
-        for variable, action in assignment.items():
-            if action is not None:
-                simulation._observe(variable, {action: 1.0})
-        simulation.update()
-        for observation, p in simulation._predicted_observations():
-            branch = simulation._simulation()
-            branch.clear_decisions()
-            for variable, observed in observation.items():
-                branch._observe(variable, {observed: 1.0})
-            branch.update()
-            options = branch._joint_actions() or [{}]
-            future += p * max(branch._q_value(a, horizon - 1) for a in options)
-        return value + discount * future
-
-    def _predicted_observations(self, count: int = 3) -> list[tuple[dict[str, Value], float]]:
-        predictions = [v for v in self.state.variables() if v.endswith("^p")]
-        if not predictions:
-            return []
-        names, table = self.state.joint(predictions)
-        best = sorted(table.items(), key=lambda item: -item[1])[:count]
-        return [
-            ({name[:-2]: value for name, value in zip(names, row, strict=True)}, p)
-            for row, p in best
-        ]
-
-    def _simulation(self) -> DialogueSystem:
-        copy = DialogueSystem(self.domain, planner=False)
-        copy.settings = self.settings
-        copy.functions = self.functions
-        copy.state = self.state.copy()
-        copy._utilities = dict(self._utilities)
-        copy._actions = {k: dict(v) for k, v in self._actions.items()}
-        copy._depth = self._depth + 1
-        return copy
-
-
-def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
-    """The distribution of a variable given the effects on it drawn from the rules' outcomes.
-
-    Only the best (lowest) priority counts. Adds build a set (united with set values); otherwise
-    the distinct values set split the mass evenly, discarded values excluded; no value is None.
-    """
-    if not effects:
-        return [(None, 1.0)]
-    best = min(e.priority for e in effects)
-    effects = [e for e in effects if e.priority == best]
-    discarded = {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
-    if any(e.mode is EffectMode.ADD for e in effects):
-        items: dict[str, Value] = {}
-        for effect in effects:
-            if effect.mode in (EffectMode.ADD, EffectMode.SET):
-                members = effect.value if isinstance(effect.value, frozenset) else [effect.value]
-                for item in members:
-                    if item is not None and format_value(item) not in discarded:
-                        items.setdefault(format_value(item), item)
-        return [(frozenset(items.values()), 1.0)]
-    values: dict[str, Value] = {}
-    for effect in effects:
-        if effect.mode is EffectMode.SET and format_value(effect.value) not in discarded:
-            values.setdefault(format_value(effect.value), effect.value)
-        elif effect.mode is EffectMode.CLEAR:
-            values.setdefault("None", None)
-    if not values:
-        return [(None, 1.0)]
-    return [(value, 1.0 / len(values)) for value in values.values()]
-
-
-def _components(
-    rules: list[tuple[AnchoredRule, tuple[str, ...]]],
-) -> list[list[tuple[AnchoredRule, tuple[str, ...]]]]:
-    """Group rules that write a common variable (their outcomes must be combined jointly)."""
-    return [[rules[i] for i in members] for members in connected([set(o) for _, o in rules])]
-
-
-def connected(keys: list[set[str]]) -> list[list[int]]:
-    """Indices of items grouped by shared keys (union-find), groups and members in order."""
-    parent = list(range(len(keys)))
-
-    def root(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    owner: dict[str, int] = {}
-    for index, item_keys in enumerate(keys):
-        for key in item_keys:
-            if key in owner:
-                a, b = root(owner[key]), root(index)
-                if a != b:
-                    parent[max(a, b)] = min(a, b)
-            else:
-                owner[key] = index
-    groups: dict[int, list[int]] = {}
-    for index in range(len(keys)):
-        groups.setdefault(root(index), []).append(index)
-    return list(groups.values())
+                self.observe(variable, {action: 1.0})
 
 
 def _triggered(model: Model, updated: set[str]) -> bool:
@@ -512,24 +261,6 @@ def _triggered(model: Model, updated: set[str]) -> bool:
         for trigger in model.triggers
         for variable in updated
     )
-
-
-def _concrete(value: Value) -> bool:
-    return not (isinstance(value, str) and template(value).underspecified)
-
-
-def _satisfied(effect: GroundEffect, assignment: Mapping[str, Value]) -> bool:
-    actual = assignment.get(effect.variable)
-    if effect.mode is EffectMode.CLEAR:
-        return actual is None
-    expected = effect.value
-    if isinstance(expected, str) and template(expected).underspecified:
-        matched = actual is not None and template(expected).match(format_value(actual)) is not None
-    elif effect.mode is EffectMode.ADD and isinstance(actual, frozenset):
-        matched = any(values_equal(item, expected) for item in actual)
-    else:
-        matched = actual is not None and values_equal(actual, expected)
-    return not matched if effect.mode is EffectMode.DISCARD else matched
 
 
 def _table(distribution: object) -> dict[Value, float]:

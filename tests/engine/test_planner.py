@@ -5,6 +5,8 @@ from pathlib import Path
 import pytest
 from engine_helpers import make_system
 
+from kille.engine.planner import ForwardPlanner
+
 LOOK_AHEAD = """
 initial_state:
   info: unknown
@@ -36,7 +38,8 @@ def test_horizon_one_takes_the_best_immediate_action(tmp_path: Path) -> None:
 def test_longer_horizon_looks_ahead_over_predicted_observations(tmp_path: Path) -> None:
     planning = make_system(LOOK_AHEAD, tmp_path, planner=False, horizon=2)
     assert planning.utility({"a_m": "Act"}) == pytest.approx(1.0)
-    assert planning._q_value({"a_m": "Ask"}, 2) == pytest.approx(0.5 + 0.8 * (0.9 * 10 + 0.1 * 1))
+    expected = 0.5 + 0.8 * (0.9 * 10 + 0.1 * 1)
+    assert ForwardPlanner().q_value(planning, {"a_m": "Ask"}, 2) == pytest.approx(expected)
     system = make_system(LOOK_AHEAD, tmp_path, planner=True, horizon=2)
     assert system.query("a_m").prob("Ask") == 1.0
     assert system.query("info^p").prob("known") == pytest.approx(0.9)

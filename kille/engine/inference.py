@@ -1,0 +1,186 @@
+"""Inference for one round of probability rules: the joint tables of their new output values.
+
+Rules connected through a shared cluster or variable are combined in one table, exact or, when it
+would have more than ``max_table_size`` rows, sampled with the state's seeded generator.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+import numpy as np
+
+from kille.engine.domain import EffectMode
+from kille.engine.rules import AnchoredRule, Effects, GroundEffect
+from kille.engine.settings import EngineSettings
+from kille.engine.state import Cluster, InformationState, Row
+from kille.engine.values import Value, format_value
+
+Fired = list[tuple[AnchoredRule, tuple[str, ...]]]
+"""Probability rules with the output variables each may write."""
+
+Functions = Mapping[str, Callable[..., object]]
+
+
+def independent_parts(state: InformationState, rules: Fired) -> list[Fired]:
+    """Rules connected through a shared cluster or variable must be combined in one table."""
+    keys = [
+        {state.key(v) for v in rule.inputs + rule.parameters + outputs}
+        | {f"var:{v}" for v in outputs}
+        for rule, outputs in rules
+    ]
+    return [[rules[i] for i in members] for members in connected(keys)]
+
+
+def joint_table(
+    state: InformationState, settings: EngineSettings, functions: Functions, rules: Fired
+) -> tuple[Cluster | None, tuple[str, ...], dict[Row, float]]:
+    """The joint table of the rules' inputs and new output values: exact, or sampled when
+    it would have more than ``max_table_size`` rows."""
+    inputs = tuple(dict.fromkeys(v for rule, _ in rules for v in rule.inputs + rule.parameters))
+    cluster = state.merge(inputs) if inputs else None
+    columns = cluster.variables if cluster is not None else ()
+    outputs = tuple(dict.fromkeys(v for _, outs in rules for v in outs))
+    groups = _components(rules)
+    rows = list(cluster.rows.items()) if cluster is not None else [((), 1.0)]
+    order = [v for group in groups for v in dict.fromkeys(v for _, outs in group for v in outs)]
+    positions = [order.index(v) for v in outputs]
+    per_row = []
+    size = 0
+    for row, weight in rows:
+        values = dict(zip(columns, row, strict=True))
+        distributions = [_group_output(state, functions, group, values) for group in groups]
+        per_row.append((row, weight, distributions))
+        size += int(np.prod([len(d) for d in distributions]))
+    if size > settings.max_table_size:
+        return cluster, outputs, _sampled_table(state, settings.sample_count, per_row, positions)
+    table: dict[Row, float] = {}
+    for row, weight, distributions in per_row:
+        joint: dict[tuple[Value, ...], float] = {(): 1.0}
+        for distribution in distributions:
+            joint = {
+                left + right: lp * rp
+                for left, lp in joint.items()
+                for right, rp in distribution.items()
+            }
+        for written, p in joint.items():
+            key = row + tuple(written[i] for i in positions)
+            table[key] = table.get(key, 0.0) + weight * p
+    return cluster, outputs, table
+
+
+def _sampled_table(
+    state: InformationState,
+    count: int,
+    per_row: list[tuple[Row, float, list[dict[tuple[Value, ...], float]]]],
+    positions: list[int],
+) -> dict[Row, float]:
+    """``count`` draws of an input row and each group's output values."""
+    rng = state.rng
+    weights = np.asarray([weight for _, weight, _ in per_row])
+    picks = rng.choice(len(per_row), size=count, p=weights / weights.sum())
+    table: dict[Row, float] = {}
+    for index in picks:
+        row, _, distributions = per_row[index]
+        drawn: tuple[Value, ...] = ()
+        for distribution in distributions:
+            options = list(distribution)
+            chances = np.asarray([distribution[o] for o in options])
+            drawn += options[int(rng.choice(len(options), p=chances / chances.sum()))]
+        key = row + tuple(drawn[i] for i in positions)
+        table[key] = table.get(key, 0.0) + 1.0 / count
+    return table
+
+
+def _group_output(
+    state: InformationState, functions: Functions, group: Fired, values: Mapping[str, Value]
+) -> dict[tuple[Value, ...], float]:
+    """The distribution of the values a group of rules writing common variables gives them."""
+    variables = list(dict.fromkeys(v for _, outs in group for v in outs))
+    combined: dict[Effects, float] = {(): 1.0}
+    for rule, _ in group:
+        key = tuple(values[v] for v in rule.inputs)
+
+        def parameter(name: str, values: Mapping[str, Value] = values) -> Value:
+            return values[name] if name in values else state.parameter_value(name)
+
+        result = rule.output(key, parameter, functions) or [((), 1.0)]
+        combined = {
+            left + right: lp * rp for left, lp in combined.items() for right, rp in result
+        }
+    distribution: dict[tuple[Value, ...], float] = {}
+    for effects, p in combined.items():
+        partial: dict[tuple[Value, ...], float] = {(): p}
+        for variable in variables:
+            choices = output_values([e for e in effects if e.variable == variable])
+            partial = {
+                left + (value,): lp * vp
+                for left, lp in partial.items()
+                for value, vp in choices
+            }
+        for key, q in partial.items():
+            distribution[key] = distribution.get(key, 0.0) + q
+    return distribution
+
+
+def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
+    """The distribution of a variable given the effects on it drawn from the rules' outcomes.
+
+    Only the best (lowest) priority counts. Adds build a set (united with set values); otherwise
+    the distinct values set split the mass evenly, discarded values excluded; no value is None.
+    """
+    if not effects:
+        return [(None, 1.0)]
+    best = min(e.priority for e in effects)
+    effects = [e for e in effects if e.priority == best]
+    discarded = {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
+    if any(e.mode is EffectMode.ADD for e in effects):
+        items: dict[str, Value] = {}
+        for effect in effects:
+            if effect.mode in (EffectMode.ADD, EffectMode.SET):
+                members = effect.value if isinstance(effect.value, frozenset) else [effect.value]
+                for item in members:
+                    if item is not None and format_value(item) not in discarded:
+                        items.setdefault(format_value(item), item)
+        return [(frozenset(items.values()), 1.0)]
+    values: dict[str, Value] = {}
+    for effect in effects:
+        if effect.mode is EffectMode.SET and format_value(effect.value) not in discarded:
+            values.setdefault(format_value(effect.value), effect.value)
+        elif effect.mode is EffectMode.CLEAR:
+            values.setdefault("None", None)
+    if not values:
+        return [(None, 1.0)]
+    return [(value, 1.0 / len(values)) for value in values.values()]
+
+
+def _components(
+    rules: list[tuple[AnchoredRule, tuple[str, ...]]],
+) -> list[list[tuple[AnchoredRule, tuple[str, ...]]]]:
+    """Group rules that write a common variable (their outcomes must be combined jointly)."""
+    return [[rules[i] for i in members] for members in connected([set(o) for _, o in rules])]
+
+
+def connected(keys: list[set[str]]) -> list[list[int]]:
+    """Indices of items grouped by shared keys (union-find), groups and members in order."""
+    parent = list(range(len(keys)))
+
+    def root(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    owner: dict[str, int] = {}
+    for index, item_keys in enumerate(keys):
+        for key in item_keys:
+            if key in owner:
+                a, b = root(owner[key]), root(index)
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+            else:
+                owner[key] = index
+    groups: dict[int, list[int]] = {}
+    for index in range(len(keys)):
+        groups.setdefault(root(index), []).append(index)
+    return list(groups.values())

@@ -1,0 +1,165 @@
+"""Decisions and the forward planner, as OpenDial's ``ForwardPlanner`` module of the system.
+
+The utility rules fired in an update leave a pending decision: candidate values of action
+variables and the rules that give joint assignments of them an expected utility. The planner picks
+the assignment of highest expected utility, looking ``horizon`` steps ahead over the predicted
+observations (``var^p``) with a ``discount``; below :data:`ACTION_THRESHOLD` it takes no action.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from itertools import product
+from typing import TYPE_CHECKING
+
+from kille.engine.conditions import values_equal
+from kille.engine.domain import EffectMode
+from kille.engine.rules import AnchoredRule, GroundEffect
+from kille.engine.state import InformationState
+from kille.engine.templates import template
+from kille.engine.values import Value, format_value, sort_key
+
+if TYPE_CHECKING:
+    from kille.engine.system import DialogueSystem
+
+ACTION_THRESHOLD = 0.001
+"""The planner takes no action when the best expected utility is below this."""
+
+
+class Decisions:
+    """The pending decision: the fired utility rules and the candidate values of their actions."""
+
+    def __init__(self) -> None:
+        self.utilities: dict[str, AnchoredRule] = {}
+        self.actions: dict[str, dict[str, Value]] = {}
+
+    def clear(self) -> None:
+        """Drop the pending action variables and utility rules."""
+        self.utilities.clear()
+        self.actions.clear()
+
+    def copy(self) -> Decisions:
+        """An independent copy (for simulations)."""
+        copy = Decisions()
+        copy.utilities = dict(self.utilities)
+        copy.actions = {k: dict(v) for k, v in self.actions.items()}
+        return copy
+
+    def add(
+        self,
+        anchored: AnchoredRule,
+        state: InformationState,
+        functions: Mapping[str, Callable[..., object]],
+    ) -> None:
+        """Add a fired utility rule and the concrete action values it may set."""
+        self.utilities[anchored.name] = anchored
+        for values in product(*(state.support(v) for v in anchored.inputs)):
+            result = anchored.output(values, state.parameter_value, functions) or []
+            for effects, _ in result:
+                for effect in effects:
+                    candidates = self.actions.setdefault(effect.variable, {})
+                    if effect.mode in (EffectMode.SET, EffectMode.ADD) and _concrete(effect.value):
+                        candidates.setdefault(format_value(effect.value), effect.value)
+
+    def expected_utility(
+        self,
+        state: InformationState,
+        functions: Mapping[str, Callable[..., object]],
+        assignment: Mapping[str, Value],
+        parameters: Mapping[str, Value] | None = None,
+    ) -> float:
+        """Expected utility of joint actions; parameters at their expected value unless given."""
+        fixed = parameters or {}
+
+        def parameter(name: str) -> Value:
+            return fixed[name] if name in fixed else state.parameter_value(name)
+
+        total = 0.0
+        for rule in self.utilities.values():
+            names, table = state.joint(rule.inputs)
+            for key, p in table.items():
+                values = dict(zip(names, key, strict=True))
+                inputs = tuple(values.get(v) for v in rule.inputs)
+                for effects, utility in rule.output(inputs, parameter, functions) or []:
+                    if all(_satisfied(effect, assignment) for effect in effects):
+                        total += p * utility
+        return total
+
+    def joint_actions(self) -> list[dict[str, Value]]:
+        """Every joint assignment of the pending action variables (None included)."""
+        variables = sorted(self.actions)
+        options = [[*sorted(self.actions[v].values(), key=sort_key), None] for v in variables]
+        return [dict(zip(variables, combo, strict=True)) for combo in product(*options)]
+
+
+class ForwardPlanner:
+    """Chooses the joint action of highest expected utility over the system's horizon."""
+
+    def choose(self, system: DialogueSystem) -> dict[str, Value] | None:
+        """The best joint assignment, or None when none reaches :data:`ACTION_THRESHOLD`."""
+        horizon = system.settings.horizon
+        best: dict[str, Value] | None = None
+        best_value = float("-inf")
+        for assignment in system.decisions.joint_actions():
+            utility = self.q_value(system, assignment, horizon)
+            if utility > best_value + 1e-12:
+                best, best_value = assignment, utility
+        if best is None or best_value < ACTION_THRESHOLD:
+            return None
+        return best
+
+    def q_value(
+        self, system: DialogueSystem, assignment: Mapping[str, Value], horizon: int
+    ) -> float:
+        """Expected utility of ``assignment`` now plus the discounted best value afterwards."""
+        value = system.decisions.expected_utility(system.state, system.functions, assignment)
+        if horizon <= 1:
+            return value
+        future = 0.0
+        simulation = system.simulation()
+        simulation.decisions.clear()
+        for variable, action in assignment.items():
+            if action is not None:
+                simulation.observe(variable, {action: 1.0})
+        simulation.update()
+        for observation, p in _predicted_observations(simulation.state):
+            branch = simulation.simulation()
+            branch.decisions.clear()
+            for variable, observed in observation.items():
+                branch.observe(variable, {observed: 1.0})
+            branch.update()
+            options = branch.decisions.joint_actions() or [{}]
+            future += p * max(self.q_value(branch, a, horizon - 1) for a in options)
+        return value + system.settings.discount * future
+
+
+def _predicted_observations(
+    state: InformationState, count: int = 3
+) -> list[tuple[dict[str, Value], float]]:
+    predictions = [v for v in state.variables() if v.endswith("^p")]
+    if not predictions:
+        return []
+    names, table = state.joint(predictions)
+    best = sorted(table.items(), key=lambda item: -item[1])[:count]
+    return [
+        ({name[:-2]: value for name, value in zip(names, row, strict=True)}, p)
+        for row, p in best
+    ]
+
+
+def _concrete(value: Value) -> bool:
+    return not (isinstance(value, str) and template(value).underspecified)
+
+
+def _satisfied(effect: GroundEffect, assignment: Mapping[str, Value]) -> bool:
+    actual = assignment.get(effect.variable)
+    if effect.mode is EffectMode.CLEAR:
+        return actual is None
+    expected = effect.value
+    if isinstance(expected, str) and template(expected).underspecified:
+        matched = actual is not None and template(expected).match(format_value(actual)) is not None
+    elif effect.mode is EffectMode.ADD and isinstance(actual, frozenset):
+        matched = any(values_equal(item, expected) for item in actual)
+    else:
+        matched = actual is not None and values_equal(actual, expected)
+    return not matched if effect.mode is EffectMode.DISCARD else matched
