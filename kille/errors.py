@@ -87,6 +87,10 @@ class RecordingError(BackendError):
     """A recording is missing, corrupt or of an unknown layout."""
 
 
+class EndOfStream(BackendError):
+    """A finite source (a recording without looping) has no more frames."""
+
+
 class SceneError(KilleError):
     """A synthetic scene description is invalid."""
 
@@ -105,6 +109,18 @@ class ParseError(KilleError):
 
 class ScenarioError(KilleError):
     """A scenario file is malformed."""
+
+
+class NetConfigError(KilleError):
+    """A distributed-mode setting that cannot be used."""
+
+
+class CommandError(KilleError):
+    """A command that cannot be read or carried out."""
+
+
+class WireError(KilleError):
+    """A message, key or attachment that does not fit kille's wire format."""
 
 
 def yaml_place(error: Exception) -> tuple[int | None, int | None]:

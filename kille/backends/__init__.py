@@ -5,8 +5,9 @@
 ...     frame = backend.read()
 """
 
-from kille.backends.base import Backend, EndOfStream, FunctionBackend
+from kille.backends.base import Backend, FunctionBackend
 from kille.backends.registry import create_backend, known_schemes, open_backend, register_scheme
+from kille.errors import EndOfStream
 from kille.frame import Intrinsics, RGBDFrame
 
 __all__ = [

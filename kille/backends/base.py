@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterator
 from types import TracebackType
 from typing import Self
 
-from kille.errors import BackendError
+from kille.errors import BackendError, EndOfStream
 from kille.frame import RGBDFrame
 
 SCENE_CONTROL = "scene-control"
@@ -28,10 +28,6 @@ FINITE = "finite"
 """The stream can end: :meth:`Backend.read` then raises :class:`EndOfStream`."""
 LIVE = "live"
 """Frames come from a sensor as they happen."""
-
-
-class EndOfStream(BackendError):
-    """A finite source (a recording without looping) has no more frames."""
 
 
 class Backend(ABC):

@@ -17,9 +17,9 @@ from pathlib import Path
 from typing import Any
 
 from kille.agent.scenario import SCENE_STEPS, Step, apply_scene_step
-from kille.backends.base import SCENE_CONTROL, Backend, EndOfStream
+from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.registry import open_backend
-from kille.errors import BackendError, KilleError
+from kille.errors import BackendError, EndOfStream, KilleError
 from kille.net.frames import DEPTH_ENCODINGS, frame_to_messages
 from kille.net.session import Received, Session
 from kille.net.topics import (

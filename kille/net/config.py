@@ -25,7 +25,7 @@ from typing import Any, Literal
 
 import yaml
 
-from kille.errors import KilleError, yaml_place
+from kille.errors import KilleError, NetConfigError, yaml_place
 from kille.net.wire import KEY_STYLES, WireFormat
 
 Mode = Literal["peer", "client", "router"]
@@ -33,10 +33,6 @@ MODES: tuple[Mode, ...] = ("peer", "client", "router")
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 TX_QUEUE_BATCHES = 16
 """Batches Zenoh queues per link for data samples (its maximum)."""
-
-
-class NetConfigError(KilleError):
-    """A distributed-mode setting that cannot be used."""
 
 
 @dataclass(frozen=True)

@@ -16,9 +16,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from kille.errors import WireError
 from kille.frame import Intrinsics, RGBDFrame
 from kille.net.topics import CAMERA_INFO, IMAGE
-from kille.net.wire import WireError, WireFormat
+from kille.net.wire import WireFormat
 
 NS_PER_SECOND = 1_000_000_000
 DEPTH_ENCODINGS = ("32FC1", "16UC1")

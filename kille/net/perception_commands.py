@@ -23,7 +23,7 @@ import json
 from dataclasses import dataclass, field
 from typing import Any
 
-from kille.errors import KilleError
+from kille.errors import CommandError
 
 LEARNING_COMMANDS = frozenset({"learn", "unlearn", "forget", "rename", "learn-relation"})
 """Commands that change what perception knows (the memory is saved after each)."""
@@ -40,10 +40,6 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "act": ("action",),
 }
 """Every command and the text fields it requires."""
-
-
-class CommandError(KilleError):
-    """A command that cannot be read or carried out."""
 
 
 @dataclass(frozen=True)

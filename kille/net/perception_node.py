@@ -20,14 +20,13 @@ from typing import Any
 
 from kille.agent.actions import Action, PerceptionActions
 from kille.agent.grounding import Grounder
-from kille.errors import KilleError, PerceptionError
+from kille.errors import CommandError, KilleError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.net.detections import detections_message, recognition_message
 from kille.net.frames import FramePairer, frame_stamp
 from kille.net.noun_ranking import segment_from_arguments
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
-    CommandError,
     PerceptionCommand,
     encode_facts,
     failure_json,

@@ -25,8 +25,8 @@ from kille.agent.scenario import (
     TranscriptLine,
     loop_spec,
 )
-from kille.errors import KilleError, ScenarioError
-from kille.net.config import NetConfigError, load_net_config
+from kille.errors import KilleError, NetConfigError, ScenarioError
+from kille.net.config import load_net_config
 from kille.net.console_client import ConsoleClient
 from kille.net.requests import Requester
 from kille.net.session import Session, ZenohSession

@@ -29,6 +29,7 @@ from typing import Any, Self
 import zenoh
 import zenoh.ext
 
+from kille.errors import WireError
 from kille.net.config import NetConfig
 from kille.net.wire import (
     COMMAND_QOS,
@@ -36,7 +37,6 @@ from kille.net.wire import (
     Attachment,
     EntityInfo,
     QoS,
-    WireError,
     WireFormat,
     publisher_gid,
 )

@@ -24,7 +24,7 @@ from typing import Any, Literal
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
-from kille.errors import KilleError
+from kille.errors import WireError
 
 KeyStyle = Literal["rmw_zenoh", "ros2dds"]
 KEY_STYLES: tuple[KeyStyle, ...] = ("rmw_zenoh", "ros2dds")
@@ -62,10 +62,6 @@ VISION_MSGS: dict[str, str] = {
     "vision_msgs/msg/Detection3DArray": "std_msgs/Header header\nDetection3D[] detections\n",
 }
 """vision_msgs 4.x definitions of Detection3DArray and its parts (not in rosbags' type stores)."""
-
-
-class WireError(KilleError):
-    """A message, key or attachment that does not fit kille's wire format."""
 
 
 @dataclass(frozen=True)

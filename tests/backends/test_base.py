@@ -2,8 +2,8 @@ from __future__ import annotations
 
 import pytest
 
-from kille.backends.base import FINITE, LOOP, EndOfStream, FunctionBackend
-from kille.errors import BackendError
+from kille.backends.base import FINITE, LOOP, FunctionBackend
+from kille.errors import BackendError, EndOfStream
 from kille.frame import RGBDFrame
 
 from .conftest import make_frame

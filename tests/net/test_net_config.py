@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from kille.net.config import NetConfig, NetConfigError, load_net_config
+from kille.errors import NetConfigError
+from kille.net.config import NetConfig, load_net_config
 from kille.net.session import zenoh_config
 
 

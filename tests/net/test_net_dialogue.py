@@ -15,13 +15,13 @@ import pytest
 from kille.agent.actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
-from kille.errors import BackendError, KilleError
+from kille.errors import BackendError, CommandError, KilleError
 from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.console_client import ConsoleClient
 from kille.net.dialogue_node import DialogueNode
 from kille.net.network_camera import NetworkCamera
-from kille.net.perception_commands import CommandError, decode_facts, encode_facts
+from kille.net.perception_commands import decode_facts, encode_facts
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession

@@ -14,12 +14,12 @@ import pytest
 
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
-from kille.errors import PerceptionError
+from kille.errors import CommandError, PerceptionError, WireError
 from kille.frame import Intrinsics, RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.frames import FrameMessages, FramePairer, frame_to_messages, messages_to_frame
 from kille.net.noun_ranking import segment_arguments, segment_from_arguments
-from kille.net.perception_commands import CommandError, PerceptionCommand
+from kille.net.perception_commands import PerceptionCommand
 from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession, Received
 from kille.net.topics import (
@@ -30,7 +30,7 @@ from kille.net.topics import (
     PERCEPTION_RESULT,
     STRING,
 )
-from kille.net.wire import WireError, WireFormat
+from kille.net.wire import WireFormat
 from kille.perception.depth_band import DepthBandSegmenter
 
 WIRE = WireFormat()

@@ -14,10 +14,9 @@ import pytest
 from kille.agent.scenario import Step, load_scenario
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
-from kille.errors import KilleError, ScenarioError
+from kille.errors import KilleError, NetConfigError, ScenarioError
 from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
-from kille.net.config import NetConfigError
 from kille.net.dialogue_node import DialogueNode
 from kille.net.perception_client import PerceptionClient
 from kille.net.perception_node import PerceptionNode

@@ -7,6 +7,7 @@ import struct
 import numpy as np
 import pytest
 
+from kille.errors import WireError
 from kille.net.wire import (
     ATTACHMENT_SIZE,
     COMMAND_QOS,
@@ -14,7 +15,6 @@ from kille.net.wire import (
     Attachment,
     EntityInfo,
     QoS,
-    WireError,
     WireFormat,
     dds_type_name,
     mangle,

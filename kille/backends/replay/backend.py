@@ -8,8 +8,8 @@ from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
-from kille.backends.base import FINITE, LOOP, RATE, Backend, EndOfStream
-from kille.errors import RecordingError
+from kille.backends.base import FINITE, LOOP, RATE, Backend
+from kille.errors import EndOfStream, RecordingError
 from kille.frame import RGBDFrame
 
 

@@ -4,12 +4,12 @@ from pathlib import Path
 
 import pytest
 
-from kille.backends.base import FINITE, LOOP, RATE, EndOfStream
+from kille.backends.base import FINITE, LOOP, RATE
 from kille.backends.registry import create_backend, open_backend
 from kille.backends.replay import backend as replay_module
 from kille.backends.replay.backend import ReplayBackend
 from kille.backends.replay.tum import TumFolder, write_tum
-from kille.errors import BackendError, RecordingError
+from kille.errors import BackendError, EndOfStream, RecordingError
 
 from .recordings import gradient_frame
 
