@@ -19,6 +19,7 @@ from kille.agent.actions import PerceptionActions, write_facts
 from kille.agent.grounding import Grounder, GroundingResult, phrase_of, search_for
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.engine import DialogueSystem, load_domain
+from kille.engine.recorder import ReplyRecorder
 from kille.errors import KilleError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, UtteranceComplete
@@ -70,32 +71,6 @@ class Turn:
     def reply(self) -> str | None:
         """The last thing said this turn, or None."""
         return self.replies[-1] if self.replies else None
-
-
-class ReplyRecorder:
-    """A module that notes whether the system utterance variable was updated.
-
-    Rules may rework an utterance after the planner chose it (``surface.yaml`` fixes articles),
-    so the reply is the variable's value once the state has settled.
-    """
-
-    def __init__(self) -> None:
-        self.spoke = False
-
-    def start(self, system: DialogueSystem) -> None:
-        """Nothing said yet."""
-        self.spoke = False
-
-    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
-        """Note that the system utterance was updated."""
-        if system.settings.system in updated:
-            self.spoke = True
-
-    def take(self, system: DialogueSystem) -> tuple[str, ...]:
-        """The reply since the last call (none or one)."""
-        spoke, self.spoke = self.spoke, False
-        value = system.query(system.settings.system).best() if spoke else None
-        return () if value is None else (str(value),)
 
 
 class Agent:

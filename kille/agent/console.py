@@ -17,10 +17,10 @@ from pathlib import Path
 from typing import TextIO
 
 from kille.agent.agent import Agent, Turn
-from kille.agent.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
 from kille.backends.base import Backend
-from kille.commands.console import parse_nbest
-from kille.engine.values import format_value
+from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
+from kille.backends.spec import loop_spec
+from kille.engine.console import parse_nbest
 from kille.errors import KilleError
 from kille.perception.drawing import save_view
 
@@ -112,7 +112,7 @@ class AgentConsole:
         if "scene-control" not in backend.capabilities:
             self._say("error: this backend cannot change the scene")
             return
-        apply_scene_step(backend, Step(kind, _scene_value(kind, arguments), 0))
+        apply_scene_step(backend, kind, _scene_value(kind, arguments))
         self._turn(self.agent.notice_scene_change())
 
     def _backend(self, arguments: list[str]) -> None:
@@ -132,17 +132,12 @@ class AgentConsole:
 
     def _state(self) -> None:
         for variable in self.agent.system.variables():
-            self._say(self._describe(variable))
+            self._say(self.agent.system.query(variable).describe())
 
     def _variable(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
             raise ValueError("usage: :var NAME (for example :var a_u)")
-        self._say(self._describe(arguments[0]))
-
-    def _describe(self, variable: str) -> str:
-        marginal = self.agent.system.query(variable)
-        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
-        return f"{variable}: {shown or 'None (1.000)'}"
+        self._say(self.agent.system.query(arguments[0]).describe())
 
     def _models(self, arguments: list[str], act: Callable[[Path], None], done: str) -> None:
         if len(arguments) != 1:

@@ -19,9 +19,10 @@ import yaml
 from kille.agent.agent import DEFAULT_SCANS, RULES, Agent, Turn
 from kille.backends.base import Backend
 from kille.backends.registry import open_backend
+from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
+from kille.backends.spec import loop_spec
 from kille.errors import KilleError, ScenarioError, yaml_place
 
-SCENE_STEPS = ("show", "place", "move", "rotate", "remove")
 STEP_KINDS = ("user", "expect", "backend", *SCENE_STEPS)
 TOP_LEVEL = ("backend", "memory", "rules", "scans", "steps")
 
@@ -240,13 +241,6 @@ def _vector(value: object) -> bool:
     )
 
 
-def loop_spec(spec: str) -> str:
-    """A replay spec that loops (a scenario's camera keeps delivering frames)."""
-    if not spec.startswith("replay:") or "loop=" in spec:
-        return spec
-    return f"{spec}{'&' if '?' in spec else '?'}loop=1"
-
-
 class ScenarioRunner:
     """Plays a scenario against a fresh agent.
 
@@ -332,7 +326,7 @@ class ScenarioRunner:
                 line=step.line,
             )
         try:
-            apply_scene_step(backend, step)
+            apply_scene_step(backend, step.kind, step.value)
         except KilleError as error:
             raise ScenarioError(
                 f"step '{step.kind}': {error.message}", path=self.scenario.path, line=step.line
@@ -343,27 +337,6 @@ class ScenarioRunner:
         self.outcome.transcript.append(line)
         if self.echo is not None:
             self.echo(line)
-
-
-def apply_scene_step(backend: Any, step: Step) -> None:
-    """Carry out a scene step on a backend with the ``scene-control`` capability."""
-    value = step.value
-    if step.kind == "show":
-        backend.show(None if value in (None, "none") else str(value))
-    elif step.kind == "remove":
-        backend.remove(str(value))
-    elif step.kind == "place":
-        backend.place(str(value["id"]), float(value["x"]), float(value["y"]), value.get("yaw"))
-    elif step.kind == "rotate":
-        backend.rotate(str(value["id"]), float(value["degrees"]))
-    elif "by" in value:
-        backend.move(str(value["id"]), *(float(v) for v in value["by"]))
-    else:
-        pose = backend.pose(str(value["id"]))
-        if pose is None:
-            raise ScenarioError(f"{value['id']!r} is not in the scene: place or show it first")
-        delta = (float(t) - p for t, p in zip(value["to"], pose.position, strict=True))
-        backend.move(str(value["id"]), *delta)
 
 
 def run_scenario(path: str | Path, echo: Callable[[TranscriptLine], None] | None = None) -> Outcome:

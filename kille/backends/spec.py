@@ -95,3 +95,10 @@ class BackendSpec:
                 f"backend spec {self.text!r}: option {name}={value!r} is not an integer >= 0"
             )
         return int(value)
+
+
+def loop_spec(spec: str) -> str:
+    """A replay spec that loops (a scenario's camera keeps delivering frames)."""
+    if not spec.startswith("replay:") or "loop=" in spec:
+        return spec
+    return f"{spec}{'&' if '?' in spec else '?'}loop=1"

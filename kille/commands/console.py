@@ -1,43 +1,19 @@
 """``kille console``: talk to the KILLE agent, or with ``--domain FILE`` to a bare dialogue domain.
 
-Without ``--domain`` the console runs the agent (``kille.agent.console``) on ``--backend`` (the
-bundled synthetic scene by default), with ``--memory DIR`` and ``--rules FILE``. With ``--domain``:
-
-Each line is the user's input as an n-best list, ``move left (0.7) ; move right (0.2)`` (an
-utterance without a number has probability 1). The system's reply (the most likely value of the
-system utterance variable, ``settings["system"]``) is printed when it changed this turn. Commands:
-``:state``, ``:var NAME``, ``:help``, ``:quit``. Lines are edited with readline (and kept in its
-history) when the input is a terminal.
+Without ``--domain`` the console runs the agent (:mod:`kille.agent.console`) on ``--backend``
+(the bundled synthetic scene by default), with ``--memory DIR`` and ``--rules FILE``; with
+``--domain`` it runs the engine's console (:mod:`kille.engine.console`). Lines are edited with
+readline (and kept in its history) when the input is a terminal.
 """
 
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 from collections.abc import Iterator
 from pathlib import Path
-from typing import TextIO
 
-from kille.agent.agent import DEFAULT_SCANS, RULES
-from kille.agent.scenario import loop_spec
-from kille.backends.base import Backend
-from kille.engine.readers.loader import load_domain
-from kille.engine.system import DialogueSystem
-from kille.engine.values import format_value, split_top_level
-from kille.errors import KilleError, ParseError
-
-HELP = """\
-Type what the user says, as an n-best list:  move left (0.7) ; move right (0.2)
-(an utterance without a number has probability 1). Commands:
-  :state       every variable of the dialogue state with its distribution
-  :var NAME    the distribution of one variable
-  :help        this text
-  :quit        leave (end of input does too)"""
-
-_HYPOTHESIS = re.compile(
-    r"^(?P<text>.*?)\s*\(\s*(?P<prob>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*\)$"
-)
+from kille.errors import KilleError
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -51,142 +27,21 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     parser.add_argument("--backend", default="synthetic:tabletop", help="the agent's camera")
     parser.add_argument("--memory", type=Path, help="load learned models from and save them to DIR")
-    parser.add_argument("--rules", type=Path, default=RULES, help="the agent's dialogue rules")
-    parser.add_argument("--scans", type=int, default=DEFAULT_SCANS, help="scans per observation")
+    parser.add_argument(
+        "--rules", type=Path, help="the agent's dialogue rules (default: the bundled kille.yaml)"
+    )
+    parser.add_argument("--scans", type=int, help="scans per observation (default 5)")
     parser.set_defaults(handler=run_console)
-
-
-def parse_nbest(line: str) -> dict[str, float]:
-    """Read an n-best list: ``move left (0.7) ; move right (0.2)``; no number means 1.
-
-    The same utterance given twice gets the sum of its probabilities; empty parts are skipped.
-
-    Raises:
-        ParseError: when there is no utterance, a probability has no utterance or lies outside
-            [0, 1], or the probabilities add up to more than 1.
-    """
-    nbest: dict[str, float] = {}
-    for part in filter(None, split_top_level(line, ";")):
-        text, prob = _hypothesis(part)
-        nbest[text] = nbest.get(text, 0.0) + prob
-    if not nbest:
-        raise ParseError("there is no utterance in the input")
-    total = sum(nbest.values())
-    if total > 1.0 + 1e-6:
-        raise ParseError(f"the probabilities add up to {total:g}, more than 1")
-    return nbest
-
-
-def _hypothesis(part: str) -> tuple[str, float]:
-    found = _HYPOTHESIS.match(part)
-    if found is None:
-        return part, 1.0
-    text, prob = found.group("text").strip(), float(found.group("prob"))
-    if not text:
-        raise ParseError(f"'{part}' has no utterance before its probability")
-    if not 0.0 <= prob <= 1.0:
-        raise ParseError(f"the probability of '{text}' must lie in [0, 1], not {prob:g}")
-    return text, prob
-
-
-class _TurnRecorder:
-    """A module that notes which variables were updated since the last reset."""
-
-    def __init__(self) -> None:
-        self.updated: set[str] = set()
-
-    def start(self, system: DialogueSystem) -> None:
-        self.updated.clear()
-
-    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
-        self.updated |= updated
-
-
-class Console:
-    """The console's logic over a started system, writing to ``out`` (testable without a tty).
-
-    Args:
-        system: The dialogue system (not yet started).
-        out: Where replies and state dumps go.
-    """
-
-    def __init__(self, system: DialogueSystem, out: TextIO) -> None:
-        self.system = system
-        self.out = out
-        self.recorder = _TurnRecorder()
-        system.attach(self.recorder)
-
-    def start(self) -> None:
-        """Start the system and print its first reply, if any."""
-        self.system.start()
-        self._reply()
-
-    def handle(self, line: str) -> bool:
-        """Process one input line; False when the user asked to quit."""
-        line = line.strip()
-        if not line:
-            return True
-        if line.startswith(":"):
-            return self._command(line)
-        try:
-            nbest = parse_nbest(line)
-        except ParseError as error:
-            self._say(f"Sorry, I cannot read that input: {error.message}. Type :help for help.")
-            return True
-        self.recorder.updated.clear()
-        try:
-            self.system.add_user_input(nbest)
-        except KilleError as error:
-            self._say(f"Sorry, the dialogue system could not process that: {error}")
-            return True
-        self._reply()
-        return True
-
-    def _command(self, line: str) -> bool:
-        name, _, argument = line.partition(" ")
-        if name in (":quit", ":q", ":exit"):
-            return False
-        if name == ":help":
-            self._say(HELP)
-        elif name == ":state":
-            self._state()
-        elif name == ":var" and argument.strip():
-            self._say(self._describe(argument.strip()))
-        elif name == ":var":
-            self._say("Usage: :var NAME (for example :var a_u)")
-        else:
-            self._say(f"Unknown command '{name}'. Type :help for the commands.")
-        return True
-
-    def _state(self) -> None:
-        variables = self.system.variables()
-        if not variables:
-            self._say("The dialogue state is empty.")
-        for variable in variables:
-            self._say(self._describe(variable))
-
-    def _describe(self, variable: str) -> str:
-        marginal = self.system.query(variable)
-        if marginal.density is not None:
-            return f"{variable} ~ {marginal.density.describe()}"
-        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in marginal.items())
-        return f"{variable}: {shown or 'None (1.000)'}"
-
-    def _reply(self) -> None:
-        name = self.system.settings.system
-        if name in self.recorder.updated:
-            best = self.system.query(name).best()
-            if best is not None:
-                self._say(f"system: {format_value(best)}")
-
-    def _say(self, text: str) -> None:
-        print(text, file=self.out)
 
 
 def run_console(args: argparse.Namespace) -> int:
     """Run the console on stdin/stdout until :quit or end of input."""
     if args.domain is None:
         return run_agent_console(args)
+    from kille.engine.console import Console
+    from kille.engine.readers.loader import load_domain
+    from kille.engine.system import DialogueSystem
+
     system = DialogueSystem(load_domain(args.domain), planner=not args.no_planner)
     console = Console(system, sys.stdout)
     interactive = sys.stdin.isatty()
@@ -203,16 +58,19 @@ def run_console(args: argparse.Namespace) -> int:
 
 def run_agent_console(args: argparse.Namespace) -> int:
     """The agent's console: what the tutor types is said to the agent."""
-    from kille.agent.agent import Agent
+    from kille.agent.agent import DEFAULT_SCANS, RULES, Agent
     from kille.agent.console import AgentConsole
+    from kille.backends.base import Backend
     from kille.backends.registry import open_backend
+    from kille.backends.spec import loop_spec
 
     def opener(spec: str) -> Backend:
         return open_backend(spec, Path.cwd())
 
     backend = opener(loop_spec(args.backend))
+    scans = DEFAULT_SCANS if args.scans is None else args.scans
     try:
-        agent = Agent(backend, args.rules, args.memory, args.scans, told_of_changes=True)
+        agent = Agent(backend, args.rules or RULES, args.memory, scans, told_of_changes=True)
     except KilleError:
         backend.close()
         raise

@@ -106,6 +106,13 @@ class Marginal:
         mean = weights @ points
         return tuple(float(x) for x in mean) if points.ndim > 1 else float(mean)
 
+    def describe(self) -> str:
+        """One line for people: ``name: value (p), ...`` (likeliest first) or ``name ~ density``."""
+        if self.density is not None:
+            return f"{self.variable} ~ {self.density.describe()}"
+        shown = ", ".join(f"{format_value(v)} ({p:.3f})" for v, p in self.items())
+        return f"{self.variable}: {shown or 'None (1.000)'}"
+
     def __repr__(self) -> str:
         if self.density is not None:
             return f"{self.variable} ~ {self.density.describe()}"

@@ -16,9 +16,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-from kille.agent.scenario import SCENE_STEPS, Step, apply_scene_step
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.registry import open_backend
+from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
 from kille.errors import BackendError, EndOfStream, KilleError
 from kille.net.frames import DEPTH_ENCODINGS, frame_to_messages
 from kille.net.session import Received, Session
@@ -164,7 +164,7 @@ class CameraNode:
             raise BackendError("this camera's backend cannot change its scene")
         if kind not in SCENE_STEPS:
             raise BackendError(f"unknown scene step {kind!r}; known: {', '.join(SCENE_STEPS)}")
-        apply_scene_step(self.backend, Step(kind, value, 0))
+        apply_scene_step(self.backend, kind, value)
 
     def _apply(self, command: dict[str, Any]) -> None:
         base = command.get("base")

@@ -16,15 +16,9 @@ from pathlib import Path
 from typing import Any
 
 from kille.agent.agent import Turn
-from kille.agent.scenario import (
-    SCENE_STEPS,
-    Outcome,
-    Scenario,
-    ScenarioRunner,
-    Step,
-    TranscriptLine,
-    loop_spec,
-)
+from kille.agent.scenario import Outcome, Scenario, ScenarioRunner, Step, TranscriptLine
+from kille.backends.scene_steps import SCENE_STEPS
+from kille.backends.spec import loop_spec
 from kille.errors import KilleError, NetConfigError, ScenarioError
 from kille.net.config import load_net_config
 from kille.net.console_client import ConsoleClient

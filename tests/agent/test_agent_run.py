@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from kille.agent.scenario import load_scenario, loop_spec
+from kille.agent.scenario import load_scenario
+from kille.backends.spec import loop_spec
 from kille.cli import main
 from kille.errors import ScenarioError
 

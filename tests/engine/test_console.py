@@ -7,7 +7,7 @@ import pytest
 from domain_helpers import OPENDIAL, load_text, write
 
 from kille.cli import main
-from kille.commands.console import Console, parse_nbest
+from kille.engine.console import Console, parse_nbest
 from kille.engine.system import DialogueSystem
 from kille.errors import ParseError
 
