@@ -94,7 +94,8 @@ def load_freenect() -> ModuleType:
             f"the freenect binding cannot load libfreenect ({error}); install libfreenect"
             " (Debian: apt-get install libfreenect0.5) or rebuild the binding: " + _INSTALL_BINDING
         ) from None
-    return freenect
+    result: ModuleType = freenect
+    return result
 
 
 class KinectBackend(Backend):

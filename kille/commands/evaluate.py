@@ -140,7 +140,8 @@ def _objects_setting(args: argparse.Namespace) -> ObjectsSetting:
 
 
 def _out(args: argparse.Namespace) -> Path:
-    return args.out if args.out is not None else DEFAULT_OUT / args.protocol
+    result: Path = args.out if args.out is not None else DEFAULT_OUT / args.protocol
+    return result
 
 
 def _progress(args: argparse.Namespace, total: int) -> Progress:

@@ -349,9 +349,11 @@ def kappas(tests: Sequence[Test]) -> dict[str, float]:
     }
 
 
-def mean_offsets(examples: Sequence[tuple[str, tuple[float, float, float]]]) -> dict[str, tuple]:
+def mean_offsets(
+    examples: Sequence[tuple[str, tuple[float, float, float]]],
+) -> dict[str, tuple[float, ...]]:
     """Figure 4: the mean learned offset (x, y, z, camera frame) per description."""
-    means: dict[str, tuple] = {}
+    means: dict[str, tuple[float, ...]] = {}
     for description in dict.fromkeys(d for d, _ in examples):
         points = np.array([o for d, o in examples if d == description])
         means[description] = (*(float(v) for v in points.mean(axis=0)), len(points))
@@ -361,7 +363,7 @@ def mean_offsets(examples: Sequence[tuple[str, tuple[float, float, float]]]) -> 
 Templates = tuple[list[str], np.ndarray, np.ndarray, np.ndarray]
 
 
-def _templates(classifier: object, examples: Sequence[tuple[str, tuple]]) -> Templates:
+def _templates(classifier: object, examples: Sequence[tuple[str, tuple[float, ...]]]) -> Templates:
     """Each description's probability over the x–z plane around the landmark, at the mean y
     of that description's examples."""
     xs = np.linspace(-0.45, 0.45, 61)
@@ -539,7 +541,7 @@ def _kappa_section(report: Report, tests: Sequence[Test], agreement: dict[str, f
     )
 
 
-def _offsets_section(report: Report, means: dict[str, tuple], templates: bool) -> None:
+def _offsets_section(report: Report, means: dict[str, tuple[float, ...]], templates: bool) -> None:
     report.heading("Average x, y, z per description (Figure 4)")
     report.text(
         "Offsets of the book's centroid from the car's in the camera frame the agent learns "

@@ -96,7 +96,10 @@ def _depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.gene
         return np.ascontiguousarray(metres, dtype="<f4")
     if encoding == "16UC1":
         millimetres = np.nan_to_num(metres * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
-        return np.rint(np.clip(millimetres, 0, np.iinfo(np.uint16).max)).astype("<u2")
+        result: NDArray[np.generic] = np.rint(
+            np.clip(millimetres, 0, np.iinfo(np.uint16).max)
+        ).astype("<u2")
+        return result
     raise WireError(f"depth encoding {encoding!r} is not one of {', '.join(DEPTH_ENCODINGS)}")
 
 

@@ -162,7 +162,10 @@ class ActBuilder:
     def _act_copular(
         self, subject: NounPhrase | Reference, _cop: Token, complement: Tree[object]
     ) -> tuple[DialogueAct, ...]:
-        return getattr(self, f"_complement_{complement.data}")(subject, *complement.children)
+        result: tuple[DialogueAct, ...] = getattr(self, f"_complement_{complement.data}")(
+            subject, *complement.children
+        )
+        return result
 
     def _subjects(self, subject: NounPhrase | Reference) -> list[Description]:
         if isinstance(subject, Reference):

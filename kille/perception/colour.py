@@ -38,4 +38,7 @@ def histogram_intersection(
     """Similarity in [0, 1] of one normalised histogram with each row of an M×B array: the mass
     they share."""
     rows = np.asarray(stored, dtype=np.float64).reshape(-1, np.size(histogram))
-    return np.minimum(rows, np.asarray(histogram, dtype=np.float64)[None, :]).sum(axis=1)
+    result: NDArray[np.float64] = np.minimum(
+        rows, np.asarray(histogram, dtype=np.float64)[None, :]
+    ).sum(axis=1)
+    return result

@@ -96,7 +96,8 @@ class LearnedNouns:
         hue_bins, saturation_bins = observer.hue_bins, observer.saturation_bins
         hue = np.minimum(hsv[:, 0].astype(np.intp) * hue_bins // 180, hue_bins - 1)
         saturation = hsv[:, 1].astype(np.intp) * saturation_bins // 256
-        return (mean[hue, saturation] / peak).astype(np.float32)
+        result: FloatMap = (mean[hue, saturation] / peak).astype(np.float32)
+        return result
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,10 @@ class Plane:
 
     def distances(self, points: NDArray[np.floating]) -> NDArray[np.float64]:
         """Signed distances (metres) of N×3 points: positive on the camera's side."""
-        return np.asarray(points, dtype=np.float64) @ np.asarray(self.normal) + self.offset
+        result: NDArray[np.float64] = (
+            np.asarray(points, dtype=np.float64) @ np.asarray(self.normal) + self.offset
+        )
+        return result
 
 
 def fit_dominant_plane(

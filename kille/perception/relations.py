@@ -97,7 +97,8 @@ class RelationClassifier:
         logits = self.sharpness * decision
         logits -= logits.max(axis=1, keepdims=True)
         weights = np.exp(logits)
-        return weights / weights.sum(axis=1, keepdims=True)
+        result: NDArray[np.float64] = weights / weights.sum(axis=1, keepdims=True)
+        return result
 
 
 def _features(offsets: NDArray[np.floating] | Sequence[Point]) -> NDArray[np.float64]:

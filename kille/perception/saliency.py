@@ -95,7 +95,8 @@ class FrameContext:
         lengths = np.linalg.norm(normals, axis=1)
         with np.errstate(invalid="ignore", divide="ignore"):
             cosine = np.abs(normals @ np.asarray(self.plane.normal, dtype=np.float32)) / lengths
-        return np.clip(np.nan_to_num(cosine, nan=0.0), 0.0, 1.0).astype(np.float32)
+        result: FloatMap = np.clip(np.nan_to_num(cosine, nan=0.0), 0.0, 1.0).astype(np.float32)
+        return result
 
     def to_map(self, values: FloatMap) -> FloatMap:
         """Per-point values as an H×W map (each grid value fills its cell; 0 off the region)."""
@@ -236,7 +237,8 @@ class LocationSaliency:
         else:
             spread = 2 * self.spread**2
             values = np.exp(-((across - 0.5) ** 2) / spread - ((down - 0.5) ** 2) / spread)
-        return np.clip(values, 0.0, 1.0).astype(np.float32)
+        result: FloatMap = np.clip(values, 0.0, 1.0).astype(np.float32)
+        return result
 
 
 @dataclass(frozen=True)
@@ -350,7 +352,10 @@ class AnyOfSaliency:
 
     def saliency(self, context: FrameContext) -> FloatMap:
         """The pointwise maximum of the alternatives' maps."""
-        return np.maximum.reduce([operator.saliency(context) for operator in self.operators])
+        result: FloatMap = np.maximum.reduce(
+            [operator.saliency(context) for operator in self.operators]
+        )
+        return result
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
         """The best alternative's confidence."""

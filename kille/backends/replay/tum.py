@@ -161,7 +161,8 @@ def write_tum(frames: Iterable[RGBDFrame], folder: Path) -> int:
 def depth_to_png_units(depth: NDArray[np.float32]) -> NDArray[np.uint16]:
     """Metres to TUM 16-bit units (NaN → 0, clipped to the 16-bit range)."""
     scaled = np.nan_to_num(depth * np.float32(DEPTH_SCALE), nan=0.0, posinf=0.0, neginf=0.0)
-    return np.clip(np.round(scaled), 0, 65535).astype(np.uint16)
+    result: NDArray[np.uint16] = np.clip(np.round(scaled), 0, 65535).astype(np.uint16)
+    return result
 
 
 def _write_png(path: Path, image: NDArray[np.integer]) -> None:

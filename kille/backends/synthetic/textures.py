@@ -161,7 +161,8 @@ def _background(kind: str, colour: Colour, rng: np.random.Generator) -> Image:
         shade = 1.0 - 0.22 * grid.astype(np.float32)
     else:
         shade = np.ones((TEXTURE_SIZE, TEXTURE_SIZE), dtype=np.float32)
-    return np.clip(shade[..., None] * base, 0, 255).astype(np.uint8)
+    result: Image = np.clip(shade[..., None] * base, 0, 255).astype(np.uint8)
+    return result
 
 
 def _draw_layer(

@@ -185,7 +185,8 @@ def _value_at(node: yaml.Node | None, key: str) -> yaml.Node | None:
         return None
     for key_node, value in node.value:
         if isinstance(key_node, yaml.ScalarNode) and key_node.value == key:
-            return value
+            result: yaml.Node | None = value
+            return result
     return None
 
 
