@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import random
 
+import pytest
 from agent_helpers import blank_agent
 
 from kille.agent.actions import Action, Facts
@@ -29,6 +30,7 @@ def random_input(rng: random.Random) -> str:
     return rng.choice(["", " ", "\n", "\t", ".", "?!"])
 
 
+@pytest.mark.slow
 def test_ten_thousand_random_inputs_get_polite_replies() -> None:
     agent, _ = blank_agent()
     ran: list[tuple[str, str]] = []

@@ -100,7 +100,11 @@ def _fakenect_library() -> Path:
     return found[0].parent
 
 
+@pytest.mark.slow
 def test_frames_through_libfreenect_replaying_a_dump_with_fakenect(tmp_path: Path) -> None:
+    pytest.importorskip(
+        "freenect", reason="needs libfreenect's Python binding: pip install 'kille[kinect]'"
+    )
     with SyntheticBackend("small", seed=2) as scene:
         scene.show("book-1")
         frames = [scene.read() for _ in range(5)]

@@ -14,7 +14,6 @@ import pytest
 
 from kille.agent.actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
-from kille.backends.registry import open_backend
 from kille.errors import BackendError, CommandError, KilleError
 from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
@@ -26,13 +25,6 @@ from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import CAMERA_RGB, DIALOGUE_SAY, DIALOGUE_TURN, PERCEPTION_LABELS, STRING
-
-
-@pytest.fixture(scope="module")
-def cup_frames() -> list[RGBDFrame]:
-    with open_backend("synthetic:small") as backend:
-        backend.show("cup-1")  # type: ignore[attr-defined]
-        return [backend.read() for _ in range(3)]
 
 
 class Streaming:

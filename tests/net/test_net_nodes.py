@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 from kille.backends.base import FunctionBackend
-from kille.backends.registry import open_backend
 from kille.errors import CommandError, PerceptionError, WireError
 from kille.frame import Intrinsics, RGBDFrame
 from kille.net.camera_node import CameraNode
@@ -35,12 +34,6 @@ from kille.perception.depth_band import DepthBandSegmenter
 
 WIRE = WireFormat()
 
-
-@pytest.fixture(scope="module")
-def cup_frames() -> list[RGBDFrame]:
-    with open_backend("synthetic:small") as backend:
-        backend.show("cup-1")  # type: ignore[attr-defined]
-        return [backend.read() for _ in range(3)]
 
 
 def small_frame() -> RGBDFrame:

@@ -28,6 +28,8 @@ from kille.net.topics import (
     STRING,
 )
 
+pytestmark = pytest.mark.slow  # every test here starts kille processes
+
 KILLE = [sys.executable, "-c", "from kille.cli import entry_point; entry_point()"]
 READY_TIMEOUT = 60.0
 

@@ -163,11 +163,6 @@ def test_a_camera_without_scene_control_says_so(cup_frames: list[RGBDFrame]) -> 
             streaming.join()
 
 
-@pytest.fixture(scope="module")
-def cup_frames() -> list[RGBDFrame]:
-    with open_backend("synthetic:small") as backend:
-        return [backend.read()]
-
 
 def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
     session = InProcessSession(bus, "tutor")
