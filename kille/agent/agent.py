@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
+from importlib import resources
 from pathlib import Path
 
 from kille.agent.actions import PerceptionActions, write_facts
@@ -30,7 +31,7 @@ from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.perceiver import Perception
 from kille.perception.visual_search import SearchManager
 
-RULES = Path(__file__).resolve().parents[2] / "dialogue_rules" / "kille.yaml"
+RULES = Path(str(resources.files("kille.dialogue_rules").joinpath("kille.yaml")))
 """The dialogue rules of the paper's games."""
 
 USER_ACT = "a_u"
