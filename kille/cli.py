@@ -2,13 +2,15 @@
 
 Each command group lives in its own module under :mod:`kille.commands` and exposes
 ``register(subparsers)``; the module registers its sub-commands with a ``handler`` default that
-takes the parsed arguments and returns the exit code.
+takes the parsed arguments and returns the exit code. Command modules import what their handlers
+use when they run, so ``kille --help`` loads no engine, perception or agent.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.util
 import sys
 from collections.abc import Sequence
 
@@ -27,11 +29,12 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.evaluate",
 )
 
-OPTIONAL_COMMANDS: dict[str, tuple[str, tuple[str, ...]]] = {
-    "kille.commands.net": ("net", ("router", "node")),
-    "kille.commands.evaluate": ("eval", ("eval",)),
+OPTIONAL_COMMANDS: dict[str, tuple[str, tuple[str, ...], tuple[str, ...]]] = {
+    "kille.commands.net": ("net", ("router", "node"), ("zenoh", "rosbags")),
+    "kille.commands.evaluate": ("eval", ("eval",), ("matplotlib",)),
 }
-"""Command modules that need an extra: module → (extra, the commands it registers)."""
+"""Command modules that need an extra: module → (extra, the commands it registers, the
+modules of the extra it needs)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -40,6 +43,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"kille {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
+        missing = _missing_module(name)
+        if missing is not None:
+            _register_missing(subparsers, name, missing)
+            continue
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as error:
@@ -51,11 +58,20 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _missing_module(name: str) -> str | None:
+    """The first module of an optional command's extra that is not installed, if any (found
+    without importing it)."""
+    for needed in OPTIONAL_COMMANDS.get(name, ("", (), ()))[2]:
+        if importlib.util.find_spec(needed) is None:
+            return needed
+    return None
+
+
 def _register_missing(
     subparsers: argparse._SubParsersAction[argparse.ArgumentParser], name: str, missing: str
 ) -> None:
     """Commands whose extra is not installed: they say how to install it."""
-    extra, commands = OPTIONAL_COMMANDS[name]
+    extra, commands, _ = OPTIONAL_COMMANDS[name]
 
     def explain(args: argparse.Namespace) -> int:
         raise KilleError(

@@ -5,12 +5,12 @@ from __future__ import annotations
 import argparse
 from itertools import islice
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.kinect import find_kinect_parts, load_freenect
-from kille.backends.registry import open_backend
-from kille.backends.replay.tum import write_tum
 from kille.errors import BackendError, DeviceError
+
+if TYPE_CHECKING:
+    from kille.backends.base import Backend
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -36,6 +36,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_record(args: argparse.Namespace) -> int:
     """Record ``--frames`` frames of ``--backend`` into ``out``."""
+    from kille.backends.registry import open_backend
+    from kille.backends.replay.tum import write_tum
+
     if args.frames < 1:
         raise BackendError(f"--frames must be at least 1, got {args.frames}")
     with open_backend(args.backend) as backend:
@@ -49,6 +52,8 @@ def run_record(args: argparse.Namespace) -> int:
 
 
 def _present(backend: Backend, object_id: str, spec: str) -> None:
+    from kille.backends.base import SCENE_CONTROL
+
     show = getattr(backend, "show", None)
     if SCENE_CONTROL not in backend.capabilities or not callable(show):
         raise BackendError(f"backend {spec!r} cannot present objects (--show needs scene control)")
@@ -57,6 +62,8 @@ def _present(backend: Backend, object_id: str, spec: str) -> None:
 
 def run_devices(args: argparse.Namespace) -> int:
     """Print the Kinect USB devices found, and whether frames can be read from them."""
+    from kille.backends.kinect import find_kinect_parts, load_freenect
+
     parts = find_kinect_parts()
     if not parts:
         print("no Kinect found")

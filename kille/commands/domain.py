@@ -13,11 +13,12 @@ import os
 import sys
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille.engine.domain import Domain, RuleKind
-from kille.engine.readers.loader import load_domain
-from kille.engine.writers.writer import write_yaml
 from kille.errors import DomainError
+
+if TYPE_CHECKING:
+    from kille.engine.domain import Domain
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -35,6 +36,8 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_check(args: argparse.Namespace) -> int:
     """Load the domain and print its summary."""
+    from kille.engine.readers.loader import load_domain
+
     domain = load_domain(args.file)
     print(f"{args.file}: ok: {summary(domain)}")
     return 0
@@ -42,6 +45,9 @@ def run_check(args: argparse.Namespace) -> int:
 
 def run_convert(args: argparse.Namespace) -> int:
     """Write the domain as YAML."""
+    from kille.engine.readers.loader import load_domain
+    from kille.engine.writers.writer import write_yaml
+
     text = write_yaml(load_domain(args.input))
     if args.output is None:
         sys.stdout.write(text)
@@ -53,6 +59,8 @@ def run_convert(args: argparse.Namespace) -> int:
 
 def summary(domain: Domain) -> str:
     """A one-line description: models, rules, variables, parameters, imports."""
+    from kille.engine.domain import RuleKind
+
     rules = [rule for model in domain.models for rule in model.rules]
     utility = sum(1 for rule in rules if rule.kind is RuleKind.UTILITY)
     parts = [

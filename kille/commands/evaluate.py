@@ -7,27 +7,14 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille.agent.agent import DEFAULT_SCANS
-from kille.evaluation.attention import REPETITIONS as ATTENTION_REPETITIONS
-from kille.evaluation.attention import SCENES as ATTENTION_SCENES
-from kille.evaluation.attention import SIZES, AttentionSetting, run_attention
-from kille.evaluation.generalisation import (
-    NEW_INSTANCES,
-    generalisation_steps,
-    run_generalisation,
-)
-from kille.evaluation.objects import ObjectsSetting, objects_steps, run_objects
-from kille.evaluation.progress import Progress
-from kille.evaluation.relations import (
-    TEACHING_REPEATS,
-    TEST_REPEATS,
-    RelationsSetting,
-    relations_steps,
-    run_relations,
-)
-from kille.evaluation.rotation import ANGLES, rotation_steps, run_rotation
-from kille.evaluation.tutor import CATEGORIES
+from kille.errors import KilleError
+
+if TYPE_CHECKING:
+    from kille.evaluation.objects import ObjectsSetting
+    from kille.evaluation.progress import Progress
+
 
 DEFAULT_OUT = Path("eval-results")
 """Reports go to eval-results/<protocol> unless --out says otherwise."""
@@ -51,31 +38,29 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     _object_options(rotation)
     _models_option(rotation)
     rotation.add_argument(
-        "--angles", type=int, nargs="+", default=list(ANGLES), help="degrees (default: 0 … 315)"
+        "--angles", type=int, nargs="+", help="degrees (default: 0 … 315 in 45° steps)"
     )
     rotation.set_defaults(handler=rotation_command)
     general = _protocol(protocols, "generalisation", "the final models on new instances")
     _object_options(general)
     _models_option(general)
-    general.add_argument(
-        "--instances", type=_positive, default=NEW_INSTANCES, help="new instances per category"
-    )
+    general.add_argument("--instances", type=_positive, help="new instances per category")
     general.set_defaults(handler=generalisation_command)
     relations = _protocol(protocols, "relations", "six descriptions taught, judged by two")
     relations.add_argument(
-        "--repeats", type=_positive, default=TEACHING_REPEATS, help="teaching presentations per "
+        "--repeats", type=_positive, help="teaching presentations per "
         "location (default 3)",
     )  # fmt: skip
     relations.add_argument(
-        "--test-repeats", type=_positive, default=TEST_REPEATS, help="test placements per "
+        "--test-repeats", type=_positive, help="test placements per "
         "location (default 2)",
     )  # fmt: skip
     _scans_option(relations)
     relations.set_defaults(handler=relations_command)
     attention = _protocol(protocols, "attention", "time to find a described object")
-    attention.add_argument("--sizes", type=_positive, nargs="+", default=list(SIZES))
-    attention.add_argument("--repetitions", type=_positive, default=ATTENTION_REPETITIONS)
-    attention.add_argument("--scenes", type=_positive, default=ATTENTION_SCENES)
+    attention.add_argument("--sizes", type=_positive, nargs="+", help="objects per scene")
+    attention.add_argument("--repetitions", type=_positive, help="searches per scene")
+    attention.add_argument("--scenes", type=_positive, help="scenes per size")
     attention.set_defaults(handler=attention_command)
 
 
@@ -95,10 +80,8 @@ def _object_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--rounds", type=_positive, default=4, help="rounds (default 4)")
     parser.add_argument(
         "--categories",
-        type=int,
-        choices=range(1, len(CATEGORIES) + 1),
+        type=_positive,
         metavar="N",
-        default=len(CATEGORIES),
         help="the first N of the ten categories (default 10)",
     )
     _scans_option(parser)
@@ -114,8 +97,7 @@ def _scans_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--scans",
         type=_positive,
-        default=DEFAULT_SCANS,
-        help=f"scans per observation (default {DEFAULT_SCANS}, the agent's; the paper took 10)",
+        help="scans per observation (default: the agent's, 5; the paper took 10)",
     )
 
 
@@ -134,7 +116,39 @@ def _positive(text: str) -> int:
     return value
 
 
+def _filled(args: argparse.Namespace) -> argparse.Namespace:
+    """The protocols' own defaults for the options not given (read when a protocol runs, so
+    that ``kille --help`` loads no protocol)."""
+    from kille.agent.agent import DEFAULT_SCANS
+    from kille.evaluation.attention import REPETITIONS, SCENES, SIZES
+    from kille.evaluation.generalisation import NEW_INSTANCES
+    from kille.evaluation.relations import TEACHING_REPEATS, TEST_REPEATS
+    from kille.evaluation.rotation import ANGLES
+    from kille.evaluation.tutor import CATEGORIES
+
+    defaults = {
+        "scans": DEFAULT_SCANS,
+        "categories": len(CATEGORIES),
+        "angles": list(ANGLES),
+        "instances": NEW_INSTANCES,
+        "repeats": TEACHING_REPEATS,
+        "test_repeats": TEST_REPEATS,
+        "sizes": list(SIZES),
+        "repetitions": REPETITIONS,
+        "scenes": SCENES,
+    }
+    for name, value in defaults.items():
+        if getattr(args, name, False) is None:
+            setattr(args, name, value)
+    if getattr(args, "categories", 0) > len(CATEGORIES):
+        raise KilleError(f"--categories: there are {len(CATEGORIES)} categories")
+    return args
+
+
 def _objects_setting(args: argparse.Namespace) -> ObjectsSetting:
+    from kille.evaluation.objects import ObjectsSetting
+    from kille.evaluation.tutor import CATEGORIES
+
     categories = CATEGORIES[: args.categories]
     return ObjectsSetting(args.seed, args.rounds, categories, args.scans, args.colour_weight)
 
@@ -145,6 +159,8 @@ def _out(args: argparse.Namespace) -> Path:
 
 
 def _progress(args: argparse.Namespace, total: int) -> Progress:
+    from kille.evaluation.progress import Progress
+
     return Progress(total, args.protocol, enabled=not args.no_progress)
 
 
@@ -155,7 +171,10 @@ def _done(out: Path, started: float) -> int:
 
 def objects_command(args: argparse.Namespace) -> int:
     """``kille eval objects``."""
+    from kille.evaluation.objects import objects_steps, run_objects
+
     started = time.monotonic()
+    args = _filled(args)
     setting = _objects_setting(args)
     run_objects(setting, _out(args), args.models, _progress(args, objects_steps(setting)))
     return _done(_out(args), started)
@@ -163,7 +182,10 @@ def objects_command(args: argparse.Namespace) -> int:
 
 def rotation_command(args: argparse.Namespace) -> int:
     """``kille eval rotation``."""
+    from kille.evaluation.rotation import rotation_steps, run_rotation
+
     started = time.monotonic()
+    args = _filled(args)
     setting = _objects_setting(args)
     progress = _progress(args, rotation_steps(setting, args.angles))
     run_rotation(setting, _out(args), args.models, tuple(args.angles), progress)
@@ -172,7 +194,10 @@ def rotation_command(args: argparse.Namespace) -> int:
 
 def generalisation_command(args: argparse.Namespace) -> int:
     """``kille eval generalisation``."""
+    from kille.evaluation.generalisation import generalisation_steps, run_generalisation
+
     started = time.monotonic()
+    args = _filled(args)
     setting = _objects_setting(args)
     progress = _progress(args, generalisation_steps(setting, args.instances))
     run_generalisation(setting, _out(args), args.models, args.instances, progress)
@@ -181,7 +206,10 @@ def generalisation_command(args: argparse.Namespace) -> int:
 
 def relations_command(args: argparse.Namespace) -> int:
     """``kille eval relations``."""
+    from kille.evaluation.relations import RelationsSetting, relations_steps, run_relations
+
     started = time.monotonic()
+    args = _filled(args)
     setting = RelationsSetting(args.seed, args.repeats, args.test_repeats, args.scans)
     run_relations(setting, _out(args), _progress(args, relations_steps(setting)))
     return _done(_out(args), started)
@@ -189,7 +217,10 @@ def relations_command(args: argparse.Namespace) -> int:
 
 def attention_command(args: argparse.Namespace) -> int:
     """``kille eval attention``."""
+    from kille.evaluation.attention import AttentionSetting, run_attention
+
     started = time.monotonic()
+    args = _filled(args)
     setting = AttentionSetting(args.seed, tuple(args.sizes), args.repetitions, args.scenes)
     run_attention(setting, _out(args), _progress(args, len(setting.sizes) * setting.scenes))
     return _done(_out(args), started)

@@ -5,14 +5,11 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille.agent.grounding import Grounder, GroundingResult
-from kille.backends.registry import open_backend
-from kille.frame import RGBDFrame
-from kille.parser.incremental import IncrementalParser, words_of
-from kille.parser.lexicon import Lexicon
-from kille.perception.search_config import SearchConfig
-from kille.perception.visual_search import SearchManager
+if TYPE_CHECKING:
+    from kille.agent.grounding import Grounder, GroundingResult
+    from kille.frame import RGBDFrame
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -41,6 +38,13 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_ground(args: argparse.Namespace) -> int:
     """Ground ``args.text`` in one frame of ``args.backend`` and print the result."""
+    from kille.agent.grounding import Grounder
+    from kille.backends.registry import open_backend
+    from kille.parser.incremental import IncrementalParser
+    from kille.parser.lexicon import Lexicon
+    from kille.perception.search_config import SearchConfig
+    from kille.perception.visual_search import SearchManager
+
     config = SearchConfig.load(args.config) if args.config else SearchConfig.default()
     lexicon = Lexicon.load(args.lexicon) if args.lexicon else Lexicon.default()
     manager = SearchManager(config, attention=not args.no_attention, random_state=args.seed)
@@ -60,6 +64,8 @@ def run_ground(args: argparse.Namespace) -> int:
 
 def ground_printing_candidates(grounder: Grounder, text: str, frame: RGBDFrame) -> GroundingResult:
     """Ground word by word, printing each open entity's satisfying objects after every word."""
+    from kille.parser.incremental import words_of
+
     for word in words_of(text):
         grounder.add(word)
         found = grounder.look(frame)

@@ -10,13 +10,13 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from kille.backends.registry import open_backend
 from kille.errors import KilleError
-from kille.net.config import MODES, NetConfig, load_net_config
-from kille.net.frames import DEPTH_ENCODINGS
-from kille.net.wire import DISTROS, KEY_STYLES
+from kille.net.choices import DEPTH_ENCODINGS, DISTRO_NAMES, KEY_STYLES, MODES
+
+if TYPE_CHECKING:
+    from kille.net.config import NetConfig
 
 DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT)
@@ -90,12 +90,14 @@ def _network_options(parser: argparse.ArgumentParser) -> None:
         help="zenoh shared memory between local processes (default on)",
     )
     group.add_argument("--domain-id", type=int, help="ROS_DOMAIN_ID (0)")
-    group.add_argument("--distro", choices=tuple(DISTROS), help="ROS 2 distro (jazzy)")
+    group.add_argument("--distro", choices=DISTRO_NAMES, help="ROS 2 distro (jazzy)")
     group.add_argument("--key-style", choices=KEY_STYLES, help="rmw_zenoh (default) or ros2dds")
     group.add_argument("--bridge-namespace", help="zenoh-bridge-ros2dds namespace (ros2dds)")
 
 
 def _net_config(args: argparse.Namespace, **defaults: Any) -> NetConfig:
+    from kille.net.config import load_net_config
+
     overrides = {
         "mode": args.mode,
         "listen": args.listen,
@@ -148,6 +150,7 @@ def run_router(args: argparse.Namespace) -> int:
 
 def run_camera(args: argparse.Namespace) -> int:
     """Publish frames until the source ends, ``--frames`` were sent, or a signal."""
+    from kille.backends.registry import open_backend
     from kille.net.camera_node import CameraNode
     from kille.net.session import ZenohSession
 

@@ -5,11 +5,10 @@ from __future__ import annotations
 import argparse
 import json
 from dataclasses import asdict
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from kille.parser.events import Event, UtteranceComplete
-from kille.parser.incremental import IncrementalParser
-from kille.parser.lexicon import Lexicon
+if TYPE_CHECKING:
+    from kille.parser.events import Event, UtteranceComplete
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -28,6 +27,10 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_parse(args: argparse.Namespace) -> int:
     """Parse ``args.text``; print events and act as text or JSON."""
+    from kille.parser.events import UtteranceComplete
+    from kille.parser.incremental import IncrementalParser
+    from kille.parser.lexicon import Lexicon
+
     lexicon = Lexicon.load(args.lexicon) if args.lexicon else Lexicon.default()
     parser = IncrementalParser(lexicon)
     trace = parser.parse(args.text)
@@ -57,6 +60,8 @@ def trace_json(
 
 def event_json(event: Event) -> dict[str, Any]:
     """One event as a JSON object with its ``type``."""
+    from kille.parser.events import UtteranceComplete
+
     if isinstance(event, UtteranceComplete):
         return {"type": "UtteranceComplete", "act": str(event.act)}
     return {"type": type(event).__name__, **asdict(event)}
@@ -64,6 +69,8 @@ def event_json(event: Event) -> dict[str, Any]:
 
 def print_trace(trace: list[tuple[str, tuple[Event, ...]]]) -> None:
     """One line per word and event, then the act."""
+    from kille.parser.events import UtteranceComplete
+
     for word, events in trace:
         label = word or "(end)"
         lines = [event.describe() for event in events] or ["-"]

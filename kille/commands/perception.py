@@ -7,18 +7,16 @@ import argparse
 import json
 from itertools import islice
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.registry import open_backend
 from kille.errors import BackendError, PerceptionError
-from kille.frame import RGBDFrame
-from kille.perception.depth_band import DepthBandSegmenter
-from kille.perception.memory import MATCHERS, ObjectMemory, Recognition
-from kille.perception.observation import Observer, Segmenter
-from kille.perception.perceiver import SCANS, Perception
-from kille.perception.segment import SegmentedObject
-from kille.perception.tabletop import TabletopSegmenter
+
+if TYPE_CHECKING:
+    from kille.backends.base import Backend
+    from kille.frame import RGBDFrame
+    from kille.perception.memory import Recognition
+    from kille.perception.observation import Observer, Segmenter
+    from kille.perception.segment import SegmentedObject
 
 SEGMENTERS = ("band", "tabletop")
 
@@ -46,7 +44,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     _backend_options(recognise)
     _scan_option(recognise)
     recognise.add_argument("--memory", required=True, type=Path, help="memory directory")
-    recognise.add_argument("--matcher", choices=MATCHERS, default="indexed")
+    recognise.add_argument(
+        "--matcher", default="indexed", help="indexed (one ANN index, default) or pairwise"
+    )
     recognise.add_argument(
         "--colour-weight", type=float, default=0.25, help="weight of colour in [0, 1] (0.25)"
     )
@@ -74,13 +74,16 @@ def _scan_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--scans",
         type=int,
-        default=SCANS,
-        help=f"consecutive scans to observe (default {SCANS}; fewer if the source ends)",
+        help="consecutive scans to observe (default 10, the paper's; fewer if the source ends)",
     )
 
 
 def run_perceive(args: argparse.Namespace) -> int:
     """Print the objects of the next frame: id, box, centroid, feature count."""
+    from kille.perception.depth_band import DepthBandSegmenter
+    from kille.perception.observation import Observer
+    from kille.perception.tabletop import TabletopSegmenter
+
     frame = _read_frames(args, 1)[0]
     segmenter: Segmenter = (
         TabletopSegmenter() if args.segmenter == "tabletop" else DepthBandSegmenter()
@@ -102,6 +105,8 @@ def run_perceive(args: argparse.Namespace) -> int:
 
 def run_teach(args: argparse.Namespace) -> int:
     """Learn the object in focus into the memory directory."""
+    from kille.perception.perceiver import Perception
+
     perception = Perception().load(args.memory)
     observation = perception.observe(_read_frames(args, args.scans))
     instance = perception.learn(args.label)
@@ -118,6 +123,9 @@ def run_teach(args: argparse.Namespace) -> int:
 
 def run_recognise(args: argparse.Namespace) -> int:
     """Recognise the object in focus against the memory directory."""
+    from kille.perception.memory import ObjectMemory
+    from kille.perception.perceiver import Perception
+
     memory = ObjectMemory(matcher=args.matcher, colour_weight=args.colour_weight)
     perception = Perception(memory=memory).load(args.memory)
     if not perception.memory.instances_:
@@ -134,6 +142,8 @@ def run_recognise(args: argparse.Namespace) -> int:
 
 def run_forget(args: argparse.Namespace) -> int:
     """Forget a label in the memory directory."""
+    from kille.perception.perceiver import Perception
+
     if not args.memory.is_dir():
         raise PerceptionError(f"no memory directory at {args.memory}")
     perception = Perception().load(args.memory)
@@ -143,8 +153,13 @@ def run_forget(args: argparse.Namespace) -> int:
     return 0
 
 
-def _read_frames(args: argparse.Namespace, count: int) -> list[RGBDFrame]:
-    """Up to ``count`` frames from the backend (fewer if it ends), after presenting ``--show``."""
+def _read_frames(args: argparse.Namespace, count: int | None) -> list[RGBDFrame]:
+    """Up to ``count`` frames (perception's scans when None) from the backend (fewer if it
+    ends), after presenting ``--show``."""
+    from kille.backends.registry import open_backend
+    from kille.perception.perceiver import SCANS
+
+    count = SCANS if count is None else count
     if count < 1:
         raise PerceptionError(f"--scans must be at least 1, got {count}")
     with open_backend(args.backend) as backend:
@@ -157,6 +172,8 @@ def _read_frames(args: argparse.Namespace, count: int) -> list[RGBDFrame]:
 
 
 def _present(backend: Backend, object_id: str, spec: str) -> None:
+    from kille.backends.base import SCENE_CONTROL
+
     show = getattr(backend, "show", None)
     if SCENE_CONTROL not in backend.capabilities or not callable(show):
         raise BackendError(f"backend {spec!r} cannot present objects (--show needs scene control)")

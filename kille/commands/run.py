@@ -6,8 +6,10 @@ import argparse
 import json
 from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille.agent.scenario import ScenarioRunner, TranscriptLine, load_scenario
+if TYPE_CHECKING:
+    from kille.agent.scenario import TranscriptLine
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -37,6 +39,8 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_command(args: argparse.Namespace) -> int:
     """Run the scenario; 0 when every expectation held, 1 otherwise."""
+    from kille.agent.scenario import ScenarioRunner, load_scenario
+
     echo = None if args.json else print_line
     scenario = load_scenario(args.file)
     if args.memory is not None:

@@ -20,7 +20,8 @@ from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.registry import open_backend
 from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
 from kille.errors import BackendError, EndOfStream, KilleError
-from kille.net.frames import DEPTH_ENCODINGS, frame_to_messages
+from kille.net.choices import DEPTH_ENCODINGS
+from kille.net.frames import frame_to_messages
 from kille.net.session import Received, Session
 from kille.net.topics import (
     CAMERA_COMMAND,

@@ -21,15 +21,14 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import yaml
 
 from kille.errors import KilleError, NetConfigError, yaml_place
-from kille.net.wire import KEY_STYLES, WireFormat
+from kille.net.choices import KEY_STYLES, MODES, Mode
+from kille.net.wire import WireFormat
 
-Mode = Literal["peer", "client", "router"]
-MODES: tuple[Mode, ...] = ("peer", "client", "router")
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 TX_QUEUE_BATCHES = 16
 """Batches Zenoh queues per link for data samples (its maximum)."""

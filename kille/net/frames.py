@@ -18,12 +18,11 @@ from numpy.typing import NDArray
 
 from kille.errors import WireError
 from kille.frame import Intrinsics, RGBDFrame
+from kille.net.choices import DEPTH_ENCODINGS
 from kille.net.topics import CAMERA_INFO, IMAGE
 from kille.net.wire import WireFormat
 
 NS_PER_SECOND = 1_000_000_000
-DEPTH_ENCODINGS = ("32FC1", "16UC1")
-"""How the camera node may encode depth (the first is the default)."""
 
 
 @dataclass(frozen=True)

@@ -19,22 +19,21 @@ import hashlib
 import struct
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Literal
+from typing import Any
 
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
 from kille.errors import WireError
+from kille.net.choices import DISTRO_NAMES, KEY_STYLES, KeyStyle
 
-KeyStyle = Literal["rmw_zenoh", "ros2dds"]
-KEY_STYLES: tuple[KeyStyle, ...] = ("rmw_zenoh", "ros2dds")
-
-DISTROS: dict[str, Stores] = {
-    "humble": Stores.ROS2_HUMBLE,
-    "jazzy": Stores.ROS2_JAZZY,
-    "kilted": Stores.ROS2_KILTED,
-    "rolling": Stores.LATEST,
-}
+DISTROS: dict[str, Stores] = dict(
+    zip(
+        DISTRO_NAMES,
+        (Stores.ROS2_HUMBLE, Stores.ROS2_JAZZY, Stores.ROS2_KILTED, Stores.LATEST),
+        strict=True,
+    )
+)
 """The ROS 2 distributions kille can speak to, and the rosbags type store of each."""
 
 HASHLESS_DISTROS = frozenset({"humble"})
