@@ -74,7 +74,7 @@ def main() -> None:
     with open_backend("synthetic:tabletop") as backend:
         backend.read()  # textures of the scene are made on the first frame
         for _ in range(args.rounds):
-            agent = Agent(backend, scans=args.scans, told_of_changes=not args.fresh)
+            agent = Agent(backend, scans=args.scans, told_of_changes=not args.fresh).setup()
             timings += run_session(agent, backend)
     frames = "read anew" if args.fresh else "kept while the scene is unchanged"
     print(

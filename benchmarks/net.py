@@ -228,7 +228,7 @@ def report_turns(
     during = [latency for stamp, latency in clock.latency_ns.items() if stamp >= first_stamp]
     print_latency("frame latency while the turns ran", np.array(during) / 1e6)
     with paced(rendered, 1 / camera.period) as source:
-        agent = Agent(source)
+        agent = Agent(source).setup()
         local = time_turns(lambda text: list(agent.say(text).replies), turns)
     print(
         f"utterance -> reply ('What is this?', median of {turns}): across processes"

@@ -91,6 +91,23 @@ def chosen_action(
     return action if action is not None and action.name in names else None
 
 
+HANDLERS = {
+    "Learn": "_learn",
+    "Reinforce": "_reinforce",
+    "Unlearn": "_unlearn",
+    "Rename": "_rename",
+    "Forget": "_forget",
+    "Describe": "_describe",
+    "Observe": "_observe",
+    "LearnRelation": "_learn_relation",
+    "DescribeRelations": "_describe_relations",
+}
+"""Each perception action with the method of :class:`PerceptionActions` that carries it out."""
+
+ACTIONS = tuple(HANDLERS)
+"""The action names perception carries out (in process, or on the perception node)."""
+
+
 class PerceptionActions:
     """Carries out ``a_m`` actions on perception and writes the results back as facts.
 
@@ -113,21 +130,13 @@ class PerceptionActions:
         self.learned = learned
         self.scans = scans
         self._handlers: dict[str, Callable[[tuple[str, ...]], Facts]] = {
-            "Learn": self._learn,
-            "Reinforce": self._reinforce,
-            "Unlearn": self._unlearn,
-            "Rename": self._rename,
-            "Forget": self._forget,
-            "Describe": self._describe,
-            "Observe": self._observe,
-            "LearnRelation": self._learn_relation,
-            "DescribeRelations": self._describe_relations,
+            name: getattr(self, method) for name, method in HANDLERS.items()
         }
 
     @property
     def actions(self) -> tuple[str, ...]:
         """The action names this module carries out."""
-        return tuple(self._handlers)
+        return ACTIONS
 
     def start(self, system: DialogueSystem) -> None:
         """Nothing to prepare."""

@@ -19,7 +19,7 @@ from pathlib import Path
 from kille.agent.actions import PerceptionActions, write_facts
 from kille.agent.grounding import Grounder, GroundingResult, phrase_of, search_for
 from kille.backends.base import SCENE_CONTROL, Backend
-from kille.engine import DialogueSystem, load_domain
+from kille.engine import DialogueSystem, Module, load_domain
 from kille.engine.recorder import ReplyRecorder
 from kille.errors import KilleError, PerceptionError
 from kille.frame import RGBDFrame
@@ -27,7 +27,7 @@ from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.parser.logical_form import DialogueAct, not_understood
-from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
 from kille.perception.perceiver import Perception
 from kille.perception.visual_search import SearchManager
 
@@ -77,6 +77,10 @@ class Turn:
 class Agent:
     """A tutor's conversation partner: a backend, perception, the parser and the engine.
 
+    Building an agent only configures it; :meth:`setup` loads what was learned and the rules and
+    starts the dialogue system (``Agent(camera).setup()``). The parts are passed in, with the
+    in-process ones as defaults; the distributed dialogue node passes remote ones.
+
     Args:
         backend: An open backend (the agent does not close it; see :meth:`switch_backend`).
         rules: The dialogue domain (YAML or OpenDial XML).
@@ -86,6 +90,13 @@ class Agent:
         told_of_changes: The caller calls :meth:`notice_scene_change` after every change to a
             scene under its control (the scenario runner and the console do), so the frames
             read since the last change still show the scene and are used again.
+        perception: The perception the actions run on (default: a fresh :class:`Perception`,
+            loaded from ``memory`` by :meth:`setup`).
+        lexicon: The parser's lexicon (default: the one in ``memory``, else the bundled one).
+        actions: The engine module that carries out the planner's perception actions (default:
+            :class:`PerceptionActions` on ``perception``).
+        nouns: What checks taught nouns in visual searches (default: :class:`LearnedNouns` of
+            ``perception``).
     """
 
     def __init__(
@@ -95,30 +106,51 @@ class Agent:
         memory: str | Path | None = None,
         scans: int = DEFAULT_SCANS,
         told_of_changes: bool = False,
+        *,
+        perception: Perception | None = None,
+        lexicon: Lexicon | None = None,
+        actions: Module | None = None,
+        nouns: NounRecogniser | None = None,
     ) -> None:
         self.backend = backend
+        self.rules = Path(rules)
         self.told_of_changes = told_of_changes
         self.memory = Path(memory) if memory is not None else None
-        self.perception = Perception()
-        lexicon = Lexicon.default()
-        if self.memory is not None:
-            self.perception.load(self.memory)
-            if (self.memory / LEXICON_FILE).exists():
-                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
-        self.parser = IncrementalParser(lexicon)
-        self.searches = SearchManager(learned=LearnedNouns(self.perception))
-        self.grounder = Grounder(self.searches, self.parser)
-        self.actions = PerceptionActions(self.perception, self.frames, self.save, scans)
+        self.perception = perception if perception is not None else Perception()
+        self.lexicon = lexicon
+        self.searches = SearchManager(
+            learned=nouns if nouns is not None else LearnedNouns(self.perception)
+        )
+        self.actions = actions or PerceptionActions(self.perception, self.frames, self.save, scans)
         self.recorder = ReplyRecorder()
-        self.system = DialogueSystem(load_domain(rules))
-        self.system.attach(self.actions)
-        self.system.attach(self.recorder)
+        self.parser: IncrementalParser
+        self.grounder: Grounder
+        self.system: DialogueSystem
         self._recent: list[RGBDFrame] = []
         self._scene_changed = False
         self._heard = 0
         self._words: list[str] = []
+
+    def setup(self) -> Agent:
+        """Load what was learned from the memory folder and the rules, and start the dialogue
+        system (its first reply, if any, is dropped); returns self.
+
+        Raises:
+            KilleError: A corrupt memory folder or lexicon, or a bad rules file.
+        """
+        lexicon = self.lexicon
+        if self.memory is not None:
+            self.perception.load(self.memory)
+            if lexicon is None and (self.memory / LEXICON_FILE).exists():
+                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
+        self.parser = IncrementalParser(lexicon or Lexicon.default())
+        self.grounder = Grounder(self.searches, self.parser)
+        self.system = DialogueSystem(load_domain(self.rules))
+        self.system.attach(self.actions)
+        self.system.attach(self.recorder)
         self.system.start()
         self.recorder.take(self.system)
+        return self
 
     # ------------------------------------------------------------------ senses
 

@@ -263,7 +263,7 @@ class ScenarioRunner:
         scenario = self.scenario
         backend = self._open(scenario.backend, scenario.backend_line)
         try:
-            agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True)
+            agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True).setup()
             for step in scenario.steps:
                 backend = self._play(agent, step, backend)
                 if self.outcome.failure is not None:

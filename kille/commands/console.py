@@ -71,6 +71,7 @@ def run_agent_console(args: argparse.Namespace) -> int:
     scans = DEFAULT_SCANS if args.scans is None else args.scans
     try:
         agent = Agent(backend, args.rules or RULES, args.memory, scans, told_of_changes=True)
+        agent.setup()
     except KilleError:
         backend.close()
         raise

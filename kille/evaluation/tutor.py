@@ -179,7 +179,7 @@ class SimulatedTutor:
     ) -> None:
         self.backend = SyntheticBackend(scene)
         self.backend.__enter__()
-        self.agent = Agent(self.backend, scans=scans)
+        self.agent = Agent(self.backend, scans=scans).setup()
         if colour_weight is not None:
             self.agent.perception.memory = ObjectMemory(colour_weight=colour_weight)
         self.vary = vary

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from kille.agent.actions import ACTIONS
 from kille.agent.agent import LEXICON_FILE, RULES, Agent, Turn
 from kille.errors import KilleError, ModelFileError
 from kille.net.network_camera import NetworkCamera
@@ -97,18 +98,21 @@ class DialogueNode:
         if memory is not None:
             _make_directory(memory)
         self.camera = NetworkCamera(session).open()
-        self.agent = Agent(self.camera, rules, memory=None)
+        lexicon = None
         if memory is not None and (memory / LEXICON_FILE).exists():
-            self.agent.parser.lexicon = Lexicon.load(memory / LEXICON_FILE)
-        # The agent attaches its own PerceptionActions; the remote stand-in takes its place, so
-        # the engine runs its modules in the same order as in process.
+            lexicon = Lexicon.load(memory / LEXICON_FILE)
+        # Perception actions run on the perception node, and it ranks the objects for taught
+        # nouns in visual searches (its memory, not ours).
         client = PerceptionClient(session)
-        remote = RemoteActions(client, self.agent.actions.actions)
-        modules = self.agent.system.modules
-        modules[modules.index(self.agent.actions)] = remote
-        # Taught nouns in visual searches: perception ranks the objects (its memory, not ours).
         self._labels: frozenset[str] = frozenset()
-        self.agent.searches.learned = RemoteLearnedNouns(client, lambda: self._labels)
+        self.agent = Agent(
+            self.camera,
+            rules,
+            memory=None,
+            lexicon=lexicon,
+            actions=RemoteActions(client, ACTIONS),
+            nouns=RemoteLearnedNouns(client, lambda: self._labels),
+        ).setup()
         self._utterances: queue.Queue[Heard | None] = queue.Queue()
         self._lock = threading.Lock()
         self._words: list[str] = []

@@ -31,4 +31,4 @@ def blank_agent() -> tuple[Agent, CountingCamera]:
     """An agent looking at nothing, and its camera."""
     camera = CountingCamera()
     backend = FunctionBackend(camera).open()
-    return Agent(backend, scans=1), camera
+    return Agent(backend, scans=1).setup(), camera

@@ -12,7 +12,7 @@ from kille.backends.base import SCENE_CONTROL, FunctionBackend
 def agent_on(capabilities: frozenset[str], told: bool = True) -> tuple[Agent, CountingCamera]:
     camera = CountingCamera()
     backend = FunctionBackend(camera, capabilities).open()
-    return Agent(backend, scans=2, told_of_changes=told), camera
+    return Agent(backend, scans=2, told_of_changes=told).setup(), camera
 
 
 def test_a_live_source_is_read_for_every_utterance_that_refers() -> None:
