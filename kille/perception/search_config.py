@@ -14,9 +14,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
-from kille.errors import PerceptionError, yaml_place
+from kille.errors import PerceptionError
 from kille.perception.saliency import (
     ColourSaliency,
     HeightSaliency,
@@ -26,6 +25,7 @@ from kille.perception.saliency import (
     SizeSaliency,
     rgb_to_lab,
 )
+from kille.yaml_reader import YamlMap, load_yaml
 
 CONFIG_VERSION = 1
 CONFIG_RESOURCE = "visual_search.yaml"
@@ -92,19 +92,18 @@ class SearchConfig:
     @classmethod
     def from_yaml(cls, text: str, source: str) -> SearchConfig:
         """Parse configuration YAML; ``source`` names it in errors."""
-        try:
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as error:
-            line, _ = yaml_place(error)
-            raise PerceptionError(f"not valid YAML: {error}", path=source, line=line) from error
-        if not isinstance(data, dict) or data.get("version") != CONFIG_VERSION:
+        data = load_yaml(text, source, PerceptionError)
+        if not isinstance(data, YamlMap) or data.get("version") != CONFIG_VERSION:
             message = f"not a visual-search config of version {CONFIG_VERSION}"
-            raise PerceptionError(message, path=source)
+            line = data.line_of("version") if isinstance(data, YamlMap) else 1
+            raise PerceptionError(message, path=source, line=line)
         try:
             return _config(data)
         except PerceptionError as error:
+            if error.path is not None:
+                raise
             raise PerceptionError(error.message, path=source) from error
-        except (AttributeError, KeyError, TypeError, ValueError) as error:
+        except (AttributeError, TypeError, ValueError) as error:
             message = f"malformed search config: {type(error).__name__} {error}"
             raise PerceptionError(message, path=source) from error
 
@@ -182,7 +181,10 @@ def _operator_factories(spec: Mapping[str, Any]) -> dict[str, OperatorFactory]:
         "orientation": OrientationSaliency,
     }
     if kind not in simple:
-        raise PerceptionError(f"unknown operator {kind!r}")
+        message = f"unknown operator {kind!r} (known: colour, size, height, {', '.join(simple)})"
+        if isinstance(spec, YamlMap):
+            raise spec.error(message, "operator")
+        raise PerceptionError(message)
     make = simple[kind]
     return {str(word): _bind(make, str(word)) for word in _checked(make, spec["words"])}
 

@@ -46,21 +46,25 @@ def test_a_config_file_can_add_a_colour(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize(
-    ("text", "message"),
+    ("text", "message", "line"),
     [
-        ("version: 9\nprocessors: {}\n", "version 1"),
-        ("version: 1\nprocessors: {x: {operator: smell, words: [nice]}}\n", "unknown operator"),
-        ("version: 1\nprocessors: {x: {operator: location, words: [up]}}\n", "unknown location"),
-        ("version: 1\nprocessors: {x: {operator: colour}}\n", "malformed"),
-        ("version: 1\nprocessors: [\n", "not valid YAML"),
+        ("version: 9\nprocessors: {}\n", "version 1", 1),
+        ("version: 1\nprocessors: {x: {operator: smell, words: [nice]}}\n", "unknown operator", 2),
+        ("version: 1\nprocessors: {x: {operator: location, words: [up]}}\n", "location", None),
+        ("version: 1\nprocessors:\n  x:\n    operator: colour\n", "needs the key 'words'", 4),
+        ("version: 1\nversion: 1\n", "'version' is given twice", 2),
+        ("version: 1\nprocessors: [\n", "not valid YAML", 3),
     ],
 )
-def test_bad_configs_name_the_file(tmp_path: Path, text: str, message: str) -> None:
+def test_bad_configs_name_the_file_and_line(
+    tmp_path: Path, text: str, message: str, line: int | None
+) -> None:
     path = tmp_path / "bad.yaml"
     path.write_text(text)
     with pytest.raises(PerceptionError, match=message) as caught:
         SearchConfig.load(path)
-    assert "bad.yaml" in str(caught.value)
+    assert caught.value.path == str(path)
+    assert caught.value.line == line
 
 
 def test_the_documented_config_loads() -> None:
