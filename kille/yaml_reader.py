@@ -161,3 +161,9 @@ def _syntax_error(failure: yaml.YAMLError, path: str | Path, error: type[KilleEr
     line, column = yaml_place(failure)
     problem = getattr(failure, "problem", None) or getattr(failure, "context", None)
     return error(f"not valid YAML: {problem or failure}", path=path, line=line, column=column)
+
+
+for _dumper in {yaml.SafeDumper, getattr(yaml, "CSafeDumper", yaml.SafeDumper)}:
+    # Data read here may be written back (a lexicon that learned a noun) as the plain data it is.
+    _dumper.add_representer(YamlMap, yaml.representer.SafeRepresenter.represent_dict)
+    _dumper.add_representer(YamlList, yaml.representer.SafeRepresenter.represent_list)

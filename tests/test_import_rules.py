@@ -8,7 +8,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "kille"
 
-FOUNDATION = {"kille.errors", "kille.frame", "kille.yaml_nodes"}
+FOUNDATION = {"kille.errors", "kille.frame", "kille.yaml_reader"}
 """Top-level modules every part may use: the errors, the RGB-D frame, the YAML node reader."""
 
 BELOW_AGENT = ("engine", "parser", "perception", "backends", "speech")

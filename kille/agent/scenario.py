@@ -21,7 +21,8 @@ from kille.backends.base import Backend
 from kille.backends.registry import open_backend
 from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
 from kille.backends.spec import loop_spec
-from kille.errors import KilleError, ScenarioError, yaml_place
+from kille.errors import KilleError, ScenarioError
+from kille.yaml_reader import compose_yaml, load_yaml
 
 STEP_KINDS = ("user", "expect", "backend", *SCENE_STEPS)
 TOP_LEVEL = ("backend", "memory", "rules", "scans", "steps")
@@ -103,13 +104,10 @@ def load_scenario(path: str | Path) -> Scenario:
     source = Path(path)
     try:
         text = source.read_text(encoding="utf-8")
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
     except OSError as error:
         raise ScenarioError(f"cannot read the scenario: {error.strerror}", path=source) from None
-    except yaml.MarkedYAMLError as error:
-        line, _ = yaml_place(error)
-        raise ScenarioError(f"not YAML: {error.problem}", path=source, line=line) from None
+    root = compose_yaml(text, source, ScenarioError)
+    data = load_yaml(text, source, ScenarioError)
     if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
         raise ScenarioError("a scenario is a mapping with 'backend' and 'steps'", path=source)
     lines = {key.value: value.start_mark.line + 1 for key, value in root.value}

@@ -23,11 +23,10 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from kille.errors import KilleError, NetConfigError, yaml_place
+from kille.errors import KilleError, NetConfigError
 from kille.net.choices import KEY_STYLES, MODES, Mode
 from kille.net.wire import WireFormat
+from kille.yaml_reader import YamlMap, load_yaml
 
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 TX_QUEUE_BATCHES = 16
@@ -113,16 +112,14 @@ def load_net_config(
 
 def _read_yaml(path: Path) -> dict[str, Any]:
     try:
-        document = yaml.safe_load(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise NetConfigError(f"cannot read the settings: {error.strerror}", path=path) from None
-    except yaml.YAMLError as error:
-        line, _ = yaml_place(error)
-        raise NetConfigError(f"not YAML: {error}", path=path, line=line) from None
+    document = load_yaml(text, path, NetConfigError)
     if document is None:
         return {}
-    if not isinstance(document, dict):
-        raise NetConfigError("the settings must be a mapping", path=path)
+    if not isinstance(document, YamlMap):
+        raise NetConfigError("the settings must be a mapping", path=path, line=1)
     return dict(document)
 
 

@@ -17,8 +17,9 @@ from typing import Any
 
 import yaml
 
-from kille.errors import ParseError, yaml_place
+from kille.errors import ParseError
 from kille.parser.grammar import TERMINALS
+from kille.yaml_reader import YamlMap, load_yaml
 
 LEXICON_VERSION = 1
 PACKAGED_LEXICON = "kille/parser/lexicon.yaml"
@@ -173,14 +174,15 @@ def _noun_spec(noun: str, plural: str) -> dict[str, str]:
 
 
 def _parse_yaml(text: str, source: str) -> Mapping[str, Any]:
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        line, _ = yaml_place(error)
-        raise ParseError(f"not valid YAML: {error}", path=source, line=line) from error
-    if not isinstance(data, dict):
-        raise ParseError("a lexicon must be a YAML mapping", path=source)
+    data = load_yaml(text, source, ParseError)
+    if not isinstance(data, YamlMap):
+        raise ParseError("a lexicon must be a YAML mapping", path=source, line=1)
     return data
+
+
+def _line(data: Mapping[str, Any], key: str) -> int | None:
+    """The line of ``key`` in a lexicon read from YAML (None for data built in Python)."""
+    return data.line_of(key) if isinstance(data, YamlMap) else None
 
 
 def _validated(data: Mapping[str, Any], source: str) -> dict[str, Any]:
@@ -189,10 +191,15 @@ def _validated(data: Mapping[str, Any], source: str) -> dict[str, Any]:
         raise ParseError(
             f"unknown lexicon version {version!r} (this kille reads version {LEXICON_VERSION})",
             path=source,
+            line=_line(data, "version"),
         )
     unknown = sorted(set(data) - set(CATEGORY_SECTIONS) - {"version"})
     if unknown:
-        raise ParseError(f"unknown lexicon section(s): {', '.join(unknown)}", path=source)
+        raise ParseError(
+            f"unknown lexicon section(s): {', '.join(unknown)}",
+            path=source,
+            line=_line(data, unknown[0]),
+        )
     return dict(data)
 
 

@@ -90,7 +90,7 @@ def test_replays_loop() -> None:
 @pytest.mark.parametrize(
     ("text", "line", "message"),
     [
-        ("backend: synthetic:tabletop\nsteps: [\n", 3, "not YAML"),
+        ("backend: synthetic:tabletop\nsteps: [\n", 3, "not valid YAML"),
         ("- a list\n", None, "a scenario is a mapping"),
         ("backend: synthetic:tabletop\nstep: []\n", 2, "unknown key 'step'"),
         ("steps:\n  - user: hi\n", 1, "'backend' must be a text"),

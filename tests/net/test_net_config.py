@@ -58,7 +58,7 @@ def test_defaults_sit_below_the_file(tmp_path: Path) -> None:
         ("connect: [1, 2]\n", "connect must be an endpoint"),
         ("mode: client\n", "a client needs"),
         ("- a\n", "must be a mapping"),
-        ("a: [\n", "not YAML"),
+        ("a: [\n", "not valid YAML"),
     ],
 )
 def test_bad_files_name_the_file(tmp_path: Path, text: str, message: str) -> None:

@@ -8,6 +8,7 @@ import yaml
 
 from kille.errors import RecordingError
 from kille.frame import KINECT_V1, Intrinsics
+from kille.yaml_reader import YamlMap, load_yaml_file
 
 INTRINSICS_FILE = "intrinsics.yaml"
 _KEYS = ("fx", "fy", "cx", "cy")
@@ -22,14 +23,14 @@ def read_intrinsics(folder: Path) -> Intrinsics:
     path = folder / INTRINSICS_FILE
     if not path.exists():
         return KINECT_V1
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise RecordingError(f"cannot read camera intrinsics: {error}", path=path) from None
-    if not isinstance(data, dict) or not all(
+    data = load_yaml_file(path, RecordingError)
+    if not isinstance(data, YamlMap) or not all(
         isinstance(data.get(key), int | float) for key in _KEYS
     ):
-        raise RecordingError(f"expected numbers {', '.join(_KEYS)}", path=path)
+        line = data.line if isinstance(data, YamlMap) else 1
+        raise RecordingError(
+            f"camera intrinsics: expected numbers {', '.join(_KEYS)}", path=path, line=line
+        )
     return Intrinsics(*(float(data[key]) for key in _KEYS))
 
 

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import yaml
 
-from kille.errors import SceneError, yaml_place
+from kille.errors import SceneError
+from kille.yaml_reader import compose_yaml
 
 _TRUE = {"true", "yes", "on"}
 _FALSE = {"false", "no", "off"}
@@ -38,17 +39,7 @@ class NodeReader:
         Raises:
             SceneError: The text is not YAML or is empty.
         """
-        try:
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-        except yaml.YAMLError as error:
-            line, column = yaml_place(error)
-            problem = getattr(error, "problem", None) or str(error)
-            raise SceneError(
-                f"not valid YAML: {problem}", path=path, line=line, column=column
-            ) from None
-        if node is None:
-            raise SceneError("the scene file is empty", path=path, line=1)
-        return cls(node, path)
+        return cls(compose_yaml(text, path, SceneError, empty="the scene file is empty"), path)
 
     def error(self, message: str) -> SceneError:
         """A SceneError at this node, naming its key."""

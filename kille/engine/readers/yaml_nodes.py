@@ -16,13 +16,12 @@ from yaml.constructor import SafeConstructor
 
 from kille.engine.readers.validation import Where
 from kille.engine.values import format_number
-from kille.errors import DomainError, yaml_place
+from kille.errors import DomainError
+from kille.yaml_reader import compose_yaml, read_text
 
 _CORE = "tag:yaml.org,2002:"
 _TEXT_TAGS = {_CORE + name for name in ("str", "timestamp", "value", "merge", "binary")}
 _CONSTRUCTOR = SafeConstructor()
-SAFE_LOADER: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-"""The safe loader, libyaml's when PyYAML was built with it (same nodes and marks, faster)."""
 
 
 def compose_file(path: Path) -> YamlNode:
@@ -31,11 +30,7 @@ def compose_file(path: Path) -> YamlNode:
     Raises:
         DomainError: when the file cannot be read, is not YAML, or is empty.
     """
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise DomainError(f"cannot read the file: {error}", path=path) from None
-    return compose_text(text, str(path))
+    return compose_text(read_text(path, DomainError), str(path))
 
 
 def compose_text(text: str, path: str) -> YamlNode:
@@ -44,19 +39,7 @@ def compose_text(text: str, path: str) -> YamlNode:
     Raises:
         DomainError: when the text is not YAML or holds no document.
     """
-    try:
-        node = yaml.compose(text, Loader=SAFE_LOADER)
-    except yaml.MarkedYAMLError as error:
-        line, column = yaml_place(error)
-        problem = error.problem or error.context or "syntax error"
-        raise DomainError(
-            f"not valid YAML: {problem}", path=path, line=line, column=column
-        ) from None
-    except yaml.YAMLError as error:
-        raise DomainError(f"not valid YAML: {error}", path=path) from None
-    if node is None:
-        raise DomainError("the file holds no YAML document", path=path, line=1, column=1)
-    return YamlNode(node, path)
+    return YamlNode(compose_yaml(text, path, DomainError), path)
 
 
 def scalar_text(node: yaml.ScalarNode) -> str | None:

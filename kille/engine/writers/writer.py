@@ -32,9 +32,10 @@ from kille.engine.domain import (
     RuleKind,
 )
 from kille.engine.readers.loader import FORMAT_VERSION, RELATION_KEYS
-from kille.engine.readers.yaml_nodes import SAFE_LOADER, scalar_text
+from kille.engine.readers.yaml_nodes import scalar_text
 from kille.engine.values import format_number, format_value
 from kille.errors import DomainError
+from kille.yaml_reader import SAFE_LOADER
 
 WIDTH = 100
 """Longest line the writer aims for."""
