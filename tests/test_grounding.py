@@ -7,7 +7,8 @@ from functools import cache
 import pytest
 import yaml
 
-from kille.agent.grounding import UNIQUE_REPLY, Grounder, phrase_of
+from kille.agent.agent import RULES
+from kille.agent.grounding import Grounder, GroundingResult, phrase_of, rules_reply
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.frame import RGBDFrame
@@ -45,9 +46,20 @@ def frame() -> RGBDFrame:
         return backend.read()
 
 
-def ground(text: str, attention: bool = True) -> tuple[str, tuple[str, ...]]:
-    result = Grounder(SearchManager(attention=attention)).ground(text, frame())
-    return result.reply, result.referents
+UNIQUE_REPLY = (
+    "I was not able to identify a single referent. Please use a uniquely-identifying description."
+)
+
+
+def worded(grounder: Grounder, result: GroundingResult) -> str | None:
+    """The reply the agent's rules give to the grounder's outcome."""
+    return rules_reply(grounder.facts(result), result.act, RULES)
+
+
+def ground(text: str, attention: bool = True) -> tuple[str | None, tuple[str, ...]]:
+    grounder = Grounder(SearchManager(attention=attention))
+    result = grounder.ground(text, frame())
+    return worded(grounder, result), result.referents
 
 
 NONE = "I could not find any {}."
@@ -168,7 +180,7 @@ def test_questions_about_properties_and_relations_are_verified() -> None:
 def test_what_colour_names_the_best_colour_word() -> None:
     assert ground("What colour is the tall object?") == ("It is green.", ("green-1",))
     reply, found = ground("What color are the short objects?")
-    assert reply in {"They are red and blue.", "They are blue and red."}
+    assert reply in {"It is red and blue.", "It is blue and red."}
     assert sorted(found) == ["blue-1", "red-1"]
     assert ground("What colour is the short object?")[0] == UNIQUE_REPLY
 
@@ -180,8 +192,9 @@ def test_words_without_processor_are_named() -> None:
         "  objects: {detector: clusters, words: [object]}\n",
         "colours-only",
     )
-    result = Grounder(SearchManager(colours_only)).ground("Do you see a big red object?", frame())
-    assert (result.reply, result.outcome) == ("I do not know how to see 'big'.", "unsupported")
+    grounder = Grounder(SearchManager(colours_only))
+    result = grounder.ground("Do you see a big red object?", frame())
+    assert result.outcome == "unsupported" and grounder.facts(result)["search_unsupported"] == "big"
     assert ground("Do you see a big object?") == ("Yes.", ("green-1",))
 
 
@@ -200,7 +213,8 @@ def test_searches_narrow_while_the_words_arrive() -> None:
     grounder.add("red")
     assert [t.name for t in grounder.look(frame())["e1"]] == ["red-1"]  # before the noun
     grounder.add("object")
-    assert grounder.commit(frame()).reply == "Yes."
+    result = grounder.commit(frame())
+    assert (result.outcome, worded(grounder, result)) == ("found", "Yes.")
 
 
 def test_revoked_words_leave_the_searches() -> None:
@@ -211,7 +225,7 @@ def test_revoked_words_leave_the_searches() -> None:
     for word in ["blue", "object"]:
         grounder.add(word)
     result = grounder.commit(frame())
-    assert (result.reply, result.referents) == ("Yes.", ("blue-1",))
+    assert (result.outcome, result.referents) == ("found", ("blue-1",))
     assert grounder.manager.searches == ()
 
 

@@ -23,6 +23,9 @@ from kille.perception.perceiver import Perception
 ACTION_VARIABLE = "a_m"
 """The variable whose values are perception actions."""
 
+USER_ACT = "a_u"
+"""The variable the tutor's dialogue act is written to."""
+
 ORDER_MARGIN = 0.05
 """How much better the other order of a pair must be described to be said instead of the
 preferred one (the asked-about or last taught target first)."""

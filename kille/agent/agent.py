@@ -12,12 +12,12 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from kille.agent.actions import PerceptionActions, write_facts
-from kille.agent.grounding import Grounder, GroundingResult, phrase_of, search_for
+from kille.agent.actions import USER_ACT, PerceptionActions, write_facts
+from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.engine import DialogueSystem, Module, load_domain
 from kille.engine.recorder import ReplyRecorder
@@ -34,8 +34,6 @@ from kille.perception.visual_search import SearchManager
 RULES = Path(str(resources.files("kille.dialogue_rules").joinpath("kille.yaml")))
 """The dialogue rules of the paper's games."""
 
-USER_ACT = "a_u"
-"""The variable the tutor's dialogue act is written to."""
 
 LEXICON_FILE = "lexicon.yaml"
 """The lexicon (with the nouns taught) in a memory folder."""
@@ -236,7 +234,7 @@ class Agent:
         grounding = self._ground(words)
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
-        write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
+        write_facts(self.system, self.grounder.facts(grounding) if act is grounding.act else {})
         acts = {str(act): confidence}
         for alternative, probability in (alternatives or {}).items():
             other = str(_safe(self._parse(words_of(alternative)[:MAX_WORDS])))
@@ -264,7 +262,7 @@ class Agent:
         try:
             return self.grounder.commit(self._grounding_frame())
         except PerceptionError:
-            return GroundingResult(self._parse(words), "", (), None, "no-view")
+            return GroundingResult(self._parse(words), (), None, "no-view")
 
     def _parse(self, words: list[str]) -> DialogueAct:
         """The act of an utterance, parsed apart from the incremental one (and its searches)."""
@@ -277,31 +275,6 @@ class Agent:
         if any(isinstance(event, EntityOpened) for event in self.parser.events):
             return self.frames(1)[-1]
         return self.frame()
-
-    def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
-        """What the utterance's searches found, for the rules."""
-        if grounding.outcome in ("nothing-to-ground", "no-view"):
-            return {"search_outcome": grounding.outcome}
-        main = grounding.act.referents[0]
-        facts: dict[str, object] = {
-            "search_outcome": grounding.outcome,
-            "search_phrase": phrase_of(main),
-            "search_noun": main.type,
-            "search_referents": frozenset(grounding.referents),
-            "search_unsupported": self._unsupported_word(grounding.act),
-        }
-        if grounding.act.kind == "AskAttribute" and grounding.tokens:
-            processor = grounding.act.arguments[0]
-            words = [self.searches.rank_words(t, processor)[0][0] for t in grounding.tokens]
-            facts["search_attribute"] = " and ".join(dict.fromkeys(words))
-        return facts
-
-    def _unsupported_word(self, act: DialogueAct) -> str | None:
-        """The first word of the main description no visual processor handles."""
-        probe = self.searches.fresh_copy()
-        search = search_for(probe, replace(act.referents[0], relations=()), {})
-        unsupported = probe.unsupported(search)
-        return unsupported[0] if unsupported else None
 
     # ------------------------------------------------------------------ memory
 

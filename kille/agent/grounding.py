@@ -9,9 +9,15 @@ and the determiner of the main referent decides the reply.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
+from functools import cache
+from pathlib import Path
 
+from kille.agent.actions import USER_ACT
+from kille.engine import DialogueSystem, load_domain
+from kille.engine.domain import Domain
+from kille.engine.recorder import ReplyRecorder
 from kille.frame import RGBDFrame
 from kille.parser.ambiguity import resolve_attachment
 from kille.parser.events import (
@@ -26,7 +32,6 @@ from kille.parser.events import (
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.logical_form import Constraint, Description, DialogueAct
 from kille.perception.visual_search import (
-    AMBIGUOUS,
     FOUND,
     SearchConstraints,
     SearchManager,
@@ -49,9 +54,6 @@ GROUNDED_ACTS = frozenset(
         "Instruct",
     }
 )
-UNIQUE_REPLY = (
-    "I was not able to identify a single referent. Please use a uniquely-identifying description."
-)
 RELATION_PHRASES = {
     "left_of": "to the left of",
     "right_of": "to the right of",
@@ -71,25 +73,27 @@ LOCATION_PHRASES = {
 
 @dataclass(frozen=True)
 class GroundingResult:
-    """What grounding an utterance gave.
+    """What grounding an utterance gave: outcomes, no words (the dialogue rules word them from
+    :meth:`Grounder.facts`, ``dialogue_rules/grounding.yaml``).
 
     Attributes:
         act: The dialogue act (the reading vision chose when there were several).
-        reply: What the robot says.
         referents: Names of the objects the main referring expression picks out.
         seconds: CPU seconds of the main search until its first referent was found (None when
             nothing was found or nothing was looked for).
-        outcome: ``found``, ``not-found``, ``ambiguous``, ``unsupported`` or
-            ``nothing-to-ground``.
+        outcome: ``found``, ``not-found``, ``ambiguous``, ``unsupported``,
+            ``nothing-to-ground`` or ``no-view``; a landmark's outcome when the main referent was
+            found but a landmark was not.
         tokens: The main search's satisfying tokens (confidences, times), in the order found.
+        attribute: For ``AskAttribute``: the processor's best word for each referent, once each.
     """
 
     act: DialogueAct
-    reply: str
     referents: tuple[str, ...]
     seconds: float | None
     outcome: str
     tokens: tuple[SearchToken, ...] = ()
+    attribute: tuple[str, ...] = ()
 
 
 class Grounder:
@@ -158,6 +162,30 @@ class Grounder:
                 search = self._searches[event.entity]
                 manager.add_relation(search, event.relation, self._searches[event.landmark])
 
+    def facts(self, result: GroundingResult) -> dict[str, object]:
+        """The outcome as the ``search_*`` facts the dialogue rules answer
+        (``docs/state-variables.md``)."""
+        if result.outcome in ("nothing-to-ground", "no-view"):
+            return {"search_outcome": result.outcome}
+        main = result.act.referents[0]
+        facts: dict[str, object] = {
+            "search_outcome": result.outcome,
+            "search_phrase": phrase_of(main),
+            "search_noun": main.type,
+            "search_referents": frozenset(result.referents),
+            "search_unsupported": self._unsupported_word(main),
+        }
+        if result.attribute:
+            facts["search_attribute"] = " and ".join(result.attribute)
+        return facts
+
+    def _unsupported_word(self, description: Description) -> str | None:
+        """The first word of a description (relations aside) no visual processor handles."""
+        probe = self.manager.fresh_copy()
+        search = search_for(probe, replace(description, relations=()), {})
+        unsupported = probe.unsupported(search)
+        return unsupported[0] if unsupported else None
+
     def _rebuild(self) -> None:
         """Searches anew from the events that stand."""
         self._end_searches()
@@ -176,30 +204,22 @@ class Grounder:
             )
         referents = [d for d in act.referents if is_groundable(d)]
         if act.kind not in GROUNDED_ACTS or not referents:
-            return GroundingResult(
-                act, f"There is nothing to look for in {act}.", (), None, "nothing-to-ground"
-            )
+            return GroundingResult(act, (), None, "nothing-to-ground")
         searches = [self._search_matching(d) for d in referents]
         self.manager.process(frame)
         results = [self._judge(search, d) for search, d in zip(searches, referents, strict=True)]
-        reply, tokens, outcome = results[0]
-        for landmark_reply, _tokens, landmark_outcome in results[1:]:
+        tokens, outcome = results[0]
+        for _tokens, landmark_outcome in results[1:]:
             if outcome == FOUND and landmark_outcome != FOUND:
-                reply, outcome = landmark_reply, landmark_outcome
+                outcome = landmark_outcome
+        attribute: tuple[str, ...] = ()
         if act.kind == "AskAttribute" and outcome == FOUND:
-            reply = self._attribute_reply(act.arguments[0], tokens)
+            processor = act.arguments[0]
+            best = [self.manager.rank_words(token, processor)[0][0] for token in tokens]
+            attribute = tuple(dict.fromkeys(best))
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
-        return GroundingResult(act, reply, names, seconds, outcome, tokens)
-
-    def _attribute_reply(self, processor: str, tokens: tuple[SearchToken, ...]) -> str:
-        """ "It is red." (the best word of the processor for each referent)."""
-        best = [self.manager.rank_words(token, processor)[0][0] for token in tokens]
-        if not best:
-            return f"I do not know how to tell its {processor}."
-        words = list(dict.fromkeys(best))
-        listed = words[0] if len(words) == 1 else f"{', '.join(words[:-1])} and {words[-1]}"
-        return f"{'It is' if len(tokens) == 1 else 'They are'} {listed}."
+        return GroundingResult(act, names, seconds, outcome, tokens, attribute)
 
     def _search_matching(self, description: Description) -> int:
         """The incremental search for the description if it looks for exactly this (the
@@ -219,20 +239,12 @@ class Grounder:
         self._searches[f"{description.entity}/{search}"] = search
         return search
 
-    def _judge(
-        self, search: int, description: Description
-    ) -> tuple[str, tuple[SearchToken, ...], str]:
-        manager = self.manager
-        unsupported = manager.unsupported(search)
-        if unsupported:
-            return unsupported_reply(unsupported[0], description), (), "unsupported"
-        tokens = manager.tokens(search)
-        outcome = referent_outcome(description.quantifier, len(tokens))
-        if outcome == FOUND:
-            return "Yes.", tokens, outcome
-        if outcome == AMBIGUOUS:
-            return UNIQUE_REPLY, tokens, outcome
-        return f"I could not find any {phrase_of(description)}.", tokens, outcome
+    def _judge(self, search: int, description: Description) -> tuple[tuple[SearchToken, ...], str]:
+        """The search's tokens and what the description's determiner makes of them."""
+        if self.manager.unsupported(search):
+            return (), "unsupported"
+        tokens = self.manager.tokens(search)
+        return tokens, referent_outcome(description.quantifier, len(tokens))
 
 
 def is_groundable(description: Description) -> bool:
@@ -283,8 +295,22 @@ def phrase_of(description: Description) -> str:
     return " ".join(words)
 
 
-def unsupported_reply(word: str, description: Description) -> str:
-    """What the robot says when no processor handles a word of the description."""
-    if word == description.type:
-        return f"I do not know what a {word} looks like."
-    return f"I do not know how to see '{word.replace('_', ' ')}'."
+def rules_reply(facts: Mapping[str, object], act: DialogueAct, rules: Path) -> str | None:
+    """What the dialogue rules say to a grounding outcome (its :meth:`Grounder.facts`) and its
+    act, without perception; None when they answer it only through a perception action or
+    not at all (``nothing-to-ground``)."""
+    system = DialogueSystem(_domain(rules.resolve()))
+    recorder = ReplyRecorder()
+    system.attach(recorder)
+    system.start()
+    recorder.take(system)
+    for variable, value in facts.items():
+        system.add_content(variable, value)
+    system.add_content(USER_ACT, str(act))
+    replies = recorder.take(system)
+    return replies[-1] if replies else None
+
+
+@cache
+def _domain(rules: Path) -> Domain:
+    return load_domain(rules)

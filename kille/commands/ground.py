@@ -55,10 +55,14 @@ def run_ground(args: argparse.Namespace) -> int:
         result = ground_printing_candidates(grounder, args.text, frame)
     else:
         result = grounder.ground(args.text, frame)
+    from kille.agent.agent import RULES
+    from kille.agent.grounding import rules_reply
+
+    reply = rules_reply(grounder.facts(result), result.act, RULES)
     if args.json:
-        print(json.dumps(result_json(result)))
+        print(json.dumps(result_json(result, reply)))
     else:
-        print_result(result)
+        print_result(result, reply)
     return 0
 
 
@@ -77,10 +81,11 @@ def ground_printing_candidates(grounder: Grounder, text: str, frame: RGBDFrame) 
     return grounder.commit(frame)
 
 
-def result_json(result: GroundingResult) -> dict[str, object]:
-    """``reply``, ``referents`` (object ids), ``seconds`` (or null), plus the act and outcome."""
+def result_json(result: GroundingResult, reply: str | None) -> dict[str, object]:
+    """``reply`` (the rules', or null), ``referents`` (object ids), ``seconds`` (or null), plus
+    the act and outcome."""
     return {
-        "reply": result.reply,
+        "reply": reply,
         "referents": list(result.referents),
         "seconds": result.seconds,
         "act": str(result.act),
@@ -88,9 +93,9 @@ def result_json(result: GroundingResult) -> dict[str, object]:
     }
 
 
-def print_result(result: GroundingResult) -> None:
-    """The reply, the act, the referents and the time, one per line."""
-    print(result.reply)
+def print_result(result: GroundingResult, reply: str | None) -> None:
+    """The rules' reply, the act, the referents and the time, one per line."""
+    print(reply if reply is not None else f"(no reply without perception: {result.outcome})")
     print(f"act: {result.act}")
     print(f"referents: {', '.join(result.referents) or '-'}")
     seconds = "-" if result.seconds is None else f"{result.seconds:.4f} s CPU until found"

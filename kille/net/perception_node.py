@@ -19,7 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from kille.agent.actions import Action, PerceptionActions
-from kille.agent.grounding import Grounder
+from kille.agent.agent import RULES
+from kille.agent.grounding import Grounder, rules_reply
 from kille.errors import CommandError, KilleError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.net.detections import detections_message, recognition_message
@@ -316,7 +317,7 @@ class PerceptionNode:
         return {
             "act": str(result.act),
             "outcome": result.outcome,
-            "reply": result.reply,
+            "reply": rules_reply(grounder.facts(result), result.act, RULES),
             "objects": [_token_json(token) for token in result.tokens],
         }
 
