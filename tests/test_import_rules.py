@@ -104,3 +104,24 @@ def test_only_the_cli_imports_commands() -> None:
 def test_the_foundation_imports_nothing_but_itself() -> None:
     for module in FOUNDATION & set(GRAPH):
         assert _imported_modules(module) <= FOUNDATION, module
+
+
+def _reachable(module: str) -> set[str]:
+    """Every kille module ``module`` may load, lazy imports included (parent packages too)."""
+    seen: set[str] = set()
+    todo = [module]
+    while todo:
+        current = todo.pop()
+        if current in seen:
+            continue
+        seen.add(current)
+        parts = current.split(".")
+        parents = {".".join(parts[:n]) for n in range(1, len(parts))} & set(GRAPH)
+        todo += [*(_imported_modules(current) | parents) - seen]
+    return seen
+
+
+def test_the_camera_node_loads_no_engine_parser_agent_or_scenario_runner() -> None:
+    loaded = {_part(module) for module in _reachable("kille.net.camera_node")}
+    assert loaded.isdisjoint({"kille.engine", "kille.parser", "kille.agent", "kille.perception"})
+    assert "kille.backends" in loaded
