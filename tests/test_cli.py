@@ -30,3 +30,21 @@ def test_a_broken_kille_module_is_not_hidden(monkeypatch) -> None:  # type: igno
     monkeypatch.setattr(cli.importlib, "import_module", broken)
     with pytest.raises(ModuleNotFoundError):
         cli.build_parser()
+
+
+def test_the_command_line_starts_without_loading_the_parts() -> None:
+    """``kille --help`` builds every command's parser; no engine, agent or perception loads."""
+    import subprocess
+    import sys
+
+    probe = (
+        "import sys; from kille.cli import build_parser; build_parser(); "
+        "print(' '.join(m for m in sys.modules if m.startswith(('kille.', 'sklearn', 'cv2'))))"
+    )
+    loaded = subprocess.run(
+        [sys.executable, "-c", probe], check=True, capture_output=True, text=True
+    ).stdout.split()
+    assert "kille.commands.run" in loaded
+    heavy = [m for m in loaded if m.split(".")[0] in ("sklearn", "cv2")]
+    parts = [m for m in loaded if m.split(".")[1] in ("engine", "agent", "perception", "parser")]
+    assert heavy == [] and parts == []
