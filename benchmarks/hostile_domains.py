@@ -19,7 +19,7 @@ from test_hostile_domains import HOSTILE  # noqa: E402
 
 PROBE = """
 import json, resource, sys, time
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.errors import DomainError
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 start = time.perf_counter()

@@ -42,10 +42,10 @@ from pathlib import Path
 
 import numpy as np
 
-from kille.agent import DEFAULT_SCANS, Agent
+from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
+from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.config import NetConfig
 from kille.net.console_client import ConsoleClient
@@ -228,7 +228,7 @@ def report_turns(
     during = [latency for stamp, latency in clock.latency_ns.items() if stamp >= first_stamp]
     print_latency("frame latency while the turns ran", np.array(during) / 1e6)
     with paced(rendered, 1 / camera.period) as source:
-        agent = Agent(source)
+        agent = Agent(source).setup()
         local = time_turns(lambda text: list(agent.say(text).replies), turns)
     print(
         f"utterance -> reply ('What is this?', median of {turns}): across processes"

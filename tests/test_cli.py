@@ -48,3 +48,19 @@ def test_help_texts_speak_to_users(capsys) -> None:  # type: ignore[no-untyped-d
     with pytest.raises(SystemExit):
         cli.main(["node", "camera", "--help"])
     assert "default 32FC1" in " ".join(capsys.readouterr().out.split())
+def test_the_command_line_starts_without_loading_the_parts() -> None:
+    """``kille --help`` builds every command's parser; no engine, agent or perception loads."""
+    import subprocess
+    import sys
+
+    probe = (
+        "import sys; from kille.cli import build_parser; build_parser(); "
+        "print(' '.join(m for m in sys.modules if m.startswith(('kille.', 'sklearn', 'cv2'))))"
+    )
+    loaded = subprocess.run(
+        [sys.executable, "-c", probe], check=True, capture_output=True, text=True
+    ).stdout.split()
+    assert "kille.commands.run" in loaded
+    heavy = [m for m in loaded if m.split(".")[0] in ("sklearn", "cv2")]
+    parts = [m for m in loaded if m.split(".")[1] in ("engine", "agent", "perception", "parser")]
+    assert heavy == [] and parts == []

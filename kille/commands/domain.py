@@ -11,13 +11,12 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille import files
-from kille.engine.domain import Domain, RuleKind
-from kille.engine.lint import unwritten_reads
-from kille.engine.loader import load_domain
-from kille.engine.writer import write_yaml
 from kille.errors import DomainError
+
+if TYPE_CHECKING:
+    from kille.engine.domain import Domain
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -35,6 +34,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_check(args: argparse.Namespace) -> int:
     """Load the domain and print its summary."""
+    from kille.engine.lint import unwritten_reads
+    from kille.engine.readers.loader import load_domain
+
     domain = load_domain(args.file)
     for warning in unwritten_reads(domain):
         print(warning, file=sys.stderr)
@@ -44,6 +46,9 @@ def run_check(args: argparse.Namespace) -> int:
 
 def run_convert(args: argparse.Namespace) -> int:
     """Write the domain as YAML."""
+    from kille.engine.readers.loader import load_domain
+    from kille.engine.writers.writer import write_yaml
+
     text = write_yaml(load_domain(args.input))
     if args.output is None:
         sys.stdout.write(text)
@@ -55,6 +60,8 @@ def run_convert(args: argparse.Namespace) -> int:
 
 def summary(domain: Domain) -> str:
     """A one-line description: models, rules, variables, parameters, imports."""
+    from kille.engine.domain import RuleKind
+
     rules = [rule for model in domain.models for rule in model.rules]
     utility = sum(1 for rule in rules if rule.kind is RuleKind.UTILITY)
     parts = [
@@ -77,6 +84,8 @@ def write_atomically(path: Path, text: str) -> None:
     Raises:
         DomainError: when the file cannot be written (the old file, if any, is left as it was).
     """
+    from kille import files
+
     try:
         files.write_atomically(path, text)
     except OSError as error:

@@ -8,21 +8,18 @@ import json
 import sys
 from itertools import islice
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
-from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
-from kille.backends.registry import open_backend
 from kille.errors import BackendError, PerceptionError
-from kille.memory_folder import MemoryFolder
-from kille.perception.depth_band import DepthBandSegmenter
-from kille.perception.memory import MATCHERS, ObjectMemory, Recognition
-from kille.perception.observation import Observer, Segmenter
-from kille.perception.perceiver import SCANS, Perception
-from kille.perception.segment import SegmentedObject
-from kille.perception.tabletop import TabletopSegmenter
+
+if TYPE_CHECKING:
+    from kille.backends.base import Backend
+    from kille.frame import RGBDFrame
+    from kille.memory_folder import MemoryFolder
+    from kille.perception.memory import Recognition
+    from kille.perception.observation import Observer, Segmenter
+    from kille.perception.perceiver import Perception
+    from kille.perception.segment import SegmentedObject
 
 SEGMENTERS = ("band", "tabletop")
 
@@ -54,7 +51,6 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     _salvage_option(recognise)
     recognise.add_argument(
         "--matcher",
-        choices=MATCHERS,
         default="indexed",
         help="indexed: one FLANN index over every stored instance (fast, the default);"
         " pairwise: match against each instance in turn (the paper's method)",
@@ -94,6 +90,8 @@ def _salvage_option(parser: argparse.ArgumentParser) -> None:
 
 def _memory(args: argparse.Namespace, perception: Perception) -> MemoryFolder:
     """Load ``--memory`` into ``perception``, naming on stderr the damaged files skipped."""
+    from kille.memory_folder import MemoryFolder
+
     folder = MemoryFolder(args.memory, args.salvage)
     perception.load(folder)
     for path in folder.skipped:
@@ -105,14 +103,17 @@ def _scan_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--scans",
         type=int,
-        default=SCANS,
-        help=f"consecutive scans to observe (default {SCANS}; fewer if the source ends)",
+        help="consecutive scans to observe (default 10, the paper's; fewer if the source ends)",
     )
 
 
 def run_perceive(args: argparse.Namespace) -> int:
     """Print the objects of the next frame: segment number, box, centroid, feature count, and
     the scene object it shows where the backend knows (synthetic scenes)."""
+    from kille.perception.depth_band import DepthBandSegmenter
+    from kille.perception.observation import Observer
+    from kille.perception.tabletop import TabletopSegmenter
+
     frame = _read_frames(args, 1)[0]
     segmenter: Segmenter = (
         TabletopSegmenter() if args.segmenter == "tabletop" else DepthBandSegmenter()
@@ -141,6 +142,8 @@ def run_perceive(args: argparse.Namespace) -> int:
 
 def run_teach(args: argparse.Namespace) -> int:
     """Learn the object in focus into the memory directory."""
+    from kille.perception.perceiver import Perception
+
     perception = Perception()
     folder = _memory(args, perception)
     observation = perception.observe(_read_frames(args, args.scans))
@@ -158,6 +161,9 @@ def run_teach(args: argparse.Namespace) -> int:
 
 def run_recognise(args: argparse.Namespace) -> int:
     """Recognise the object in focus against the memory directory."""
+    from kille.perception.memory import ObjectMemory
+    from kille.perception.perceiver import Perception
+
     memory = ObjectMemory(matcher=args.matcher, colour_weight=args.colour_weight)
     perception = Perception(memory=memory)
     _memory(args, perception)
@@ -175,6 +181,8 @@ def run_recognise(args: argparse.Namespace) -> int:
 
 def run_forget(args: argparse.Namespace) -> int:
     """Forget a label in the memory directory."""
+    from kille.perception.perceiver import Perception
+
     if not args.memory.is_dir():
         raise PerceptionError(f"no memory directory at {args.memory}")
     perception = Perception()
@@ -185,8 +193,13 @@ def run_forget(args: argparse.Namespace) -> int:
     return 0
 
 
-def _read_frames(args: argparse.Namespace, count: int) -> list[RGBDFrame]:
-    """Up to ``count`` frames from the backend (fewer if it ends), after presenting ``--show``."""
+def _read_frames(args: argparse.Namespace, count: int | None) -> list[RGBDFrame]:
+    """Up to ``count`` frames (perception's scans when None) from the backend (fewer if it
+    ends), after presenting ``--show``."""
+    from kille.backends.registry import open_backend
+    from kille.perception.perceiver import SCANS
+
+    count = SCANS if count is None else count
     if count < 1:
         raise PerceptionError(f"--scans must be at least 1, got {count}")
     with open_backend(args.backend) as backend:
@@ -199,6 +212,8 @@ def _read_frames(args: argparse.Namespace, count: int) -> list[RGBDFrame]:
 
 
 def _present(backend: Backend, object_id: str, spec: str) -> None:
+    from kille.backends.base import SCENE_CONTROL
+
     show = getattr(backend, "show", None)
     if SCENE_CONTROL not in backend.capabilities or not callable(show):
         raise BackendError(f"backend {spec!r} cannot present objects (--show needs scene control)")
@@ -225,6 +240,8 @@ def _object_summary(
 def _ground_truth_id(frame: RGBDFrame, segment: SegmentedObject) -> str | None:
     """The scene object most of the segment's pixels show, when the frame carries ground truth
     (synthetic scenes); None otherwise or when they show no object (the table, the room)."""
+    import numpy as np
+
     labels = frame.ground_truth.get("labels")
     ids = frame.ground_truth.get("label_ids")
     if not isinstance(labels, np.ndarray) or not isinstance(ids, tuple):

@@ -15,22 +15,16 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from kille.agent import Turn
-from kille.errors import KilleError, ScenarioError
-from kille.net.config import NetConfigError, load_net_config
+from kille.agent.agent import Turn
+from kille.agent.scenario import Outcome, Scenario, ScenarioRunner, Step, TranscriptLine
+from kille.backends.scene_steps import SCENE_STEPS
+from kille.backends.spec import loop_spec
+from kille.errors import KilleError, NetConfigError, ScenarioError
+from kille.net.config import load_net_config
 from kille.net.console_client import ConsoleClient
 from kille.net.requests import Requester
 from kille.net.session import Session, ZenohSession
 from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT
-from kille.scenario import (
-    SCENE_STEPS,
-    Outcome,
-    Scenario,
-    ScenarioRunner,
-    Step,
-    TranscriptLine,
-    loop_spec,
-)
 
 
 class SceneClient:

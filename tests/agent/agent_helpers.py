@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from kille.agent import Agent
+from kille.agent.agent import Agent
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.frame import Intrinsics, RGBDFrame
 
 
 class CountingCamera:
@@ -31,4 +31,4 @@ def blank_agent() -> tuple[Agent, CountingCamera]:
     """An agent looking at nothing, and its camera."""
     camera = CountingCamera()
     backend = FunctionBackend(camera).open()
-    return Agent(backend, scans=1), camera
+    return Agent(backend, scans=1).setup(), camera

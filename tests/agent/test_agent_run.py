@@ -7,9 +7,10 @@ from pathlib import Path
 
 import pytest
 
+from kille.agent.scenario import load_scenario
+from kille.backends.spec import loop_spec
 from kille.cli import main
 from kille.errors import ScenarioError
-from kille.scenario import load_scenario, loop_spec
 
 TEACH = """\
 backend: synthetic:tabletop
@@ -89,7 +90,7 @@ def test_replays_loop() -> None:
 @pytest.mark.parametrize(
     ("text", "line", "message"),
     [
-        ("backend: synthetic:tabletop\nsteps: [\n", 3, "not YAML"),
+        ("backend: synthetic:tabletop\nsteps: [\n", 3, "not valid YAML"),
         ("- a list\n", None, "a scenario is a mapping"),
         ("backend: synthetic:tabletop\nstep: []\n", 2, "unknown key 'step'"),
         ("steps:\n  - user: hi\n", 1, "'backend' must be a text"),

@@ -9,10 +9,10 @@ import pytest
 from domain_helpers import OPENDIAL
 
 from kille.cli import main
-from kille.engine.domain_compare import comparable
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.engine.system import DialogueSystem
 from kille.engine.values import format_value
+from kille.engine.writers.domain_compare import comparable
 
 ROOT = Path(__file__).resolve().parents[2]
 CONVERT = Path(__file__).parent / "data" / "convert"

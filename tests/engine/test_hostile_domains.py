@@ -12,12 +12,12 @@ from domain_helpers import OPENDIAL
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from kille.agent.scenario import load_scenario
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.cli import main
-from kille.engine.loader import load_domain
+from kille.engine.readers.loader import load_domain
 from kille.errors import KilleError, SceneError
 from kille.parser.lexicon import Lexicon
-from kille.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 HEAD = (
@@ -122,7 +122,7 @@ def test_scenes_scenarios_and_lexicons_refuse_the_same_yaml(name: str, tmp_path:
     assert scene.value.line is not None
     path = tmp_path / "scenario.yaml"
     path.write_text(text)
-    with pytest.raises(KilleError, match="not YAML") as scenario:
+    with pytest.raises(KilleError, match="not valid YAML") as scenario:
         load_scenario(path)
     assert scenario.value.line is not None
     with pytest.raises(KilleError, match="not valid YAML") as lexicon:

@@ -16,12 +16,13 @@ from functools import partial
 from pathlib import Path
 from typing import Any, TextIO
 
-from kille.agent import Agent, Turn
+from kille.agent.agent import Agent, Turn
 from kille.backends.base import Backend
-from kille.commands.console import parse_nbest
+from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
+from kille.backends.spec import loop_spec
+from kille.engine.console import parse_nbest
 from kille.errors import KilleError
-from kille.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
-from kille.view_snapshot import save_view
+from kille.perception.drawing import save_view
 
 HELP = """\
 Type what you say to the robot, e.g.  This is a cup.   What is this?   Where are the objects?
@@ -124,7 +125,7 @@ class AgentConsole:
             return
         if kind == "move" and len(arguments) in (4, 5) and arguments[1] == "to":
             arguments = self._offsets(arguments[0], [float(a) for a in arguments[2:]])
-        apply_scene_step(backend, Step(kind, _scene_value(kind, arguments), 0))
+        apply_scene_step(backend, kind, _scene_value(kind, arguments))
         self._turn(self.agent.notice_scene_change())
 
     def _poses(self) -> dict[str, Any]:
@@ -191,9 +192,8 @@ class AgentConsole:
     def _view(self, arguments: list[str]) -> None:
         if not arguments:
             raise ValueError("usage: :view FILE.png [WORD ...]")
-        words = arguments[1:]
         path = save_view(
-            self.agent.frames(1)[0], arguments[0], words, nouns=self.agent.searches.learned
+            self.agent.frames(1)[0], arguments[0], arguments[1:], nouns=self.agent.searches.learned
         )
         self._say(f"wrote {path}")
 
@@ -204,10 +204,7 @@ class AgentConsole:
     def _variable(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
             raise ValueError("usage: :var NAME (for example :var a_u)")
-        self._say(self._describe(arguments[0]))
-
-    def _describe(self, variable: str) -> str:
-        return self.agent.system.query(variable).describe(full=True)
+        self._say(self.agent.system.query(arguments[0]).describe(full=True))
 
     def _save(self, arguments: list[str]) -> None:
         if len(arguments) != 1:
@@ -220,8 +217,7 @@ class AgentConsole:
         folders = [a for a in arguments if a != "--salvage"]
         if len(folders) != 1:
             raise ValueError("usage: :load DIR [--salvage]")
-        skipped = self.agent.load_from(Path(folders[0]), salvage)
-        for path in skipped:
+        for path in self.agent.load_from(Path(folders[0]), salvage):
             self._say(f"skipped the damaged file {path}")
         self._say(f"loaded what was learned in {folders[0]}")
 

@@ -15,9 +15,9 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
 from kille.files import write_atomically
+from kille.frame import RGBDFrame
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.learned_nouns import LearnedNounOperator, NounRecogniser
 from kille.perception.saliency import FrameContext, SaliencyOperator, combined_saliency
