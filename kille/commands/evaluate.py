@@ -27,7 +27,7 @@ from kille.evaluation.relations import (
     run_relations,
 )
 from kille.evaluation.rotation import ANGLES, rotation_steps, run_rotation
-from kille.evaluation.tutor import CATEGORIES
+from kille.evaluation.tutor import CATEGORIES, WORLDS
 
 DEFAULT_OUT = Path("eval-results")
 """Reports go to eval-results/<protocol> unless --out says otherwise."""
@@ -88,6 +88,14 @@ def _protocol(
         "--out", type=Path, help=f"folder of the report (default {DEFAULT_OUT}/{name})"
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    if name != "attention":
+        parser.add_argument(
+            "--world",
+            choices=sorted(WORLDS),
+            default="easy",
+            help="easy: procedural objects, empty table; hard: photographs, clutter, a hand, "
+            "sensor faults (default easy; docs/scenes.md)",
+        )
     return parser
 
 
@@ -105,8 +113,13 @@ def _object_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--colour-weight",
         type=float,
-        help="weight of colour in recognition, 0 to 1 (0: SIFT only, as in the paper; default: "
-        "the agent's)",
+        help="weight of colour in recognition, 0 to 1 (0: none; default: the agent's)",
+    )
+    parser.add_argument(
+        "--baseline",
+        action="store_true",
+        help="also run the paper's algorithm (SIFT, FLANN k=2, ratio 0.75, no colour) and set "
+        "it beside kille in every table",
     )
 
 
@@ -136,7 +149,15 @@ def _positive(text: str) -> int:
 
 def _objects_setting(args: argparse.Namespace) -> ObjectsSetting:
     categories = CATEGORIES[: args.categories]
-    return ObjectsSetting(args.seed, args.rounds, categories, args.scans, args.colour_weight)
+    return ObjectsSetting(
+        args.seed,
+        args.rounds,
+        categories,
+        args.scans,
+        args.colour_weight,
+        world=args.world,
+        baseline=args.baseline,
+    )
 
 
 def _out(args: argparse.Namespace) -> Path:
@@ -181,7 +202,9 @@ def generalisation_command(args: argparse.Namespace) -> int:
 def relations_command(args: argparse.Namespace) -> int:
     """``kille eval relations``."""
     started = time.monotonic()
-    setting = RelationsSetting(args.seed, args.repeats, args.test_repeats, args.scans)
+    setting = RelationsSetting(
+        args.seed, args.repeats, args.test_repeats, args.scans, world=args.world
+    )
     run_relations(setting, _out(args), _progress(args, relations_steps(setting)))
     return _done(_out(args), started)
 

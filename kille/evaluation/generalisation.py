@@ -14,9 +14,18 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.evaluation.objects import ObjectsSetting, colour_text, objects_steps, prepare_models
+from kille.evaluation.objects import (
+    BASELINE_FOLDER,
+    ObjectsSetting,
+    baseline_models,
+    caption,
+    colour_text,
+    hardest,
+    objects_steps,
+    prepare_models,
+)
 from kille.evaluation.progress import Progress
-from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
+from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, ratio_text, write_csv
 from kille.evaluation.tutor import ANSWER_COLUMNS, Answer, instance_id, paper_name
 
 NEW_INSTANCES = 3
@@ -35,8 +44,10 @@ class Trial:
 
 
 def generalisation_steps(setting: ObjectsSetting, instances: int = NEW_INSTANCES) -> int:
-    """Dialogue turns of the protocol (teaching included) for the progress bar."""
-    return objects_steps(setting) + instances * len(setting.categories)
+    """Dialogue turns of the protocol (teaching and the baseline included), for the progress
+    bar."""
+    runs = 2 if setting.baseline else 1
+    return objects_steps(setting) + runs * instances * len(setting.categories)
 
 
 def run_generalisation(
@@ -50,16 +61,28 @@ def run_generalisation(
     steps = generalisation_steps(setting, instances)
     progress = progress or Progress(steps, "generalisation", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
+    trials = _trials(setting, models, instances, progress)
+    baseline = None
+    if setting.baseline:
+        paper = setting.paper_algorithm
+        baseline = _trials(paper, baseline_models(models), instances, progress)
+        write_generalisation_report(paper, baseline, instances, models, out / BASELINE_FOLDER)
+    progress.close()
+    write_generalisation_report(setting, trials, instances, models, out, baseline)
+    return trials
+
+
+def _trials(
+    setting: ObjectsSetting, models: Path | None, instances: int, progress: Progress
+) -> list[Trial]:
     trials: list[Trial] = []
-    with setting.tutor(extra_instances=max(instances - 2, 0)) as tutor:
+    with setting.tutor(extra_instances=setting.extra_instances(instances)) as tutor:
         prepare_models(tutor, setting, models, progress)
         for category in setting.categories:
             for number in range(2, 2 + instances):
                 answer = tutor.ask(instance_id(category, number), category)
                 trials.append(Trial(number, answer))
                 progress.advance()
-    progress.close()
-    write_generalisation_report(setting, trials, instances, models, out)
     return trials
 
 
@@ -79,8 +102,11 @@ def write_generalisation_report(
     instances: int,
     models: Path | None,
     out: Path,
+    baseline: Sequence[Trial] | None = None,
 ) -> None:
-    """report.md, generalisation.csv and generalisation.png."""
+    """report.md, generalisation.csv and generalisation.png (the baseline's trials beside
+    kille's in every table when given)."""
+    out.mkdir(parents=True, exist_ok=True)
     categories = list(setting.categories)
     write_csv(
         out / "generalisation.csv",
@@ -109,19 +135,63 @@ def write_generalisation_report(
         "generalisation; `--colour-weight 0` measures SIFT alone, as in the paper."
     )
     report.heading("Correct per category, beside the paper")
+    theirs = None if baseline is None else confusion_counts(baseline, categories)
     rows: list[list[Cell]] = []
     for index, category in enumerate(categories):
-        correct = int(counts[index, index])
-        rows.append(
-            [names[index], f"{correct} of {instances}", f"{PAPER_CORRECT.get(category, 0)} of 3"]
-        )
+        row: list[Cell] = [names[index], f"{int(counts[index, index])} of {instances}"]
+        if theirs is not None:
+            row.append(f"{int(theirs[index, index])} of {instances}")
+        rows.append([*row, f"{PAPER_CORRECT.get(category, 0)} of 3"])
     total = int(np.trace(counts[:, : len(categories)]))
-    rows.append(["all", f"{total} of {len(trials)}", f"{sum(PAPER_CORRECT.values())} of 30"])
-    report.table(["category", "kille", "paper"], rows)
+    last: list[Cell] = ["all", f"{total} of {len(trials)}"]
+    if theirs is not None:
+        last.append(f"{int(np.trace(theirs[:, : len(categories)]))} of {len(trials)}")
+    rows.append([*last, f"{sum(PAPER_CORRECT.values())} of 30"])
+    headers = ["category", "kille", "paper"]
+    if theirs is not None:
+        headers = ["category", "kille", "baseline", "paper"]
+        report.text(
+            "Baseline: the paper's algorithm on the same presentations (SIFT, pairwise FLANN "
+            "k = 2, Lowe's ratio 0.75, no colour; its own report: `baseline/report.md`)."
+        )
+    report.table(headers, rows)
     report.heading("Confusion (shown × recognised as)")
     report.table(
         ["shown", *names, "none"],
         [[names[i], *(int(v) for v in counts[i])] for i in range(len(categories))],
     )
     report.image("generalisation.png", "confusion heat map")
+    _hardest_section(report, trials, baseline, out)
+    if baseline is not None:
+        ours = sum(t.answer.correct for t in trials)
+        others = sum(t.answer.correct for t in baseline)
+        verdict = "met" if ours >= 1.5 * others else "NOT met"
+        report.heading("Target")
+        report.text(
+            f"New instances recognised: kille {ours} of {len(trials)}, the paper's algorithm "
+            f"{others} of {len(baseline)}: {ratio_text(ours, others)} the baseline (targets: "
+            f"at least 20 of 30 ({'met' if ours >= 20 else 'NOT met'}), at least 1.5× the "
+            f"baseline ({verdict}))."
+        )
     report.write(out / "report.md")
+
+
+def _hardest_section(
+    report: Report, trials: Sequence[Trial], baseline: Sequence[Trial] | None, out: Path
+) -> None:
+    chosen = hardest([t.answer for t in trials], 8)
+    right = [t.answer for t in baseline or [] if t.answer.correct][:4]
+    pictures = [(a.picture, caption(a)) for a in chosen if a.picture is not None]
+    pictures += [
+        (a.picture, "baseline right: " + caption(a)) for a in right if a.picture is not None
+    ]
+    if not pictures:
+        return
+    picture_sheet(out / "hardest.png", pictures)
+    report.heading("The hardest cases")
+    report.text(
+        "What the camera saw in the newest scan of kille's wrong replies and smallest margins "
+        "(segment outlined in green)"
+        + (", then new instances the baseline got right." if right else ".")
+    )
+    report.image("hardest.png", "the hardest cases")

@@ -10,7 +10,7 @@ recognised as), the C-NI score per object, accuracy per round and every confusio
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -19,9 +19,20 @@ from numpy.typing import NDArray
 from kille.agent import DEFAULT_SCANS
 from kille.errors import ModelFileError
 from kille.evaluation.progress import Progress
-from kille.evaluation.reporting import Cell, Report, bar_chart, heat_map, write_csv
+from kille.evaluation.reporting import (
+    Cell,
+    Report,
+    bar_chart,
+    heat_map,
+    picture_sheet,
+    ratio_text,
+    write_csv,
+)
 from kille.evaluation.tutor import (
     CATEGORIES,
+    KILLE,
+    PAPER_ALGORITHM,
+    WORLDS,
     Answer,
     SimulatedTutor,
     evaluation_scene,
@@ -68,8 +79,11 @@ class ObjectsSetting:
         rounds: Rounds of teaching then querying.
         categories: The categories, in the order of presentation (instance 1 of each).
         scans: Consecutive scans per observation of the agent.
-        colour_weight: The weight of colour in recognition (0: SIFT only, as in the paper), or
+        colour_weight: The weight of colour in recognition (0: none), or
             None for the agent's default.
+        world: The world of :data:`~kille.evaluation.tutor.WORLDS` the objects are shown in.
+        recogniser: ``kille`` or ``paper`` (the paper's algorithm, the baseline).
+        baseline: Also run the paper's algorithm and set it beside kille in every table.
     """
 
     seed: int = 0
@@ -77,18 +91,38 @@ class ObjectsSetting:
     categories: tuple[str, ...] = CATEGORIES
     scans: int = DEFAULT_SCANS
     colour_weight: float | None = None
+    world: str = "easy"
+    recogniser: str = KILLE
+    baseline: bool = False
 
     @property
     def effective_colour_weight(self) -> float:
         """The colour weight the agent recognises with."""
+        if self.recogniser == PAPER_ALGORITHM:
+            return 0.0
         if self.colour_weight is None:
             return ObjectMemory().colour_weight
         return self.colour_weight
 
     def tutor(self, extra_instances: int = 0) -> SimulatedTutor:
         """A simulated tutor with this setting's agent, in the evaluation scene."""
-        scene = evaluation_scene(self.seed, extra_instances)
-        return SimulatedTutor(scene, self.seed, scans=self.scans, colour_weight=self.colour_weight)
+        scene = evaluation_scene(self.seed, extra_instances, self.world)
+        return SimulatedTutor(
+            scene,
+            self.seed,
+            scans=self.scans,
+            colour_weight=self.colour_weight,
+            recogniser=self.recogniser,
+        )
+
+    @property
+    def paper_algorithm(self) -> ObjectsSetting:
+        """The same run with the paper's algorithm as the recogniser (the baseline)."""
+        return replace(self, recogniser=PAPER_ALGORITHM, colour_weight=None, baseline=False)
+
+    def extra_instances(self, instances: int) -> int:
+        """Instances to make beyond the world's own for ``instances`` new ones per category."""
+        return max(instances - (WORLDS[self.world].instances - 1), 0)
 
 
 @dataclass(frozen=True)
@@ -100,8 +134,8 @@ class Query:
 
 
 def objects_steps(setting: ObjectsSetting) -> int:
-    """Dialogue turns of the protocol (for the progress bar)."""
-    return setting.rounds * len(setting.categories) * 2
+    """Dialogue turns of the protocol (for the progress bar; the baseline's run included)."""
+    return setting.rounds * len(setting.categories) * 2 * (2 if setting.baseline else 1)
 
 
 def train_and_query(
@@ -137,9 +171,18 @@ def prepare_models(
                 path=models,
             )
         tutor.agent.load_from(models)
-        progress.advance(objects_steps(setting))
+        progress.advance(objects_steps(replace(setting, baseline=False)))
         return
     train_and_query(tutor, setting, progress)
+
+
+BASELINE_FOLDER = "baseline"
+"""Where a run with ``baseline`` writes the paper's algorithm's own report and models."""
+
+
+def baseline_models(models: Path | None) -> Path | None:
+    """Where the baseline's models are beside kille's (``models/baseline``)."""
+    return None if models is None else models / BASELINE_FOLDER
 
 
 def run_objects(
@@ -152,12 +195,21 @@ def run_objects(
     models into ``models`` (when given)."""
     progress = progress or Progress(objects_steps(setting), "objects", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
+    queries = _queries(setting, models, progress)
+    baseline = None
+    if setting.baseline:
+        baseline = _queries(setting.paper_algorithm, baseline_models(models), progress)
+        write_objects_report(setting.paper_algorithm, baseline, out / BASELINE_FOLDER)
+    progress.close()
+    write_objects_report(setting, queries, out, baseline)
+    return queries
+
+
+def _queries(setting: ObjectsSetting, models: Path | None, progress: Progress) -> list[Query]:
     with setting.tutor() as tutor:
         queries = train_and_query(tutor, setting, progress)
         if models is not None:
             tutor.agent.save_to(models)
-    progress.close()
-    write_objects_report(setting, queries, out)
     return queries
 
 
@@ -197,8 +249,15 @@ def round_accuracy(queries: Sequence[Query], round_number: int) -> tuple[float, 
     return replies, top
 
 
-def write_objects_report(setting: ObjectsSetting, queries: Sequence[Query], out: Path) -> None:
-    """report.md, queries.csv, matrix.csv and the plots of an objects run."""
+def write_objects_report(
+    setting: ObjectsSetting,
+    queries: Sequence[Query],
+    out: Path,
+    baseline: Sequence[Query] | None = None,
+) -> None:
+    """report.md, queries.csv, matrix.csv and the plots of an objects run (with the
+    baseline's queries beside kille's in every table when given)."""
+    out.mkdir(parents=True, exist_ok=True)
     categories = list(setting.categories)
     matrix = score_matrix(queries, categories)
     _write_raw(queries, categories, matrix, out)
@@ -217,10 +276,12 @@ def write_objects_report(setting: ObjectsSetting, queries: Sequence[Query], out:
     _matrix_section(report, matrix, names)
     _paper_matrix_section(report, categories)
     per_query = [mean_cni(queries, c) for c in categories]
-    _per_object_section(report, matrix, categories, cni, per_query)
-    _rounds_section(report, queries, setting.rounds)
-    _confusions_section(report, queries)
-    _targets_section(report, matrix, cni, names)
+    other = None if baseline is None else score_matrix(baseline, categories)
+    _per_object_section(report, matrix, categories, cni, per_query, other)
+    _rounds_section(report, queries, setting.rounds, baseline)
+    _confusions_section(report, queries, baseline)
+    _hardest_section(report, queries, baseline, out)
+    _targets_section(report, matrix, cni, names, queries, baseline)
     report.write(out / "report.md")
 
 
@@ -251,6 +312,7 @@ def _write_raw(
 
 def _setting_text(setting: ObjectsSetting, count: int) -> str:
     return (
+        f"World: {WORLDS[setting.world].text}. "
         f"Seed {setting.seed}; {setting.rounds} rounds over {len(setting.categories)} categories "
         f"(instance 1 of each, this order: {', '.join(setting.categories)}); {setting.scans} "
         f"scans per observation; colour weight {colour_text(setting)}; {count} queries. Every "
@@ -267,10 +329,12 @@ def _setting_text(setting: ObjectsSetting, count: int) -> str:
 
 def colour_text(setting: ObjectsSetting) -> str:
     """The setting's colour weight for a report."""
+    if setting.recogniser == PAPER_ALGORITHM:
+        return "0.0 (the paper's algorithm: SIFT only, pairwise FLANN)"
     if setting.colour_weight is None:
         return f"{ObjectMemory().colour_weight} (the agent's default)"
     if setting.colour_weight == 0:
-        return "0.0 (SIFT only, as in the paper)"
+        return "0.0 (no colour; SIFT and size similarity; the paper's algorithm is --baseline)"
     return f"{setting.colour_weight}"
 
 
@@ -303,6 +367,7 @@ def _per_object_section(
     categories: list[str],
     cni: list[float],
     per_query: list[float],
+    baseline: NDArray[np.float64] | None = None,
 ) -> None:
     report.heading("Per object, beside the paper")
     rows: list[list[Cell]] = []
@@ -315,40 +380,74 @@ def _per_object_section(
         "colour, 10 scans)."
     )
     paper = paper_matrix(CATEGORIES)
+    theirs = None if baseline is None else matrix_cni(baseline)
     for index, category in enumerate(categories):
-        recognised = categories[int(np.argmax(matrix[index]))]
         row = CATEGORIES.index(category)
+        own: list[Cell] = [float(matrix[index, index])]
+        named: list[Cell] = [paper_name(categories[int(np.argmax(matrix[index]))])]
+        margins: list[Cell] = [cni[index]]
+        if baseline is not None and theirs is not None:
+            own.append(float(baseline[index, index]))
+            named.append(paper_name(categories[int(np.argmax(baseline[index]))]))
+            margins.append(theirs[index])
         rows.append(
             [
                 paper_name(category),
-                float(matrix[index, index]),
+                *own,
                 float(paper[row, row]),
-                paper_name(recognised),
+                *named,
                 paper_name(CATEGORIES[int(np.argmax(paper[row]))]),
-                cni[index],
+                *margins,
                 PAPER_CNI.get(category),
                 per_query[index],
             ]
         )
     headers = ["object", "own score", "paper", "recognised as", "paper", "C-NI", "paper C-NI"]
+    if baseline is not None:
+        headers = [
+            "object", "own score", "baseline", "paper", "recognised as", "baseline", "paper",
+            "C-NI", "baseline C-NI", "paper C-NI",
+        ]  # fmt: skip
+        report.text(
+            "Baseline: the paper's algorithm on the same presentations (SIFT, pairwise FLANN "
+            "k = 2, Lowe's ratio 0.75, no colour; its own report: `baseline/report.md`)."
+        )
     report.table([*headers, "C-NI per query"], rows)
     report.image("cni.png", "C-NI per object, kille and paper")
 
 
-def _rounds_section(report: Report, queries: Sequence[Query], rounds: int) -> None:
+def _rounds_section(
+    report: Report, queries: Sequence[Query], rounds: int, baseline: Sequence[Query] | None
+) -> None:
     report.heading("Accuracy per round")
     rows: list[list[Cell]] = []
     for round_number in range(1, rounds + 1):
         replies, top = round_accuracy(queries, round_number)
         rows.append([round_number, replies, top])
-    report.table(["round", "reply names the object", "ranking's top is the object"], rows)
+        if baseline is not None:
+            rows[-1].extend(round_accuracy(baseline, round_number))
+    headers = ["round", "reply names the object", "ranking's top is the object"]
+    if baseline is not None:
+        headers += ["baseline: reply", "baseline: top"]
+        rows.append(["all", accuracy(queries), None, accuracy(baseline), None])
+    report.table(headers, rows)
 
 
-def _confusions_section(report: Report, queries: Sequence[Query]) -> None:
+def accuracy(queries: Sequence[Query]) -> float:
+    """Fraction of the queries whose reply named the object shown."""
+    return sum(q.answer.correct for q in queries) / max(len(queries), 1)
+
+
+def _confusions_section(
+    report: Report, queries: Sequence[Query], baseline: Sequence[Query] | None
+) -> None:
     report.heading("Confusions")
     wrong = [q for q in queries if not q.answer.correct]
+    if baseline is not None:
+        missed = sum(not q.answer.correct for q in baseline)
+        report.text(f"The baseline's wrong replies: {missed} of {len(baseline)}.")
     if not wrong:
-        report.text("None: every reply named the object shown.")
+        report.text("None of kille's: every reply named the object shown.")
         return
     report.table(
         ["round", "object", "answered", "reply"],
@@ -360,8 +459,45 @@ def _confusions_section(report: Report, queries: Sequence[Query]) -> None:
     )
 
 
+def _hardest_section(
+    report: Report, queries: Sequence[Query], baseline: Sequence[Query] | None, out: Path
+) -> None:
+    """Pictures of kille's wrong replies and lowest margins (and the baseline's failures)."""
+    chosen = hardest([q.answer for q in queries], 8)
+    others = [] if baseline is None else [q.answer for q in baseline if not q.answer.correct][:4]
+    pictures = [(a.picture, caption(a)) for a in chosen if a.picture is not None]
+    pictures += [(a.picture, "baseline: " + caption(a)) for a in others if a.picture is not None]
+    if not pictures:
+        return
+    picture_sheet(out / "hardest.png", pictures)
+    report.heading("The hardest cases")
+    report.text(
+        "What the camera saw in the newest scan of kille's wrong replies and smallest margins "
+        "(own score − best other score), the segment outlined in green"
+        + (", then the baseline's first wrong replies." if others else ".")
+    )
+    report.image("hardest.png", "the hardest cases")
+
+
+def hardest(answers: Sequence[Answer], count: int) -> list[Answer]:
+    """The wrong answers first, then the smallest margins (C-NI per query)."""
+    ranked = sorted(answers, key=lambda a: (a.correct, a.correct_next_incorrect))
+    return list(ranked[:count])
+
+
+def caption(answer: Answer) -> str:
+    """A picture's caption: the object, what the reply named, the margin."""
+    said = paper_name(answer.label) if answer.label else "nothing"
+    return f"{answer.object_id} -> {said} (C-NI {answer.correct_next_incorrect:+.2f})"
+
+
 def _targets_section(
-    report: Report, matrix: NDArray[np.float64], cni: list[float], names: list[str]
+    report: Report,
+    matrix: NDArray[np.float64],
+    cni: list[float],
+    names: list[str],
+    queries: Sequence[Query],
+    baseline: Sequence[Query] | None,
 ) -> None:
     report.heading("Target")
     diagonal = sum(int(np.argmax(matrix[i]) == i) for i in range(len(names)))
@@ -372,3 +508,10 @@ def _targets_section(
         f"Positive C-NI: {positive} of {len(names)} (paper: 9 of 10). "
         f"Target (all on the diagonal, every C-NI positive): {'met' if met else 'NOT met'}."
     )
+    if baseline is not None:
+        ours, theirs = accuracy(queries), accuracy(baseline)
+        verdict = "met" if ours >= 1.5 * theirs else "NOT met"
+        report.text(
+            f"Replies naming the object: kille {ours:.3f}, the paper's algorithm {theirs:.3f}: "
+            f"{ratio_text(ours, theirs)} the baseline (target: at least 1.5×): {verdict}."
+        )

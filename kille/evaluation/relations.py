@@ -133,24 +133,39 @@ class Evaluator:
 
     Attributes:
         name: How the report names them.
-        preference: Descriptions, most preferred first: they choose the first that holds.
+        preference: Descriptions, most preferred first: they choose the first they accept.
         topological_on_diagonals: Whether they say "close to" at an inner-ring diagonal
             (where two projective descriptions compete) instead of a projective one.
+        tolerance: The widest angle (degrees, on the table) between the book's direction from
+            the car and a projective description's axis at which they accept the description
+            (90: wherever it holds).
     """
 
     name: str
     preference: tuple[str, ...]
     topological_on_diagonals: bool = False
+    tolerance: float = 90.0
+
+    def accepts(self, location: Location, description: str) -> bool:
+        """Whether this evaluator finds ``description`` right at the location."""
+        if not location.holds(description):
+            return False
+        if description in (NEAR, CLOSE) or self.tolerance >= 90.0:
+            return True
+        dx, dy, _ = location.offset
+        across = math.degrees(math.atan2(abs(dy), abs(dx)))
+        off_axis = across if description in (LEFT, RIGHT) else 90.0 - across
+        return off_axis <= self.tolerance
 
     def choose(self, location: Location) -> str:
         """The description this evaluator writes down for the location."""
         if self.topological_on_diagonals and location.ring == "near" and location.direction % 90:
             return CLOSE
-        return next(d for d in self.preference if location.holds(d))
+        return next(d for d in self.preference if self.accepts(location, d))
 
     def judge(self, location: Location, system: str | None) -> str:
         """``Independent``, ``Secondary`` or ``Incorrect`` for the system's description."""
-        if system is None or system not in DESCRIPTIONS or not location.holds(system):
+        if system is None or system not in DESCRIPTIONS or not self.accepts(location, system):
             return "Incorrect"
         return "Independent" if system == self.choose(location) else "Secondary"
 
@@ -159,8 +174,25 @@ EVALUATORS = (
     Evaluator("Evaluator 1", (FRONT, BEHIND, LEFT, RIGHT, CLOSE, NEAR)),
     Evaluator("Evaluator 2", (LEFT, RIGHT, FRONT, BEHIND, CLOSE, NEAR), True),
 )
-"""Evaluator 1 (also the tutor) prefers the robot's axis (front/behind) where two projective
-descriptions hold; evaluator 2 prefers left/right there, and "close to" at the inner diagonals."""
+"""The easy world's evaluators. Evaluator 1 (also the tutor) prefers the robot's axis
+(front/behind) where two projective descriptions hold; evaluator 2 prefers left/right there, and
+"close to" at the inner diagonals. Both accept any description that holds."""
+
+DISAGREEING_EVALUATORS = (
+    Evaluator("Evaluator 1", (FRONT, BEHIND, LEFT, RIGHT, CLOSE, NEAR), tolerance=70.0),
+    Evaluator("Evaluator 2", (LEFT, RIGHT, FRONT, BEHIND, CLOSE, NEAR), True, tolerance=60.0),
+)
+"""The hard world's evaluators: the same choices, but they disagree on what is acceptable, as
+the paper's humans did. At the diagonals the book lies 22–23° off the left/right axis and 67–68°
+off the front/behind axis (the rings are ellipses); evaluator 1 (the tutor) accepts a
+projective description up to 70° off its axis, so everything the tutor taught, evaluator 2 only
+up to 60°, so "in front of" and "behind" at a diagonal are wrong to them."""
+
+
+def evaluators_of(world: str) -> tuple[Evaluator, Evaluator]:
+    """The evaluators of a world: lenient in the easy one, disagreeing in the hard one."""
+    first, second = EVALUATORS if world == "easy" else DISAGREEING_EVALUATORS
+    return first, second
 
 
 @dataclass(frozen=True)
@@ -180,11 +212,12 @@ class Test:
     choices: tuple[str, ...]
     reply: str
     system: str | None
+    evaluators: tuple[Evaluator, ...] = EVALUATORS
 
     @property
     def judgements(self) -> tuple[str, ...]:
         """Each evaluator's judgement of the system's description."""
-        return tuple(e.judge(self.location, self.system) for e in EVALUATORS)
+        return tuple(e.judge(self.location, self.system) for e in self.evaluators)
 
 
 @dataclass(frozen=True)
@@ -196,12 +229,15 @@ class RelationsSetting:
         teaching_repeats: Presentations per location while teaching (paper: 3).
         test_repeats: Test placements per location (paper: 2).
         scans: Consecutive scans per observation of the agent.
+        world: The world (:data:`~kille.evaluation.tutor.WORLDS`); the hard one has the
+            disagreeing evaluators (:data:`DISAGREEING_EVALUATORS`).
     """
 
     seed: int = 0
     teaching_repeats: int = TEACHING_REPEATS
     test_repeats: int = TEST_REPEATS
     scans: int = DEFAULT_SCANS
+    world: str = "easy"
 
 
 def relations_steps(setting: RelationsSetting) -> int:
@@ -216,7 +252,8 @@ def run_relations(
     progress = progress or Progress(relations_steps(setting), "relations", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng([setting.seed, 29])
-    with SimulatedTutor(evaluation_scene(setting.seed), setting.seed, scans=setting.scans) as tutor:
+    scene = evaluation_scene(setting.seed, world=setting.world)
+    with SimulatedTutor(scene, setting.seed, scans=setting.scans) as tutor:
         for object_id, category in [(TARGET, "book"), (LANDMARK_OBJECT, "car")] * 2:
             tutor.teach(object_id, category)
             progress.advance()
@@ -226,7 +263,10 @@ def run_relations(
             _teach(tutor, location, rng, progress)
             for location in _order(setting.teaching_repeats, rng)
         ]
-        tests = [_test(tutor, location, progress) for location in _order(setting.test_repeats, rng)]
+        tests = [
+            _test(tutor, location, setting.world, progress)
+            for location in _order(setting.test_repeats, rng)
+        ]
         examples = [(e.description, e.offset) for e in tutor.agent.perception.relations.examples_]
         classifier = tutor.agent.perception.relations.classifier_
         templates = _templates(classifier, examples) if classifier is not None else None
@@ -264,12 +304,13 @@ def _teach(
     return Lesson(location, description, reply)
 
 
-def _test(tutor: SimulatedTutor, location: Location, progress: Progress) -> Test:
+def _test(tutor: SimulatedTutor, location: Location, world: str, progress: Progress) -> Test:
     hold(tutor.backend, location)
-    choices = tuple(e.choose(location) for e in EVALUATORS)
+    evaluators = evaluators_of(world)
+    choices = tuple(e.choose(location) for e in evaluators)
     reply = tutor.agent.say("Where is the book?").reply or ""
     progress.advance()
-    return Test(location, choices, reply, described_relation(reply))
+    return Test(location, choices, reply, described_relation(reply), evaluators)
 
 
 INVERSE = {LEFT: RIGHT, RIGHT: LEFT, FRONT: BEHIND, BEHIND: FRONT, NEAR: NEAR, CLOSE: CLOSE}

@@ -13,6 +13,7 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
+import cv2
 import matplotlib
 
 matplotlib.use("Agg")
@@ -170,3 +171,44 @@ def probability_maps(
     figure.tight_layout()
     figure.savefig(path, dpi=90)
     plt.close(figure)
+
+
+def picture_sheet(
+    path: Path, pictures: Sequence[tuple[NDArray[np.uint8], str]], columns: int = 4
+) -> None:
+    """A PNG of RGB pictures side by side, each scaled to one height with its caption below."""
+    height, width = 160, 220
+    tiles = []
+    for picture, caption in pictures:
+        scale = min(height / picture.shape[0], width / picture.shape[1])
+        size = (max(int(picture.shape[1] * scale), 1), max(int(picture.shape[0] * scale), 1))
+        tile = np.full((height + 36, width, 3), 255, dtype=np.uint8)
+        resized = cv2.resize(picture, size, interpolation=cv2.INTER_AREA)
+        tile[: size[1], : size[0]] = resized
+        for line, text in enumerate(_wrapped(caption, 34)[:2]):
+            origin = (3, height + 14 + 16 * line)
+            cv2.putText(
+                tile, text, origin, cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1, cv2.LINE_AA
+            )
+        tiles.append(tile)
+    while len(tiles) % columns:
+        tiles.append(np.full_like(tiles[0], 255))
+    rows = [np.hstack(tiles[i : i + columns]) for i in range(0, len(tiles), columns)]
+    cv2.imwrite(str(path), cv2.cvtColor(np.vstack(rows), cv2.COLOR_RGB2BGR))
+
+
+def _wrapped(text: str, width: int) -> list[str]:
+    lines: list[str] = [""]
+    for word in text.split():
+        if lines[-1] and len(lines[-1]) + 1 + len(word) > width:
+            lines.append(word)
+        else:
+            lines[-1] = f"{lines[-1]} {word}".strip()
+    return lines
+
+
+def ratio_text(value: float, baseline: float) -> str:
+    """``value / baseline`` as "2.50×" (∞ when the baseline is 0 and the value is not)."""
+    if baseline == 0:
+        return "∞" if value > 0 else "–"
+    return f"{value / baseline:.2f}×"

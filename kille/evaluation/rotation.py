@@ -15,10 +15,19 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.evaluation.objects import ObjectsSetting, colour_text, objects_steps, prepare_models
+from kille.evaluation.objects import (
+    BASELINE_FOLDER,
+    ObjectsSetting,
+    baseline_models,
+    caption,
+    colour_text,
+    hardest,
+    objects_steps,
+    prepare_models,
+)
 from kille.evaluation.progress import Progress
-from kille.evaluation.reporting import Cell, Report, heat_map, write_csv
-from kille.evaluation.tutor import ANSWER_COLUMNS, Answer, instance_id, paper_name
+from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, ratio_text, write_csv
+from kille.evaluation.tutor import ANSWER_COLUMNS, WORLDS, Answer, instance_id, paper_name
 
 ANGLES = (0, 45, 90, 135, 180, 225, 270, 315)
 """Degrees of clockwise rotation tested (0° is the side the models were taught)."""
@@ -36,8 +45,10 @@ class Trial:
 
 
 def rotation_steps(setting: ObjectsSetting, angles: Sequence[int] = ANGLES) -> int:
-    """Dialogue turns of the protocol (teaching included) for the progress bar."""
-    return objects_steps(setting) + len(angles) * len(setting.categories)
+    """Dialogue turns of the protocol (teaching and the baseline included), for the progress
+    bar."""
+    runs = 2 if setting.baseline else 1
+    return objects_steps(setting) + runs * len(angles) * len(setting.categories)
 
 
 def run_rotation(
@@ -50,6 +61,20 @@ def run_rotation(
     """Run the protocol and write report.md, rotation.csv and the plot into ``out``."""
     progress = progress or Progress(rotation_steps(setting, angles), "rotation", enabled=False)
     out.mkdir(parents=True, exist_ok=True)
+    trials = _trials(setting, models, angles, progress)
+    baseline = None
+    if setting.baseline:
+        paper = setting.paper_algorithm
+        baseline = _trials(paper, baseline_models(models), angles, progress)
+        write_rotation_report(paper, baseline, angles, models, out / BASELINE_FOLDER)
+    progress.close()
+    write_rotation_report(setting, trials, angles, models, out, baseline)
+    return trials
+
+
+def _trials(
+    setting: ObjectsSetting, models: Path | None, angles: Sequence[int], progress: Progress
+) -> list[Trial]:
     trials: list[Trial] = []
     with setting.tutor() as tutor:
         prepare_models(tutor, setting, models, progress)
@@ -58,8 +83,6 @@ def run_rotation(
                 answer = tutor.ask(instance_id(category, 1), category, degrees=angle)
                 trials.append(Trial(angle, answer))
                 progress.advance()
-    progress.close()
-    write_rotation_report(setting, trials, angles, models, out)
     return trials
 
 
@@ -85,8 +108,11 @@ def write_rotation_report(
     angles: Sequence[int],
     models: Path | None,
     out: Path,
+    baseline: Sequence[Trial] | None = None,
 ) -> None:
-    """report.md, rotation.csv and rotation.png."""
+    """report.md, rotation.csv and rotation.png (the baseline's trials beside kille's in every
+    table when given)."""
+    out.mkdir(parents=True, exist_ok=True)
     categories = list(setting.categories)
     write_csv(
         out / "rotation.csv",
@@ -100,9 +126,10 @@ def write_rotation_report(
     report = Report("Recognition under rotation")
     source = f"loaded from `{models}`" if models is not None else "run afresh"
     report.text(
-        f"Seed {setting.seed}; the final models of {setting.rounds} rounds of the objects "
-        f"protocol ({source}); each object presented turned clockwise by each angle and "
-        'queried with "What is this?" (presentation jitter, light and sensor noise as in the '
+        f"World: {WORLDS[setting.world].text}. Seed {setting.seed}; the final models of "
+        f"{setting.rounds} rounds of the objects protocol ({source}); each object presented "
+        'turned clockwise by each angle and queried with "What is this?" (presentation '
+        "jitter, light and sensor noise as in the "
         "objects protocol). A cell is what the reply named and the score of the object's own "
         'category; ✗ marks a misrecognition, ? a reply that named no category ("I do not know '
         "what this is.\", the rules' answer when the best score is below 0.02). Raw results: "
@@ -115,11 +142,20 @@ def write_rotation_report(
     )
     report.heading("Recognised as, by angle")
     report.table(["object", *columns], _label_rows(trials, categories, angles))
+    if baseline is not None:
+        report.text(
+            "The baseline (the paper's algorithm: SIFT, pairwise FLANN k = 2, Lowe's ratio "
+            "0.75, no colour; its own report: `baseline/report.md`) on the same presentations:"
+        )
+        report.table(["object", *columns], _label_rows(baseline, categories, angles))
     report.image("rotation.png", "own-category score by angle")
     report.heading("Misrecognised objects per angle")
     rows: list[list[Cell]] = [["kille", *(wrong_at(trials, a) for a in angles)]]
+    if baseline is not None:
+        rows.append(["baseline", *(wrong_at(baseline, a) for a in angles)])
     rows.append(["paper", *(PAPER_WRONG_AT_45 if a == 45 else None for a in angles)])
     report.table(["", *columns], rows)
+    _hardest_section(report, trials, baseline, out)
     report.heading("Target")
     if 45 in angles:
         wrong = wrong_at(trials, 45)
@@ -128,7 +164,45 @@ def write_rotation_report(
             f"At 45°: {wrong} of {len(categories)} misrecognised (paper: {PAPER_WRONG_AT_45} of "
             f"10; target: at most 2): {verdict}."
         )
+    if baseline is not None:
+        ours, theirs = _accuracy(trials), _accuracy(baseline)
+        verdict = "met" if ours >= 1.5 * theirs else "NOT met"
+        report.text(
+            f"Replies naming the object over all angles: kille {ours:.3f}, the paper's "
+            f"algorithm {theirs:.3f}: {ratio_text(ours, theirs)} the baseline (target: at "
+            f"least 1.5×): {verdict}."
+        )
     report.write(out / "report.md")
+
+
+def _accuracy(trials: Sequence[Trial]) -> float:
+    return sum(t.answer.correct for t in trials) / max(len(trials), 1)
+
+
+def _hardest_section(
+    report: Report, trials: Sequence[Trial], baseline: Sequence[Trial] | None, out: Path
+) -> None:
+    chosen = hardest([t.answer for t in trials if t.angle], 8)
+    angle_of = {id(t.answer): t.angle for t in [*trials, *(baseline or [])]}
+    others = [t.answer for t in baseline or [] if not t.answer.correct and t.angle][:4]
+    pictures = [
+        (a.picture, f"{angle_of[id(a)]}°: {caption(a)}") for a in chosen if a.picture is not None
+    ]
+    pictures += [
+        (a.picture, f"baseline {angle_of[id(a)]}°: {caption(a)}")
+        for a in others
+        if a.picture is not None
+    ]
+    if not pictures:
+        return
+    picture_sheet(out / "hardest.png", pictures)
+    report.heading("The hardest cases")
+    report.text(
+        "What the camera saw in the newest scan of kille's wrong replies and smallest margins "
+        "at angles other than 0° (segment outlined in green)"
+        + (", then the baseline's first wrong replies." if others else ".")
+    )
+    report.image("hardest.png", "the hardest cases")
 
 
 def _label_rows(

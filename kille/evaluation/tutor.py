@@ -11,14 +11,17 @@ with its matching score) comes from the agent's perception, for the score matric
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
+import cv2
 import numpy as np
+from numpy.typing import NDArray
 
 from kille.agent import DEFAULT_SCANS, Agent
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene import Lighting, Scene, SceneObject, Texture
 from kille.backends.synthetic.scene_reader import load_scene
+from kille.errors import SceneError
 from kille.perception.memory import ObjectMemory
 
 CATEGORIES = (
@@ -37,6 +40,49 @@ CATEGORIES = (
 
 PAPER_NAMES = {"teddy bear": "bear", "paint can": "paint"}
 """How the paper's tables name the categories whose label here is longer."""
+
+
+@dataclass(frozen=True)
+class World:
+    """A world the protocols run in.
+
+    Attributes:
+        name: ``easy`` or ``hard`` (``--world``).
+        scene: The bundled scene it is made of.
+        instances: Instances per category in the scene.
+        text: One line for reports.
+    """
+
+    name: str
+    scene: str
+    instances: int
+    text: str
+
+
+WORLDS = {
+    "easy": World(
+        "easy",
+        "tabletop",
+        3,
+        "the easy world (scene `tabletop`: analytic shapes with procedural textures, an empty "
+        "table, no hand)",
+    ),
+    "hard": World(
+        "hard",
+        "tabletop-hard",
+        4,
+        "the hard world (scene `tabletop-hard`: real photographs on the objects, four different "
+        "ones per category; clutter on the table; a hand of one of four skin tones holding each "
+        "presented object; motion blur, auto-exposure and white-balance drift, Kinect v1 "
+        "projector shadows and holes at depth edges, specular highlights and shadows on the "
+        "table; see docs/scenes.md)",
+    ),
+}
+"""The worlds by name."""
+
+KILLE, PAPER_ALGORITHM = "kille", "paper"
+"""The recognisers a tutor's agent can have: kille's, or the paper's algorithm (SIFT, pairwise
+FLANN with k = 2 and Lowe's ratio 0.75, no colour) as the baseline."""
 
 _ANSWER = re.compile(r"(?:this is|thought to be) an? (?P<label>[^.,]+)", re.IGNORECASE)
 
@@ -57,20 +103,35 @@ def answered_label(reply: str | None) -> str | None:
     return match.group("label").strip() if match else None
 
 
-def evaluation_scene(seed: int, extra_instances: int = 0) -> Scene:
-    """The bundled table-top scene with an empty table (every object waits to be shown).
+def evaluation_scene(seed: int, extra_instances: int = 0, world: str = "easy") -> Scene:
+    """A world's scene with the categories' objects off the table (each waits to be shown);
+    the hard world's clutter stays on the table.
 
     Args:
         seed: The scene's seed (sensor noise and jitter).
-        extra_instances: New instances per category beyond the scene's three (numbered 4, 5,
-            ...): the same shape and texture style as the category's first instance, another
-            texture seed and a colour a few grey levels off.
+        extra_instances: New instances per category beyond the scene's (numbered on): the same
+            shape and texture style as the category's first instance, another texture seed and
+            a colour a few grey levels off (the easy world only: the hard world's instances are
+            photographs).
+        world: A key of :data:`WORLDS`.
+
+    Raises:
+        SceneError: The hard world cannot make more instances.
     """
-    scene = load_scene("tabletop")
-    objects = [replace(o, place=None) for o in scene.objects]
+    chosen = WORLDS[world]
+    scene = load_scene(chosen.scene)
+    if extra_instances and world != "easy":
+        raise SceneError(
+            f"the {world} world has {chosen.instances - 1} new instances per category, "
+            "each a different photograph; it makes no more"
+        )
+    objects = [o if o.category not in CATEGORIES else replace(o, place=None) for o in scene.objects]
+    if world == "easy":
+        objects = [replace(o, place=None) for o in scene.objects]
+    first = chosen.instances + 1
     for category in CATEGORIES:
-        first = scene.object(instance_id(category, 1))
-        objects.extend(_new_instance(first, n) for n in range(4, 4 + extra_instances))
+        base = scene.object(instance_id(category, 1))
+        objects.extend(_new_instance(base, n) for n in range(first, first + extra_instances))
     return replace(scene, objects=tuple(objects), seed=seed)
 
 
@@ -116,6 +177,8 @@ class Answer:
         reply: What the agent said.
         label: The category the reply named (None when it named none).
         ranking: Every known category with its recognition score, best first.
+        picture: What the camera saw around the object in the newest scan (RGB), with the
+            segment's outline, for reports of hard cases (None when nothing was segmented).
     """
 
     object_id: str
@@ -123,6 +186,7 @@ class Answer:
     reply: str
     label: str | None
     ranking: tuple[tuple[str, float], ...]
+    picture: NDArray[np.uint8] | None = field(default=None, compare=False, repr=False)
 
     @property
     def correct(self) -> bool:
@@ -165,8 +229,13 @@ class SimulatedTutor:
         vary: Whether presentations vary (jitter, light, a few degrees of yaw); False keeps every
             presentation at the scene's defaults.
         scans: Consecutive scans per observation of the agent.
-        colour_weight: The weight of colour in the agent's recognition scores (0: SIFT only, as
+        colour_weight: The weight of colour in the agent's recognition scores (0: none, as
             in the paper), or None for the agent's default.
+        recogniser: :data:`KILLE` (the agent's own) or :data:`PAPER_ALGORITHM` (the baseline:
+            the paper's pairwise FLANN matching without colour; ``colour_weight`` is ignored).
+
+    The scene's hands (objects of shape ``hand``), if any, take turns at holding what is shown:
+    one drawn at random per presentation.
     """
 
     def __init__(
@@ -176,15 +245,21 @@ class SimulatedTutor:
         vary: bool = True,
         scans: int = DEFAULT_SCANS,
         colour_weight: float | None = None,
+        recogniser: str = KILLE,
     ) -> None:
         self.backend = SyntheticBackend(scene)
         self.backend.__enter__()
         self.agent = Agent(self.backend, scans=scans)
-        if colour_weight is not None:
+        if recogniser == PAPER_ALGORITHM:
+            self.agent.perception.memory = ObjectMemory(
+                matcher="pairwise", colour_weight=0.0, size_weight=0.0
+            )
+        elif colour_weight is not None:
             self.agent.perception.memory = ObjectMemory(colour_weight=colour_weight)
         self.vary = vary
         self._rng = np.random.default_rng([seed, 17])
         self._default_light = scene.lighting
+        self.hands = tuple(o.id for o in scene.objects if o.shape == "hand")
 
     def close(self) -> None:
         """Release the backend."""
@@ -206,11 +281,20 @@ class SimulatedTutor:
         self.present(object_id, degrees)
         reply = self.agent.say("What is this?").reply or ""
         ranking = self.agent.perception.recognise().ranking
-        return Answer(object_id, category, reply, answered_label(reply), ranking)
+        label = answered_label(reply)
+        return Answer(object_id, category, reply, label, ranking, self._picture())
+
+    def _picture(self) -> NDArray[np.uint8] | None:
+        observation = self.agent.perception.last_observation
+        if observation is None:
+            return None
+        return snapshot(self.agent.frame().rgb, observation.views[-1].segment.mask)
 
     def present(self, object_id: str, degrees: float = 0.0) -> Conditions:
         """Hold the object up in the presentation area under fresh conditions."""
         conditions = self._conditions()
+        if self.hands:
+            self.backend.hold(self.hands[int(self._rng.integers(len(self.hands)))])
         self.backend.show(object_id)
         self.backend.rotate(object_id, degrees + conditions.yaw)
         self.backend.relight(conditions.intensity, conditions.direction, conditions.ambient)
@@ -230,3 +314,20 @@ class SimulatedTutor:
             direction=(x, y, max(z, 0.3)),
             yaw=float(rng.normal(0.0, 3.0)),
         )
+
+
+def snapshot(
+    rgb: NDArray[np.uint8], mask: NDArray[np.bool_], margin: int = 24
+) -> NDArray[np.uint8]:
+    """The image around a segment's mask, with the mask's outline in green."""
+    rows, columns = np.nonzero(mask)
+    if rows.size == 0:
+        return rgb.copy()
+    top, left = max(int(rows.min()) - margin, 0), max(int(columns.min()) - margin, 0)
+    bottom, right = int(rows.max()) + margin + 1, int(columns.max()) + margin + 1
+    picture = np.ascontiguousarray(rgb[top:bottom, left:right])
+    outline, _ = cv2.findContours(
+        mask[top:bottom, left:right].astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE
+    )
+    cv2.drawContours(picture, outline, -1, (40, 255, 40), 1)
+    return picture

@@ -1,13 +1,15 @@
 """The object memory: the paper's lazy learner over stored SIFT observations.
 
 Every learned observation is kept as a :class:`StoredInstance` (its descriptors, keypoint
-locations, colour histogram and label). Recognition scores the perceived object against every
-instance by the harmonic mean of ``#matched / #model`` and ``#matched / #perceived`` (that is
-``2 · matched / (model + perceived)``), blended with colour similarity, averaged over the scans
-of the observation. Labels are ranked by their best instance; a label's score is the mean of its
-leading run of instances, those ranked above any instance of another label (the paper: "if there
-are several top-ranking candidates of the same category, their category is returned with their
-mean recognition score").
+locations, colour histogram, size and label). Recognition scores the perceived object against
+every instance by the harmonic mean of ``#matched / #model`` and ``#matched / #perceived`` (that
+is ``2 · matched / (model + perceived)``), blended with colour similarity and size similarity
+(:func:`size_similarity`: objects of a category tend to be of a size, which SIFT cannot see
+across instances with different prints), averaged over the scans of the observation. Labels are
+ranked by their best instance; a label's score is the mean of its leading run of instances, those
+ranked above any instance of another label (the paper: "if there are several top-ranking
+candidates of the same category, their category is returned with their mean recognition
+score").
 """
 
 from __future__ import annotations
@@ -32,6 +34,24 @@ from kille.perception.matching import (
 from kille.perception.observation import Observation
 
 MATCHERS = ("indexed", "pairwise")
+SIZE_WEIGHT = 0.2
+"""The default weight of size similarity in recognition scores."""
+SIZE_TOLERANCE = 0.15
+"""Standard deviation of the log ratio of two widths (or heights) in :func:`size_similarity`:
+about 15 % apart is one standard deviation."""
+
+
+def size_similarity(
+    size: tuple[float, float] | None, sizes: Sequence[tuple[float, float] | None]
+) -> NDArray[np.float64]:
+    """How alike a perceived width × height (metres) is to each stored one, in [0, 1]:
+    ``exp(-(log(w/w_i)² + log(h/h_i)²) / (2 · SIZE_TOLERANCE²))``; 0 where a size is unknown."""
+    if size is None or min(size) <= 0:
+        return np.zeros(len(sizes))
+    known = np.array([s if s is not None and min(s) > 0 else (np.nan, np.nan) for s in sizes])
+    ratios = np.log(np.asarray(size, dtype=np.float64)[None, :] / known.reshape(-1, 2))
+    similarity = np.exp(-np.sum(ratios**2, axis=1) / (2 * SIZE_TOLERANCE**2))
+    return np.nan_to_num(similarity, nan=0.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,11 +62,14 @@ class StoredInstance:
         label: The category name the tutor gave.
         features: The SIFT features of the observation's representative scan.
         colour: That scan's normalised hue-saturation histogram.
+        size: That scan's width and height in metres (what the segment's points span), or None
+            (memories saved before sizes were kept).
     """
 
     label: str
     features: ObjectFeatures
     colour: NDArray[np.float32]
+    size: tuple[float, float] | None = None
 
     @property
     def nbytes(self) -> int:
@@ -97,8 +120,10 @@ class ObjectMemory:
     Args:
         matcher: ``"indexed"`` (one ANN index over all descriptors) or ``"pairwise"`` (the paper's
             instance-by-instance FLANN matching).
-        colour_weight: Weight of colour similarity in an instance's score, in [0, 1] (0: SIFT only,
-            as in the paper).
+        colour_weight: Weight of colour similarity in an instance's score, in [0, 1] (0 with
+            ``size_weight`` 0: SIFT only, as in the paper).
+        size_weight: Weight of size similarity; ``colour_weight + size_weight`` is at most 1,
+            SIFT has the rest (None: :data:`SIZE_WEIGHT`, or less where colour leaves less).
         ratio: Lowe's ratio threshold.
         neighbours: Neighbours per descriptor the indexed matcher looks up.
         location_features: Best matches whose keypoints locate a recognised object.
@@ -110,6 +135,7 @@ class ObjectMemory:
         matcher: str = "indexed",
         colour_weight: float = 0.25,
         ratio: float = LOWE_RATIO,
+        size_weight: float | None = None,
         neighbours: int = 8,
         location_features: int = LOCATION_FEATURES,
         random_state: int | None = 0,
@@ -118,12 +144,19 @@ class ObjectMemory:
             raise PerceptionError(f"unknown matcher {matcher!r} (known: {', '.join(MATCHERS)})")
         if not 0.0 <= colour_weight <= 1.0:
             raise PerceptionError(f"colour_weight must be in [0, 1], got {colour_weight}")
+        if size_weight is None:
+            size_weight = min(SIZE_WEIGHT, 1.0 - colour_weight)
+        if not 0.0 <= size_weight <= 1.0 - colour_weight + 1e-9:
+            raise PerceptionError(
+                f"size_weight must be in [0, 1 - colour_weight], got {size_weight}"
+            )
         if not 0.0 < ratio <= 1.0:
             raise PerceptionError(f"ratio must be in (0, 1], got {ratio}")
         if neighbours < 2:
             raise PerceptionError(f"neighbours must be at least 2, got {neighbours}")
         self.matcher = matcher
         self.colour_weight = colour_weight
+        self.size_weight = size_weight
         self.ratio = ratio
         self.neighbours = neighbours
         self.location_features = location_features
@@ -146,7 +179,9 @@ class ObjectMemory:
     def learn(self, observation: Observation, label: str) -> StoredInstance:
         """Store the observation's representative scan under ``label``."""
         view = observation.representative
-        return self.add(StoredInstance(_checked_label(label), view.features, view.colour))
+        return self.add(
+            StoredInstance(_checked_label(label), view.features, view.colour, view.size)
+        )
 
     def add(self, instance: StoredInstance) -> StoredInstance:
         """Store an instance as it is (loading a saved memory uses this)."""
@@ -189,7 +224,7 @@ class ObjectMemory:
         if not self.instances_:
             raise PerceptionError("nothing to rename: the object memory is empty")
         last = self.instances_[-1]
-        renamed = StoredInstance(_checked_label(label), last.features, last.colour)
+        renamed = StoredInstance(_checked_label(label), last.features, last.colour, last.size)
         self.instances_[-1] = renamed
         return renamed
 
@@ -202,7 +237,9 @@ class ObjectMemory:
 
     def instance_scores(self, observation: Observation) -> NDArray[np.float64]:
         """Score of the observation against each stored instance, averaged over its scans."""
-        per_view = [self._scores(v.features.descriptors, v.colour) for v in observation.views]
+        per_view = [
+            self._scores(v.features.descriptors, v.colour, v.size) for v in observation.views
+        ]
         return np.mean(per_view, axis=0) if self.instances_ else np.zeros(0)
 
     def recognise(self, observation: Observation) -> Recognition:
@@ -228,7 +265,7 @@ class ObjectMemory:
             instance = self.instances_[member]
             others = np.ones(len(self.instances_), dtype=bool)
             others[member] = False
-            scores = self._scores(instance.features.descriptors, instance.colour)
+            scores = self._scores(instance.features.descriptors, instance.colour, instance.size)
             ranking = dict(self._label_ranking(scores, others))
             own = ranking.pop(label, 0.0)
             rival = max(ranking.values(), default=0.0)
@@ -250,9 +287,12 @@ class ObjectMemory:
         return self._fitted
 
     def _scores(
-        self, descriptors: NDArray[np.uint8], colour: NDArray[np.float32]
+        self,
+        descriptors: NDArray[np.uint8],
+        colour: NDArray[np.float32],
+        size: tuple[float, float] | None = None,
     ) -> NDArray[np.float64]:
-        """Blended SIFT and colour score of one scan against each instance."""
+        """Blended SIFT, colour and size score of one scan against each instance."""
         if not self.instances_:
             return np.zeros(0)
         matched = self._matcher().match_counts(descriptors).astype(np.float64)
@@ -260,7 +300,12 @@ class ObjectMemory:
         total = sizes + len(descriptors)
         sift = np.divide(2.0 * matched, total, out=np.zeros_like(total), where=total > 0)
         colours = histogram_intersection(colour, np.stack([i.colour for i in self.instances_]))
-        return (1.0 - self.colour_weight) * sift + self.colour_weight * colours
+        sift_weight = 1.0 - self.colour_weight - self.size_weight
+        blended = sift_weight * sift + self.colour_weight * colours
+        if self.size_weight > 0:
+            sizes_alike = size_similarity(size, [i.size for i in self.instances_])
+            blended += self.size_weight * sizes_alike
+        return blended
 
     def _label_ranking(
         self, scores: NDArray[np.float64], included: NDArray[np.bool_]

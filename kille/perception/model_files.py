@@ -59,12 +59,19 @@ def save_memory(memory: ObjectMemory, directory: str | Path) -> Path:
         "version": VERSION,
         "arrays": array_name,
         "sha256": digest,
-        "instances": [{"label": i.label, "keypoints": len(i.features)} for i in memory.instances_],
+        "instances": [_entry(i) for i in memory.instances_],
     }
     path = folder / MEMORY_FILE
     _write_atomically(path, (json.dumps(index, indent=2) + "\n").encode("utf-8"))
     _remove_stale_arrays(folder, keep=array_name)
     return path
+
+
+def _entry(instance: StoredInstance) -> dict[str, Any]:
+    entry: dict[str, Any] = {"label": instance.label, "keypoints": len(instance.features)}
+    if instance.size is not None:
+        entry["size"] = [float(v) for v in instance.size]
+    return entry
 
 
 def load_memory(directory: str | Path, memory: ObjectMemory | None = None) -> ObjectMemory:
@@ -228,8 +235,25 @@ def _instances(
             responses=arrays["responses"][rows],
             descriptors=arrays["descriptors"][rows],
         )
-        instances.append(StoredInstance(entry["label"], features, arrays["colours"][n]))
+        colour = arrays["colours"][n]
+        instances.append(StoredInstance(entry["label"], features, colour, _size(entry, path)))
     return instances
+
+
+def _size(entry: dict[str, Any], path: Path) -> tuple[float, float] | None:
+    """The instance's width and height, or None for entries saved without one."""
+    if "size" not in entry:
+        return None
+    size = entry["size"]
+    if not (
+        isinstance(size, list)
+        and len(size) == 2
+        and all(_is_number(v, int | float) and np.isfinite(v) and v > 0 for v in size)
+    ):
+        raise ModelFileError(
+            f"bad instance entry {entry!r}: 'size' must be two positive numbers", path=path
+        )
+    return (float(size[0]), float(size[1]))
 
 
 def _keypoint_count(entry: Any, path: Path) -> int:

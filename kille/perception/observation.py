@@ -33,6 +33,12 @@ class View:
     colour: NDArray[np.float32]
     timestamp: float
 
+    @property
+    def size(self) -> tuple[float, float] | None:
+        """Width and height (metres) the object's points span, or None when unknown."""
+        width, height, _ = self.segment.extent
+        return (width, height) if width > 0 and height > 0 else None
+
 
 @dataclass(frozen=True, eq=False)
 class Observation:

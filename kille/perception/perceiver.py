@@ -137,6 +137,7 @@ def _empty_like(memory: ObjectMemory) -> ObjectMemory:
     return ObjectMemory(
         matcher=memory.matcher,
         colour_weight=memory.colour_weight,
+        size_weight=memory.size_weight,
         ratio=memory.ratio,
         neighbours=memory.neighbours,
         location_features=memory.location_features,

@@ -86,10 +86,11 @@ def test_report_compares_with_the_paper(objects_run: Path) -> None:
     assert "Row maximum on the diagonal:" in text and "(paper: 9 of 10)" in text
 
 
-def test_colour_weight_zero_is_sift_only(tmp_path: Path) -> None:
+def test_colour_weight_zero_leaves_out_colour(tmp_path: Path) -> None:
     arguments = ["--rounds", "1", "--categories", "2", "--scans", "2", "--colour-weight", "0"]
     assert main(["eval", "objects", *arguments, "--out", str(tmp_path), "--no-progress"]) == 0
-    assert "colour weight 0.0 (SIFT only" in (tmp_path / "report.md").read_text(encoding="utf-8")
+    text = (tmp_path / "report.md").read_text(encoding="utf-8")
+    assert "colour weight 0.0 (no colour; SIFT and size similarity" in text
     setting = ObjectsSetting(colour_weight=0.0)
     with setting.tutor() as tutor:
         assert tutor.agent.perception.memory.colour_weight == 0.0

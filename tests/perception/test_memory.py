@@ -28,11 +28,14 @@ def test_every_taught_object_is_recognised_later(matcher, taught, probes):
             key=lambda name: -dict(recognition.ranking)[name],
         )
         assert set(dict(recognition.ranking)) == set(taught)
-        assert recognition.score > 2 * recognition.ranking[1][1] - 0.25
+        shared = memory.colour_weight + memory.size_weight  # cues alike for every object here
+        assert recognition.score > 2 * recognition.ranking[1][1] - shared
 
 
 def test_the_sift_score_is_the_harmonic_mean_of_the_two_match_ratios(taught, probes):
-    memory = _memory({"cup": taught["cup"]}, colour_weight=0.0, matcher="pairwise")
+    memory = _memory(
+        {"cup": taught["cup"]}, colour_weight=0.0, size_weight=0.0, matcher="pairwise"
+    )
     probe = probes["cup"]
     stored = [taught["cup"].representative.features.descriptors]
     matcher = PairwiseMatcher(random_state=memory.random_state).fit(stored)
@@ -70,7 +73,7 @@ def test_the_location_is_where_the_best_matches_are(taught, probes):
 def test_colour_separates_objects_sift_confuses():
     cap, banana = observe(7, tint=RED), observe(7, tint=YELLOW)
     probe = observe(7, tint=YELLOW, shift=(20, 10), first_seed=50)
-    sift_only = ObjectMemory(colour_weight=0.0)
+    sift_only = ObjectMemory(colour_weight=0.0, size_weight=0.0)
     sift_only.learn(cap, "cap")
     sift_only.learn(banana, "banana")
     sift_scores = dict(sift_only.recognise(probe).ranking)

@@ -13,6 +13,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import NDArray
 
 from kille.backends.base import GROUND_TRUTH, SCENE_CONTROL, Backend
 from kille.backends.frame import RGBDFrame
@@ -23,6 +24,7 @@ from kille.backends.synthetic.renderer import Renderer, Rendering
 from kille.backends.synthetic.scene import Lighting, Pose, Scene, TablePlace, bundled_scenes
 from kille.backends.synthetic.scene_reader import load_scene
 from kille.backends.synthetic.sensor_model import SensorModel
+from kille.backends.synthetic.shapes import HAND_CONTACT
 from kille.errors import SceneError
 
 _NOISE_STREAM = 1
@@ -45,12 +47,14 @@ class SyntheticBackend(Backend):
         self.scene = loaded if seed is None else loaded.with_seed(seed)
         self._renderer = Renderer(self.scene)
         shape = (self.scene.camera.height, self.scene.camera.width)
-        self._sensor = SensorModel(self.scene.sensor, shape, self.scene.seed)
+        focal = self.scene.camera.intrinsics.fx
+        self._sensor = SensorModel(self.scene.sensor, shape, self.scene.seed, focal)
         self._homes: dict[str, Pose | None] = {
             o.id: o.resting_pose(o.place) if o.place else None for o in self.scene.objects
         }
         self._poses = dict(self._homes)
         self._focused: str | None = None
+        self._hand: str | None = None
         self._lighting = self.scene.lighting
         self._jitter = (0.0, 0.0)
         self._frame_index = 0
@@ -85,6 +89,22 @@ class SyntheticBackend(Backend):
         yaw = current.yaw if current is not None else 0.0
         self._poses[object_id] = Pose(self.scene.focus, yaw=yaw)
         self._focused = object_id
+
+    def hold(self, hand_id: str | None) -> None:
+        """Let a hand (an object of shape ``hand``) hold whatever is presented: it grips the
+        object's lowest front edge and moves with it (``hold(None)``: no hand).
+
+        Raises:
+            SceneError: The object is not a hand.
+        """
+        if hand_id is not None and self.scene.object(hand_id).shape != "hand":
+            raise SceneError(f"{hand_id!r} is not a hand", path=self.scene.source)
+        self._hand = hand_id
+
+    @property
+    def hand(self) -> str | None:
+        """The hand that holds presented objects, if any."""
+        return self._hand
 
     def place(self, object_id: str, x: float, y: float, yaw: float | None = None) -> None:
         """Put an object on the table at (x, y), standing upright; that becomes its place."""
@@ -128,7 +148,8 @@ class SyntheticBackend(Backend):
         """Change the directional light's intensity or direction, or the ambient light."""
         if direction is not None and not any(direction):
             raise SceneError("a light direction cannot be zero", path=self.scene.source)
-        self._lighting = Lighting(
+        self._lighting = replace(
+            self._lighting,
             ambient=self._lighting.ambient if ambient is None else ambient,
             intensity=self._lighting.intensity if intensity is None else intensity,
             direction=self._lighting.direction if direction is None else direction,
@@ -151,10 +172,12 @@ class SyntheticBackend(Backend):
         poses = {key: pose for key, pose in self._poses.items() if pose is not None}
         if self._focused is not None and any(self._jitter):
             poses[self._focused] = self._jittered(poses[self._focused], index)
+        if self._focused is not None and self._hand is not None:
+            poses[self._hand] = self._hand_pose(self._focused, poses[self._focused])
         rendering = self._renderer.render(poses, self._lighting)
         rng = np.random.default_rng([self.scene.seed, _NOISE_STREAM, index])
         depth = self._sensor.depth(rendering.depth, rng)
-        rgb = self._sensor.colour(rendering.rgb, rng)
+        rgb = self._sensor.colour(rendering.rgb, rng, index, self._moving(rendering))
         k = self.scene.camera.intrinsics
         timestamp = index / self.scene.camera.fps
         return RGBDFrame(rgb, depth, k, timestamp, self._ground_truth(rendering, poses))
@@ -165,6 +188,34 @@ class SyntheticBackend(Backend):
         yaw, pitch, roll = rng.normal(0.0, self._jitter[1], 3)
         x, y, z = (float(a + b) for a, b in zip(pose.position, shift, strict=True))
         return Pose((x, y, z), pose.yaw + yaw, pose.pitch + pitch, pose.roll + roll)
+
+    def _hand_pose(self, object_id: str, pose: Pose) -> Pose:
+        """Where the hand is when it holds the object at ``pose``: its fingers across the
+        object's front (towards the camera), its palm under the object."""
+        assert self._hand is not None
+        held, hand = self.scene.object(object_id), self.scene.object(self._hand)
+        hx, hy, hz = (v / 2 for v in held.size)
+        turn = np.radians(pose.yaw)
+        sin, cos = abs(np.sin(turn)), abs(np.cos(turn))
+        if held.shape == "box":
+            front = hx * sin + hy * cos
+        else:
+            front = float(np.hypot(hx * sin, hy * cos))
+        x, y, z = pose.position
+        contact = np.array([x, y - front, z - hz])
+        offset = np.asarray(HAND_CONTACT) * np.asarray(hand.size) / 2
+        hand_x, hand_y, hand_z = (float(v) for v in contact - offset)
+        return Pose((hand_x, hand_y, hand_z))
+
+    def _moving(self, rendering: Rendering) -> NDArray[np.bool_] | None:
+        """The pixels of the presented object and the hand holding it."""
+        if self._focused is None:
+            return None
+        ids = [o.id for o in self.scene.objects]
+        moving = rendering.labels == ids.index(self._focused) + 1
+        if self._hand is not None:
+            moving |= rendering.labels == ids.index(self._hand) + 1
+        return moving
 
     def _ground_truth(self, rendering: Rendering, poses: dict[str, Pose]) -> dict[str, object]:
         ids = tuple(o.id for o in self.scene.objects)

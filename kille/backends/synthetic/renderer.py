@@ -13,9 +13,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.backends.synthetic.geometry import camera_to_world, pixel_rays, rotation
+from kille.backends.synthetic.photos import photo_texture
 from kille.backends.synthetic.scene import Lighting, Pose, Scene, SceneObject
 from kille.backends.synthetic.shapes import Shape, make_shape
-from kille.backends.synthetic.textures import TEXEL, TEXTURE_SIZE, make_texture
+from kille.backends.synthetic.textures import PHOTO, TEXEL, TEXTURE_SIZE, make_texture
 
 Float = NDArray[np.float32]
 MAX_BLUR_LEVEL = 3
@@ -42,6 +43,12 @@ class _Surface:
     depth: Float
     albedo: Float
     normals: Float
+    points: Float
+    on_table: NDArray[np.bool_]
+
+
+SHADOW_FILL = {"box": 1.2, "cylinder": 1.1, "hand": 0.8}
+"""The ellipsoid that casts an object's shadow: its half extents × this (1 for ellipsoids)."""
 
 
 class Renderer:
@@ -70,6 +77,9 @@ class Renderer:
         depth = self._static.depth.copy()
         labels = np.zeros(depth.shape, dtype=np.int16)
         light = _unit(lighting.direction)
+        if lighting.shadows > 0 and light[2] > 0.05:
+            for object_id, pose in poses.items():
+                self._cast_shadow(object_id, pose, lighting, light, rgb)
         for object_id, pose in poses.items():
             self._cast_object(object_id, pose, lighting, light, (rgb, depth, labels))
         return Rendering(rgb, depth, labels)
@@ -114,7 +124,8 @@ class Renderer:
         normals = np.zeros(depth.shape + (3,), dtype=np.float32)
         normals[which != 2] = (0.0, 0.0, 1.0)
         normals[which == 2] = (0.0, -1.0, 0.0)
-        return _Surface(depth, albedo, normals)
+        points = (origin + depth[..., None] * rays).astype(np.float32)
+        return _Surface(depth, albedo, normals, points, (which == 0) & np.isfinite(depth))
 
     def _cast_object(
         self,
@@ -143,11 +154,50 @@ class Renderer:
         normals, coords = shape.surface(points)
         distance = self.camera_point(pose.position)[2]
         colour = _sample(self._texture(object_id, distance), coords)
-        colour *= _shade(_rotate_rows(normals, turn), lighting, light)[:, None]
+        world_normals = _rotate_rows(normals, turn)
+        colour *= _shade(world_normals, lighting, light)[:, None]
+        if lighting.specular > 0:
+            view = -block.reshape(-1, 3)[nearer]
+            colour += _highlight(world_normals, view, lighting, light)[:, None]
         mask = nearer.reshape(block.shape[:2])
         rgb[rows, cols][mask] = colour
         depth[rows, cols][mask] = t[nearer]
         labels[rows, cols][mask] = self._labels[object_id]
+
+    def _cast_shadow(
+        self, object_id: str, pose: Pose, lighting: Lighting, light: Float, rgb: Float
+    ) -> None:
+        """Darken the table where the object (as an ellipsoid) stands between it and the light."""
+        scene_object = self._objects[object_id]
+        half = np.asarray(scene_object.size, dtype=np.float32) / 2
+        half *= SHADOW_FILL.get(scene_object.shape, 1.0)
+        turn = rotation(pose.yaw, pose.pitch, pose.roll).astype(np.float32)
+        centre = np.asarray(pose.position, dtype=np.float32)
+        corners = (_BOX_CORNERS * half) @ turn.T + centre
+        footprint = corners - (corners[:, 2:3] / light[2]) * light
+        window = self._window_of(np.vstack([corners, footprint]))
+        if window is None:
+            return
+        rows, cols = window
+        on_table = self._static.on_table[rows, cols]
+        if not on_table.any():
+            return
+        points = self._static.points[rows, cols][on_table]
+        start = ((points - centre) @ turn) / half
+        direction = (light @ turn) / half
+        a = float(direction @ direction)
+        b = 2.0 * start @ direction
+        c = np.einsum("ij,ij->i", start, start) - 1.0
+        disc = b * b - 4 * a * c
+        hit = (disc >= 0) & (-b + np.sqrt(np.maximum(disc, 0)) > 0)
+        if not hit.any():
+            return
+        direct = lighting.intensity * max(float(light[2]), 0.0)
+        keep = 1.0 - lighting.shadows * direct / (lighting.ambient + direct)
+        block = rgb[rows, cols]
+        shaded = block[on_table]
+        shaded[hit] *= np.float32(keep)
+        block[on_table] = shaded
 
     def _texture(self, object_id: str, distance: float) -> Float:
         """The object's texture, pre-filtered for its distance; made when first needed."""
@@ -162,9 +212,13 @@ class Renderer:
         self, size: tuple[float, float, float], pose: Pose, turn: Float
     ) -> tuple[slice, slice] | None:
         """The image rectangle covered by the object's bounding box (None when out of view)."""
-        camera = self._scene.camera
         corners = _BOX_CORNERS * (np.asarray(size, dtype=np.float32) / 2)
         world = corners @ turn.T + np.asarray(pose.position, dtype=np.float32)
+        return self._window_of(world.astype(np.float32))
+
+    def _window_of(self, world: Float) -> tuple[slice, slice] | None:
+        """The image rectangle covered by world points (None when out of view)."""
+        camera = self._scene.camera
         points = world @ self._world_to_camera[:3, :3].T + self._world_to_camera[:3, 3]
         if (points[:, 2] <= 0.01).all():
             return None
@@ -210,7 +264,10 @@ def _prefilter(texture: Float, level: int) -> Float:
 
 def _texture_of(scene_object: SceneObject) -> Float:
     texture = scene_object.texture
-    image = make_texture(texture.style, scene_object.colour, texture.seed, texture.palette)
+    if texture.style == PHOTO:
+        image = photo_texture(texture.image, texture.crop, scene_object.colour, TEXTURE_SIZE)
+    else:
+        image = make_texture(texture.style, scene_object.colour, texture.seed, texture.palette)
     return image.astype(np.float32)
 
 
@@ -224,6 +281,16 @@ def _sample(texture: NDArray[np.generic], coords: NDArray[np.floating]) -> Float
 def _unit(vector: tuple[float, float, float]) -> Float:
     array = np.asarray(vector, dtype=np.float32)
     return np.asarray(array / np.linalg.norm(array), dtype=np.float32)
+
+
+def _highlight(normals: Float, view: Float, lighting: Lighting, light: Float) -> Float:
+    """Blinn-Phong specular highlights (grey levels) for unit normals and view directions."""
+    halfway = view / np.linalg.norm(view, axis=1, keepdims=True) + light
+    halfway /= np.maximum(np.linalg.norm(halfway, axis=1, keepdims=True), 1e-6)
+    facing = np.maximum(np.einsum("ij,ij->i", normals, halfway), 0.0)
+    lit = (normals @ light) > 0
+    strength = 255.0 * lighting.specular * lighting.intensity
+    return np.asarray(strength * facing**lighting.shininess * lit, dtype=np.float32)
 
 
 def _shade(normals: Float, lighting: Lighting, light: Float) -> Float:

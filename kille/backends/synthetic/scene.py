@@ -13,7 +13,7 @@ from pathlib import Path
 from kille.backends.frame import Intrinsics
 from kille.errors import SceneError
 
-SHAPES = ("box", "cylinder", "sphere", "ellipsoid")
+SHAPES = ("box", "cylinder", "sphere", "ellipsoid", "hand")
 """The shapes an object can have."""
 
 Vector = tuple[float, float, float]
@@ -45,6 +45,18 @@ class Sensor:
         hole_rate: Fraction of pixels that start a small random hole in the depth image.
         edge_dropout: Probability that a pixel at a depth jump (> 3 cm) has no reading.
         colour_noise: Standard deviation of the colour noise in grey levels.
+        depth_shadows: Kinect v1 projector shadows: background just left of a nearer surface,
+            which the projector (``baseline`` metres to the camera's right) cannot light, has no
+            reading.
+        baseline: Projector-to-camera distance for ``depth_shadows`` (metres).
+        edge_holes: Depth-edge dropouts (``edge_dropout``) widened to a band this many pixels
+            on each side of a jump.
+        exposure: Auto-exposure: the image gain is ``exp(N(0, exposure))``, drawn anew every
+            :data:`ADAPT_FRAMES` frames, as the camera re-adapts.
+        white_balance: Auto white balance: each channel's gain is ``exp(N(0, white_balance))``,
+            drawn with the exposure.
+        motion_blur: The held (presented) object moves during the exposure: its image is smeared
+            along a random direction over up to this many pixels per frame.
     """
 
     min_range: float = 0.7
@@ -55,24 +67,48 @@ class Sensor:
     hole_rate: float = 0.0005
     edge_dropout: float = 0.5
     colour_noise: float = 2.0
+    depth_shadows: bool = False
+    baseline: float = 0.075
+    edge_holes: int = 0
+    exposure: float = 0.0
+    white_balance: float = 0.0
+    motion_blur: float = 0.0
+
+
+ADAPT_FRAMES = 15
+"""Frames between the sensor's auto-exposure and white-balance adjustments (half a second)."""
 
 
 @dataclass(frozen=True)
 class Lighting:
-    """Ambient plus one directional light; ``direction`` points towards the light."""
+    """Ambient plus one directional light; ``direction`` points towards the light.
+
+    Attributes:
+        specular: Strength of specular highlights (Blinn-Phong, white, 0: matte surfaces).
+        shininess: Blinn-Phong exponent of the highlights (higher: smaller, sharper).
+        shadows: How much of the directional light objects take from the table and floor beneath
+            them (0: no cast shadows, 1: only ambient light in the shadow).
+    """
 
     ambient: float = 0.4
     intensity: float = 0.7
     direction: Vector = (0.3, -0.6, 1.0)
+    specular: float = 0.0
+    shininess: float = 40.0
+    shadows: float = 0.0
 
 
 @dataclass(frozen=True)
 class Texture:
-    """A procedural texture: a style (family), an optional palette and a seed (instance)."""
+    """A surface texture: procedural (a style, i.e. family, an optional palette and a seed, i.e.
+    instance) or, with style ``photo``, a square crop of a real photograph (``image``, a source
+    of :mod:`kille.backends.synthetic.photos`; ``crop``: left, top, size as fractions)."""
 
     style: str = "plain"
     seed: int = 0
     palette: tuple[Colour, ...] = ()
+    image: str = ""
+    crop: tuple[float, float, float] = (0.0, 0.0, 1.0)
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from kille.backends.frame import Intrinsics
+from kille.backends.synthetic.photos import photo_path, photo_texture
 from kille.backends.synthetic.scene import (
     SHAPES,
     Camera,
@@ -19,7 +20,7 @@ from kille.backends.synthetic.scene import (
     bundled_scene_path,
     bundled_scenes,
 )
-from kille.backends.synthetic.textures import STYLES
+from kille.backends.synthetic.textures import PHOTO, STYLES
 from kille.backends.synthetic.yaml_nodes import NodeReader
 from kille.errors import SceneError
 
@@ -94,7 +95,8 @@ def _intrinsics(node: NodeReader) -> Intrinsics:
 def _sensor(node: NodeReader) -> Sensor:
     names = {
         "min_range", "max_range", "depth_noise", "quantise", "border", "hole_rate",
-        "edge_dropout", "colour_noise",
+        "edge_dropout", "colour_noise", "depth_shadows", "baseline", "edge_holes", "exposure",
+        "white_balance", "motion_blur",
     }  # fmt: skip
     entries = node.mapping(names)
     default = Sensor()
@@ -115,6 +117,14 @@ def _sensor(node: NodeReader) -> Sensor:
         hole_rate=number("hole_rate", default.hole_rate, 1),
         edge_dropout=number("edge_dropout", default.edge_dropout, 1),
         colour_noise=number("colour_noise", default.colour_noise, 100),
+        depth_shadows=entries["depth_shadows"].boolean()
+        if "depth_shadows" in entries
+        else default.depth_shadows,
+        baseline=number("baseline", default.baseline, 1),
+        edge_holes=round(number("edge_holes", default.edge_holes, 50)),
+        exposure=number("exposure", default.exposure, 2),
+        white_balance=number("white_balance", default.white_balance, 1),
+        motion_blur=number("motion_blur", default.motion_blur, 100),
     )
     if sensor.max_range <= sensor.min_range:
         raise node.error("max_range must be greater than min_range")
@@ -122,14 +132,21 @@ def _sensor(node: NodeReader) -> Sensor:
 
 
 def _lighting(node: NodeReader) -> Lighting:
-    entries = node.mapping({"ambient", "intensity", "direction"})
+    entries = node.mapping(
+        {"ambient", "intensity", "direction", "specular", "shininess", "shadows"}
+    )
     default = Lighting()
+
+    def number(key: str, value: float, low: float, high: float) -> float:
+        return entries[key].number(low, high) if key in entries else value
+
     return Lighting(
-        ambient=entries["ambient"].number(0, 4) if "ambient" in entries else default.ambient,
-        intensity=entries["intensity"].number(0, 4)
-        if "intensity" in entries
-        else default.intensity,
+        ambient=number("ambient", default.ambient, 0, 4),
+        intensity=number("intensity", default.intensity, 0, 4),
         direction=_direction(entries["direction"]) if "direction" in entries else default.direction,
+        specular=number("specular", default.specular, 0, 4),
+        shininess=number("shininess", default.shininess, 1, 1000),
+        shadows=number("shadows", default.shadows, 0, 1),
     )
 
 
@@ -204,12 +221,16 @@ def _place(node: NodeReader) -> TablePlace:
 
 
 def _texture(node: NodeReader) -> Texture:
-    entries = node.mapping({"style", "seed", "palette"}, frozenset({"style"}))
+    entries = node.mapping({"style", "seed", "palette", "image", "crop"}, frozenset({"style"}))
     style = entries["style"].string()
+    if style == PHOTO:
+        return _photo(entries, node)
     if style not in STYLES:
-        raise entries["style"].error(
-            f"unknown texture style {style!r} (known: {', '.join(STYLES)})"
-        )
+        known = ", ".join([*STYLES, PHOTO])
+        raise entries["style"].error(f"unknown texture style {style!r} (known: {known})")
+    for key in ("image", "crop"):
+        if key in entries:
+            raise entries[key].error(f"{key} is for photo textures (style: {PHOTO})")
     palette = (
         tuple(item.colour() for item in entries["palette"].sequence())
         if "palette" in entries
@@ -217,6 +238,25 @@ def _texture(node: NodeReader) -> Texture:
     )
     seed = entries["seed"].integer() if "seed" in entries else 0
     return Texture(style=style, seed=seed, palette=palette)
+
+
+def _photo(entries: dict[str, NodeReader], node: NodeReader) -> Texture:
+    if "image" not in entries:
+        raise node.error("a photo texture needs an image (e.g. image: skimage:coffee)")
+    for key in ("seed", "palette"):
+        if key in entries:
+            raise entries[key].error(f"{key} is for procedural textures, not photos")
+    left, top, size = entries["crop"].vector(3, 0, 1) if "crop" in entries else (0.0, 0.0, 1.0)
+    image = entries["image"].string()
+    try:
+        photo_path(image)
+    except SceneError as error:
+        raise entries["image"].error(error.message) from None
+    try:
+        photo_texture(image, (left, top, size), (128, 128, 128), 16)
+    except SceneError as error:
+        raise entries["crop" if "crop" in entries else "image"].error(error.message) from None
+    return Texture(style=PHOTO, image=image, crop=(left, top, size))
 
 
 def _check_places(scene: Scene, objects_node: NodeReader) -> None:

@@ -31,7 +31,7 @@ class Shape(Protocol):
 
 
 def make_shape(kind: str, size: tuple[float, float, float]) -> Shape:
-    """The shape ``kind`` (box, cylinder, sphere, ellipsoid) with full extents ``size``."""
+    """The shape ``kind`` (box, cylinder, sphere, ellipsoid, hand) with full extents ``size``."""
     half = (np.asarray(size, dtype=np.float32) / 2).astype(np.float32)
     if kind == "box":
         return Box(half)
@@ -39,6 +39,8 @@ def make_shape(kind: str, size: tuple[float, float, float]) -> Shape:
         return Cylinder(half)
     if kind in ("sphere", "ellipsoid"):
         return Ellipsoid(half)
+    if kind == "hand":
+        return Hand.of_size(half)
     raise SceneError(f"unknown shape {kind!r}")
 
 
@@ -165,3 +167,58 @@ class Cylinder:
         cap = points[:, :2] + np.float32(0.3)
         coords = np.where(on_cap[:, None], cap, side)
         return normals.astype(np.float32), coords.astype(np.float32)
+
+
+HAND_PARTS = (
+    ((0.0, -0.9, 0.59), (0.8, 0.1, 0.11)),
+    ((0.05, -0.9, 0.81), (0.85, 0.1, 0.11)),
+    ((0.0, -0.3, 0.256), (0.9, 0.6, 0.17)),
+    ((0.1, -0.08, -0.28), (0.45, 0.45, 0.51)),
+)
+HAND_CONTACT = (0.0, -0.75, 0.45)
+"""A hand holding an object from below, as (centre, semi-axes) of ellipsoids in fractions of
+the hand's half extents: two fingers lying across the front (−y) of what it holds, the palm under
+it, the wrist below; z up. :data:`HAND_CONTACT` (same fractions) is where the held object's
+lowest front point rests."""
+
+
+@dataclass(frozen=True, eq=False)
+class Hand:
+    """A hand: a union of ellipsoids (palm, wrist, two fingers); the fingers face −y."""
+
+    parts: tuple[tuple[Array, Ellipsoid], ...]
+
+    @classmethod
+    def of_size(cls, half: Array) -> Hand:
+        """The hand of :data:`HAND_PARTS` scaled to half extents ``half``."""
+        return cls(
+            tuple(
+                (
+                    np.asarray(c, dtype=np.float32) * half,
+                    Ellipsoid(np.asarray(a, np.float32) * half),
+                )
+                for c, a in HAND_PARTS
+            )
+        )
+
+    def intersect(self, origin: Array, directions: Array) -> Array:
+        """The nearest hit over the parts."""
+        hits = [part.intersect(origin - centre, directions) for centre, part in self.parts]
+        return np.asarray(np.min(np.stack(hits), axis=0), dtype=np.float32)
+
+    def surface(self, points: Array) -> tuple[Array, Array]:
+        """Each point takes the normal of the part whose surface it lies on; x, z coordinates."""
+        residual = np.stack(
+            [
+                np.abs(np.linalg.norm((points - centre) / part.half, axis=1) - 1.0)
+                for centre, part in self.parts
+            ]
+        )
+        nearest = np.argmin(residual, axis=0)
+        normals = np.zeros_like(points)
+        for index, (centre, part) in enumerate(self.parts):
+            chosen = nearest == index
+            if chosen.any():
+                normals[chosen] = part.surface(points[chosen] - centre)[0]
+        coords = np.stack([points[:, 0] + points[:, 1], points[:, 2]], axis=1)
+        return normals, coords.astype(np.float32)

@@ -21,6 +21,8 @@ TEXTURE_SIZE = 512
 """Texels along each side of a texture."""
 TEXEL = 0.001
 """Metres of surface per texel."""
+PHOTO = "photo"
+"""The texture style of real photographs (:mod:`kille.backends.synthetic.photos`)."""
 
 Colour = tuple[int, int, int]
 Image = NDArray[np.uint8]
@@ -89,6 +91,7 @@ STYLES: dict[str, TextureStyle] = {
             Layer("vstroke", 400, (5, 20)),
         ),
     ),
+    "skin": TextureStyle("noise", (Layer("dot", 400, (1, 2)), Layer("stroke", 120, (4, 9)))),
     "mesh": TextureStyle(
         "flat",
         (Layer("line", 80, (1, 2)), Layer("ring", 1600, (2, 4)), Layer("stroke", 2500, (3, 7))),
