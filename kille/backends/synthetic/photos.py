@@ -86,10 +86,20 @@ def _skimage_image(name: str) -> Path:
 
 @functools.lru_cache(maxsize=64)
 def _read(path: Path) -> NDArray[np.uint8]:
-    image = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if image is None:
-        raise SceneError(f"cannot read the photo {path}")
-    return np.asarray(cv2.cvtColor(image, cv2.COLOR_BGR2RGB), dtype=np.uint8)
+    """The photo as RGB, through Pillow where it is installed (it comes with scikit-image and
+    matplotlib, and does not print libpng's warnings about colour profiles), else OpenCV."""
+    try:
+        from PIL import Image, UnidentifiedImageError
+    except ImportError:
+        image = cv2.imread(str(path), cv2.IMREAD_COLOR)
+        if image is None:
+            raise SceneError(f"cannot read the photo {path}") from None
+        return np.asarray(cv2.cvtColor(image, cv2.COLOR_BGR2RGB), dtype=np.uint8)
+    try:
+        with Image.open(path) as opened:
+            return np.asarray(opened.convert("RGB"), dtype=np.uint8)
+    except (OSError, UnidentifiedImageError) as error:
+        raise SceneError(f"cannot read the photo {path}: {error}") from None
 
 
 def is_grey(image: NDArray[np.uint8]) -> bool:
