@@ -22,10 +22,12 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
+import cv2
 import numpy as np
+from numpy.typing import NDArray
 from sklearn.metrics import cohen_kappa_score
 
 from kille.agent import DEFAULT_SCANS
@@ -36,10 +38,11 @@ from kille.evaluation.reporting import (
     Report,
     bar_chart,
     heat_map,
+    picture_sheet,
     probability_maps,
     write_csv,
 )
-from kille.evaluation.tutor import SimulatedTutor, evaluation_scene
+from kille.evaluation.tutor import WORLDS, SimulatedTutor, evaluation_scene
 
 LEFT, RIGHT, FRONT, BEHIND, NEAR, CLOSE = (
     "to the left of",
@@ -213,6 +216,7 @@ class Test:
     reply: str
     system: str | None
     evaluators: tuple[Evaluator, ...] = EVALUATORS
+    picture: NDArray[np.uint8] | None = field(default=None, compare=False, repr=False)
 
     @property
     def judgements(self) -> tuple[str, ...]:
@@ -310,7 +314,8 @@ def _test(tutor: SimulatedTutor, location: Location, world: str, progress: Progr
     choices = tuple(e.choose(location) for e in evaluators)
     reply = tutor.agent.say("Where is the book?").reply or ""
     progress.advance()
-    return Test(location, choices, reply, described_relation(reply), evaluators)
+    picture = np.asarray(cv2.resize(tutor.agent.frame().rgb, (320, 240)), dtype=np.uint8)
+    return Test(location, choices, reply, described_relation(reply), evaluators, picture)
 
 
 INVERSE = {LEFT: RIGHT, RIGHT: LEFT, FRONT: BEHIND, BEHIND: FRONT, NEAR: NEAR, CLOSE: CLOSE}
@@ -462,6 +467,7 @@ def write_relations_report(
     _table3_section(report, matrix, columns)
     _kappa_section(report, tests, agreement)
     _offsets_section(report, means, templates is not None)
+    _hardest_section(report, tests, out)
     accepted = counts["Indep. + Second."][2] / max(2 * len(tests), 1)
     report.heading("Target")
     report.text(
@@ -469,6 +475,31 @@ def write_relations_report(
         f"target: at least 85 %): {'met' if accepted >= 0.85 else 'NOT met'}."
     )
     report.write(out / "report.md")
+
+
+def _hardest_section(report: Report, tests: Sequence[Test], out: Path) -> None:
+    """Pictures of the placements whose description an evaluator found wrong."""
+    failed = [t for t in tests if "Incorrect" in t.judgements and t.picture is not None]
+    if not failed:
+        return
+    pictures = [
+        (
+            t.picture,
+            f"loc {t.location.number} ({t.location.direction}°, {t.location.ring}): said "
+            f"{SHORT.get(t.system or '', 'nothing')}; "
+            f"chose {'/'.join(SHORT[c] for c in t.choices)}",
+        )
+        for t in failed[:12]
+        if t.picture is not None
+    ]
+    picture_sheet(out / "hardest.png", pictures)
+    report.heading("What failed")
+    report.text(
+        f"{len(failed)} of {len(tests)} placements had a description at least one evaluator "
+        "found wrong; the camera's view of the first 12 (book and car held, as the agent saw "
+        "them), with what the system said and what the evaluators chose:"
+    )
+    report.image("hardest.png", "placements judged incorrect")
 
 
 def _write_raw(
@@ -510,6 +541,8 @@ def _setting_section(
     answered = sum(t.system is not None for t in tests)
     turned = sum(inverted(t.reply) for t in tests)
     report.text(
+        f"World: {WORLDS[setting.world].text}; the book and the car are placed, not presented, "
+        "so no hand holds them and nothing is blurred by motion. "
         f"Seed {setting.seed}. The agent first learns the book and the car (each shown twice: "
         f'"This is a book."). Teaching: {len(lessons)} presentations ({setting.teaching_repeats} '
         f'per location, random order), "The book is <description> the car."; the agent '
@@ -526,9 +559,23 @@ def _setting_section(
         "hold with weights 3 (projective) and 1 (topological). Evaluator 1 (also the tutor) "
         "prefers front/behind where a front/behind and a left/right description both hold and "
         "never chooses a topological one; evaluator 2 prefers left/right there and chooses "
-        '"close to" at the inner ring\'s diagonals. Both accept any description that holds. '
+        '"close to" at the inner ring\'s diagonals. ' + _acceptance_text(setting.world) + " "
         'Note: the parser reads "near" as "close to" (one preposition in the lexicon), so '
         'the agent learns five descriptions, and "near" is never its answer.'
+    )
+
+
+def _acceptance_text(world: str) -> str:
+    if world == "easy":
+        return "Both accept any description that holds."
+    first, second = evaluators_of(world)
+    return (
+        "They disagree on what is acceptable: each accepts a projective description only up to "
+        "an angle off its axis (on the table, between the book's direction from the car and the "
+        f"description's axis): evaluator 1 up to {first.tolerance:.0f}°, evaluator 2 up to "
+        f"{second.tolerance:.0f}°. At the diagonals the book lies 22–23° off the left/right "
+        'axis and 67–68° off the front/behind axis, so there "in front of" and "behind" '
+        "are right to evaluator 1 and wrong to evaluator 2."
     )
 
 

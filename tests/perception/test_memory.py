@@ -33,9 +33,7 @@ def test_every_taught_object_is_recognised_later(matcher, taught, probes):
 
 
 def test_the_sift_score_is_the_harmonic_mean_of_the_two_match_ratios(taught, probes):
-    memory = _memory(
-        {"cup": taught["cup"]}, colour_weight=0.0, size_weight=0.0, matcher="pairwise"
-    )
+    memory = _memory({"cup": taught["cup"]}, colour_weight=0.0, size_weight=0.0, matcher="pairwise")
     probe = probes["cup"]
     stored = [taught["cup"].representative.features.descriptors]
     matcher = PairwiseMatcher(random_state=memory.random_state).fit(stored)

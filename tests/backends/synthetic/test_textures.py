@@ -19,7 +19,7 @@ def _grey(image: np.ndarray) -> np.ndarray:
 
 def test_instances_of_a_style_share_motifs_and_styles_differ() -> None:
     for style in STYLES:
-        if style == "plain":
+        if style in ("plain", "skin"):  # no motifs; skin is the hands', not a category family
             continue
         one = _grey(make_texture(style, (120, 120, 120), 1))
         two = _grey(make_texture(style, (120, 120, 120), 2))
