@@ -16,13 +16,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import Intrinsics, RGBDFrame
+from kille.errors import WireError
+from kille.frame import Intrinsics, RGBDFrame
+from kille.net.choices import DEPTH_ENCODINGS
 from kille.net.topics import CAMERA_INFO, IMAGE
-from kille.net.wire import WireError, WireFormat
+from kille.net.wire import WireFormat
 
 NS_PER_SECOND = 1_000_000_000
-DEPTH_ENCODINGS = ("32FC1", "16UC1")
-"""How the camera node may encode depth (the first is the default)."""
 
 
 @dataclass(frozen=True)
@@ -95,7 +95,10 @@ def _depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.gene
         return np.ascontiguousarray(metres, dtype="<f4")
     if encoding == "16UC1":
         millimetres = np.nan_to_num(metres * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
-        return np.rint(np.clip(millimetres, 0, np.iinfo(np.uint16).max)).astype("<u2")
+        result: NDArray[np.generic] = np.rint(
+            np.clip(millimetres, 0, np.iinfo(np.uint16).max)
+        ).astype("<u2")
+        return result
     raise WireError(f"depth encoding {encoding!r} is not one of {', '.join(DEPTH_ENCODINGS)}")
 
 

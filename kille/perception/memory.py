@@ -51,7 +51,7 @@ def size_similarity(
     known = np.array([s if s is not None and min(s) > 0 else (np.nan, np.nan) for s in sizes])
     ratios = np.log(np.asarray(size, dtype=np.float64)[None, :] / known.reshape(-1, 2))
     similarity = np.exp(-np.sum(ratios**2, axis=1) / (2 * SIZE_TOLERANCE**2))
-    return np.nan_to_num(similarity, nan=0.0)
+    return np.asarray(np.nan_to_num(similarity, nan=0.0), dtype=np.float64)
 
 
 @dataclass(frozen=True, eq=False)

@@ -76,3 +76,10 @@ def test_the_hard_worlds_evaluators_disagree_on_diagonals() -> None:
     assert first.accepts(straight, BEHIND) and second.accepts(straight, BEHIND)
     easy = evaluators_of("easy")
     assert easy[1].accepts(diagonal, BEHIND)  # the easy world's evaluators accept what holds
+
+
+def test_the_command_lines_worlds_are_the_evaluations() -> None:
+    from kille.commands.evaluate import WORLD_NAMES
+    from kille.evaluation.tutor import WORLDS
+
+    assert set(WORLD_NAMES) == set(WORLDS)

@@ -13,13 +13,12 @@ import numpy as np
 import pytest
 
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import Intrinsics, RGBDFrame
-from kille.backends.registry import open_backend
-from kille.errors import PerceptionError
+from kille.errors import CommandError, PerceptionError, WireError
+from kille.frame import Intrinsics, RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.frames import FrameMessages, FramePairer, frame_to_messages, messages_to_frame
 from kille.net.noun_ranking import segment_arguments, segment_from_arguments
-from kille.net.perception_commands import CommandError, PerceptionCommand
+from kille.net.perception_commands import PerceptionCommand
 from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession, Received
 from kille.net.topics import (
@@ -30,17 +29,11 @@ from kille.net.topics import (
     PERCEPTION_RESULT,
     STRING,
 )
-from kille.net.wire import WireError, WireFormat
+from kille.net.wire import WireFormat
 from kille.perception.depth_band import DepthBandSegmenter
 
 WIRE = WireFormat()
 
-
-@pytest.fixture(scope="module")
-def cup_frames() -> list[RGBDFrame]:
-    with open_backend("synthetic:small") as backend:
-        backend.show("cup-1")  # type: ignore[attr-defined]
-        return [backend.read() for _ in range(3)]
 
 
 def small_frame() -> RGBDFrame:

@@ -11,19 +11,18 @@ from pathlib import Path
 
 import pytest
 
+from kille.agent.scenario import Step, load_scenario
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
-from kille.errors import KilleError, ScenarioError
+from kille.errors import KilleError, NetConfigError, ScenarioError
+from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
-from kille.net.config import NetConfigError
 from kille.net.dialogue_node import DialogueNode
 from kille.net.perception_client import PerceptionClient
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_scenario import RemoteScenarioRunner, SceneClient, run_remote
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import PERCEPTION_RELATIONS, STRING
-from kille.scenario import Step, load_scenario
 
 SCENARIO = """\
 backend: synthetic:small
@@ -163,11 +162,6 @@ def test_a_camera_without_scene_control_says_so(cup_frames: list[RGBDFrame]) -> 
             stop.set()
             streaming.join()
 
-
-@pytest.fixture(scope="module")
-def cup_frames() -> list[RGBDFrame]:
-    with open_backend("synthetic:small") as backend:
-        return [backend.read()]
 
 
 def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:

@@ -8,7 +8,6 @@ import cv2
 import numpy as np
 import pytest
 
-from kille.backends.frame import RGBDFrame
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.photos import photo_texture
 from kille.backends.synthetic.renderer import Renderer
@@ -16,6 +15,7 @@ from kille.backends.synthetic.scene import Scene, TablePlace
 from kille.backends.synthetic.scene_reader import load_scene, parse_scene
 from kille.errors import SceneError
 from kille.evaluation.tutor import CATEGORIES, evaluation_scene, instance_id
+from kille.frame import RGBDFrame
 
 
 @pytest.fixture(scope="module")
