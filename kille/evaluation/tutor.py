@@ -17,7 +17,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.agent import DEFAULT_SCANS, Agent
+from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene import Lighting, Scene, SceneObject, Texture
 from kille.backends.synthetic.scene_reader import load_scene
@@ -249,7 +249,7 @@ class SimulatedTutor:
     ) -> None:
         self.backend = SyntheticBackend(scene)
         self.backend.__enter__()
-        self.agent = Agent(self.backend, scans=scans)
+        self.agent = Agent(self.backend, scans=scans).setup()
         if recogniser == PAPER_ALGORITHM:
             self.agent.perception.memory = ObjectMemory(
                 matcher="pairwise", colour_weight=0.0, size_weight=0.0

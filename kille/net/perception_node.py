@@ -18,16 +18,16 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from kille.agent_actions import Action, PerceptionActions
-from kille.backends.frame import RGBDFrame
-from kille.errors import KilleError, PerceptionError
-from kille.grounding import Grounder
+from kille.agent.actions import Action, PerceptionActions
+from kille.agent.agent import RULES
+from kille.agent.grounding import Grounder, rules_reply
+from kille.errors import CommandError, KilleError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.net.detections import detections_message, recognition_message
 from kille.net.frames import FramePairer, frame_stamp
 from kille.net.noun_ranking import segment_from_arguments
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
-    CommandError,
     PerceptionCommand,
     encode_facts,
     failure_json,
@@ -317,7 +317,7 @@ class PerceptionNode:
         return {
             "act": str(result.act),
             "outcome": result.outcome,
-            "reply": result.reply,
+            "reply": rules_reply(grounder.facts(result), result.act, RULES),
             "objects": [_token_json(token) for token in result.tokens],
         }
 

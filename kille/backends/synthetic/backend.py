@@ -16,7 +16,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.backends.base import GROUND_TRUTH, SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
 from kille.backends.registry import resolve_path
 from kille.backends.spec import BackendSpec
 from kille.backends.synthetic.geometry import camera_to_world
@@ -26,6 +25,7 @@ from kille.backends.synthetic.scene_reader import load_scene
 from kille.backends.synthetic.sensor_model import SensorModel
 from kille.backends.synthetic.shapes import HAND_CONTACT
 from kille.errors import SceneError
+from kille.frame import RGBDFrame
 
 _NOISE_STREAM = 1
 _JITTER_STREAM = 2
@@ -212,7 +212,7 @@ class SyntheticBackend(Backend):
         if self._focused is None:
             return None
         ids = [o.id for o in self.scene.objects]
-        moving = rendering.labels == ids.index(self._focused) + 1
+        moving = np.asarray(rendering.labels == ids.index(self._focused) + 1)
         if self._hand is not None:
             moving |= rendering.labels == ids.index(self._hand) + 1
         return moving

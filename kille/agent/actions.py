@@ -13,15 +13,18 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from kille.backends.frame import RGBDFrame
 from kille.engine import DialogueSystem
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation
 from kille.perception.perceiver import Perception
 
 ACTION_VARIABLE = "a_m"
 """The variable whose values are perception actions."""
+
+USER_ACT = "a_u"
+"""The variable the tutor's dialogue act is written to."""
 
 ORDER_MARGIN = 0.05
 """How much better the other order of a pair must be described to be said instead of the
@@ -91,6 +94,23 @@ def chosen_action(
     return action if action is not None and action.name in names else None
 
 
+HANDLERS = {
+    "Learn": "_learn",
+    "Reinforce": "_reinforce",
+    "Unlearn": "_unlearn",
+    "Rename": "_rename",
+    "Forget": "_forget",
+    "Describe": "_describe",
+    "Observe": "_observe",
+    "LearnRelation": "_learn_relation",
+    "DescribeRelations": "_describe_relations",
+}
+"""Each perception action with the method of :class:`PerceptionActions` that carries it out."""
+
+ACTIONS = tuple(HANDLERS)
+"""The action names perception carries out (in process, or on the perception node)."""
+
+
 class PerceptionActions:
     """Carries out ``a_m`` actions on perception and writes the results back as facts.
 
@@ -113,21 +133,13 @@ class PerceptionActions:
         self.learned = learned
         self.scans = scans
         self._handlers: dict[str, Callable[[tuple[str, ...]], Facts]] = {
-            "Learn": self._learn,
-            "Reinforce": self._reinforce,
-            "Unlearn": self._unlearn,
-            "Rename": self._rename,
-            "Forget": self._forget,
-            "Describe": self._describe,
-            "Observe": self._observe,
-            "LearnRelation": self._learn_relation,
-            "DescribeRelations": self._describe_relations,
+            name: getattr(self, method) for name, method in HANDLERS.items()
         }
 
     @property
     def actions(self) -> tuple[str, ...]:
         """The action names this module carries out."""
-        return tuple(self._handlers)
+        return ACTIONS
 
     def start(self, system: DialogueSystem) -> None:
         """Nothing to prepare."""

@@ -16,12 +16,14 @@ from typing import Any
 
 import yaml
 
-from kille.agent import DEFAULT_SCANS, RULES, Agent, Turn
+from kille.agent.agent import DEFAULT_SCANS, RULES, Agent, Turn
 from kille.backends.base import Backend
 from kille.backends.registry import open_backend
-from kille.errors import KilleError, ScenarioError, yaml_place
+from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
+from kille.backends.spec import loop_spec
+from kille.errors import KilleError, ScenarioError
+from kille.yaml_reader import compose_yaml, load_yaml
 
-SCENE_STEPS = ("show", "place", "move", "rotate", "remove")
 STEP_KINDS = ("user", "expect", "backend", *SCENE_STEPS)
 TOP_LEVEL = ("backend", "memory", "rules", "scans", "steps")
 
@@ -102,13 +104,10 @@ def load_scenario(path: str | Path) -> Scenario:
     source = Path(path)
     try:
         text = source.read_text(encoding="utf-8")
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
     except OSError as error:
         raise ScenarioError(f"cannot read the scenario: {error.strerror}", path=source) from None
-    except yaml.MarkedYAMLError as error:
-        line, _ = yaml_place(error)
-        raise ScenarioError(f"not YAML: {error.problem}", path=source, line=line) from None
+    root = compose_yaml(text, source, ScenarioError)
+    data = load_yaml(text, source, ScenarioError)
     if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
         raise ScenarioError("a scenario is a mapping with 'backend' and 'steps'", path=source)
     lines = {key.value: value.start_mark.line + 1 for key, value in root.value}
@@ -240,13 +239,6 @@ def _vector(value: object) -> bool:
     )
 
 
-def loop_spec(spec: str) -> str:
-    """A replay spec that loops (a scenario's camera keeps delivering frames)."""
-    if not spec.startswith("replay:") or "loop=" in spec:
-        return spec
-    return f"{spec}{'&' if '?' in spec else '?'}loop=1"
-
-
 class ScenarioRunner:
     """Plays a scenario against a fresh agent.
 
@@ -269,7 +261,7 @@ class ScenarioRunner:
         scenario = self.scenario
         backend = self._open(scenario.backend, scenario.backend_line)
         try:
-            agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True)
+            agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True).setup()
             for step in scenario.steps:
                 backend = self._play(agent, step, backend)
                 if self.outcome.failure is not None:
@@ -332,7 +324,7 @@ class ScenarioRunner:
                 line=step.line,
             )
         try:
-            apply_scene_step(backend, step)
+            apply_scene_step(backend, step.kind, step.value)
         except KilleError as error:
             raise ScenarioError(
                 f"step '{step.kind}': {error.message}", path=self.scenario.path, line=step.line
@@ -343,27 +335,6 @@ class ScenarioRunner:
         self.outcome.transcript.append(line)
         if self.echo is not None:
             self.echo(line)
-
-
-def apply_scene_step(backend: Any, step: Step) -> None:
-    """Carry out a scene step on a backend with the ``scene-control`` capability."""
-    value = step.value
-    if step.kind == "show":
-        backend.show(None if value in (None, "none") else str(value))
-    elif step.kind == "remove":
-        backend.remove(str(value))
-    elif step.kind == "place":
-        backend.place(str(value["id"]), float(value["x"]), float(value["y"]), value.get("yaw"))
-    elif step.kind == "rotate":
-        backend.rotate(str(value["id"]), float(value["degrees"]))
-    elif "by" in value:
-        backend.move(str(value["id"]), *(float(v) for v in value["by"]))
-    else:
-        pose = backend.pose(str(value["id"]))
-        if pose is None:
-            raise ScenarioError(f"{value['id']!r} is not in the scene: place or show it first")
-        delta = (float(t) - p for t, p in zip(value["to"], pose.position, strict=True))
-        backend.move(str(value["id"]), *delta)
 
 
 def run_scenario(path: str | Path, echo: Callable[[TranscriptLine], None] | None = None) -> Outcome:
