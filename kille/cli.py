@@ -25,11 +25,13 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.net",
     "kille.commands.run",
     "kille.commands.evaluate",
+    "kille.commands.web",
 )
 
 OPTIONAL_COMMANDS: dict[str, tuple[str, tuple[str, ...]]] = {
     "kille.commands.net": ("net", ("router", "node")),
     "kille.commands.evaluate": ("eval", ("eval",)),
+    "kille.commands.web": ("web", ("web",)),
 }
 """Command modules that need an extra: module → (extra, the commands it registers)."""
 

@@ -1,0 +1,279 @@
+"""The web server: the page, its websocket and a small HTTP interface (Starlette).
+
+| route | what |
+|---|---|
+| ``GET /`` | the page (``static/index.html``; script and style under ``/static/``) |
+| ``GET /api/state`` | the state message, with the last overlay and grounding |
+| ``POST /api/message`` | one message as over the websocket; answers with its result |
+| ``GET /camera.jpg``, ``GET /depth.jpg`` | the latest camera and depth images |
+| ``WS /ws`` | JSON messages both ways; camera (``C`` + JPEG) and depth (``D`` + JPEG) as binary |
+
+Messages to the server: ``{"type": "say", "text"}``, ``{"type": "typing", "text"}``,
+``{"type": "scene", "kind", "value"}``, ``{"type": "backend", "spec"}``,
+``{"type": "save", "directory"}`` (directory optional), each with an optional ``id`` the answer
+carries as ``request``. A message that cannot be read gets ``{"type": "error"}`` back; nothing
+else happens.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import json
+from collections import deque
+from collections.abc import AsyncIterator, Callable
+from typing import Any
+
+from starlette.applications import Starlette
+from starlette.requests import Request
+from starlette.responses import FileResponse, JSONResponse, Response
+from starlette.routing import Mount, Route, WebSocketRoute
+from starlette.staticfiles import StaticFiles
+from starlette.websockets import WebSocket, WebSocketDisconnect
+
+from kille.backends.base import SCENE_CONTROL
+from kille.errors import KilleError
+from kille.web.session import Frames, Message, WebSession
+
+STATIC = ("kille.web", "static")
+LOOK_PERIOD = 1.0
+"""Seconds between looks at a live camera's segments while the agent is idle."""
+DEPTH_EVERY = 2
+"""Every how many camera frames a depth image is sent."""
+QUEUE_LIMIT = 500
+"""Messages waiting for a client beyond which it is dropped (a page that stopped reading)."""
+
+
+class MessageError(ValueError):
+    """A message from a page that cannot be carried out as it is."""
+
+
+class Client:
+    """One connected page: its pending messages and the last frame it was sent."""
+
+    def __init__(self, socket: WebSocket) -> None:
+        self.socket = socket
+        self.messages: deque[Message] = deque()
+        self.wake = asyncio.Event()
+        self.frames_sent = 0
+        self.overflowed = False
+
+    def push(self, message: Message) -> None:
+        """Queue a message for the page."""
+        if len(self.messages) >= QUEUE_LIMIT:
+            self.overflowed = True
+        else:
+            self.messages.append(message)
+        self.wake.set()
+
+
+class Hub:
+    """The connected pages; thread-safe entry points for the session's worker and pump."""
+
+    def __init__(self, session: WebSession) -> None:
+        self.session = session
+        self.clients: set[Client] = set()
+        self.loop: asyncio.AbstractEventLoop | None = None
+
+    def attach(self, loop: asyncio.AbstractEventLoop) -> None:
+        """Route the session's messages and frames to the pages through ``loop``."""
+        self.loop = loop
+        self.session.emit = lambda message: self._call(self.broadcast, message)
+        self.session.on_frames = lambda frames: self._call(self.frames_ready, frames)
+
+    def _call(self, function: Callable[..., None], argument: object) -> None:
+        loop = self.loop
+        if loop is not None and not loop.is_closed():
+            with contextlib.suppress(RuntimeError):  # the loop stopped meanwhile
+                loop.call_soon_threadsafe(function, argument)
+
+    def broadcast(self, message: Message) -> None:
+        """Send a message to every page."""
+        for client in self.clients:
+            client.push(message)
+
+    def frames_ready(self, frames: Frames) -> None:
+        """A new frame: wake every page's sender."""
+        for client in self.clients:
+            client.wake.set()
+
+
+def read_message(raw: Any) -> Message:
+    """Check a message from a page; raises :class:`MessageError` naming what is wrong."""
+    if not isinstance(raw, dict):
+        raise MessageError("a message must be a JSON object with a 'type'")
+    kind = raw.get("type")
+    fields: dict[str, tuple[type | tuple[type, ...], bool]] = {
+        "say": {"text": (str, True)},
+        "typing": {"text": (str, True)},
+        "scene": {"kind": (str, True), "value": ((str, dict, type(None)), True)},
+        "backend": {"spec": (str, True)},
+        "save": {"directory": ((str, type(None)), False)},
+    }.get(kind, {}) if isinstance(kind, str) else {}
+    if not fields:
+        known = "say, typing, scene, backend, save"
+        raise MessageError(f"unknown message type {kind!r} (one of {known})")
+    for name, (types, required) in fields.items():
+        if name not in raw:
+            if required:
+                raise MessageError(f"a '{kind}' message needs '{name}'")
+            continue
+        if not isinstance(raw[name], types):
+            raise MessageError(f"'{name}' of a '{kind}' message has the wrong type")
+    return raw
+
+
+async def carry_out(session: WebSession, message: Message) -> Message | None:
+    """Run a checked message on the session's worker; its result message (or None)."""
+    kind = message["type"]
+    request = message.get("id")
+    if kind == "typing":
+        session.typing(message["text"])
+        return None
+    jobs: dict[str, Callable[[], Message | None]] = {
+        "say": lambda: session.say(message["text"].strip(), request),
+        "scene": lambda: session.scene(message["kind"], message["value"]),
+        "backend": lambda: session.switch_backend(message["spec"]),
+        "save": lambda: session.save(message.get("directory")),
+    }
+    try:
+        result = await asyncio.wrap_future(session.submit(jobs[kind]))
+    except (KilleError, ValueError, TypeError, KeyError) as error:
+        raise MessageError(str(error)) from error
+    return None if result is None else result | {"request": request}
+
+
+def create_app(session: WebSession) -> Starlette:
+    """The application serving ``session``."""
+    hub = Hub(session)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: Starlette) -> AsyncIterator[None]:
+        hub.attach(asyncio.get_running_loop())
+        session.start()
+        looker = asyncio.create_task(_keep_looking(session))
+        try:
+            yield
+        finally:
+            looker.cancel()
+            await asyncio.to_thread(session.close)
+
+    async def index(request: Request) -> Response:
+        return FileResponse(_static_file("index.html"), media_type="text/html")
+
+    async def api_state(request: Request) -> Response:
+        state = await asyncio.wrap_future(session.submit(session.state))
+        assert state is not None
+        return JSONResponse(state | {"views": session.last_views()})
+
+    async def api_message(request: Request) -> Response:
+        try:
+            raw = json.loads(await request.body())
+        except (json.JSONDecodeError, UnicodeDecodeError) as error:
+            return JSONResponse({"type": "error", "message": f"not JSON: {error}"}, 400)
+        try:
+            result = await carry_out(session, read_message(raw))
+        except MessageError as error:
+            return JSONResponse({"type": "error", "message": str(error)}, 400)
+        return JSONResponse(result or {"type": "accepted"})
+
+    def image(which: str) -> Callable[[Request], Any]:
+        async def serve(request: Request) -> Response:
+            latest = session.latest
+            if latest is None:
+                return Response("no frame yet", 503)
+            data = latest.camera if which == "camera" else latest.depth
+            return Response(data, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
+
+        return serve
+
+    async def socket(websocket: WebSocket) -> None:
+        await websocket.accept()
+        client = Client(websocket)
+        hub.clients.add(client)
+        state = await asyncio.wrap_future(session.submit(session.state))
+        for message in [state, *session.last_views()]:
+            if message is not None:
+                client.push(message)
+        sender = asyncio.create_task(_send(client, session))
+        try:
+            await _receive(client, session)
+        finally:
+            hub.clients.discard(client)
+            sender.cancel()
+
+    routes = [
+        Route("/", index),
+        Route("/api/state", api_state),
+        Route("/api/message", api_message, methods=["POST"]),
+        Route("/camera.jpg", image("camera")),
+        Route("/depth.jpg", image("depth")),
+        WebSocketRoute("/ws", socket),
+        Mount("/static", StaticFiles(packages=[STATIC]), name="static"),
+    ]
+    return Starlette(routes=routes, lifespan=lifespan)
+
+
+def _static_file(name: str) -> str:
+    from importlib.resources import files
+
+    return str(files(STATIC[0]) / STATIC[1] / name)
+
+
+async def _receive(client: Client, session: WebSession) -> None:
+    """Carry out the page's messages, one at a time, answering errors to it alone."""
+    while True:
+        try:
+            text = await client.socket.receive_text()
+        except (WebSocketDisconnect, RuntimeError):
+            return
+        except KeyError:  # a binary message: receive_text finds no text
+            client.push({"type": "error", "message": "messages must be JSON text"})
+            continue
+        request = None
+        try:
+            raw = json.loads(text)
+            request = raw.get("id") if isinstance(raw, dict) else None
+            result = await carry_out(session, read_message(raw))
+        except json.JSONDecodeError as error:
+            client.push({"type": "error", "message": f"not JSON: {error}"})
+        except MessageError as error:
+            client.push({"type": "error", "message": str(error), "request": request})
+        else:
+            if result is not None and result.get("type") != "turn":
+                client.push(result)
+
+
+async def _send(client: Client, session: WebSession) -> None:
+    """Send the page its messages and each new frame (the newest only: a slow page skips)."""
+    socket = client.socket
+    try:
+        while True:
+            await client.wake.wait()
+            client.wake.clear()
+            if client.overflowed:
+                await socket.close(1008, "too many messages waiting")
+                return
+            while client.messages:
+                await socket.send_text(json.dumps(client.messages.popleft()))
+            latest = session.latest
+            if latest is not None and latest.seq > client.frames_sent:
+                await socket.send_bytes(b"C" + latest.camera)
+                if latest.seq // DEPTH_EVERY > client.frames_sent // DEPTH_EVERY:
+                    await socket.send_bytes(b"D" + latest.depth)
+                client.frames_sent = latest.seq
+    except (WebSocketDisconnect, RuntimeError):
+        return
+
+
+async def _keep_looking(session: WebSession) -> None:
+    """Segment a live camera's frames now and then while the agent is idle (a scene under the
+    page's control is looked at after every change instead)."""
+    looked = 0
+    while True:
+        await asyncio.sleep(LOOK_PERIOD)
+        latest = session.latest
+        live = SCENE_CONTROL not in session.camera.capabilities
+        if live and session.idle and latest is not None and latest.seq > looked:
+            looked = latest.seq
+            session.submit(session.look)

@@ -1,0 +1,434 @@
+"""The agent behind the page: one worker thread runs every turn, scene change and look at the
+frame, in order; what happens is sent to the page as JSON messages.
+
+Messages to the page (``emit``): ``turn`` (an exchange, as soon as the agent replied), ``state``
+(dialogue, information state, categories, relations, scene), ``overlay`` (the segments of the
+latest frame), ``grounding`` (the searches of what is being typed, or of the last utterance),
+``notice`` and ``error``. Camera and depth images go by :attr:`WebSession.on_frames`.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from kille.agent import Agent, Turn
+from kille.backends.base import SCENE_CONTROL, Backend
+from kille.backends.frame import RGBDFrame
+from kille.engine.values import Value, format_value
+from kille.errors import KilleError, PerceptionError
+from kille.grounding import Grounder, GroundingResult
+from kille.parser.events import EntityOpened, HeadNoun, ModifierAttached, RelationAttached
+from kille.parser.incremental import IncrementalParser, words_of
+from kille.perception.depth_band import DepthBandSegmenter
+from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.memory import Recognition
+from kille.perception.observation import Observation
+from kille.perception.saliency import FrameContext
+from kille.perception.seeded_segmentation import SeededSegmenter
+from kille.perception.tabletop import TabletopSegmenter
+from kille.perception.visual_search import SearchToken
+from kille.scenario import Step, apply_scene_step, loop_spec
+from kille.web import state, views
+from kille.web.camera import FramePump, SharedCamera
+
+Message = dict[str, Any]
+Emit = Callable[[Message], None]
+Opener = Callable[[str], Backend]
+
+DIALOGUE_KEPT = 200
+"""Dialogue lines kept for the page."""
+MAX_TEXT = 2000
+"""Longer utterances are refused (the agent parses at most 60 words anyway)."""
+SCENE_KINDS = ("show", "place", "move", "rotate", "remove")
+
+
+@dataclass(frozen=True)
+class Frames:
+    """The latest frame and its images for the page."""
+
+    seq: int
+    frame: RGBDFrame
+    camera: bytes
+    depth: bytes
+
+
+class WebSession:
+    """An agent served to browsers.
+
+    Args:
+        agent: The agent; its backend must be ``camera``.
+        camera: The shared camera the agent reads from.
+        opener: Opens a backend from a spec (for switching backends).
+        fps: The rate the frame pump keeps the stream at.
+    """
+
+    def __init__(
+        self, agent: Agent, camera: SharedCamera, opener: Opener, fps: float = 15.0
+    ) -> None:
+        self.agent = agent
+        self.camera = camera
+        self.opener = opener
+        self.backend_spec = "?"
+        self.emit: Emit = lambda message: None
+        self.on_frames: Callable[[Frames], None] = lambda frames: None
+        self.dialogue: list[Message] = []
+        self.latest: Frames | None = None
+        self._seq = 0
+        self._frame_lock = threading.Lock()
+        self._worker = ThreadPoolExecutor(1, thread_name_prefix="kille-web-agent")
+        self._pending = 0
+        self._pending_lock = threading.Lock()
+        self._typing: str | None = None
+        self._typing_lock = threading.Lock()
+        self._recognition: tuple[str | None, float] | None = None
+        self._grounding: Message | None = None
+        self._overlay: Message | None = None
+        self._categories: list[Message] = []
+        self._categories_key: object = None
+        camera.listener = self._frame_read
+        agent.perception.recognition_listeners.append(self._recognised)
+        self.pump = FramePump(camera, fps, lambda text: self.emit(_error(text)))
+
+    # ------------------------------------------------------------------ life
+
+    def start(self) -> None:
+        """Start the frame pump and take the first look."""
+        self.pump.start()
+        self.submit(self.look)
+
+    def close(self) -> None:
+        """Stop the pump and the worker and release the backend."""
+        self.pump.stop()
+        self._worker.shutdown(wait=True, cancel_futures=True)
+        self.camera.close()
+
+    @property
+    def idle(self) -> bool:
+        """Whether the worker has nothing to do."""
+        return self._pending == 0
+
+    def submit(self, job: Callable[[], Message | None]) -> Future[Message | None]:
+        """Run ``job`` on the worker after the jobs before it."""
+        with self._pending_lock:
+            self._pending += 1
+
+        def run() -> Message | None:
+            try:
+                return job()
+            finally:
+                with self._pending_lock:
+                    self._pending -= 1
+
+        return self._worker.submit(run)
+
+    # ------------------------------------------------------------------ frames
+
+    def _frame_read(self, frame: RGBDFrame) -> None:
+        """Every frame read (by the agent or the pump): encode it for the page."""
+        camera, depth = views.camera_jpeg(frame), views.depth_jpeg(frame)
+        with self._frame_lock:
+            self._seq += 1
+            self.latest = Frames(self._seq, frame, camera, depth)
+            latest = self.latest
+        self.on_frames(latest)
+
+    def newest_frame(self) -> RGBDFrame:
+        """The newest frame read, reading one when there is none."""
+        latest = self.latest
+        return latest.frame if latest is not None else self.camera.read()
+
+    # ------------------------------------------------------------------ operations
+
+    def say(self, text: str, request: object = None) -> Message:
+        """The tutor says ``text`` (on the worker): the turn, then the state, the grounding of
+        the utterance and the segments are emitted; returns the turn message."""
+        if len(text) > MAX_TEXT:
+            raise KilleError(f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})")
+        with self._typing_lock:
+            self._typing = None
+        started = time.perf_counter()
+        turn = self.agent.say(text)
+        message = self._turn_message(turn, request, time.perf_counter() - started)
+        self.emit(message)
+        self.emit(self.state())
+        self._ground(text, final=True)
+        self.look()
+        return message
+
+    def typing(self, text: str) -> None:
+        """What is typed so far (on the worker; only the newest text is grounded)."""
+        with self._typing_lock:
+            first = self._typing is None
+            self._typing = text[:MAX_TEXT]
+        if first:
+            self.submit(self._typed)
+
+    def scene(self, kind: str, value: object) -> Message:
+        """A scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values as in
+        scenario files), then the agent notices the change."""
+        if SCENE_CONTROL not in self.camera.capabilities:
+            raise KilleError(f"the backend {self.backend_spec} cannot change the scene")
+        if kind not in SCENE_KINDS:
+            raise KilleError(f"unknown scene step '{kind}' (one of {', '.join(SCENE_KINDS)})")
+        with self.camera.lock:
+            apply_scene_step(self.camera.inner, Step(kind, value, 0))
+        self._recognition = None
+        started = time.perf_counter()
+        message = self._turn_message(
+            self.agent.notice_scene_change(), None, time.perf_counter() - started
+        )
+        self.camera.read()
+        if message["replies"]:
+            self.emit(message)
+        self.emit(self.state())
+        self.look()
+        return message
+
+    def switch_backend(self, spec: str) -> Message:
+        """Read frames from another backend; learned models stay."""
+        replacement = self.opener(loop_spec(spec))
+        old = self.camera.replace(replacement)
+        self.agent.switch_backend(self.camera)
+        old.close()
+        self.backend_spec = spec
+        self._recognition = None
+        self.emit(self.state())
+        self.look()
+        return {"type": "notice", "message": f"now reading frames from {spec}"}
+
+    def save(self, directory: str | None) -> Message:
+        """Write what was learned into ``directory`` (default: the memory folder)."""
+        target = Path(directory) if directory else self.agent.memory
+        if target is None:
+            raise KilleError("no folder to save in: give one (the agent has no --memory)")
+        target.mkdir(parents=True, exist_ok=True)
+        self.agent.save_to(target)
+        return {"type": "notice", "message": f"saved what I learned in {target}"}
+
+    # ------------------------------------------------------------------ views
+
+    def state(self) -> Message:
+        """Everything the page shows but the images (call on the worker)."""
+        agent = self.agent
+        memory = agent.perception.memory
+        key = (len(memory.instances_), tuple(i.label for i in memory.instances_))
+        if key != self._categories_key:
+            self._categories, self._categories_key = state.categories(agent.perception), key
+        return {
+            "type": "state",
+            "dialogue": self.dialogue[-DIALOGUE_KEPT:],
+            "variables": state.variables(agent.system),
+            "categories": self._categories,
+            "relations": state.relations(agent.perception),
+            "scene": self._scene_state(),
+            "backend": self.backend_spec,
+            "memory": None if agent.memory is None else str(agent.memory),
+        }
+
+    def last_views(self) -> list[Message]:
+        """The last overlay and grounding sent (for a page that just connected)."""
+        return [m for m in (self._overlay, self._grounding) if m is not None]
+
+    def _scene_state(self) -> Message:
+        inner = self.camera.inner
+        if SCENE_CONTROL not in self.camera.capabilities:
+            return {"controllable": False, "objects": [], "focus": None}
+        scene = getattr(inner, "scene", None)
+        objects = []
+        for item in getattr(scene, "objects", ()):
+            pose = inner.pose(item.id)  # type: ignore[attr-defined]
+            objects.append(
+                {
+                    "id": item.id,
+                    "category": item.category,
+                    "position": None if pose is None else [round(c, 3) for c in pose.position],
+                    "yaw": None if pose is None else round(pose.yaw, 1),
+                }
+            )
+        return {"controllable": True, "objects": objects, "focus": inner.focused}  # type: ignore[attr-defined]
+
+    def look(self) -> Message:
+        """Segment the newest frame: the objects on the table labelled by the object memory,
+        the object in focus by the agent's last recognition."""
+        frame = self.newest_frame()
+        config = self.agent.searches.config
+        segmenter = SeededSegmenter(TabletopSegmenter(**config.segmentation))
+        learned = LearnedNouns(self.agent.perception)
+        outlines = []
+        try:
+            table = list(segmenter.segments(segmenter.prepare(frame)))
+        except PerceptionError:
+            table = []
+        for number, segment in enumerate(table, start=1):
+            label, score = views.best_label(learned.scores(frame, segment))
+            name = views.name_of(frame, segment, f"seg-{number}")
+            outlines.append(views.outline(segment, name, "table", label, score))
+        label, score = self._recognition or (None, None)
+        for number, segment in enumerate(DepthBandSegmenter().segment(frame), start=1):
+            name = views.name_of(frame, segment, f"focus-{number}")
+            outlines.append(views.outline(segment, name, "focus", label, score))
+        height, width = frame.shape
+        self._overlay = {
+            "type": "overlay",
+            "size": [width, height],
+            "segments": [o.as_json() for o in outlines],
+            "focus": frame.ground_truth.get("focus"),
+        }
+        self.emit(self._overlay)
+        return self._overlay
+
+    def _typed(self) -> None:
+        with self._typing_lock:
+            text, self._typing = self._typing, None
+        if text is not None:
+            self._ground(text, final=False)
+
+    def _ground(self, text: str, final: bool) -> Message:
+        """The searches of ``text`` on the newest frame, as the page shows them: with each
+        search's words, saliency and candidates; ``final`` commits (the agent's reading)."""
+        frame = self.agent.frame() if final else self.newest_frame()
+        parser = IncrementalParser(self.agent.parser.lexicon)
+        grounder = Grounder(self.agent.searches.fresh_copy(), parser)
+        words = words_of(text)[:60]
+        for word in words:
+            grounder.add(word)
+        searches = _entities(parser)
+        message: Message = {"type": "grounding", "text": text, "final": final, "words": words}
+        try:
+            if final:
+                result = grounder.commit(frame)
+                found = {_main_entity(result): result.tokens}
+                message |= {"outcome": result.outcome, "referents": list(result.referents)}
+                if result.outcome == "nothing-to-ground":
+                    searches = {}
+            else:
+                found = grounder.look(frame) if searches else {}
+            context = _context(frame)
+        except PerceptionError as error:
+            message |= {"searches": [], "outcome": "no-view", "error": str(error)}
+            self._grounding = message
+            self.emit(message)
+            return message
+        config = self.agent.searches.config
+        shown = []
+        for entity, described in searches.items():
+            saliency = views.saliency_map(context, described["constraints"], config)
+            tokens = found.get(entity, ())
+            shown.append(
+                {
+                    "entity": entity,
+                    "words": described["words"],
+                    "noun": described["noun"],
+                    "saliency": views.saliency_data_url(frame, saliency),
+                    "candidates": [_candidate(frame, t) for t in tokens],
+                }
+            )
+        message["searches"] = shown
+        self._grounding = message
+        self.emit(message)
+        return message
+
+    # ------------------------------------------------------------------ dialogue
+
+    def _turn_message(self, turn: Turn, request: object, seconds: float) -> Message:
+        system = self.agent.system
+        act_value, act_p = _best(system.query("a_u").items()) if turn.act else (None, None)
+        action, action_p = _best(system.query("a_m").items())
+        if turn.user is not None:
+            self.dialogue.append(
+                {"speaker": "user", "text": turn.user, "act": turn.act, "probability": act_p}
+            )
+        for reply in turn.replies:
+            self.dialogue.append(
+                {"speaker": "kille", "text": reply, "act": action, "probability": action_p}
+            )
+        del self.dialogue[:-DIALOGUE_KEPT]
+        return {
+            "type": "turn",
+            "request": request,
+            "user": turn.user,
+            "act": turn.act,
+            "act_value": act_value,
+            "act_probability": act_p,
+            "action": action,
+            "action_probability": action_p,
+            "replies": list(turn.replies),
+            "seconds": round(seconds, 4),
+        }
+
+    def _recognised(self, observation: Observation, recognition: Recognition) -> None:
+        self._recognition = (recognition.label, recognition.score)
+
+
+def _best(items: list[tuple[Value, float]]) -> tuple[str | None, float | None]:
+    if not items or items[0][0] is None:
+        return None, None
+    return format_value(items[0][0]), round(items[0][1], 4)
+
+
+def _error(text: str) -> Message:
+    return {"type": "error", "message": text}
+
+
+def _context(frame: RGBDFrame) -> FrameContext:
+    prepared = SeededSegmenter().prepare(frame)
+    return FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
+
+
+def _entities(parser: IncrementalParser) -> dict[str, dict[str, Any]]:
+    """Each entity the parser opened: its words in order, its noun, its constraints' words."""
+    entities: dict[str, dict[str, Any]] = {}
+    for event in parser.events:
+        if isinstance(event, EntityOpened):
+            entities[event.entity] = {"words": [], "noun": None, "constraints": []}
+        elif isinstance(event, ModifierAttached) and event.entity in entities:
+            entities[event.entity]["words"].append(event.constraint.describe())
+            entities[event.entity]["constraints"].append(event.constraint.words)
+        elif isinstance(event, HeadNoun) and event.entity in entities:
+            entities[event.entity]["noun"] = event.noun
+        elif isinstance(event, RelationAttached) and event.entity in entities:
+            entities[event.entity]["words"].append(f"{event.relation} {event.landmark}")
+    return entities
+
+
+def _main_entity(result: GroundingResult) -> str:
+    referents = result.act.referents
+    return referents[0].entity if referents else ""
+
+
+def _candidate(frame: RGBDFrame, token: SearchToken) -> Message:
+    drawn = views.outline(token.segment, token.name, "referent", None, token.confidence)
+    return drawn.as_json() | {
+        "confidences": {word: round(value, 3) for word, value in token.confidences.items()}
+    }
+
+
+def open_session(
+    spec: str,
+    opener: Opener,
+    memory: str | Path | None = None,
+    rules: str | Path | None = None,
+    scans: int | None = None,
+    fps: float = 15.0,
+) -> WebSession:
+    """An agent on the backend ``spec`` (opened by ``opener``), ready to serve."""
+    camera = SharedCamera(opener(loop_spec(spec)))
+    options: dict[str, Any] = {"memory": memory, "told_of_changes": True}
+    if rules is not None:
+        options["rules"] = rules
+    if scans is not None:
+        options["scans"] = scans
+    try:
+        agent = Agent(camera, **options)
+    except BaseException:
+        camera.close()
+        raise
+    session = WebSession(agent, camera, opener, fps)
+    session.backend_spec = spec
+    return session
