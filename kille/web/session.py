@@ -98,7 +98,8 @@ class WebSession:
     # ------------------------------------------------------------------ life
 
     def start(self) -> None:
-        """Start the frame pump and take the first look."""
+        """Read a first frame, start the frame pump and take the first look."""
+        self.camera.read()
         self.pump.start()
         self.submit(self.look)
 
