@@ -206,14 +206,16 @@ function redrawOverlay() {
   svg.textContent = "";
   if (overlay) {
     svg.setAttribute("viewBox", `0 0 ${overlay.size[0]} ${overlay.size[1]}`);
+    for (const s of overlay.segments) { // labels first: the outlines stay visible over them
+      const label = s.label ? `: ${s.label} ${s.score.toFixed(2)}` : s.kind === "focus" ? " (in focus)" : "";
+      tag(svg, s.box[0], s.box[1] + s.box[3] + 14, `${s.name}${label}`);
+    }
     for (const s of overlay.segments) {
       const cls = `segment ${s.kind}${s.name === selected ? " selected" : ""}`;
       const shape = el("polygon", { class: cls, points: s.polygon.map((p) => p.join(",")).join(" "), "data-name": s.name });
       shape.addEventListener("click", () => choose(s.name));
       shape.style.pointerEvents = "all";
       svg.appendChild(shape);
-      const label = s.label ? `${s.label} ${s.score.toFixed(2)}` : s.kind === "focus" ? "in focus" : "?";
-      tag(svg, s.box[0], s.box[1] + s.box[3] + 14, `${s.name}: ${label}`);
     }
   }
   if (grounding) {
