@@ -34,6 +34,7 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from kille.backends.base import SCENE_CONTROL
 from kille.errors import KilleError
 from kille.web.session import Frames, Message, WebSession
+from kille.web.worker import VIEW
 
 STATIC = ("kille.web", "static")
 LOOK_PERIOD = 1.0
@@ -42,6 +43,16 @@ DEPTH_EVERY = 2
 """Every how many camera frames a depth image is sent."""
 QUEUE_LIMIT = 500
 """Messages waiting for a client beyond which it is dropped (a page that stopped reading)."""
+
+
+MESSAGE_FIELDS: dict[str, dict[str, tuple[type | tuple[type, ...], bool]]] = {
+    "say": {"text": (str, True)},
+    "typing": {"text": (str, True)},
+    "scene": {"kind": (str, True), "value": ((str, dict, type(None)), True)},
+    "backend": {"spec": (str, True)},
+    "save": {"directory": ((str, type(None)), False)},
+}
+"""Each message type's fields: name → (allowed JSON types, required)."""
 
 
 class MessageError(ValueError):
@@ -103,15 +114,9 @@ def read_message(raw: Any) -> Message:
     if not isinstance(raw, dict):
         raise MessageError("a message must be a JSON object with a 'type'")
     kind = raw.get("type")
-    fields: dict[str, tuple[type | tuple[type, ...], bool]] = {
-        "say": {"text": (str, True)},
-        "typing": {"text": (str, True)},
-        "scene": {"kind": (str, True), "value": ((str, dict, type(None)), True)},
-        "backend": {"spec": (str, True)},
-        "save": {"directory": ((str, type(None)), False)},
-    }.get(kind, {}) if isinstance(kind, str) else {}
+    fields = MESSAGE_FIELDS.get(kind, {}) if isinstance(kind, str) else {}
     if not fields:
-        known = "say, typing, scene, backend, save"
+        known = ", ".join(MESSAGE_FIELDS)
         raise MessageError(f"unknown message type {kind!r} (one of {known})")
     for name, (types, required) in fields.items():
         if name not in raw:
@@ -276,4 +281,4 @@ async def _keep_looking(session: WebSession) -> None:
         live = SCENE_CONTROL not in session.camera.capabilities
         if live and session.idle and latest is not None and latest.seq > looked:
             looked = latest.seq
-            session.submit(session.look)
+            session.submit(session.look, VIEW, "look")

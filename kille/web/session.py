@@ -12,7 +12,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import Future
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -36,6 +36,7 @@ from kille.perception.visual_search import SearchToken
 from kille.scenario import Step, apply_scene_step, loop_spec
 from kille.web import state, views
 from kille.web.camera import FramePump, SharedCamera
+from kille.web.worker import TURN, VIEW, Worker
 
 Message = dict[str, Any]
 Emit = Callable[[Message], None]
@@ -81,9 +82,7 @@ class WebSession:
         self.latest: Frames | None = None
         self._seq = 0
         self._frame_lock = threading.Lock()
-        self._worker = ThreadPoolExecutor(1, thread_name_prefix="kille-web-agent")
-        self._pending = 0
-        self._pending_lock = threading.Lock()
+        self._worker = Worker()
         self._typing: str | None = None
         self._typing_lock = threading.Lock()
         self._recognition: tuple[str | None, float] | None = None
@@ -101,32 +100,24 @@ class WebSession:
         """Read a first frame, start the frame pump and take the first look."""
         self.camera.read()
         self.pump.start()
-        self.submit(self.look)
+        self.submit(self.look, VIEW, "look")
 
     def close(self) -> None:
         """Stop the pump and the worker and release the backend."""
         self.pump.stop()
-        self._worker.shutdown(wait=True, cancel_futures=True)
+        self._worker.close()
         self.camera.close()
 
     @property
     def idle(self) -> bool:
         """Whether the worker has nothing to do."""
-        return self._pending == 0
+        return self._worker.idle
 
-    def submit(self, job: Callable[[], Message | None]) -> Future[Message | None]:
-        """Run ``job`` on the worker after the jobs before it."""
-        with self._pending_lock:
-            self._pending += 1
-
-        def run() -> Message | None:
-            try:
-                return job()
-            finally:
-                with self._pending_lock:
-                    self._pending -= 1
-
-        return self._worker.submit(run)
+    def submit(
+        self, job: Callable[[], Message | None], priority: int = TURN, key: str | None = None
+    ) -> Future[Message | None]:
+        """Run ``job`` on the agent's thread (see :class:`~kille.web.worker.Worker`)."""
+        return self._worker.submit(job, priority, key)
 
     # ------------------------------------------------------------------ frames
 
@@ -150,16 +141,20 @@ class WebSession:
         """The tutor says ``text`` (on the worker): the turn, then the state, the grounding of
         the utterance and the segments are emitted; returns the turn message."""
         if len(text) > MAX_TEXT:
-            raise KilleError(f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})")
+            raise KilleError(
+                f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})"
+            )
         with self._typing_lock:
             self._typing = None
+        learned = _memory_key(self.agent)
         started = time.perf_counter()
         turn = self.agent.say(text)
         message = self._turn_message(turn, request, time.perf_counter() - started)
         self.emit(message)
         self.emit(self.state())
-        self._ground(text, final=True)
-        self.look()
+        self.submit(lambda: self._ground(text, final=True), VIEW, "ground")
+        if learned != _memory_key(self.agent):
+            self.submit(self.look, VIEW, "look")  # the labels changed
         return message
 
     def typing(self, text: str) -> None:
@@ -168,7 +163,7 @@ class WebSession:
             first = self._typing is None
             self._typing = text[:MAX_TEXT]
         if first:
-            self.submit(self._typed)
+            self.submit(self._typed, VIEW)
 
     def scene(self, kind: str, value: object) -> Message:
         """A scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values as in
@@ -200,7 +195,7 @@ class WebSession:
         self.backend_spec = spec
         self._recognition = None
         self.emit(self.state())
-        self.look()
+        self.submit(self.look, VIEW, "look")
         return {"type": "notice", "message": f"now reading frames from {spec}"}
 
     def save(self, directory: str | None) -> Message:
@@ -217,8 +212,7 @@ class WebSession:
     def state(self) -> Message:
         """Everything the page shows but the images (call on the worker)."""
         agent = self.agent
-        memory = agent.perception.memory
-        key = (len(memory.instances_), tuple(i.label for i in memory.instances_))
+        key = _memory_key(agent)
         if key != self._categories_key:
             self._categories, self._categories_key = state.categories(agent.perception), key
         return {
@@ -371,6 +365,11 @@ def _best(items: list[tuple[Value, float]]) -> tuple[str | None, float | None]:
     if not items or items[0][0] is None:
         return None, None
     return format_value(items[0][0]), round(items[0][1], 4)
+
+
+def _memory_key(agent: Agent) -> tuple[str, ...]:
+    """What the object memory holds, for noticing changes: the labels of its instances."""
+    return tuple(instance.label for instance in agent.perception.memory.instances_)
 
 
 def _error(text: str) -> Message:

@@ -61,11 +61,13 @@ def _continuous(
             "min": float(values.min()),
             "max": float(values.max()),
             "samples": len(numeric),
-            "histogram": [[float(e), round(float(c), 4)] for e, c in zip(edges, counts)],
+            "histogram": [
+                [float(e), round(float(c), 4)] for e, c in zip(edges[:-1], counts, strict=True)
+            ],
         }
     else:
-        mean = marginal.mean()
-        summary["mean"] = mean if isinstance(mean, float) else None
+        expected = marginal.mean()
+        summary["mean"] = expected if isinstance(expected, float) else None
     return summary
 
 

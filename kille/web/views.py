@@ -69,7 +69,7 @@ def jpeg(image_bgr: NDArray[np.uint8], quality: int = JPEG_QUALITY) -> bytes:
 
 def camera_jpeg(frame: RGBDFrame) -> bytes:
     """The colour image as JPEG."""
-    return jpeg(cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2BGR))
+    return jpeg(cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2BGR).astype(np.uint8, copy=False))
 
 
 def depth_jpeg(frame: RGBDFrame) -> bytes:
@@ -80,7 +80,7 @@ def depth_jpeg(frame: RGBDFrame) -> bytes:
     levels = np.clip((high - depth) / (high - low), 0, 1) * 255
     coloured = cv2.applyColorMap(levels.astype(np.uint8), cv2.COLORMAP_JET)
     coloured[~valid] = 0
-    return jpeg(coloured)
+    return jpeg(coloured.astype(np.uint8))
 
 
 def outline(
@@ -153,4 +153,6 @@ def saliency_data_url(frame: RGBDFrame, saliency: NDArray[np.floating] | None) -
         image = np.where(saliency[..., None] > 0, blended, image // 3).astype(np.uint8)
     height = round(image.shape[0] * SALIENCY_WIDTH / image.shape[1])
     small = cv2.resize(image, (SALIENCY_WIDTH, height), interpolation=cv2.INTER_AREA)
-    return "data:image/jpeg;base64," + base64.b64encode(jpeg(small, 75)).decode("ascii")
+    return "data:image/jpeg;base64," + base64.b64encode(jpeg(small.astype(np.uint8), 75)).decode(
+        "ascii"
+    )

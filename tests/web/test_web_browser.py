@@ -119,6 +119,11 @@ def served(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Served]:
         shutil.rmtree(profile, ignore_errors=True)
 
 
+def names(selector: str) -> str:
+    """A script giving the sorted ``data-name``s of the elements ``selector`` matches."""
+    return f"[...document.querySelectorAll('{selector}')].map(p => p.dataset.name).sort().join()"
+
+
 def box_of(mask: np.ndarray) -> tuple[int, int, int, int]:
     """The bounding box (x0, y0, x1, y1) of a mask's pixels."""
     ys, xs = np.nonzero(mask)
@@ -170,14 +175,16 @@ def test_the_outlined_boxes_are_where_the_scene_says(served: Served) -> None:
 def test_an_utterance_typed_is_grounded_word_by_word_and_answered(served: Served) -> None:
     field = served.driver.find_element(By.ID, "utterance")
     field.send_keys("Do you see the red ")
-    candidates = "[...document.querySelectorAll('#overlay polygon.candidate')].map(p => p.dataset.name).sort().join()"
+    candidates = names("#overlay polygon.candidate")
     served.wait(lambda: served.js(candidates) == "apple-1,car-1")
     field.send_keys("object on the right?", Keys.ENTER)
     last = "document.querySelector('#dialogue li.kille:last-child .text')?.textContent"
     assert served.wait(lambda: served.js(last)) == "Yes."
-    referents = "[...document.querySelectorAll('#overlay polygon.referent')].map(p => p.dataset.name).join()"
+    referents = names("#overlay polygon.referent")
     served.wait(lambda: served.js(referents) == "car-1")
-    served.wait(lambda: served.js("document.querySelector('#grounding .search.final img')?.complete"))
+    served.wait(
+        lambda: served.js("document.querySelector('#grounding .search.final img')?.complete")
+    )
     magenta = coloured(served.stage("referent.png"), REFERENT, 60)
     x0, y0, x1, y1 = box_of(served.session.newest_frame().ground_truth["masks"]["car-1"])
     inside = magenta[y0 - 3 : y1 + 4, x0 - 3 : x1 + 4].sum()
@@ -190,7 +197,7 @@ def test_the_state_view_updates_after_a_turn(served: Served) -> None:
     driver = served.driver
     Select(driver.find_element(By.ID, "scene-object")).select_by_value("cup-1")
     driver.find_element(By.CSS_SELECTOR, "[data-scene=show]").click()
-    focus = "[...document.querySelectorAll('#overlay polygon.segment.focus')].map(p => p.dataset.name).join()"
+    focus = names("#overlay polygon.segment.focus")
     served.wait(lambda: served.js(focus) == "cup-1")
     states = served.js("kille.states")
     field = driver.find_element(By.ID, "utterance")

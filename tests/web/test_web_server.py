@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -45,6 +46,19 @@ def receive_until(socket: Any, kind: str, limit: int = 400) -> dict[str, Any]:
     raise AssertionError(f"no {kind} message")
 
 
+def view(client: TestClient, kind: str, ready: Any = lambda v: True) -> dict[str, Any]:
+    """The last ``kind`` view the server sent once ``ready`` holds for it (views are made on
+    the agent's thread after the turns)."""
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline:
+        views = client.get("/api/state").json()["views"]
+        found = [v for v in views if v["type"] == kind and ready(v)]
+        if found:
+            return found[0]
+        time.sleep(0.05)
+    raise AssertionError(f"no {kind} view")
+
+
 def test_the_page_and_its_files_are_served(client: TestClient) -> None:
     page = client.get("/")
     assert page.status_code == 200 and page.headers["content-type"].startswith("text/html")
@@ -70,7 +84,7 @@ def test_state_holds_variables_scene_and_backend(client: TestClient) -> None:
         "values": [["to the left of", 1.0]],
     }
     assert {o["id"] for o in state["scene"]["objects"]} >= {"cup-1", "apple-1", "teddy-bear-1"}
-    overlay = next(v for v in state["views"] if v["type"] == "overlay")
+    overlay = view(client, "overlay")
     assert {s["name"] for s in overlay["segments"]} >= {"apple-1", "teddy-bear-1", "book-1"}
 
 
@@ -86,7 +100,7 @@ def test_an_utterance_gets_its_reply(client: TestClient) -> None:
         "act": turn["action"],
         "probability": turn["action_probability"],
     }
-    grounding = next(v for v in client.get("/api/state").json()["views"] if v["type"] == "grounding")
+    grounding = view(client, "grounding", lambda v: v["text"].endswith("on the right?"))
     assert grounding["final"] and grounding["referents"] == ["car-1"]
     assert grounding["searches"][0]["candidates"][0]["name"] == "car-1"
     assert grounding["searches"][0]["saliency"].startswith("data:image/jpeg;base64,")
@@ -97,14 +111,16 @@ def test_scene_teaching_and_categories(client: TestClient) -> None:
     assert status == 200
     state = client.get("/api/state").json()
     assert state["scene"]["focus"] == "cup-1"
-    overlay = next(v for v in state["views"] if v["type"] == "overlay")
+    overlay = view(client, "overlay", lambda v: v["focus"] == "cup-1")
     assert [s["name"] for s in overlay["segments"] if s["kind"] == "focus"] == ["cup-1"]
     _, turn = post(client, {"type": "say", "text": "This is a cup."})
     assert turn["replies"] == ["OK, I learned a cup."]
     categories = client.get("/api/state").json()["categories"]
     assert categories == [{"label": "cup", "instances": 1, "accuracy": 0.0, "margin": 0.0}]
     post(client, {"type": "scene", "kind": "show", "value": "none"})
-    status, _ = post(client, {"type": "scene", "kind": "move", "value": {"id": "cup-1", "by": [0.05, 0, 0]}})
+    status, _ = post(
+        client, {"type": "scene", "kind": "move", "value": {"id": "cup-1", "by": [0.05, 0, 0]}}
+    )
     assert status == 200
 
 
@@ -113,7 +129,9 @@ def test_scene_errors_name_the_problem(client: TestClient) -> None:
     assert status == 400 and "unicorn-1" in error["message"]
     status, error = post(client, {"type": "scene", "kind": "fly", "value": "cup-1"})
     assert status == 400 and "fly" in error["message"]
-    status, error = post(client, {"type": "scene", "kind": "place", "value": {"id": "cup-1", "x": 9, "y": 9}})
+    status, error = post(
+        client, {"type": "scene", "kind": "place", "value": {"id": "cup-1", "x": 9, "y": 9}}
+    )
     assert status == 400 and "not on the table" in error["message"]
 
 

@@ -1,0 +1,99 @@
+"""The web package's parts on their own: the worker's order, the state summaries, the views."""
+
+from __future__ import annotations
+
+import threading
+
+import numpy as np
+import pytest
+
+from kille.backends.base import FunctionBackend
+from kille.backends.registry import open_backend
+from kille.commands.web import exposure_warning
+from kille.engine.distributions import Gaussian
+from kille.engine.state import Marginal
+from kille.web import state, views
+from kille.web.camera import FramePump, SharedCamera
+from kille.web.worker import TURN, VIEW, Worker
+
+
+def test_turns_go_before_views_and_a_newer_view_replaces_a_waiting_one() -> None:
+    worker = Worker()
+    gate, ran = threading.Event(), []
+    worker.submit(gate.wait)
+    first = worker.submit(lambda: ran.append("old look"), VIEW, "look")
+    worker.submit(lambda: ran.append("new look"), VIEW, "look")
+    worker.submit(lambda: ran.append("turn"), TURN)
+    assert not worker.idle
+    gate.set()
+    worker.submit(lambda: None, VIEW).result(timeout=5)
+    assert ran == ["turn", "new look"] and first.cancelled()
+    failing = worker.submit(lambda: 1 / 0)
+    with pytest.raises(ZeroDivisionError):
+        failing.result(timeout=5)
+    assert worker.submit(lambda: "goes on").result(timeout=5) == "goes on"
+    worker.close()
+
+
+def test_a_sampled_distribution_is_summarised_not_listed() -> None:
+    rng = np.random.default_rng(0)
+    samples = {float(v): 1 / 1000 for v in rng.normal(2.0, 0.5, 1000)}
+    summary = state.summarise("x", Marginal("x", samples, None))
+    assert summary["kind"] == "continuous" and summary["samples"] == 1000
+    assert summary["mean"] == pytest.approx(2.0, abs=0.05)
+    assert summary["sd"] == pytest.approx(0.5, abs=0.05)
+    assert len(summary["histogram"]) == state.HISTOGRAM_BINS
+    assert sum(count for _, count in summary["histogram"]) == pytest.approx(1.0)
+    density = state.summarise("y", Marginal("y", {}, Gaussian(1.0, 0.2)))
+    assert density["kind"] == "continuous" and density["mean"] == 1.0 and "describe" in density
+
+
+def test_a_categorical_distribution_shows_its_top_values_and_the_rest() -> None:
+    table = {f"value{i}": p for i, p in enumerate([0.4, 0.2, 0.1, 0.1, 0.05, 0.05, 0.05, 0.05])}
+    summary = state.summarise("a", Marginal("a", table, None))
+    assert summary["values"][0] == ["value0", 0.4]
+    assert len(summary["values"]) == state.TOP_VALUES + 1
+    assert summary["values"][-1] == ["other (2)", 0.1]
+
+
+def test_outlines_name_the_scene_objects() -> None:
+    from kille.perception.seeded_segmentation import SeededSegmenter
+
+    with open_backend("synthetic:tabletop") as backend:
+        frame = backend.read()
+    segmenter = SeededSegmenter()
+    segment = next(iter(segmenter.segments(segmenter.prepare(frame))))
+    drawn = views.outline(segment, views.name_of(frame, segment, "seg-1"), "table", "cup", 0.5)
+    assert drawn.name in frame.ground_truth["ids"]
+    xs = [x for x, _ in drawn.polygon]
+    assert min(xs) >= drawn.box[0] - 1 and max(xs) <= drawn.box[0] + drawn.box[2]
+    assert views.camera_jpeg(frame)[:3] == views.depth_jpeg(frame)[:3] == b"\xff\xd8\xff"
+    assert views.saliency_data_url(frame, None).startswith("data:image/jpeg;base64,")
+
+
+def test_the_pump_keeps_frames_coming_and_reports_errors() -> None:
+    with open_backend("synthetic:small") as backend:
+        frame = backend.read()
+    frames: list[object] = []
+    looping = FunctionBackend.from_frames([frame], loop=True).open()
+    pump = FramePump(SharedCamera(looping, frames.append), fps=50)
+    pump.start()
+    threading.Event().wait(1.0)
+    pump.stop()
+    assert len(frames) >= 10
+    errors: list[str] = []
+    finite = FunctionBackend.from_frames([frame]).open()
+    pump = FramePump(SharedCamera(finite), fps=50, on_error=errors.append)
+    pump.start()
+    threading.Event().wait(0.3)
+    pump.stop()
+    assert errors and "no more frames" in errors[0]
+    with pytest.raises(ValueError, match="positive"):
+        FramePump(SharedCamera(finite), fps=0)
+
+
+def test_only_loopback_addresses_go_without_a_warning() -> None:
+    assert exposure_warning("127.0.0.1") is None and exposure_warning("localhost") is None
+    assert exposure_warning("::1") is None
+    warning = exposure_warning("0.0.0.0")
+    assert warning is not None and "anyone" in warning and "teach the robot" in warning
