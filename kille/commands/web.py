@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import ipaddress
 import sys
 from pathlib import Path
@@ -10,6 +11,7 @@ from pathlib import Path
 from kille.agent import DEFAULT_SCANS, RULES
 
 LOOPBACK = "127.0.0.1"
+DEFAULT_BACKEND = "synthetic:tabletop"
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -19,7 +21,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser = subparsers.add_parser(
         "web", help="a live browser view of the agent: camera, segments, searches, dialogue, state"
     )
-    parser.add_argument("--backend", default="synthetic:tabletop", help="the agent's camera")
+    parser.add_argument(
+        "--backend",
+        default=DEFAULT_BACKEND,
+        help=f"the agent's camera (default {DEFAULT_BACKEND}; with --connect node:camera)",
+    )
     parser.add_argument("--memory", type=Path, help="load learned models from and save them to DIR")
     parser.add_argument("--rules", type=Path, default=RULES, help="the agent's dialogue rules")
     parser.add_argument("--scans", type=int, default=DEFAULT_SCANS, help="scans per observation")
@@ -28,6 +34,15 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     parser.add_argument("--port", type=int, default=8400, help="port (default 8400)")
     parser.add_argument("--fps", type=float, default=15.0, help="camera frames per second")
+    parser.add_argument(
+        "--connect",
+        action="append",
+        metavar="ENDPOINT",
+        help="read frames from a camera node reached here (backend node:camera; needs kille[net])",
+    )
+    parser.add_argument(
+        "--net-config", type=Path, metavar="FILE", help="network settings (docs/distributed.md)"
+    )
     parser.set_defaults(handler=run_web)
 
 
@@ -42,11 +57,20 @@ def run_web(args: argparse.Namespace) -> int:
     warning = exposure_warning(args.host)
     if warning:
         print(warning, file=sys.stderr)
-    session = open_session(
-        args.backend, open_backend, args.memory, args.rules, args.scans, args.fps
-    )
-    print(f"kille web: http://{args.host}:{args.port}/", file=sys.stderr)
-    uvicorn.run(create_app(session), host=args.host, port=args.port, log_level="warning")
+    with contextlib.ExitStack() as stack:
+        opener, spec = open_backend, args.backend
+        if args.connect or args.net_config:
+            from kille.net.config import load_net_config
+            from kille.net.session import ZenohSession
+            from kille.web.remote import CAMERA_NODE, camera_node_opener
+
+            config = load_net_config(args.net_config, {}, connect=args.connect)
+            network = stack.enter_context(ZenohSession(config, "kille_web"))
+            opener = camera_node_opener(network, open_backend)
+            spec = CAMERA_NODE if spec == DEFAULT_BACKEND else spec
+        session = open_session(spec, opener, args.memory, args.rules, args.scans, args.fps)
+        print(f"kille web: http://{args.host}:{args.port}/", file=sys.stderr)
+        uvicorn.run(create_app(session), host=args.host, port=args.port, log_level="warning")
     return 0
 
 
