@@ -321,6 +321,7 @@ class WebSession:
                     "words": described["words"],
                     "noun": described["noun"],
                     "saliency": views.saliency_data_url(frame, saliency),
+                    "saliency_max": None if saliency is None else round(float(saliency.max()), 3),
                     "candidates": [_candidate(frame, t) for t in tokens],
                 }
             )

@@ -143,11 +143,13 @@ def saliency_map(
 
 
 def saliency_data_url(frame: RGBDFrame, saliency: NDArray[np.floating] | None) -> str:
-    """The saliency map as a JPEG data URL: a heat map (blue 0 to red 1) over the dimmed frame;
-    without a map, the frame alone."""
+    """The saliency map as a JPEG data URL: a heat map (blue 0 to red at its maximum) over the
+    dimmed frame; without a map, the frame alone."""
     image = cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2BGR)
     if saliency is not None:
-        levels = (np.clip(saliency, 0, 1) * 255).astype(np.uint8)
+        peak = float(saliency.max())
+        scaled = saliency / peak if peak > 0 else saliency
+        levels = (np.clip(scaled, 0, 1) * 255).astype(np.uint8)
         heat = cv2.applyColorMap(levels, cv2.COLORMAP_JET)
         blended = cv2.addWeighted(image // 3, 0.35, heat, 0.65, 0)
         image = np.where(saliency[..., None] > 0, blended, image // 3).astype(np.uint8)

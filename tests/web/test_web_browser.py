@@ -191,6 +191,7 @@ def test_an_utterance_typed_is_grounded_word_by_word_and_answered(served: Served
     assert inside > 2 * ((x1 - x0) + (y1 - y0)), "the referent's outline is not drawn on it"
     assert magenta.sum() - inside < inside / 4, "something else is highlighted"
     assert served.js("kille.latencies.length") >= 1
+    keep("page.png", served.driver.get_screenshot_as_png())
 
 
 def test_the_state_view_updates_after_a_turn(served: Served) -> None:
@@ -213,4 +214,3 @@ def test_the_state_view_updates_after_a_turn(served: Served) -> None:
     assert served.js(bars) >= len(served.js("kille.state.variables"))
     driver.find_element(By.CSS_SELECTOR, "#save-form button").click()
     served.wait(lambda: (served.memory / "lexicon.yaml").exists())
-    keep("page.png", driver.get_screenshot_as_png())

@@ -257,6 +257,9 @@ function drawGrounding(message) {
     text.innerHTML = `<b></b><div class="looks"></div><div class="found"></div>`;
     text.querySelector("b").textContent = search.entity;
     text.querySelector(".looks").textContent = `looks for: ${[...search.words, search.noun || "…"].join(" ")}`;
+    const peak = search.saliency_max == null ? "no saliency: every object alike" : `red = ${search.saliency_max.toFixed(2)}`;
+    text.insertAdjacentHTML("beforeend", `<div class="peak"></div>`);
+    text.querySelector(".peak").textContent = `saliency: ${peak}`;
     text.querySelector(".found").textContent = `${message.final ? "referents" : "candidates"}: ${names}`;
     div.append(img, text);
     box.appendChild(div);
