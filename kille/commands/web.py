@@ -6,9 +6,11 @@ import argparse
 import contextlib
 import ipaddress
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from kille.agent import DEFAULT_SCANS, RULES
+from kille.backends.base import Backend
 
 LOOPBACK = "127.0.0.1"
 DEFAULT_BACKEND = "synthetic:tabletop"
@@ -58,7 +60,8 @@ def run_web(args: argparse.Namespace) -> int:
     if warning:
         print(warning, file=sys.stderr)
     with contextlib.ExitStack() as stack:
-        opener, spec = open_backend, args.backend
+        opener: Callable[[str], Backend] = open_backend
+        spec = args.backend
         if args.connect or args.net_config:
             from kille.net.config import load_net_config
             from kille.net.session import ZenohSession

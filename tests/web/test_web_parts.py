@@ -97,3 +97,13 @@ def test_only_loopback_addresses_go_without_a_warning() -> None:
     assert exposure_warning("::1") is None
     warning = exposure_warning("0.0.0.0")
     assert warning is not None and "anyone" in warning and "teach the robot" in warning
+
+
+def test_the_command_is_registered(capsys: pytest.CaptureFixture[str]) -> None:
+    from kille.cli import main
+
+    with pytest.raises(SystemExit) as exit:
+        main(["web", "--help"])
+    assert exit.value.code == 0
+    shown = capsys.readouterr().out
+    assert "--memory" in shown and "--connect" in shown and "127.0.0.1" in shown
