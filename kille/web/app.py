@@ -145,6 +145,8 @@ async def carry_out(session: WebSession, message: Message) -> Message | None:
         result = await asyncio.wrap_future(session.submit(jobs[kind]))
     except (KilleError, ValueError, TypeError, KeyError) as error:
         raise MessageError(str(error)) from error
+    except OSError as error:
+        raise MessageError(f"{error.strerror or error}: {error.filename or ''}") from error
     return None if result is None else result | {"request": request}
 
 

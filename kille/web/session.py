@@ -9,6 +9,7 @@ latest frame), ``grounding`` (the searches of what is being typed, or of the las
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from collections.abc import Callable
@@ -46,7 +47,15 @@ DIALOGUE_KEPT = 200
 """Dialogue lines kept for the page."""
 MAX_TEXT = 2000
 """Longer utterances are refused (the agent parses at most 60 words anyway)."""
-SCENE_KINDS = ("show", "place", "move", "rotate", "remove")
+SCENE_VALUES = {
+    "show": "an object id or 'none'",
+    "place": "{id, x, y[, yaw]}",
+    "move": "{id, by: [dx, dy, dz]} or {id, to: [x, y, z]}",
+    "rotate": "{id, degrees}",
+    "remove": "an object id",
+}
+"""What each scene step's value is (as in scenario files)."""
+SCENE_KINDS = tuple(SCENE_VALUES)
 
 
 @dataclass(frozen=True)
@@ -172,8 +181,15 @@ class WebSession:
             raise KilleError(f"the backend {self.backend_spec} cannot change the scene")
         if kind not in SCENE_KINDS:
             raise KilleError(f"unknown scene step '{kind}' (one of {', '.join(SCENE_KINDS)})")
+        if not _finite(value):
+            raise KilleError(f"a '{kind}' step needs finite numbers, not {value!r}")
         with self.camera.lock:
-            apply_scene_step(self.camera.inner, Step(kind, value, 0))
+            try:
+                apply_scene_step(self.camera.inner, Step(kind, value, 0))
+            except (KeyError, TypeError, ValueError) as error:
+                raise KilleError(
+                    f"a '{kind}' step takes {SCENE_VALUES[kind]}, not {value!r} ({error})"
+                ) from None
         self._recognition = None
         started = time.perf_counter()
         message = self._turn_message(
@@ -366,6 +382,17 @@ def _best(items: list[tuple[Value, float]]) -> tuple[str | None, float | None]:
     if not items or items[0][0] is None:
         return None, None
     return format_value(items[0][0]), round(items[0][1], 4)
+
+
+def _finite(value: object) -> bool:
+    """Whether every number in a JSON value is finite (JSON from Python may hold NaN)."""
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, dict):
+        return all(_finite(v) for v in value.values())
+    if isinstance(value, list):
+        return all(_finite(v) for v in value)
+    return True
 
 
 def _memory_key(agent: Agent) -> tuple[str, ...]:

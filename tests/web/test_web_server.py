@@ -127,6 +127,13 @@ def test_scene_teaching_and_categories(client: TestClient) -> None:
 def test_scene_errors_name_the_problem(client: TestClient) -> None:
     status, error = post(client, {"type": "scene", "kind": "show", "value": "unicorn-1"})
     assert status == 400 and "unicorn-1" in error["message"]
+    status, error = post(client, {"type": "scene", "kind": "move", "value": {"by": [1, 0, 0]}})
+    assert status == 400 and "{id, by: [dx, dy, dz]}" in error["message"]
+    response = client.post(
+        "/api/message",
+        content='{"type": "scene", "kind": "place", "value": {"id": "cup-1", "x": NaN, "y": 1.4}}',
+    )
+    assert response.status_code == 400 and "finite" in response.json()["message"]
     status, error = post(client, {"type": "scene", "kind": "fly", "value": "cup-1"})
     assert status == 400 and "fly" in error["message"]
     status, error = post(
@@ -141,6 +148,9 @@ def test_save_writes_the_memory(client: TestClient, tmp_path: Path) -> None:
     assert (tmp_path / "saved" / "lexicon.yaml").exists()
     status, notice = post(client, {"type": "save"})  # the --memory folder
     assert status == 200 and "saved" in notice["message"]
+    (tmp_path / "a-file").write_text("not a folder")
+    status, error = post(client, {"type": "save", "directory": str(tmp_path / "a-file")})
+    assert status == 400 and "a-file" in error["message"]
 
 
 def test_switching_backends(client: TestClient) -> None:
