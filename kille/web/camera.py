@@ -11,6 +11,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
+from typing import Any
 
 from kille.backends.base import Backend
 from kille.backends.frame import RGBDFrame
@@ -53,6 +54,21 @@ class SharedCamera(Backend):
             old, self.inner = self.inner, backend
             self.capabilities = backend.capabilities
         return old
+
+    def __getattr__(self, name: str) -> Any:
+        """The inner backend's other attributes (scene control: ``show``, ``place``, ``pose``
+        ...); its methods run under the lock, so a scene never changes during a read."""
+        if name.startswith("_") or "inner" not in self.__dict__:
+            raise AttributeError(name)
+        attribute = getattr(self.inner, name)
+        if not callable(attribute):
+            return attribute
+
+        def locked(*args: Any, **kwargs: Any) -> Any:
+            with self.lock:
+                return attribute(*args, **kwargs)
+
+        return locked
 
     def _release(self) -> None:
         with self.lock:

@@ -107,3 +107,12 @@ def test_the_command_is_registered(capsys: pytest.CaptureFixture[str]) -> None:
     assert exit.value.code == 0
     shown = capsys.readouterr().out
     assert "--memory" in shown and "--connect" in shown and "127.0.0.1" in shown
+
+
+def test_the_shared_camera_passes_scene_control_through() -> None:
+    with open_backend("synthetic:small") as backend:
+        camera = SharedCamera(backend)
+        camera.show("cup-1")
+        assert camera.focused == "cup-1" and camera.read().ground_truth["focus"] == "cup-1"
+        with pytest.raises(AttributeError):
+            camera.fly  # noqa: B018
