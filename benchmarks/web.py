@@ -157,8 +157,13 @@ def main() -> None:
         driver.get(f"http://127.0.0.1:{port}/")
         wait(driver, "kille.frames > 5")
         idle_start = driver.execute_script("return kille.frames;")
+        read, cpu = session.latest.seq if session.latest else 0, time.process_time()
         time.sleep(3.0)
         idle = (driver.execute_script("return kille.frames;") - idle_start) / 3.0
+        cpu_share = (time.process_time() - cpu) / 3.0
+        per_frame = (time.process_time() - cpu) / max(
+            (session.latest.seq if session.latest else 0) - read, 1
+        )
         web, busy, seconds = page_session(driver, session, args.rounds)
     finally:
         driver.quit()
@@ -173,6 +178,10 @@ def main() -> None:
     print(
         f"camera frames shown by the page: idle {idle:.1f} fps; while turns run {busy:.1f} fps "
         f"({len(web)} turns in {seconds:.1f} s; pump at {args.fps:g} fps)"
+    )
+    print(
+        f"idle server: {1000 * per_frame:.0f} ms CPU per frame (read, encoded, sent), "
+        f"{100 * cpu_share:.0f} % of a core"
     )
     print(f"utterance submitted -> reply in the page: {ms(web)}")
     print(f"the same turns through the console:       {ms(console)}")
