@@ -214,3 +214,22 @@ def test_the_state_view_updates_after_a_turn(served: Served) -> None:
     assert served.js(bars) >= len(served.js("kille.state.variables"))
     driver.find_element(By.CSS_SELECTOR, "#save-form button").click()
     served.wait(lambda: (served.memory / "lexicon.yaml").exists())
+
+
+def test_relations_and_sampled_distributions_are_drawn(served: Served) -> None:
+    served.driver.execute_script(
+        "receive({...kille.state, relations: ["
+        "{description: 'to the left of', offset: [-0.25, 0.0, 0.02]},"
+        "{description: 'to the left of', offset: [-0.2, 0.0, -0.03]},"
+        "{description: 'behind', offset: [0.0, 0.0, 0.3]}],"
+        "variables: [{name: 'height', kind: 'continuous', mean: 0.2, sd: 0.05, min: 0.1,"
+        " max: 0.3, samples: 1000, histogram: [[0.1, 0.2], [0.2, 0.5], [0.3, 0.3]]}]});"
+    )
+    examples = served.js(
+        "[...document.querySelectorAll('#relations circle.example')]"
+        ".map(c => c.getAttribute('cx') < 0 ? 'left' : 'middle').join()"
+    )
+    assert examples == "left,left,middle"
+    summary = served.js("document.querySelector('#variables .var[data-name=height]').textContent")
+    assert "1000 samples" in summary and "mean 0.200" in summary
+    assert served.js("document.querySelectorAll('#variables .histogram div').length") == 3

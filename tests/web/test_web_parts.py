@@ -116,3 +116,14 @@ def test_the_shared_camera_passes_scene_control_through() -> None:
         assert camera.focused == "cup-1" and camera.read().ground_truth["focus"] == "cup-1"
         with pytest.raises(AttributeError):
             camera.fly  # noqa: B018
+
+
+def test_relation_examples_and_categories_are_listed() -> None:
+    from kille.perception.perceiver import Perception
+
+    perception = Perception()
+    perception.relations.learn("to the left of", (-0.2, 0.0, 1.0), (0.0, 0.0, 1.0))
+    assert state.relations(perception) == [
+        {"description": "to the left of", "offset": [-0.2, 0.0, 0.0]}
+    ]
+    assert state.categories(perception) == []
