@@ -91,6 +91,7 @@ class Hub:
         self.loop = loop
         self.session.emit = lambda message: self._call(self.broadcast, message)
         self.session.on_frames = lambda frames: self._call(self.frames_ready, frames)
+        self.session.pump.wanted = lambda: bool(self.clients)
 
     def _call(self, function: Callable[..., None], argument: object) -> None:
         loop = self.loop

@@ -93,6 +93,8 @@ class FramePump:
         self.camera = camera
         self.period = 1.0 / fps
         self.on_error = on_error
+        self.wanted: Callable[[], bool] = lambda: True
+        """Whether anyone watches: the pump reads only then (the agent reads what it needs)."""
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name="kille-web-pump", daemon=True)
 
@@ -109,6 +111,8 @@ class FramePump:
     def _run(self) -> None:
         while not self._stop.is_set():
             wait = self.camera.last_read + self.period - time.monotonic()
+            if not self.wanted():
+                wait = self.period
             if wait > 0:
                 self._stop.wait(wait)
                 continue

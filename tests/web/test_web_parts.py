@@ -127,3 +127,19 @@ def test_relation_examples_and_categories_are_listed() -> None:
         {"description": "to the left of", "offset": [-0.2, 0.0, 0.0]}
     ]
     assert state.categories(perception) == []
+
+
+def test_the_pump_reads_only_while_someone_watches() -> None:
+    with open_backend("synthetic:small") as backend:
+        frame = backend.read()
+    frames: list[object] = []
+    looping = FunctionBackend.from_frames([frame], loop=True).open()
+    pump = FramePump(SharedCamera(looping, frames.append), fps=50)
+    pump.wanted = lambda: False
+    pump.start()
+    threading.Event().wait(0.3)
+    assert frames == []
+    pump.wanted = lambda: True
+    threading.Event().wait(0.5)
+    pump.stop()
+    assert len(frames) >= 3
