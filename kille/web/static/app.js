@@ -16,6 +16,7 @@ function connect() {
 }
 
 function send(message) {
+  if (!socket || socket.readyState !== WebSocket.OPEN) return error({ message: "not connected to the agent" });
   message.id = nextId++;
   pending.set(message.id, performance.now());
   socket.send(JSON.stringify(message));
@@ -177,7 +178,7 @@ function drawRelations(examples) {
     svg.appendChild(el("circle", { class: "example", cx: e.offset[0] * scale, cy: -e.offset[2] * scale, r: 4, fill: colour }, e.description));
   }
   descriptions.forEach((d, i) => {
-    const y = 112 + (i % 2) * 0 + Math.floor(i / 2) * 11 - 0;
+    const y = 112 + Math.floor(i / 2) * 11; // two columns of legend under the plot
     const x = -105 + (i % 2) * 110;
     svg.appendChild(el("circle", { cx: x + 4, cy: y - 3, r: 3.5, fill: PALETTE[i % PALETTE.length] }));
     svg.appendChild(el("text", { x: x + 11, y }, null, d));
@@ -322,7 +323,8 @@ let typed = "";
 $("utterance").addEventListener("input", () => {
   const text = $("utterance").value;
   const complete = text.replace(/\S+$/, "").trim(); // the words finished so far
-  if (complete !== typed) { typed = complete; if (complete) socket.send(JSON.stringify({ type: "typing", text: complete })); }
+  const open = socket && socket.readyState === WebSocket.OPEN;
+  if (complete !== typed && open) { typed = complete; if (complete) socket.send(JSON.stringify({ type: "typing", text: complete })); }
 });
 document.querySelectorAll("[data-say]").forEach((b) => b.addEventListener("click", () => say(b.dataset.say)));
 $("correct-form").addEventListener("submit", (e) => {
