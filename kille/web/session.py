@@ -15,6 +15,7 @@ import time
 from collections.abc import Callable
 from concurrent.futures import Future
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -58,14 +59,19 @@ SCENE_VALUES = {
 SCENE_KINDS = tuple(SCENE_VALUES)
 
 
-@dataclass(frozen=True)
+@dataclass
 class Frames:
-    """The latest frame and its images for the page."""
+    """The latest frame and its images for the page (the depth image made when first asked
+    for: pages get one with every other camera image)."""
 
     seq: int
     frame: RGBDFrame
     camera: bytes
-    depth: bytes
+
+    @cached_property
+    def depth(self) -> bytes:
+        """The depth image as JPEG."""
+        return views.depth_jpeg(self.frame)
 
 
 class WebSession:
@@ -132,10 +138,10 @@ class WebSession:
 
     def _frame_read(self, frame: RGBDFrame) -> None:
         """Every frame read (by the agent or the pump): encode it for the page."""
-        camera, depth = views.camera_jpeg(frame), views.depth_jpeg(frame)
+        camera = views.camera_jpeg(frame)
         with self._frame_lock:
             self._seq += 1
-            self.latest = Frames(self._seq, frame, camera, depth)
+            self.latest = Frames(self._seq, frame, camera)
             latest = self.latest
         self.on_frames(latest)
 
