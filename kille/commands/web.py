@@ -4,13 +4,8 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import ipaddress
 import sys
-from collections.abc import Callable
 from pathlib import Path
-
-from kille.agent import DEFAULT_SCANS, RULES
-from kille.backends.base import Backend
 
 LOOPBACK = "127.0.0.1"
 DEFAULT_BACKEND = "synthetic:tabletop"
@@ -18,8 +13,6 @@ DEFAULT_BACKEND = "synthetic:tabletop"
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Add ``kille web``."""
-    import uvicorn  # noqa: F401 - the extra is installed (cli registers a hint otherwise)
-
     parser = subparsers.add_parser(
         "web", help="a live browser view of the agent: camera, segments, searches, dialogue, state"
     )
@@ -29,8 +22,10 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help=f"the agent's camera (default {DEFAULT_BACKEND}; with --connect node:camera)",
     )
     parser.add_argument("--memory", type=Path, help="load learned models from and save them to DIR")
-    parser.add_argument("--rules", type=Path, default=RULES, help="the agent's dialogue rules")
-    parser.add_argument("--scans", type=int, default=DEFAULT_SCANS, help="scans per observation")
+    parser.add_argument(
+        "--rules", type=Path, help="the agent's dialogue rules (default: the bundled kille.yaml)"
+    )
+    parser.add_argument("--scans", type=int, help="scans per observation (default 5)")
     parser.add_argument(
         "--host", default=LOOPBACK, help=f"address to listen on (default {LOOPBACK}: this machine)"
     )
@@ -50,10 +45,21 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_web(args: argparse.Namespace) -> int:
     """Serve until interrupted."""
-    import uvicorn
+    from collections.abc import Callable
 
+    from kille.errors import KilleError
+
+    try:
+        import uvicorn
+
+        from kille.web.app import create_app, exposure_warning
+    except ModuleNotFoundError as error:
+        raise KilleError(
+            f"'kille web' needs the optional packages of kille[web] (missing module "
+            f"'{error.name}'): pip install 'kille[web]'"
+        ) from None
+    from kille.backends.base import Backend
     from kille.backends.registry import open_backend
-    from kille.web.app import create_app
     from kille.web.session import open_session
 
     warning = exposure_warning(args.host)
@@ -75,17 +81,3 @@ def run_web(args: argparse.Namespace) -> int:
         print(f"kille web: http://{args.host}:{args.port}/", file=sys.stderr)
         uvicorn.run(create_app(session), host=args.host, port=args.port, log_level="warning")
     return 0
-
-
-def exposure_warning(host: str) -> str | None:
-    """A warning when ``host`` is not a loopback address (None for this machine only)."""
-    try:
-        if ipaddress.ip_address(host).is_loopback:
-            return None
-    except ValueError:
-        if host == "localhost":
-            return None
-    return (
-        f"kille web: warning: listening on {host}: anyone who can reach this address on that "
-        "network can watch the camera and teach the robot (there is no login)"
-    )

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import ipaddress
 import json
 from collections import deque
 from collections.abc import AsyncIterator, Callable
@@ -220,6 +221,20 @@ def create_app(session: WebSession) -> Starlette:
         Mount("/static", StaticFiles(packages=[STATIC]), name="static"),
     ]
     return Starlette(routes=routes, lifespan=lifespan)
+
+
+def exposure_warning(host: str) -> str | None:
+    """A warning when ``host`` is not a loopback address (None for this machine only)."""
+    try:
+        if ipaddress.ip_address(host).is_loopback:
+            return None
+    except ValueError:
+        if host == "localhost":
+            return None
+    return (
+        f"kille web: warning: listening on {host}: anyone who can reach this address on that "
+        "network can watch the camera and teach the robot (there is no login)"
+    )
 
 
 def _static_file(name: str) -> str:

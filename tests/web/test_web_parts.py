@@ -9,10 +9,10 @@ import pytest
 
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
-from kille.commands.web import exposure_warning
 from kille.engine.distributions import Gaussian
 from kille.engine.state import Marginal
 from kille.web import state, views
+from kille.web.app import exposure_warning
 from kille.web.camera import FramePump, SharedCamera
 from kille.web.worker import TURN, VIEW, Worker
 
