@@ -161,14 +161,14 @@ class WebSession:
             )
         with self._typing_lock:
             self._typing = None
-        learned = _memory_key(self.agent)
+        learned, recognised = _memory_key(self.agent), self._recognition
         started = time.perf_counter()
         turn = self.agent.say(text)
         message = self._turn_message(turn, request, time.perf_counter() - started)
         self.emit(message)
         self.emit(self.state())
         self.submit(lambda: self._ground(text, final=True), VIEW, "ground")
-        if learned != _memory_key(self.agent):
+        if learned != _memory_key(self.agent) or recognised != self._recognition:
             self.submit(self.look, VIEW, "look")  # the labels changed
         return message
 

@@ -117,6 +117,13 @@ def test_scene_teaching_and_categories(client: TestClient) -> None:
     assert turn["replies"] == ["OK, I learned a cup."]
     categories = client.get("/api/state").json()["categories"]
     assert categories == [{"label": "cup", "instances": 1, "accuracy": 0.0, "margin": 0.0}]
+    _, turn = post(client, {"type": "say", "text": "What is this?"})
+    assert "cup" in turn["replies"][0]
+    focus = view(
+        client, "overlay", lambda v: any(s["kind"] == "focus" and s["label"] for s in v["segments"])
+    )
+    labelled = [s for s in focus["segments"] if s["kind"] == "focus"]
+    assert labelled[0]["label"] == "cup" and labelled[0]["score"] > 0.5
     post(client, {"type": "scene", "kind": "show", "value": "none"})
     status, _ = post(
         client, {"type": "scene", "kind": "move", "value": {"id": "cup-1", "by": [0.05, 0, 0]}}
