@@ -284,6 +284,8 @@ class WebSession:
             table = []
         for number, segment in enumerate(table, start=1):
             label, score = views.best_label(learned.scores(frame, segment))
+            if score is not None and score < learned.min_score:  # unknown, not a poor cup
+                label, score = None, None
             name = views.name_of(frame, segment, f"seg-{number}")
             outlines.append(views.outline(segment, name, "table", label, score))
         label, score = self._recognition or (None, None)
