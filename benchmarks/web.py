@@ -28,8 +28,8 @@ import uvicorn
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
-from kille.agent import Agent
-from kille.agent_console import AgentConsole
+from kille.agent.agent import Agent
+from kille.agent.console import AgentConsole
 from kille.backends.registry import open_backend
 from kille.web.app import create_app
 from kille.web.camera import FramePump, SharedCamera
@@ -121,7 +121,9 @@ def console_session(rounds: int, pump_fps: float | None = None) -> list[float]:
         pump = FramePump(camera, pump_fps) if pump_fps else None
         if pump is not None:
             pump.start()
-        console = AgentConsole(Agent(camera, told_of_changes=True), io.StringIO(), open_backend)
+        console = AgentConsole(
+            Agent(camera, told_of_changes=True).setup(), io.StringIO(), open_backend
+        )
         for _ in range(rounds):
             for kind, value in SESSION:
                 line = f":show {value}" if kind == "show" else value

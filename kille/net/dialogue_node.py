@@ -6,7 +6,7 @@ ends the utterance), or as a recogniser's n-best list on ``/kille/hear/nbest``. 
 out on ``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``
 (with an ``error`` instead when the input could not be taken). ``scene-changed`` on
 ``/kille/dialogue/event`` lets the agent look and speak on its own (a turn without an
-utterance). The agent is kille's own :class:`~kille.agent.Agent`: its visual searches read
+utterance). The agent is kille's own :class:`~kille.agent.agent.Agent`: its visual searches read
 frames from the camera topics while it grounds an utterance
 (:class:`~kille.net.network_camera.NetworkCamera`) and its perception actions run on the
 perception node (:class:`~kille.net.remote_actions.RemoteActions`). The nouns perception knows
@@ -25,7 +25,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from kille.agent import LEXICON_FILE, RULES, Agent, Turn
+from kille.agent.actions import ACTIONS
+from kille.agent.agent import LEXICON_FILE, RULES, Agent, Turn
 from kille.errors import KilleError, ModelFileError
 from kille.net.network_camera import NetworkCamera
 from kille.net.noun_ranking import RemoteLearnedNouns
@@ -97,18 +98,21 @@ class DialogueNode:
         if memory is not None:
             _make_directory(memory)
         self.camera = NetworkCamera(session).open()
-        self.agent = Agent(self.camera, rules, memory=None)
+        lexicon = None
         if memory is not None and (memory / LEXICON_FILE).exists():
-            self.agent.parser.lexicon = Lexicon.load(memory / LEXICON_FILE)
-        # The agent attaches its own PerceptionActions; the remote stand-in takes its place, so
-        # the engine runs its modules in the same order as in process.
+            lexicon = Lexicon.load(memory / LEXICON_FILE)
+        # Perception actions run on the perception node, and it ranks the objects for taught
+        # nouns in visual searches (its memory, not ours).
         client = PerceptionClient(session)
-        remote = RemoteActions(client, self.agent.actions.actions)
-        modules = self.agent.system.modules
-        modules[modules.index(self.agent.actions)] = remote
-        # Taught nouns in visual searches: perception ranks the objects (its memory, not ours).
         self._labels: frozenset[str] = frozenset()
-        self.agent.searches.learned = RemoteLearnedNouns(client, lambda: self._labels)
+        self.agent = Agent(
+            self.camera,
+            rules,
+            memory=None,
+            lexicon=lexicon,
+            actions=RemoteActions(client, ACTIONS),
+            nouns=RemoteLearnedNouns(client, lambda: self._labels),
+        ).setup()
         self._utterances: queue.Queue[Heard | None] = queue.Queue()
         self._lock = threading.Lock()
         self._words: list[str] = []
@@ -147,7 +151,7 @@ class DialogueNode:
         return self._take_turn(lambda: self.agent.say(text), source)
 
     def answer_nbest(self, hypotheses: Mapping[str, float], source: Source | None = None) -> Turn:
-        """One turn from a recogniser's n-best list (see :meth:`kille.agent.Agent.say_nbest`).
+        """One turn from a recogniser's n-best list (see :meth:`kille.agent.agent.Agent.say_nbest`).
 
         Raises:
             KilleError: The probabilities are negative or add up to more than 1.

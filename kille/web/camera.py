@@ -14,8 +14,8 @@ from collections.abc import Callable
 from typing import Any
 
 from kille.backends.base import Backend
-from kille.backends.frame import RGBDFrame
 from kille.errors import BackendError
+from kille.frame import RGBDFrame
 
 FrameListener = Callable[[RGBDFrame], None]
 

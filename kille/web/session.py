@@ -19,12 +19,14 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from kille.agent import Agent, Turn
+from kille.agent.agent import Agent, Turn
+from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
+from kille.backends.scene_steps import apply_scene_step
+from kille.backends.spec import loop_spec
 from kille.engine.values import Value, format_value
 from kille.errors import KilleError, PerceptionError
-from kille.grounding import Grounder, GroundingResult
+from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, HeadNoun, ModifierAttached, RelationAttached
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.perception.depth_band import DepthBandSegmenter
@@ -35,7 +37,6 @@ from kille.perception.saliency import FrameContext
 from kille.perception.seeded_segmentation import SeededSegmenter
 from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import SearchToken
-from kille.scenario import Step, apply_scene_step, loop_spec
 from kille.web import state, views
 from kille.web.camera import FramePump, SharedCamera
 from kille.web.worker import TURN, VIEW, Worker
@@ -191,7 +192,7 @@ class WebSession:
             raise KilleError(f"a '{kind}' step needs finite numbers, not {value!r}")
         with self.camera.lock:
             try:
-                apply_scene_step(self.camera.inner, Step(kind, value, 0))
+                apply_scene_step(self.camera.inner, kind, value)
             except (KeyError, TypeError, ValueError) as error:
                 raise KilleError(
                     f"a '{kind}' step takes {SCENE_VALUES[kind]}, not {value!r} ({error})"
@@ -461,7 +462,7 @@ def open_session(
     if scans is not None:
         options["scans"] = scans
     try:
-        agent = Agent(camera, **options)
+        agent = Agent(camera, **options).setup()
     except BaseException:
         camera.close()
         raise

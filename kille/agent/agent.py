@@ -1,39 +1,39 @@
 """The KILLE agent: the wiring the paper's ROSDial and Kille Core do.
 
 One turn: the tutor's words go one by one to the incremental parser, whose events start and narrow
-visual searches at once (:class:`~kille.grounding.Grounder`); when the utterance ends, what the
-searches found and the dialogue act (``a_u``) enter the information state; the dialogue rules fire,
-the planner chooses an action (``a_m``), :class:`~kille.agent_actions.PerceptionActions` carries it
-out on perception and writes the results back as facts; more rules fire, and the reply is the
-system utterance variable (``u_m``). Every word of a reply is written in the YAML rules.
+visual searches at once (:class:`~kille.agent.grounding.Grounder`); when the utterance ends, what
+the searches found and the dialogue act (``a_u``) enter the information state; the dialogue rules
+fire, the planner chooses an action (``a_m``), :class:`~kille.agent.actions.PerceptionActions`
+carries it out on perception and writes the results back as facts; more rules fire, and the reply
+is the system utterance variable (``u_m``). Every word of a reply is written in the YAML rules.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 
-from kille.agent_actions import PerceptionActions, write_facts
+from kille.agent.actions import USER_ACT, PerceptionActions, write_facts
+from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
-from kille.backends.frame import RGBDFrame
-from kille.engine import DialogueSystem, load_domain
+from kille.engine import DialogueSystem, Module, load_domain
+from kille.engine.recorder import ReplyRecorder
 from kille.errors import KilleError, PerceptionError
-from kille.grounding import Grounder, GroundingResult, phrase_of, search_for
+from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
 from kille.parser.logical_form import DialogueAct, not_understood
-from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
 from kille.perception.perceiver import Perception
 from kille.perception.visual_search import SearchManager
 
-RULES = Path(__file__).resolve().parent.parent / "dialogue_rules" / "kille.yaml"
+RULES = Path(str(resources.files("kille.dialogue_rules").joinpath("kille.yaml")))
 """The dialogue rules of the paper's games."""
 
-USER_ACT = "a_u"
-"""The variable the tutor's dialogue act is written to."""
 
 LEXICON_FILE = "lexicon.yaml"
 """The lexicon (with the nouns taught) in a memory folder."""
@@ -72,34 +72,12 @@ class Turn:
         return self.replies[-1] if self.replies else None
 
 
-class ReplyRecorder:
-    """A module that notes whether the system utterance variable was updated.
-
-    Rules may rework an utterance after the planner chose it (``surface.yaml`` fixes articles),
-    so the reply is the variable's value once the state has settled.
-    """
-
-    def __init__(self) -> None:
-        self.spoke = False
-
-    def start(self, system: DialogueSystem) -> None:
-        """Nothing said yet."""
-        self.spoke = False
-
-    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
-        """Note that the system utterance was updated."""
-        if system.settings.system in updated:
-            self.spoke = True
-
-    def take(self, system: DialogueSystem) -> tuple[str, ...]:
-        """The reply since the last call (none or one)."""
-        spoke, self.spoke = self.spoke, False
-        value = system.query(system.settings.system).best() if spoke else None
-        return () if value is None else (str(value),)
-
-
 class Agent:
     """A tutor's conversation partner: a backend, perception, the parser and the engine.
+
+    Building an agent only configures it; :meth:`setup` loads what was learned and the rules and
+    starts the dialogue system (``Agent(camera).setup()``). The parts are passed in, with the
+    in-process ones as defaults; the distributed dialogue node passes remote ones.
 
     Args:
         backend: An open backend (the agent does not close it; see :meth:`switch_backend`).
@@ -110,6 +88,13 @@ class Agent:
         told_of_changes: The caller calls :meth:`notice_scene_change` after every change to a
             scene under its control (the scenario runner and the console do), so the frames
             read since the last change still show the scene and are used again.
+        perception: The perception the actions run on (default: a fresh :class:`Perception`,
+            loaded from ``memory`` by :meth:`setup`).
+        lexicon: The parser's lexicon (default: the one in ``memory``, else the bundled one).
+        actions: The engine module that carries out the planner's perception actions (default:
+            :class:`PerceptionActions` on ``perception``).
+        nouns: What checks taught nouns in visual searches (default: :class:`LearnedNouns` of
+            ``perception``).
     """
 
     def __init__(
@@ -119,30 +104,51 @@ class Agent:
         memory: str | Path | None = None,
         scans: int = DEFAULT_SCANS,
         told_of_changes: bool = False,
+        *,
+        perception: Perception | None = None,
+        lexicon: Lexicon | None = None,
+        actions: Module | None = None,
+        nouns: NounRecogniser | None = None,
     ) -> None:
         self.backend = backend
+        self.rules = Path(rules)
         self.told_of_changes = told_of_changes
         self.memory = Path(memory) if memory is not None else None
-        self.perception = Perception()
-        lexicon = Lexicon.default()
-        if self.memory is not None:
-            self.perception.load(self.memory)
-            if (self.memory / LEXICON_FILE).exists():
-                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
-        self.parser = IncrementalParser(lexicon)
-        self.searches = SearchManager(learned=LearnedNouns(self.perception))
-        self.grounder = Grounder(self.searches, self.parser)
-        self.actions = PerceptionActions(self.perception, self.frames, self.save, scans)
+        self.perception = perception if perception is not None else Perception()
+        self.lexicon = lexicon
+        self.searches = SearchManager(
+            learned=nouns if nouns is not None else LearnedNouns(self.perception)
+        )
+        self.actions = actions or PerceptionActions(self.perception, self.frames, self.save, scans)
         self.recorder = ReplyRecorder()
-        self.system = DialogueSystem(load_domain(rules))
-        self.system.attach(self.actions)
-        self.system.attach(self.recorder)
+        self.parser: IncrementalParser
+        self.grounder: Grounder
+        self.system: DialogueSystem
         self._recent: list[RGBDFrame] = []
         self._scene_changed = False
         self._heard = 0
         self._words: list[str] = []
+
+    def setup(self) -> Agent:
+        """Load what was learned from the memory folder and the rules, and start the dialogue
+        system (its first reply, if any, is dropped); returns self.
+
+        Raises:
+            KilleError: A corrupt memory folder or lexicon, or a bad rules file.
+        """
+        lexicon = self.lexicon
+        if self.memory is not None:
+            self.perception.load(self.memory)
+            if lexicon is None and (self.memory / LEXICON_FILE).exists():
+                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
+        self.parser = IncrementalParser(lexicon or Lexicon.default())
+        self.grounder = Grounder(self.searches, self.parser)
+        self.system = DialogueSystem(load_domain(self.rules))
+        self.system.attach(self.actions)
+        self.system.attach(self.recorder)
         self.system.start()
         self.recorder.take(self.system)
+        return self
 
     # ------------------------------------------------------------------ senses
 
@@ -228,7 +234,7 @@ class Agent:
         grounding = self._ground(words)
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
-        write_facts(self.system, self._search_facts(grounding) if act is grounding.act else {})
+        write_facts(self.system, self.grounder.facts(grounding) if act is grounding.act else {})
         acts = {str(act): confidence}
         for alternative, probability in (alternatives or {}).items():
             other = str(_safe(self._parse(words_of(alternative)[:MAX_WORDS])))
@@ -256,7 +262,7 @@ class Agent:
         try:
             return self.grounder.commit(self._grounding_frame())
         except PerceptionError:
-            return GroundingResult(self._parse(words), "", (), None, "no-view")
+            return GroundingResult(self._parse(words), (), None, "no-view")
 
     def _parse(self, words: list[str]) -> DialogueAct:
         """The act of an utterance, parsed apart from the incremental one (and its searches)."""
@@ -269,31 +275,6 @@ class Agent:
         if any(isinstance(event, EntityOpened) for event in self.parser.events):
             return self.frames(1)[-1]
         return self.frame()
-
-    def _search_facts(self, grounding: GroundingResult) -> dict[str, object]:
-        """What the utterance's searches found, for the rules."""
-        if grounding.outcome in ("nothing-to-ground", "no-view"):
-            return {"search_outcome": grounding.outcome}
-        main = grounding.act.referents[0]
-        facts: dict[str, object] = {
-            "search_outcome": grounding.outcome,
-            "search_phrase": phrase_of(main),
-            "search_noun": main.type,
-            "search_referents": frozenset(grounding.referents),
-            "search_unsupported": self._unsupported_word(grounding.act),
-        }
-        if grounding.act.kind == "AskAttribute" and grounding.tokens:
-            processor = grounding.act.arguments[0]
-            words = [self.searches.rank_words(t, processor)[0][0] for t in grounding.tokens]
-            facts["search_attribute"] = " and ".join(dict.fromkeys(words))
-        return facts
-
-    def _unsupported_word(self, act: DialogueAct) -> str | None:
-        """The first word of the main description no visual processor handles."""
-        probe = self.searches.fresh_copy()
-        search = search_for(probe, replace(act.referents[0], relations=()), {})
-        unsupported = probe.unsupported(search)
-        return unsupported[0] if unsupported else None
 
     # ------------------------------------------------------------------ memory
 
