@@ -51,6 +51,8 @@ TABLE = (0, 255, 255)
 REFERENT = (255, 0, 255)
 """Outline colours of the page's style sheet (RGB)."""
 
+pytestmark = pytest.mark.slow  # a browser and a server: seconds
+
 if not (CHROMIUM.exists() and CHROMEDRIVER.exists()):
     pytest.skip(
         "needs Debian's chromium and chromium-driver (bash .ci/install-system-packages)",
