@@ -27,11 +27,13 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kille.commands.net",
     "kille.commands.run",
     "kille.commands.evaluate",
+    "kille.commands.web",
 )
 
 OPTIONAL_COMMANDS: dict[str, tuple[str, tuple[str, ...], tuple[str, ...]]] = {
     "kille.commands.net": ("net", ("router", "node"), ("zenoh", "rosbags")),
     "kille.commands.evaluate": ("eval", ("eval",), ("matplotlib",)),
+    "kille.commands.web": ("web", ("web",), ("starlette", "uvicorn")),
 }
 """Command modules that need an extra: module → (extra, the commands it registers, the
 modules of the extra it needs)."""
