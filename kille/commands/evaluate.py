@@ -17,6 +17,15 @@ from kille.evaluation.generalisation import (
     generalisation_steps,
     run_generalisation,
 )
+from kille.evaluation.grounding import (
+    EXPRESSIONS,
+    PAPER_SCENES,
+    GroundingSetting,
+    grounding_steps,
+    run_grounding,
+)
+from kille.evaluation.grounding import REPETITIONS as GROUNDING_REPETITIONS
+from kille.evaluation.grounding import SCENES as GROUNDING_SCENES
 from kille.evaluation.objects import ObjectsSetting, objects_steps, run_objects
 from kille.evaluation.progress import Progress
 from kille.evaluation.relations import (
@@ -77,6 +86,21 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     attention.add_argument("--repetitions", type=_positive, default=ATTENTION_REPETITIONS)
     attention.add_argument("--scenes", type=_positive, default=ATTENTION_SCENES)
     attention.set_defaults(handler=attention_command)
+    grounding = _protocol(protocols, "grounding", "referring expressions against ground truth")
+    grounding.add_argument(
+        "--scenes", type=_positive, default=GROUNDING_SCENES, help="generated scenes"
+    )
+    grounding.add_argument(
+        "--expressions", type=_positive, default=EXPRESSIONS, help="expressions per scene"
+    )
+    grounding.add_argument(
+        "--paper-scenes", type=int, default=PAPER_SCENES, help="scenes of the paper's experiment"
+    )
+    grounding.add_argument(
+        "--repetitions", type=_positive, default=GROUNDING_REPETITIONS,
+        help="frames per utterance in the paper's experiment",
+    )  # fmt: skip
+    grounding.set_defaults(handler=grounding_command)
 
 
 def _protocol(
@@ -191,4 +215,14 @@ def attention_command(args: argparse.Namespace) -> int:
     started = time.monotonic()
     setting = AttentionSetting(args.seed, tuple(args.sizes), args.repetitions, args.scenes)
     run_attention(setting, _out(args), _progress(args, len(setting.sizes) * setting.scenes))
+    return _done(_out(args), started)
+
+
+def grounding_command(args: argparse.Namespace) -> int:
+    """``kille eval grounding``."""
+    started = time.monotonic()
+    setting = GroundingSetting(
+        args.seed, args.scenes, args.expressions, args.paper_scenes, args.repetitions
+    )
+    run_grounding(setting, _out(args), _progress(args, grounding_steps(setting)))
     return _done(_out(args), started)

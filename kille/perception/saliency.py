@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.perception.colour_names import ColourNames, reference_lightness, rgb_to_lab
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 
@@ -126,15 +127,6 @@ class FrameContext:
         return np.stack([x, y, z], axis=-1).astype(np.float32)
 
 
-def rgb_to_lab(rgb: NDArray[np.uint8]) -> FloatMap:
-    """sRGB (uint8, RGB order) to CIE Lab (L 0–100, a and b −128–127), via OpenCV's 8-bit path."""
-    image = np.ascontiguousarray(np.asarray(rgb, dtype=np.uint8).reshape(-1, 1, 3))
-    lab = cv2.cvtColor(image, cv2.COLOR_RGB2Lab).reshape(-1, 3).astype(np.float32)
-    lab *= np.asarray([100.0 / 255.0, 1.0, 1.0], dtype=np.float32)
-    lab -= np.asarray([0.0, 128.0, 128.0], dtype=np.float32)
-    return lab.reshape(np.shape(rgb))
-
-
 class SaliencyOperator(Protocol):
     """What every operator offers."""
 
@@ -154,39 +146,43 @@ class SaliencyOperator(Protocol):
 
 @dataclass(frozen=True)
 class ColourSaliency:
-    """Closeness of each pixel's Lab colour to the nearest prototype of a colour word.
+    """A colour word, judged by the named-colour model (:mod:`kille.perception.colour_names`).
+
+    The map is each pixel's closeness to the word (shading-tolerant CIELAB distance); an
+    object's confidence is the share of its pixels named by the word relative to its dominant
+    colour's share (1 for the dominant colour, 0.5 for a colour covering half as much).
 
     Attributes:
         word: The colour word.
-        prototypes: Lab colours of the word (several salient colours: the nearest counts).
-        scale: Lab distance at which saliency reaches 0.
-        lightness_weight: Weight of the L difference (shading changes lightness most).
+        model: The named colours (shared by all colour words).
     """
 
     word: str
-    prototypes: tuple[tuple[float, float, float], ...]
-    scale: float = 60.0
-    lightness_weight: float = 0.5
+    model: ColourNames
 
     def saliency(self, context: FrameContext) -> FloatMap:
-        """1 on a prototype colour, falling linearly to 0 at ``scale``."""
-        return context.to_map(self._closeness(context.lab))
+        """1 on the word's colours, falling to 0 at the model's scale."""
+        return context.to_map(self.model.closeness(context.lab, self.word))
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
-        """The mean closeness over the object's points."""
-        return _mean(self._closeness(context.lab[context.members(segment)]))
+        """The word's share of the object's pixels over the dominant colour's share."""
+        shares = object_colours(context, segment, self.model)
+        return shares.get(self.word, 0.0) / max(shares.values()) if shares else 0.0
 
-    def _closeness(self, lab: FloatMap) -> FloatMap:
-        """1 − (weighted Lab distance to the nearest prototype) / scale, clipped to [0, 1]."""
-        weights = np.asarray([self.lightness_weight, 1.0, 1.0], dtype=np.float32)
-        scaled = lab * weights
-        best: FloatMap | None = None
-        for prototype in self.prototypes:
-            difference = scaled - np.asarray(prototype, dtype=np.float32) * weights
-            squared = np.einsum("ij,ij->i", difference, difference)
-            best = squared if best is None else np.minimum(best, squared)
-        assert best is not None
-        return np.clip(1.0 - np.sqrt(best) / self.scale, 0.0, 1.0).astype(np.float32)
+
+def object_colours(
+    context: FrameContext, segment: SegmentedObject, model: ColourNames
+) -> dict[str, float]:
+    """The share of each colour name among an object's pixels (computed once per frame)."""
+    key = ("colours", id(model), id(segment))
+    if key not in context.memo:
+        reference_key = ("colour-reference",)
+        if reference_key not in context.memo:
+            rgb = context.frame.rgb[:: 4 * context.stride, :: 4 * context.stride]
+            context.memo[reference_key] = reference_lightness(rgb_to_lab(rgb))
+        lab = context.lab[context.members(segment)]
+        context.memo[key] = (segment, model.shares(lab, context.memo[reference_key]))
+    return dict(context.memo[key][1])
 
 
 LOCATIONS = ("left", "right", "top", "bottom", "centre", "middle")

@@ -13,7 +13,6 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
 from kille.errors import PerceptionError, yaml_place
@@ -24,8 +23,8 @@ from kille.perception.saliency import (
     OrientationSaliency,
     SaliencyOperator,
     SizeSaliency,
-    rgb_to_lab,
 )
+from kille.perception.colour_names import ColourNames
 
 CONFIG_VERSION = 1
 CONFIG_RESOURCE = "visual_search.yaml"
@@ -159,12 +158,15 @@ def _config(data: Mapping[str, Any]) -> SearchConfig:
 def _operator_factories(spec: Mapping[str, Any]) -> dict[str, OperatorFactory]:
     kind = spec["operator"]
     if kind == "colour":
-        scale = float(spec.get("scale", 50.0))
-        weight = float(spec.get("lightness_weight", 0.5))
-        return {
-            str(word): _colour_factory(str(word), prototypes, scale, weight)
-            for word, prototypes in spec["words"].items()
-        }
+        low, high = (float(v) for v in spec.get("shading", (0.5, 1.2)))
+        named = {str(w): list(p) for w, p in spec["words"].items() if not isinstance(p, str)}
+        aliases = {str(w): str(p) for w, p in spec["words"].items() if isinstance(p, str)}
+        model = ColourNames.from_rgb(named, (low, high), float(spec.get("scale", 40.0)))
+        for alias, word in aliases.items():
+            if word not in named:
+                raise PerceptionError(f"colour {alias!r} is another name for unknown {word!r}")
+        every = {**{w: w for w in named}, **aliases}
+        return {w: _colour_factory(ColourSaliency(c, model)) for w, c in every.items()}
     if kind == "size":
         full_size = float(spec.get("full_size", 0.4))
         return {
@@ -198,11 +200,5 @@ def _bind(make: Callable[[str], SaliencyOperator], word: str) -> OperatorFactory
     return lambda: make(word)
 
 
-def _colour_factory(
-    word: str, prototypes: list[list[int]], scale: float, weight: float
-) -> OperatorFactory:
-    rgb = np.asarray(prototypes, dtype=np.uint8).reshape(-1, 1, 3)
-    lab = rgb_to_lab(rgb).reshape(-1, 3)
-    points = tuple((float(light), float(a), float(b)) for light, a, b in lab)
-    operator = ColourSaliency(word, points, scale, weight)
+def _colour_factory(operator: ColourSaliency) -> OperatorFactory:
     return lambda: operator

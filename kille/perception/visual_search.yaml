@@ -9,22 +9,23 @@ segmentation:
   min_points: 40
 processors:
   colour:
-    operator: colour
-    scale: 50.0            # Lab distance at which a pixel stops being salient
-    lightness_weight: 0.5  # shading changes lightness most, so it counts half
-    words:                 # prototypes: RGB colours as the camera tends to see them
-      red: [[150, 35, 30], [200, 40, 40]]
-      green: [[40, 110, 50], [60, 160, 70]]
-      blue: [[30, 45, 110], [50, 80, 170]]
-      yellow: [[170, 150, 40], [230, 205, 60]]
-      orange: [[190, 100, 30], [235, 130, 40]]
-      purple: [[90, 40, 110], [140, 70, 160]]
-      pink: [[220, 130, 160]]
-      brown: [[120, 85, 55], [90, 60, 40]]
-      white: [[200, 200, 200], [240, 240, 240]]
-      grey: [[128, 128, 128]]
-      gray: [[128, 128, 128]]
-      black: [[30, 30, 30]]
+    operator: colour       # the named-colour model (kille.perception.colour_names)
+    threshold: 0.75        # a colour holds when it covers at least 3/4 of what the dominant one does
+    scale: 40.0            # Lab distance at which a pixel stops being salient
+    shading: [0.5, 1.2]    # (L + 16) ratios to a prototype that count as the same surface
+    words:                 # prototypes: the XKCD survey's centroid, then colours as a Kinect sees them
+      red: [[229, 0, 0], [150, 35, 30], [200, 40, 40]]
+      green: [[21, 176, 26], [40, 110, 50], [60, 160, 70]]
+      blue: [[3, 67, 223], [30, 45, 110], [50, 80, 170]]
+      yellow: [[255, 255, 20], [170, 150, 40], [230, 205, 60]]
+      orange: [[249, 115, 6], [190, 100, 30], [235, 130, 40]]
+      purple: [[126, 30, 156], [90, 40, 110], [140, 70, 160]]
+      pink: [[255, 129, 192], [220, 130, 160]]
+      brown: [[101, 55, 0], [120, 85, 55], [90, 60, 40]]
+      white: [[255, 255, 255], [200, 200, 200], [240, 240, 240]]
+      grey: [[146, 149, 145], [128, 128, 128]]
+      gray: grey           # another name for grey
+      black: [[0, 0, 0], [30, 30, 30]]
   location:
     operator: location
     threshold: 0.6         # stricter: an object in the middle is neither left nor right

@@ -1,0 +1,145 @@
+"""Colour names in CIELAB: what colour word fits a pixel, and an object's dominant colour.
+
+A model of named colours (the basic colour terms, each with prototype surface colours in sRGB:
+in the packaged configuration the centroids of the XKCD colour-naming survey and colours as a
+Kinect tends to see them) that tolerates shading:
+
+- **shading**: a shaded surface keeps its hue and its chroma relative to lightness: in CIELAB,
+  dimming a colour scales ``L + 16``, ``a`` and ``b`` by about the same factor. A pixel is
+  compared with each prototype *dimmed or brightened to the pixel's lightness* (within
+  ``shading``, the range of brightness factors a lit surface shows), so only its chromaticity
+  and any lightness outside that range count;
+- **dominant colour**: an object's colour is the name most of its pixels get, a label band or
+  print does not change it. Names that differ only in lightness (white, grey, black) are told
+  apart on the object's lit side: the 70th percentile of the lightness of its achromatic
+  pixels, relative to the frame's bright reference, is given the nearest of their prototype
+  lightnesses (so grey is not white, however the light falls).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float32]
+
+FAMILIES: tuple[tuple[str, ...], ...] = (("white", "grey", "black"),)
+"""Names that differ in lightness only: decided by the lit side's lightness."""
+LIT_PERCENTILE = 70.0
+
+
+def rgb_to_lab(rgb: NDArray[np.uint8]) -> FloatArray:
+    """sRGB (uint8, RGB order) to CIE Lab (L 0–100, a and b −128–127), via OpenCV's 8-bit path.
+
+    An empty input gives an empty result (OpenCV refuses empty images).
+    """
+    array = np.asarray(rgb, dtype=np.uint8)
+    if array.size == 0:
+        return np.zeros(array.shape, dtype=np.float32)
+    image = np.ascontiguousarray(array.reshape(-1, 1, 3))
+    lab = cv2.cvtColor(image, cv2.COLOR_RGB2Lab).reshape(-1, 3).astype(np.float32)
+    lab *= np.asarray([100.0 / 255.0, 1.0, 1.0], dtype=np.float32)
+    lab -= np.asarray([0.0, 128.0, 128.0], dtype=np.float32)
+    return lab.reshape(array.shape)
+
+
+@dataclass(frozen=True)
+class ColourNames:
+    """The named-colour model.
+
+    Attributes:
+        words: The colour words, in order.
+        prototypes: Lab prototypes (one or more per word) and the word index of each.
+        shading: Range of ``(L + 16)`` ratios between a pixel and a prototype that count as the
+            same surface under other light (no lightness penalty inside it).
+        scale: Lab distance at which a pixel's closeness to a word reaches 0 (the map).
+    """
+
+    words: tuple[str, ...]
+    prototypes: FloatArray
+    owners: NDArray[np.intp]
+    shading: tuple[float, float] = (0.5, 1.2)
+    scale: float = 40.0
+    _lightness: dict[str, float] = field(default_factory=dict, compare=False)
+
+    @classmethod
+    def from_rgb(
+        cls,
+        words: Mapping[str, Sequence[Sequence[int]]],
+        shading: tuple[float, float] = (0.5, 1.2),
+        scale: float = 40.0,
+    ) -> ColourNames:
+        """The model of ``{word: [[r, g, b], ...]}`` prototypes."""
+        names = tuple(words)
+        rgb = [colour for word in names for colour in words[word]]
+        owners = np.asarray([i for i, word in enumerate(names) for _ in words[word]], np.intp)
+        lab = rgb_to_lab(np.asarray(rgb, dtype=np.uint8).reshape(-1, 3))
+        lightness = {w: float(lab[owners == i, 0].mean()) for i, w in enumerate(names)}
+        return cls(names, lab.astype(np.float32), owners, shading, scale, lightness)
+
+    def distances(self, lab: FloatArray) -> FloatArray:
+        """N×W shading-tolerant Lab distance of each pixel to each word's nearest prototype."""
+        pixels = np.asarray(lab, dtype=np.float32).reshape(-1, 3)
+        light = pixels[:, None, 0] + 16.0
+        proto = self.prototypes[None, :, :]
+        ratio = light / (proto[..., 0] + 16.0)
+        kept = np.clip(ratio, *self.shading)
+        da = pixels[:, None, 1] - proto[..., 1] * kept
+        db = pixels[:, None, 2] - proto[..., 2] * kept
+        dl = (proto[..., 0] + 16.0) * (ratio - kept)
+        per_prototype = np.sqrt(da * da + db * db + dl * dl)
+        best = np.full((len(pixels), len(self.words)), np.inf, dtype=np.float32)
+        for index in range(len(self.words)):
+            columns = per_prototype[:, self.owners == index]
+            if columns.shape[1]:
+                best[:, index] = columns.min(axis=1)
+        return best
+
+    def closeness(self, lab: FloatArray, word: str) -> FloatArray:
+        """Per pixel: how close to ``word`` in [0, 1] (1 − distance / scale; the saliency map)."""
+        index = self.words.index(word)
+        distances = self.distances(lab)
+        return np.clip(1.0 - distances[:, index] / self.scale, 0.0, 1.0).astype(np.float32)
+
+    def shares(self, lab: FloatArray, reference: float = 100.0) -> dict[str, float]:
+        """The share of an object's pixels each word names (summing to 1; {} for no pixels).
+
+        Args:
+            lab: The object's pixels (N×3 Lab).
+            reference: The frame's bright reference lightness (see :func:`reference_lightness`);
+                lightness families are judged relative to it.
+        """
+        pixels = np.asarray(lab, dtype=np.float32).reshape(-1, 3)
+        if len(pixels) == 0:
+            return {}
+        nearest = self.distances(pixels).argmin(axis=1)
+        counts = np.bincount(nearest, minlength=len(self.words)).astype(np.float64)
+        for family in FAMILIES:
+            members = [self.words.index(w) for w in family if w in self.words]
+            inside = np.isin(nearest, members)
+            if len(members) < 2 or not inside.any():
+                continue
+            lit = float(np.percentile(pixels[inside, 0], LIT_PERCENTILE)) * 100.0 / reference
+            chosen = min(members, key=lambda i: abs(self._lightness[self.words[i]] - lit))
+            total = counts[members].sum()
+            counts[members] = 0.0
+            counts[chosen] = total
+        shares = counts / counts.sum()
+        return {word: float(shares[i]) for i, word in enumerate(self.words) if shares[i] > 0}
+
+    def dominant(self, lab: FloatArray, reference: float = 100.0) -> str | None:
+        """The name most of the object's pixels get (None for no pixels)."""
+        shares = self.shares(lab, reference)
+        return max(shares, key=lambda word: shares[word]) if shares else None
+
+
+def reference_lightness(lab: FloatArray) -> float:
+    """The frame's bright reference: the 99th percentile of its lightness (at least 30)."""
+    pixels = np.asarray(lab, dtype=np.float32).reshape(-1, 3)
+    if len(pixels) == 0:
+        return 100.0
+    return max(float(np.percentile(pixels[:, 0], 99.0)), 30.0)
