@@ -58,6 +58,7 @@ RELATION_PHRASES = {
     "in_front_of": "in front of",
     "next_to": "next to",
     "close_to": "close to",
+    "near": "near",
 }
 LOCATION_PHRASES = {
     "left": "on the left",

@@ -41,13 +41,15 @@ locations:
 
 prepositions:
   to the left of: left_of
+  left of: left_of
   to the right of: right_of
+  right of: right_of
   in front of: in_front_of
   behind: behind
   next to: next_to
   beside: next_to
   close to: close_to
-  near: close_to
+  near: near
   on top of: 'on'
   'on': 'on'
   under: under

@@ -14,6 +14,7 @@ from itertools import chain
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix, csr_matrix
 from scipy.spatial import cKDTree
 
 from kille.errors import PerceptionError
@@ -24,11 +25,12 @@ def euclidean_clusters(
     radius: float = 0.02,
     min_size: int = 50,
     saliency: NDArray[np.floating] | None = None,
+    links: NDArray[np.intp] | None = None,
 ) -> Iterator[NDArray[np.intp]]:
     """Yield clusters of points, each a sorted array of indices into ``points``.
 
-    Two points are in one cluster when a chain of points, each within ``radius`` of the next,
-    joins them. Clusters are grown from seeds taken in order: by decreasing ``saliency`` when it is
+    Two points are in one cluster when a chain of points, each within ``radius`` of the next
+    (or joined by one of ``links``), joins them. Clusters are grown from seeds taken in order: by decreasing ``saliency`` when it is
     given (ties keep index order), else by index. Clusters of fewer than ``min_size`` points are
     skipped (their points are not seeds again).
 
@@ -37,6 +39,8 @@ def euclidean_clusters(
         radius: Largest gap (metres) between neighbouring points of one cluster.
         min_size: Smallest cluster handed out.
         saliency: Optional N saliency values in [0, 1], one per point.
+        links: Optional K×2 index pairs that belong together whatever their distance (the
+            table-top segmenter links the rows of a surface seen at a grazing angle).
 
     Raises:
         PerceptionError: ``saliency`` does not have one value per point.
@@ -44,11 +48,12 @@ def euclidean_clusters(
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     seeds = _seed_order(len(pts), saliency)
     tree = cKDTree(pts)
+    linked = _link_matrix(links, len(pts))
     visited = np.zeros(len(pts), dtype=bool)
     for seed in seeds:
         if visited[seed]:
             continue
-        cluster = _grow(tree, pts, int(seed), radius, visited)
+        cluster = _grow(tree, pts, int(seed), radius, visited, linked)
         if len(cluster) >= min_size:
             yield cluster
 
@@ -63,8 +68,24 @@ def _seed_order(count: int, saliency: NDArray[np.floating] | None) -> NDArray[np
     return np.argsort(-values, kind="stable")
 
 
+def _link_matrix(links: NDArray[np.intp] | None, count: int) -> csr_matrix | None:
+    """The links as a symmetric sparse adjacency matrix (None without links)."""
+    if links is None or len(links) == 0:
+        return None
+    pairs = np.asarray(links, dtype=np.intp).reshape(-1, 2)
+    rows = np.concatenate([pairs[:, 0], pairs[:, 1]])
+    columns = np.concatenate([pairs[:, 1], pairs[:, 0]])
+    ones = np.ones(len(rows), dtype=np.int8)
+    return coo_matrix((ones, (rows, columns)), shape=(count, count)).tocsr()
+
+
 def _grow(
-    tree: cKDTree, points: NDArray[np.float64], seed: int, radius: float, visited: NDArray[np.bool_]
+    tree: cKDTree,
+    points: NDArray[np.float64],
+    seed: int,
+    radius: float,
+    visited: NDArray[np.bool_],
+    linked: csr_matrix | None = None,
 ) -> NDArray[np.intp]:
     """Breadth-first growth of the cluster around ``seed``; marks its points visited."""
     visited[seed] = True
@@ -72,7 +93,10 @@ def _grow(
     frontier = members[0]
     while frontier.size:
         neighbours = tree.query_ball_point(points[frontier], radius, return_sorted=False)
-        candidates = np.unique(np.fromiter(chain.from_iterable(neighbours), dtype=np.intp))
+        found = np.fromiter(chain.from_iterable(neighbours), dtype=np.intp)
+        if linked is not None:
+            found = np.concatenate([found, linked[frontier].indices.astype(np.intp)])
+        candidates = np.unique(found)
         frontier = candidates[~visited[candidates]]
         visited[frontier] = True
         members.append(frontier)

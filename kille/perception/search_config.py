@@ -34,17 +34,22 @@ OperatorFactory = Callable[[], SaliencyOperator]
 
 @dataclass(frozen=True)
 class RelationSettings:
-    """How relation words are judged from centroids.
+    """How relation words are judged (:mod:`kille.perception.relation_constraints`).
 
     Attributes:
         words: The relation words the relation processor advertises.
-        scale: Metres over which a directional confidence rises from 0.5 towards 1.
-        near: Distance (metres) at which "next to" / "close to" reach confidence 0.
+        scale: Metres over which a vertical confidence (on, under, above, below) rises from 0.5
+            towards 1.
+        near: Horizontal distance (metres) at which "on" / "under" reach confidence 0.
+        close: Footprint gap (metres) at which "close to" / "next to" have confidence 0.5.
+        near_gap: Footprint gap at which "near" has confidence 0.5.
     """
 
     words: frozenset[str] = frozenset()
     scale: float = 0.03
     near: float = 0.3
+    close: float = 0.09
+    near_gap: float = 0.17
 
 
 @dataclass(frozen=True)
@@ -55,6 +60,7 @@ class SearchConfig:
         operators: Word → factory of the saliency operator that handles it.
         processors: Word → name of the processor advertising it (for messages and docs).
         nouns: The nouns the cluster detector handles.
+        surfaces: The nouns of the support detector (the table itself as a referent).
         relations: The relation processor's settings.
         threshold: Confidence at which an object satisfies a word.
         thresholds: Words whose processor sets its own threshold → that threshold.
@@ -65,6 +71,7 @@ class SearchConfig:
     processors: Mapping[str, str]
     nouns: frozenset[str]
     relations: RelationSettings = RelationSettings()
+    surfaces: frozenset[str] = frozenset()
     threshold: float = 0.5
     thresholds: Mapping[str, float] = field(default_factory=dict)
     segmentation: Mapping[str, Any] = field(default_factory=dict)
@@ -126,10 +133,14 @@ def _config(data: Mapping[str, Any]) -> SearchConfig:
     operators: dict[str, OperatorFactory] = {}
     processors: dict[str, str] = {}
     nouns: set[str] = set()
+    surfaces: set[str] = set()
     thresholds: dict[str, float] = {}
     for name, spec in data["processors"].items():
         if "detector" in spec:
-            nouns.update(str(word) for word in spec["words"])
+            if spec["detector"] not in ("clusters", "support"):
+                raise PerceptionError(f"unknown detector {spec['detector']!r}")
+            found = surfaces if spec["detector"] == "support" else nouns
+            found.update(str(word) for word in spec["words"])
             processors.update({str(word): str(name) for word in spec["words"]})
             continue
         for word, factory in _operator_factories(spec).items():
@@ -142,6 +153,8 @@ def _config(data: Mapping[str, Any]) -> SearchConfig:
         frozenset(str(word) for word in relations.get("words", ())),
         float(relations.get("scale", 0.03)),
         float(relations.get("near", 0.3)),
+        float(relations.get("close", 0.09)),
+        float(relations.get("near_gap", 0.17)),
     )
     processors.update({word: "relations" for word in settings.words})
     return SearchConfig(
@@ -149,6 +162,7 @@ def _config(data: Mapping[str, Any]) -> SearchConfig:
         processors,
         frozenset(nouns),
         settings,
+        frozenset(surfaces),
         float(data.get("threshold", 0.5)),
         thresholds,
         dict(data.get("segmentation") or {}),

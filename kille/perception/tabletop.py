@@ -17,6 +17,10 @@ from kille.perception.segment import SegmentedObject, segment_from_mask
 
 PLANE_KEPT_FRACTION = 0.95
 """Share of its fitted inliers a support plane kept from an earlier frame must still have."""
+GRAZING_HEIGHT = 0.008
+"""Metres of height difference within which two grid rows are one horizontal surface."""
+GRAZING_BRIDGE = 3.0
+"""Such rows are linked up to this many clustering radii apart."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -30,6 +34,7 @@ class PreparedFrame:
         above: bool grid (H/stride × W/stride): usable points clear of the plane, on its near side.
         points: The grid points above the plane (N×3), in row-major grid order.
         full_above: bool H×W: the same test at full resolution (object masks are cut to it).
+        plane_threshold: Points within this distance (metres) of the plane belong to it.
     """
 
     frame: RGBDFrame
@@ -38,6 +43,7 @@ class PreparedFrame:
     above: NDArray[np.bool_]
     points: NDArray[np.float32]
     full_above: NDArray[np.bool_]
+    plane_threshold: float = 0.012
 
 
 class TabletopSegmenter:
@@ -128,7 +134,9 @@ class TabletopSegmenter:
         full_above = full_above.reshape(frame.shape)
         above = full_above[:: self.stride, :: self.stride]
         grid_points = points[:: self.stride, :: self.stride][above]
-        return PreparedFrame(frame, plane, self.stride, above, grid_points, full_above)
+        return PreparedFrame(
+            frame, plane, self.stride, above, grid_points, full_above, self.plane_threshold
+        )
 
     def segments(
         self, prepared: PreparedFrame, saliency: NDArray[np.floating] | None = None
@@ -155,7 +163,11 @@ class TabletopSegmenter:
             grid_saliency = np.asarray(saliency)[::stride, ::stride][prepared.above]
         positions = np.flatnonzero(prepared.above)
         clusters = euclidean_clusters(
-            prepared.points, self.cluster_radius, self.min_points, saliency=grid_saliency
+            prepared.points,
+            self.cluster_radius,
+            self.min_points,
+            saliency=grid_saliency,
+            links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
         )
         for object_id, cluster in enumerate(clusters):
             mask = _full_mask(positions[cluster], prepared)
@@ -206,6 +218,30 @@ class TabletopSegmenter:
         """Points with a reading no farther than ``max_depth``."""
         with np.errstate(invalid="ignore"):
             return np.isfinite(points[:, 2]) & (points[:, 2] <= self.max_depth)
+
+
+def grazing_links(prepared: PreparedFrame, bridge: float) -> NDArray[np.intp]:
+    """Pairs of grid points one grid row apart in a column that lie on one horizontal surface
+    seen at a grazing angle: the same height above the support (within
+    :data:`GRAZING_HEIGHT`) and at most ``bridge`` metres apart.
+
+    The top of a box seen from the side spreads one grid row over several centimetres of
+    surface, more than the clustering radius, which would cut it into slivers of one row each.
+    """
+    above = prepared.above
+    index = np.full(above.shape, -1, dtype=np.intp)
+    index[above] = np.arange(int(above.sum()))
+    upper, lower = index[:-1], index[1:]
+    both = (upper >= 0) & (lower >= 0)
+    first, second = upper[both], lower[both]
+    if first.size == 0:
+        return np.zeros((0, 2), dtype=np.intp)
+    points = prepared.points
+    heights = prepared.plane.distances(points)
+    same_height = np.abs(heights[first] - heights[second]) <= GRAZING_HEIGHT
+    gaps = np.linalg.norm(points[first] - points[second], axis=1)
+    keep = same_height & (gaps <= bridge)
+    return np.stack([first[keep], second[keep]], axis=1)
 
 
 def _full_mask(positions: NDArray[np.intp], prepared: PreparedFrame) -> NDArray[np.bool_]:

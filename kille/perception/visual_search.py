@@ -24,7 +24,7 @@ from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
 from kille.perception.learned_nouns import LearnedNounOperator, NounRecogniser
 from kille.perception.plane import Plane
-from kille.perception.relation_constraints import relation_confidence
+from kille.perception.relation_constraints import relation_confidence, support_confidence
 from kille.perception.saliency import (
     AnyOfSaliency,
     FrameContext,
@@ -33,7 +33,7 @@ from kille.perception.saliency import (
 )
 from kille.perception.search_config import SearchConfig
 from kille.perception.seeded_segmentation import SeededSegmenter
-from kille.perception.segment import SegmentedObject
+from kille.perception.segment import SegmentedObject, segment_from_mask
 from kille.perception.tabletop import PreparedFrame, TabletopSegmenter
 from kille.perception.tracking import Tracker, overlap
 
@@ -108,6 +108,7 @@ class _Search:
     words: list[str] = field(default_factory=list)
     noun: str | None = None
     noun_operator: SaliencyOperator | None = None
+    support: bool = False
     relations: list[tuple[str, int]] = field(default_factory=list)
     unsupported: list[str] = field(default_factory=list)
     tracker: Tracker = field(default_factory=Tracker)
@@ -148,6 +149,7 @@ class SearchManager:
         self._next_id = 1
         self._preparation_seconds = 0.0
         self._prepared: PreparedFrame | None = None
+        self._context: FrameContext | None = None
 
     def fresh_copy(self) -> SearchManager:
         """A manager with the same configuration, mode, taught nouns and segmenter (its kept
@@ -183,7 +185,7 @@ class SearchManager:
             search.operators.append(self.config.operators[word]())
             search.words.append(word)
             return True
-        if word in self.config.nouns or self._taught(word):
+        if word in self.config.nouns or word in self.config.surfaces or self._taught(word):
             self.set_type(search_id, word)
             return True
         search.unsupported.append(word)
@@ -212,7 +214,8 @@ class SearchManager:
             search.unsupported.remove(search.noun)
         search.noun = noun
         search.noun_operator = None
-        if noun in self.config.nouns:
+        search.support = noun in self.config.surfaces
+        if noun in self.config.nouns or search.support:
             return True
         if self.learned is not None and self._taught(noun):
             search.noun_operator = LearnedNounOperator(noun, self.learned)
@@ -279,12 +282,14 @@ class SearchManager:
         self._prepared = prepared
         self._preparation_seconds = time.thread_time() - start
         context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
+        self._context = context
         for search in self._searches.values():
             search.judged = self._judge_frame(search, context, prepared)
-        plane = prepared.plane
         for search in reversed(list(self._searches.values())):  # landmarks open later
             if search.relations:
-                search.judged = tuple(self._with_relations(search, t, plane) for t in search.judged)
+                search.judged = tuple(
+                    self._with_relations(search, t, context) for t in search.judged
+                )
 
     def tokens(self, search_id: int) -> tuple[SearchToken, ...]:
         """The objects of the last processed frame that satisfy the search, in the order found."""
@@ -304,7 +309,11 @@ class SearchManager:
     def _segments(
         self, search: _Search, context: FrameContext, prepared: PreparedFrame
     ) -> Iterator[SegmentedObject]:
-        """The search's objects in the order they are judged."""
+        """The search's objects in the order they are judged (the support alone for a search
+        for the table)."""
+        if search.support:
+            yield support_segment(prepared)
+            return
         if not self.attention:
             found = list(self._segmenter.segments(prepared))
             for index in self._rng.permutation(len(found)):
@@ -330,7 +339,7 @@ class SearchManager:
                 self._satisfies(search, confidences),
                 order,
                 seconds,
-                ground_truth_label(context.frame, segment),
+                None if search.support else ground_truth_label(context.frame, segment),
             )
             for order, (track, (segment, confidences, seconds)) in enumerate(
                 zip(tracks, judged, strict=True), start=1
@@ -343,9 +352,17 @@ class SearchManager:
         threshold = self.config.threshold_of
         return all(value >= threshold(word) for word, value in confidences.items())
 
-    def _with_relations(self, search: _Search, token: SearchToken, plane: Plane) -> SearchToken:
+    def _with_relations(
+        self, search: _Search, token: SearchToken, context: FrameContext
+    ) -> SearchToken:
         confidences = dict(token.confidences)
+        plane = context.plane
+        points = context.points[context.members(token.segment)]
         for relation, landmark_id in search.relations:
+            if self._search(landmark_id).support:
+                value = support_confidence(relation, points, plane) if self.tokens(landmark_id) else 0.0
+                confidences[f"{relation}(s{landmark_id})"] = value
+                continue
             landmarks = [
                 other
                 for other in self.tokens(landmark_id)
@@ -355,8 +372,8 @@ class SearchManager:
                 (
                     relation_confidence(
                         relation,
-                        token.segment.centroid,
-                        other.segment.centroid,
+                        points,
+                        context.points[context.members(other.segment)],
                         plane,
                         self.config.relations,
                     )
@@ -373,6 +390,17 @@ class SearchManager:
             token.seconds,
             token.label,
         )
+
+
+def support_segment(prepared: PreparedFrame) -> SegmentedObject:
+    """The support surface as a segment: the pixels within the plane threshold of it."""
+    frame = prepared.frame
+    points = frame.points().reshape(-1, 3)
+    usable = np.isfinite(points).all(axis=1)
+    mask = np.zeros(len(points), dtype=bool)
+    distances = prepared.plane.distances(points[usable])
+    mask[usable] = np.abs(distances) <= prepared.plane_threshold
+    return segment_from_mask(frame, mask.reshape(frame.shape), -1)
 
 
 def ground_truth_label(frame: RGBDFrame, segment: SegmentedObject) -> str | None:

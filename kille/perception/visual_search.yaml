@@ -44,8 +44,14 @@ processors:
   objects:
     detector: clusters     # every segmented cluster is a candidate of these nouns
     words: [object, thing, item, anything, something]
-# Relations between a referent and a landmark, from their centroids (metres).
+  surface:
+    detector: support      # the support plane itself: "on the table"
+    words: [table, surface]
+# Relations between a referent and a landmark (metres; semantics in docs/visual-search.md).
 relations:
-  words: [left_of, right_of, in_front_of, behind, next_to, close_to, 'on', under, above, below]
-  scale: 0.03              # a 3 cm offset in the right direction gives confidence 0.73
-  near: 0.3                # centroids this far apart are no longer close to each other
+  words: [left_of, right_of, in_front_of, behind, next_to, close_to, near, 'on', under, above,
+          below]
+  scale: 0.03              # on/under/above/below: a 3 cm vertical offset gives confidence 0.73
+  near: 0.3                # on/under: centroids this far apart across are not on each other
+  close: 0.09              # close to, next to: footprints 9 cm apart give confidence 0.5
+  near_gap: 0.17           # near: footprints 17 cm apart give confidence 0.5
