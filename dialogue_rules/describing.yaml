@@ -24,7 +24,7 @@ models:
             then: {util: 1, set: {u_m: "No, I think this is a {B}."}}
           - if:
               - {var: percept, equals: "Recognised(*)"}
-              - {var: focus_score, less: 0.02}
+              - {var: focus_margin, less: 0}
             then: {util: 1, set: {u_m: "I do not know what this is. What is it?"}}
           - if:
               - {var: percept, equals: "Recognised({B})"}

@@ -65,8 +65,9 @@ def label_distribution(recognition: Recognition) -> dict[str, float]:
 
 
 def recognition_facts(recognition: Recognition) -> Facts:
-    """``focus_label`` (a distribution), ``focus_best``, ``focus_second``, ``focus_score`` and
-    ``focus_ratio`` (second score / best score)."""
+    """``focus_label`` (a distribution), ``focus_best``, ``focus_second``, ``focus_score``,
+    ``focus_ratio`` (second score / best score) and ``focus_margin`` (best score minus the best
+    label's calibrated unknown threshold: negative means the object is not one the robot knows)."""
     ranking = recognition.ranking
     best_score = ranking[0][1] if ranking else 0.0
     second = ranking[1] if len(ranking) > 1 else None
@@ -77,6 +78,7 @@ def recognition_facts(recognition: Recognition) -> Facts:
         "focus_second": second[0] if second is not None else None,
         "focus_score": round(best_score, 4),
         "focus_ratio": round(ratio, 4),
+        "focus_margin": round(best_score - recognition.threshold, 4),
     }
 
 

@@ -20,6 +20,7 @@ from kille.evaluation.generalisation import (
 from kille.evaluation.grounding import (
     EXPRESSIONS,
     PAPER_SCENES,
+    UNKNOWN_SCANS,
     GroundingSetting,
     grounding_steps,
     run_grounding,
@@ -99,6 +100,10 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     grounding.add_argument(
         "--repetitions", type=_positive, default=GROUNDING_REPETITIONS,
         help="frames per utterance in the paper's experiment",
+    )  # fmt: skip
+    grounding.add_argument(
+        "--unknown-scans", type=int, default=UNKNOWN_SCANS,
+        help="scans per observation for the unknown objects (0: skip that part)",
     )  # fmt: skip
     grounding.set_defaults(handler=grounding_command)
 
@@ -222,7 +227,12 @@ def grounding_command(args: argparse.Namespace) -> int:
     """``kille eval grounding``."""
     started = time.monotonic()
     setting = GroundingSetting(
-        args.seed, args.scenes, args.expressions, args.paper_scenes, args.repetitions
+        args.seed,
+        args.scenes,
+        args.expressions,
+        args.paper_scenes,
+        args.repetitions,
+        args.unknown_scans,
     )
     run_grounding(setting, _out(args), _progress(args, grounding_steps(setting)))
     return _done(_out(args), started)

@@ -41,6 +41,7 @@ from kille.evaluation.grounding_cases import (
 from kille.evaluation.grounding_scenes import GeneratedScene, generate_scene
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, write_csv
+from kille.evaluation.unknown import UnknownResults, run_unknown
 from kille.grounding import Grounder, GroundingResult
 from kille.parser.incremental import IncrementalParser
 from kille.perception.visual_search import SearchManager
@@ -52,7 +53,8 @@ PAPER_TARGETS = 5
 REPETITIONS = 10
 PICTURES = 40
 """Failure pictures written at most."""
-TARGET_OVERALL, TARGET_KIND = 0.95, 0.90
+UNKNOWN_SCANS = 3
+TARGET_OVERALL, TARGET_KIND, TARGET_REFUSED = 0.95, 0.90, 0.90
 PAPER_SUCCESS = 1.0
 """The paper reports no missed target: its times average over every run."""
 
@@ -67,6 +69,7 @@ class GroundingSetting:
         expressions: Expressions per generated scene.
         paper_scenes: Scenes of the paper's experiment (0: skip it).
         repetitions: Frames per utterance in the paper's experiment.
+        unknown_scans: Scans per observation in the unknown-objects part (0: skip it).
     """
 
     seed: int = 0
@@ -74,6 +77,7 @@ class GroundingSetting:
     expressions: int = EXPRESSIONS
     paper_scenes: int = PAPER_SCENES
     repetitions: int = REPETITIONS
+    unknown_scans: int = UNKNOWN_SCANS
 
 
 @dataclass(frozen=True)
@@ -96,6 +100,7 @@ class Results:
     generated: list[Outcome] = field(default_factory=list)
     paper: list[Outcome] = field(default_factory=list)
     properties: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    unknown: UnknownResults | None = None
 
 
 def render(scene: GeneratedScene) -> SyntheticBackend:
@@ -280,14 +285,17 @@ def run_grounding(
     results = Results()
     run_paper(setting, results, progress)
     run_generated(setting, results, out, progress)
+    if setting.unknown_scans:
+        results.unknown = run_unknown(setting.seed, setting.unknown_scans, progress.advance)
+        progress.advance()
     progress.close()
     write_grounding_report(setting, results, out)
     return results
 
 
 def grounding_steps(setting: GroundingSetting) -> int:
-    """Progress steps: one per scene of either part."""
-    return setting.scenes + setting.paper_scenes
+    """Progress steps: one per scene of either part, two for the unknown objects."""
+    return setting.scenes + setting.paper_scenes + (2 if setting.unknown_scans else 0)
 
 
 # ---------------------------------------------------------------------------- report
@@ -354,17 +362,28 @@ def write_grounding_report(setting: GroundingSetting, results: Results, out: Pat
     overall, worst, crashes = summary(results.generated)
     paper = sum(o.correct for o in results.paper) / len(results.paper) if results.paper else None
     report.heading("Against the targets")
-    report.table(
-        ["measure", "kille", "target", "met"],
-        [["generated suite: grounded right", overall, TARGET_OVERALL, _met(overall >= TARGET_OVERALL)],
-         ["worst kind of expression", worst, TARGET_KIND, _met(worst >= TARGET_KIND)],
-         ["crashes", crashes, 0, _met(crashes == 0)],
-         ["paper's experiment: target identified", paper, PAPER_SUCCESS,
-          _met(paper is not None and paper >= PAPER_SUCCESS)]],
-    )  # fmt: skip
+    rows: list[list[Cell]] = [
+        ["generated suite: grounded right", overall, TARGET_OVERALL,
+         _met(overall >= TARGET_OVERALL)],
+        ["worst kind of expression", worst, TARGET_KIND, _met(worst >= TARGET_KIND)],
+        ["crashes", crashes, 0, _met(crashes == 0)],
+        ["paper's experiment: target identified", paper, PAPER_SUCCESS,
+         _met(paper is not None and paper >= PAPER_SUCCESS)],
+    ]  # fmt: skip
+    unknown = results.unknown
+    if unknown is not None:
+        rows.append(["unknown objects refused", unknown.refused, TARGET_REFUSED,
+                     _met(unknown.refused >= TARGET_REFUSED)])  # fmt: skip
+        rows.append(["taught objects still recognised", unknown.recognised, 1.0,
+                     _met(unknown.recognised >= 1.0)])  # fmt: skip
+    report.table(["measure", "kille", "target", "met"], rows)
     columns = ["", "cases", "right", "accuracy", "ms per expression"]
-    for title, key in (("kind of expression", "kind"), ("determiner", "determiner"),
-                       ("question or instruction", "act"), ("expected answer", "expected")):
+    for title, key in (
+        ("kind of expression", "kind"),
+        ("determiner", "determiner"),
+        ("question or instruction", "act"),
+        ("expected answer", "expected"),
+    ):
         report.heading(f"Generated suite: accuracy per {title}")
         report.table(columns, accuracy_rows(results.generated, key), digits=2)  # fmt: skip
     report.heading("Generated suite: accuracy per scene property")
@@ -375,6 +394,20 @@ def write_grounding_report(setting: GroundingSetting, results: Results, out: Pat
         report.heading("The paper's experiment: per object")
         report.table(columns, accuracy_rows(results.paper, "kind"), digits=2)
         report.table(columns, accuracy_rows(results.paper, "scene"), digits=2)
+    if unknown is not None:
+        report.heading("Unknown objects")
+        report.text(
+            f"Taught: {', '.join(a.category for a in unknown.known[::2])} (instance 1, twice "
+            f'each; {setting.unknown_scans} scans per observation); then asked "What is '
+            'this?" about each taught object twice and about every instance of the categories '
+            'never taught. A reply refuses when it says "I do not know".'
+        )
+        report.table(
+            ["object", "taught", "reply", "best label", "score"],
+            [[a.object_id, "yes" if a in unknown.known else "no", a.reply,
+              a.ranking[0][0] if a.ranking else "-", a.ranking[0][1] if a.ranking else None]
+             for a in (*unknown.known, *unknown.unknown)],
+        )  # fmt: skip
     failures = [o for o in results.generated if not o.correct]
     report.heading(f"Failures ({len(failures)})")
     pictures = sorted((out / "failures").glob("*.png"))
@@ -400,4 +433,3 @@ def _csv_row(outcome: Outcome) -> list[Cell]:
     return [case.scene, case.utterance, case.kind, case.determiner, case.act, case.expected,
             " ".join(case.referents), outcome.got, " ".join(outcome.chosen), int(outcome.correct),
             round(outcome.seconds * 1e3, 2), outcome.reply or outcome.error]  # fmt: skip
-

@@ -271,8 +271,10 @@ def _description(scene: GeneratedScene, view: View, rng: np.random.Generator) ->
     anchor = visible[int(rng.integers(len(visible)))] if visible else None
     kind = str(rng.choice(["colour", "colour", "height", "size", "location", "relation",
                            "relation", "relation", "table", "combined"]))  # fmt: skip
-    colour = anchor.colour if anchor is not None and rng.random() < 0.85 else str(
-        rng.choice(list(COLOURS))
+    colour = (
+        anchor.colour
+        if anchor is not None and rng.random() < 0.85
+        else str(rng.choice(list(COLOURS)))
     )
     height = None if anchor is None else "tall" if anchor.body == "tall" else "short"
     if kind == "colour":
@@ -297,7 +299,7 @@ def _description(scene: GeneratedScene, view: View, rng: np.random.Generator) ->
 def _relational(
     scene: GeneratedScene, view: View, rng: np.random.Generator, colour: str
 ) -> Description | None:
-    """"the red object behind the blue object": the landmark is described uniquely."""
+    """ "the red object behind the blue object": the landmark is described uniquely."""
     landmarks = []
     for item in scene.objects:
         for landmark in (Description(colour=item.colour),

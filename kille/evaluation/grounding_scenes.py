@@ -240,9 +240,7 @@ def _entry(item: SceneObject, index: int) -> dict[str, Any]:
     }
 
 
-def _properties(
-    objects: list[SceneObject], dark: bool, lights: dict[str, Any]
-) -> tuple[str, ...]:
+def _properties(objects: list[SceneObject], dark: bool, lights: dict[str, Any]) -> tuple[str, ...]:
     """The scene's properties the report breaks accuracy down by."""
     count = len(objects)
     size = "empty" if count == 0 else "1-5" if count <= 5 else "6-12" if count <= 12 else "13-20"

@@ -30,9 +30,9 @@ def euclidean_clusters(
     """Yield clusters of points, each a sorted array of indices into ``points``.
 
     Two points are in one cluster when a chain of points, each within ``radius`` of the next
-    (or joined by one of ``links``), joins them. Clusters are grown from seeds taken in order: by decreasing ``saliency`` when it is
-    given (ties keep index order), else by index. Clusters of fewer than ``min_size`` points are
-    skipped (their points are not seeds again).
+    (or joined by one of ``links``), joins them. Clusters are grown from seeds taken in order:
+    by decreasing ``saliency`` when it is given (ties keep index order), else by index.
+    Clusters of fewer than ``min_size`` points are skipped (their points are not seeds again).
 
     Args:
         points: N×3 finite points, in metres.

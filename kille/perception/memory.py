@@ -64,12 +64,20 @@ class Recognition:
         ranking: Every known label with its score, best first.
         location: Centroid (x, y, z, metres) of the perceived keypoints that best match the winning
             instance (the observation's own location when nothing matched).
+        threshold: The best label's calibrated score below which the object is unknown (see
+            :meth:`ObjectMemory.unknown_threshold`).
     """
 
     label: str | None
     score: float
     ranking: tuple[tuple[str, float], ...]
     location: tuple[float, float, float]
+    threshold: float = 0.0
+
+    @property
+    def known(self) -> bool:
+        """Whether the object is the best label's at all: its score reaches the threshold."""
+        return self.label is not None and self.score >= self.threshold
 
 
 @dataclass(frozen=True)
@@ -89,6 +97,16 @@ class Reliability:
     instances: int
     accuracy: float
     margin: float
+
+
+UNKNOWN_FLOOR = 0.02
+"""No label needs less than this score (below it nothing matched at all)."""
+UNKNOWN_CEILING = 0.3
+"""No label needs more than this score."""
+UNKNOWN_MARGIN = 0.05
+"""With one example, an object must beat the best other label's match by this much."""
+UNKNOWN_PRIOR = 0.1
+"""The threshold of the only label known, before any other label gives a distribution."""
 
 
 class ObjectMemory:
@@ -130,6 +148,7 @@ class ObjectMemory:
         self.random_state = random_state
         self.instances_: list[StoredInstance] = []
         self._fitted: Matcher | None = None
+        self._thresholds: dict[str, float] = {}
 
     # -- learning ---------------------------------------------------------------------------
 
@@ -139,6 +158,7 @@ class ObjectMemory:
             raise PerceptionError(f"{len(observations)} observations but {len(labels)} labels")
         self.instances_ = []
         self._fitted = None
+        self._thresholds = {}
         for observation, label in zip(observations, labels, strict=True):
             self.learn(observation, label)
         return self
@@ -151,6 +171,7 @@ class ObjectMemory:
     def add(self, instance: StoredInstance) -> StoredInstance:
         """Store an instance as it is (loading a saved memory uses this)."""
         self.instances_.append(instance)
+        self._thresholds = {}
         if self._fitted is not None:
             self._fitted = self._fitted.partial_fit([instance.features.descriptors])
         return instance
@@ -164,6 +185,7 @@ class ObjectMemory:
         if not self.instances_:
             raise PerceptionError("nothing to unlearn: the object memory is empty")
         self._fitted = None
+        self._thresholds = {}
         return self.instances_.pop()
 
     def forget(self, label: str) -> int:
@@ -178,6 +200,7 @@ class ObjectMemory:
             raise PerceptionError(f"nothing to forget: no object is called {label!r}")
         self.instances_ = kept
         self._fitted = None
+        self._thresholds = {}
         return removed
 
     def rename_last(self, label: str) -> StoredInstance:
@@ -191,6 +214,7 @@ class ObjectMemory:
         last = self.instances_[-1]
         renamed = StoredInstance(_checked_label(label), last.features, last.colour)
         self.instances_[-1] = renamed
+        self._thresholds = {}
         return renamed
 
     @property
@@ -212,7 +236,48 @@ class ObjectMemory:
         scores = self.instance_scores(observation)
         ranking = self._label_ranking(scores, np.ones(len(scores), dtype=bool))
         best = int(np.argmax(scores))
-        return Recognition(ranking[0][0], ranking[0][1], ranking, self._locate(observation, best))
+        label, score = ranking[0]
+        location = self._locate(observation, best)
+        return Recognition(label, score, ranking, location, self.unknown_threshold(label))
+
+    def unknown_threshold(self, label: str) -> float:
+        """The score an object needs to be a ``label`` at all, calibrated on the memory.
+
+        From the memory's own score distributions: the *others* are the scores of every other
+        label's instances against the label's instances (how well things that are not a
+        ``label`` match it), the *own* the leave-one-out scores of the label's instances against
+        its other instances. The threshold lies midway between the highest other and the lowest
+        own score (never above the lowest own score); with a single instance (no own scores) it is
+        the highest other score plus :data:`UNKNOWN_MARGIN`; with no other label
+        :data:`UNKNOWN_PRIOR` (or the lowest own score, if lower). It is kept within
+        :data:`UNKNOWN_FLOOR` – :data:`UNKNOWN_CEILING`.
+
+        Raises:
+            PerceptionError: The label is unknown.
+        """
+        if label not in self._thresholds:
+            self._thresholds[label] = self._calibrate(label)
+        return self._thresholds[label]
+
+    def _calibrate(self, label: str) -> float:
+        members = np.asarray([i.label == label for i in self.instances_])
+        if not members.any():
+            raise PerceptionError(f"no object is called {label!r}")
+        own: list[float] = []
+        others: list[float] = []
+        for index, instance in enumerate(self.instances_):
+            scores = self._scores(instance.features.descriptors, instance.colour)
+            mine = members.copy()
+            mine[index] = False
+            if not mine.any():
+                continue
+            (own if members[index] else others).append(float(scores[mine].max()))
+        threshold = max(others) + UNKNOWN_MARGIN if others else UNKNOWN_PRIOR
+        if own and others:
+            threshold = min(0.5 * (max(others) + min(own)), min(own))
+        elif own:
+            threshold = min(threshold, min(own))
+        return float(min(max(threshold, UNKNOWN_FLOOR), UNKNOWN_CEILING))
 
     def reliability(self, label: str) -> Reliability:
         """Leave-one-out recognition of the label's instances by the rest of the memory.

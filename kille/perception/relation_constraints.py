@@ -85,7 +85,9 @@ def support_confidence(relation: str, target: Points, plane: Plane) -> float:
     if relation != "on" or len(points) == 0:
         return 0.0
     lowest = float(np.percentile(plane.distances(points), 5))
-    return _clip(1.0 - max(lowest - ON_THE_SUPPORT, 0.0) / ON_THE_SUPPORT) if lowest >= -0.02 else 0.0
+    return (
+        _clip(1.0 - max(lowest - ON_THE_SUPPORT, 0.0) / ON_THE_SUPPORT) if lowest >= -0.02 else 0.0
+    )
 
 
 def table_axes(plane: Plane) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -16,6 +16,7 @@ from typing import Any
 import yaml
 
 from kille.errors import PerceptionError, yaml_place
+from kille.perception.colour_names import ColourNames
 from kille.perception.saliency import (
     ColourSaliency,
     HeightSaliency,
@@ -24,7 +25,6 @@ from kille.perception.saliency import (
     SaliencyOperator,
     SizeSaliency,
 )
-from kille.perception.colour_names import ColourNames
 
 CONFIG_VERSION = 1
 CONFIG_RESOURCE = "visual_search.yaml"

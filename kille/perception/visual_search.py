@@ -23,7 +23,6 @@ import numpy as np
 from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
 from kille.perception.learned_nouns import LearnedNounOperator, NounRecogniser
-from kille.perception.plane import Plane
 from kille.perception.relation_constraints import relation_confidence, support_confidence
 from kille.perception.saliency import (
     AnyOfSaliency,
@@ -360,7 +359,9 @@ class SearchManager:
         points = context.points[context.members(token.segment)]
         for relation, landmark_id in search.relations:
             if self._search(landmark_id).support:
-                value = support_confidence(relation, points, plane) if self.tokens(landmark_id) else 0.0
+                value = (
+                    support_confidence(relation, points, plane) if self.tokens(landmark_id) else 0.0
+                )
                 confidences[f"{relation}(s{landmark_id})"] = value
                 continue
             landmarks = [

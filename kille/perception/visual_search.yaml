@@ -5,7 +5,7 @@ threshold: 0.5
 # Segmentation (kille.perception.tabletop.TabletopSegmenter options).
 segmentation:
   stride: 2
-  cluster_radius: 0.02
+  cluster_radius: 0.012
   min_points: 40
 processors:
   colour:
