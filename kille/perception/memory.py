@@ -101,7 +101,7 @@ class Reliability:
 
 UNKNOWN_FLOOR = 0.02
 """No label needs less than this score (below it nothing matched at all)."""
-UNKNOWN_CEILING = 0.3
+UNKNOWN_CEILING = 0.5
 """No label needs more than this score."""
 UNKNOWN_MARGIN = 0.05
 """With one example, an object must beat the best other label's match by this much."""

@@ -61,8 +61,8 @@ EXPECTED = {
         ("object", ["head e1: object"]),
         ("on", []),
         ("the", []),
-        ("right", ["modify e1: location=right"]),
-        ("", ["complete: AskSee(indef,[tall,green,right],object)"]),
+        ("right", []),  # "right of ..." might follow
+        ("", ["modify e1: location=right", "complete: AskSee(indef,[tall,green,right],object)"]),
     ],
     "Is there a blue box?": [
         ("is", []),
@@ -96,8 +96,8 @@ EXPECTED = {
         ("shoe", ["head e1: shoe"]),
         ("on", []),
         ("your", []),
-        ("left", ["modify e1: location=left"]),
-        ("", ["complete: Instruct(take,def,[left],shoe)"]),
+        ("left", []),  # "left of ..." might follow
+        ("", ["modify e1: location=left", "complete: Instruct(take,def,[left],shoe)"]),
     ],
     "That is correct.": [
         ("that", ["open e1 'that' demonstrative singular: object"]),

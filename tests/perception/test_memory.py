@@ -160,3 +160,27 @@ def test_an_object_learned_after_recognising_is_recognised(matcher, taught, prob
     memory.learn(taught["shoe"], "shoe")  # the fitted matcher grows instead of being rebuilt
     assert memory.recognise(probes["shoe"]).label == "shoe"
     assert memory.recognise(probes["cup"]).label == "cup"
+
+
+def test_an_untaught_object_is_unknown_while_taught_ones_are_known(taught, probes):
+    memory = _memory({label: taught[label] for label in ("cup", "book", "car", "shoe")})
+    for label in ("cup", "book", "car", "shoe"):
+        assert memory.recognise(probes[label]).known
+    for stranger in ("apple", "bear"):
+        recognition = memory.recognise(probes[stranger])
+        assert not recognition.known
+        assert recognition.score < recognition.threshold
+
+
+def test_the_unknown_threshold_is_calibrated_per_label(taught, probes):
+    memory = _memory(taught)
+    thresholds = {label: memory.unknown_threshold(label) for label in taught}
+    for label, threshold in thresholds.items():
+        others = [memory.instance_scores(taught[o])[list(taught).index(label)] for o in taught
+                  if o != label]  # fmt: skip
+        assert threshold > max(others)  # one example: above every other label's match
+    memory.learn(probes["cup"], "cup")  # a second example gives the own distribution
+    assert memory.unknown_threshold("cup") != thresholds["cup"]
+    assert memory.recognise(probes["cup"]).known
+    with pytest.raises(PerceptionError):
+        memory.unknown_threshold("unicorn")

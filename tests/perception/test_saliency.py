@@ -16,8 +16,8 @@ from kille.perception.saliency import (
     OrientationSaliency,
     SizeSaliency,
     combined_saliency,
-    rgb_to_lab,
 )
+from kille.perception.colour_names import ColourNames, rgb_to_lab
 from kille.perception.search_config import SearchConfig
 from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import SearchManager
@@ -134,14 +134,11 @@ def test_maps_combine_by_multiplying(context: FrameContext) -> None:
     assert combined_saliency([], context) is None
 
 
-def test_several_colours_use_the_nearest_prototype(context: FrameContext) -> None:
-    def lab(rgb: tuple[int, int, int]) -> tuple[float, float, float]:
-        light, a, b = rgb_to_lab(np.asarray([[rgb]], dtype=np.uint8))[0, 0]
-        return (float(light), float(a), float(b))
-
-    red = ColourSaliency("red", (lab((200, 30, 30)),))
-    red_or_blue = ColourSaliency("red", (lab((200, 30, 30)), lab((40, 70, 170))))
-    assert np.all(red_or_blue.saliency(context) >= red.saliency(context) - 1e-6)
+def test_several_prototypes_of_a_word_use_the_nearest(context: FrameContext) -> None:
+    red = ColourNames.from_rgb({"red": [[200, 30, 30]], "blue": [[40, 70, 170]]})
+    both = ColourNames.from_rgb({"red": [[200, 30, 30], [40, 70, 170]], "blue": [[40, 70, 170]]})
+    single = ColourSaliency("red", red).saliency(context)
+    assert np.all(ColourSaliency("red", both).saliency(context) >= single - 1e-6)
 
 
 def test_alternatives_take_the_best_operator(context: FrameContext) -> None:

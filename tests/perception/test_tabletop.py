@@ -37,3 +37,25 @@ def test_a_saliency_map_decides_which_object_comes_first():
 def test_a_saliency_map_of_the_wrong_shape_is_an_error():
     with pytest.raises(PerceptionError, match="saliency map"):
         list(TabletopSegmenter().segment(tabletop_frame(BOXES), saliency=np.ones((4, 4))))
+
+
+def test_each_object_of_the_bundled_table_is_one_segment_in_every_frame():
+    """The shoe-box's top face seen at a grazing angle stays whole, the book 1 cm beside it
+    stays apart, and no object is reported twice (docs/perception.md)."""
+    from pathlib import Path
+
+    from kille.backends.registry import open_backend
+    from kille.perception.search_config import SearchConfig
+    from kille.perception.visual_search import ground_truth_label
+
+    segmenter = TabletopSegmenter(**SearchConfig.default().segmentation)
+    with open_backend("synthetic:tabletop", Path.cwd()) as backend:
+        for _ in range(5):
+            frame = backend.read()
+            labels = [ground_truth_label(frame, s) for s in segmenter.segment(frame)]
+            assert len(labels) == len(set(labels))
+            assert {"shoe-box-1", "book-1"} <= set(labels)
+            masks = frame.ground_truth["masks"]
+            for segment in segmenter.segment(frame):
+                covered = [i for i, m in masks.items() if (m & segment.mask).sum() > 0.2 * m.sum()]
+                assert len(covered) <= 1
