@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from kille.errors import PerceptionError
 from kille.perception.plane import Plane
-import numpy as np
-
 from kille.perception.relation_constraints import relation_confidence, support_confidence
 from kille.perception.search_config import SearchConfig
 

@@ -7,6 +7,7 @@ import pytest
 from search_scenes import scene_frame
 
 from kille.errors import PerceptionError
+from kille.perception.colour_names import ColourNames, rgb_to_lab
 from kille.perception.saliency import (
     AnyOfSaliency,
     ColourSaliency,
@@ -17,7 +18,6 @@ from kille.perception.saliency import (
     SizeSaliency,
     combined_saliency,
 )
-from kille.perception.colour_names import ColourNames, rgb_to_lab
 from kille.perception.search_config import SearchConfig
 from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import SearchManager
