@@ -486,8 +486,8 @@ def _setting_section(
         "prefers front/behind where a front/behind and a left/right description both hold and "
         "never chooses a topological one; evaluator 2 prefers left/right there and chooses "
         '"close to" at the inner ring\'s diagonals. Both accept any description that holds. '
-        'Note: the parser reads "near" as "close to" (one preposition in the lexicon), so '
-        'the agent learns five descriptions, and "near" is never its answer.'
+        '"near" and "close to" are separate relations of the parser, so the agent learns '
+        "six descriptions."
     )
 
 
