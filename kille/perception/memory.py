@@ -99,14 +99,13 @@ class Reliability:
     margin: float
 
 
-UNKNOWN_FLOOR = 0.02
-"""No label needs less than this score (below it nothing matched at all)."""
+UNKNOWN_FLOOR = 0.18
+"""No label needs less than this score: an object of a category never taught scores up to about
+this against one that was (a red toy car against a red apple), whatever the others taught."""
 UNKNOWN_CEILING = 0.5
 """No label needs more than this score."""
 UNKNOWN_MARGIN = 0.05
-"""With one example, an object must beat the best other label's match by this much."""
-UNKNOWN_PRIOR = 0.1
-"""The threshold of the only label known, before any other label gives a distribution."""
+"""An object must beat the best match of another label's examples by this much."""
 
 
 class ObjectMemory:
@@ -246,11 +245,9 @@ class ObjectMemory:
         From the memory's own score distributions: the *others* are the scores of every other
         label's instances against the label's instances (how well things that are not a
         ``label`` match it), the *own* the leave-one-out scores of the label's instances against
-        its other instances. The threshold lies midway between the highest other and the lowest
-        own score (never above the lowest own score); with a single instance (no own scores) it is
-        the highest other score plus :data:`UNKNOWN_MARGIN`; with no other label
-        :data:`UNKNOWN_PRIOR` (or the lowest own score, if lower). It is kept within
-        :data:`UNKNOWN_FLOOR` – :data:`UNKNOWN_CEILING`.
+        its other instances. The threshold is the highest other score plus
+        :data:`UNKNOWN_MARGIN`, at least :data:`UNKNOWN_FLOOR`, never above the lowest own score
+        (a taught example must stay known) nor :data:`UNKNOWN_CEILING`.
 
         Raises:
             PerceptionError: The label is unknown.
@@ -272,12 +269,10 @@ class ObjectMemory:
             if not mine.any():
                 continue
             (own if members[index] else others).append(float(scores[mine].max()))
-        threshold = max(others) + UNKNOWN_MARGIN if others else UNKNOWN_PRIOR
-        if own and others:
-            threshold = min(0.5 * (max(others) + min(own)), min(own))
-        elif own:
+        threshold = max(max(others, default=0.0) + UNKNOWN_MARGIN, UNKNOWN_FLOOR)
+        if own:
             threshold = min(threshold, min(own))
-        return float(min(max(threshold, UNKNOWN_FLOOR), UNKNOWN_CEILING))
+        return float(min(threshold, UNKNOWN_CEILING))
 
     def reliability(self, label: str) -> Reliability:
         """Leave-one-out recognition of the label's instances by the rest of the memory.

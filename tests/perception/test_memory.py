@@ -179,8 +179,9 @@ def test_the_unknown_threshold_is_calibrated_per_label(taught, probes):
         others = [memory.instance_scores(taught[o])[list(taught).index(label)] for o in taught
                   if o != label]  # fmt: skip
         assert threshold > max(others)  # one example: above every other label's match
-    memory.learn(probes["cup"], "cup")  # a second example gives the own distribution
-    assert memory.unknown_threshold("cup") != thresholds["cup"]
+    assert len(set(thresholds.values())) > 1
+    memory.learn(probes["cup"], "cup")  # a second example: it must stay known
+    assert memory.unknown_threshold("cup") <= memory.instance_scores(probes["cup"])[0]
     assert memory.recognise(probes["cup"]).known
     with pytest.raises(PerceptionError):
         memory.unknown_threshold("unicorn")
