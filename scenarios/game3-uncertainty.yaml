@@ -12,7 +12,7 @@ steps:
   - show: cup-2
   - user: This is a mug.
   - expect: OK, I learned a mug.
-  # a banana looks a little like both
+  # a banana was never taught: it scores below every label's calibrated threshold
   - show: banana-1
   - user: What is this?
-  - expect: "^The object is thought to be a book, but it might also be a mug\\.$"
+  - expect: "^I do not know what this is\\. What is it\\?$"

@@ -11,6 +11,6 @@ steps:
   - expect: "^OK\\. I forgot a book\\.$"
   - show: book-1
   - user: What is this?
-  - expect: cup
+  - expect: I do not know what this is
   - user: Forget a book.
   - expect: I do not know any book

@@ -94,7 +94,12 @@ def test_an_before_vowels() -> None:
         ),
         ({"instances": 2.0, "accuracy": 1.0, "percept": "Learned(cup)"}, "OK, I learned a cup."),
         (
-            {"focus_score": 0.01, "focus_ratio": 0.9, "percept": "Recognised(cup)"},
+            {
+                "focus_score": 0.01,
+                "focus_margin": -0.2,
+                "focus_ratio": 0.9,
+                "percept": "Recognised(cup)",
+            },
             "I do not know what this is. What is it?",
         ),
         (
