@@ -28,7 +28,8 @@ import cv2
 import numpy as np
 import yaml
 
-from kille.backends.frame import RGBDFrame
+from kille.agent.agent import RULES
+from kille.agent.grounding import Grounder, GroundingResult, rules_reply
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.evaluation.grounding_cases import (
@@ -42,7 +43,7 @@ from kille.evaluation.grounding_scenes import GeneratedScene, generate_scene
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, write_csv
 from kille.evaluation.unknown import UnknownResults, run_unknown
-from kille.grounding import Grounder, GroundingResult
+from kille.frame import RGBDFrame
 from kille.parser.incremental import IncrementalParser
 from kille.perception.visual_search import SearchManager
 
@@ -82,7 +83,8 @@ class GroundingSetting:
 
 @dataclass(frozen=True)
 class Outcome:
-    """One grounded case: what was expected, what came back, how long it took."""
+    """One grounded case: what was expected, what came back, how long it took (the reply is the
+    dialogue rules' wording, kept for failures only)."""
 
     case: Case
     got: str
@@ -152,7 +154,7 @@ def is_correct(case: Case, result: GroundingResult) -> bool:
         return False
     if case.expected == "one":
         right = chosen == case.referents
-        return right and (case.colour is None or f" {case.colour}" in f" {result.reply.lower()}")
+        return right and (case.colour is None or result.attribute == (case.colour,))
     if case.expected == "any":
         return bool(chosen) and set(chosen) <= set(case.referents)
     return sorted(chosen) == sorted(case.referents)
@@ -169,9 +171,9 @@ def ground_case(case: Case, frame: RGBDFrame, parser: IncrementalParser) -> Outc
         text = "".join(traceback.format_exception_only(type(error), error)).strip()
         return Outcome(case, "crash", (), "", False, seconds, text)
     seconds = time.thread_time() - start
-    return Outcome(
-        case, got_kind(result), result.referents, result.reply, is_correct(case, result), seconds
-    )
+    correct = is_correct(case, result)
+    reply = "" if correct else rules_reply(grounder.facts(result), result.act, RULES) or ""
+    return Outcome(case, got_kind(result), result.referents, reply, correct, seconds)
 
 
 def run_generated(

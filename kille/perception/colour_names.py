@@ -103,7 +103,8 @@ class ColourNames:
         """Per pixel: how close to ``word`` in [0, 1] (1 − distance / scale; the saliency map)."""
         index = self.words.index(word)
         distances = self.distances(lab)
-        return np.clip(1.0 - distances[:, index] / self.scale, 0.0, 1.0).astype(np.float32)
+        closeness: FloatArray = np.clip(1.0 - distances[:, index] / self.scale, 0.0, 1.0)
+        return closeness.astype(np.float32)
 
     def shares(self, lab: FloatArray, reference: float = 100.0) -> dict[str, float]:
         """The share of an object's pixels each word names (summing to 1; {} for no pixels).

@@ -9,8 +9,8 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.colour import HUE_BINS, SATURATION_BINS, hue_saturation_histogram
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.features import ObjectFeatures, SiftExtractor
@@ -32,6 +32,12 @@ class View:
     features: ObjectFeatures
     colour: NDArray[np.float32]
     timestamp: float
+
+    @property
+    def size(self) -> tuple[float, float] | None:
+        """Width and height (metres) the object's points span, or None when unknown."""
+        width, height, _ = self.segment.extent
+        return (width, height) if width > 0 and height > 0 else None
 
 
 @dataclass(frozen=True, eq=False)

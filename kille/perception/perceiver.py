@@ -11,8 +11,8 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from kille.backends.frame import RGBDFrame
 from kille.errors import ModelFileError, PerceptionError
+from kille.frame import RGBDFrame
 from kille.perception.memory import ObjectMemory, Recognition, Reliability, StoredInstance
 from kille.perception.model_files import (
     MEMORY_FILE,
@@ -137,6 +137,7 @@ def _empty_like(memory: ObjectMemory) -> ObjectMemory:
     return ObjectMemory(
         matcher=memory.matcher,
         colour_weight=memory.colour_weight,
+        size_weight=memory.size_weight,
         ratio=memory.ratio,
         neighbours=memory.neighbours,
         location_features=memory.location_features,

@@ -1,0 +1,317 @@
+"""Grounding language in vision, word by word: parser events steer visual searches.
+
+The wiring between :mod:`kille.parser` and :mod:`kille.perception.visual_search` (neither knows the
+other). Each entity the parser opens starts a search, each modifier narrows it at once, the head
+noun sets its type and each relation ties it to the landmark's search. When the utterance is
+committed, the searches run on the frame, PP-attachment ambiguity is resolved by what they find,
+and the determiner of the main referent decides the reply.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, replace
+from functools import cache
+from pathlib import Path
+
+from kille.agent.actions import USER_ACT
+from kille.engine import DialogueSystem, load_domain
+from kille.engine.domain import Domain
+from kille.engine.recorder import ReplyRecorder
+from kille.frame import RGBDFrame
+from kille.parser.ambiguity import resolve_attachment
+from kille.parser.events import (
+    EntityOpened,
+    Event,
+    EventRevoked,
+    HeadNoun,
+    ModifierAttached,
+    RelationAttached,
+    UtteranceComplete,
+)
+from kille.parser.incremental import IncrementalParser, words_of
+from kille.parser.logical_form import Constraint, Description, DialogueAct
+from kille.perception.visual_search import (
+    FOUND,
+    SearchConstraints,
+    SearchManager,
+    SearchToken,
+    referent_outcome,
+)
+
+#: The acts whose referring expressions are looked for (verification, as in the paper).
+GROUNDED_ACTS = frozenset(
+    {
+        "AskSee",
+        "AskExists",
+        "AssertExists",
+        "AssertProperty",
+        "AskProperty",
+        "AskRelation",
+        "AskWhere",
+        "AskWhat",
+        "AskAttribute",
+        "Instruct",
+    }
+)
+RELATION_PHRASES = {
+    "left_of": "to the left of",
+    "right_of": "to the right of",
+    "in_front_of": "in front of",
+    "next_to": "next to",
+    "close_to": "close to",
+    "near": "near",
+}
+LOCATION_PHRASES = {
+    "left": "on the left",
+    "right": "on the right",
+    "top": "at the top",
+    "bottom": "at the bottom",
+    "centre": "in the centre",
+    "middle": "in the middle",
+}
+
+
+@dataclass(frozen=True)
+class GroundingResult:
+    """What grounding an utterance gave: outcomes, no words (the dialogue rules word them from
+    :meth:`Grounder.facts`, ``dialogue_rules/grounding.yaml``).
+
+    Attributes:
+        act: The dialogue act (the reading vision chose when there were several).
+        referents: Names of the objects the main referring expression picks out.
+        seconds: CPU seconds of the main search until its first referent was found (None when
+            nothing was found or nothing was looked for).
+        outcome: ``found``, ``not-found``, ``ambiguous``, ``unsupported``,
+            ``nothing-to-ground`` or ``no-view``; a landmark's outcome when the main referent was
+            found but a landmark was not.
+        tokens: The main search's satisfying tokens (confidences, times), in the order found.
+        attribute: For ``AskAttribute``: the processor's best word for each referent, once each.
+    """
+
+    act: DialogueAct
+    referents: tuple[str, ...]
+    seconds: float | None
+    outcome: str
+    tokens: tuple[SearchToken, ...] = ()
+    attribute: tuple[str, ...] = ()
+
+
+class Grounder:
+    """Feeds words to the parser and the parser's events to visual searches.
+
+    Args:
+        manager: The search manager (its ``attention`` setting decides the mode).
+        parser: The incremental parser (a fresh one by default).
+    """
+
+    def __init__(self, manager: SearchManager, parser: IncrementalParser | None = None) -> None:
+        self.manager = manager
+        self.parser = parser if parser is not None else IncrementalParser()
+        self._searches: dict[str, int] = {}
+
+    def add(self, word: str) -> tuple[Event, ...]:
+        """Add a word; its events start and narrow searches at once."""
+        events = self.parser.add(word)
+        if any(isinstance(event, EventRevoked) for event in events):
+            self._rebuild()  # "red or blue" replaced "red"
+        else:
+            self._apply(events)
+        return events
+
+    def revoke(self) -> tuple[Event, ...]:
+        """Take back the last word; the searches are rebuilt from the events that stand."""
+        events = self.parser.revoke()
+        if any(isinstance(event, EventRevoked) for event in events):
+            self._rebuild()
+        return events
+
+    def look(self, frame: RGBDFrame) -> dict[str, tuple[SearchToken, ...]]:
+        """Run the searches as they stand mid-utterance; entity id → its satisfying tokens.
+
+        "Do you see the red" already finds the red objects before the noun arrives.
+        """
+        self.manager.process(frame)
+        return {entity: self.manager.tokens(search) for entity, search in self._searches.items()}
+
+    def commit(self, frame: RGBDFrame) -> GroundingResult:
+        """End the utterance, run the searches on the frame and answer."""
+        events = self.parser.commit()
+        self._apply(events)
+        complete = next(e for e in events if isinstance(e, UtteranceComplete))
+        try:
+            return self._answer(complete, frame)
+        finally:
+            self._end_searches()
+
+    def ground(self, text: str, frame: RGBDFrame) -> GroundingResult:
+        """Feed the words of ``text`` one by one, then commit on ``frame``."""
+        for word in words_of(text):
+            self.add(word)
+        return self.commit(frame)
+
+    def _apply(self, events: Iterable[Event]) -> None:
+        manager = self.manager
+        for event in events:
+            if isinstance(event, EntityOpened):
+                self._searches[event.entity] = manager.start_search()
+            elif isinstance(event, ModifierAttached):
+                add_modifier(manager, self._searches[event.entity], event.constraint)
+            elif isinstance(event, HeadNoun):
+                manager.set_type(self._searches[event.entity], event.noun)
+            elif isinstance(event, RelationAttached):
+                search = self._searches[event.entity]
+                manager.add_relation(search, event.relation, self._searches[event.landmark])
+
+    def facts(self, result: GroundingResult) -> dict[str, object]:
+        """The outcome as the ``search_*`` facts the dialogue rules answer
+        (``docs/state-variables.md``)."""
+        if result.outcome in ("nothing-to-ground", "no-view"):
+            return {"search_outcome": result.outcome}
+        main = result.act.referents[0]
+        facts: dict[str, object] = {
+            "search_outcome": result.outcome,
+            "search_phrase": phrase_of(main),
+            "search_noun": main.type,
+            "search_referents": frozenset(result.referents),
+            "search_unsupported": self._unsupported_word(main),
+        }
+        if result.attribute:
+            facts["search_attribute"] = " and ".join(result.attribute)
+        return facts
+
+    def _unsupported_word(self, description: Description) -> str | None:
+        """The first word of a description (relations aside) no visual processor handles."""
+        probe = self.manager.fresh_copy()
+        search = search_for(probe, replace(description, relations=()), {})
+        unsupported = probe.unsupported(search)
+        return unsupported[0] if unsupported else None
+
+    def _rebuild(self) -> None:
+        """Searches anew from the events that stand."""
+        self._end_searches()
+        self._apply(self.parser.events)
+
+    def _end_searches(self) -> None:
+        for search in self._searches.values():
+            self.manager.end_search(search)
+        self._searches = {}
+
+    def _answer(self, complete: UtteranceComplete, frame: RGBDFrame) -> GroundingResult:
+        act = complete.act
+        if len(complete.readings) > 1:
+            act = resolve_attachment(
+                complete.readings, lambda d: exists(self.manager.fresh_copy(), d, frame)
+            )
+        referents = [d for d in act.referents if is_groundable(d)]
+        if act.kind not in GROUNDED_ACTS or not referents:
+            return GroundingResult(act, (), None, "nothing-to-ground")
+        searches = [self._search_matching(d) for d in referents]
+        self.manager.process(frame)
+        results = [self._judge(search, d) for search, d in zip(searches, referents, strict=True)]
+        tokens, outcome = results[0]
+        for _tokens, landmark_outcome in results[1:]:
+            if outcome == FOUND and landmark_outcome != FOUND:
+                outcome = landmark_outcome
+        attribute: tuple[str, ...] = ()
+        if act.kind == "AskAttribute" and outcome == FOUND:
+            processor = act.arguments[0]
+            best = [self.manager.rank_words(token, processor)[0][0] for token in tokens]
+            attribute = tuple(dict.fromkeys(best))
+        seconds = min((token.seconds for token in tokens), default=None)
+        names = tuple(t.name for t in tokens)
+        return GroundingResult(act, names, seconds, outcome, tokens, attribute)
+
+    def _search_matching(self, description: Description) -> int:
+        """The incremental search for the description if it looks for exactly this (the
+        preferred reading), else a new search built from the description."""
+        landmarks = [self._search_matching(r.landmark) for r in description.relations]
+        expected = SearchConstraints(
+            tuple(c.describe() for c in description.modifiers),
+            description.type,
+            tuple((r.relation, s) for r, s in zip(description.relations, landmarks, strict=True)),
+        )
+        existing = self._searches.get(description.entity)
+        if existing is not None and self.manager.constraints(existing) == expected:
+            return existing
+        search = search_for(self.manager, replace(description, relations=()), {})
+        for relation, landmark in zip(description.relations, landmarks, strict=True):
+            self.manager.add_relation(search, relation.relation, landmark)
+        self._searches[f"{description.entity}/{search}"] = search
+        return search
+
+    def _judge(self, search: int, description: Description) -> tuple[tuple[SearchToken, ...], str]:
+        """The search's tokens and what the description's determiner makes of them."""
+        if self.manager.unsupported(search):
+            return (), "unsupported"
+        tokens = self.manager.tokens(search)
+        return tokens, referent_outcome(description.quantifier, len(tokens))
+
+
+def is_groundable(description: Description) -> bool:
+    """A description vision can look for: one with a head noun or a constraint."""
+    return description.noun is not None or bool(description.modifiers or description.relations)
+
+
+def add_modifier(manager: SearchManager, search: int, constraint: Constraint) -> bool:
+    """Narrow a search by a constraint (by any of its words when it has alternatives)."""
+    if constraint.alternatives:
+        return manager.add_alternatives(search, constraint.words)
+    return manager.add_constraint(search, constraint.value)
+
+
+def search_for(manager: SearchManager, description: Description, searches: dict[str, int]) -> int:
+    """Start a search for the description and, recursively, for its landmarks."""
+    search = manager.start_search()
+    searches[description.entity] = search
+    for constraint in description.modifiers:
+        add_modifier(manager, search, constraint)
+    manager.set_type(search, description.type)
+    for relation in description.relations:
+        landmark = search_for(manager, relation.landmark, searches)
+        manager.add_relation(search, relation.relation, landmark)
+    return search
+
+
+def exists(manager: SearchManager, description: Description, frame: RGBDFrame) -> bool:
+    """Whether vision finds at least one object matching the description (relations included)."""
+    searches: dict[str, int] = {}
+    search = search_for(manager, description, searches)
+    manager.process(frame)
+    return bool(manager.tokens(search))
+
+
+def phrase_of(description: Description) -> str:
+    """The description in words, without determiner: "tall green object on the right"."""
+    words = [c.describe() for c in description.modifiers if c.kind != "location"]
+    words.append(description.type)
+    words += [
+        LOCATION_PHRASES.get(c.value, c.value)
+        for c in description.modifiers
+        if c.kind == "location"
+    ]
+    for relation in description.relations:
+        preposition = RELATION_PHRASES.get(relation.relation, relation.relation.replace("_", " "))
+        words.append(f"{preposition} the {phrase_of(relation.landmark)}")
+    return " ".join(words)
+
+
+def rules_reply(facts: Mapping[str, object], act: DialogueAct, rules: Path) -> str | None:
+    """What the dialogue rules say to a grounding outcome (its :meth:`Grounder.facts`) and its
+    act, without perception; None when they answer it only through a perception action or
+    not at all (``nothing-to-ground``)."""
+    system = DialogueSystem(_domain(rules.resolve()))
+    recorder = ReplyRecorder()
+    system.attach(recorder)
+    system.start()
+    recorder.take(system)
+    for variable, value in facts.items():
+        system.add_content(variable, value)
+    system.add_content(USER_ACT, str(act))
+    replies = recorder.take(system)
+    return replies[-1] if replies else None
+
+
+@cache
+def _domain(rules: Path) -> Domain:
+    return load_domain(rules)
