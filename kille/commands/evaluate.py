@@ -1,5 +1,6 @@
 """``kille eval objects | rotation | generalisation | relations | attention | grounding``: the
-papers' experiments run on the whole agent with a simulated tutor, written as reports (docs/evaluation.md).
+papers' experiments run on the whole agent with a simulated tutor, written as reports
+(docs/evaluation.md).
 """
 
 from __future__ import annotations
