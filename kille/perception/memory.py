@@ -300,7 +300,7 @@ class ObjectMemory:
         own: list[float] = []
         others: list[float] = []
         for index, instance in enumerate(self.instances_):
-            scores = self._scores(instance.features.descriptors, instance.colour)
+            scores = self._scores(instance.features.descriptors, instance.colour, instance.size)
             mine = members.copy()
             mine[index] = False
             if not mine.any():
