@@ -75,4 +75,5 @@ def test_the_documented_config_loads() -> None:
         config = SearchConfig.from_yaml(block, "docs/visual-search.md")
         assert config.processor_of("teal") == "colour"
         assert config.threshold_of("left") == 0.6 and config.threshold_of("red") == 0.5
-        assert config.relations.words == {"left_of", "right_of", "next_to", "on"}
+        assert config.relations.words == {"left_of", "right_of", "next_to", "near", "on"}
+        assert config.surfaces == {"table"} and config.operators["gray"]().word == "grey"
