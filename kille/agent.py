@@ -211,6 +211,15 @@ class Agent:
             self._words.append(word)
             self.grounder.add(word)
 
+    def revoke(self) -> None:
+        """Take back the last word heard (a recogniser revised its hypothesis)."""
+        if self._heard > MAX_WORDS:
+            self._heard -= 1
+        elif self._words:
+            self._heard -= 1
+            self._words.pop()
+            self.grounder.revoke()
+
     def end_utterance(
         self,
         text: str | None = None,

@@ -103,6 +103,10 @@ class ParseError(KilleError):
     """Language input or a lexicon file cannot be processed."""
 
 
+class SpeechError(KilleError):
+    """Audio that cannot be read, a word that cannot be pronounced, a missing speech component."""
+
+
 class ScenarioError(KilleError):
     """A scenario file is malformed."""
 

@@ -135,6 +135,10 @@ class Lexicon:
         """True when ``noun`` (singular) is a noun of this lexicon."""
         return noun in self._nouns
 
+    def entries(self) -> tuple[LexicalEntry, ...]:
+        """Every entry of every form (a speech recogniser's vocabulary is built from them)."""
+        return tuple(entry for group in self._entries.values() for entry in group)
+
     @property
     def nouns(self) -> tuple[str, ...]:
         """The nouns, packaged and learned, in the order they were added."""

@@ -1,0 +1,101 @@
+"""Spoken turns: the tutor's audio recognised word by word into the agent, replies spoken.
+
+The recogniser's words go to the agent as they stabilise (:meth:`Agent.hear`) and are taken back
+when a later hypothesis changes them (:meth:`Agent.revoke`), so the parser and the visual searches
+follow the recogniser; at the end of the utterance its n-best list becomes ``a_u`` with each
+hypothesis' probability. The recogniser's language model follows the agent's lexicon.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from kille.agent import Agent, Turn
+from kille.speech.audio import read_wav
+from kille.speech.lexicon_recogniser import LexiconRecogniser
+from kille.speech.listening import listen, listen_stream
+from kille.speech.recogniser import Recognition, SphinxRecogniser
+
+
+@dataclass(frozen=True)
+class SpokenTurn:
+    """A turn taken on speech: what was recognised and what the agent answered."""
+
+    recognition: Recognition
+    turn: Turn
+
+
+class _AgentSink:
+    """Words to the agent as the recogniser adds and revokes them."""
+
+    def __init__(self, agent: Agent) -> None:
+        self.agent = agent
+
+    def add(self, word: str) -> None:
+        self.agent.hear(word)
+
+    def revoke(self) -> None:
+        self.agent.revoke()
+
+
+class SpokenSession:
+    """The agent's ears (and, with ``speak``, its voice).
+
+    Args:
+        agent: The agent.
+        models: The recogniser for the agent's lexicon (kille's language model by default).
+        speak: Called with each reply (a synthesiser's ``speak``), or None.
+        note: Called with messages for the user, e.g. about a taught word that cannot be heard.
+    """
+
+    def __init__(
+        self,
+        agent: Agent,
+        models: LexiconRecogniser | None = None,
+        speak: Callable[[str], object] | None = None,
+        note: Callable[[str], None] | None = None,
+    ) -> None:
+        self.agent = agent
+        self.models = models or LexiconRecogniser()
+        self.speak = speak
+        self.note = note
+
+    def hear(self, samples: np.ndarray) -> SpokenTurn:
+        """One utterance of audio (16 kHz mono int16): recognised, answered, the reply spoken."""
+        recognition = listen(self._recogniser(), samples, _AgentSink(self.agent))
+        return self._answer(recognition)
+
+    def hear_file(self, path: str | Path) -> SpokenTurn:
+        """One utterance from a WAV file (any rate; see :func:`kille.speech.audio.read_wav`)."""
+        return self.hear(read_wav(path))
+
+    def listen(self, blocks: Iterable[np.ndarray], answered: Callable[[SpokenTurn], bool]) -> None:
+        """Utterances from a stream (a microphone), each answered; ``answered`` gets each turn
+        and returns False to stop."""
+
+        def heard(recognition: Recognition) -> bool:
+            return answered(self._answer(recognition))
+
+        listen_stream(self._recogniser(), blocks, _AgentSink(self.agent), heard)
+
+    def _recogniser(self) -> SphinxRecogniser:
+        recogniser = self.models.recogniser(self.agent.parser.lexicon)
+        for problem in self.models.problems:
+            if self.note is not None:
+                self.note(problem)
+        return recogniser
+
+    def _answer(self, recognition: Recognition) -> SpokenTurn:
+        nbest = dict(recognition.nbest)
+        best = recognition.text
+        alternatives = {text: p for text, p in nbest.items() if text != best}
+        turn = self.agent.end_utterance(best, alternatives, nbest.get(best, 1.0))
+        if self.speak is not None:
+            for reply in turn.replies:
+                self.speak(reply)
+        self._recogniser()  # a noun taught this turn: the next utterance can use it
+        return SpokenTurn(recognition, turn)

@@ -1,0 +1,259 @@
+"""Recognition with PocketSphinx: audio in, word edits while it is heard, an n-best list at the end.
+
+:class:`SphinxRecogniser` decodes 16 kHz mono audio with the US English acoustic model of the
+``pocketsphinx`` wheel, either with kille's own language model
+(:meth:`SphinxRecogniser.for_sentences`: a trigram model of what a tutor says and a dictionary
+of just its words) or with the wheel's general English model (:meth:`SphinxRecogniser.stock`).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import tempfile
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from kille.errors import SpeechError
+from kille.speech.audio import RATE, chunks
+from kille.speech.increments import Stabiliser, WordEdit
+from kille.speech.language_model import arpa_model
+from kille.speech.pronunciation import Pronouncer
+
+NBEST = 10
+"""Hypotheses read from the lattice (duplicates merged, so usually fewer are returned)."""
+SCORE_SCALE = 0.01
+"""Hypothesis probabilities are a softmax of PocketSphinx's path scores (integer logs to base
+1.0001 of scaled likelihoods) times this factor, the role an acoustic scale plays: with it a
+hypothesis 300 units below the best gets about 5 % of the best's weight."""
+MIN_PROBABILITY = 0.01
+"""Hypotheses less probable than this are left out of the n-best list."""
+_FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+)$")
+
+
+@dataclass(frozen=True)
+class Recognition:
+    """What the recogniser made of one utterance.
+
+    Attributes:
+        nbest: Hypotheses (lower-case words, space-separated) with probabilities adding up to 1
+            at most, the most probable first; empty when nothing was heard.
+        edits: Every word edit, in order, the final ones included.
+        seconds: The audio's duration.
+        cpu: The CPU time decoding took.
+        closing: The edits the end of the utterance made (the last of ``edits``).
+    """
+
+    nbest: tuple[tuple[str, float], ...]
+    edits: tuple[WordEdit, ...]
+    seconds: float
+    cpu: float
+    closing: tuple[WordEdit, ...] = ()
+
+    @property
+    def text(self) -> str:
+        """The best hypothesis ("" when nothing was heard)."""
+        return self.nbest[0][0] if self.nbest else ""
+
+    @property
+    def revokes(self) -> int:
+        """How many words were taken back while the utterance was heard."""
+        return sum(edit.kind == "revoke" for edit in self.edits)
+
+
+class Recogniser(Protocol):
+    """A streaming recogniser: start, feed audio, finish."""
+
+    def start(self) -> None:
+        """Begin an utterance."""
+
+    def feed(self, samples: np.ndarray) -> list[WordEdit]:
+        """More audio (16 kHz mono int16); the word edits it causes."""
+
+    def finish(self) -> Recognition:
+        """End the utterance: the final edits and the n-best list."""
+
+
+@dataclass
+class _Utterance:
+    stabiliser: Stabiliser
+    edits: list[WordEdit] = field(default_factory=list)
+    samples: int = 0
+    cpu: float = 0.0
+
+
+class SphinxRecogniser:
+    """PocketSphinx behind :class:`Recogniser`.
+
+    Args:
+        decoder: A configured ``pocketsphinx.Decoder``.
+        stable_after: Partial hypotheses that must agree before a word is added.
+        words: The vocabulary, when the decoder was built with its own language model.
+    """
+
+    def __init__(
+        self, decoder: Any, stable_after: int = 2, words: frozenset[str] | None = None
+    ) -> None:
+        self.decoder = decoder
+        self.stable_after = stable_after
+        self.words = words
+        self._utterance: _Utterance | None = None
+
+    @classmethod
+    def stock(cls) -> SphinxRecogniser:
+        """The wheel's general US English language model and full dictionary."""
+        return cls(_decoder())
+
+    @classmethod
+    def for_sentences(
+        cls, sentences: Sequence[str], pronouncer: Pronouncer | None = None
+    ) -> tuple[SphinxRecogniser, list[str]]:
+        """A recogniser biased to these sentences: a trigram model of them and a dictionary of
+        just their words.
+
+        Returns:
+            The recogniser, and one message per word it cannot pronounce (sentences with such a
+            word are left out of the model).
+        """
+        pronouncer = pronouncer or Pronouncer()
+        entries, problems = _pronunciations(sentences, pronouncer)
+        kept = [s for s in sentences if all(w in entries for w in s.split())]
+        with tempfile.TemporaryDirectory(prefix="kille-speech-") as folder:
+            model, dictionary = Path(folder) / "kille.arpa", Path(folder) / "kille.dict"
+            model.write_text(arpa_model(kept), "utf-8")
+            dictionary.write_text(_dictionary_text(entries), "utf-8")
+            decoder = _decoder(lm=str(model), dict=str(dictionary))
+        return cls(decoder, words=frozenset(entries)), problems
+
+    def start(self) -> None:
+        """Begin an utterance."""
+        self.decoder.start_utt()
+        self._utterance = _Utterance(Stabiliser(self.stable_after))
+
+    def feed(self, samples: np.ndarray) -> list[WordEdit]:
+        """Decode more audio; the word edits its partial hypothesis causes."""
+        utterance = self._require()
+        began = time.process_time()
+        self.decoder.process_raw(np.asarray(samples, np.int16).tobytes(), False, False)
+        hypothesis = self.decoder.hyp()
+        edits = utterance.stabiliser.update(_words(hypothesis.hypstr if hypothesis else ""))
+        utterance.cpu += time.process_time() - began
+        utterance.samples += len(samples)
+        utterance.edits += edits
+        return edits
+
+    def finish(self) -> Recognition:
+        """End the utterance: the n-best list, and the edits that bring the words to its best."""
+        utterance = self._require()
+        began = time.process_time()
+        self.decoder.end_utt()
+        nbest = self._nbest()
+        closing = tuple(utterance.stabiliser.finish(nbest[0][0].split() if nbest else []))
+        utterance.cpu += time.process_time() - began
+        self._utterance = None
+        edits = (*utterance.edits, *closing)
+        return Recognition(tuple(nbest), edits, utterance.samples / RATE, utterance.cpu, closing)
+
+    def recognise(self, samples: np.ndarray, chunk: int = 1600) -> Recognition:
+        """A whole utterance, fed in chunks as a stream delivers it."""
+        self.start()
+        for piece in chunks(samples, chunk):
+            self.feed(piece)
+        return self.finish()
+
+    def _require(self) -> _Utterance:
+        if self._utterance is None:
+            raise SpeechError("the recogniser was not started: call start() first")
+        return self._utterance
+
+    def _nbest(self) -> list[tuple[str, float]]:
+        """The lattice's hypotheses with probabilities (the decoder's best one always first)."""
+        logmath = self.decoder.get_logmath()
+        best = self.decoder.hyp()
+        scores: dict[str, float] = {}
+        if best is not None and _words(best.hypstr):
+            scores[" ".join(_words(best.hypstr))] = -math.inf
+        for hypothesis in _first(self.decoder.nbest(), NBEST):
+            text = " ".join(_words(hypothesis.hypstr))
+            if text and hypothesis.score > 0:
+                score = float(logmath.log(hypothesis.score))
+                scores[text] = max(scores.get(text, -math.inf), score)
+        return _probabilities(scores)
+
+
+def _probabilities(scores: dict[str, float]) -> list[tuple[str, float]]:
+    """Softmax of the scaled scores; a best hypothesis missing from the lattice's list gets
+    the top score."""
+    if not scores:
+        return []
+    top = max(scores.values())
+    if top == -math.inf:
+        return [(next(iter(scores)), 1.0)]
+    first = next(iter(scores))
+    scores[first] = max(scores[first], top)
+    weights = {text: math.exp((s - top) * SCORE_SCALE) for text, s in scores.items()}
+    total = sum(weights.values())
+    ranked = sorted(((t, w / total) for t, w in weights.items()), key=lambda item: -item[1])
+    if ranked[0][0] != first:
+        ranked.sort(key=lambda item: item[0] != first)
+    return [(text, round(p, 4)) for text, p in ranked if p >= MIN_PROBABILITY]
+
+
+def _first(items: Iterable[Any], count: int) -> list[Any]:
+    out: list[Any] = []
+    for item in items:
+        if len(out) == count:
+            break
+        out.append(item)
+    return out
+
+
+def _words(hypothesis: str) -> list[str]:
+    """The words of a hypothesis, fillers and alternative-pronunciation marks removed."""
+    words = (re.sub(r"\(\d+\)$", "", word) for word in hypothesis.split())
+    return [word for word in words if not _FILLER.match(word)]
+
+
+def _pronunciations(
+    sentences: Sequence[str], pronouncer: Pronouncer
+) -> tuple[dict[str, tuple[str, ...]], list[str]]:
+    """Pronunciations of every word of the sentences, and a message per word without one."""
+    entries: dict[str, tuple[str, ...]] = {}
+    problems: list[str] = []
+    for word in sorted({w for s in sentences for w in s.split()}):
+        try:
+            entries[word] = pronounce(pronouncer, word)
+        except SpeechError as error:
+            problems.append(error.message)
+    return entries, problems
+
+
+def pronounce(pronouncer: Pronouncer, word: str) -> tuple[str, ...]:
+    """A word's pronunciations; a hyphenated word ("shoe-box") is its parts' first ones joined."""
+    if "-" in word and not pronouncer.known(word):
+        return (" ".join(pronouncer.pronounce(part)[0] for part in word.split("-") if part),)
+    return pronouncer.pronounce(word)
+
+
+def _dictionary_text(entries: dict[str, tuple[str, ...]]) -> str:
+    lines = []
+    for word, prons in entries.items():
+        lines += [f"{word}{'' if i == 0 else f'({i + 1})'} {p}" for i, p in enumerate(prons)]
+    return "\n".join(lines) + "\n"
+
+
+def _decoder(**config: str) -> Any:
+    """A PocketSphinx decoder (the wheel's acoustic model), quiet unless something fails."""
+    try:
+        from pocketsphinx import Decoder
+    except ImportError:
+        raise SpeechError("speech needs PocketSphinx: pip install 'kille[speech]'") from None
+    try:
+        return Decoder(loglevel="ERROR", **config)
+    except (RuntimeError, ValueError) as error:
+        raise SpeechError(f"PocketSphinx could not start: {error}") from None
