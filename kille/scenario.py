@@ -22,8 +22,8 @@ from kille.backends.registry import open_backend
 from kille.errors import KilleError, ScenarioError, yaml_place
 
 SCENE_STEPS = ("show", "place", "move", "rotate", "remove")
-STEP_KINDS = ("user", "expect", "backend", *SCENE_STEPS)
-TOP_LEVEL = ("backend", "memory", "rules", "scans", "steps")
+STEP_KINDS = ("user", "audio", "expect", "backend", *SCENE_STEPS)
+TOP_LEVEL = ("backend", "memory", "rules", "scans", "voice", "noise", "steps")
 
 
 @dataclass(frozen=True)
@@ -36,12 +36,14 @@ class Step:
         line: Its line in the scenario file.
         heard: For ``user``: what the agent hears instead (a simulated mishearing): a text, or
             a recogniser's n-best list (hypothesis → probability).
+        audio: For ``user`` and ``audio``: a WAV file of the utterance, recognised by speech.
     """
 
     kind: str
     value: Any
     line: int
     heard: str | dict[str, float] | None = None
+    audio: Path | None = None
 
 
 @dataclass(frozen=True)
@@ -55,6 +57,13 @@ class Scenario:
     rules: Path
     scans: int
     steps: tuple[Step, ...]
+    voice: str | None = None
+    noise: float | None = None
+
+    @property
+    def spoken(self) -> bool:
+        """Whether the tutor's turns are heard through speech recognition."""
+        return self.voice is not None or any(step.audio is not None for step in self.steps)
 
 
 @dataclass(frozen=True)
@@ -129,6 +138,8 @@ def load_scenario(path: str | Path) -> Scenario:
         rules=_path(data.get("rules"), base) if "rules" in data else RULES,
         scans=_scans(data, source, lines),
         steps=_steps(data.get("steps"), steps_node, source),
+        voice=_text(data, "voice", source, lines) if "voice" in data else None,
+        noise=_noise(data, source, lines),
     )
 
 
@@ -151,6 +162,16 @@ def _scans(data: Mapping[str, Any], source: Path, lines: Mapping[str, int]) -> i
     if isinstance(value, bool) or not isinstance(value, int) or value < 1:
         raise ScenarioError("'scans' must be a positive integer", path=source, line=lines["scans"])
     return value
+
+
+def _noise(data: Mapping[str, Any], source: Path, lines: Mapping[str, int]) -> float | None:
+    value = data.get("noise")
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        message = "'noise' is a signal-to-noise ratio in dB, e.g. 20"
+        raise ScenarioError(message, path=source, line=lines["noise"])
+    return float(value)
 
 
 def _path(value: object, base: Path) -> Path:
@@ -176,8 +197,10 @@ def _step(item: object, line: int, source: Path) -> Step:
     if not isinstance(item, dict) or not item:
         raise ScenarioError("a step is a mapping such as 'user: ...'", path=source, line=line)
     kinds = [key for key in item if key in STEP_KINDS]
+    if kinds == ["user", "audio"]:
+        kinds = ["user"]  # the text the recording says
     extra = sorted(set(item) - set(STEP_KINDS) - {"heard"})
-    if len(kinds) != 1 or extra or ("heard" in item and kinds != ["user"]):
+    if len(kinds) != 1 or extra or ("heard" in item and (kinds != ["user"] or "audio" in item)):
         raise ScenarioError(
             f"a step has exactly one of {', '.join(STEP_KINDS)} (got {', '.join(map(str, item))})",
             path=source,
@@ -192,7 +215,8 @@ def _step(item: object, line: int, source: Path) -> Step:
         except re.error as error:
             message = f"bad regular expression: {error}"
             raise ScenarioError(message, path=source, line=line) from None
-    return Step(kind, value, line, _heard(item.get("heard"), source, line))
+    audio = _path(item["audio"], source.parent) if "audio" in item else None
+    return Step(kind, value, line, _heard(item.get("heard"), source, line), audio)
 
 
 def _heard(value: object, source: Path, line: int) -> str | dict[str, float] | None:
@@ -263,6 +287,7 @@ class ScenarioRunner:
         self.outcome = Outcome(scenario.path)
         self._last: Turn | None = None
         self._scene_changed = False
+        self._session: Any = None
 
     def run(self) -> Outcome:
         """Run every step until the first expectation that fails."""
@@ -270,6 +295,10 @@ class ScenarioRunner:
         backend = self._open(scenario.backend, scenario.backend_line)
         try:
             agent = Agent(backend, scenario.rules, scenario.memory, scenario.scans, True)
+            if scenario.spoken:
+                from kille.agent_speech import SpokenSession
+
+                self._session = SpokenSession(agent)
             for step in scenario.steps:
                 backend = self._play(agent, step, backend)
                 if self.outcome.failure is not None:
@@ -297,7 +326,11 @@ class ScenarioRunner:
             backend.close()
             agent.switch_backend(replacement)
             return replacement
-        if step.kind == "user":
+        if step.kind == "audio" or step.audio is not None:
+            self._speak(step, step.audio)
+        elif step.kind == "user" and self.scenario.voice is not None and step.heard is None:
+            self._speak(step, None)
+        elif step.kind == "user":
             self._say(agent, step)
         else:
             self._expect(step)
@@ -310,6 +343,27 @@ class ScenarioRunner:
         else:
             turn = agent.say(step.heard if step.heard is not None else str(step.value))
         self._record(turn, step.line)
+
+    def _speak(self, step: Step, recording: Path | None) -> None:
+        """A spoken turn: a recording, or the step's text said by the scenario's voice."""
+        from kille.speech.audio import add_noise, read_wav
+        from kille.speech.synthesis import cached_speech
+
+        if step.kind == "user":
+            self._line(TranscriptLine("user", str(step.value), step.line))
+        try:
+            if recording is not None:
+                samples = read_wav(recording)
+            else:
+                samples = cached_speech(str(self.scenario.voice), str(step.value))
+            if self.scenario.noise is not None:
+                samples = add_noise(samples, self.scenario.noise, seed=step.line)
+        except KilleError as error:
+            path, line = self.scenario.path, step.line
+            raise ScenarioError(f"step '{step.kind}': {error}", path=path, line=line) from None
+        spoken = self._session.hear(samples)
+        self._line(TranscriptLine("heard", spoken.recognition.text or "(nothing)", step.line))
+        self._record(spoken.turn, step.line)
 
     def _record(self, turn: Turn, line: int) -> None:
         self._last = turn

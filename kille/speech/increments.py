@@ -7,7 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Literal
 
-STABLE_AFTER = 2
+STABLE_AFTER = 3
 """Consecutive partial hypotheses that must agree on a word before it is added."""
 
 

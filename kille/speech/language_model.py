@@ -24,7 +24,7 @@ from kille.parser.lexicon import Lexicon
 _SLOT = re.compile(r"\{(\w+)\}")
 SAMPLES_PER_TEMPLATE = 12
 """Fillings drawn at random for each template (on top of one per noun for noun templates)."""
-DISCOUNT_MASS = 0.3
+DISCOUNT_MASS = 0.1
 """The probability mass the back-off model keeps for unseen n-grams."""
 
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from kille.errors import SpeechError
 from kille.speech.audio import RATE, chunks
-from kille.speech.increments import Stabiliser, WordEdit
+from kille.speech.increments import STABLE_AFTER, Stabiliser, WordEdit
 from kille.speech.language_model import arpa_model
 from kille.speech.pronunciation import Pronouncer
 
@@ -33,6 +33,8 @@ SCORE_SCALE = 0.01
 hypothesis 300 units below the best gets about 5 % of the best's weight."""
 MIN_PROBABILITY = 0.01
 """Hypotheses less probable than this are left out of the n-best list."""
+DECODER_OPTIONS: dict[str, Any] = {"bestpath": False}
+"""PocketSphinx settings for kille's language model."""
 _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+)$")
 
 
@@ -83,6 +85,7 @@ class Recogniser(Protocol):
 class _Utterance:
     stabiliser: Stabiliser
     edits: list[WordEdit] = field(default_factory=list)
+    audio: list[bytes] = field(default_factory=list)
     samples: int = 0
     cpu: float = 0.0
 
@@ -90,16 +93,28 @@ class _Utterance:
 class SphinxRecogniser:
     """PocketSphinx behind :class:`Recogniser`.
 
+    Two passes, as PocketSphinx's own live and batch modes: the partial hypotheses come from a
+    decoder that normalises the cepstra with a running mean (all it can know mid-utterance); at
+    the end of the utterance a second decoder reads the whole utterance with its own mean (the
+    first utterance of a session is then recognised as well as the tenth), and its lattice gives
+    the n-best list. The running mean then starts the next utterance from this one's.
+
     Args:
-        decoder: A configured ``pocketsphinx.Decoder``.
+        decoder: A configured ``pocketsphinx.Decoder`` (live normalisation) for partials.
+        final: One with batch normalisation for the final hypotheses.
         stable_after: Partial hypotheses that must agree before a word is added.
-        words: The vocabulary, when the decoder was built with its own language model.
+        words: The vocabulary, when the decoders were built with kille's language model.
     """
 
     def __init__(
-        self, decoder: Any, stable_after: int = 2, words: frozenset[str] | None = None
+        self,
+        decoder: Any,
+        final: Any,
+        stable_after: int = STABLE_AFTER,
+        words: frozenset[str] | None = None,
     ) -> None:
         self.decoder = decoder
+        self.final = final
         self.stable_after = stable_after
         self.words = words
         self._utterance: _Utterance | None = None
@@ -107,7 +122,7 @@ class SphinxRecogniser:
     @classmethod
     def stock(cls) -> SphinxRecogniser:
         """The wheel's general US English language model and full dictionary."""
-        return cls(_decoder())
+        return cls(_decoder(cmn="live"), _decoder(cmn="batch"))
 
     @classmethod
     def for_sentences(
@@ -127,8 +142,9 @@ class SphinxRecogniser:
             model, dictionary = Path(folder) / "kille.arpa", Path(folder) / "kille.dict"
             model.write_text(arpa_model(kept), "utf-8")
             dictionary.write_text(_dictionary_text(entries), "utf-8")
-            decoder = _decoder(lm=str(model), dict=str(dictionary))
-        return cls(decoder, words=frozenset(entries)), problems
+            files = {"lm": str(model), "dict": str(dictionary), **DECODER_OPTIONS}
+            live, final = _decoder(cmn="live", **files), _decoder(cmn="batch", **files)
+        return cls(live, final, words=frozenset(entries)), problems
 
     def start(self) -> None:
         """Begin an utterance."""
@@ -139,7 +155,9 @@ class SphinxRecogniser:
         """Decode more audio; the word edits its partial hypothesis causes."""
         utterance = self._require()
         began = time.process_time()
-        self.decoder.process_raw(np.asarray(samples, np.int16).tobytes(), False, False)
+        data = np.asarray(samples, np.int16).tobytes()
+        self.decoder.process_raw(data, False, False)
+        utterance.audio.append(data)
         hypothesis = self.decoder.hyp()
         edits = utterance.stabiliser.update(_words(hypothesis.hypstr if hypothesis else ""))
         utterance.cpu += time.process_time() - began
@@ -152,6 +170,11 @@ class SphinxRecogniser:
         utterance = self._require()
         began = time.process_time()
         self.decoder.end_utt()
+        self.final.start_utt()
+        self.final.process_raw(b"".join(utterance.audio), False, True)
+        self.final.end_utt()
+        if utterance.samples:
+            self.decoder.set_cmn(self.final.get_cmn(False))
         nbest = self._nbest()
         closing = tuple(utterance.stabiliser.finish(nbest[0][0].split() if nbest else []))
         utterance.cpu += time.process_time() - began
@@ -173,12 +196,14 @@ class SphinxRecogniser:
 
     def _nbest(self) -> list[tuple[str, float]]:
         """The lattice's hypotheses with probabilities (the decoder's best one always first)."""
-        logmath = self.decoder.get_logmath()
-        best = self.decoder.hyp()
+        logmath = self.final.get_logmath()
+        best = self.final.hyp()
         scores: dict[str, float] = {}
         if best is not None and _words(best.hypstr):
             scores[" ".join(_words(best.hypstr))] = -math.inf
-        for hypothesis in _first(self.decoder.nbest(), NBEST):
+        for hypothesis in _first(self.final.nbest(), NBEST):
+            if hypothesis is None:
+                continue
             text = " ".join(_words(hypothesis.hypstr))
             if text and hypothesis.score > 0:
                 score = float(logmath.log(hypothesis.score))
@@ -247,7 +272,7 @@ def _dictionary_text(entries: dict[str, tuple[str, ...]]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _decoder(**config: str) -> Any:
+def _decoder(**config: Any) -> Any:
     """A PocketSphinx decoder (the wheel's acoustic model), quiet unless something fails."""
     try:
         from pocketsphinx import Decoder

@@ -8,6 +8,7 @@ an espeak-ng voice and words per minute) or ``festival:VOICE`` (``festival:cmu_u
 
 from __future__ import annotations
 
+import functools
 import os
 import shutil
 import subprocess
@@ -175,3 +176,12 @@ def _player() -> Callable[[np.ndarray], None]:
         sd.play(samples, 16_000, blocking=True)
 
     return play
+
+
+@functools.lru_cache(maxsize=512)
+def cached_speech(spec: str, text: str) -> np.ndarray:
+    """The text said by the voice a spec names, made once per process (tests and scenarios say
+    the same utterances many times)."""
+    samples = voice(spec).synthesise(text)
+    samples.setflags(write=False)
+    return samples
