@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import re
 import shlex
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from functools import partial
 from pathlib import Path
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 
 from kille.agent import Agent, Turn
 from kille.backends.base import Backend
@@ -23,6 +23,11 @@ from kille.engine.values import format_value
 from kille.errors import KilleError
 from kille.scenario import SCENE_STEPS, Step, apply_scene_step, loop_spec
 from kille.view_snapshot import save_view
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from kille.agent_speech import SpokenSession, SpokenTurn
 
 HELP = """\
 Type what you say to the robot, e.g.  This is a cup.   What is this?   Where are the objects?
@@ -39,6 +44,7 @@ Commands:
   :state                       every variable of the information state
   :var NAME                    one variable
   :save DIR | :load DIR        save or load what was learned
+  :hear FILE.wav               say a recording (speech, docs/speech.md)
   :help                        this text
   :quit                        leave (end of input does too)"""
 
@@ -61,6 +67,8 @@ class AgentConsole:
         self.agent = agent
         self.out = out
         self.opener = opener
+        self.session: SpokenSession | None = None
+        self.speak: Callable[[str], object] | None = None
 
     def handle(self, line: str) -> bool:
         """Process one input line; False when the user asked to quit."""
@@ -96,6 +104,7 @@ class AgentConsole:
     def _commands(self) -> dict[str, Callable[[list[str]], None]]:
         commands: dict[str, Callable[[list[str]], None]] = {
             ":help": lambda _: self._say(HELP),
+            ":hear": self._hear,
             ":backend": self._backend,
             ":view": self._view,
             ":state": lambda _: self._state(),
@@ -150,9 +159,39 @@ class AgentConsole:
         act(Path(arguments[0]))
         self._say(f"{done} {arguments[0]}")
 
+    def hear(self, path: str | Path) -> None:
+        """A recording said to the agent (speech is set up on first use)."""
+        if self.session is None:
+            from kille.agent_speech import SpokenSession
+
+            self.session = SpokenSession(self.agent, note=self.note)
+        self._spoken(self.session.hear_file(path))
+
+    def listen(self, blocks: Iterable[np.ndarray]) -> None:
+        """Utterances from a stream of audio blocks (a microphone), each answered."""
+        assert self.session is not None
+        self.session.listen(blocks, self._spoken)
+
+    def note(self, message: str) -> None:
+        """A message for the user, e.g. about a taught word the recogniser cannot hear."""
+        self._say(f"note: {message}")
+
+    def _hear(self, arguments: list[str]) -> None:
+        if len(arguments) != 1:
+            raise ValueError("usage: :hear FILE.wav")
+        self.hear(arguments[0])
+
+    def _spoken(self, spoken: SpokenTurn) -> bool:
+        """Print what was heard and the replies; True: go on listening."""
+        self._say(f"heard: {spoken.recognition.text or '(nothing)'}")
+        self._turn(spoken.turn)
+        return True
+
     def _turn(self, turn: Turn) -> None:
         for reply in turn.replies:
             self._say(f"kille: {reply}")
+            if self.speak is not None:
+                self.speak(reply)
 
     def _say(self, text: str) -> None:
         print(text, file=self.out, flush=True)

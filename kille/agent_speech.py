@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -19,6 +20,10 @@ from kille.speech.audio import read_wav
 from kille.speech.lexicon_recogniser import LexiconRecogniser
 from kille.speech.listening import listen, listen_stream
 from kille.speech.recogniser import Recognition, SphinxRecogniser
+from kille.speech.synthesis import DEFAULT_VOICE, Loudspeaker, WavFolder, voice
+
+if TYPE_CHECKING:
+    from kille.agent_console import AgentConsole
 
 
 @dataclass(frozen=True)
@@ -99,3 +104,21 @@ class SpokenSession:
                 self.speak(reply)
         self._recogniser()  # a noun taught this turn: the next utterance can use it
         return SpokenTurn(recognition, turn)
+
+
+def attach_speech(
+    console: AgentConsole, stock: bool, voice_spec: str | None, folder: Path | None
+) -> None:
+    """Give a console ears (kille's language model, or the stock one) and, with a voice or a
+    folder, a voice: replies played on the sound device, or written as WAV files.
+
+    Raises:
+        SpeechError: PocketSphinx, the synthesiser or the sound device is missing.
+    """
+    models = LexiconRecogniser(stock=stock)
+    console.session = SpokenSession(console.agent, models, note=console.note)
+    console.session.models.recogniser(console.agent.parser.lexicon)
+    if folder is not None:
+        console.speak = WavFolder(folder, voice(voice_spec or DEFAULT_VOICE)).speak
+    elif voice_spec is not None:
+        console.speak = Loudspeaker(voice(voice_spec)).speak

@@ -17,7 +17,7 @@ import re
 import sys
 from collections.abc import Iterator
 from pathlib import Path
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 
 from kille.agent import DEFAULT_SCANS, RULES
 from kille.backends.base import Backend
@@ -26,6 +26,9 @@ from kille.engine.system import DialogueSystem
 from kille.engine.values import format_value, split_top_level
 from kille.errors import KilleError, ParseError
 from kille.scenario import loop_spec
+
+if TYPE_CHECKING:
+    from kille.agent_console import AgentConsole
 
 HELP = """\
 Type what the user says, as an n-best list:  move left (0.7) ; move right (0.2)
@@ -53,6 +56,16 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser.add_argument("--memory", type=Path, help="load learned models from and save them to DIR")
     parser.add_argument("--rules", type=Path, default=RULES, help="the agent's dialogue rules")
     parser.add_argument("--scans", type=int, default=DEFAULT_SCANS, help="scans per observation")
+    speech = parser.add_argument_group("speech (kille[speech], docs/speech.md)")
+    speech.add_argument(
+        "--speech", nargs="+", type=Path, metavar="FILE.wav", help="say these recordings first"
+    )
+    speech.add_argument("--microphone", action="store_true", help="listen on the microphone")
+    speech.add_argument(
+        "--stock-model", action="store_true", help="PocketSphinx's general English model"
+    )
+    speech.add_argument("--voice", help="speak replies on the sound device (espeak:en-us ...)")
+    speech.add_argument("--say-to", type=Path, metavar="DIR", help="write replies as WAV files")
     parser.set_defaults(handler=run_console)
 
 
@@ -217,18 +230,45 @@ def run_agent_console(args: argparse.Namespace) -> int:
         backend.close()
         raise
     console = AgentConsole(agent, sys.stdout, opener)
-    interactive = sys.stdin.isatty()
-    if interactive:
-        import readline  # noqa: F401  (importing it gives input() line editing and history)
-
-        print(f"kille console: the agent on {args.backend}. Type :help for help.")
     try:
+        if _spoken(args) and _speech(console, args):
+            return 0
+        interactive = sys.stdin.isatty()
+        if interactive:
+            import readline  # noqa: F401  (importing it gives input() line editing and history)
+
+            print(f"kille console: the agent on {args.backend}. Type :help for help.")
         for line in _lines(interactive):
             if not console.handle(line):
                 break
     finally:
         console.close()
     return 0
+
+
+def _spoken(args: argparse.Namespace) -> bool:
+    """Whether a speech option was given."""
+    return bool(args.speech or args.microphone or args.voice or args.say_to)
+
+
+def _speech(console: AgentConsole, args: argparse.Namespace) -> bool:
+    """Give the console ears and a voice, say the recordings; True when the microphone was
+    listened to (until Ctrl-C), so the session is over."""
+    from kille.agent_speech import attach_speech
+    from kille.speech.devices import microphone
+
+    attach_speech(console, args.stock_model, args.voice, args.say_to)
+    for path in args.speech or []:
+        console.hear(path)
+    if not args.microphone:
+        return False
+    blocks = microphone()
+    print("listening on the microphone; Ctrl-C ends the session", flush=True)
+    try:
+        console.listen(blocks)
+    except KeyboardInterrupt:
+        print()
+    return True
 
 
 def _lines(interactive: bool) -> Iterator[str]:

@@ -36,9 +36,12 @@ def microphone(block: int = 1600) -> Iterator[np.ndarray]:
     """Blocks of 16 kHz mono int16 samples from the default microphone, until closed.
 
     Raises:
-        SpeechError: No sounddevice, PortAudio or microphone (see :func:`sound_device`).
+        SpeechError: No sounddevice, PortAudio or microphone (at once, see :func:`sound_device`).
     """
-    sd = sound_device("input")
+    return _blocks(sound_device("input"), block)
+
+
+def _blocks(sd: Any, block: int) -> Iterator[np.ndarray]:
     with sd.InputStream(samplerate=RATE, channels=1, dtype="int16", blocksize=block) as stream:
         while True:
             data, _ = stream.read(block)
