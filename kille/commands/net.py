@@ -4,10 +4,11 @@ processes over Zenoh, in ROS 2's wire layout (``docs/distributed.md``)."""
 from __future__ import annotations
 
 import argparse
+import queue
 import signal
 import sys
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -59,6 +60,18 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     dialogue.add_argument("--rules", type=Path, help="dialogue domain (default: kille's rules)")
     dialogue.add_argument("--memory", type=Path, help="keep the lexicon in this directory")
     dialogue.set_defaults(handler=run_dialogue)
+
+    speech = nodes.add_parser("speech", help="recognise speech into words, speak the replies")
+    _network_options(speech)
+    speech.add_argument("--speech", nargs="+", type=Path, metavar="FILE.wav", help="say these")
+    speech.add_argument("--microphone", action="store_true", help="listen on the microphone")
+    speech.add_argument("--stock-model", action="store_true", help="PocketSphinx's general model")
+    speech.add_argument("--voice", help="speak replies on the sound device (espeak:en-us ...)")
+    speech.add_argument("--say-to", type=Path, metavar="DIR", help="write replies as WAV files")
+    speech.add_argument(
+        "--timeout", type=float, default=30.0, help="seconds to wait for each reply (30)"
+    )
+    speech.set_defaults(handler=run_speech)
 
     console = nodes.add_parser("console", help="the tutor's side: type, read the replies")
     _network_options(console)
@@ -200,6 +213,49 @@ def run_dialogue(args: argparse.Namespace) -> int:
         finally:
             node.stop()
     return 0
+
+
+def run_speech(args: argparse.Namespace) -> int:
+    """Say the recordings (each reply awaited), then listen on the microphone or speak replies
+    until SIGTERM or SIGINT; without a microphone the node ends after the recordings, if any."""
+    from kille.net.session import ZenohSession
+    from kille.net.speech_node import SpeechNode
+    from kille.speech.devices import microphone
+    from kille.speech.lexicon_recogniser import LexiconRecogniser
+    from kille.speech.synthesis import DEFAULT_VOICE, Loudspeaker, WavFolder, voice
+
+    speak: Callable[[str], object] | None = None
+    if args.say_to is not None:
+        speak = WavFolder(args.say_to, voice(args.voice or DEFAULT_VOICE)).speak
+    elif args.voice is not None:
+        speak = Loudspeaker(voice(args.voice)).speak
+    blocks = microphone() if args.microphone else None
+    config = _net_config(args)
+    with _stop_on_signals() as stop, ZenohSession(config, "kille_speech") as session:
+        node = SpeechNode(session, LexiconRecogniser(stock=args.stock_model), speak).start()
+        node.models.recogniser(node.lexicon)
+        _announce("speech", session.zid)
+        try:
+            for path in args.speech or []:
+                print(f"heard: {node.hear_file(path).text or '(nothing)'}", flush=True)
+                _print_replies(node.replies, args.timeout)
+            if blocks is not None:
+                node.listen(blocks, lambda: not stop.is_set())
+            elif not args.speech:
+                stop.wait()
+        finally:
+            node.stop()
+    return 0
+
+
+def _print_replies(replies: queue.Queue[str], timeout: float) -> None:
+    """The replies to an utterance: the first within ``timeout``, then any that follow at once."""
+    try:
+        print(f"kille: {replies.get(timeout=timeout)}", flush=True)
+        while True:
+            print(f"kille: {replies.get(timeout=0.5)}", flush=True)
+    except queue.Empty:
+        return
 
 
 def run_console(args: argparse.Namespace) -> int:

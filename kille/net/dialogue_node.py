@@ -40,6 +40,7 @@ from kille.net.topics import (
     DIALOGUE_SAY,
     DIALOGUE_TURN,
     PERCEPTION_LABELS,
+    REVOKE_WORD,
     SCENE_CHANGED,
     STRING,
 )
@@ -152,16 +153,23 @@ class DialogueNode:
         Raises:
             KilleError: The probabilities are negative or add up to more than 1.
         """
+        if self._words:
+            return self._take_turn(lambda: self._end_words(hypotheses), source, ends_words=True)
         return self._take_turn(lambda: self.agent.say_nbest(hypotheses), source)
 
     def hear(self, word: str, source: Source | None = None) -> Turn | None:
         """One word of an utterance heard incrementally: parsed and searched for at once. An
         empty word ends the utterance; its turn is published and returned."""
         if not word.strip():
-            return self._take_turn(self._end_words, source)
+            return self._take_turn(self._end_words, source, ends_words=True)
         with self._lock:
             self._learn_nouns()
             self._words_source = source
+            if word.strip() == REVOKE_WORD:
+                if self._words:
+                    self._words.pop()
+                    self.agent.revoke()
+                return None
             for piece in words_of(word):
                 self._words.append(piece)
                 self.agent.hear(piece)
@@ -171,12 +179,14 @@ class DialogueNode:
         """The scene changed: the agent's own turn (perhaps silent) is published."""
         return self._take_turn(self.agent.notice_scene_change, source)
 
-    def _take_turn(self, take: Callable[[], Turn], source: Source | None) -> Turn:
+    def _take_turn(
+        self, take: Callable[[], Turn], source: Source | None, ends_words: bool = False
+    ) -> Turn:
         """Run one turn of the agent and publish it; an utterance still being heard word by word
         is ended first (its turn is published before, in reply to its last word)."""
         with self._lock:
             self._learn_nouns()
-            if self._words and take != self._end_words:
+            if self._words and not ends_words:
                 self._publish(self._end_words(), self._words_source)
             turn = take()
             if self.memory is not None:
@@ -184,10 +194,16 @@ class DialogueNode:
         self._publish(turn, source)
         return turn
 
-    def _end_words(self) -> Turn:
-        """End the utterance heard word by word (lock held)."""
+    def _end_words(self, nbest: Mapping[str, float] | None = None) -> Turn:
+        """End the utterance heard word by word (lock held); with the recogniser's n-best list
+        its words are the best hypothesis, with their probability, beside the others."""
         words, self._words = self._words, []
-        return self.agent.end_utterance(" ".join(words))
+        text = " ".join(words)
+        if not nbest:
+            return self.agent.end_utterance(text)
+        others = {hypothesis: p for hypothesis, p in nbest.items() if hypothesis != text}
+        confidence = nbest.get(text, max(0.0, 1.0 - sum(others.values())))
+        return self.agent.end_utterance(text, others, confidence)
 
     def _publish(self, turn: Turn, source: Source | None) -> None:
         assert self._say is not None

@@ -52,9 +52,13 @@ DIALOGUE_HEAR = Topic("/kille/hear", STRING, COMMAND_QOS)
 """What the tutor says, one whole utterance per message."""
 DIALOGUE_HEAR_WORD = Topic("/kille/hear/word", STRING, COMMAND_QOS)
 """What the tutor says as an incremental recogniser hears it: one word per message, parsed and
-searched for at once; an empty message ends the utterance."""
+searched for at once; :data:`REVOKE_WORD` takes back the last word; an empty message ends the
+utterance."""
+REVOKE_WORD = "<revoke>"
+"""The message on :data:`DIALOGUE_HEAR_WORD` that takes back the last word heard."""
 DIALOGUE_HEAR_NBEST = Topic("/kille/hear/nbest", STRING, COMMAND_QOS)
-"""A recogniser's n-best list for one utterance, as JSON ``{"text": probability, ...}``."""
+"""A recogniser's n-best list for one utterance, as JSON ``{"text": probability, ...}``. While
+words of an utterance are pending it ends that utterance, its words being the best hypothesis."""
 DIALOGUE_SAY = Topic("/kille/say", STRING, COMMAND_QOS)
 """What the agent says, one reply per message."""
 DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)
