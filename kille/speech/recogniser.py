@@ -189,6 +189,15 @@ class SphinxRecogniser:
             self.feed(piece)
         return self.finish()
 
+    def recognise_whole(self, samples: np.ndarray) -> Recognition:
+        """A whole recording in the final pass only (no partial words): evaluation offline."""
+        began = time.process_time()
+        self.final.start_utt()
+        self.final.process_raw(np.asarray(samples, np.int16).tobytes(), False, True)
+        self.final.end_utt()
+        nbest = self._nbest()
+        return Recognition(tuple(nbest), (), len(samples) / RATE, time.process_time() - began)
+
     def _require(self) -> _Utterance:
         if self._utterance is None:
             raise SpeechError("the recogniser was not started: call start() first")

@@ -36,7 +36,8 @@ def write(path: Path, samples: np.ndarray, rate: int, width: int, channels: int)
 
 
 @pytest.mark.parametrize(
-    ("rate", "width", "channels"), [(16000, 2, 1), (44100, 2, 2), (22050, 1, 1), (8000, 3, 1), (48000, 4, 2)]
+    ("rate", "width", "channels"),
+    [(16000, 2, 1), (44100, 2, 2), (22050, 1, 1), (8000, 3, 1), (48000, 4, 2)],
 )
 def test_any_wav_becomes_16_khz_mono(tmp_path: Path, rate: int, width: int, channels: int) -> None:
     path = tmp_path / "tone.wav"

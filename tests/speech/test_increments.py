@@ -2,19 +2,9 @@
 
 from __future__ import annotations
 
+from speech_helpers import replay
+
 from kille.speech.increments import Stabiliser, WordEdit
-
-
-def replay(edits: list[WordEdit]) -> list[str]:
-    words: list[str] = []
-    for edit in edits:
-        if edit.kind == "add":
-            assert edit.position == len(words)
-            words.append(edit.word)
-        else:
-            assert words and words[-1] == edit.word and edit.position == len(words) - 1
-            words.pop()
-    return words
 
 
 def test_words_wait_until_hypotheses_agree() -> None:
@@ -27,7 +17,12 @@ def test_words_wait_until_hypotheses_agree() -> None:
 def test_a_changed_hypothesis_revokes_newest_first() -> None:
     stabiliser = Stabiliser(stable_after=2)
     edits = []
-    for partial in (["this", "is", "a", "cop"], ["this", "is", "a", "cop"], ["this", "is", "a", "cup"], ["this", "is", "a", "cup"]):
+    for partial in (
+        ["this", "is", "a", "cop"],
+        ["this", "is", "a", "cop"],
+        ["this", "is", "a", "cup"],
+        ["this", "is", "a", "cup"],
+    ):
         edits += stabiliser.update(partial)
     assert [e.kind for e in edits] == ["add"] * 4 + ["revoke", "add"]
     assert replay(edits) == ["this", "is", "a", "cup"]

@@ -24,7 +24,9 @@ def test_dictionary_words(pronouncer: Pronouncer) -> None:
     assert "T AH M EY T OW" in pronouncer.pronounce("Tomato")  # variants kept, case ignored
 
 
-@pytest.mark.parametrize("word", ["zorp", "blicket", "gazzer", "wug", "fendle", "plimbo", "quorbel"])
+@pytest.mark.parametrize(
+    "word", ["zorp", "blicket", "gazzer", "wug", "fendle", "plimbo", "quorbel"]
+)
 def test_invented_words_get_phones_of_the_model(pronouncer: Pronouncer, word: str) -> None:
     assert not pronouncer.known(word)
     (phones,) = pronouncer.pronounce(word)

@@ -1,0 +1,84 @@
+"""Recognition of speech synthesised at test time: festival's HTS and diphone voices and
+espeak-ng at two rates, noise added; kille's language model beside the stock one."""
+
+from __future__ import annotations
+
+import pytest
+from speech_helpers import replay
+
+from kille.parser.lexicon import Lexicon
+from kille.speech.audio import add_noise
+from kille.speech.language_model import normalise
+from kille.speech.lexicon_recogniser import LexiconRecogniser
+from kille.speech.recogniser import Recognition, SphinxRecogniser
+from kille.speech.scoring import word_error_rate
+from kille.speech.synthesis import cached_speech
+
+UTTERANCES = ("What is this?", "Where are the objects?", "Pick up the red object.")
+VOICES = (
+    "festival:cmu_us_slt_arctic_hts",
+    "festival:kal_diphone",
+    "espeak:en-us",
+    "espeak:en-us+m3@150",
+)
+
+
+def hear(recogniser: SphinxRecogniser, spec: str, text: str, snr: float = 25) -> Recognition:
+    return recogniser.recognise(add_noise(cached_speech(spec, text), snr, seed=len(text)))
+
+
+@pytest.mark.parametrize("spec", VOICES)
+def test_kille_model_reads_every_voice(kille_recogniser: SphinxRecogniser, spec: str) -> None:
+    pairs = [(normalise(t), hear(kille_recogniser, spec, t).text) for t in UTTERANCES]
+    limit = 0.1 if spec.startswith("festival") else 0.25
+    assert word_error_rate(pairs) <= limit, pairs
+
+
+def test_nbest_is_a_distribution_and_words_follow_it(kille_recogniser: SphinxRecogniser) -> None:
+    recognition = hear(kille_recogniser, "festival:kal_diphone", "Is there a teddy bear?")
+    texts = [text for text, _ in recognition.nbest]
+    probabilities = [p for _, p in recognition.nbest]
+    assert texts[0] == "is there a teddy bear" and len(set(texts)) == len(texts)
+    assert 0 < sum(probabilities) <= 1 + 1e-6 and probabilities[0] == max(probabilities)
+    assert all(p >= 0.01 for p in probabilities)
+    assert replay(list(recognition.edits)) == texts[0].split()
+    assert recognition.seconds > 1 and 0 < recognition.cpu < recognition.seconds
+
+
+def test_words_arrive_before_the_utterance_ends(kille_recogniser: SphinxRecogniser) -> None:
+    samples = cached_speech("festival:kal_diphone", "Do you see a blue object on the left?")
+    kille_recogniser.start()
+    early, cut = [], len(samples) * 3 // 4
+    for start in range(0, cut, 1600):
+        early += kille_recogniser.feed(samples[start : min(start + 1600, cut)])
+    kille_recogniser.feed(samples[cut:])
+    recognition = kille_recogniser.finish()
+    assert [edit.word for edit in early[:3]] == ["do", "you", "see"]
+    assert recognition.text == "do you see a blue object on the left"
+
+
+def test_silence_is_nothing_heard(kille_recogniser: SphinxRecogniser) -> None:
+    import numpy as np
+
+    recognition = kille_recogniser.recognise(add_noise(np.zeros(16000, np.int16) + 1, 40))
+    assert recognition.text == "" or len(recognition.text.split()) <= 1
+
+
+def test_a_taught_noun_is_heard_once_the_lexicon_knows_it() -> None:
+    lexicon = Lexicon.default()
+    models = LexiconRecogniser()
+    samples = cached_speech("festival:kal_diphone", "This is a zorp.")
+    before = models.recogniser(lexicon).recognise(samples).text
+    assert "zorp" not in before
+    lexicon.add_noun("zorp")
+    after = models.recogniser(lexicon).recognise(samples).text
+    assert after == "this is a zorp"
+    assert models.problems == []
+
+
+def test_the_stock_model_beside() -> None:
+    stock = LexiconRecogniser(stock=True).recogniser(Lexicon.default())
+    assert stock.words is None  # the full dictionary
+    recognition = hear(stock, "festival:cmu_us_slt_arctic_hts", "This is a cup.", snr=40)
+    assert recognition.text.startswith("this is a")  # general English: "camp" is as likely
+    assert "this is a cup" in dict(recognition.nbest)
