@@ -1,10 +1,11 @@
 """Speech: word error rate and dialogue-act accuracy of recognition on speech synthesised by
 festival (HTS and diphone US English voices) and espeak-ng (two voices), white noise at 30 dB,
 with kille's language model and with PocketSphinx's stock one beside it; real-time factor on one
-core; revokes per utterance; end of speech to the first sample of the reply; Debian's human
-recordings (pocketsphinx-testdata).
+core (CPU time of the decoding thread over the audio's duration); revokes per utterance; end of
+speech to the first sample of the reply; Debian's human recordings (pocketsphinx-testdata).
 
-    python benchmarks/speech.py [--voices SPEC ...] [--snr DB] [--corpus FILE ...] [--no-stock]
+    python benchmarks/speech.py [--voices SPEC ...] [--stock-voices SPEC ...] [--snr DB]
+                                [--corpus FILE ...] [--models kille stock] [--no-latency]
 
 The corpus is every tutor utterance of scenarios/*.yaml (the games) plus any --corpus files
 (scenarios, or text files with one utterance a line). Targets, kille's model on the festival
@@ -14,7 +15,6 @@ voices: WER <= 10 %, right act >= 90 %; real-time factor <= 0.3; median latency 
 from __future__ import annotations
 
 import argparse
-import os
 import re
 import statistics
 import tempfile
@@ -157,34 +157,39 @@ def main() -> None:
     parser.add_argument("--voices", nargs="+", default=list(VOICES))
     parser.add_argument("--snr", type=float, default=30.0, help="noise, dB SNR (30)")
     parser.add_argument("--corpus", nargs="+", type=Path, default=[])
-    parser.add_argument("--no-stock", action="store_true", help="skip the stock model")
+    parser.add_argument(
+        "--stock-voices", nargs="*", default=list(VOICES[:2]), help="voices for the stock model"
+    )
+    parser.add_argument("--models", nargs="+", default=["kille", "stock"])
+    parser.add_argument("--no-latency", action="store_true", help="skip the latency figure")
     args = parser.parse_args()
-    if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core
     texts = corpus(args.corpus)
-    print(f"corpus: {len(texts)} utterances; noise {args.snr:g} dB SNR; one core")
+    print(f"corpus: {len(texts)} utterances; noise {args.snr:g} dB SNR")
     lexicon = taught_lexicon(texts)
     saved = Path(tempfile.mkdtemp(prefix="kille-bench-")) / "lexicon.yaml"
     lexicon.save(saved)
     taught = sorted(set(lexicon.nouns) - set(Lexicon.default().nouns))
     print(f"lexicon: the packaged one and the nouns the corpus teaches ({', '.join(taught)})")
-    models = {"kille": LexiconRecogniser().recogniser(lexicon)}
-    if not args.no_stock:
-        models["stock"] = LexiconRecogniser(stock=True).recogniser(lexicon)
+    models = {
+        name: LexiconRecogniser(stock=name == "stock").recogniser(lexicon) for name in args.models
+    }
     print(f"{'voice':34} {'model':6} {'WER':>6} {'right act':>9} {'RTF':>5} {'revokes/utt':>11}")
     for voice in args.voices:
         for name, recogniser in models.items():
+            if name == "stock" and voice not in args.stock_voices:
+                continue
             r = evaluate(recogniser, voice, texts, args.snr, saved)
             print(
                 f"{voice:34} {name:6} {r['wer']:6.1%} {r['acts']:9.1%} {r['rtf']:5.2f}"
                 f" {r['revokes']:11.2f}",
                 flush=True,
             )
-    times = latencies("festival:kal_diphone", args.snr)
-    print(
-        f"end of speech -> first reply sample (spoken tutorial, {len(times)} turns): median"
-        f" {statistics.median(times) * 1e3:.0f} ms, max {max(times) * 1e3:.0f} ms"
-    )
+    if not args.no_latency:
+        times = latencies("festival:kal_diphone", args.snr)
+        print(
+            f"end of speech -> first reply sample (spoken tutorial, {len(times)} turns): median"
+            f" {statistics.median(times) * 1e3:.0f} ms, max {max(times) * 1e3:.0f} ms"
+        )
     for name, recogniser in models.items():
         wer, count = human_recordings(recogniser)
         print(f"pocketsphinx-testdata human recordings ({count}), {name} model: WER {wer:.1%}")

@@ -7,6 +7,7 @@ import json
 from dataclasses import replace
 from pathlib import Path
 
+from kille.errors import ScenarioError
 from kille.scenario import ScenarioRunner, TranscriptLine, load_scenario
 
 
@@ -43,6 +44,13 @@ def run_command(args: argparse.Namespace) -> int:
         scenario = replace(scenario, memory=args.memory)
     if args.connect or args.net_config:
         from kille.net.remote_scenario import run_remote
+
+        if scenario.spoken:
+            raise ScenarioError(
+                "spoken scenarios play in process; against processes, speak through"
+                " `kille node speech` (docs/speech.md)",
+                path=scenario.path,
+            )
 
         outcome = run_remote(scenario, args.connect or [], echo, args.net_config)
     else:

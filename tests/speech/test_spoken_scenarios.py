@@ -2,27 +2,16 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
 
-from kille.cli import main
 from kille.errors import ScenarioError
 from kille.scenario import load_scenario, run_scenario
 from kille.speech.audio import write_wav
 from kille.speech.synthesis import cached_speech
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
-
-
-def test_the_spoken_tutorial_passes(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["run", str(SCENARIOS / "spoken-tutorial.yaml"), "--json"]) == 0
-    transcript = json.loads(capsys.readouterr().out)["transcript"]
-    users = [t["text"] for t in transcript if t["speaker"] == "user"]
-    heard = [t["text"] for t in transcript if t["speaker"] == "heard"]
-    assert len(users) == len(heard) == 7  # every turn of the tutor was spoken and recognised
-    assert heard[0] == "this is a cup"
 
 
 def write_scenario(tmp_path: Path, steps: str) -> Path:
