@@ -92,10 +92,11 @@ def evaluate(
     }
 
 
-def latencies(voice: str, snr: float) -> list[float]:
+def latencies(voice: str, snr: float) -> list[tuple[float, float]]:
     """End of speech to the first sample of the reply, for each turn of the spoken tutorial:
     the recogniser's last block and final pass, the agent's turn (grounding, rules, perception)
-    and espeak-ng until its first audio sample."""
+    and espeak-ng until its first audio sample; wall time, and this process's CPU time plus
+    espeak-ng's wall time (what the figure is on an idle core)."""
     steps = yaml.safe_load((ROOT / "scenarios" / "spoken-tutorial.yaml").read_text("utf-8"))
     speaker, out = Espeak(), []
     with open_backend("synthetic:tabletop") as camera:
@@ -117,15 +118,16 @@ def latencies(voice: str, snr: float) -> list[float]:
             recogniser.start()
             for piece in pieces[:-1]:
                 session_sink(agent, recogniser.feed(piece))
-            began = time.perf_counter()
+            began, cpu = time.perf_counter(), time.process_time()
             session_sink(agent, recogniser.feed(pieces[-1]))
             recognition = recogniser.finish()
             session_sink(agent, recognition.closing)
             nbest = dict(recognition.nbest)
             others = {t: p for t, p in nbest.items() if t != recognition.text}
             turn = agent.end_utterance(recognition.text, others, nbest.get(recognition.text, 1))
+            cpu = time.process_time() - cpu
             first = speaker.first_sample(turn.reply or "Sorry.")
-            out.append(time.perf_counter() - began + first)
+            out.append((time.perf_counter() - began, cpu + first))
     return out
 
 
@@ -154,7 +156,7 @@ def human_recordings(recogniser: SphinxRecogniser) -> tuple[float, int]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--voices", nargs="+", default=list(VOICES))
+    parser.add_argument("--voices", nargs="*", default=list(VOICES))
     parser.add_argument("--snr", type=float, default=30.0, help="noise, dB SNR (30)")
     parser.add_argument("--corpus", nargs="+", type=Path, default=[])
     parser.add_argument(
@@ -186,10 +188,12 @@ def main() -> None:
             )
     if not args.no_latency:
         times = latencies("festival:kal_diphone", args.snr)
-        print(
-            f"end of speech -> first reply sample (spoken tutorial, {len(times)} turns): median"
-            f" {statistics.median(times) * 1e3:.0f} ms, max {max(times) * 1e3:.0f} ms"
-        )
+        for label, values in (("wall", [w for w, _ in times]), ("CPU", [c for _, c in times])):
+            print(
+                f"end of speech -> first reply sample (spoken tutorial, {len(times)} turns),"
+                f" {label}: median {statistics.median(values) * 1e3:.0f} ms,"
+                f" max {max(values) * 1e3:.0f} ms"
+            )
     for name, recogniser in models.items():
         wer, count = human_recordings(recogniser)
         print(f"pocketsphinx-testdata human recordings ({count}), {name} model: WER {wer:.1%}")

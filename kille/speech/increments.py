@@ -37,7 +37,6 @@ class Stabiliser:
 
     stable_after: int = STABLE_AFTER
     added: list[str] = field(default_factory=list)
-    revokes: int = 0
     _recent: list[tuple[str, ...]] = field(default_factory=list)
 
     def update(self, words: Sequence[str]) -> list[WordEdit]:
@@ -59,7 +58,6 @@ class Stabiliser:
             WordEdit("revoke", self.added[i], i) for i in range(len(self.added) - 1, keep - 1, -1)
         ]
         edits += [WordEdit("add", target[i], i) for i in range(keep, len(target))]
-        self.revokes += sum(edit.kind == "revoke" for edit in edits)
         self.added = list(target)
         return edits
 

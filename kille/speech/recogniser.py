@@ -31,6 +31,8 @@ SCORE_SCALE = 0.01
 """Hypothesis probabilities are a softmax of PocketSphinx's path scores (integer logs to base
 1.0001 of scaled likelihoods) times this factor, the role an acoustic scale plays: with it a
 hypothesis 300 units below the best gets about 5 % of the best's weight."""
+WARM_SAMPLES = RATE // 2
+"""An utterance at least this long (0.5 s) gives the cepstral mean the next ones start from."""
 MIN_PROBABILITY = 0.01
 """Hypotheses less probable than this are left out of the n-best list."""
 DECODER_OPTIONS: dict[str, Any] = {"bestpath": False}
@@ -93,11 +95,12 @@ class _Utterance:
 class SphinxRecogniser:
     """PocketSphinx behind :class:`Recogniser`.
 
-    Two passes, as PocketSphinx's own live and batch modes: the partial hypotheses come from a
-    decoder that normalises the cepstra with a running mean (all it can know mid-utterance); at
-    the end of the utterance a second decoder reads the whole utterance with its own mean (the
-    first utterance of a session is then recognised as well as the tenth), and its lattice gives
-    the n-best list. The running mean then starts the next utterance from this one's.
+    The partial hypotheses come from a decoder that normalises the cepstra with a running mean
+    (all it can know mid-utterance), which starts from a generic mean. So the first utterance
+    (of at least 0.5 s) takes a second pass, as PocketSphinx's batch mode: a decoder reads the
+    whole utterance with its own mean, its lattice gives the n-best list, and its mean starts the
+    running one from then on; later utterances' final hypotheses and n-best lists come from the
+    first decoder's lattice (no second pass: the reply is not delayed).
 
     Args:
         decoder: A configured ``pocketsphinx.Decoder`` (live normalisation) for partials.
@@ -117,6 +120,7 @@ class SphinxRecogniser:
         self.final = final
         self.stable_after = stable_after
         self.words = words
+        self._warm = False
         self._utterance: _Utterance | None = None
 
     @classmethod
@@ -170,12 +174,15 @@ class SphinxRecogniser:
         utterance = self._require()
         began = time.process_time()
         self.decoder.end_utt()
-        self.final.start_utt()
-        self.final.process_raw(b"".join(utterance.audio), False, True)
-        self.final.end_utt()
-        if utterance.samples:
-            self.decoder.set_cmn(self.final.get_cmn(False))
-        nbest = self._nbest()
+        decoder = self.decoder
+        if not self._warm and utterance.samples >= WARM_SAMPLES:
+            decoder = self.final
+            decoder.start_utt()
+            decoder.process_raw(b"".join(utterance.audio), False, True)
+            decoder.end_utt()
+            self.decoder.set_cmn(decoder.get_cmn(False))
+            self._warm = True
+        nbest = self._nbest(decoder)
         closing = tuple(utterance.stabiliser.finish(nbest[0][0].split() if nbest else []))
         utterance.cpu += time.process_time() - began
         self._utterance = None
@@ -195,7 +202,7 @@ class SphinxRecogniser:
         self.final.start_utt()
         self.final.process_raw(np.asarray(samples, np.int16).tobytes(), False, True)
         self.final.end_utt()
-        nbest = self._nbest()
+        nbest = self._nbest(self.final)
         return Recognition(tuple(nbest), (), len(samples) / RATE, time.process_time() - began)
 
     def _require(self) -> _Utterance:
@@ -203,14 +210,14 @@ class SphinxRecogniser:
             raise SpeechError("the recogniser was not started: call start() first")
         return self._utterance
 
-    def _nbest(self) -> list[tuple[str, float]]:
+    def _nbest(self, decoder: Any) -> list[tuple[str, float]]:
         """The lattice's hypotheses with probabilities (the decoder's best one always first)."""
-        logmath = self.final.get_logmath()
-        best = self.final.hyp()
+        logmath = decoder.get_logmath()
+        best = decoder.hyp()
         scores: dict[str, float] = {}
         if best is not None and _words(best.hypstr):
             scores[" ".join(_words(best.hypstr))] = -math.inf
-        for hypothesis in _first(self.final.nbest(), NBEST):
+        for hypothesis in _first(decoder.nbest(), NBEST):
             if hypothesis is None:
                 continue
             text = " ".join(_words(hypothesis.hypstr))

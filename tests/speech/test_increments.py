@@ -26,7 +26,7 @@ def test_a_changed_hypothesis_revokes_newest_first() -> None:
         edits += stabiliser.update(partial)
     assert [e.kind for e in edits] == ["add"] * 4 + ["revoke", "add"]
     assert replay(edits) == ["this", "is", "a", "cup"]
-    assert stabiliser.revokes == 1
+    assert sum(edit.kind == "revoke" for edit in edits) == 1
 
 
 def test_finish_brings_the_words_to_the_final_hypothesis() -> None:
