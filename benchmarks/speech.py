@@ -24,8 +24,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from kille.agent import Agent
-from kille.agent_speech import SpokenSession
+from kille.agent.agent import Agent
+from kille.agent.speech import SpokenSession
 from kille.backends.registry import open_backend
 from kille.parser.incremental import IncrementalParser
 from kille.parser.lexicon import Lexicon
@@ -100,7 +100,7 @@ def latencies(voice: str, snr: float) -> list[tuple[float, float]]:
     steps = yaml.safe_load((ROOT / "scenarios" / "spoken-tutorial.yaml").read_text("utf-8"))
     speaker, out = Espeak(), []
     with open_backend("synthetic:tabletop") as camera:
-        agent = Agent(camera, scans=5, told_of_changes=True)
+        agent = Agent(camera, scans=5, told_of_changes=True).setup()
         session = SpokenSession(agent)
         recogniser = session.models.recogniser(agent.parser.lexicon)
         for step in steps["steps"]:

@@ -82,7 +82,8 @@ def resample(samples: np.ndarray, rate: int) -> np.ndarray:
 
 def to_int16(samples: np.ndarray) -> np.ndarray:
     """Float samples on the int16 scale, rounded and clipped."""
-    return np.clip(np.rint(samples), -32768, 32767).astype(np.int16)
+    clipped: np.ndarray = np.clip(np.rint(samples), -32768, 32767)
+    return clipped.astype(np.int16)
 
 
 def encode_wav(samples: np.ndarray, rate: int = RATE) -> bytes:

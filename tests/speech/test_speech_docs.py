@@ -5,8 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from kille.agent.scenario import run_scenario
 from kille.cli import build_parser
-from kille.scenario import run_scenario
 from kille.speech.synthesis import voice
 
 DOC = (Path(__file__).resolve().parents[2] / "docs" / "speech.md").read_text("utf-8")

@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kille.agent import Agent
-from kille.agent_console import AgentConsole
-from kille.agent_speech import SpokenSession
+from kille.agent.agent import Agent
+from kille.agent.console import AgentConsole
+from kille.agent.speech import SpokenSession
 from kille.backends.registry import open_backend
 from kille.cli import main
 from kille.parser.events import EntityOpened
@@ -54,7 +54,7 @@ class Fixed(LexiconRecogniser):
 @pytest.fixture
 def agent() -> Iterator[Agent]:
     with open_backend("synthetic:tabletop") as camera:
-        agent = Agent(camera, scans=2, told_of_changes=True)
+        agent = Agent(camera, scans=2, told_of_changes=True).setup()
         yield agent
 
 

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
+from kille.agent.scenario import load_scenario, run_scenario
 from kille.errors import ScenarioError
-from kille.scenario import load_scenario, run_scenario
 from kille.speech.audio import write_wav
 from kille.speech.synthesis import cached_speech
 

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from kille.agent import Agent, Turn
+from kille.agent.agent import Agent, Turn
 from kille.speech.audio import read_wav
 from kille.speech.lexicon_recogniser import LexiconRecogniser
 from kille.speech.listening import listen, listen_stream
@@ -23,7 +23,7 @@ from kille.speech.recogniser import Recognition, SphinxRecogniser
 from kille.speech.synthesis import DEFAULT_VOICE, Loudspeaker, WavFolder, voice
 
 if TYPE_CHECKING:
-    from kille.agent_console import AgentConsole
+    from kille.agent.console import AgentConsole
 
 
 @dataclass(frozen=True)
