@@ -30,6 +30,7 @@ def recordings() -> list[tuple[np.ndarray, str]]:
     return [*items, (raw, "go forward ten meters")]
 
 
+@pytest.mark.slow
 def test_human_recordings_through_recognition_and_parse(capsys: pytest.CaptureFixture[str]) -> None:
     recogniser = LexiconRecogniser(stock=True).recogniser(Lexicon.default())
     pairs, acts = [], []
