@@ -140,9 +140,8 @@ class _YamlReader:
         fields = node.mapping("a model", ("id", "trigger", "blocking", "rules"), ("trigger",))
         model_id = fields["id"].string("a model id") if "id" in fields else self.model_ids.next()
         triggers = _triggers(fields["trigger"])
-        if "rules" not in fields or not fields["rules"].sequence("rules"):
-            raise node.error(f"model '{model_id}' has no rules")
-        rules = tuple(self.rule(item) for item in fields["rules"].sequence("rules"))
+        items = fields["rules"].sequence("rules") if "rules" in fields else []
+        rules = tuple(self.rule(item) for item in items)
         check_unique_rule_ids(rules, model_id)
         blocking = fields["blocking"].boolean("blocking") if "blocking" in fields else False
         return Model(model_id, triggers, rules, blocking, node.where.location())
@@ -157,8 +156,6 @@ class _YamlReader:
             raise node.error("a rule has either 'cases' or 'if'/'then', not both")
         if "cases" in fields:
             case_nodes = fields["cases"].sequence("cases")
-            if not case_nodes:
-                raise fields["cases"].error("a rule needs at least one case")
             kind = _rule_kind(case_nodes)
             cases = tuple(_case(item, kind) for item in case_nodes)
         elif "then" in fields:
@@ -277,8 +274,6 @@ def _triggers(node: YamlNode) -> tuple[str, ...]:
         triggers.extend(
             check_template(t, item.where, "trigger") for t in split_top_level(text, ",") if t
         )
-    if not triggers:
-        raise node.error("a model needs at least one trigger")
     return tuple(triggers)
 
 

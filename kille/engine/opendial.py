@@ -125,9 +125,8 @@ class _FileReader:
         elif element.tag == "import":
             self.import_file(element, parts)
         else:
-            raise element.where.error(
-                "<function> names a Java class; register Python functions with the engine instead"
-            )
+            _check_attributes(element, {"name"})
+            _required(element, "name")  # a Java class: register a Python function of that name
 
     def import_file(self, element: XmlElement, parts: DomainParts) -> None:
         _check_attributes(element, {"href"})
@@ -136,19 +135,15 @@ class _FileReader:
         parts.add_import(target, read_opendial(target, chain=self.chain))
 
     def model(self, element: XmlElement) -> Model:
-        _check_attributes(element, {"trigger", "id", "blocking", "type"})
+        _check_attributes(element, {"trigger", "id", "blocking", "type", "name"})
         model_id = element.attribute("id") or self.model_ids.next()
         where = element.where
         triggers = tuple(
             check_template(t, where, "trigger")
-            for t in split_top_level(_required(element, "trigger"), ",")
+            for t in split_top_level(_trigger(element), ",")
             if t
         )
-        if not triggers:
-            raise where.error(f"model '{model_id}' has an empty trigger")
         rules = tuple(self.rule(child) for child in _children(element, ("rule",)))
-        if not rules:
-            raise where.error(f"model '{model_id}' has no rules")
         check_unique_rule_ids(rules, model_id)
         blocking = _boolean(element, "blocking", False)
         return Model(model_id, triggers, rules, blocking, where.location())
@@ -160,8 +155,6 @@ class _FileReader:
         priority = _integer(element, "priority", 1, where)
         kind = _rule_kind(element, where)
         children = _children(element, ("case", "condition", "effect"), where)
-        if not children:
-            raise where.error("a rule needs at least one <case> (or a case's children)")
         if all(child.tag == "case" for child in children):
             cases = tuple(_case(child, kind, where) for child in children)
         elif any(child.tag == "case" for child in children):
@@ -218,6 +211,14 @@ def _required(element: XmlElement, name: str, where: Where | None = None) -> str
     return value.strip()
 
 
+def _trigger(element: XmlElement) -> str:
+    """The trigger attribute: required, but it may be empty (a model that never fires)."""
+    value = element.attribute("trigger")
+    if value is None:
+        raise element.where.error("<model> needs a 'trigger' attribute")
+    return value.strip()
+
+
 def _boolean(element: XmlElement, name: str, default: bool, where: Where | None = None) -> bool:
     raw = element.attribute(name)
     if raw is None:
@@ -255,7 +256,8 @@ def _state(element: XmlElement) -> list[VariableSpec]:
 def _variable(element: XmlElement) -> VariableSpec:
     _check_attributes(element, {"id"})
     name = _required(element, "id")
-    children = _children(element, ("value", "distrib"))
+    allowed = ("value", "distrib", "feature")  # OpenDial 1.4 ignores the old <feature>
+    children = tuple(c for c in _children(element, allowed) if c.tag != "feature")
     tags = {child.tag for child in children}
     if not children:
         raise element.where.error(f"variable '{name}' has neither <value> nor <distrib>")

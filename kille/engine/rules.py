@@ -120,7 +120,7 @@ class AnchoredRule:
                     slots = {**assignment, **bound}
                     effects.extend(_fill(outcome.effects, slots, self.rule.priority, functions))
                     if index == 0:
-                        weight = evaluate(outcome.weight, parameters, slots)
+                        weight = evaluate(outcome.weight, parameters, slots, functions)
                 outcomes.append((tuple(effects), weight))
             if self.rule.kind is RuleKind.PROBABILITY:
                 return _normalise(outcomes)

@@ -23,12 +23,13 @@ from kille.engine.domain import (
     VariableSpec,
 )
 from kille.engine.expressions import (
-    Binary,
     Expression,
     Negation,
     Number,
     Parameter,
     evaluate,
+    is_constant,
+    parameter_references,
     parse_expression,
 )
 from kille.engine.settings import EngineSettings
@@ -98,22 +99,12 @@ def read_weight(text: str, where: Where, what: str) -> tuple[Expression, str]:
 
 def constant_value(expression: Expression) -> float | None:
     """The value of an expression that reads no parameter and no slot, else None."""
-    if not _is_constant(expression):
+    if not is_constant(expression):
         return None
     try:
         return evaluate(expression, {})
     except ExpressionError:
         return None
-
-
-def _is_constant(expression: Expression) -> bool:
-    if isinstance(expression, Number):
-        return True
-    if isinstance(expression, Negation):
-        return _is_constant(expression.operand)
-    if isinstance(expression, Binary):
-        return _is_constant(expression.left) and _is_constant(expression.right)
-    return False
 
 
 def check_probabilities(probabilities: Iterable[float], where: Where, what: str) -> None:
@@ -213,10 +204,13 @@ def _setting_number(key: str, text: str, default: object, where: Where) -> float
 
 
 def check_parameter_references(domain: Domain) -> None:
-    """Every parameter an outcome reads is declared, and vector components exist.
+    """The vector components an outcome reads exist in the declared parameters.
+
+    A name that is not declared is looked up in the state when the rule fires (as OpenDial does:
+    its parameters may come from another file), and is an error only then.
 
     Raises:
-        DomainError: at the case that reads an unknown parameter or component.
+        DomainError: at the case that reads a component a declared Dirichlet does not have.
     """
     declared = {spec.name: spec for spec in domain.parameters}
     for model in domain.models:
@@ -224,14 +218,14 @@ def check_parameter_references(domain: Domain) -> None:
             for case in rule.cases:
                 where = _where_of(case.location, rule.id)
                 for outcome in case.outcomes:
-                    for parameter in _parameters(outcome.weight):
+                    for parameter in parameter_references(outcome.weight):
                         _check_parameter(parameter, declared, where)
 
 
 def _check_parameter(parameter: Parameter, declared: dict[str, VariableSpec], where: Where) -> None:
     spec = declared.get(parameter.name)
     if spec is None:
-        raise where.error(f"unknown parameter '{parameter.name}' (declare it under parameters)")
+        return
     distribution = spec.distribution
     if parameter.index is not None and isinstance(distribution, Dirichlet):
         if parameter.index >= len(distribution.alphas):
@@ -239,16 +233,6 @@ def _check_parameter(parameter: Parameter, declared: dict[str, VariableSpec], wh
                 f"parameter '{parameter.name}' has {len(distribution.alphas)} components, "
                 f"so index {parameter.index} does not exist"
             )
-
-
-def _parameters(expression: Expression) -> list[Parameter]:
-    if isinstance(expression, Parameter):
-        return [expression]
-    if isinstance(expression, Negation):
-        return _parameters(expression.operand)
-    if isinstance(expression, Binary):
-        return _parameters(expression.left) + _parameters(expression.right)
-    return []
 
 
 def _where_of(location: Location, rule: str | None) -> Where:

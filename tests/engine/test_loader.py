@@ -1,5 +1,6 @@
 """Loading YAML domains: every key, imports, dispatch on the suffix, and one test per error kind."""
 
+import math
 from pathlib import Path
 
 import pytest
@@ -18,7 +19,7 @@ from kille.engine.domain import (
     Relation,
     RuleKind,
 )
-from kille.engine.expressions import Binary, Number, Parameter
+from kille.engine.expressions import Binary, Number, Parameter, evaluate
 from kille.engine.loader import RELATION_KEYS, load_domain
 from kille.errors import DomainError
 
@@ -381,10 +382,17 @@ def test_error_duplicate_rule_id(tmp_path: Path) -> None:
     assert where(error) == ("bad.yaml", 7, 9, "r")
 
 
-def test_error_empty_model(tmp_path: Path) -> None:
-    error = load_error(tmp_path, "bad.yaml", "models:\n  - {id: m, trigger: x, rules: []}\n")
-    assert "model 'm' has no rules" in error.message
-    assert where(error) == ("bad.yaml", 2, 5, None)
+def test_empty_model_and_rule_load_as_in_opendial(tmp_path: Path) -> None:
+    text = (
+        "models:\n  - {id: m, trigger: x, rules: []}\n"
+        "  - {id: n, trigger: [], rules: [{id: r, cases: []}]}\n"
+    )
+    domain = load_domain(write(tmp_path, "empty.yaml", text))
+    assert [(m.id, m.triggers, len(m.rules)) for m in domain.models] == [
+        ("m", ("x",), 0),
+        ("n", (), 1),
+    ]
+    assert domain.models[1].rules[0].cases == ()
 
 
 def test_error_mixing_prob_and_util(tmp_path: Path) -> None:
@@ -423,12 +431,6 @@ def test_error_unknown_format_version(tmp_path: Path) -> None:
     assert where(error) == ("bad.yaml", 1, 10, None)
 
 
-def test_error_unknown_parameter(tmp_path: Path) -> None:
-    error = _rule_error(tmp_path, "then: {prob: alpha, set: {a: b}}")
-    assert "unknown parameter 'alpha'" in error.message
-    assert where(error) == ("bad.yaml", 5, 9, "r")
-
-
 def test_error_unknown_file_type(tmp_path: Path) -> None:
     with pytest.raises(DomainError, match="unknown domain file type '.json'"):
         load_domain(write(tmp_path, "d.json", "{}"))
@@ -452,3 +454,16 @@ def test_default_rule_ids_skip_ids_given_explicitly(tmp_path: Path) -> None:
     )
     assert [m.id for m in domain.models] == ["model2", "model1"]
     assert [r.id for m in domain.models for r in m.rules] == ["rule2", "rule1", "rule3", "rule4"]
+
+
+def test_expression_functions_and_constants_load(tmp_path: Path) -> None:
+    body = 'then: {prob: "exp(-1/(2+pi))^2 % 1 + abs(-0.1)", set: {a: b}}'
+    text = MODEL.format("        " + body)
+    domain = load_domain(write(tmp_path, "arith.yaml", text))
+    weight = domain.models[0].rules[0].cases[0].outcomes[0].weight
+    assert evaluate(weight, {}) == pytest.approx((math.exp(-1 / (2 + math.pi)) ** 2) % 1 + 0.1)
+
+
+def test_undeclared_parameter_loads(tmp_path: Path) -> None:
+    domain = load_domain(write(tmp_path, "p.yaml", MODEL.format("        then: {prob: alpha}")))
+    assert domain.models[0].rules[0].cases[0].outcomes[0].weight == Parameter("alpha")

@@ -19,6 +19,8 @@ from kille.engine.domain import (
 )
 from kille.engine.expressions import Number, Parameter
 from kille.engine.opendial import read_opendial
+from kille.engine.system import DialogueSystem
+from kille.errors import EngineError
 
 
 def test_reads_domain1_initial_state_and_models() -> None:
@@ -428,10 +430,17 @@ def test_error_duplicate_rule_id(tmp_path: Path) -> None:
     assert where(error) == ("bad.xml", 3, 1, "r")
 
 
-def test_error_empty_model(tmp_path: Path) -> None:
-    error = load_error(tmp_path, "bad.xml", '<domain>\n  <model trigger="a" id="m"/>\n</domain>')
-    assert "model 'm' has no rules" in error.message
-    assert where(error) == ("bad.xml", 2, 3, None)
+def test_empty_model_rule_and_trigger_load_as_in_opendial(tmp_path: Path) -> None:
+    text = (
+        '<domain><model trigger="a" id="m"/>'
+        '<model trigger="" id="n"><rule id="r"/></model></domain>'
+    )
+    domain = read_opendial(write(tmp_path, "empty.xml", text))
+    assert [(m.id, m.triggers, len(m.rules)) for m in domain.models] == [
+        ("m", ("a",), 0),
+        ("n", (), 1),
+    ]
+    assert domain.models[1].rules[0].cases == ()
 
 
 def test_error_model_without_trigger(tmp_path: Path) -> None:
@@ -482,11 +491,13 @@ def test_error_free_text(tmp_path: Path) -> None:
     assert where(error) == ("bad.xml", 1, 1, None)
 
 
-def test_error_unknown_parameter(tmp_path: Path) -> None:
-    body = '<case><effect prob="theta"><set var="x" value="y"/></effect></case>'
-    message, place = _rule_error(tmp_path, body)
-    assert "unknown parameter 'theta'" in message
-    assert place == ("bad.xml", 1, 41, "r")
+def test_undeclared_parameter_loads_and_fails_when_read(tmp_path: Path) -> None:
+    text = RULE.format('<case><effect prob="theta"><set var="x" value="y"/></effect></case>')
+    system = DialogueSystem(read_opendial(write(tmp_path, "params.xml", text)))
+    system.start()
+    with pytest.raises(EngineError, match="parameter 'theta' has no numeric value") as caught:
+        system.add_content("a", "go")
+    assert caught.value.rule == "r"
 
 
 def test_error_parameter_component_out_of_range(tmp_path: Path) -> None:
@@ -500,22 +511,22 @@ def test_error_parameter_component_out_of_range(tmp_path: Path) -> None:
     assert error.rule == "r"
 
 
-def test_error_java_function(tmp_path: Path) -> None:
-    error = load_error(
-        tmp_path, "bad.xml", '<domain>\n<function name="f">my.Cls</function></domain>'
+def test_java_function_is_read_as_a_name_to_register(tmp_path: Path) -> None:
+    text = (
+        '<domain><function name="half">my.Half</function><model trigger="a"><rule id="r"><case>'
+        '<effect prob="half(1)"><set var="x" value="y"/></effect></case></rule></model></domain>'
     )
-    assert "names a Java class" in error.message
-    assert where(error) == ("bad.xml", 2, 1, None)
+    domain = read_opendial(write(tmp_path, "f.xml", text))
+    system = DialogueSystem(domain, functions={"half": lambda v: v / 2})
+    system.start()
+    system.add_content("a", "go")
+    assert system.query("x").prob("y") == pytest.approx(0.5)
+    unregistered = DialogueSystem(domain)
+    unregistered.start()
+    with pytest.raises(EngineError, match="unknown function 'half'"):
+        unregistered.add_content("a", "go")
 
 
 def test_error_not_a_domain(tmp_path: Path) -> None:
     error = load_error(tmp_path, "bad.xml", "<dialogue/>")
     assert "<dialogue> is not an OpenDial domain element" in error.message
-
-
-def test_error_rule_without_cases(tmp_path: Path) -> None:
-    error = load_error(
-        tmp_path, "bad.xml", '<domain><model trigger="a">\n<rule id="r"/></model></domain>'
-    )
-    assert "a rule needs at least one <case>" in error.message
-    assert where(error) == ("bad.xml", 2, 1, "r")
