@@ -58,9 +58,12 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
     try:
         actual = lookup(variable)
     except KeyError:
-        if condition.relation is Relation.IN and condition.value is not None:
+        if variable in bindings:  # a slot another condition bound: ``Day > 0`` after ``{Day}``
+            actual = bindings[variable]
+        elif condition.relation is Relation.IN and condition.value is not None:
             return _enumerate(variable, condition.value, bindings)
-        actual = None
+        else:
+            actual = None
     if condition.other_variable is not None:
         try:
             expected_text = format_value(lookup(template(condition.other_variable).fill(bindings)))
@@ -121,6 +124,26 @@ def values_equal(actual: Value, expected: Value) -> bool:
     if left is not None and right is not None:
         return left == right
     return actual == expected
+
+
+def prediction_match(predicted: Value, actual: Value, none_prob: float) -> float:
+    """How well an observed value meets its prediction, as OpenDial's equivalence node says.
+
+    ``none_prob`` when either is None; 1 for equal values or texts where one, as a template,
+    matches the other (``Request(Margherita,*)`` and ``Request(Margherita,one)``); for two sets
+    the share of the predicted elements that were observed; else 0.
+    """
+    if predicted is None or actual is None:
+        return none_prob
+    if format_value(predicted) == format_value(actual):
+        return 1.0
+    if isinstance(predicted, str) and isinstance(actual, str):
+        matched = template(predicted).match(actual) is not None
+        return 1.0 if matched or template(actual).match(predicted) is not None else 0.0
+    if isinstance(predicted, frozenset) and isinstance(actual, frozenset) and predicted:
+        observed = {format_value(item) for item in actual}
+        return sum(format_value(item) in observed for item in predicted) / len(predicted)
+    return 0.0
 
 
 def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from itertools import product
 
@@ -29,7 +29,7 @@ from kille.engine.domain import (
 from kille.engine.expressions import evaluate, evaluate_filled, parameters_of
 from kille.engine.templates import template
 from kille.engine.values import Value, split_top_level
-from kille.errors import EngineError, KilleError
+from kille.errors import EngineError, KilleError, TemplateError
 
 Functions = Mapping[str, Callable[..., object]]
 CACHE_SIZE = 4096
@@ -118,7 +118,10 @@ class AnchoredRule:
                 weight = 0.0
                 for index, bound in enumerate(found):
                     slots = {**assignment, **bound}
-                    effects.extend(_fill(outcome.effects, slots, self.rule.priority, functions))
+                    filled = _fill(outcome.effects, slots, self.rule.priority, functions)
+                    if self.rule.kind is RuleKind.PROBABILITY:
+                        filled = [_specified(effect, functions) for effect in filled]
+                    effects.extend(filled)
                     if index == 0:
                         weight = evaluate(outcome.weight, parameters, slots, functions)
                 outcomes.append((tuple(effects), weight))
@@ -140,6 +143,24 @@ def _fill(
             value = _call(template(raw).fill(slots), functions)
         filled.append(GroundEffect(variable, mode, value, priority))
     return filled
+
+
+def _specified(effect: GroundEffect, functions: Functions) -> GroundEffect:
+    """A probability rule's effect whose value is still a template (an unfilled slot, ``*``,
+    alternatives) sets None, as in OpenDial."""
+    value = effect.value
+    if not isinstance(value, str) or _is_call(value, functions):
+        return effect
+    try:
+        underspecified = template(value).underspecified
+    except TemplateError:
+        return effect
+    return replace(effect, value=None) if underspecified else effect
+
+
+def _is_call(text: str, functions: Functions) -> bool:
+    found = _CALL.match(text)
+    return found is not None and found.group(1) in functions
 
 
 def _reads_none(raw: str, slots: Bindings) -> bool:

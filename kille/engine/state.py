@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from kille.engine.conditions import prediction_match
 from kille.engine.distributions import (
     Categorical,
     Continuous,
@@ -301,26 +302,29 @@ class InformationState:
     def observe_predictions(self, variables: Iterable[str], none_prob: float) -> None:
         """Weigh new values against the predictions made for them (``X^p``), then drop those.
 
-        P(equal) is 1 for equal values, 0 for different ones and ``none_prob`` when either is None.
+        The match is weighed by :func:`~kille.engine.conditions.prediction_match`. As in
+        OpenDial, whose state keeps only the dependencies between a variable and its ancestors,
+        the evidence re-weights both sides but does not make the new value depend on what the
+        prediction depended on: a new value and a prediction held apart stay apart.
         """
         for variable in variables:
             predicted = f"{variable}^p"
             if variable.endswith("^p") or not self.has(predicted) or not self.has(variable):
                 continue
+            own = set(self._cluster_of(variable).variables) if variable in self._owner else set()
+            apart = predicted not in own
             cluster = self.merge((variable, predicted))
             actual_column, predicted_column = cluster.index(variable), cluster.index(predicted)
             weighted = {}
             for row, weight in cluster.rows.items():
-                actual, expected = row[actual_column], row[predicted_column]
-                if actual is None or expected is None:
-                    factor = none_prob
-                else:
-                    factor = 1.0 if format_value(actual) == format_value(expected) else 0.0
+                factor = prediction_match(row[predicted_column], row[actual_column], none_prob)
                 if factor > 0:
                     weighted[row] = weight * factor
             if weighted:
                 cluster.rows = self._bounded(weighted)
             self.remove(predicted)
+            if apart and variable in self._owner:
+                self._separate(self._cluster_of(variable), own)
 
     def tidy(self, cluster: Cluster, threshold: float) -> None:
         """Prune unlikely values, drop certain None variables, split independent variables off,
@@ -329,6 +333,19 @@ class InformationState:
         self._split(cluster)
 
     # ----------------------------------------------------------------- internals
+
+    def _separate(self, cluster: Cluster, group: set[str]) -> None:
+        """Replace the cluster by two: its ``group`` variables and the others, each keeping its
+        own joint distribution (the dependency between the two is dropped)."""
+        inside = tuple(v for v in cluster.variables if v in group)
+        outside = tuple(v for v in cluster.variables if v not in group)
+        if not inside or not outside:
+            return
+        del self._clusters[self._id_of(cluster)]
+        for variables in (inside, outside):
+            for variable in variables:
+                del self._owner[variable]
+            self._add_cluster(Cluster(variables, cluster.project(variables)))
 
     def _cluster_of(self, variable: str) -> Cluster:
         return self._clusters[self._owner[variable]]

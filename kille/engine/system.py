@@ -15,7 +15,7 @@ from typing import Protocol
 
 import numpy as np
 
-from kille.engine.conditions import values_equal
+from kille.engine.conditions import length, values_equal
 from kille.engine.domain import Domain, EffectMode, Model, RuleKind
 from kille.engine.rules import CACHE_SIZE, AnchoredRule, Effects, GroundEffect, StateNames, anchor
 from kille.engine.settings import EngineSettings
@@ -444,34 +444,46 @@ class DialogueSystem:
 
 
 def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
-    """The distribution of a variable given the effects on it drawn from the rules' outcomes.
+    """The distribution of a variable given the effects on it drawn from the rules' outcomes,
+    as OpenDial 1.4 combines them.
 
-    Only the best (lowest) priority counts. Adds build a set (united with set values); otherwise
-    the distinct values set split the mass evenly, discarded values excluded; no value is None.
+    Only the best (lowest) priority counts. None (a clear, an unfilled value) and discarded
+    values are no values at all. Adds (with no plain set of a value beside them) build a set;
+    otherwise each value gets a share in proportion to the effects that set it; no value is None.
     """
     if not effects:
         return [(None, 1.0)]
     best = min(e.priority for e in effects)
-    effects = [e for e in effects if e.priority == best]
-    discarded = {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
-    if any(e.mode is EffectMode.ADD for e in effects):
+    removed = {"None"} | {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
+    kept = [
+        e
+        for e in effects
+        if e.priority == best
+        and e.mode in (EffectMode.SET, EffectMode.ADD)
+        and format_value(e.value) not in removed
+    ]
+    adding = any(e.mode is EffectMode.ADD for e in effects) and not any(
+        e.mode is EffectMode.SET and e.value is not None and length(e.value) > 0 for e in effects
+    )
+    if adding:
         items: dict[str, Value] = {}
-        for effect in effects:
-            if effect.mode in (EffectMode.ADD, EffectMode.SET):
-                members = effect.value if isinstance(effect.value, frozenset) else [effect.value]
-                for item in members:
-                    if item is not None and format_value(item) not in discarded:
-                        items.setdefault(format_value(item), item)
+        for effect in kept:
+            members = effect.value if isinstance(effect.value, frozenset) else [effect.value]
+            for item in members:
+                if item is not None and format_value(item) not in removed:
+                    items.setdefault(format_value(item), item)
         return [(frozenset(items.values()), 1.0)]
     values: dict[str, Value] = {}
-    for effect in effects:
-        if effect.mode is EffectMode.SET and format_value(effect.value) not in discarded:
-            values.setdefault(format_value(effect.value), effect.value)
-        elif effect.mode is EffectMode.CLEAR:
-            values.setdefault("None", None)
+    counts: Counter[str] = Counter()
+    for effect in kept:
+        value = effect.value
+        if isinstance(value, frozenset) and len(removed) > 1:
+            value = frozenset(v for v in value if format_value(v) not in removed)
+        values.setdefault(format_value(value), value)
+        counts[format_value(value)] += 1
     if not values:
         return [(None, 1.0)]
-    return [(value, 1.0 / len(values)) for value in values.values()]
+    return [(value, counts[key] / len(kept)) for key, value in values.items()]
 
 
 def _components(

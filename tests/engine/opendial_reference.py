@@ -1,0 +1,101 @@
+"""Playing OpenDial's example domains with scripted users, as ``benchmarks/opendial/KilleDriver``
+plays them on Java OpenDial, and comparing the transcripts with those Java OpenDial wrote.
+
+A transcript starts with the system's first utterance; then, per user turn (``text (p) ; text
+(p)``), the turn and the most likely values of ``a_u``, ``a_m`` and the system variable after it.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from kille.engine import DialogueSystem, load_domain
+from kille.engine.values import format_value, parse_value
+
+DATA = Path(__file__).parent / "data"
+EXAMPLES = DATA / "opendial_repository" / "domains" / "examples"
+SCRIPTS = DATA / "opendial_scripts"
+TRANSCRIPTS = DATA / "opendial_transcripts"
+EXAMPLE_DIALOGUES = {
+    "step-by-step": "example-step-by-step_fixed.xml",
+    "flightbooking": "example-flightbooking.xml",
+    "pizzas": "example-pizzas.xml",
+    "pizzas-v2": "example-pizzas-v2.xml",
+}
+"""The scripted example dialogues: script name -> domain of ``domains/examples``."""
+_TURN = re.compile(r"^(?P<text>.*?)\s*\((?P<prob>[-+.\deE]+)\)\s*$")
+
+
+class FlightBookingModule:
+    """OpenDial's ``opendial.modules.examples.FlightBookingExample``: prices the offer."""
+
+    def start(self, system: DialogueSystem) -> None:
+        """Nothing to prepare."""
+
+    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
+        """On ``a_m = FindOffer``, make the offer: 179 EUR one way, 299 with a return trip."""
+        if "a_m" in updated and system.query("a_m").best() == "FindOffer":
+            one_way = system.query("ReturnDate").best() == "NoReturn"
+            system.add_content("a_m", f"MakeOffer({179 if one_way else 299})")
+
+
+MODULES = {"opendial.modules.examples.FlightBookingExample": FlightBookingModule}
+"""OpenDial's Java modules a domain may name in its ``modules`` setting, ported."""
+
+
+def script(name: str) -> list[str]:
+    """The user turns of a script, comments and blank lines left out."""
+    lines = (SCRIPTS / f"{name}.txt").read_text(encoding="utf-8").splitlines()
+    return [line.strip() for line in lines if line.strip() and not line.startswith("#")]
+
+
+def nbest(turn: str) -> dict[str, float]:
+    """``text (p) ; text (p)`` as a table (a text without a number has probability 1)."""
+    table: dict[str, float] = {}
+    for part in turn.split(";"):
+        found = _TURN.match(part.strip())
+        text, prob = (found["text"], float(found["prob"])) if found else (part.strip(), 1.0)
+        table[text] = table.get(text, 0.0) + prob
+    return table
+
+
+def example_system(domain_file: str | Path) -> DialogueSystem:
+    """A started system on an OpenDial domain, with the Java modules it names ported."""
+    domain = load_domain(domain_file)
+    system = DialogueSystem(domain)
+    named = str(domain.settings.get("modules", ""))
+    for module in (m.strip() for m in named.split(",") if m.strip()):
+        system.attach(MODULES[module]())
+    system.start()
+    return system
+
+
+def transcript(name: str) -> list[str]:
+    """kille's transcript of a scripted example dialogue."""
+    system = example_system(EXAMPLES / EXAMPLE_DIALOGUES[name])
+    say = system.settings.system
+    lines = [f"system: {_best(system, say)}"]
+    for turn in script(name):
+        system.add_user_input(nbest(turn))
+        lines.append(f"user: {turn}")
+        lines += [f"{var}: {_best(system, var)}" for var in ("a_u", "a_m")]
+        lines.append(f"system: {_best(system, say)}")
+    return lines
+
+
+def _best(system: DialogueSystem, variable: str) -> str:
+    return format_value(system.query(variable).best())
+
+
+def reference_transcripts(name: str) -> list[list[str]]:
+    """Every transcript Java OpenDial gave for the script (it samples: there may be several)."""
+    files = sorted(TRANSCRIPTS.glob(f"{name}.*.txt"))
+    return [f.read_text(encoding="utf-8").splitlines() for f in files]
+
+
+def normalise(line: str) -> str:
+    """A transcript line with white space collapsed and sets written in kille's order."""
+    label, _, value = line.partition(": ")
+    value = " ".join(value.split())
+    return f"{label}: {format_value(parse_value(value)) if label != 'user' else value}"
