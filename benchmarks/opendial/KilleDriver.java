@@ -42,6 +42,9 @@ public class KilleDriver {
 		case "probe":
 			probe(args[1], script(args[2]), java.util.Arrays.copyOfRange(args, 3, args.length));
 			break;
+		case "trace":
+			trace(args[1], script(args[2]), Integer.parseInt(args[3]));
+			break;
 		case "bench":
 			bench(args[1], script(args[2]), Integer.parseInt(args[3]),
 					Integer.parseInt(args[4]));
@@ -147,6 +150,32 @@ public class KilleDriver {
 				System.out.println("  " + variable + ": " + shown);
 			}
 		}
+	}
+
+	/** Which variables each round of the last turn processes, and a_m then. */
+	static void trace(String domainFile, List<String> turns, int upto) {
+		DialogueSystem system = system(domainFile);
+		for (int i = 0; i < upto - 1; i++) {
+			system.addUserInput(nbest(turns.get(i)));
+		}
+		system.attachModule(new opendial.modules.Module() {
+			public void start() {
+			}
+
+			public void trigger(opendial.DialogueState state, java.util.Collection<String> vars) {
+				System.out.println("round " + new java.util.TreeSet<String>(vars) + " a_m="
+						+ (state.hasChanceNode("a_m") ? state.queryProb("a_m").getBest() : "-")
+						+ " a_m'=" + (state.hasChanceNode("a_m'") ? "yes" : "-"));
+			}
+
+			public void pause(boolean toPause) {
+			}
+
+			public boolean isRunning() {
+				return true;
+			}
+		});
+		system.addUserInput(nbest(turns.get(upto - 1)));
 	}
 
 	static void bench(String domainFile, List<String> turns, int warm, int runs) {

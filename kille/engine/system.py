@@ -176,10 +176,10 @@ class DialogueSystem:
                         f"update (a rule cycle?); rules involved: {rules}"
                     )
             self._round(updated, writers)
+            if self.planner and self._actions and self._depth == 0:
+                self._plan()  # before the modules: OpenDial's planner is its first module
             for module in self.modules:
                 module.trigger(self, updated)
-            if self.planner and self._actions and self._depth == 0:
-                self._plan()
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: list[tuple[AnchoredRule, tuple[str, ...]]] = []
@@ -392,12 +392,12 @@ class DialogueSystem:
             utility = self._q_value(assignment, horizon)
             if utility > best_value + 1e-12:
                 best, best_value = assignment, utility
+        variables = sorted(self._actions)
         self.clear_decisions()
         if best is None or best_value < ACTION_THRESHOLD:
-            return
+            best = dict.fromkeys(variables)  # no action: each action variable becomes None
         for variable, action in best.items():
-            if action is not None:
-                self._observe(variable, {action: 1.0})
+            self._observe(variable, {action: 1.0})
 
     def _q_value(self, assignment: Mapping[str, Value], horizon: int) -> float:
         value = self._expected_utility(assignment)

@@ -28,16 +28,27 @@ _TURN = re.compile(r"^(?P<text>.*?)\s*\((?P<prob>[-+.\deE]+)\)\s*$")
 
 
 class FlightBookingModule:
-    """OpenDial's ``opendial.modules.examples.FlightBookingExample``: prices the offer."""
+    """OpenDial's ``opendial.modules.examples.FlightBookingExample``: prices the offer.
+
+    OpenDial triggers a module after the round's rules with the state as it was before them
+    (their outputs are still pending), kille with the state after them; so the port acts on the
+    value ``a_m`` had when the round began (what it saw at the end of the round before).
+    """
+
+    def __init__(self) -> None:
+        self.seen: object = None
 
     def start(self, system: DialogueSystem) -> None:
-        """Nothing to prepare."""
+        """Remember the first system action."""
+        self.seen = system.query("a_m").best()
 
     def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
         """On ``a_m = FindOffer``, make the offer: 179 EUR one way, 299 with a return trip."""
-        if "a_m" in updated and system.query("a_m").best() == "FindOffer":
+        processed, self.seen = self.seen, system.query("a_m").best()
+        if "a_m" in updated and processed == "FindOffer":
             one_way = system.query("ReturnDate").best() == "NoReturn"
-            system.add_content("a_m", f"MakeOffer({179 if one_way else 299})")
+            self.seen = offer = f"MakeOffer({179 if one_way else 299})"
+            system.add_content("a_m", offer)
 
 
 MODULES = {"opendial.modules.examples.FlightBookingExample": FlightBookingModule}
