@@ -1,7 +1,9 @@
-"""Engine benchmark: per-turn latency on OpenDial's step-by-step domain, scaling with the number
-of triggered rules, and memory over a long dialogue.
+"""Engine benchmark: per-turn latency on OpenDial's example domains (step-by-step, flight
+booking, pizzas) with their scripted users, an update firing 10 / 100 / 1,000 rules, and memory
+over a long dialogue; Java OpenDial measured in the same run, at steady state, when ``javac`` and
+``java`` are here (see ``benchmarks/opendial_java.py``).
 
-Run: ``python benchmarks/engine.py`` (add ``--quick`` for a short run).
+Run: ``python benchmarks/engine.py`` (``--quick`` for a short run, ``--no-java`` without Java).
 """
 
 from __future__ import annotations
@@ -9,9 +11,13 @@ from __future__ import annotations
 import argparse
 import gc
 import statistics
+import sys
+import tempfile
 import time
 import tracemalloc
 from pathlib import Path
+
+import opendial_java
 
 from kille.engine import DialogueSystem, load_domain
 from kille.engine.distributions import Categorical
@@ -31,6 +37,16 @@ from kille.engine.domain import (
 )
 from kille.engine.expressions import Number
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "engine"))
+from opendial_reference import (  # noqa: E402 - the scripted users live with the tests
+    EXAMPLE_DIALOGUES,
+    EXAMPLES,
+    SCRIPTS,
+    example_system,
+    nbest,
+    script,
+)
+
 STEP_BY_STEP = (
     Path(__file__).resolve().parent.parent
     / "tests/engine/data/opendial/example-step-by-step_fixed.xml"
@@ -47,22 +63,6 @@ TURNS: list[dict[str, float]] = [
     {"please turn right": 0.8},
     {"and turn a bit left": 0.3, "move a bit left": 0.3},
 ]
-
-
-def per_turn(systems: int, warmup: int) -> list[float]:
-    """Milliseconds per user turn, planner attached, over fresh systems after a warm-up."""
-    domain = load_domain(STEP_BY_STEP)
-    times: list[float] = []
-    for index in range(warmup + systems):
-        system = DialogueSystem(domain, planner=True)
-        system.start()
-        for turn in TURNS:
-            start = time.perf_counter()
-            system.add_user_input(turn)
-            elapsed = (time.perf_counter() - start) * 1000
-            if index >= warmup:
-                times.append(elapsed)
-    return times
 
 
 def many_rules(count: int) -> Domain:
@@ -121,25 +121,80 @@ def memory_growth(turns: int) -> tuple[float, float]:
     return early, late
 
 
+def example_turns(name: str, turns: int) -> list[float]:
+    """Milliseconds per user turn of a scripted example dialogue, replayed on fresh systems
+    until ``turns`` turns are timed (after one warm-up pass)."""
+    inputs = [nbest(turn) for turn in script(name)]
+    times: list[float] = []
+    passes = 0
+    while len(times) < turns:
+        system = example_system(EXAMPLES / EXAMPLE_DIALOGUES[name])
+        for turn in inputs:
+            start = time.perf_counter()
+            system.add_user_input(turn)
+            if passes:
+                times.append((time.perf_counter() - start) * 1000)
+        passes += 1
+    return times
+
+
+def java_figures(java: opendial_java.JavaOpenDial | None, *arguments: str) -> tuple[float, float]:
+    """Median and p90 milliseconds from the Java driver, or NaN when Java is absent."""
+    if java is None:
+        return float("nan"), float("nan")
+    words = java.run(*arguments).split()
+    return float(words[1]), float(words[3])
+
+
+def median_p90(times: list[float]) -> tuple[float, float]:
+    """The median and 90th percentile."""
+    ordered = sorted(times)
+    return statistics.median(ordered), ordered[int(0.9 * (len(ordered) - 1))]
+
+
+def compare_examples(java: opendial_java.JavaOpenDial | None, turns: int, warm: int) -> None:
+    """Print per-turn figures of kille and Java OpenDial on every example dialogue."""
+    print(f"per user turn, planner attached ({turns} turns timed; Java after {warm} warm-up turns)")
+    print(f"  {'domain':14s} {'kille median / p90':>21s} {'Java median / p90':>21s}  speed-up")
+    for name, domain in EXAMPLE_DIALOGUES.items():
+        median, p90 = median_p90(example_turns(name, turns))
+        files = (str(EXAMPLES / domain), str(SCRIPTS / f"{name}.txt"))
+        theirs, their_p90 = java_figures(java, "bench", *files, str(warm), str(turns))
+        kille_text = f"{median:8.2f} / {p90:6.2f} ms"
+        java_text = f"{theirs:8.2f} / {their_p90:6.2f} ms"
+        print(f"  {name:14s} {kille_text:>21s} {java_text:>21s}  {theirs / median:7.1f}x")
+
+
+def compare_rules(java: opendial_java.JavaOpenDial | None) -> None:
+    """Print the time of one update firing 10, 100 and 1,000 rules, kille and Java."""
+    print("one update firing N rules (median)")
+    for count in (10, 100, 1000):
+        ours = time_per_update(count, repeats=20)
+        warm = "200" if count < 1000 else "30"
+        theirs, _ = java_figures(java, "rules", str(count), warm, "20")
+        print(
+            f"  {count:5d} rules: kille {ours:8.2f} ms   Java {theirs:8.2f} ms"
+            f"   {theirs / ours:6.1f}x"
+        )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repetitions")
+    parser.add_argument("--no-java", action="store_true", help="do not measure Java OpenDial")
     args = parser.parse_args()
-    systems, turns = (5, 2_000) if args.quick else (20, 10_000)
-    times = sorted(per_turn(systems, warmup=5))
-    p90 = times[int(0.9 * (len(times) - 1))]
-    print(f"step-by-step domain, {systems} fresh systems x {len(TURNS)} turns, planner attached")
+    turns, warm, memory_turns = (200, 1000, 2_000) if args.quick else (1000, 3000, 10_000)
+    with tempfile.TemporaryDirectory(prefix="opendial-") as directory:
+        reason = "--no-java" if args.no_java else opendial_java.unavailable()
+        java = None if reason else opendial_java.build(Path(directory))
+        if java is None:
+            print(f"Java OpenDial not measured ({reason}): its columns are nan")
+        compare_examples(java, turns, warm)
+        compare_rules(java)
+    early, late = memory_growth(memory_turns)
     print(
-        f"  per turn: median {statistics.median(times):.2f} ms, p90 {p90:.2f} ms, "
-        f"max {times[-1]:.2f} ms   (target: median <= 2 ms, p90 <= 5 ms)"
-    )
-    print("time per update by number of triggered rules")
-    for count in (10, 100, 1000):
-        print(f"  {count:5d} rules: {time_per_update(count, repeats=20):8.2f} ms")
-    early, late = memory_growth(turns)
-    print(
-        f"memory over {turns} turns: {early:.0f} KiB after 1,000, {late:.0f} KiB at the end "
-        f"(growth {late - early:+.0f} KiB)"
+        f"memory over {memory_turns} step-by-step turns: {early:.0f} KiB after 1,000, "
+        f"{late:.0f} KiB at the end (growth {late - early:+.0f} KiB)"
     )
 
 

@@ -2,7 +2,8 @@
 // Our own code (MIT, like kille); OpenDial itself is built from its repository by build.py.
 //
 //   check FILE...                  one line per file: "ok FILE" or "refused FILE :: reason"
-//   run DOMAIN SCRIPT              the transcript of a scripted dialogue (see kille's tests)
+//   run DOMAIN SCRIPT              the transcript of a scripted dialogue (see kille's tests);
+//                                  values tied for most likely are all listed, joined by " || "
 //   probe DOMAIN SCRIPT VAR...      the distributions of VARs after each turn
 //   bench DOMAIN SCRIPT WARM RUNS  median and p90 milliseconds per user turn at steady state
 //   rules N WARM RUNS              milliseconds of one update firing N rules
@@ -115,8 +116,15 @@ public class KilleDriver {
 			return "None";
 		}
 		IndependentDistribution distrib = system.getContent(variable);
-		Value best = distrib.getBest();
-		return best.toString().replaceAll("\\s+", " ").trim();
+		double top = distrib.getProb(distrib.getBest());
+		List<String> tied = new ArrayList<String>();
+		for (Value value : distrib.getValues()) {
+			if (distrib.getProb(value) > top - 1e-6) {
+				tied.add(value.toString().replaceAll("\\s+", " ").trim());
+			}
+		}
+		Collections.sort(tied);
+		return String.join(" || ", tied);
 	}
 
 	static List<String> run(String domainFile, List<String> turns, boolean record) {

@@ -424,20 +424,26 @@ class InformationState:
         return rows
 
     def _prune(self, cluster: Cluster, threshold: float) -> None:
+        """Drop the rows where a variable's value is less likely than ``threshold`` given the
+        rest of the row: OpenDial prunes each node's table given its parents, so a value that
+        is rare overall but likely in some context stays."""
         if threshold <= 0:
             return
         for variable in cluster.variables:
             if variable in self._priors:
                 continue
             column = cluster.index(variable)
-            marginal = cluster.marginal(variable)
-            rare = {format_value(v) for v, p in marginal.items() if p < threshold}
-            if rare and len(rare) < len(marginal):
-                kept = {
-                    r: w for r, w in cluster.rows.items() if format_value(r[column]) not in rare
-                }
-                if kept:
-                    cluster.rows = self._bounded(kept)
+            context: dict[Row, float] = {}
+            for row, weight in cluster.rows.items():
+                rest = row[:column] + row[column + 1 :]
+                context[rest] = context.get(rest, 0.0) + weight
+            kept = {
+                row: weight
+                for row, weight in cluster.rows.items()
+                if weight >= threshold * context[row[:column] + row[column + 1 :]]
+            }
+            if kept and len(kept) < len(cluster.rows):
+                cluster.rows = self._bounded(kept)
 
     def _split(self, cluster: Cluster) -> None:
         """Move out every variable that is independent of the rest of its cluster."""

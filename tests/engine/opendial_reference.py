@@ -82,9 +82,10 @@ def example_system(domain_file: str | Path) -> DialogueSystem:
     return system
 
 
-def transcript(name: str) -> list[str]:
-    """kille's transcript of a scripted example dialogue."""
-    system = example_system(EXAMPLES / EXAMPLE_DIALOGUES[name])
+def transcript(name: str, domain_file: Path | None = None) -> list[str]:
+    """kille's transcript of a scripted example dialogue (on another copy of the domain when
+    ``domain_file`` is given)."""
+    system = example_system(domain_file or EXAMPLES / EXAMPLE_DIALOGUES[name])
     say = system.settings.system
     lines = [f"system: {_best(system, say)}"]
     for turn in script(name):
@@ -105,8 +106,24 @@ def reference_transcripts(name: str) -> list[list[str]]:
     return [f.read_text(encoding="utf-8").splitlines() for f in files]
 
 
-def normalise(line: str) -> str:
-    """A transcript line with white space collapsed and sets written in kille's order."""
+def normalise(line: str) -> tuple[str, frozenset[str]]:
+    """A transcript line as its label and the values it allows: white space collapsed, sets in
+    kille's order, and every value of a tie (Java writes them joined by ``||``)."""
     label, _, value = line.partition(": ")
-    value = " ".join(value.split())
-    return f"{label}: {format_value(parse_value(value)) if label != 'user' else value}"
+    if label == "user":
+        return label, frozenset({" ".join(value.split())})
+    options = value.split(" || ")
+    return label, frozenset(format_value(parse_value(" ".join(o.split()))) for o in options)
+
+
+def matches(ours: list[str], reference: list[str]) -> list[str]:
+    """The lines where kille's transcript leaves Java's (empty when it follows it all along)."""
+    problems = (
+        [f"{len(ours)} lines, OpenDial {len(reference)}"] if len(ours) != len(reference) else []
+    )
+    for number, (mine, theirs) in enumerate(zip(ours, reference, strict=False), 1):
+        label, value = normalise(mine)
+        expected_label, allowed = normalise(theirs)
+        if label != expected_label or not value <= allowed:
+            problems.append(f"line {number}: kille '{mine}', OpenDial '{theirs}'")
+    return problems
