@@ -16,7 +16,7 @@ from typing import Protocol
 import numpy as np
 
 from kille.engine.conditions import length, values_equal
-from kille.engine.domain import Domain, EffectMode, Model, RuleKind
+from kille.engine.domain import Domain, EffectMode, Model, Rule, RuleKind
 from kille.engine.rules import CACHE_SIZE, AnchoredRule, Effects, GroundEffect, StateNames, anchor
 from kille.engine.settings import EngineSettings
 from kille.engine.state import Cluster, InformationState, Marginal, Row
@@ -65,7 +65,7 @@ class DialogueSystem:
         self._actions: dict[str, dict[str, Value]] = {}
         self._new: dict[str, None] = {}
         self._depth = 0
-        self._anchored: dict[AnchoredRule, AnchoredRule] = {}
+        self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
 
     # ----------------------------------------------------------------- public API
 
@@ -189,10 +189,7 @@ class DialogueSystem:
                 continue
             changed = False
             for rule in model.rules:
-                for fresh in anchor(rule, model.id, names, self.state.parameters.__contains__):
-                    if len(self._anchored) >= CACHE_SIZE:
-                        self._anchored.clear()
-                    anchored = self._anchored.setdefault(fresh, fresh)
+                for anchored in self._anchor(rule, model.id, names):
                     outputs = self._output_variables(anchored)
                     if outputs is None:
                         continue
@@ -207,6 +204,18 @@ class DialogueSystem:
                 break
         if probability:
             self._apply(probability)
+
+    def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
+        """The rule anchored in a state with these variables, kept (with the anchored rules'
+        caches of outputs) while the domain lives: rules are keyed by identity, not by value."""
+        key = (id(rule), model_id, names.known)
+        found = self._anchored.get(key)
+        if found is None:
+            if len(self._anchored) >= CACHE_SIZE:
+                self._anchored.clear()
+            found = anchor(rule, model_id, names, self.state.parameters.__contains__)
+            self._anchored[key] = found
+        return found
 
     def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
         return list(product(*(self.state.support(v) for v in variables)))
