@@ -66,6 +66,7 @@ class DialogueSystem:
         self._new: dict[str, None] = {}
         self._depth = 0
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
+        self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
 
     # ----------------------------------------------------------------- public API
 
@@ -213,7 +214,9 @@ class DialogueSystem:
         if found is None:
             if len(self._anchored) >= CACHE_SIZE:
                 self._anchored.clear()
-            found = anchor(rule, model_id, names, self.state.parameters.__contains__)
+                self._distinct.clear()
+            fresh = anchor(rule, model_id, names, self.state.parameters.__contains__)
+            found = [self._distinct.setdefault(_identity(a), a) for a in fresh]
             self._anchored[key] = found
         return found
 
@@ -525,6 +528,17 @@ def connected(keys: list[set[str]]) -> list[list[int]]:
     for index in range(len(keys)):
         groups.setdefault(root(index), []).append(index)
     return list(groups.values())
+
+
+def _identity(anchored: AnchoredRule) -> tuple[object, ...]:
+    """What makes two anchored rules the same, with the rule by identity (cheap to hash)."""
+    return (
+        id(anchored.rule),
+        anchored.model_id,
+        anchored.bindings,
+        anchored.inputs,
+        anchored.parameters,
+    )
 
 
 def _triggered(model: Model, updated: set[str]) -> bool:
