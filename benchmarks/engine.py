@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import gc
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -142,7 +143,11 @@ def java_figures(java: opendial_java.JavaOpenDial | None, *arguments: str) -> tu
     """Median and p90 milliseconds from the Java driver, or NaN when Java is absent."""
     if java is None:
         return float("nan"), float("nan")
-    words = java.run(*arguments).split()
+    try:
+        words = java.run(*arguments, timeout=1800).split()
+    except subprocess.TimeoutExpired:
+        print(f"  (Java OpenDial took more than 30 minutes for {' '.join(arguments[:2])})")
+        return float("nan"), float("nan")
     return float(words[1]), float(words[3])
 
 
@@ -170,8 +175,8 @@ def compare_rules(java: opendial_java.JavaOpenDial | None) -> None:
     print("one update firing N rules (median)")
     for count in (10, 100, 1000):
         ours = time_per_update(count, repeats=20)
-        warm = "200" if count < 1000 else "30"
-        theirs, _ = java_figures(java, "rules", str(count), warm, "20")
+        warm, runs = {10: ("200", "20"), 100: ("20", "10")}.get(count, ("3", "3"))
+        theirs, _ = java_figures(java, "rules", str(count), warm, runs)
         print(
             f"  {count:5d} rules: kille {ours:8.2f} ms   Java {theirs:8.2f} ms"
             f"   {theirs / ours:6.1f}x"
