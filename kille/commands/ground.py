@@ -5,14 +5,11 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from kille.backends.frame import RGBDFrame
-from kille.backends.registry import open_backend
-from kille.grounding import Grounder, GroundingResult
-from kille.parser.incremental import IncrementalParser, words_of
-from kille.parser.lexicon import Lexicon
-from kille.perception.search_config import SearchConfig
-from kille.perception.visual_search import SearchManager
+if TYPE_CHECKING:
+    from kille.agent.grounding import Grounder, GroundingResult
+    from kille.frame import RGBDFrame
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -41,6 +38,13 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_ground(args: argparse.Namespace) -> int:
     """Ground ``args.text`` in one frame of ``args.backend`` and print the result."""
+    from kille.agent.grounding import Grounder
+    from kille.backends.registry import open_backend
+    from kille.parser.incremental import IncrementalParser
+    from kille.parser.lexicon import Lexicon
+    from kille.perception.search_config import SearchConfig
+    from kille.perception.visual_search import SearchManager
+
     config = SearchConfig.load(args.config) if args.config else SearchConfig.default()
     lexicon = Lexicon.load(args.lexicon) if args.lexicon else Lexicon.default()
     manager = SearchManager(config, attention=not args.no_attention, random_state=args.seed)
@@ -51,15 +55,21 @@ def run_ground(args: argparse.Namespace) -> int:
         result = ground_printing_candidates(grounder, args.text, frame)
     else:
         result = grounder.ground(args.text, frame)
+    from kille.agent.agent import RULES
+    from kille.agent.grounding import rules_reply
+
+    reply = rules_reply(grounder.facts(result), result.act, RULES)
     if args.json:
-        print(json.dumps(result_json(result)))
+        print(json.dumps(result_json(result, reply)))
     else:
-        print_result(result)
+        print_result(result, reply)
     return 0
 
 
 def ground_printing_candidates(grounder: Grounder, text: str, frame: RGBDFrame) -> GroundingResult:
     """Ground word by word, printing each open entity's satisfying objects after every word."""
+    from kille.parser.incremental import words_of
+
     for word in words_of(text):
         grounder.add(word)
         found = grounder.look(frame)
@@ -71,10 +81,11 @@ def ground_printing_candidates(grounder: Grounder, text: str, frame: RGBDFrame) 
     return grounder.commit(frame)
 
 
-def result_json(result: GroundingResult) -> dict[str, object]:
-    """``reply``, ``referents`` (object ids), ``seconds`` (or null), plus the act and outcome."""
+def result_json(result: GroundingResult, reply: str | None) -> dict[str, object]:
+    """``reply`` (the rules', or null), ``referents`` (object ids), ``seconds`` (or null), plus
+    the act and outcome."""
     return {
-        "reply": result.reply,
+        "reply": reply,
         "referents": list(result.referents),
         "seconds": result.seconds,
         "act": str(result.act),
@@ -82,9 +93,9 @@ def result_json(result: GroundingResult) -> dict[str, object]:
     }
 
 
-def print_result(result: GroundingResult) -> None:
-    """The reply, the act, the referents and the time, one per line."""
-    print(result.reply)
+def print_result(result: GroundingResult, reply: str | None) -> None:
+    """The rules' reply, the act, the referents and the time, one per line."""
+    print(reply if reply is not None else f"(no reply without perception: {result.outcome})")
     print(f"act: {result.act}")
     print(f"referents: {', '.join(result.referents) or '-'}")
     seconds = "-" if result.seconds is None else f"{result.seconds:.4f} s CPU until found"

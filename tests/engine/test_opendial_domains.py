@@ -6,8 +6,8 @@ from pathlib import Path
 import pytest
 
 from kille.engine import load_domain
-from kille.engine.domain_compare import same_domain
-from kille.engine.writer import write_yaml
+from kille.engine.writers.domain_compare import same_domain
+from kille.engine.writers.writer import write_yaml
 from kille.errors import DomainError
 
 REPOSITORY = Path(__file__).parent / "data" / "opendial_repository"
@@ -57,7 +57,7 @@ CONVERSION_FAILS = {
     "test/domains/refres_nlushallow.xml",
 }
 """The YAML writer cannot yet write long values or several values per variable in an outcome:
-issue 12 fixes ``kille/engine/writer.py``; these marks go when it lands."""
+issue 12 fixes ``kille/engine/writers/writer.py``; these marks go when it lands."""
 
 
 def test_every_domain_of_the_repository_is_here() -> None:

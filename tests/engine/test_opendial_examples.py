@@ -15,7 +15,7 @@ from opendial_reference import (
 )
 
 from kille.engine import load_domain
-from kille.engine.writer import write_yaml
+from kille.engine.writers.writer import write_yaml
 
 CONVERSION_FAILS = {"flightbooking", "pizzas", "pizzas-v2"}
 """The writer cannot yet convert these domains (issue 12); their marks go when it lands."""

@@ -18,7 +18,7 @@ from kille.engine.domain import (
     RuleKind,
 )
 from kille.engine.expressions import Number, Parameter
-from kille.engine.opendial import read_opendial
+from kille.engine.readers.opendial import read_opendial
 from kille.engine.system import DialogueSystem
 from kille.errors import EngineError
 

@@ -12,27 +12,19 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kille.agent_actions import Action, PerceptionActions
+from kille.agent.actions import Action, PerceptionActions
 from kille.backends.base import FunctionBackend
-from kille.backends.frame import RGBDFrame
-from kille.backends.registry import open_backend
-from kille.errors import BackendError, KilleError
+from kille.errors import BackendError, CommandError, KilleError
+from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.console_client import ConsoleClient
 from kille.net.dialogue_node import DialogueNode
 from kille.net.network_camera import NetworkCamera
-from kille.net.perception_commands import CommandError, decode_facts, encode_facts
+from kille.net.perception_commands import decode_facts, encode_facts
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import CAMERA_RGB, DIALOGUE_SAY, DIALOGUE_TURN, PERCEPTION_LABELS, STRING
-
-
-@pytest.fixture(scope="module")
-def cup_frames() -> list[RGBDFrame]:
-    with open_backend("synthetic:small") as backend:
-        backend.show("cup-1")  # type: ignore[attr-defined]
-        return [backend.read() for _ in range(3)]
 
 
 class Streaming:

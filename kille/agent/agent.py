@@ -1,0 +1,304 @@
+"""The KILLE agent: the wiring the paper's ROSDial and Kille Core do.
+
+One turn: the tutor's words go one by one to the incremental parser, whose events start and narrow
+visual searches at once (:class:`~kille.agent.grounding.Grounder`); when the utterance ends, what
+the searches found and the dialogue act (``a_u``) enter the information state; the dialogue rules
+fire, the planner chooses an action (``a_m``), :class:`~kille.agent.actions.PerceptionActions`
+carries it out on perception and writes the results back as facts; more rules fire, and the reply
+is the system utterance variable (``u_m``). Every word of a reply is written in the YAML rules.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from kille.agent.actions import USER_ACT, PerceptionActions, write_facts
+from kille.agent.grounding import Grounder, GroundingResult
+from kille.backends.base import SCENE_CONTROL, Backend
+from kille.engine import DialogueSystem, Module, load_domain
+from kille.engine.recorder import ReplyRecorder
+from kille.errors import KilleError, PerceptionError
+from kille.frame import RGBDFrame
+from kille.parser.events import EntityOpened, UtteranceComplete
+from kille.parser.incremental import IncrementalParser, words_of
+from kille.parser.lexicon import Lexicon
+from kille.parser.logical_form import DialogueAct, not_understood
+from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
+from kille.perception.perceiver import Perception
+from kille.perception.visual_search import SearchManager
+
+RULES = Path(str(resources.files("kille.dialogue_rules").joinpath("kille.yaml")))
+"""The dialogue rules of the paper's games."""
+
+
+LEXICON_FILE = "lexicon.yaml"
+"""The lexicon (with the nouns taught) in a memory folder."""
+
+DEFAULT_SCANS = 5
+"""Consecutive scans per observation. The paper averages over 10; on the synthetic scene a scan
+costs about 40 ms (rendering, segmentation, SIFT), and 5 keep the median reply within 250 ms."""
+
+RECENT_FRAMES = 10
+"""Frames of an unchanged scripted scene the agent keeps (the paper's 10 scans)."""
+
+MAX_WORDS = 60
+"""Longer utterances are not parsed: nobody teaches a robot in 60 words, and a flood of text
+must not stall the session."""
+
+_SAFE_ACT = re.compile(r"^[\w\s,()\[\]'\-]*$")
+
+
+@dataclass(frozen=True)
+class Turn:
+    """One exchange.
+
+    Attributes:
+        user: What the tutor said (None for a turn the agent takes on its own).
+        act: The dialogue act the utterance became (None for the agent's own turns).
+        replies: What the agent said, in order (usually one).
+    """
+
+    user: str | None
+    act: str | None
+    replies: tuple[str, ...]
+
+    @property
+    def reply(self) -> str | None:
+        """The last thing said this turn, or None."""
+        return self.replies[-1] if self.replies else None
+
+
+class Agent:
+    """A tutor's conversation partner: a backend, perception, the parser and the engine.
+
+    Building an agent only configures it; :meth:`setup` loads what was learned and the rules and
+    starts the dialogue system (``Agent(camera).setup()``). The parts are passed in, with the
+    in-process ones as defaults; the distributed dialogue node passes remote ones.
+
+    Args:
+        backend: An open backend (the agent does not close it; see :meth:`switch_backend`).
+        rules: The dialogue domain (YAML or OpenDial XML).
+        memory: A folder learned models are loaded from and saved to after every learning event,
+            or None to keep them in memory only.
+        scans: Consecutive scans per observation.
+        told_of_changes: The caller calls :meth:`notice_scene_change` after every change to a
+            scene under its control (the scenario runner and the console do), so the frames
+            read since the last change still show the scene and are used again.
+        perception: The perception the actions run on (default: a fresh :class:`Perception`,
+            loaded from ``memory`` by :meth:`setup`).
+        lexicon: The parser's lexicon (default: the one in ``memory``, else the bundled one).
+        actions: The engine module that carries out the planner's perception actions (default:
+            :class:`PerceptionActions` on ``perception``).
+        nouns: What checks taught nouns in visual searches (default: :class:`LearnedNouns` of
+            ``perception``).
+    """
+
+    def __init__(
+        self,
+        backend: Backend,
+        rules: str | Path = RULES,
+        memory: str | Path | None = None,
+        scans: int = DEFAULT_SCANS,
+        told_of_changes: bool = False,
+        *,
+        perception: Perception | None = None,
+        lexicon: Lexicon | None = None,
+        actions: Module | None = None,
+        nouns: NounRecogniser | None = None,
+    ) -> None:
+        self.backend = backend
+        self.rules = Path(rules)
+        self.told_of_changes = told_of_changes
+        self.memory = Path(memory) if memory is not None else None
+        self.perception = perception if perception is not None else Perception()
+        self.lexicon = lexicon
+        self.searches = SearchManager(
+            learned=nouns if nouns is not None else LearnedNouns(self.perception)
+        )
+        self.actions = actions or PerceptionActions(self.perception, self.frames, self.save, scans)
+        self.recorder = ReplyRecorder()
+        self.parser: IncrementalParser
+        self.grounder: Grounder
+        self.system: DialogueSystem
+        self._recent: list[RGBDFrame] = []
+        self._scene_changed = False
+        self._heard = 0
+        self._words: list[str] = []
+
+    def setup(self) -> Agent:
+        """Load what was learned from the memory folder and the rules, and start the dialogue
+        system (its first reply, if any, is dropped); returns self.
+
+        Raises:
+            KilleError: A corrupt memory folder or lexicon, or a bad rules file.
+        """
+        lexicon = self.lexicon
+        if self.memory is not None:
+            self.perception.load(self.memory)
+            if lexicon is None and (self.memory / LEXICON_FILE).exists():
+                lexicon = Lexicon.load(self.memory / LEXICON_FILE)
+        self.parser = IncrementalParser(lexicon or Lexicon.default())
+        self.grounder = Grounder(self.searches, self.parser)
+        self.system = DialogueSystem(load_domain(self.rules))
+        self.system.attach(self.actions)
+        self.system.attach(self.recorder)
+        self.system.start()
+        self.recorder.take(self.system)
+        return self
+
+    # ------------------------------------------------------------------ senses
+
+    def frames(self, count: int) -> list[RGBDFrame]:
+        """The latest ``count`` frames.
+
+        Frames are read anew, except from a scene under the caller's control when the agent is
+        told of its changes: then only the frames not yet read since the last change are read
+        (as from a camera that keeps delivering frames, the agent has them when the tutor stops
+        speaking).
+        """
+        count = max(count, 1)
+        if not self._unchanged():
+            self._recent = []
+        missing = count - len(self._recent)
+        self._recent += [self.backend.read() for _ in range(max(missing, 0))]
+        self._recent = self._recent[-max(count, RECENT_FRAMES) :]
+        self._scene_changed = False
+        return self._recent[-count:]
+
+    def frame(self) -> RGBDFrame:
+        """The newest frame read, reading one when there is none yet."""
+        return self._recent[-1] if self._recent else self.frames(1)[0]
+
+    def _unchanged(self) -> bool:
+        """Whether the frames read so far still show the scene."""
+        scripted = self.told_of_changes and SCENE_CONTROL in self.backend.capabilities
+        return scripted and not self._scene_changed
+
+    def switch_backend(self, backend: Backend) -> None:
+        """Take frames from another open backend from now on."""
+        self.backend = backend
+        self._recent = []
+
+    # ------------------------------------------------------------------ turns
+
+    def say(self, text: str) -> Turn:
+        """The tutor says ``text``; the agent answers (always: unreadable input gets a polite
+        reply from the rules)."""
+        for word in words_of(text):
+            self.hear(word)
+        return self.end_utterance(text)
+
+    def say_nbest(self, hypotheses: Mapping[str, float]) -> Turn:
+        """A recogniser's n-best list: the best hypothesis is heard word by word and grounded,
+        the others are parsed, and ``a_u`` takes each act with its hypothesis' probability (the
+        planner then weighs the actions by them).
+
+        Raises:
+            KilleError: The probabilities are negative or add up to more than 1.
+        """
+        if not hypotheses:
+            return self.say("")
+        if any(p < 0 for p in hypotheses.values()) or sum(hypotheses.values()) > 1 + 1e-6:
+            raise KilleError("n-best probabilities must be at least 0 and add up to at most 1")
+        best = max(hypotheses, key=lambda text: hypotheses[text])
+        alternatives = {text: p for text, p in hypotheses.items() if text != best}
+        for word in words_of(best):
+            self.hear(word)
+        return self.end_utterance(best, alternatives, hypotheses[best])
+
+    def hear(self, word: str) -> None:
+        """The next word of the tutor's utterance: parsed at once, its searches started."""
+        self._heard += 1
+        if self._heard <= MAX_WORDS:
+            self._words.append(word)
+            self.grounder.add(word)
+
+    def end_utterance(
+        self,
+        text: str | None = None,
+        alternatives: Mapping[str, float] | None = None,
+        confidence: float = 1.0,
+    ) -> Turn:
+        """The utterance is over: ground it, let the rules answer, return the reply.
+
+        Args:
+            text: The utterance as typed, for the turn's record.
+            alternatives: Other hypotheses of the recogniser with their probabilities.
+            confidence: The probability of the words heard.
+        """
+        words, self._words = self._words, []
+        grounding = self._ground(words)
+        act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
+        self._heard = 0
+        write_facts(self.system, self.grounder.facts(grounding) if act is grounding.act else {})
+        acts = {str(act): confidence}
+        for alternative, probability in (alternatives or {}).items():
+            other = str(_safe(self._parse(words_of(alternative)[:MAX_WORDS])))
+            acts[other] = acts.get(other, 0.0) + probability
+        self.system.add_content(USER_ACT, acts)
+        replies = self.recorder.take(self.system)
+        if not replies:
+            self.system.add_content("unanswered", str(act))
+            replies = self.recorder.take(self.system)
+        return Turn(text, str(act), replies)
+
+    def notice_scene_change(self) -> Turn:
+        """Something changed in view: let the rules decide whether to look and speak.
+
+        Call it after changing a synthetic scene: until then the agent may answer questions
+        from the last frame it read.
+        """
+        self._scene_changed = True
+        self.system.add_content("scene", "Changed")
+        return Turn(None, None, self.recorder.take(self.system))
+
+    def _ground(self, words: list[str]) -> GroundingResult:
+        """Commit the utterance and run its searches; a frame vision cannot read (no table in
+        view) gives the outcome ``no-view`` and the act parsed anew from the words."""
+        try:
+            return self.grounder.commit(self._grounding_frame())
+        except PerceptionError:
+            return GroundingResult(self._parse(words), (), None, "no-view")
+
+    def _parse(self, words: list[str]) -> DialogueAct:
+        """The act of an utterance, parsed apart from the incremental one (and its searches)."""
+        trace = IncrementalParser(self.parser.lexicon).parse(" ".join(words))
+        return next(e.act for e in trace[-1][1] if isinstance(e, UtteranceComplete))
+
+    def _grounding_frame(self) -> RGBDFrame:
+        """The newest frame (see :meth:`frames`) when the utterance refers to things, else the
+        last one read (text without referents needs none)."""
+        if any(isinstance(event, EntityOpened) for event in self.parser.events):
+            return self.frames(1)[-1]
+        return self.frame()
+
+    # ------------------------------------------------------------------ memory
+
+    def save(self) -> None:
+        """Write what was learned (models and taught nouns) into the memory folder, if any."""
+        if self.memory is not None:
+            self.save_to(self.memory)
+
+    def save_to(self, directory: str | Path) -> None:
+        """Write what was learned into ``directory``."""
+        self.perception.save(directory)
+        self.parser.lexicon.save(Path(directory) / LEXICON_FILE)
+
+    def load_from(self, directory: str | Path) -> None:
+        """Replace what was learned by what ``directory`` holds."""
+        self.perception.load(directory)
+        if (Path(directory) / LEXICON_FILE).exists():
+            self.parser.lexicon = Lexicon.load(Path(directory) / LEXICON_FILE)
+
+
+def _safe(act: DialogueAct) -> DialogueAct:
+    """The act, or NotUnderstood when its text holds characters a rule template would read as
+    syntax (slots, wildcards, arithmetic)."""
+    text = str(act)
+    if _SAFE_ACT.match(text) and "*" not in text:
+        return act
+    return not_understood()
