@@ -279,6 +279,64 @@ class _InProcessPublisher(Publisher):
         self._session._send(self.topic, self.msgtype, self._qos, message, attachment)
 
 
+SAMPLE_MISS_HEARTBEAT_S = 0.5
+"""rmw_zenoh's period of the sporadic heartbeat of a reliable transient-local publisher."""
+
+
+@dataclass(frozen=True)
+class AdvancedQoS:
+    """The Zenoh AdvancedPublisher / AdvancedSubscriber options rmw_zenoh derives from a QoS
+    (its ``rmw_publisher_data.cpp`` and ``rmw_subscription_data.cpp``).
+
+    Attributes:
+        cache_depth: Transient local: the publisher caches this many samples (0: no cache, a
+            plain publisher) and can be detected through liveliness.
+        history_depth: Transient local: the subscriber asks every publisher it detects, late
+            ones included, for this many samples (0: a plain subscriber) and can be detected.
+        heartbeat_s: Reliable and transient local: the publisher's sporadic heartbeat period
+            (sent when samples were published since the last), so subscribers detect missed
+            samples (``None``: no heartbeat).
+        recovery: Reliable and transient local: the subscriber follows the heartbeats and
+            fetches the samples it missed from the publisher's cache.
+    """
+
+    cache_depth: int = 0
+    history_depth: int = 0
+    heartbeat_s: float | None = None
+    recovery: bool = False
+
+    @classmethod
+    def of(cls, qos: QoS) -> AdvancedQoS:
+        """rmw_zenoh's options for ``qos``."""
+        if not qos.transient_local:
+            return cls()
+        if not qos.reliable:
+            return cls(qos.depth, qos.depth)
+        return cls(qos.depth, qos.depth, SAMPLE_MISS_HEARTBEAT_S, True)
+
+    def publisher_options(self) -> dict[str, Any]:
+        """Keyword arguments of ``zenoh.ext.declare_advanced_publisher``."""
+        options: dict[str, Any] = {
+            "cache": zenoh.ext.CacheConfig(self.cache_depth),
+            "publisher_detection": True,
+        }
+        if self.heartbeat_s is not None:
+            options["sample_miss_detection"] = zenoh.ext.MissDetectionConfig(
+                sporadic_heartbeat=self.heartbeat_s
+            )
+        return options
+
+    def subscriber_options(self) -> dict[str, Any]:
+        """Keyword arguments of ``zenoh.ext.declare_advanced_subscriber``."""
+        history = zenoh.ext.HistoryConfig(
+            detect_late_publishers=True, max_samples=self.history_depth
+        )
+        options: dict[str, Any] = {"history": history, "subscriber_detection": True}
+        if self.recovery:
+            options["recovery"] = zenoh.ext.RecoveryConfig(heartbeat=True)
+        return options
+
+
 class ZenohSession(Session):
     """A Zenoh session speaking rmw_zenoh's layout, announcing its node and entities.
 
@@ -300,7 +358,8 @@ class ZenohSession(Session):
         self._declare_token(config.wire.node_token(self.zid, 0, node, namespace))
 
     def publisher(self, topic: str, msgtype: str, qos: QoS = COMMAND_QOS) -> Publisher:
-        """A publisher; congestion control DROP on every QoS, as rmw_zenoh does."""
+        """A publisher; congestion control DROP on every QoS, as rmw_zenoh does, and with a
+        transient-local QoS a cache of ``depth`` samples (:class:`AdvancedQoS`)."""
         token_key, _ = self._announce(topic, msgtype, qos, publisher=True)
         key = self.wire.key(topic, msgtype)
         options: dict[str, Any] = {
@@ -310,13 +369,10 @@ class ZenohSession(Session):
             if qos.reliable
             else zenoh.Reliability.BEST_EFFORT,
         }
-        if qos.transient_local:
+        advanced = AdvancedQoS.of(qos)
+        if advanced.cache_depth:
             declared: Any = zenoh.ext.declare_advanced_publisher(
-                self._session,
-                key,
-                cache=zenoh.ext.CacheConfig(qos.depth),
-                publisher_detection=True,
-                **options,
+                self._session, key, **advanced.publisher_options(), **options
             )
         else:
             declared = self._session.declare_publisher(key, **options)
@@ -326,14 +382,15 @@ class ZenohSession(Session):
     def subscribe(
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
     ) -> Subscription:
-        """Subscribe; with a transient-local QoS, late-joiner history is asked for."""
+        """Subscribe; with a transient-local QoS, history is asked of every publisher found
+        (late joiners included), and with a reliable one missed samples are recovered."""
         _, token = self._announce(topic, msgtype, qos, publisher=False)
         key = self.wire.key(topic, msgtype)
         handler = self._handler(topic, msgtype, callback)
-        if qos.transient_local:
-            history = zenoh.ext.HistoryConfig(detect_late_publishers=True, max_samples=qos.depth)
+        advanced = AdvancedQoS.of(qos)
+        if advanced.history_depth:
             declared: Any = zenoh.ext.declare_advanced_subscriber(
-                self._session, key, handler, history=history
+                self._session, key, handler, **advanced.subscriber_options()
             )
         else:
             declared = self._session.declare_subscriber(key, handler)

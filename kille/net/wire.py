@@ -15,12 +15,12 @@ generated dataclasses), so a ROS 2 node on rmw_zenoh sees kille's topics as ROS 
 
 from __future__ import annotations
 
-import hashlib
 import struct
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any, Literal
 
+import xxhash
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
@@ -137,8 +137,9 @@ class Attachment:
 
 
 def publisher_gid(token: str) -> bytes:
-    """A stable 16-byte gid for the publisher whose liveliness token is ``token``."""
-    return hashlib.blake2b(token.encode(), digest_size=GID_SIZE).digest()
+    """The publisher's 16-byte gid as rmw_zenoh computes it from its liveliness token ``token``:
+    XXH3-128 of the token, the low 64 bits then the high 64, each little endian."""
+    return xxhash.xxh3_128_intdigest(token.encode()).to_bytes(GID_SIZE, "little")
 
 
 def mangle(name: str) -> str:

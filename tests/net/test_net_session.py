@@ -9,9 +9,19 @@ from typing import Any
 
 import pytest
 
+import zenoh
+
 from kille.net.config import NetConfig
-from kille.net.session import InProcessBus, InProcessSession, Received, Session, ZenohSession
-from kille.net.wire import QoS, WireFormat
+from kille.net.session import (
+    AdvancedQoS,
+    InProcessBus,
+    InProcessSession,
+    Received,
+    Session,
+    ZenohSession,
+    zenoh_config,
+)
+from kille.net.wire import EntityInfo, QoS, WireFormat, publisher_gid
 
 STRING = "std_msgs/msg/String"
 LATCHED = QoS(reliable=True, depth=1, transient_local=True)
@@ -99,6 +109,57 @@ def test_zenoh_late_joiner_gets_the_latched_sample(
         inbox = Inbox()
         late.subscribe("/kille/perception/labels", STRING, inbox, LATCHED)
         assert inbox.wait_for(1) == ["cup"]
+
+
+@pytest.mark.parametrize(
+    ("qos", "expected"),
+    [
+        # rmw_zenoh: volatile → a publisher and a subscriber without options.
+        (QoS(reliable=True, depth=10), AdvancedQoS()),
+        (QoS(reliable=False, depth=5), AdvancedQoS()),
+        # transient local → a cache of `depth`, publisher and subscriber detection, history
+        # of `depth` from every publisher detected (late ones too).
+        (QoS(reliable=False, depth=3, transient_local=True), AdvancedQoS(3, 3)),
+        # reliable + transient local → also the sporadic heartbeat (500 ms) and recovery.
+        (QoS(reliable=True, depth=1, transient_local=True), AdvancedQoS(1, 1, 0.5, True)),
+    ],
+)
+def test_advanced_options_follow_rmw_zenoh(qos: QoS, expected: AdvancedQoS) -> None:
+    assert AdvancedQoS.of(qos) == expected
+
+
+def test_zenoh_publisher_gid_is_the_hash_of_its_token(
+    zenoh_pair: tuple[Session, Session, str],
+) -> None:
+    first, _, _ = zenoh_pair
+    say = first.publisher("/kille/say", STRING)
+    assert isinstance(first, ZenohSession)
+    entity = EntityInfo(first.zid, 0, 1, "first", "/kille/say", STRING, QoS(), True)
+    token = first.wire.entity_token(entity)
+    assert say.gid == publisher_gid(token)
+
+
+def test_reliable_transient_local_subscriber_recovers_samples_missed_while_cut_off() -> None:
+    endpoint = free_endpoint()
+    router_config = zenoh_config(NetConfig(mode="router", listen=(endpoint,), shared_memory=False))
+    client = NetConfig(mode="client", connect=(endpoint,), listen=(), shared_memory=False)
+    qos = QoS(reliable=True, depth=10, transient_local=True)
+    router = zenoh.open(router_config)
+    with ZenohSession(client, "writer") as writer, ZenohSession(client, "reader") as reader:
+        inbox = Inbox()
+        reader.subscribe("/kille/log", STRING, inbox, qos)
+        log = writer.publisher("/kille/log", STRING, qos)
+        publish_until_heard(log, writer, inbox, "before")
+        router.close()  # both are clients: nothing reaches the reader now
+        log.put(string(writer, "missed 1"))
+        log.put(string(writer, "missed 2"))
+        router = zenoh.open(router_config)
+        try:
+            texts = inbox.wait_for(3, timeout=15.0)
+        finally:
+            router.close()
+    assert texts.count("missed 1") == texts.count("missed 2") == 1
+    assert texts[-2:] == ["missed 1", "missed 2"]
 
 
 def test_bridge_style_has_no_attachment() -> None:

@@ -87,6 +87,28 @@ def test_attachment_errors() -> None:
         Attachment(1, 2, b"short").encode()
 
 
+LABELS_TOKEN = (
+    "@ros2_lv/0/e31e8f2b7a0d4c1f9a6b2c3d4e5f6a7b/0/3/MP/%/%/kille_perception"
+    "/%kille%perception%labels/std_msgs::msg::dds_::String_/" + STRING_HASH + "/:1:,1:,:,:,,"
+)
+
+
+@pytest.mark.parametrize(
+    ("token", "gid"),
+    [
+        # XXH3-128 of the empty input is 0x99aa06d3014798d8_6001c324468d497f (xxHash's
+        # reference value): low 64 bits little endian, then the high 64.
+        ("", "7f498d4624c30160d8984701d306aa99"),
+        # These two were computed by rmw_zenoh's own simplified_xxhash3.cpp, compiled with a
+        # main() that copies low64 then high64 into the gid as liveliness_utils.cpp does.
+        (LABELS_TOKEN, "77af370b021b669b49946c64f1f05c2f"),
+        ("x" * 300, "5435c87d60b4d1a57abcd72aea375212"),
+    ],
+)
+def test_gid_is_rmw_zenohs_xxh3_of_the_token(token: str, gid: str) -> None:
+    assert publisher_gid(token).hex() == gid
+
+
 def test_gid_is_stable_per_token() -> None:
     assert publisher_gid("a") == publisher_gid("a") != publisher_gid("b")
     assert len(publisher_gid("a")) == 16
