@@ -8,7 +8,6 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-
 import zenoh
 
 from kille.net.config import NetConfig
