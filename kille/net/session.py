@@ -322,7 +322,7 @@ class AdvancedQoS:
         }
         if self.heartbeat_s is not None:
             options["sample_miss_detection"] = zenoh.ext.MissDetectionConfig(
-                sporadic_heartbeat=self.heartbeat_s
+                heartbeat=None, sporadic_heartbeat=self.heartbeat_s
             )
         return options
 
@@ -333,7 +333,7 @@ class AdvancedQoS:
         )
         options: dict[str, Any] = {"history": history, "subscriber_detection": True}
         if self.recovery:
-            options["recovery"] = zenoh.ext.RecoveryConfig(heartbeat=True)
+            options["recovery"] = zenoh.ext.RecoveryConfig(periodic_queries=None, heartbeat=True)
         return options
 
 
