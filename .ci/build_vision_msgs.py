@@ -1,8 +1,8 @@
 """Build vision_msgs (the five types kille uses) into a Python environment with ROS 2's wheels.
 
 vision_msgs is not on PyPI. This builds it as colcon would, with rosidl's own generators from
-the wheels (C structs, the C type support dispatcher, Fast DDS's C type support, the Python
-classes) and gcc/g++, from the definitions kille registers (``kille.net.wire.VISION_MSGS``, the
+the wheels (C structs, the C type support dispatcher, Fast DDS's and the introspection C type
+supports, the Python classes) and gcc/g++, from the definitions kille registers (``kille.net.wire.VISION_MSGS``, the
 vision_msgs 4.x ``.msg`` files without comments), and installs it into the running interpreter's
 prefix: libraries into ``<prefix>/lib`` (where the wheels' bootstrapper puts LD_LIBRARY_PATH),
 the package into site-packages, type descriptions into ``<prefix>/share/vision_msgs``.
@@ -22,6 +22,7 @@ from pathlib import Path
 
 PACKAGE = "vision_msgs"
 DEPENDENCIES = ("std_msgs", "geometry_msgs", "builtin_interfaces")
+PARTS = ("c", "ts_c", "fastrtps_c", "introspection_c")
 RUNTIME_INCLUDES = (
     "rosidl_runtime_c",
     "rosidl_runtime_cpp",
@@ -29,6 +30,7 @@ RUNTIME_INCLUDES = (
     "rosidl_typesupport_c",
     "rosidl_typesupport_fastrtps_c",
     "rosidl_typesupport_fastrtps_cpp",
+    "rosidl_typesupport_introspection_c",
     "rosidl_dynamic_typesupport",
     "rcutils",
     "rmw",
@@ -71,6 +73,7 @@ def generate(work: Path, names: list[str], prefix: Path) -> Path:
     from rosidl_generator_py.cli import GeneratePython
     from rosidl_typesupport_c.cli import GenerateCTypesupport
     from rosidl_typesupport_fastrtps_c.cli import GenerateFastRTPSCTypesupport
+    from rosidl_typesupport_introspection_c.cli import GenerateIntrospectionCTypesupport
 
     files = [f"{work / 'idl'}:msg/{name}.idl" for name in names]
     includes = [str(prefix / "share")]
@@ -79,6 +82,9 @@ def generate(work: Path, names: list[str], prefix: Path) -> Path:
     GenerateCTypesupport("c").generate(PACKAGE, files, includes, out / "ts_c" / PACKAGE)
     GenerateFastRTPSCTypesupport("fastrtps_c").generate(
         PACKAGE, files, includes, out / "fastrtps_c" / PACKAGE
+    )
+    GenerateIntrospectionCTypesupport("introspection_c").generate(
+        PACKAGE, files, includes, out / "introspection_c" / PACKAGE
     )
     python = GeneratePython("py", typesupport_implementations=["rosidl_typesupport_c"])
     python.generate(PACKAGE, files, includes, out / "py" / PACKAGE)
@@ -89,7 +95,7 @@ def compile_libraries(generated: Path, prefix: Path) -> dict[str, Path]:
     """The package's shared libraries, built with gcc/g++; by file name."""
     include = prefix / "include"
     flags = [f"-I{include / name}" for name in (*DEPENDENCIES, *RUNTIME_INCLUDES)]
-    flags += [f"-I{include}", *(f"-I{generated / part}" for part in ("c", "ts_c", "fastrtps_c"))]
+    flags += [f"-I{include}", *(f"-I{generated / part}" for part in PARTS)]
     python_flags = [f"-I{sysconfig.get_paths()['include']}", f"-I{numpy_include()}"]
     lib = f"-L{prefix / 'lib'}"
     built = generated / "lib"
@@ -97,6 +103,9 @@ def compile_libraries(generated: Path, prefix: Path) -> dict[str, Path]:
     out = f"-L{built}"
     c_files = sorted((generated / "c" / PACKAGE / "msg" / "detail").glob("*.c"))
     fastrtps = sorted((generated / "fastrtps_c" / PACKAGE / "msg" / "detail").glob("*.cpp"))
+    introspection = sorted(
+        (generated / "introspection_c" / PACKAGE / "msg" / "detail").glob("*.c")
+    )
     typesupport = sorted((generated / "ts_c" / PACKAGE / "msg").glob("*.cpp"))
     py_msg = sorted((generated / "py" / PACKAGE / "msg").glob("*_s.c"))
     py_ext = sorted((generated / "py" / PACKAGE).glob("*rosidl_typesupport_c.c"))
@@ -125,6 +134,19 @@ def compile_libraries(generated: Path, prefix: Path) -> dict[str, Path]:
                 "-lrcutils",
             ],
             ["-std=c++17"],
+        ),
+        (
+            f"lib{PACKAGE}__rosidl_typesupport_introspection_c.so",
+            "gcc",
+            introspection,
+            [
+                f"-l{PACKAGE}__rosidl_generator_c",
+                *dependency_libs("rosidl_typesupport_introspection_c"),
+                *dependency_libs("rosidl_generator_c"),
+                "-lrosidl_runtime_c",
+                "-lrcutils",
+            ],
+            [],
         ),
         (
             f"lib{PACKAGE}__rosidl_typesupport_c.so",

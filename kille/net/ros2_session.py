@@ -1,0 +1,207 @@
+"""A :class:`~kille.net.session.Session` on native ROS 2: rclpy on its default middleware.
+
+With rclpy importable (ROS 2's PyPI wheels, or a sourced ROS 2 installation), kille's nodes run
+as rclpy nodes on the RMW ROS 2 picks (``RMW_IMPLEMENTATION``; Fast DDS by default), with the
+same topics, types and QoS as over Zenoh, so ``ros2 topic echo /kille/say`` or a camera driver
+publishing ``sensor_msgs/Image`` meet them directly. Messages still go through kille's CDR
+(rosbags): rclpy publishes and takes the serialized bytes, so the nodes see the same typed
+messages on either transport; rclpy's message classes are only needed for their type support.
+
+Safe default: unless ``ROS_AUTOMATIC_DISCOVERY_RANGE`` or ``ROS_LOCALHOST_ONLY`` is set,
+discovery stays on this host (``LOCALHOST``), as the Zenoh transport listens on loopback only.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import threading
+from typing import Any
+
+import rclpy
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.context import Context
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from kille.net.session import Callback, Publisher, Received, Session, Subscription, _deliver
+from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireError, WireFormat
+
+DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
+EXECUTOR_THREADS = 8
+"""Threads running callbacks; each subscription's callbacks run one at a time, in order."""
+
+
+def ros_qos(qos: QoS) -> QoSProfile:
+    """kille's QoS as rclpy's: keep last ``depth``, reliable or best effort, volatile or
+    transient local."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=qos.depth,
+        reliability=ReliabilityPolicy.RELIABLE if qos.reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL
+        if qos.transient_local
+        else DurabilityPolicy.VOLATILE,
+    )
+
+
+def ros_message_class(msgtype: str) -> Any:
+    """rclpy's class of ``msgtype`` (``std_msgs/msg/String`` → ``std_msgs.msg.String``).
+
+    Raises:
+        WireError: The package is not installed for rclpy.
+    """
+    package, kind, name = msgtype.split("/")
+    try:
+        return getattr(importlib.import_module(f"{package}.{kind}"), name)
+    except (ImportError, AttributeError):
+        raise WireError(
+            f"rclpy has no {msgtype}: install ROS 2's {package} package"
+            + (" (or build it: .ci/build_vision_msgs.py)" if package == "vision_msgs" else "")
+        ) from None
+
+
+class Ros2Session(Session):
+    """An rclpy node of its own context, its callbacks run by a background executor.
+
+    Args:
+        wire: The distro's types (``domain_id`` is ``ROS_DOMAIN_ID``; the key style is Zenoh's
+            and does not matter here).
+        node: The node's name (a ROS name: letters, digits, underscores).
+        namespace: The node's namespace (empty for none).
+    """
+
+    def __init__(self, wire: WireFormat, node: str, namespace: str = "") -> None:
+        super().__init__(wire, node)
+        if "ROS_LOCALHOST_ONLY" not in os.environ:
+            os.environ.setdefault(DISCOVERY_RANGE, "LOCALHOST")
+        self._context = Context()
+        rclpy.init(context=self._context, domain_id=wire.domain_id)
+        self._node = rclpy.create_node(node, namespace=namespace or None, context=self._context)
+        self._executor = MultiThreadedExecutor(EXECUTOR_THREADS, context=self._context)
+        self._executor.add_node(self._node)
+        self._lock = threading.Lock()
+        self._gids: set[bytes] = set()
+        self._closed = False
+        self._spinner = threading.Thread(target=self._spin, name=f"rclpy-{node}", daemon=True)
+        self._spinner.start()
+
+    @property
+    def name(self) -> str:
+        """The node's fully qualified name (what ``ros2 node list`` shows)."""
+        return str(self._node.get_fully_qualified_name())
+
+    def publisher(self, topic: str, msgtype: str, qos: QoS = COMMAND_QOS) -> Publisher:
+        """An rclpy publisher of ``msgtype`` (kille's CDR bytes, published raw)."""
+        self.wire.message_class(msgtype)
+        with self._lock:
+            declared = self._node.create_publisher(ros_message_class(msgtype), topic, ros_qos(qos))
+            gid = self._new_gid(topic)
+        return _Ros2Publisher(self, declared, topic, msgtype, gid)
+
+    def subscribe(
+        self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
+    ) -> Subscription:
+        """An rclpy subscription taking the serialized bytes; ``callback`` gets the publisher's
+        sequence number and timestamp (rclpy does not tell the publisher's gid: zeros)."""
+        self.wire.message_class(msgtype)
+
+        def handle(data: bytes, info: dict[str, Any]) -> None:
+            try:
+                message = self.wire.deserialize(data, msgtype)
+            except WireError as error:
+                print(f"kille: {topic}: dropped a sample: {error}", flush=True)
+                return
+            sequence = info.get("publication_sequence_number") or 0
+            received = Received(message, sequence, info.get("source_timestamp") or 0)
+            _deliver(callback, received, topic)
+
+        with self._lock:
+            declared = self._node.create_subscription(
+                ros_message_class(msgtype),
+                topic,
+                handle,
+                ros_qos(qos),
+                callback_group=MutuallyExclusiveCallbackGroup(),
+                raw=True,
+            )
+        return _Ros2Subscription(self, declared)
+
+    def close(self) -> None:
+        """Stop the executor, destroy the node, shut the context down."""
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+        self._executor.shutdown(timeout_sec=2.0)
+        self._node.destroy_node()
+        if self._context.ok():
+            self._context.shutdown()
+        self._spinner.join(timeout=2.0)
+
+    def _spin(self) -> None:
+        try:
+            self._executor.spin()
+        except ExternalShutdownException:
+            pass
+
+    def _new_gid(self, topic: str) -> bytes:
+        """The DDS gid of the publisher just created on ``topic`` (the graph's endpoint gid)."""
+        name = self._node.get_name()
+        for info in self._node.get_publishers_info_by_topic(topic):
+            gid = bytes(info.endpoint_gid)[:GID_SIZE].ljust(GID_SIZE, b"\0")
+            if info.node_name == name and gid not in self._gids:
+                self._gids.add(gid)
+                return gid
+        raise WireError(f"rclpy did not list the new publisher of {topic}")
+
+    def _destroy(self, entity: Any, publisher: bool) -> None:
+        with self._lock:
+            if self._closed:
+                return
+            if publisher:
+                self._node.destroy_publisher(entity)
+            else:
+                self._node.destroy_subscription(entity)
+
+
+class _Ros2Subscription(Subscription):
+    def __init__(self, session: Ros2Session, declared: Any) -> None:
+        self._session = session
+        self._declared: Any = declared
+
+    def undeclare(self) -> None:
+        """Destroy the rclpy subscription."""
+        declared, self._declared = self._declared, None
+        if declared is not None:
+            self._session._destroy(declared, publisher=False)
+
+
+class _Ros2Publisher(Publisher):
+    def __init__(
+        self, session: Ros2Session, declared: Any, topic: str, msgtype: str, gid: bytes
+    ) -> None:
+        super().__init__(topic, msgtype)
+        self._session = session
+        self._declared = declared
+        self._gid_bytes = gid
+        self._publish_lock = threading.Lock()
+
+    def put(self, message: Any) -> int:
+        """Publish ``message``; its sequence number is the one DDS gives it (one per sample
+        from 1, in the order of publishing, hence the lock)."""
+        with self._publish_lock:
+            return super().put(message)
+
+    def has_subscribers(self) -> bool:
+        """Whether a subscription is matched (of any process, this one included)."""
+        return bool(self._declared.get_subscription_count() > 0)
+
+    @property
+    def gid(self) -> bytes:
+        """The publisher's DDS gid, as ``ros2 topic info -v`` lists it."""
+        return self._gid_bytes
+
+    def _send(self, message: Any, attachment: Attachment) -> None:
+        payload = self._session.wire.serialize(message, self.msgtype)
+        self._declared.publish(payload)
