@@ -10,13 +10,16 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from kille.backends.registry import open_backend
 from kille.errors import KilleError
-from kille.net.config import MODES, NetConfig, load_net_config
+from kille.net.config import MODES, TRANSPORTS, NetConfig, load_net_config
 from kille.net.frames import DEPTH_ENCODINGS
 from kille.net.wire import DISTROS, KEY_STYLES
+
+if TYPE_CHECKING:
+    from kille.net.session import Session
 
 DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT)
@@ -76,6 +79,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 def _network_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group("network (flags override the --config file)")
     group.add_argument("--config", type=Path, help="YAML settings file")
+    group.add_argument(
+        "--transport", choices=TRANSPORTS, help="zenoh (default) or ros2 (rclpy, ROS 2's RMW)"
+    )
     group.add_argument("--mode", choices=MODES, help="zenoh mode (peer; router for `router`)")
     group.add_argument(
         "--listen", action="append", metavar="ENDPOINT", help="listen here (repeatable)"
@@ -97,6 +103,7 @@ def _network_options(parser: argparse.ArgumentParser) -> None:
 
 def _net_config(args: argparse.Namespace, **defaults: Any) -> NetConfig:
     overrides = {
+        "transport": args.transport,
         "mode": args.mode,
         "listen": args.listen,
         "connect": args.connect,
@@ -125,8 +132,10 @@ def _stop_on_signals() -> Iterator[threading.Event]:
             signal.signal(number, handler)
 
 
-def _announce(what: str, zid: str) -> None:
-    print(f"kille: {what} ready, zid {zid}", flush=True)
+def _announce(what: str, session: Session) -> None:
+    zid = getattr(session, "zid", None)  # a Zenoh session's id; an rclpy node has its name
+    where = f"zid {zid}" if zid is not None else f"node {session.node}"
+    print(f"kille: {what} ready, {where}", flush=True)
 
 
 def run_router(args: argparse.Namespace) -> int:
@@ -139,7 +148,8 @@ def run_router(args: argparse.Namespace) -> int:
     with _stop_on_signals() as stop:
         session = zenoh.open(zenoh_config(config))
         try:
-            _announce(f"router on {', '.join(config.listen)}", str(session.zid()))
+            listening = ", ".join(config.listen)
+            print(f"kille: router on {listening} ready, zid {session.zid()}", flush=True)
             stop.wait()
         finally:
             session.close()
@@ -149,18 +159,18 @@ def run_router(args: argparse.Namespace) -> int:
 def run_camera(args: argparse.Namespace) -> int:
     """Publish frames until the source ends, ``--frames`` were sent, or a signal."""
     from kille.net.camera_node import CameraNode
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
     with (
         _stop_on_signals() as stop,
         open_backend(args.backend) as backend,
-        ZenohSession(config, "kille_camera") as session,
+        open_session(config, "kille_camera") as session,
     ):
         camera = CameraNode(session, backend, args.rate, args.frame_id, args.depth_encoding)
         if args.show is not None:
             camera.apply("show", args.show)
-        _announce("camera", session.zid)
+        _announce("camera", session)
         try:
             published = camera.run(stop, args.frames)
         finally:
@@ -172,12 +182,12 @@ def run_camera(args: argparse.Namespace) -> int:
 def run_perception(args: argparse.Namespace) -> int:
     """Serve perception until SIGTERM or SIGINT."""
     from kille.net.perception_node import PerceptionNode
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
-    with _stop_on_signals() as stop, ZenohSession(config, "kille_perception") as session:
+    with _stop_on_signals() as stop, open_session(config, "kille_perception") as session:
         node = PerceptionNode(session, args.memory, scans=args.scans).start()
-        _announce("perception", session.zid)
+        _announce("perception", session)
         try:
             stop.wait()
         finally:
@@ -189,12 +199,12 @@ def run_dialogue(args: argparse.Namespace) -> int:
     """Answer utterances until SIGTERM or SIGINT."""
     from kille.agent import RULES
     from kille.net.dialogue_node import DialogueNode
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
-    with _stop_on_signals() as stop, ZenohSession(config, "kille_dialogue") as session:
+    with _stop_on_signals() as stop, open_session(config, "kille_dialogue") as session:
         node = DialogueNode(session, args.rules or RULES, args.memory).start()
-        _announce("dialogue", session.zid)
+        _announce("dialogue", session)
         try:
             stop.wait()
         finally:
@@ -205,12 +215,12 @@ def run_dialogue(args: argparse.Namespace) -> int:
 def run_console(args: argparse.Namespace) -> int:
     """Send each typed line to the dialogue node and print its replies, until end of input."""
     from kille.net.console_client import ConsoleClient
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
-    with ZenohSession(config, "kille_console") as session:
+    with open_session(config, "kille_console") as session:
         client = ConsoleClient(session, args.timeout)
-        _announce("console", session.zid)
+        _announce("console", session)
         for line in sys.stdin:
             text = line.strip()
             if not text:

@@ -2,6 +2,7 @@
 
 Read from flags or from a YAML file (``docs/distributed.md``)::
 
+    transport: zenoh                 # zenoh (default) or ros2 (rclpy, ROS 2's middleware)
     mode: peer                       # peer (default), client or router
     listen: [tcp/127.0.0.1:0]        # default: loopback only, any free port
     connect: [tcp/10.0.0.5:7447]     # default: none; other machines only through these
@@ -30,6 +31,8 @@ from kille.net.wire import KEY_STYLES, WireFormat
 
 Mode = Literal["peer", "client", "router"]
 MODES: tuple[Mode, ...] = ("peer", "client", "router")
+Transport = Literal["zenoh", "ros2"]
+TRANSPORTS: tuple[Transport, ...] = ("zenoh", "ros2")
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 TX_QUEUE_BATCHES = 16
 """Batches Zenoh queues per link for data samples (its maximum)."""
@@ -41,9 +44,11 @@ class NetConfigError(KilleError):
 
 @dataclass(frozen=True)
 class NetConfig:
-    """How one process joins the Zenoh network.
+    """How one process joins the network.
 
     Attributes:
+        transport: ``zenoh`` (default: rmw_zenoh's layout, no ROS needed) or ``ros2`` (rclpy on
+            ROS 2's default middleware; the Zenoh settings do not apply).
         mode: ``peer`` (default), ``client`` (needs a router) or ``router``.
         listen: Endpoints to listen on.
         connect: Endpoints to connect to (routers or peers); nothing else is contacted.
@@ -52,6 +57,7 @@ class NetConfig:
         wire: Domain id, distro and key style of the messages.
     """
 
+    transport: Transport = "zenoh"
     mode: Mode = "peer"
     listen: tuple[str, ...] = (LOOPBACK_ANY_PORT,)
     connect: tuple[str, ...] = ()
@@ -60,6 +66,10 @@ class NetConfig:
     wire: WireFormat = field(default_factory=WireFormat)
 
     def __post_init__(self) -> None:
+        if self.transport not in TRANSPORTS:
+            raise NetConfigError(
+                f"unknown transport {self.transport!r}; known: {', '.join(TRANSPORTS)}"
+            )
         if self.mode not in MODES:
             raise NetConfigError(f"unknown mode {self.mode!r}; known: {', '.join(MODES)}")
         if self.retry_period_max_ms < 1:
@@ -156,6 +166,7 @@ def _endpoints(value: Any, key: str) -> tuple[str, ...]:
 
 def _check_types(document: dict[str, Any], wire_settings: dict[str, Any]) -> None:
     expected: dict[str, type | tuple[type, ...]] = {
+        "transport": str,
         "mode": str,
         "shared_memory": bool,
         "retry_period_max_ms": int,

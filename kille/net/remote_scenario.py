@@ -20,7 +20,7 @@ from kille.errors import KilleError, ScenarioError
 from kille.net.config import NetConfigError, load_net_config
 from kille.net.console_client import ConsoleClient
 from kille.net.requests import Requester
-from kille.net.session import Session, ZenohSession
+from kille.net.session import Session, open_session
 from kille.net.topics import CAMERA_COMMAND, CAMERA_RESULT
 from kille.scenario import (
     SCENE_STEPS,
@@ -141,7 +141,7 @@ def run_remote(
         NetConfigError: The settings file cannot be used, or no endpoint is named.
     """
     config = load_net_config(settings, connect=tuple(connect) or None)
-    if not config.connect:
+    if config.transport == "zenoh" and not config.connect:
         raise NetConfigError("no endpoint to connect to: give --connect or connect in the file")
-    with ZenohSession(config, "kille_scenario") as session:
+    with open_session(config, "kille_scenario") as session:
         return RemoteScenarioRunner(scenario, session, echo).run()

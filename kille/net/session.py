@@ -496,6 +496,15 @@ class _ZenohPublisher(Publisher):
         self._declared.put(payload, attachment=attachment.encode())
 
 
+def open_session(config: NetConfig, node: str) -> Session:
+    """The session ``config.transport`` names: Zenoh, or rclpy (imported only then)."""
+    if config.transport == "ros2":
+        from kille.net.ros2_session import Ros2Session
+
+        return Ros2Session(config.wire, node)
+    return ZenohSession(config, node)
+
+
 def zenoh_config(config: NetConfig) -> zenoh.Config:
     """A Zenoh configuration from kille's settings (starting from Zenoh's defaults)."""
     zconfig = zenoh.Config()
