@@ -8,7 +8,7 @@ Read from flags or from a YAML file (``docs/distributed.md``)::
     connect: [tcp/10.0.0.5:7447]     # default: none; other machines only through these
     shared_memory: true              # between processes on one host (payloads above 3 KB)
     retry_period_max_ms: 1000        # reconnect back-off ceiling
-    domain_id: 0                     # ROS_DOMAIN_ID
+    domain_id: 0                     # default: $ROS_DOMAIN_ID, else 0
     distro: jazzy                    # humble, jazzy, kilted, rolling
     key_style: rmw_zenoh             # or ros2dds (zenoh-bridge-ros2dds)
     bridge_namespace: ""             # ros2dds only
@@ -20,6 +20,7 @@ endpoints the user names.
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -110,14 +111,16 @@ _LIST_KEYS = ("listen", "connect")
 def load_net_config(
     path: Path | None = None, defaults: dict[str, Any] | None = None, **overrides: Any
 ) -> NetConfig:
-    """Settings: ``defaults``, then a YAML file (optional), then ``overrides`` (flags; ``None``
-    means unset).
+    """Settings: ``defaults`` (the domain id from ``ROS_DOMAIN_ID`` when set), then a YAML file
+    (optional), then ``overrides`` (flags; ``None`` means unset).
 
     Raises:
         NetConfigError: The file is missing, not YAML, or holds an unknown or ill-typed setting
             (the message names the file).
     """
     document = dict(defaults or {})
+    if os.environ.get("ROS_DOMAIN_ID", "").isdigit():
+        document.setdefault("domain_id", int(os.environ["ROS_DOMAIN_ID"]))
     document.update(_read_yaml(path) if path is not None else {})
     document.update({key: value for key, value in overrides.items() if value is not None})
     try:
