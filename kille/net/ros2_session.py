@@ -7,8 +7,12 @@ publishing ``sensor_msgs/Image`` meet them directly. Messages still go through k
 (rosbags): rclpy publishes and takes the serialized bytes, so the nodes see the same typed
 messages on either transport; rclpy's message classes are only needed for their type support.
 
-Safe default: unless ``ROS_AUTOMATIC_DISCOVERY_RANGE`` or ``ROS_LOCALHOST_ONLY`` is set,
-discovery stays on this host (``LOCALHOST``), as the Zenoh transport listens on loopback only.
+Defaults, each only when the environment does not say otherwise: discovery stays on this host
+(``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, unless it or ``ROS_LOCALHOST_ONLY`` is set), as
+the Zenoh transport listens on loopback only; and on Fast DDS, kille's profile
+(``fastdds_large_data.xml``: shared memory with 64 MB segments, unless a
+``FASTDDS_DEFAULT_PROFILES_FILE`` or ``FASTRTPS_DEFAULT_PROFILES_FILE`` is set), without which
+2 MB frames are cut into UDP fragments and most of them lost at 30 Hz.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from __future__ import annotations
 import importlib
 import os
 import threading
+from importlib import resources
 from typing import Any
 
 import rclpy
@@ -28,6 +33,8 @@ from kille.net.session import Callback, Publisher, Received, Session, Subscripti
 from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireError, WireFormat
 
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
+PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")
+FAST_DDS = ("", "rmw_fastrtps_cpp")
 EXECUTOR_THREADS = 8
 """Threads running callbacks; each subscription's callbacks run one at a time, in order."""
 
@@ -61,6 +68,16 @@ def ros_message_class(msgtype: str) -> Any:
         ) from None
 
 
+def _default_environment() -> None:
+    """Localhost discovery and kille's Fast DDS profile, where the environment names neither."""
+    if "ROS_LOCALHOST_ONLY" not in os.environ:
+        os.environ.setdefault(DISCOVERY_RANGE, "LOCALHOST")
+    fast_dds = os.environ.get("RMW_IMPLEMENTATION", "") in FAST_DDS
+    if fast_dds and not any(os.environ.get(name) for name in PROFILE_VARIABLES):
+        profile = resources.files("kille.net") / "fastdds_large_data.xml"
+        os.environ["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profile)  # what Fast DDS 2.x reads
+
+
 class Ros2Session(Session):
     """An rclpy node of its own context, its callbacks run by a background executor.
 
@@ -73,8 +90,7 @@ class Ros2Session(Session):
 
     def __init__(self, wire: WireFormat, node: str, namespace: str = "") -> None:
         super().__init__(wire, node)
-        if "ROS_LOCALHOST_ONLY" not in os.environ:
-            os.environ.setdefault(DISCOVERY_RANGE, "LOCALHOST")
+        _default_environment()
         self._context = Context()
         rclpy.init(context=self._context, domain_id=wire.domain_id)
         self._node = rclpy.create_node(node, namespace=namespace or None, context=self._context)
