@@ -10,6 +10,7 @@ import os
 
 import pytest
 
+os.environ.setdefault("ROS_DISTRO", "jazzy")  # the wheels installed: jazzy or kilted
 os.environ["ROS_DOMAIN_ID"] = str(1 + os.getpid() % 100)
 os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 os.environ.pop("ROS_LOCALHOST_ONLY", None)

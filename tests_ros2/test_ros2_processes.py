@@ -209,7 +209,8 @@ def test_session_on_ros2_recovers_from_kills(processes: Processes, tmp_path: Pat
     processes.kille("perception", *perception)
     processes.kille("dialogue", "node", "dialogue", *ROS2)
     processes.wait_ready("camera", "perception", "dialogue")
-    session = Ros2Session(WireFormat(domain_id=int(os.environ["ROS_DOMAIN_ID"])), "kille_tutor")
+    wire = WireFormat(domain_id=int(os.environ["ROS_DOMAIN_ID"]), distro=os.environ["ROS_DISTRO"])
+    session = Ros2Session(wire, "kille_tutor")
     detections: list[int] = []
     session.subscribe(
         "/kille/perception/detections",

@@ -1,10 +1,11 @@
-"""kille's wire format against ROS 2's own packages (Jazzy wheels, vision_msgs built with rosidl's
-generators): CDR bytes both ways with rclpy's serializer, type hashes against the shipped type
-descriptions."""
+"""kille's wire format against ROS 2's own packages (the wheels of ``ROS_DISTRO``, Jazzy or
+Kilted; vision_msgs built with rosidl's generators): CDR bytes both ways with rclpy's serializer,
+type hashes against the shipped type descriptions."""
 
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -18,7 +19,7 @@ from kille.net.wire import WireFormat
 from .messages import detections, frame_messages, plain, ros_class, to_ros
 from .padding import padding_offsets
 
-JAZZY = WireFormat(distro="jazzy")
+WIRE = WireFormat(distro=os.environ["ROS_DISTRO"])  # jazzy unless .ci/run says kilted
 SHARE = Path(sys.prefix) / "share"
 NESTED = [
     "std_msgs/msg/Header",
@@ -38,13 +39,13 @@ NESTED = [
 
 def kille_messages() -> list[tuple[str, str, Any]]:
     """Every message type kille publishes or reads, in every encoding it uses."""
-    messages = [("string", STRING, JAZZY.types[STRING](data='{"labels": ["cup", "tea mug"]}'))]
+    messages = [("string", STRING, WIRE.types[STRING](data='{"labels": ["cup", "tea mug"]}'))]
     for encoding in ("32FC1", "16UC1"):
-        frame = frame_messages(JAZZY, encoding)
+        frame = frame_messages(WIRE, encoding)
         messages.append((f"depth {encoding}", IMAGE, frame.depth))
     messages.append(("colour rgb8", IMAGE, frame.rgb))
     messages.append(("camera info", CAMERA_INFO, frame.camera_info))
-    messages.append(("detections", DETECTIONS, detections(JAZZY)))
+    messages.append(("detections", DETECTIONS, detections(WIRE)))
     return messages
 
 
@@ -53,10 +54,10 @@ CASES = kille_messages()
 
 @pytest.mark.parametrize(("what", "msgtype", "message"), CASES, ids=[c[0] for c in CASES])
 def test_kille_cdr_equals_rclpys_but_padding(what: str, msgtype: str, message: Any) -> None:
-    ours = JAZZY.serialize(message, msgtype)
+    ours = WIRE.serialize(message, msgtype)
     theirs = bytes(serialize_message(to_ros(message, msgtype)))
     assert len(ours) == len(theirs)
-    padding = padding_offsets(JAZZY, ours, msgtype)
+    padding = padding_offsets(WIRE, ours, msgtype)
     differ = {index for index, (a, b) in enumerate(zip(ours, theirs, strict=True)) if a != b}
     assert differ <= padding  # Fast CDR leaves padding bytes as its buffer had them
     assert not any(ours[index] for index in padding)  # kille's are zeros
@@ -64,11 +65,11 @@ def test_kille_cdr_equals_rclpys_but_padding(what: str, msgtype: str, message: A
 
 @pytest.mark.parametrize(("what", "msgtype", "message"), CASES, ids=[c[0] for c in CASES])
 def test_cdr_reads_both_ways(what: str, msgtype: str, message: Any) -> None:
-    ours = JAZZY.serialize(message, msgtype)
+    ours = WIRE.serialize(message, msgtype)
     read_by_rclpy = deserialize_message(ours, ros_class(msgtype))
     assert plain(read_by_rclpy) == plain(message)
     theirs = bytes(serialize_message(to_ros(message, msgtype)))
-    assert plain(JAZZY.deserialize(theirs, msgtype)) == plain(message)
+    assert plain(WIRE.deserialize(theirs, msgtype)) == plain(message)
 
 
 def shipped_hash(msgtype: str) -> str:
@@ -82,7 +83,7 @@ def shipped_hash(msgtype: str) -> str:
 
 @pytest.mark.parametrize("msgtype", [STRING, IMAGE, CAMERA_INFO, DETECTIONS, *NESTED])
 def test_type_hashes_equal_the_shipped_descriptions(msgtype: str) -> None:
-    assert JAZZY.type_hash(msgtype) == shipped_hash(msgtype)
+    assert WIRE.type_hash(msgtype) == shipped_hash(msgtype)
 
 
 def test_keys_name_the_types_as_ros_does() -> None:
@@ -97,8 +98,8 @@ def test_keys_name_the_types_as_ros_does() -> None:
         node = rclpy.create_node("kille_key_check", context=context)
         node.create_publisher(ros_class(DETECTIONS), "/kille/perception/detections", 1)
         (info,) = node.get_publishers_info_by_topic("/kille/perception/detections")
-        assert str(info.topic_type_hash) == JAZZY.type_hash(DETECTIONS)
-        assert JAZZY.key("/kille/perception/detections", DETECTIONS).split("/")[-2] == (
+        assert str(info.topic_type_hash) == WIRE.type_hash(DETECTIONS)
+        assert WIRE.key("/kille/perception/detections", DETECTIONS).split("/")[-2] == (
             "vision_msgs::msg::dds_::Detection3DArray_"
         )
         node.destroy_node()

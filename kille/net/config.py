@@ -9,7 +9,7 @@ Read from flags or from a YAML file (``docs/distributed.md``)::
     shared_memory: true              # between processes on one host (payloads above 3 KB)
     retry_period_max_ms: 1000        # reconnect back-off ceiling
     domain_id: 0                     # default: $ROS_DOMAIN_ID, else 0
-    distro: jazzy                    # humble, jazzy, kilted, rolling
+    distro: jazzy                    # humble, jazzy, kilted, rolling (default: $ROS_DISTRO)
     key_style: rmw_zenoh             # or ros2dds (zenoh-bridge-ros2dds)
     bridge_namespace: ""             # ros2dds only
 
@@ -28,7 +28,7 @@ from typing import Any, Literal
 import yaml
 
 from kille.errors import KilleError, yaml_place
-from kille.net.wire import KEY_STYLES, WireFormat
+from kille.net.wire import DISTROS, KEY_STYLES, WireFormat
 
 Mode = Literal["peer", "client", "router"]
 MODES: tuple[Mode, ...] = ("peer", "client", "router")
@@ -111,8 +111,9 @@ _LIST_KEYS = ("listen", "connect")
 def load_net_config(
     path: Path | None = None, defaults: dict[str, Any] | None = None, **overrides: Any
 ) -> NetConfig:
-    """Settings: ``defaults`` (the domain id from ``ROS_DOMAIN_ID`` when set), then a YAML file
-    (optional), then ``overrides`` (flags; ``None`` means unset).
+    """Settings: ``defaults`` (the domain id and distro from ``ROS_DOMAIN_ID`` and
+    ``ROS_DISTRO`` when set), then a YAML file (optional), then ``overrides`` (flags; ``None``
+    means unset).
 
     Raises:
         NetConfigError: The file is missing, not YAML, or holds an unknown or ill-typed setting
@@ -121,6 +122,8 @@ def load_net_config(
     document = dict(defaults or {})
     if os.environ.get("ROS_DOMAIN_ID", "").isdigit():
         document.setdefault("domain_id", int(os.environ["ROS_DOMAIN_ID"]))
+    if os.environ.get("ROS_DISTRO") in DISTROS:
+        document.setdefault("distro", os.environ["ROS_DISTRO"])
     document.update(_read_yaml(path) if path is not None else {})
     document.update({key: value for key, value in overrides.items() if value is not None})
     try:

@@ -150,10 +150,10 @@ class Ros2Session(Session):
                 return
             self._closed = True
         self._executor.shutdown(timeout_sec=2.0)
+        self._spinner.join(timeout=2.0)
         self._node.destroy_node()
         if self._context.ok():
             self._context.shutdown()
-        self._spinner.join(timeout=2.0)
 
     def _spin(self) -> None:
         try:

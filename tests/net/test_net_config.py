@@ -9,6 +9,7 @@ import pytest
 
 from kille.net.config import NetConfig, NetConfigError, load_net_config
 from kille.net.session import zenoh_config
+from kille.net.wire import WireFormat
 
 
 def test_safe_defaults() -> None:
@@ -72,3 +73,27 @@ def test_bad_files_name_the_file(tmp_path: Path, text: str, message: str) -> Non
 def test_missing_file(tmp_path: Path) -> None:
     with pytest.raises(NetConfigError, match="cannot read"):
         load_net_config(tmp_path / "none.yaml")
+
+
+def test_ros_environment_gives_domain_and_distro_defaults(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("ROS_DOMAIN_ID", "42")
+    monkeypatch.setenv("ROS_DISTRO", "kilted")
+    config = load_net_config()
+    assert (config.wire.domain_id, config.wire.distro) == (42, "kilted")
+    path = tmp_path / "net.yaml"
+    path.write_text("domain_id: 3\n")
+    assert load_net_config(path, distro="humble").wire == WireFormat(domain_id=3, distro="humble")
+    monkeypatch.setenv("ROS_DISTRO", "noetic")  # not one kille speaks: its default
+    assert load_net_config().wire.distro == "jazzy"
+
+
+def test_transport_setting(tmp_path: Path) -> None:
+    path = tmp_path / "net.yaml"
+    path.write_text("transport: ros2\n")
+    assert load_net_config(path).transport == "ros2"
+    assert load_net_config().transport == "zenoh"
+    path.write_text("transport: dds\n")
+    with pytest.raises(NetConfigError, match="unknown transport 'dds'"):
+        load_net_config(path)
