@@ -1,7 +1,9 @@
-"""Distributed mode: 30 Hz RGB + depth from the camera through perception over Zenoh on loopback,
-and the time from an utterance to its reply across processes.
+"""Distributed mode: 30 Hz RGB + depth from the camera through perception on loopback, and the
+time from an utterance to its reply across processes, over Zenoh and over native ROS 2 (rclpy on
+Fast DDS) side by side.
 
-A router, a perception node and a dialogue node run as ``kille`` processes; this script is the
+A perception node and a dialogue node (and for Zenoh a router) run as ``kille`` processes, with
+``--transport zenoh`` or ``--transport ros2``; this script is the
 camera (kille's camera node on pre-rendered 640x480 frames of the bundled ``tabletop`` scene, so
 rendering does not set the pace), listens to perception's detections and is the tutor's console.
 
@@ -19,9 +21,12 @@ rendering does not set the pace), listens to perception's detections and is the 
   recognises), and the same with kille's in-process agent on the same frames delivered at the same
   rate, as from a live camera. Target: within 50 ms of in process.
 
-TCP by default; ``--shared-memory`` for Zenoh's shared memory path.
+Zenoh over TCP by default, ``--shared-memory`` for its shared memory path. ROS 2 needs rclpy
+(ROS 2's wheels: the ``ros2-test`` extra, or a sourced ROS 2; for vision_msgs see
+``.ci/build_vision_msgs.py``); it runs in a ROS domain of its own, discovery on this host only.
 
-Run: ``python benchmarks/net.py [--frames 300] [--rate 30] [--turns 10] [--shared-memory]``
+Run: ``python benchmarks/net.py [--transport zenoh|ros2|both] [--frames 300] [--rate 30]
+[--turns 10] [--shared-memory]``
 """
 
 from __future__ import annotations
@@ -47,26 +52,28 @@ from kille.backends.base import FunctionBackend
 from kille.backends.frame import RGBDFrame
 from kille.backends.registry import open_backend
 from kille.net.camera_node import CameraNode
-from kille.net.config import NetConfig
+from kille.net.config import Transport, load_net_config
 from kille.net.console_client import ConsoleClient
 from kille.net.frames import stamp_ns
-from kille.net.session import Received, ZenohSession
+from kille.net.session import Received, Session, open_session
 from kille.net.topics import PERCEPTION_DETECTIONS
 
 KILLE = [sys.executable, "-c", "from kille.cli import entry_point; entry_point()"]
 LISTENER = """
 import json, sys, time
-from kille.net.config import NetConfig
+from kille.net.config import load_net_config
 from kille.net.frames import stamp_ns
-from kille.net.session import ZenohSession
+from kille.net.session import open_session
 from kille.net.topics import CAMERA_DEPTH, CAMERA_RGB
 arrivals = {}
 def clock(name):
     def record(received):
         arrivals.setdefault(stamp_ns(received.message), {})[name] = time.time_ns()
     return record
-config = NetConfig(connect=(sys.argv[1],), shared_memory=sys.argv[2] == "1")
-with ZenohSession(config, "kille_listener") as session:
+transport, endpoint, shared_memory = sys.argv[1:4]
+config = load_net_config(None, transport=transport, connect=[endpoint],
+                         shared_memory=shared_memory == "1")
+with open_session(config, "kille_listener") as session:
     for topic in (CAMERA_RGB, CAMERA_DEPTH):
         session.subscribe(topic.name, topic.msgtype, clock(topic.name), topic.qos)
     print("ready", flush=True)
@@ -108,27 +115,33 @@ class DetectionClock:
         self.first.set()
 
 
-def measure(frames: int, rate: float, turns: int, shared_memory: bool) -> None:
+def measure(
+    frames: int, rate: float, turns: int, shared_memory: bool, transport: Transport
+) -> None:
     """Run the processes, then print the frame figures and the turn figures."""
     rendered = prerendered_frames()
     endpoint = free_endpoint()
     memory_flag = "--shared-memory" if shared_memory else "--no-shared-memory"
-    network = ["--connect", endpoint, memory_flag]
+    network = ["--connect", endpoint, memory_flag] if transport == "zenoh" else []
+    network += ["--transport", transport]
     running: list[subprocess.Popen[str]] = []
     with tempfile.TemporaryDirectory() as memory:
         try:
-            running.append(start(["router", "--listen", endpoint, memory_flag]))
+            if transport == "zenoh":
+                running.append(start(["router", "--listen", endpoint, memory_flag]))
             perception = ["node", "perception", *network, "--scans", str(DEFAULT_SCANS)]
             running.append(start([*perception, "--memory", str(Path(memory) / "memory")]))
             running.append(start(["node", "dialogue", *network]))
-            config = NetConfig(connect=(endpoint,), shared_memory=shared_memory)
+            config = load_net_config(  # as the processes read it: ROS_DOMAIN_ID included
+                None, transport=transport, connect=[endpoint], shared_memory=shared_memory
+            )
             with (
-                ZenohSession(config, "kille_camera") as session,
+                open_session(config, "kille_camera") as session,
                 FunctionBackend.from_frames(rendered, loop=True) as source,
             ):
                 camera = CameraNode(session, source, rate)
                 clock = report_frames(session, camera, frames)
-                listener = start_listener(endpoint, shared_memory)
+                listener = start_listener(transport, endpoint, shared_memory)
                 running.append(listener)
                 report_transport(listener, camera, frames)
                 report_turns(session, camera, turns, rendered, clock)
@@ -138,9 +151,10 @@ def measure(frames: int, rate: float, turns: int, shared_memory: bool) -> None:
                 process.wait()
 
 
-def start_listener(endpoint: str, shared_memory: bool) -> subprocess.Popen[str]:
+def start_listener(transport: str, endpoint: str, shared_memory: bool) -> subprocess.Popen[str]:
     """Start the image listener process and wait until it is subscribed."""
-    command = [sys.executable, "-c", LISTENER, endpoint, "1" if shared_memory else "0"]
+    memory = "1" if shared_memory else "0"
+    command = [sys.executable, "-c", LISTENER, transport, endpoint, memory]
     process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     assert process.stdout is not None
     if "ready" not in process.stdout.readline():
@@ -174,7 +188,7 @@ def prerendered_frames() -> list[RGBDFrame]:
         return [backend.read() for _ in range(PRERENDERED)]
 
 
-def report_frames(session: ZenohSession, camera: CameraNode, frames: int) -> DetectionClock:
+def report_frames(session: Session, camera: CameraNode, frames: int) -> DetectionClock:
     """Warm up until detections flow, publish ``frames`` frames and print the figures; return
     the clock (it goes on timing detections)."""
     clock = DetectionClock()
@@ -206,7 +220,7 @@ def print_latency(what: str, latencies: np.ndarray) -> None:
 
 
 def report_turns(
-    session: ZenohSession,
+    session: Session,
     camera: CameraNode,
     turns: int,
     rendered: list[RGBDFrame],
@@ -267,13 +281,24 @@ def time_turns(say: Callable[[str], list[str]], turns: int) -> float:
 def main() -> None:
     """Parse the options and measure."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--transport", choices=("zenoh", "ros2", "both"), default="both")
     parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--rate", type=float, default=30.0)
     parser.add_argument("--turns", type=int, default=10)
-    parser.add_argument("--shared-memory", action="store_true", help="shared memory, not TCP")
+    parser.add_argument("--shared-memory", action="store_true", help="Zenoh: shared memory")
     args = parser.parse_args()
-    print(f"transport: {'shared memory' if args.shared_memory else 'TCP'} on loopback")
-    measure(args.frames, args.rate, args.turns, args.shared_memory)
+    os.environ.setdefault("ROS_DOMAIN_ID", str(100 + os.getpid() % 100))
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    transports: list[Transport] = (
+        ["zenoh", "ros2"] if args.transport == "both" else [args.transport]
+    )
+    for transport in transports:
+        if transport == "zenoh":
+            path = "shared memory" if args.shared_memory else "TCP"
+            print(f"transport: Zenoh, {path} on loopback")
+        else:
+            print("transport: ROS 2 (rclpy), the default RMW (Fast DDS unless RMW_IMPLEMENTATION)")
+        measure(args.frames, args.rate, args.turns, args.shared_memory, transport)
 
 
 if __name__ == "__main__":
