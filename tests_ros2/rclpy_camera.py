@@ -17,13 +17,13 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header
 
 from kille.backends.registry import open_backend
-from kille.scenario import Step, apply_scene_step
+from kille.backends.scene_steps import apply_scene_step
 
 
 def main() -> None:
     rate = float(sys.argv[1]) if len(sys.argv) > 1 else 10.0
     with open_backend("synthetic:small") as backend:
-        apply_scene_step(backend, Step("show", "cup-1", 0))
+        apply_scene_step(backend, "show", "cup-1")
         frame = backend.read()
     rclpy.init()
     node = rclpy.create_node("rclpy_camera")

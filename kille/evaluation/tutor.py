@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from kille.agent import DEFAULT_SCANS, Agent
+from kille.agent.agent import DEFAULT_SCANS, Agent
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene import Lighting, Scene, SceneObject, Texture
 from kille.backends.synthetic.scene_reader import load_scene
@@ -179,7 +179,7 @@ class SimulatedTutor:
     ) -> None:
         self.backend = SyntheticBackend(scene)
         self.backend.__enter__()
-        self.agent = Agent(self.backend, scans=scans)
+        self.agent = Agent(self.backend, scans=scans).setup()
         if colour_weight is not None:
             self.agent.perception.memory = ObjectMemory(colour_weight=colour_weight)
         self.vary = vary

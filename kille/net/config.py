@@ -23,24 +23,16 @@ import json
 import os
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
-import yaml
+from kille.errors import KilleError, NetConfigError
+from kille.net.choices import DISTRO_NAMES, KEY_STYLES, MODES, TRANSPORTS, Mode, Transport
+from kille.net.wire import WireFormat
+from kille.yaml_reader import YamlMap, load_yaml
 
-from kille.errors import KilleError, yaml_place
-from kille.net.wire import DISTROS, KEY_STYLES, WireFormat
-
-Mode = Literal["peer", "client", "router"]
-MODES: tuple[Mode, ...] = ("peer", "client", "router")
-Transport = Literal["zenoh", "ros2"]
-TRANSPORTS: tuple[Transport, ...] = ("zenoh", "ros2")
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 TX_QUEUE_BATCHES = 16
 """Batches Zenoh queues per link for data samples (its maximum)."""
-
-
-class NetConfigError(KilleError):
-    """A distributed-mode setting that cannot be used."""
 
 
 @dataclass(frozen=True)
@@ -122,7 +114,7 @@ def load_net_config(
     document = dict(defaults or {})
     if os.environ.get("ROS_DOMAIN_ID", "").isdigit():
         document.setdefault("domain_id", int(os.environ["ROS_DOMAIN_ID"]))
-    if os.environ.get("ROS_DISTRO") in DISTROS:
+    if os.environ.get("ROS_DISTRO") in DISTRO_NAMES:
         document.setdefault("distro", os.environ["ROS_DISTRO"])
     document.update(_read_yaml(path) if path is not None else {})
     document.update({key: value for key, value in overrides.items() if value is not None})
@@ -134,16 +126,14 @@ def load_net_config(
 
 def _read_yaml(path: Path) -> dict[str, Any]:
     try:
-        document = yaml.safe_load(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise NetConfigError(f"cannot read the settings: {error.strerror}", path=path) from None
-    except yaml.YAMLError as error:
-        line, _ = yaml_place(error)
-        raise NetConfigError(f"not YAML: {error}", path=path, line=line) from None
+    document = load_yaml(text, path, NetConfigError)
     if document is None:
         return {}
-    if not isinstance(document, dict):
-        raise NetConfigError("the settings must be a mapping", path=path)
+    if not isinstance(document, YamlMap):
+        raise NetConfigError("the settings must be a mapping", path=path, line=1)
     return dict(document)
 
 

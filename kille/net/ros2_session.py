@@ -29,8 +29,9 @@ from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from kille.errors import WireError
 from kille.net.session import Callback, Publisher, Received, Session, Subscription, _deliver
-from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireError, WireFormat
+from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
 PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")

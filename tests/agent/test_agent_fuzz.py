@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import random
 
+import pytest
 from agent_helpers import blank_agent
 
-from kille.agent_actions import Action, Facts
+from kille.agent.actions import Action, Facts
 
 WORDS = (
     "this is a cup the book to right of left what where forget said that not correct do you "
@@ -29,6 +30,7 @@ def random_input(rng: random.Random) -> str:
     return rng.choice(["", " ", "\n", "\t", ".", "?!"])
 
 
+@pytest.mark.slow
 def test_ten_thousand_random_inputs_get_polite_replies() -> None:
     agent, _ = blank_agent()
     ran: list[tuple[str, str]] = []
