@@ -58,16 +58,17 @@ def ros_class(msgtype: str) -> Any:
 
 
 def plain(value: Any) -> Any:
-    """A message (rosbags' or rclpy's) as dicts, lists and scalars."""
+    """A message (rosbags' or rclpy's) as dicts, lists, scalars and, for arrays of numbers, their
+    bytes in memory (little endian here, as in CDR)."""
     if hasattr(value, "get_fields_and_field_types"):  # rclpy
         return {name: plain(getattr(value, name)) for name in value.get_fields_and_field_types()}
     if hasattr(value, "__dataclass_fields__"):  # rosbags
         names = [name for name in value.__dataclass_fields__ if name != "__msgtype__"]
         return {name: plain(getattr(value, name)) for name in names}
-    if isinstance(value, np.ndarray | array.array | list | tuple):
+    if isinstance(value, np.ndarray | array.array | bytes):  # numbers: their bytes (NaN too)
+        return bytes(value)
+    if isinstance(value, list | tuple):
         return [plain(item) for item in value]
-    if isinstance(value, bytes):
-        return list(value)
     if isinstance(value, np.generic):
         return value.item()
     return value
