@@ -173,6 +173,7 @@ def tutor() -> Iterator[RclpyTutor]:
         side.close()
 
 
+@pytest.mark.slow
 def test_rclpy_nodes_work_with_kille_on_ros2(
     processes: Processes, tutor: RclpyTutor, tmp_path: Path
 ) -> None:
@@ -199,6 +200,7 @@ def test_rclpy_nodes_work_with_kille_on_ros2(
     assert "mug" in processes.wait_line("listener", "cup", after=heard)
 
 
+@pytest.mark.slow
 def test_session_on_ros2_recovers_from_kills(processes: Processes, tmp_path: Path) -> None:
     """The Zenoh transport's process test on ROS 2: teach and ask through the dialogue node;
     SIGKILL perception, then the dialogue node; each restarted, nothing learned lost."""
