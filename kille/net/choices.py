@@ -8,6 +8,10 @@ from typing import Literal
 Mode = Literal["peer", "client", "router"]
 MODES: tuple[Mode, ...] = ("peer", "client", "router")
 
+Transport = Literal["zenoh", "ros2"]
+TRANSPORTS: tuple[Transport, ...] = ("zenoh", "ros2")
+"""Zenoh in rmw_zenoh's layout, or rclpy on ROS 2's own middleware."""
+
 KeyStyle = Literal["rmw_zenoh", "ros2dds"]
 KEY_STYLES: tuple[KeyStyle, ...] = ("rmw_zenoh", "ros2dds")
 
