@@ -15,7 +15,7 @@ from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import Protocol
 
-from kille.engine.domain import Domain, Model, RuleKind
+from kille.engine.domain import Domain, Model, Rule, RuleKind
 from kille.engine.inference import Fired, independent_parts, joint_table
 from kille.engine.learning import WizardLearner
 from kille.engine.planner import Decisions, ForwardPlanner
@@ -63,7 +63,8 @@ class DialogueSystem:
         self.decisions = Decisions()
         self._new: dict[str, None] = {}
         self._depth = 0
-        self._anchored: dict[AnchoredRule, AnchoredRule] = {}
+        self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
+        self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
 
     # ----------------------------------------------------------------- public API
 
@@ -177,10 +178,10 @@ class DialogueSystem:
                         f"update (a rule cycle?); rules involved: {rules}"
                     )
             self._round(updated, writers)
+            if self.planner is not None and self.decisions.actions and self._depth == 0:
+                self._plan(self.planner)  # before the modules: OpenDial's planner is its first
             for module in self.modules:
                 module.trigger(self, updated)
-            if self.planner is not None and self.decisions.actions and self._depth == 0:
-                self._plan(self.planner)
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: Fired = []
@@ -190,10 +191,7 @@ class DialogueSystem:
                 continue
             changed = False
             for rule in model.rules:
-                for fresh in anchor(rule, model.id, names, self.state.parameters.__contains__):
-                    if len(self._anchored) >= CACHE_SIZE:
-                        self._anchored.clear()
-                    anchored = self._anchored.setdefault(fresh, fresh)
+                for anchored in self._anchor(rule, model.id, names):
                     outputs = self._output_variables(anchored)
                     if outputs is None:
                         continue
@@ -208,6 +206,20 @@ class DialogueSystem:
                 break
         if probability:
             self._apply(probability)
+
+    def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
+        """The rule anchored in a state with these variables, kept (with the anchored rules'
+        caches of outputs) while the domain lives: rules are keyed by identity, not by value."""
+        key = (id(rule), model_id, names.known)
+        found = self._anchored.get(key)
+        if found is None:
+            if len(self._anchored) >= CACHE_SIZE:
+                self._anchored.clear()
+                self._distinct.clear()
+            fresh = anchor(rule, model_id, names, self.state.parameters.__contains__)
+            found = [self._distinct.setdefault(_identity(a), a) for a in fresh]
+            self._anchored[key] = found
+        return found
 
     def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
         return list(product(*(self.state.support(v) for v in variables)))
@@ -249,10 +261,23 @@ class DialogueSystem:
 
     def _plan(self, planner: ForwardPlanner) -> None:
         best = planner.choose(self)
+        variables = sorted(self.decisions.actions)
         self.clear_decisions()
-        for variable, action in (best or {}).items():
-            if action is not None:
-                self.observe(variable, {action: 1.0})
+        if best is None:
+            best = dict.fromkeys(variables)  # no action: each action variable becomes None
+        for variable, action in best.items():
+            self.observe(variable, {action: 1.0})
+
+
+def _identity(anchored: AnchoredRule) -> tuple[object, ...]:
+    """What makes two anchored rules the same, with the rule by identity (cheap to hash)."""
+    return (
+        id(anchored.rule),
+        anchored.model_id,
+        anchored.bindings,
+        anchored.inputs,
+        anchored.parameters,
+    )
 
 
 def _triggered(model: Model, updated: set[str]) -> bool:

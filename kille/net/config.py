@@ -2,13 +2,14 @@
 
 Read from flags or from a YAML file (``docs/distributed.md``)::
 
+    transport: zenoh                 # zenoh (default) or ros2 (rclpy, ROS 2's middleware)
     mode: peer                       # peer (default), client or router
     listen: [tcp/127.0.0.1:0]        # default: loopback only, any free port
     connect: [tcp/10.0.0.5:7447]     # default: none; other machines only through these
     shared_memory: true              # between processes on one host (payloads above 3 KB)
     retry_period_max_ms: 1000        # reconnect back-off ceiling
-    domain_id: 0                     # ROS_DOMAIN_ID
-    distro: jazzy                    # humble, jazzy, kilted, rolling
+    domain_id: 0                     # default: $ROS_DOMAIN_ID, else 0
+    distro: jazzy                    # humble, jazzy, kilted, rolling (default: $ROS_DISTRO)
     key_style: rmw_zenoh             # or ros2dds (zenoh-bridge-ros2dds)
     bridge_namespace: ""             # ros2dds only
 
@@ -19,12 +20,13 @@ endpoints the user names.
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
 from kille.errors import KilleError, NetConfigError
-from kille.net.choices import KEY_STYLES, MODES, Mode
+from kille.net.choices import DISTRO_NAMES, KEY_STYLES, MODES, TRANSPORTS, Mode, Transport
 from kille.net.wire import WireFormat
 from kille.yaml_reader import YamlMap, load_yaml
 
@@ -35,9 +37,11 @@ TX_QUEUE_BATCHES = 16
 
 @dataclass(frozen=True)
 class NetConfig:
-    """How one process joins the Zenoh network.
+    """How one process joins the network.
 
     Attributes:
+        transport: ``zenoh`` (default: rmw_zenoh's layout, no ROS needed) or ``ros2`` (rclpy on
+            ROS 2's default middleware; the Zenoh settings do not apply).
         mode: ``peer`` (default), ``client`` (needs a router) or ``router``.
         listen: Endpoints to listen on.
         connect: Endpoints to connect to (routers or peers); nothing else is contacted.
@@ -46,6 +50,7 @@ class NetConfig:
         wire: Domain id, distro and key style of the messages.
     """
 
+    transport: Transport = "zenoh"
     mode: Mode = "peer"
     listen: tuple[str, ...] = (LOOPBACK_ANY_PORT,)
     connect: tuple[str, ...] = ()
@@ -54,6 +59,10 @@ class NetConfig:
     wire: WireFormat = field(default_factory=WireFormat)
 
     def __post_init__(self) -> None:
+        if self.transport not in TRANSPORTS:
+            raise NetConfigError(
+                f"unknown transport {self.transport!r}; known: {', '.join(TRANSPORTS)}"
+            )
         if self.mode not in MODES:
             raise NetConfigError(f"unknown mode {self.mode!r}; known: {', '.join(MODES)}")
         if self.retry_period_max_ms < 1:
@@ -94,7 +103,8 @@ _LIST_KEYS = ("listen", "connect")
 def load_net_config(
     path: Path | None = None, defaults: dict[str, Any] | None = None, **overrides: Any
 ) -> NetConfig:
-    """Settings: ``defaults``, then a YAML file (optional), then ``overrides`` (flags; ``None``
+    """Settings: ``defaults`` (the domain id and distro from ``ROS_DOMAIN_ID`` and
+    ``ROS_DISTRO`` when set), then a YAML file (optional), then ``overrides`` (flags; ``None``
     means unset).
 
     Raises:
@@ -102,6 +112,10 @@ def load_net_config(
             (the message names the file).
     """
     document = dict(defaults or {})
+    if os.environ.get("ROS_DOMAIN_ID", "").isdigit():
+        document.setdefault("domain_id", int(os.environ["ROS_DOMAIN_ID"]))
+    if os.environ.get("ROS_DISTRO") in DISTRO_NAMES:
+        document.setdefault("distro", os.environ["ROS_DISTRO"])
     document.update(_read_yaml(path) if path is not None else {})
     document.update({key: value for key, value in overrides.items() if value is not None})
     try:
@@ -148,6 +162,7 @@ def _endpoints(value: Any, key: str) -> tuple[str, ...]:
 
 def _check_types(document: dict[str, Any], wire_settings: dict[str, Any]) -> None:
     expected: dict[str, type | tuple[type, ...]] = {
+        "transport": str,
         "mode": str,
         "shared_memory": bool,
         "retry_period_max_ms": int,

@@ -163,7 +163,6 @@ def test_a_camera_without_scene_control_says_so(cup_frames: list[RGBDFrame]) -> 
             streaming.join()
 
 
-
 def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
     session = InProcessSession(bus, "tutor")
     scene, perception = SceneClient(session), PerceptionClient(session, timeout=30)

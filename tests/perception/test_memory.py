@@ -161,3 +161,30 @@ def test_an_object_learned_after_recognising_is_recognised(matcher, taught, prob
     memory.learn(taught["shoe"], "shoe")  # the fitted matcher grows instead of being rebuilt
     assert memory.recognise(probes["shoe"]).label == "shoe"
     assert memory.recognise(probes["cup"]).label == "cup"
+
+
+def test_an_untaught_object_is_unknown_while_taught_ones_are_known(taught, probes):
+    # SIFT only: the hand-built test objects share colours and sizes, which the blend would count
+    known = {label: taught[label] for label in ("cup", "book", "car", "shoe")}
+    memory = _memory(known, colour_weight=0.0, size_weight=0.0)
+    for label in ("cup", "book", "car", "shoe"):
+        assert memory.recognise(probes[label]).known
+    for stranger in ("apple", "bear"):
+        recognition = memory.recognise(probes[stranger])
+        assert not recognition.known
+        assert recognition.score < recognition.threshold
+
+
+def test_the_unknown_threshold_is_calibrated_per_label(taught, probes):
+    memory = _memory(taught, colour_weight=0.25, size_weight=0.0)  # others match at 0.27-0.33
+    thresholds = {label: memory.unknown_threshold(label) for label in taught}
+    for label, threshold in thresholds.items():
+        others = [memory.instance_scores(taught[o])[list(taught).index(label)] for o in taught
+                  if o != label]  # fmt: skip
+        assert threshold > max(others)  # one example: above every other label's match
+    assert len(set(thresholds.values())) > 1
+    memory.learn(probes["cup"], "cup")  # a second example: it must stay known
+    assert memory.unknown_threshold("cup") <= memory.instance_scores(probes["cup"])[0]
+    assert memory.recognise(probes["cup"]).known
+    with pytest.raises(PerceptionError):
+        memory.unknown_threshold("unicorn")
