@@ -30,7 +30,7 @@ models:
               - {var: percept, equals: "Recognised({B})"}
               - {var: focus_ratio, greater: 0.6}
               - {var: focus_second, equals: "{S}"}
-            then: {util: 1, set: {u_m: "The object is thought to be a {B}, but it might also be a {S}."}}
+            then: {util: 1, set: {u_m: "I think this is a {B}, but it might also be a {S}."}}
           - if:
               - {var: percept, equals: "Recognised({B})"}
               - {var: accuracy, less: 0.5}

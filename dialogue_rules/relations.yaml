@@ -12,6 +12,16 @@ initial_state:
   phrase(under): under
   phrase(above): above
   phrase(below): below
+  # the converse of each relation, learned from the same example seen the other way round
+  converse(left_of): to the right of
+  converse(right_of): to the left of
+  converse(in_front_of): behind
+  converse(behind): in front of
+  converse(near): near
+  converse(close_to): close to
+  converse(next_to): next to
+  converse(above): below
+  converse(below): above
 models:
   - id: relation-actions
     trigger: a_u
@@ -21,15 +31,20 @@ models:
           - if:
               - {var: a_u, equals: "TeachRelation({A},{R},{B})"}
               - {var: "phrase({R})", equals: "{P}"}
+              - {var: "converse({R})", equals: "{Q}"}
+            then: {util: 1, set: {a_m: "LearnRelation({P},{A},{B},{Q})"}}
+          - if:
+              - {var: a_u, equals: "TeachRelation({A},{R},{B})"}
+              - {var: "phrase({R})", equals: "{P}"}
             then: {util: 1, set: {a_m: "LearnRelation({P},{A},{B})"}}
       - id: describe-relations
         # the target of the last relation taught first: with one description taught, both
         # orders of a pair are described equally well, and the taught one is right
         cases:
-          - if: [{var: a_u, equals: "AskWhere(|(*,[],*))"}, {var: relation_target, equals: "{T}"}]
-            then: {util: 1, set: {a_m: "DescribeRelations({T})"}}
           - if: {var: a_u, equals: "AskWhere(*,[],{N})"}
             then: {util: 1, set: {a_m: "DescribeRelations({N})"}}
+          - if: [{var: a_u, equals: AskWhere}, {var: relation_target, equals: "{T}"}]
+            then: {util: 1, set: {a_m: "DescribeRelations({T})"}}
           - if: {var: a_u, equals: AskWhere}
             then: {util: 1, set: {a_m: DescribeRelations}}
 
@@ -72,4 +87,4 @@ models:
           - {var: object(1), equals: "{A}"}
           - {var: object(2), equals: "{B}"}
           - {not: {var: object(1), equals: {var: object(2)}}}
-        then: {util: 1, set: {u_m: "One of the objects is {A}, the other one is {B}. Please tell me where things are."}}
+        then: {util: 1, set: {u_m: "One of the objects is a {A}, the other one is a {B}. Please tell me where things are."}}

@@ -66,10 +66,10 @@ models:
         then: {util: 1, set: {u_m: "OK, sorry. This is a {L}."}}
       - id: forgot
         if: {var: percept, equals: "Forgot({L})"}
-        then: {util: 1, set: {u_m: "OK. I forgot a {L}."}}
+        then: {util: 1, set: {u_m: "OK. I forgot what a {L} is."}}
       - id: unknown
         if: {var: percept, equals: "Unknown({L})"}
-        then: {util: 1, set: {u_m: "I do not know any {L}, so there is nothing to forget."}}
+        then: {util: 1, set: {u_m: "I do not know what a {L} is, so there is nothing to forget."}}
       - id: nothing-to-unlearn
         if: {var: percept, equals: NothingToUnlearn}
         then: {util: 1, set: {u_m: "I have not learned anything I could take back."}}

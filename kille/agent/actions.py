@@ -251,7 +251,7 @@ class PerceptionActions:
     # ------------------------------------------------------------------ relations
 
     def _learn_relation(self, arguments: tuple[str, ...]) -> Facts:
-        if len(arguments) != 3:
+        if len(arguments) not in (3, 4):
             return {"percept": "Failed(LearnRelation)"}
         description, target, landmark = arguments[0], label_of(arguments[1]), label_of(arguments[2])
         scene = self._scene()
@@ -259,6 +259,8 @@ class PerceptionActions:
         if isinstance(found, str):
             return {"percept": f"NotInView({found})"}
         self.perception.learn_relation(description, found[0], found[1])
+        if len(arguments) == 4:  # the converse: the same pair seen from the landmark
+            self.perception.learn_relation(arguments[3], found[1], found[0])
         self.learned()
         return {
             "relation_target": target,
@@ -277,7 +279,8 @@ class PerceptionActions:
         first, second = _pair(scene, target)
         forward = self.perception.describe_relation(first[0], second[0])
         backward = self.perception.describe_relation(second[0], first[0])
-        if max(backward.values()) > max(forward.values()) + ORDER_MARGIN:
+        asked = target is not None and first[1].label == target
+        if not asked and max(backward.values()) > max(forward.values()) + ORDER_MARGIN:
             first, second, forward = second, first, backward
         return {
             "relation": forward,

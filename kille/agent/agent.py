@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 
@@ -26,10 +26,10 @@ from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, UtteranceComplete
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
-from kille.parser.logical_form import DialogueAct, not_understood
+from kille.parser.logical_form import Description, DialogueAct, not_understood
 from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
 from kille.perception.perceiver import Perception
-from kille.perception.visual_search import SearchManager
+from kille.perception.visual_search import AMBIGUOUS, SearchManager
 
 RULES = Path(str(resources.files("kille.dialogue_rules").joinpath("kille.yaml")))
 """The dialogue rules of the paper's games."""
@@ -128,6 +128,7 @@ class Agent:
         self._scene_changed = False
         self._heard = 0
         self._words: list[str] = []
+        self._unresolved: DialogueAct | None = None
 
     def setup(self) -> Agent:
         """Load what was learned from the memory folder and the rules, and start the dialogue
@@ -231,7 +232,8 @@ class Agent:
             confidence: The probability of the words heard.
         """
         words, self._words = self._words, []
-        grounding = self._ground(words)
+        grounding = self._clarified(self._ground(words))
+        self._unresolved = grounding.act if grounding.outcome == AMBIGUOUS else None
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
         write_facts(self.system, self.grounder.facts(grounding) if act is grounding.act else {})
@@ -264,6 +266,18 @@ class Agent:
         except PerceptionError:
             return GroundingResult(self._parse(words), (), None, "no-view")
 
+    def _clarified(self, grounding: GroundingResult) -> GroundingResult:
+        """An answer to the clarification question ("the one on the left") narrows the
+        question that was ambiguous, which is grounded again."""
+        selection = grounding.act
+        if selection.kind != "Select" or self._unresolved is None:
+            return grounding
+        question = narrowed(self._unresolved, selection.referents[0])
+        try:
+            return self.grounder.ground_act(question, self.frame())
+        except PerceptionError:
+            return GroundingResult(question, (), None, "no-view")
+
     def _parse(self, words: list[str]) -> DialogueAct:
         """The act of an utterance, parsed apart from the incremental one (and its searches)."""
         trace = IncrementalParser(self.parser.lexicon).parse(" ".join(words))
@@ -293,6 +307,19 @@ class Agent:
         self.perception.load(directory)
         if (Path(directory) / LEXICON_FILE).exists():
             self.parser.lexicon = Lexicon.load(Path(directory) / LEXICON_FILE)
+
+
+def narrowed(question: DialogueAct, selection: Description) -> DialogueAct:
+    """The question with its main referent narrowed by the selection's constraints."""
+    main = question.referents[0]
+    narrow = replace(
+        main,
+        modifiers=main.modifiers + selection.modifiers,
+        relations=main.relations + selection.relations,
+    )
+    old, new = main.canonical(), narrow.canonical()
+    arguments = tuple(argument.replace(old, new, 1) for argument in question.arguments)
+    return DialogueAct(question.kind, arguments, (narrow, *question.referents[1:]))
 
 
 def _safe(act: DialogueAct) -> DialogueAct:

@@ -10,7 +10,7 @@ and the determiner of the main referent decides the reply.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
 
@@ -30,8 +30,10 @@ from kille.parser.events import (
     UtteranceComplete,
 )
 from kille.parser.incremental import IncrementalParser, words_of
+from kille.parser.lexicon import plural_of
 from kille.parser.logical_form import Constraint, Description, DialogueAct
 from kille.perception.visual_search import (
+    AMBIGUOUS,
     FOUND,
     SearchConstraints,
     SearchManager,
@@ -52,8 +54,14 @@ GROUNDED_ACTS = frozenset(
         "AskWhat",
         "AskAttribute",
         "Instruct",
+        "Count",
+        "AskWhich",
+        "AskCompare",
+        "AssertCompare",
     }
 )
+#: Acts that compare their referents along a dimension (the act's first argument, big or tall).
+COMPARING_ACTS = frozenset({"AskWhich", "AskCompare", "AssertCompare"})
 RELATION_PHRASES = {
     "left_of": "to the left of",
     "right_of": "to the right of",
@@ -61,6 +69,18 @@ RELATION_PHRASES = {
     "next_to": "next to",
     "close_to": "close to",
 }
+SUPERLATIVE = "superlative"
+#: Facts only some outcomes give; cleared for the others, so no rule reads a past turn's.
+DETAIL_FACTS = (
+    "search_plural",
+    "search_attribute",
+    "search_position",
+    "search_choices",
+    "search_winner",
+    "search_loser",
+    "search_holds",
+    "search_measure",
+)
 LOCATION_PHRASES = {
     "left": "on the left",
     "right": "on the right",
@@ -94,6 +114,7 @@ class GroundingResult:
     outcome: str
     tokens: tuple[SearchToken, ...] = ()
     attribute: tuple[str, ...] = ()
+    details: Mapping[str, str] = field(default_factory=dict)
 
 
 class Grounder:
@@ -139,7 +160,14 @@ class Grounder:
         self._apply(events)
         complete = next(e for e in events if isinstance(e, UtteranceComplete))
         try:
-            return self._answer(complete, frame)
+            return self._answer(complete.act, complete.readings, frame)
+        finally:
+            self._end_searches()
+
+    def ground_act(self, act: DialogueAct, frame: RGBDFrame) -> GroundingResult:
+        """Ground an act built outside the parser (a question narrowed by a clarification)."""
+        try:
+            return self._answer(act, (act,), frame)
         finally:
             self._end_searches()
 
@@ -168,15 +196,20 @@ class Grounder:
         if result.outcome in ("nothing-to-ground", "no-view"):
             return {"search_outcome": result.outcome}
         main = result.act.referents[0]
-        facts: dict[str, object] = {
+        facts: dict[str, object] = dict.fromkeys(DETAIL_FACTS)
+        facts |= {
             "search_outcome": result.outcome,
             "search_phrase": phrase_of(main),
             "search_noun": main.type,
             "search_referents": frozenset(result.referents),
             "search_unsupported": self._unsupported_word(main),
         }
+        if main.number == "plural" or result.act.kind == "Count":
+            facts["search_plural"] = phrase_of(replace(main, noun=plural_of(main.type)))
+        facts["search_count"] = str(len(result.referents))
         if result.attribute:
             facts["search_attribute"] = " and ".join(result.attribute)
+        facts.update(result.details)
         return facts
 
     def _unsupported_word(self, description: Description) -> str | None:
@@ -196,11 +229,12 @@ class Grounder:
             self.manager.end_search(search)
         self._searches = {}
 
-    def _answer(self, complete: UtteranceComplete, frame: RGBDFrame) -> GroundingResult:
-        act = complete.act
-        if len(complete.readings) > 1:
+    def _answer(
+        self, act: DialogueAct, readings: tuple[DialogueAct, ...], frame: RGBDFrame
+    ) -> GroundingResult:
+        if len(readings) > 1:
             act = resolve_attachment(
-                complete.readings, lambda d: exists(self.manager.fresh_copy(), d, frame)
+                readings, lambda d: exists(self.manager.fresh_copy(), d, frame)
             )
         referents = [d for d in act.referents if is_groundable(d)]
         if act.kind not in GROUNDED_ACTS or not referents:
@@ -219,14 +253,15 @@ class Grounder:
             attribute = tuple(dict.fromkeys(best))
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
-        return GroundingResult(act, names, seconds, outcome, tokens, attribute)
+        details = self._details(act, searches, results)
+        return GroundingResult(act, names, seconds, outcome, tokens, attribute, details)
 
     def _search_matching(self, description: Description) -> int:
         """The incremental search for the description if it looks for exactly this (the
         preferred reading), else a new search built from the description."""
         landmarks = [self._search_matching(r.landmark) for r in description.relations]
         expected = SearchConstraints(
-            tuple(c.describe() for c in description.modifiers),
+            tuple(c.describe() for c in description.modifiers if c.kind != SUPERLATIVE),
             description.type,
             tuple((r.relation, s) for r, s in zip(description.relations, landmarks, strict=True)),
         )
@@ -244,7 +279,79 @@ class Grounder:
         if self.manager.unsupported(search):
             return (), "unsupported"
         tokens = self.manager.tokens(search)
+        for constraint in description.modifiers:
+            if constraint.kind == SUPERLATIVE and tokens:
+                word = self._lemma(constraint.value)
+                tokens = (max(tokens, key=lambda token: self.measure(token, word)),)
         return tokens, referent_outcome(description.quantifier, len(tokens))
+
+    def _lemma(self, form: str) -> str:
+        entries = self.parser.lexicon.lookup(form)
+        return entries[0].lemma if entries else form
+
+    def measure(self, token: SearchToken, word: str) -> float:
+        """How well ``word`` (big, small, tall, short) fits a token of the last frame."""
+        processor = self.manager.config.processor_of(word)
+        if processor is None:
+            return 0.0
+        return dict(self.manager.rank_words(token, processor)).get(word, 0.0)
+
+    def _details(
+        self, act: DialogueAct, searches: list[int], results: list[tuple[tuple[SearchToken, ...], str]]
+    ) -> dict[str, str]:
+        """Where the main referent is, the choices of an ambiguous one, and comparisons."""
+        tokens, outcome = results[0]
+        scene = self.manager.judged(searches[0])
+        details: dict[str, str] = {}
+        if outcome == FOUND and len(tokens) == 1:
+            details["search_position"] = position_word(tokens[0], scene)
+        if outcome == AMBIGUOUS:
+            details["search_choices"] = " or ".join(
+                f"the one {position_word(t, tokens)}" for t in sorted(tokens, key=_x)
+            )
+        if act.kind in COMPARING_ACTS:
+            details.update(self._comparison(act, results))
+        return details
+
+    def _comparison(
+        self, act: DialogueAct, results: list[tuple[tuple[SearchToken, ...], str]]
+    ) -> dict[str, str]:
+        """``search_winner`` (what fits the act's word best) and ``search_holds`` (yes/no)."""
+        word = act.arguments[0]
+        if len(results) == 1:  # "which object is bigger?": among the objects found
+            tokens = results[0][0]
+            if len(tokens) < 2:
+                return {"search_measure": word, "search_winner": "none"}
+            best = max(tokens, key=lambda token: self.measure(token, word))
+            return {"search_measure": word, "search_winner": f"one {position_word(best, tokens)}"}
+        if any(len(found) != 1 for found, _ in results[:2]):
+            return {}
+        first, second = (found[0] for found, _ in results[:2])
+        holds = self.measure(first, word) >= self.measure(second, word)
+        names = [phrase_of(d) for d in act.referents[:2]]
+        return {
+            "search_measure": word,
+            "search_winner": names[0] if holds else names[1],
+            "search_loser": names[1] if holds else names[0],
+            "search_holds": "yes" if holds else "no",
+        }
+
+
+def position_word(token: SearchToken, among: Iterable[SearchToken]) -> str:
+    """Where a token stands among others, left to right: ``on the left``, ``on the right``,
+    ``in the middle``; ``on the table`` when it stands alone."""
+    xs = sorted(_x(other) for other in among)
+    if len(xs) < 2:
+        return "on the table"
+    if _x(token) <= xs[0]:
+        return "on the left"
+    if _x(token) >= xs[-1]:
+        return "on the right"
+    return "in the middle"
+
+
+def _x(token: SearchToken) -> float:
+    return token.segment.centroid[0]
 
 
 def is_groundable(description: Description) -> bool:
@@ -254,6 +361,8 @@ def is_groundable(description: Description) -> bool:
 
 def add_modifier(manager: SearchManager, search: int, constraint: Constraint) -> bool:
     """Narrow a search by a constraint (by any of its words when it has alternatives)."""
+    if constraint.kind == SUPERLATIVE:
+        return True  # chosen among the objects found (Grounder._judge)
     if constraint.alternatives:
         return manager.add_alternatives(search, constraint.words)
     return manager.add_constraint(search, constraint.value)

@@ -90,6 +90,8 @@ class Chunker:
             return self._locate(unit)
         if category == "OR":
             return []  # the next adjective joins the last one
+        if category == "SUPERLATIVE" and self._phrase is not None:
+            return []  # "the biggest red cup": one phrase; the grounder picks the extreme
         self._phrase = None
         return []
 

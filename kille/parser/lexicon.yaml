@@ -92,7 +92,7 @@ function_words:
   PUT: {put: put, place: put}
   FORGET: [forget]
   I: [i]
-  SAID: [said]
+  SAID: [said, meant, mean]
   NOT: [not]
   'YES': ['yes', ok, okay]
   'NO': ['no']
@@ -100,4 +100,17 @@ function_words:
   NEGATIVE: [wrong, incorrect]
   PLEASE: [please]
   OR: [or]
-  DIMENSION: {colour: colour, color: colour}
+  DIMENSION: {colour: colour, color: colour, size: size, height: height, shape: orientation}
+  WHICH: [which]
+  HOW_MANY: [how many]
+  # A comparison's lemma is the word of the perceptual dimension compared, in the direction meant.
+  COMPARATIVE: {bigger: big, larger: big, smaller: small, taller: tall, shorter: short}
+  SUPERLATIVE: {biggest: big, largest: big, smallest: small, tallest: tall, shortest: short}
+  THAN: [than]
+  SOCIAL: {thank you: thanks, thanks: thanks, thank you very much: thanks, hello: greeting,
+           hi: greeting, hey: greeting, good morning: greeting, good afternoon: greeting,
+           good evening: greeting, goodbye: farewell, bye: farewell, see you: farewell,
+           good night: farewell, sorry: apology, great: praise, well done: praise,
+           good job: praise, good: praise}
+  ABILITY: [know, learn, understand]
+  ONE: [one]

@@ -90,7 +90,7 @@ class ActBuilder:
         return int(first.start_pos or 0)
 
     def _entity(self, phrase: NounPhrase) -> str:
-        return self._entities[phrase.start]
+        return self._entities.get(phrase.start, "e0")
 
     def _acts(self, phrases: Tree[object]) -> tuple[DialogueAct, ...]:
         sentence = _sentence(phrases)
@@ -230,6 +230,70 @@ class ActBuilder:
     ) -> tuple[DialogueAct, ...]:
         return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
 
+    def _complement_comparison(
+        self, subject: NounPhrase | Reference, comparative: Token, _than: Token, other: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "The book is bigger than the cup": AssertCompare(big,def,[],book,def,[],cup)."""
+        word = self._lemma(comparative)
+        standard = self.describe(other)
+        return tuple(
+            DialogueAct("AssertCompare", (word, d.canonical(), standard.canonical()), (d, standard))
+            for d in self._subjects(subject)
+        )
+
+    def _lemma(self, token: Token) -> str:
+        return self._units[int(token.start_pos or 0)].entry.lemma
+
+    def _act_ask_count(
+        self, _how_many: Token, subject: Reference, *rest: Token | Prepositional
+    ) -> tuple[DialogueAct, ...]:
+        """ "How many red objects are there?": Count(indef,[red],object)."""
+        pps = subject.pps + tuple(p for p in rest if isinstance(p, Prepositional))
+        counted = Reference(replace(subject.head, number="plural"), pps)
+        return tuple(_about("Count", d) for d in self.reference_readings(counted))
+
+    def _act_ask_which(self, _which: Token, *children: Token | NounPhrase) -> tuple[DialogueAct, ...]:
+        """ "Which object is bigger?": AskWhich(big,all,[],object): the candidates compared."""
+        word = self._lemma(children[-1])  # type: ignore[arg-type]
+        candidates = self._candidates(children[0])
+        return (DialogueAct("AskWhich", (word, candidates.canonical()), (candidates,)),)
+
+    def _act_ask_which_of(
+        self, _which: Token, *children: Token | NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "Which is bigger, the cup or the book?": AskWhich(big,def,[],cup,def,[],book)."""
+        first, _or, second = children[-3:]
+        measure = next(
+            c for c in children if isinstance(c, Token) and c.type in ("COMPARATIVE", "SUPERLATIVE")
+        )
+        options = (self.describe(first), self.describe(second))  # type: ignore[arg-type]
+        arguments = (self._lemma(measure), *(o.canonical() for o in options))
+        return (DialogueAct("AskWhich", arguments, options),)
+
+    def _candidates(self, phrase: object) -> Description:
+        """The objects a which-question chooses among: all objects of the phrase's kind."""
+        if not isinstance(phrase, NounPhrase):
+            return Description("e0", "universal", "plural", PLACEHOLDER_NOUN)
+        noun = phrase.noun if phrase.noun not in (None, "one") else PLACEHOLDER_NOUN
+        return replace(self.describe(phrase), quantifier="universal", number="plural", noun=noun)
+
+    def _act_ask_abilities(self, *children: Token) -> tuple[DialogueAct, ...]:
+        """ "What can you do?": AskAbilities."""
+        return (DialogueAct("AskAbilities"),)
+
+    def _act_social(self, *children: Token) -> tuple[DialogueAct, ...]:
+        """ "Thank you.": Social(thanks); "Hello.": Social(greeting)."""
+        return (DialogueAct("Social", (self._lemma(children[0]),)),)
+
+    def _act_select(self, *children: object) -> tuple[DialogueAct, ...]:
+        """An answer to "which one?": "the one on the left" → Select(def,[left],object)."""
+        start = next((c.start for c in children if isinstance(c, NounPhrase)), -1)
+        locations = tuple(c for c in children if isinstance(c, Constraint))
+        head = NounPhrase(start, "referential", "singular", None, locations)
+        pps = tuple(c for c in children if isinstance(c, Prepositional))
+        acts = [_about("Select", d) for d in self.reference_readings(Reference(head, pps))]
+        return tuple(acts) or (not_understood(),)
+
     def _act_ask_what(
         self, _what: Token, _cop: Token, subject: NounPhrase | Reference
     ) -> tuple[DialogueAct, ...]:
@@ -276,6 +340,7 @@ class ActBuilder:
         """A copular question: the statement's act, asked (Teach → AskIs, AssertProperty →
         AskProperty, TeachRelation → AskRelation)."""
         questions = {
+            "AssertCompare": "AskCompare",
             "Teach": "AskIs",
             "AssertProperty": "AskProperty",
             "TeachRelation": "AskRelation",
@@ -463,11 +528,18 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
     def nominal(self, children: list[object]) -> NounPhrase:
         head = children[-1]
         assert isinstance(head, NounPhrase)
-        if len(children) == 1:
+        constraints: list[Constraint] = []
+        start = head.start
+        for child in reversed(children[:-1]):
+            if isinstance(child, _Modifiers):
+                constraints[:0] = child.constraints
+                start = child.start
+            elif isinstance(child, Token):  # a superlative: "the biggest cup"
+                constraints.insert(0, Constraint("superlative", self._unit(child).text))
+                start = int(child.start_pos or 0)
+        if not constraints:
             return head
-        modifiers = children[0]
-        assert isinstance(modifiers, _Modifiers)
-        return replace(head, start=modifiers.start, modifiers=modifiers.constraints)
+        return replace(head, start=start, modifiers=tuple(constraints))
 
     def np(self, children: list[NounPhrase]) -> NounPhrase:
         nominal = children[-1]
@@ -489,6 +561,17 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
         preposition, landmark = children
         assert isinstance(preposition, Token) and isinstance(landmark, NounPhrase)
         return Prepositional(self._unit(preposition).entry.lemma, landmark, None)
+
+    def select(self, children: list[object]) -> Tree[object]:
+        """Keeps the determiner's position and a bare location ("the left one") as a
+        constraint."""
+        kept: list[object] = []
+        for child in children:
+            if isinstance(child, Token) and child.type == "LOC":
+                kept.append(Constraint("location", self._unit(child).entry.lemma))
+            elif not isinstance(child, Token):
+                kept.append(child)
+        return Tree("select", kept)  # type: ignore[arg-type]
 
     def location(self, children: list[object]) -> Prepositional:
         place = children[-1]
