@@ -18,4 +18,4 @@ steps:
   - user: Where are the objects?
   - expect: "^The book is to the right of the mug\\.$"
   - user: Where is the mug?
-  - expect: "^The book is to the right of the mug\\.$"
+  - expect: "^The mug is to the left of the book\\.$"

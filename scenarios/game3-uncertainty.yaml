@@ -15,4 +15,4 @@ steps:
   # a banana looks a little like both
   - show: banana-1
   - user: What is this?
-  - expect: "^The object is thought to be a book, but it might also be a mug\\.$"
+  - expect: "^I think this is a book, but it might also be a mug\\.$"

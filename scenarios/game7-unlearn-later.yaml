@@ -8,9 +8,9 @@ steps:
   - show: cup-1
   - user: This is a cup.
   - user: Forget a book.
-  - expect: "^OK\\. I forgot a book\\.$"
+  - expect: "^OK\\. I forgot what a book is\\.$"
   - show: book-1
   - user: What is this?
   - expect: cup
   - user: Forget a book.
-  - expect: I do not know any book
+  - expect: I do not know what a book is

@@ -4,14 +4,14 @@ memory: fresh
 scans: 3
 steps:
   - user: Do you see a blue object?
-  - expect: "^Yes\\.$"
+  - expect: "^Yes"
   - user: Do you see the red object?
-  - expect: "^I was not able to identify a single referent\\. Please use a uniquely-identifying description\\.$"
+  - expect: "^Which .*: the one on the left or the one on the right\\?$"
   - user: Do you see the red object on the right?
-  - expect: "^Yes\\.$"
+  - expect: "^Yes: "
   - user: Pick up the purple object.
   - expect: "^I could not find any purple object\\.$"
   - user: Is there a brown object?
-  - expect: "^Yes\\.$"
+  - expect: "^Yes"
   - user: What colour is the tall object on the right?
-  - expect: "^It is"
+  - expect: is

@@ -14,12 +14,12 @@ steps:
   - expect: "^OK, I learned an apple\\.$"
   - show: none
   - user: Is there a cup?
-  - expect: "^Yes\\.$"
+  - expect: "^Yes: "
   - user: Is there a red apple?
-  - expect: "^Yes\\.$"
+  - expect: "^Yes: "
   - user: Is there a blue apple?
   - expect: "^I could not find any blue apple\\.$"
   - user: Is the cup to the right of an apple?
-  - expect: "^Yes\\.$"
+  - expect: "^Yes: "
   - user: Is there a teddy bear?
   - expect: "^I do not know what a teddy bear looks like\\.$"

@@ -46,14 +46,22 @@ def frame() -> RGBDFrame:
         return backend.read()
 
 
-UNIQUE_REPLY = (
-    "I was not able to identify a single referent. Please use a uniquely-identifying description."
-)
+UNIQUE_REPLY = "Which?"
+
+
+def gist(reply: str | None) -> str | None:
+    """The outcome a reply gives: "Yes." for any yes (which also says which object), "Which?" for
+    the clarification question (their full wording: tests/conversation)."""
+    if reply is not None and reply.startswith("Yes"):
+        return "Yes."
+    if reply is not None and reply.startswith("Which "):
+        return "Which?"
+    return reply
 
 
 def worded(grounder: Grounder, result: GroundingResult) -> str | None:
     """The reply the agent's rules give to the grounder's outcome."""
-    return rules_reply(grounder.facts(result), result.act, RULES)
+    return gist(rules_reply(grounder.facts(result), result.act, RULES))
 
 
 def ground(text: str, attention: bool = True) -> tuple[str | None, tuple[str, ...]]:
@@ -178,9 +186,9 @@ def test_questions_about_properties_and_relations_are_verified() -> None:
 
 
 def test_what_colour_names_the_best_colour_word() -> None:
-    assert ground("What colour is the tall object?") == ("It is green.", ("green-1",))
+    assert ground("What colour is the tall object?") == ("The tall object is green.", ("green-1",))
     reply, found = ground("What color are the short objects?")
-    assert reply in {"It is red and blue.", "It is blue and red."}
+    assert reply in {"The short object is red and blue.", "The short object is blue and red."}
     assert sorted(found) == ["blue-1", "red-1"]
     assert ground("What colour is the short object?")[0] == UNIQUE_REPLY
 

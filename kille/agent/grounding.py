@@ -69,6 +69,8 @@ RELATION_PHRASES = {
     "next_to": "next to",
     "close_to": "close to",
 }
+Judged = tuple[tuple[SearchToken, ...], str]
+"""A search's satisfying tokens and the determiner's outcome."""
 SUPERLATIVE = "superlative"
 #: Facts only some outcomes give; cleared for the others, so no rule reads a past turn's.
 DETAIL_FACTS = (
@@ -297,7 +299,7 @@ class Grounder:
         return dict(self.manager.rank_words(token, processor)).get(word, 0.0)
 
     def _details(
-        self, act: DialogueAct, searches: list[int], results: list[tuple[tuple[SearchToken, ...], str]]
+        self, act: DialogueAct, searches: list[int], results: list[Judged]
     ) -> dict[str, str]:
         """Where the main referent is, the choices of an ambiguous one, and comparisons."""
         tokens, outcome = results[0]
@@ -313,9 +315,7 @@ class Grounder:
             details.update(self._comparison(act, results))
         return details
 
-    def _comparison(
-        self, act: DialogueAct, results: list[tuple[tuple[SearchToken, ...], str]]
-    ) -> dict[str, str]:
+    def _comparison(self, act: DialogueAct, results: list[Judged]) -> dict[str, str]:
         """``search_winner`` (what fits the act's word best) and ``search_holds`` (yes/no)."""
         word = act.arguments[0]
         if len(results) == 1:  # "which object is bigger?": among the objects found

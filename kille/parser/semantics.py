@@ -252,7 +252,9 @@ class ActBuilder:
         counted = Reference(replace(subject.head, number="plural"), pps)
         return tuple(_about("Count", d) for d in self.reference_readings(counted))
 
-    def _act_ask_which(self, _which: Token, *children: Token | NounPhrase) -> tuple[DialogueAct, ...]:
+    def _act_ask_which(
+        self, _which: Token, *children: Token | NounPhrase
+    ) -> tuple[DialogueAct, ...]:
         """ "Which object is bigger?": AskWhich(big,all,[],object): the candidates compared."""
         word = self._lemma(children[-1])  # type: ignore[arg-type]
         candidates = self._candidates(children[0])
@@ -571,7 +573,7 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
                 kept.append(Constraint("location", self._unit(child).entry.lemma))
             elif not isinstance(child, Token):
                 kept.append(child)
-        return Tree("select", kept)  # type: ignore[arg-type]
+        return Tree("select", kept)
 
     def location(self, children: list[object]) -> Prepositional:
         place = children[-1]

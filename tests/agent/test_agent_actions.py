@@ -59,7 +59,7 @@ def test_facts_of_a_single_label() -> None:
     ("utterance", "reply"),
     [
         ("That is not what I said.", "OK, sorry."),
-        ("Forget a cup.", "I do not know any cup, so there is nothing to forget."),
+        ("Forget a cup.", "I do not know what a cup is, so there is nothing to forget."),
         ("What is this?", "I cannot see any object in front of me. Please show me one."),
         ("Where are the objects?", "I do not know how to say where things are yet."),
         ("The book is to the left of the mug.", "I cannot see a book here."),
@@ -78,10 +78,10 @@ def test_replies_when_there_is_nothing_to_act_on(utterance: str, reply: str) -> 
 def test_an_before_vowels() -> None:
     agent, _ = blank_agent()
     assert agent.say("Forget an apple.").reply == (
-        "I do not know any apple, so there is nothing to forget."
+        "I do not know what an apple is, so there is nothing to forget."
     )
     agent.system.add_content("percept", "Forgot(apple)")
-    assert agent.system.query("u_m").best() == "OK. I forgot an apple."
+    assert agent.system.query("u_m").best() == "OK. I forgot what an apple is."
 
 
 @pytest.mark.parametrize(

@@ -71,7 +71,7 @@ def test_learning_survives_sigkill(tmp_path: Path) -> None:
     )
     lines = follow_up.stdout.splitlines()
     assert lines[0].startswith("kille: I think this is a zorp"), lines
-    assert lines[1] == "kille: OK. I forgot a zorp."
+    assert lines[1] == "kille: OK. I forgot what a zorp is."
     index = json.loads((memory / "objects.json").read_text(encoding="utf-8"))
     assert [instance["label"] for instance in index["instances"]] == ["cup"]
 

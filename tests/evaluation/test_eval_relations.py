@@ -118,7 +118,7 @@ def test_kappas_recomputed(relations_run: Path) -> None:
 def test_mean_offsets_from_the_learned_examples(relations_run: Path) -> None:
     examples = read_csv(relations_run / "examples.csv")
     lessons = read_csv(relations_run / "lessons.csv")
-    assert len(lessons) == 16 and 0 < len(examples) <= 16
+    assert len(lessons) == 16 and 0 < len(examples) <= 32  # each relation and its converse
     table = report_table(relations_run / "report.md", "Average x, y, z")
     for line in table[1:]:
         points = np.array(
