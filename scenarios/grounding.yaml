@@ -14,4 +14,4 @@ steps:
   - user: Is there a brown object?
   - expect: "^Yes"
   - user: What colour is the tall object on the right?
-  - expect: is
+  - expect: "^The tall object on the right is [a-z]+\\.$"

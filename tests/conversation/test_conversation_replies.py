@@ -77,3 +77,34 @@ def test_an_ambiguous_the_gets_the_papers_clarification_question_and_the_answer_
     assert answer.reply == "Yes: the red object on the right is the one on the right."
     assert agent.say("the left one").reply is not None
     assert "did not ask you to choose" in str(agent.say("the left one").reply)
+
+
+THREE = {
+    "version": 1,
+    "seed": 5,
+    "objects": [
+        thing("red-1", [0.08, 0.08, 0.06], [200, 30, 30], -0.3, 1.35),
+        thing("green-1", [0.07, 0.07, 0.25], [40, 160, 60], 0.0, 1.45),
+        thing("blue-1", [0.1, 0.1, 0.05], [40, 70, 170], 0.3, 1.35),
+    ],
+}
+
+
+def test_relation_answers_agree_for_every_pair_both_ways() -> None:
+    """"Is A left of B" and "Is B left of A" never both hold; "left of" and "right of" agree."""
+    backend = SyntheticBackend(parse_scene(yaml.safe_dump(THREE))).open()
+    agent = Agent(backend, scans=1, told_of_changes=True).setup()
+    colours = ["red", "green", "blue"]
+
+    def holds(a: str, relation: str, b: str) -> bool:
+        reply = agent.say(f"Is the {a} object {relation} the {b} object?").reply
+        return reply is not None and reply.startswith("Yes")
+
+    for a in colours:
+        for b in colours:
+            if a == b:
+                continue
+            left, reverse = holds(a, "to the left of", b), holds(b, "to the left of", a)
+            assert not (left and reverse), (a, b)
+            assert left == holds(b, "to the right of", a), (a, b)
+    assert holds("red", "to the left of", "blue")
