@@ -305,7 +305,8 @@ class Grounder:
         tokens, outcome = results[0]
         scene = self.manager.judged(searches[0])
         details: dict[str, str] = {}
-        if outcome == FOUND and len(tokens) == 1:
+        said_where = any(c.kind == "location" for c in act.referents[0].modifiers)
+        if outcome == FOUND and len(tokens) == 1 and not said_where:
             details["search_position"] = position_word(tokens[0], scene)
         if outcome == AMBIGUOUS:
             details["search_choices"] = " or ".join(

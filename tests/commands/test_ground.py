@@ -41,7 +41,7 @@ def test_json_reply_referents_and_seconds(
     argv = ["ground", "--backend", backend, "--json", *mode, "Do you see the red object?"]
     assert cli.main(argv) == 0
     result = json.loads(capsys.readouterr().out)
-    assert result["reply"] == "Yes."
+    assert result["reply"] == "Yes: the red object is the one on the left."
     assert result["referents"] == ["red-1"]
     assert isinstance(result["seconds"], float) and result["seconds"] > 0
     assert result["act"] == "AskSee(def,[red],object)"
@@ -68,4 +68,4 @@ def test_incremental_output_narrows_word_by_word(
     word, candidates = lines[3].split(maxsplit=1)
     assert word == "the" and set(candidates.removeprefix("e1: ").split(", ")) == {"red-1", "blue-1"}
     assert lines[4].split(maxsplit=1) == ["blue", "e1: blue-1"]
-    assert lines[6] == "Yes."
+    assert lines[6].startswith("Yes: the blue object is the one on the ")

@@ -74,7 +74,7 @@ def test_an_ambiguous_the_gets_the_papers_clarification_question_and_the_answer_
     question = agent.say("Do you see the red object?")
     assert question.reply == "Which red object: the one on the left or the one on the right?"
     answer = agent.say("The one on the right.")
-    assert answer.reply == "Yes: the red object on the right is the one on the right."
+    assert answer.reply == "Yes."  # the description now says which
     assert agent.say("the left one").reply is not None
     assert "did not ask you to choose" in str(agent.say("the left one").reply)
 
