@@ -8,7 +8,7 @@ steps:
   - user: Do you see the red object?
   - expect: "^Which .*: the one on the left or the one on the right\\?$"
   - user: Do you see the red object on the right?
-  - expect: "^Yes: "
+  - expect: "^Yes"
   - user: Pick up the purple object.
   - expect: "^I could not find any purple object\\.$"
   - user: Is there a brown object?

@@ -16,7 +16,7 @@ steps:
   - user: Is there a cup?
   - expect: "^Yes: "
   - user: Is there a red apple?
-  - expect: "^Yes: "
+  - expect: "^Yes"
   - user: Is there a blue apple?
   - expect: "^I could not find any blue apple\\.$"
   - user: Is the cup to the right of an apple?

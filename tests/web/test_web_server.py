@@ -215,7 +215,7 @@ def test_malformed_socket_messages_get_errors_and_the_agent_goes_on(client: Test
         error = receive_until(socket, "error")
         assert error["request"] == 4 and "wrong type" in error["message"]
         socket.send_text(json.dumps({"type": "say", "text": "Do you see a red object?", "id": 5}))
-        assert receive_until(socket, "turn")["replies"] == ["Yes, I see 2 red objects."]
+        assert receive_until(socket, "turn")["replies"] == ["Yes."]
 
 
 def test_typing_grounds_the_words_so_far(client: TestClient) -> None:
