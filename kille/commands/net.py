@@ -4,19 +4,21 @@ processes over Zenoh, in ROS 2's wire layout (``docs/distributed.md``)."""
 from __future__ import annotations
 
 import argparse
+import queue
 import signal
 import sys
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from kille.errors import KilleError
-from kille.net.choices import DEPTH_ENCODINGS, DISTRO_NAMES, KEY_STYLES, MODES
+from kille.net.choices import DEPTH_ENCODINGS, DISTRO_NAMES, KEY_STYLES, MODES, TRANSPORTS
 
 if TYPE_CHECKING:
     from kille.net.config import NetConfig
+    from kille.net.session import Session
 
 DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT)
@@ -60,6 +62,18 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     dialogue.add_argument("--memory", type=Path, help="keep the lexicon in this directory")
     dialogue.set_defaults(handler=run_dialogue)
 
+    speech = nodes.add_parser("speech", help="recognise speech into words, speak the replies")
+    _network_options(speech)
+    speech.add_argument("--speech", nargs="+", type=Path, metavar="FILE.wav", help="say these")
+    speech.add_argument("--microphone", action="store_true", help="listen on the microphone")
+    speech.add_argument("--stock-model", action="store_true", help="PocketSphinx's general model")
+    speech.add_argument("--voice", help="speak replies on the sound device (espeak:en-us ...)")
+    speech.add_argument("--say-to", type=Path, metavar="DIR", help="write replies as WAV files")
+    speech.add_argument(
+        "--timeout", type=float, default=30.0, help="seconds to wait for each reply (30)"
+    )
+    speech.set_defaults(handler=run_speech)
+
     console = nodes.add_parser("console", help="the tutor's side: type, read the replies")
     _network_options(console)
     console.add_argument(
@@ -76,6 +90,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 def _network_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group("network (flags override the --config file)")
     group.add_argument("--config", type=Path, help="YAML settings file")
+    group.add_argument(
+        "--transport", choices=TRANSPORTS, help="zenoh (default) or ros2 (rclpy, ROS 2's RMW)"
+    )
     group.add_argument("--mode", choices=MODES, help="zenoh mode (peer; router for `router`)")
     group.add_argument(
         "--listen", action="append", metavar="ENDPOINT", help="listen here (repeatable)"
@@ -99,6 +116,7 @@ def _net_config(args: argparse.Namespace, **defaults: Any) -> NetConfig:
     from kille.net.config import load_net_config
 
     overrides = {
+        "transport": args.transport,
         "mode": args.mode,
         "listen": args.listen,
         "connect": args.connect,
@@ -127,8 +145,10 @@ def _stop_on_signals() -> Iterator[threading.Event]:
             signal.signal(number, handler)
 
 
-def _announce(what: str, zid: str) -> None:
-    print(f"kille: {what} ready, zid {zid}", flush=True)
+def _announce(what: str, session: Session) -> None:
+    zid = getattr(session, "zid", None)  # a Zenoh session's id; an rclpy node has its name
+    where = f"zid {zid}" if zid is not None else f"node {session.node}"
+    print(f"kille: {what} ready, {where}", flush=True)
 
 
 def run_router(args: argparse.Namespace) -> int:
@@ -141,7 +161,8 @@ def run_router(args: argparse.Namespace) -> int:
     with _stop_on_signals() as stop:
         session = zenoh.open(zenoh_config(config))
         try:
-            _announce(f"router on {', '.join(config.listen)}", str(session.zid()))
+            listening = ", ".join(config.listen)
+            print(f"kille: router on {listening} ready, zid {session.zid()}", flush=True)
             stop.wait()
         finally:
             session.close()
@@ -152,18 +173,18 @@ def run_camera(args: argparse.Namespace) -> int:
     """Publish frames until the source ends, ``--frames`` were sent, or a signal."""
     from kille.backends.registry import open_backend
     from kille.net.camera_node import CameraNode
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
     with (
         _stop_on_signals() as stop,
         open_backend(args.backend) as backend,
-        ZenohSession(config, "kille_camera") as session,
+        open_session(config, "kille_camera") as session,
     ):
         camera = CameraNode(session, backend, args.rate, args.frame_id, args.depth_encoding)
         if args.show is not None:
             camera.apply("show", args.show)
-        _announce("camera", session.zid)
+        _announce("camera", session)
         try:
             published = camera.run(stop, args.frames)
         finally:
@@ -175,12 +196,12 @@ def run_camera(args: argparse.Namespace) -> int:
 def run_perception(args: argparse.Namespace) -> int:
     """Serve perception until SIGTERM or SIGINT."""
     from kille.net.perception_node import PerceptionNode
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
-    with _stop_on_signals() as stop, ZenohSession(config, "kille_perception") as session:
+    with _stop_on_signals() as stop, open_session(config, "kille_perception") as session:
         node = PerceptionNode(session, args.memory, scans=args.scans).start()
-        _announce("perception", session.zid)
+        _announce("perception", session)
         try:
             stop.wait()
         finally:
@@ -192,12 +213,12 @@ def run_dialogue(args: argparse.Namespace) -> int:
     """Answer utterances until SIGTERM or SIGINT."""
     from kille.agent.agent import RULES
     from kille.net.dialogue_node import DialogueNode
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
-    with _stop_on_signals() as stop, ZenohSession(config, "kille_dialogue") as session:
+    with _stop_on_signals() as stop, open_session(config, "kille_dialogue") as session:
         node = DialogueNode(session, args.rules or RULES, args.memory).start()
-        _announce("dialogue", session.zid)
+        _announce("dialogue", session)
         try:
             stop.wait()
         finally:
@@ -205,15 +226,58 @@ def run_dialogue(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_speech(args: argparse.Namespace) -> int:
+    """Say the recordings (each reply awaited), then listen on the microphone or speak replies
+    until SIGTERM or SIGINT; without a microphone the node ends after the recordings, if any."""
+    from kille.net.session import open_session
+    from kille.net.speech_node import SpeechNode
+    from kille.speech.devices import microphone
+    from kille.speech.lexicon_recogniser import LexiconRecogniser
+    from kille.speech.synthesis import DEFAULT_VOICE, Loudspeaker, WavFolder, voice
+
+    speak: Callable[[str], object] | None = None
+    if args.say_to is not None:
+        speak = WavFolder(args.say_to, voice(args.voice or DEFAULT_VOICE)).speak
+    elif args.voice is not None:
+        speak = Loudspeaker(voice(args.voice)).speak
+    blocks = microphone() if args.microphone else None
+    config = _net_config(args)
+    with _stop_on_signals() as stop, open_session(config, "kille_speech") as session:
+        node = SpeechNode(session, LexiconRecogniser(stock=args.stock_model), speak).start()
+        node.models.recogniser(node.lexicon)
+        _announce("speech", session)
+        try:
+            for path in args.speech or []:
+                print(f"heard: {node.hear_file(path).text or '(nothing)'}", flush=True)
+                _print_replies(node.replies, args.timeout)
+            if blocks is not None:
+                node.listen(blocks, lambda: not stop.is_set())
+            elif not args.speech:
+                stop.wait()
+        finally:
+            node.stop()
+    return 0
+
+
+def _print_replies(replies: queue.Queue[str], timeout: float) -> None:
+    """The replies to an utterance: the first within ``timeout``, then any that follow at once."""
+    try:
+        print(f"kille: {replies.get(timeout=timeout)}", flush=True)
+        while True:
+            print(f"kille: {replies.get(timeout=0.5)}", flush=True)
+    except queue.Empty:
+        return
+
+
 def run_console(args: argparse.Namespace) -> int:
     """Send each typed line to the dialogue node and print its replies, until end of input."""
     from kille.net.console_client import ConsoleClient
-    from kille.net.session import ZenohSession
+    from kille.net.session import open_session
 
     config = _net_config(args)
-    with ZenohSession(config, "kille_console") as session:
+    with open_session(config, "kille_console") as session:
         client = ConsoleClient(session, args.timeout)
-        _announce("console", session.zid)
+        _announce("console", session)
         for line in sys.stdin:
             text = line.strip()
             if not text:
