@@ -24,7 +24,7 @@ steps:
   - show: none
   - move: {id: book-1, to: [-0.13, 0.84, 0.17]}
   - move: {id: cup-1, to: [0.13, 0.84, 0.17]}
-  - expect: One of the objects is book, the other one is cup. Please tell me where things are.
+  - expect: One of the objects is a book, the other one is a cup. Please tell me where things are.
   - user: The book is to the left of the cup.
   - expect: this relation is called “to the left of”
   - user: Where are the objects?
