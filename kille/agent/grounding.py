@@ -68,6 +68,7 @@ RELATION_PHRASES = {
     "in_front_of": "in front of",
     "next_to": "next to",
     "close_to": "close to",
+    "near": "near",
 }
 Judged = tuple[tuple[SearchToken, ...], str]
 """A search's satisfying tokens and the determiner's outcome."""

@@ -1,5 +1,6 @@
-"""``kille eval objects | rotation | generalisation | relations | attention``: the papers'
-experiments run on the whole agent with a simulated tutor, written as reports (docs/evaluation.md).
+"""``kille eval objects | rotation | generalisation | relations | attention | grounding``: the
+papers' experiments run on the whole agent with a simulated tutor, written as reports
+(docs/evaluation.md).
 """
 
 from __future__ import annotations
@@ -65,6 +66,23 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     attention.add_argument("--repetitions", type=_positive, help="searches per scene")
     attention.add_argument("--scenes", type=_positive, help="scenes per size")
     attention.set_defaults(handler=attention_command)
+    grounding = _protocol(protocols, "grounding", "referring expressions against ground truth")
+    grounding.add_argument("--scenes", type=_positive, help="generated scenes (default 12)")
+    grounding.add_argument(
+        "--expressions", type=_positive, help="expressions per scene (default 12)"
+    )
+    grounding.add_argument(
+        "--paper-scenes", type=int, help="scenes of the paper's experiment (default 5; 0: skip)"
+    )
+    grounding.add_argument(
+        "--repetitions", type=_positive, help="frames per utterance in the paper's experiment "
+        "(default 10)",
+    )  # fmt: skip
+    grounding.add_argument(
+        "--unknown-scans", type=int, help="scans per observation for the unknown objects "
+        "(default 3; 0: skip that part)",
+    )  # fmt: skip
+    grounding.set_defaults(handler=grounding_command)
 
 
 def _protocol(
@@ -249,4 +267,22 @@ def attention_command(args: argparse.Namespace) -> int:
     args = _filled(args)
     setting = AttentionSetting(args.seed, tuple(args.sizes), args.repetitions, args.scenes)
     run_attention(setting, _out(args), _progress(args, len(setting.sizes) * setting.scenes))
+    return _done(_out(args), started)
+
+
+def grounding_command(args: argparse.Namespace) -> int:
+    """``kille eval grounding``."""
+    from kille.evaluation.grounding import GroundingSetting, grounding_steps, run_grounding
+
+    started = time.monotonic()
+    default = GroundingSetting()
+    setting = GroundingSetting(
+        args.seed,
+        default.scenes if args.scenes is None else args.scenes,
+        default.expressions if args.expressions is None else args.expressions,
+        default.paper_scenes if args.paper_scenes is None else args.paper_scenes,
+        default.repetitions if args.repetitions is None else args.repetitions,
+        default.unknown_scans if args.unknown_scans is None else args.unknown_scans,
+    )
+    run_grounding(setting, _out(args), _progress(args, grounding_steps(setting)))
     return _done(_out(args), started)

@@ -107,18 +107,14 @@ def _group_output(
             return values[name] if name in values else state.parameter_value(name)
 
         result = rule.output(key, parameter, functions) or [((), 1.0)]
-        combined = {
-            left + right: lp * rp for left, lp in combined.items() for right, rp in result
-        }
+        combined = {left + right: lp * rp for left, lp in combined.items() for right, rp in result}
     distribution: dict[tuple[Value, ...], float] = {}
     for effects, p in combined.items():
         partial: dict[tuple[Value, ...], float] = {(): p}
         for variable in variables:
             choices = output_values([e for e in effects if e.variable == variable])
             partial = {
-                left + (value,): lp * vp
-                for left, lp in partial.items()
-                for value, vp in choices
+                left + (value,): lp * vp for left, lp in partial.items() for value, vp in choices
             }
         for key, q in partial.items():
             distribution[key] = distribution.get(key, 0.0) + q

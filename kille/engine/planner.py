@@ -142,8 +142,7 @@ def _predicted_observations(
     names, table = state.joint(predictions)
     best = sorted(table.items(), key=lambda item: -item[1])[:count]
     return [
-        ({name[:-2]: value for name, value in zip(names, row, strict=True)}, p)
-        for row, p in best
+        ({name[:-2]: value for name, value in zip(names, row, strict=True)}, p) for row, p in best
     ]
 
 

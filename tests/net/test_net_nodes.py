@@ -35,7 +35,6 @@ from kille.perception.depth_band import DepthBandSegmenter
 WIRE = WireFormat()
 
 
-
 def small_frame() -> RGBDFrame:
     rgb = np.arange(4 * 5 * 3, dtype=np.uint8).reshape(4, 5, 3)
     depth = np.linspace(0.5, 2.0, 20, dtype=np.float32).reshape(4, 5)
