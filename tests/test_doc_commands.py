@@ -21,12 +21,16 @@ ELSEWHERE = {
     "kinect": "needs a Kinect (tests/backends/test_kinect.py runs the backend through fakenect)",
     "--connect": "a process of the distributed mode (tests/net/test_net_docs.py starts them)",
     "--config": "a process of the distributed mode (tests/net/test_net_docs.py starts them)",
+    "kille node": "a process of the distributed mode (tests/net/test_net_docs.py starts them)",
     "router": "a process of the distributed mode (tests/net/test_net_docs.py starts them)",
     "kille eval": "minutes of evaluation (tests/evaluation/test_eval_docs.py runs it)",
     "broken.yaml": "a file the page shows only in part (its docs test writes it)",
     "moved.yaml": "a file the page shows only in part (its docs test writes it)",
     "my-scene.yaml": "a file the page shows only in part (its docs test writes it)",
     "pip install": "installs kille",
+    "kille web": "a server that runs until stopped (tests/web/ start it)",
+    "--microphone": "needs a sound device (tests/speech/ feed a scripted audio stream)",
+    "--speech": "WAV files of the tutor's own (tests/speech/ synthesise and play them)",
 }
 SHOWN_DAMAGED = {
     "model-format.md": "shows a damaged memory (tests/agent/test_memory_safety.py damages one)",

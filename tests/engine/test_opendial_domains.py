@@ -44,20 +44,6 @@ REFUSED = {
 }
 """The domains OpenDial refuses too (``benchmarks/opendial_java.py check`` shows its reasons)."""
 
-CONVERSION_FAILS = {
-    "domains/examples/example-flightbooking.xml",
-    "domains/examples/example-flightbooking_nlg.xml",
-    "domains/examples/example-flightbooking_nlu.xml",
-    "domains/examples/example-pizzas.xml",
-    "domains/examples/example-pizzas-v2.xml",
-    "test/domains/example-flightbooking.xml",
-    "test/domains/example-flightbooking_nlg.xml",
-    "test/domains/example-flightbooking_nlu.xml",
-    "test/domains/refres.xml",
-    "test/domains/refres_nlushallow.xml",
-}
-"""The YAML writer cannot yet write long values or several values per variable in an outcome:
-issue 12 fixes ``kille/engine/writers/writer.py``; these marks go when it lands."""
 
 
 def test_every_domain_of_the_repository_is_here() -> None:
@@ -79,14 +65,7 @@ def test_domain_loads_or_is_refused_as_by_opendial(name: str) -> None:
 
 @pytest.mark.parametrize(
     "name",
-    [
-        pytest.param(
-            name,
-            marks=pytest.mark.xfail(name in CONVERSION_FAILS, reason="issue 12", strict=True),
-        )
-        for name in DOMAINS
-        if name not in REFUSED
-    ],
+    [name for name in DOMAINS if name not in REFUSED],
 )
 def test_domain_converts_to_yaml_and_back(name: str, tmp_path: Path) -> None:
     domain = load_domain(REPOSITORY / name)

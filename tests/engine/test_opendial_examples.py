@@ -17,10 +17,6 @@ from opendial_reference import (
 from kille.engine import load_domain
 from kille.engine.writers.writer import write_yaml
 
-CONVERSION_FAILS = {"flightbooking", "pizzas", "pizzas-v2"}
-"""The writer cannot yet convert these domains (issue 12); their marks go when it lands."""
-
-
 @pytest.mark.parametrize("name", sorted(EXAMPLE_DIALOGUES))
 def test_transcript_follows_opendial(name: str) -> None:
     references = reference_transcripts(name)
@@ -41,15 +37,7 @@ def test_transcripts_repeat_exactly() -> None:
     assert transcript("flightbooking") == transcript("flightbooking")
 
 
-@pytest.mark.parametrize(
-    "name",
-    [
-        pytest.param(
-            n, marks=pytest.mark.xfail(n in CONVERSION_FAILS, reason="issue 12", strict=True)
-        )
-        for n in sorted(EXAMPLE_DIALOGUES)
-    ],
-)
+@pytest.mark.parametrize("name", sorted(EXAMPLE_DIALOGUES))
 def test_converted_domain_plays_the_same(name: str, tmp_path: Path) -> None:
     converted = tmp_path / "converted.yaml"
     converted.write_text(write_yaml(load_domain(EXAMPLES / EXAMPLE_DIALOGUES[name])))
