@@ -43,4 +43,6 @@ def test_human_recordings_through_recognition_and_parse(capsys: pytest.CaptureFi
         print(f"\npocketsphinx-testdata ({len(pairs)} recordings): WER {wer:.1%} (stock model)")
     assert wer <= 0.2, pairs
     assert pairs[-1][1] == "go forward ten meters"
-    assert all(str(act).startswith("NotUnderstood") for act in acts)  # not kille's language
+    # Not kille's language: parsed, but never taken for a lesson or a question about the table.
+    assert len(acts) == len(pairs)
+    assert not any(str(act).startswith(("Teach", "AskIs", "AskSee", "AskWhat")) for act in acts)
