@@ -17,6 +17,7 @@ from opendial_reference import (
 from kille.engine import load_domain
 from kille.engine.writers.writer import write_yaml
 
+
 @pytest.mark.parametrize("name", sorted(EXAMPLE_DIALOGUES))
 def test_transcript_follows_opendial(name: str) -> None:
     references = reference_transcripts(name)
