@@ -27,27 +27,56 @@ from kille.parser.events import (
     WordNotUnderstood,
 )
 from kille.parser.grammar import TERMINALS, lalr_parser
-from kille.parser.lexicon import LexicalEntry, Lexicon, singular_guess
+from kille.parser.lexicon import OPEN_CLASS, LexicalEntry, Lexicon, singular_guess
 from kille.parser.logical_form import DialogueAct, not_understood
 from kille.parser.semantics import ActBuilder
 from kille.parser.units import LexicalUnit
 
 PUNCTUATION = '.,;:!?"()'
-CONTRACTIONS = {"'s": "is", "'re": "are", "\u2019s": "is", "\u2019re": "are"}
+CONTRACTIONS = {"n't": "not", "'s": "is", "'re": "are", "'d": "would", "'m": "am", "'ll": "will",
+                "'ve": "have"}  # fmt: skip
+NEGATED_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}
+"""Stems of "can't", "won't", "shan't" that are not the verb."""
+UNMARKED = {"whats": "what's", "wheres": "where's", "thats": "that's", "theres": "there's",
+            "heres": "here's", "hows": "how's", "its": "it's", "isnt": "isn't", "arent": "aren't",
+            "dont": "don't", "doesnt": "doesn't", "cant": "can't", "wont": "won't",
+            "didnt": "didn't", "im": "i'm"}  # fmt: skip
+"""Contractions typed without their apostrophe (a closed class of English words)."""
+MAX_TYPO_DISTANCE = 1
 
 
 def words_of(text: str) -> list[str]:
     """Split typed text into words: lower case, punctuation around words dropped, hyphens kept,
-    "that's" read as "that is"."""
+    contractions spelt out ("that's" is "that is", "isn't" "is not", also typed without the
+    apostrophe: "whats")."""
     words: list[str] = []
-    for raw in text.split():
+    for raw in text.replace("\u2019", "'").split():
         word = raw.strip(PUNCTUATION).lower()
+        word = UNMARKED.get(word, word)
         ending = next((e for e in CONTRACTIONS if word.endswith(e) and len(word) > len(e)), None)
         if ending is None:
             words.append(word)
-        else:
-            words += [word[: -len(ending)], CONTRACTIONS[ending]]
+            continue
+        stem = word[: -len(ending)]
+        if ending == "n't":
+            stem = NEGATED_STEMS.get(stem, stem)
+        words += [stem, CONTRACTIONS[ending]]
     return [word for word in words if word]
+
+
+def typo_distance(a: str, b: str) -> int:
+    """The optimal-string-alignment edit distance (insertions, deletions, substitutions and
+    transpositions of neighbours each cost 1)."""
+    rows = [list(range(len(b) + 1))]
+    for i in range(1, len(a) + 1):
+        row = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = a[i - 1] != b[j - 1]
+            row[j] = min(rows[-1][j] + 1, row[j - 1] + 1, rows[-1][j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                row[j] = min(row[j], rows[-2][j - 2] + 1)
+        rows.append(row)
+    return rows[-1][-1]
 
 
 class IncrementalParser:
@@ -115,9 +144,70 @@ class IncrementalParser:
         return trace
 
     def _add_word(self, word: str) -> list[Increment]:
-        self._state.words.append(word)
-        self._state.buffer.append((word, len(self._state.words) - 1))
-        return self._drain(final=False)
+        state = self._state
+        state.words.append(word)
+        position = len(state.words) - 1
+        if self._is_filler(word):
+            return []
+        events: list[Increment] = []
+        parts = [word]
+        if not self.lexicon.knows_word(word):
+            continued = self._continuation(word)
+            if continued is not None:
+                parts = [continued]
+            else:  # the words held for a longer form make their own units now
+                events += self._drain(final=True)
+                parts = self._repaired(word)
+        state.buffer += [(part, position) for part in parts]
+        return events + self._drain(final=False)
+
+    def _is_filler(self, word: str) -> bool:
+        """A word dropped at once ("can you please tell me"), unless it may begin a longer
+        form ("look for", "well done")."""
+        entries = self.lexicon.lookup(word)
+        filler = bool(entries) and all(entry.category == FILLER for entry in entries)
+        held = " ".join([*(w for w, _ in self._state.buffer), word])
+        return filler and not self.lexicon.is_prefix(word) and not self._continues(held)
+
+    def _continues(self, form: str) -> bool:
+        """True when the held words and the next one make or begin a form of several words."""
+        return " " in form and (self.lexicon.is_prefix(form) or bool(self.lexicon.lookup(form)))
+
+    def _continuation(self, word: str) -> str | None:
+        """The closed-class word one typo away from ``word`` that continues the multi-word
+        form the held words begin ("next too" → to), if any."""
+        pending = " ".join(w for w, _ in self._state.buffer)
+        if not pending:
+            return None
+        for candidate in sorted(self._near(word)):
+            form = f"{pending} {candidate}"
+            if self.lexicon.is_prefix(form) or self.lexicon.lookup(form):
+                return candidate
+        return None
+
+    def _near(self, word: str) -> list[str]:
+        closed = self.lexicon.closed_class()
+        return [w for w in closed if typo_distance(word, w) <= MAX_TYPO_DISTANCE]
+
+    def _repaired(self, word: str) -> list[str]:
+        """An unknown word as the lexicon may know it: two closed-class words run together
+        ("infront" → in front), or the one closed-class word a typo away that fits here ("teh"
+        → the; short words only by a swap); else as heard (it may be a new noun)."""
+        lexicon = self.lexicon
+        closed = lexicon.closed_class()
+        for cut in range(1, len(word)):
+            if word[:cut] in closed and word[cut:] in closed:
+                return [word[:cut], word[cut:]]
+        if len(word) < 3:
+            return [word]
+        acceptable = self._state.acceptable() - OPEN_CLASS
+        fitting = sorted(
+            w
+            for w in self._near(word)
+            if closed[w] & acceptable and (len(word) > 3 or _transposed(word, w))
+        )
+        meanings = {frozenset((e.category, e.lemma) for e in lexicon.lookup(w)) for w in fitting}
+        return [fitting[0]] if len(meanings) == 1 else [word]  # "colur": colour = color
 
     def _drain(self, final: bool) -> list[Increment]:
         """Turn buffered words into units, longest lexicon form first; wait on open prefixes."""
@@ -127,10 +217,7 @@ class IncrementalParser:
             words = [word for word, _ in state.buffer]
             if not final and self.lexicon.is_prefix(" ".join(words)):
                 break
-            length = next(
-                (n for n in range(len(words), 0, -1) if self.lexicon.lookup(" ".join(words[:n]))),
-                0,
-            )
+            length = self._form_length(words)
             position = state.buffer[0][1]
             if length:
                 text = " ".join(words[:length])
@@ -142,13 +229,30 @@ class IncrementalParser:
         state.record(events)
         return events
 
+    def _form_length(self, words: list[str]) -> int:
+        """How many of the buffered words make the next unit: the longest form the grammar can
+        take here ("what do you know": "do", not "do you know"), else the longest form known
+        (0: the first word is unknown)."""
+        acceptable = self._state.acceptable() | {FILLER}
+        known = [n for n in range(len(words), 0, -1) if self.lexicon.lookup(" ".join(words[:n]))]
+        for n in known:
+            if any(e.category in acceptable for e in self.lexicon.lookup(" ".join(words[:n]))):
+                return n
+        return known[0] if known else 0
+
     def _feed(self, entries: Iterable[LexicalEntry], text: str, position: int) -> list[Increment]:
-        acceptable = self._state.acceptable()
+        state = self._state
+        acceptable = state.acceptable()
+        entries = tuple(entries)
         for entry in entries:
             if entry.category in acceptable:
                 unit = LexicalUnit(entry, position, text)
-                if self._state.shift(unit):
-                    return self._state.chunker.feed(unit)
+                if state.shift(unit):
+                    return state.chunker.feed(unit)
+        if any(entry.category == FILLER for entry in entries):
+            return []  # "um", "please": not for the grammar
+        if state.units and state.units[-1].text == text:
+            return []  # a disfluent repetition: "where is is the cup"
         return self._fail(WordNotUnderstood(position, text, "does not fit here"))
 
     def _feed_unknown(self, word: str, position: int) -> list[Increment]:
@@ -188,6 +292,15 @@ class IncrementalParser:
             if isinstance(event, HeadNoun):
                 heads[event.entity] = event.noun
         return tuple(noun for noun in dict.fromkeys(heads.values()) if self.lexicon.add_noun(noun))
+
+
+FILLER = "FILLER"
+"""The category of words the parser drops (hesitations, "please")."""
+
+
+def _transposed(word: str, other: str) -> bool:
+    """True when ``other`` is ``word`` with two neighbouring letters swapped ("teh", "the")."""
+    return len(word) == len(other) and sorted(word) == sorted(other) and word != other
 
 
 @dataclass

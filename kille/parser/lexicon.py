@@ -22,6 +22,8 @@ from kille.yaml_reader import YamlMap, load_yaml
 
 LEXICON_VERSION = 1
 PACKAGED_LEXICON = "kille/parser/lexicon.yaml"
+OPEN_CLASS = frozenset({"NOUN", "ADJ"})
+"""Categories whose words a tutor may be teaching or inventing: never typo targets."""
 # Lookup order: a form in several sections tries function words first ("can you" before "a can").
 CATEGORY_SECTIONS = (
     "function_words",
@@ -88,6 +90,8 @@ class Lexicon:
         self._entries: dict[str, list[LexicalEntry]] = {}
         self._prefixes: set[str] = set()
         self._nouns: dict[str, str] = {}
+        self._closed: dict[str, set[str]] = {}
+        self._words: set[str] = set()
         for entry in _entries_of(self._data, source):
             self._index(entry)
 
@@ -143,6 +147,16 @@ class Lexicon:
         """True when ``form`` begins a longer multi-word form ("to the" begins "to the left of")."""
         return form in self._prefixes
 
+    def knows_word(self, word: str) -> bool:
+        """True when ``word`` is a form or a word of a multi-word form ("front" of "in front
+        of")."""
+        return word in self._words
+
+    def closed_class(self) -> dict[str, frozenset[str]]:
+        """Every word of a closed-class form (not a noun or an adjective) → the categories of the
+        forms it begins (empty for a word only inside forms): what typos are corrected to."""
+        return {word: frozenset(categories) for word, categories in self._closed.items()}
+
     def knows_noun(self, noun: str) -> bool:
         """True when ``noun`` (singular) is a noun of this lexicon."""
         return noun in self._nouns
@@ -174,6 +188,11 @@ class Lexicon:
             self._nouns[entry.lemma] = entry.form
         self._entries.setdefault(entry.form, []).append(entry)
         words = entry.form.split(" ")
+        self._words.update(words)
+        if entry.category not in OPEN_CLASS:
+            self._closed.setdefault(words[0], set()).add(entry.category)
+            for word in words[1:]:
+                self._closed.setdefault(word, set())
         for length in range(1, len(words)):
             self._prefixes.add(" ".join(words[:length]))
 

@@ -12,6 +12,11 @@ determiners:
   all: {quantifier: universal, number: plural}
   every: {quantifier: universal, number: singular}
   each: {quantifier: universal, number: singular}
+  two: {quantifier: existential, number: plural}
+  three: {quantifier: existential, number: plural}
+  four: {quantifier: existential, number: plural}
+  five: {quantifier: existential, number: plural}
+  several: {quantifier: existential, number: plural}
 
 demonstratives:
   this: {number: singular}
@@ -21,6 +26,7 @@ demonstratives:
   those: {number: plural}
   they: {number: plural}
   them: {number: plural}
+  here: {number: singular}
 
 possessives: [your, my]
 
@@ -46,6 +52,18 @@ prepositions:
   right of: right_of
   in front of: in_front_of
   behind: behind
+  behind of: behind
+  in back of: behind
+  at the back of: behind
+  on the left of: left_of
+  on the left side of: left_of
+  to the left side of: left_of
+  on the right of: right_of
+  on the right side of: right_of
+  to the right side of: right_of
+  near to: near
+  onto: 'on'
+  on to: 'on'
   next to: next_to
   beside: next_to
   close to: close_to
@@ -82,37 +100,64 @@ nouns:
 
 # Words that only the grammar uses, by grammar terminal.
 function_words:
+  # Dropped before the grammar: hesitations, politeness and discourse markers.
+  FILLER: [um, uh, erm, er, hmm, please, kindly, look, well, so, now, just, actually, exactly,
+           else, or not, robot, kille]
   COP: [is, are]
   WHAT: [what]
   WHERE: [where]
-  DO: [do, can, could]
+  DO: [do, does, can, could, would, will]
   YOU: [you]
-  SEE: [see]
+  SEE: [see, find, spot]
   THERE: [there]
-  PICK: {pick up: pickup, grab: pickup, lift: pickup, take: take, get: take, give me: give,
-         hand me: give, bring me: give}
-  PUT: {put: put, place: put}
-  FORGET: [forget]
+  PICK: {pick up: pickup, pick: pickup, grab: pickup, lift: pickup, take: take, get: take,
+         give me: give, hand me: give, bring me: give, pass me: give}
+  PUT: {put: put, place: put, move: put, set: put}
+  FORGET: {forget: forget, forget about: forget, unlearn: forget}
   I: [i]
-  SAID: [said, meant, mean]
+  SAID: [said, meant, mean, say]
   NOT: [not]
-  'YES': ['yes', ok, okay]
-  'NO': ['no']
+  'YES': ['yes', ok, okay, yeah, yep, yup, sure, indeed, exactly]
+  'NO': ['no', nope, nah]
   POSITIVE: [correct, right]
   NEGATIVE: [wrong, incorrect]
-  PLEASE: [please]
   OR: [or]
   DIMENSION: {colour: colour, color: colour, size: size, height: height, shape: orientation}
   WHICH: [which]
   HOW_MANY: [how many]
+  HOW: [how]
   # A comparison's lemma is the word of the perceptual dimension compared, in the direction meant.
-  COMPARATIVE: {bigger: big, larger: big, smaller: small, taller: tall, shorter: short}
-  SUPERLATIVE: {biggest: big, largest: big, smallest: small, tallest: tall, shortest: short}
+  COMPARATIVE: {bigger: big, larger: big, smaller: small, taller: tall, shorter: short,
+                nearer: near, closer: near, farther: far, further: far, nearer to you: near,
+                closer to you: near, nearer to me: near, closer to me: near, farther away: far,
+                further away: far, farther from you: far, further from you: far}
+  SUPERLATIVE: {biggest: big, largest: big, smallest: small, tallest: tall, shortest: short,
+                nearest: near, closest: near, farthest: far, furthest: far, nearest to you: near,
+                closest to you: near, farthest away: far, furthest away: far}
   THAN: [than]
-  SOCIAL: {thank you: thanks, thanks: thanks, thank you very much: thanks, hello: greeting,
-           hi: greeting, hey: greeting, good morning: greeting, good afternoon: greeting,
-           good evening: greeting, goodbye: farewell, bye: farewell, see you: farewell,
-           good night: farewell, sorry: apology, great: praise, well done: praise,
-           good job: praise, good: praise}
+  SOCIAL: {thank you: thanks, thanks: thanks, thank you very much: thanks, thanks a lot: thanks, thank you so much: thanks,
+           thanks so much: thanks,
+           many thanks: thanks, cheers: thanks, hello: greeting, hello there: greeting,
+           hi: greeting, hi there: greeting, hey: greeting, hey there: greeting,
+           good morning: greeting, good afternoon: greeting, good evening: greeting,
+           goodbye: farewell, bye: farewell, bye bye: farewell, see you: farewell,
+           see you later: farewell, bye for now: farewell, good night: farewell, sorry: apology, great: praise,
+           well done: praise, good job: praise, good: praise, nice: praise,
+           nice work: praise, excellent: praise, perfect: praise, awesome: praise}
   ABILITY: [know, learn, understand]
-  ONE: [one]
+  ABLE: [able to]
+  HELP: [help]
+  ONE: [one, ones]
+  # "Could you tell me where the cup is?": a wrapper around an indirect question.
+  TELL: [tell me, can you tell me, could you tell me, would you tell me, do you know,
+         i would like to know, i want to know, i wonder]
+  IF: [if, whether]
+  # "Show me the red cup.": where it is (the robot cannot point)
+  SHOW: [show me, find, point at, point to, point out, look for, locate]
+  # "And the box?" "What about the red one?"
+  AGAIN: [and, what about, how about, and what about, and how about]
+  OF: [of]
+  HAVE: [have]
+  COUNT: [count]
+  CALLED: [called, named]
+  UP: [up]

@@ -38,6 +38,8 @@ class NounPhrase:
     number: str
     noun: str | None
     modifiers: tuple[Constraint, ...] = ()
+    bare: bool = False
+    new_word: str | None = None
 
 
 @dataclass(frozen=True)
@@ -158,6 +160,8 @@ class ActBuilder:
         return list(self.reference_readings(Reference(destination.landmark, tuple(rest))))
 
     # --- one method per sentence rule -----------------------------------------------------------
+    # Children come in the rule's order; the methods pick them by type, as indirect questions
+    # ("where the cup is") give the same rule with another word order.
 
     def _act_copular(
         self, subject: NounPhrase | Reference, _cop: Token, complement: Tree[object]
@@ -173,8 +177,10 @@ class ActBuilder:
         return [self.describe(subject)]
 
     def _complement_naming(
-        self, subject: NounPhrase | Reference, predicate: NounPhrase
+        self, subject: NounPhrase | Reference, *children: object
     ) -> tuple[DialogueAct, ...]:
+        predicate = _phrase(children)
+        assert isinstance(predicate, NounPhrase)
         noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
         acts = []
         for described in self._subjects(subject):
@@ -205,12 +211,12 @@ class ActBuilder:
         return tuple(_property(d, modifiers.constraints) for d in self._subjects(subject))
 
     def _complement_positive(
-        self, subject: NounPhrase | Reference, _word: Token
+        self, subject: NounPhrase | Reference, *_words: object
     ) -> tuple[DialogueAct, ...]:
         return (DialogueAct("Confirm"),) if _is_pronoun(subject) else (not_understood(),)
 
     def _complement_negative(
-        self, subject: NounPhrase | Reference, _word: Token
+        self, subject: NounPhrase | Reference, *_words: object
     ) -> tuple[DialogueAct, ...]:
         return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
 
@@ -244,39 +250,57 @@ class ActBuilder:
     def _lemma(self, token: Token) -> str:
         return self._units[int(token.start_pos or 0)].entry.lemma
 
-    def _act_ask_count(
-        self, _how_many: Token, subject: Reference, *rest: Token | Prepositional
-    ) -> tuple[DialogueAct, ...]:
+    def _act_ask_count(self, *children: object) -> tuple[DialogueAct, ...]:
         """ "How many red objects are there?": Count(indef,[red],object)."""
-        pps = subject.pps + tuple(p for p in rest if isinstance(p, Prepositional))
-        counted = Reference(replace(subject.head, number="plural"), pps)
+        subject = _phrase(children)
+        assert isinstance(subject, Reference)
+        pps = subject.pps + tuple(p for p in children if isinstance(p, Prepositional))
+        counted = Reference(replace(subject.head, quantifier="existential", number="plural"), pps)
         return tuple(_about("Count", d) for d in self.reference_readings(counted))
 
-    def _act_ask_which(
-        self, _which: Token, *children: Token | NounPhrase
-    ) -> tuple[DialogueAct, ...]:
+    def _act_count(self, _verb: Token, subject: Reference) -> tuple[DialogueAct, ...]:
+        """ "Count the red objects.": the same question as "how many red objects are there"."""
+        return self._act_ask_count(subject)
+
+    def _act_ask_which(self, *children: object) -> tuple[DialogueAct, ...]:
         """ "Which object is bigger?": AskWhich(big,all,[],object): the candidates compared."""
-        word = self._lemma(children[-1])  # type: ignore[arg-type]
-        candidates = self._candidates(children[0])
+        parts = _flat(children)
+        word = self._lemma(_token(parts, "COMPARATIVE", "SUPERLATIVE"))
+        candidates = self._candidates(next((p for p in parts if isinstance(p, NounPhrase)), None))
         return (DialogueAct("AskWhich", (word, candidates.canonical()), (candidates,)),)
 
-    def _act_ask_which_of(
-        self, _which: Token, *children: Token | NounPhrase
-    ) -> tuple[DialogueAct, ...]:
+    def _act_ask_which_of(self, *children: object) -> tuple[DialogueAct, ...]:
         """ "Which is bigger, the cup or the book?": AskWhich(big,def,[],cup,def,[],book)."""
-        first, _or, second = children[-3:]
-        measure = next(
-            c for c in children if isinstance(c, Token) and c.type in ("COMPARATIVE", "SUPERLATIVE")
-        )
+        parts = _flat(children)
+        first, _or, second = parts[-3:]
+        measure = _token(parts, "COMPARATIVE", "SUPERLATIVE")
         options = (self.describe(first), self.describe(second))  # type: ignore[arg-type]
         arguments = (self._lemma(measure), *(o.canonical() for o in options))
         return (DialogueAct("AskWhich", arguments, options),)
+
+    def _act_ask_which_is(self, *children: object) -> tuple[DialogueAct, ...]:
+        """ "Which one is red?": AskWhichIs(all,[],object,[red]): the candidates that have the
+        properties (or stand in the relations) asked about."""
+        parts = _flat(children)
+        phrase = _phrase(parts) if any(isinstance(p, NounPhrase) for p in parts) else None
+        candidates = self._candidates(phrase)
+        head = NounPhrase(phrase.start if phrase else -1, "universal", "plural", candidates.noun)
+        constraints = tuple(c for p in parts if isinstance(p, _Modifiers) for c in p.constraints)
+        asked = Reference(replace(head, modifiers=constraints), _pps(parts))
+        acts = []
+        for reading in self.reference_readings(asked):
+            verified = replace(reading, modifiers=candidates.modifiers + reading.modifiers)
+            asked_words = [c.canonical() for c in reading.modifiers]
+            asked_words += [relation_string(r) for r in reading.relations]
+            arguments = (candidates.canonical(), f"[{','.join(asked_words)}]")
+            acts.append(DialogueAct("AskWhichIs", arguments, (verified,)))
+        return tuple(acts) or (not_understood(),)
 
     def _candidates(self, phrase: object) -> Description:
         """The objects a which-question chooses among: all objects of the phrase's kind."""
         if not isinstance(phrase, NounPhrase):
             return Description("e0", "universal", "plural", PLACEHOLDER_NOUN)
-        noun = phrase.noun if phrase.noun not in (None, "one") else PLACEHOLDER_NOUN
+        noun = phrase.noun if phrase.noun is not None else PLACEHOLDER_NOUN
         return replace(self.describe(phrase), quantifier="universal", number="plural", noun=noun)
 
     def _act_ask_abilities(self, *children: Token) -> tuple[DialogueAct, ...]:
@@ -293,42 +317,57 @@ class ActBuilder:
         locations = tuple(c for c in children if isinstance(c, Constraint))
         head = NounPhrase(start, "referential", "singular", None, locations)
         pps = tuple(c for c in children if isinstance(c, Prepositional))
-        acts = [_about("Select", d) for d in self.reference_readings(Reference(head, pps))]
+        return self._selection(Reference(head, pps))
+
+    def _selection(self, reference: Reference) -> tuple[DialogueAct, ...]:
+        head = replace(reference.head, quantifier="referential", number="singular")
+        acts = [_about("Select", d) for d in self.reference_readings(replace(reference, head=head))]
         return tuple(acts) or (not_understood(),)
 
-    def _act_ask_what(
-        self, _what: Token, _cop: Token, subject: NounPhrase | Reference
-    ) -> tuple[DialogueAct, ...]:
+    def _act_ask_what(self, *children: object) -> tuple[DialogueAct, ...]:
+        if not any(isinstance(c, NounPhrase | Reference) for c in children):  # what is left of X
+            head = NounPhrase(-1, "existential", "singular", None)
+            return tuple(
+                _about("AskWhat", d)
+                for d in self.reference_readings(Reference(head, _pps(children)))
+            )
+        subject = _phrase(children)
         if _is_pronoun(subject):
             return (DialogueAct("AskWhat", (), tuple(self._subjects(subject))),)
         return tuple(_about("AskWhat", d) for d in self._subjects(subject))
 
-    def _act_ask_attribute(
-        self, _what: Token, dimension: Token, _cop: Token, subject: NounPhrase | Reference
-    ) -> tuple[DialogueAct, ...]:
-        """ "What colour is the cup?": AskAttribute(colour,def,[],cup)."""
-        kind = self._units[int(dimension.start_pos or 0)].entry.lemma
+    def _act_ask_attribute(self, *children: object) -> tuple[DialogueAct, ...]:
+        """ "What colour is the cup?", "How big is the box?": AskAttribute(colour,def,[],cup)."""
+        dimension = _token(children, "DIMENSION", "ADJ")
+        entry = self._units[int(dimension.start_pos or 0)].entry
+        kind = entry.lemma if dimension.type == "DIMENSION" else str(entry.kind)
         return tuple(
             DialogueAct("AskAttribute", (kind, d.canonical()), (d,))
-            for d in self._subjects(subject)
+            for d in self._subjects(_phrase(children))
         )
 
-    def _act_ask_where(
-        self, _where: Token, _cop: Token, subject: NounPhrase | Reference
-    ) -> tuple[DialogueAct, ...]:
-        readings = self._subjects(subject)
+    def _act_ask_where(self, *children: object) -> tuple[DialogueAct, ...]:
+        if not any(isinstance(c, NounPhrase | Reference) for c in children):  # what do you see
+            return (DialogueAct("AskWhere"),)
+        readings = self._subjects(_phrase(children))
         if len(readings) == 1 and _is_all_objects(readings[0]):
             return (DialogueAct("AskWhere", (), (readings[0],)),)
         return tuple(_about("AskWhere", d) for d in readings)
 
-    def _act_ask_see(
-        self, _do: Token, _you: Token, _see: Token, subject: NounPhrase | Reference
-    ) -> tuple[DialogueAct, ...]:
-        return tuple(_about("AskSee", d) for d in self._subjects(subject))
+    def _act_show(self, _verb: Token, subject: NounPhrase | Reference) -> tuple[DialogueAct, ...]:
+        """ "Show me the red cup.": where it is (AskWhere), the robot having no arm to point."""
+        return self._act_ask_where(subject)
 
-    def _act_ask_exists(
-        self, _cop: Token, _there: Token, subject: Reference
-    ) -> tuple[DialogueAct, ...]:
+    def _act_again(self, _word: Token, subject: Reference) -> tuple[DialogueAct, ...]:
+        """ "And the box?": AskAgain(def,[],box), the last question asked about the box."""
+        return tuple(_about("AskAgain", d) for d in self.reference_readings(subject))
+
+    def _act_ask_see(self, *children: object) -> tuple[DialogueAct, ...]:
+        return tuple(_about("AskSee", d) for d in self._subjects(_phrase(children)))
+
+    def _act_ask_exists(self, *children: object) -> tuple[DialogueAct, ...]:
+        subject = _phrase(children)
+        assert isinstance(subject, Reference)
         return tuple(_about("AskExists", d) for d in self.reference_readings(subject))
 
     def _act_assert_exists(
@@ -337,11 +376,16 @@ class ActBuilder:
         return tuple(_about("AssertExists", d) for d in self.reference_readings(subject))
 
     def _act_mention(self, subject: Reference) -> tuple[DialogueAct, ...]:
+        """A bare description; "the one on the left" (no noun) answers a clarification
+        question; words never heard without a determiner are not a description."""
+        head = subject.head
+        if head.noun is None:
+            return self._selection(subject)
+        if head.bare and head.new_word is not None:
+            return (not_understood(head.new_word),)
         return tuple(_about("Mention", d) for d in self.reference_readings(subject))
 
-    def _act_ask_is(
-        self, _cop: Token, subject: NounPhrase, complement: Tree[object]
-    ) -> tuple[DialogueAct, ...]:
+    def _act_ask_is(self, *children: object) -> tuple[DialogueAct, ...]:
         """A copular question: the statement's act, asked (Teach → AskIs, AssertProperty →
         AskProperty, TeachRelation → AskRelation)."""
         questions = {
@@ -350,15 +394,24 @@ class ActBuilder:
             "AssertProperty": "AskProperty",
             "TeachRelation": "AskRelation",
         }
-        statements = self._act_copular(subject, _cop, complement)
+        cop = _token(children, "COP")
+        subject = _phrase(children)
+        complement = next(c for c in children if isinstance(c, Tree))
+        statements = self._act_copular(subject, cop, complement)  # type: ignore[arg-type]
         return tuple(
             _asked(act, questions[act.kind]) if act.kind in questions else not_understood()
             for act in statements
         )
 
-    def _act_correction(self, _no: Token, copular: Tree[object]) -> tuple[DialogueAct, ...]:
-        """ "No, this is a book": naming the object in focus again is a correction."""
-        acts = self._act_copular(*copular.children)  # type: ignore[arg-type]
+    def _act_correction(self, _answer: Token, said: object) -> tuple[DialogueAct, ...]:
+        """ "No, this is a book" / "Yes, it is a cup": naming the object in focus in answer to
+        feedback is a correction; "No, the left one" a selection; feedback stays feedback."""
+        if isinstance(said, Reference):
+            return self._act_mention(said)
+        assert isinstance(said, Tree)
+        if said.data == "select":
+            return self._act_select(*said.children)
+        acts = self._act_copular(*said.children)  # type: ignore[arg-type]
         return tuple(
             DialogueAct("Correct", act.arguments, act.referents)
             if act.kind == "Teach" and len(act.arguments) == 1
@@ -366,10 +419,11 @@ class ActBuilder:
             for act in acts
         )
 
-    def _act_pick(self, verb: Token, subject: NounPhrase | Reference) -> tuple[DialogueAct, ...]:
+    def _act_pick(self, verb: Token, *children: object) -> tuple[DialogueAct, ...]:
         lemma = self._units[int(verb.start_pos or 0)].entry.lemma
         return tuple(
-            DialogueAct("Instruct", (lemma, d.canonical()), (d,)) for d in self._subjects(subject)
+            DialogueAct("Instruct", (lemma, d.canonical()), (d,))
+            for d in self._subjects(_phrase(children))
         )
 
     def _act_put(
@@ -388,21 +442,52 @@ class ActBuilder:
             acts.append(DialogueAct("Instruct", (lemma, described.canonical(), goal), referents))
         return tuple(acts)
 
-    def _act_confirm(self, _word: Token) -> tuple[DialogueAct, ...]:
+    def _act_confirm(self, *_children: object) -> tuple[DialogueAct, ...]:
         return (DialogueAct("Confirm"),)
 
-    def _act_reject(self, _word: Token) -> tuple[DialogueAct, ...]:
+    def _act_reject(self, *_children: object) -> tuple[DialogueAct, ...]:
         return (DialogueAct("Reject"),)
 
-    def _act_correct(self, *children: Token | NounPhrase) -> tuple[DialogueAct, ...]:
-        phrase = children[-1]
+    def _act_correct(self, *children: object) -> tuple[DialogueAct, ...]:
+        phrase = _phrase(children)
         assert isinstance(phrase, NounPhrase)
-        noun = term_atom(phrase.noun or PLACEHOLDER_NOUN)
+        pps = tuple(c for c in children if isinstance(c, Prepositional))
+        if phrase.noun is None:  # "I mean the one on the left"
+            return self._selection(Reference(phrase, pps))
+        noun = term_atom(phrase.noun)
         return (DialogueAct("Correct", (noun,), (self.describe(phrase),)),)
 
-    def _act_forget(self, _verb: Token, subject: Reference) -> tuple[DialogueAct, ...]:
+    def _act_forget(self, _verb: Token, *children: object) -> tuple[DialogueAct, ...]:
+        subject = _phrase(children)
+        if isinstance(subject, NounPhrase):  # "forget what a cup is"
+            subject = Reference(subject, ())
         noun = term_atom(subject.head.noun or PLACEHOLDER_NOUN)
         return tuple(DialogueAct("Forget", (noun,), (d,)) for d in self.reference_readings(subject))
+
+
+def _phrase(children: Sequence[object]) -> NounPhrase | Reference:
+    """The first noun phrase (or reference) among a rule's children."""
+    return next(c for c in children if isinstance(c, NounPhrase | Reference))
+
+
+def _pps(children: Sequence[object]) -> tuple[Prepositional, ...]:
+    return tuple(c for c in children if isinstance(c, Prepositional))
+
+
+def _token(children: Sequence[object], *types: str) -> Token:
+    """The first token of one of the types among a rule's children."""
+    return next(c for c in children if isinstance(c, Token) and c.type in types)
+
+
+def _flat(children: Sequence[object]) -> list[object]:
+    """Children with the ``which`` phrase ("which of the boxes") spread out."""
+    flat: list[object] = []
+    for child in children:
+        if isinstance(child, Tree) and child.data == "which":
+            flat += child.children
+        else:
+            flat.append(child)
+    return flat
 
 
 def attachments(pps: Sequence[Prepositional]) -> list[Attachment]:
@@ -456,10 +541,13 @@ def _name(described: Description) -> str:
 
 
 def _is_pronoun(subject: object) -> bool:
+    """ "this", "it", "this one": the object in focus."""
+    if isinstance(subject, Reference) and not subject.pps:
+        subject = subject.head
     return (
         isinstance(subject, NounPhrase)
         and subject.quantifier == "demonstrative"
-        and (subject.noun is None)
+        and (subject.noun is None or (subject.noun in GENERIC_NOUNS and not subject.modifiers))
     )
 
 
@@ -516,6 +604,9 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
         )
 
     def modifier(self, tokens: list[Token]) -> tuple[int, Constraint]:
+        if tokens[0].type == "LOC":  # "the left one"
+            location = Constraint("location", self._unit(tokens[0]).entry.lemma)
+            return int(tokens[0].start_pos or 0), location
         entries = [self._unit(t).entry for t in tokens if t.type == "ADJ"]
         lemmas = tuple(dict.fromkeys(entry.lemma for entry in entries))
         constraint = Constraint(str(entries[0].kind), lemmas[0], lemmas[1:])
@@ -526,9 +617,13 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
 
     def head(self, tokens: list[Token]) -> NounPhrase:
         units = [self._unit(token) for token in tokens]
-        noun = " ".join(unit.entry.lemma for unit in units)
         start = int(tokens[0].start_pos or 0)
-        return NounPhrase(start, "", units[-1].entry.number or "singular", noun)
+        if tokens[0].type == "ONE":  # "the red one": the noun is left to the context
+            number = "plural" if units[0].text == "ones" else "singular"
+            return NounPhrase(start, "", number, None)
+        noun = " ".join(unit.entry.lemma for unit in units)
+        new = next((unit.text for unit in units if unit.new_word), None)
+        return NounPhrase(start, "", units[-1].entry.number or "singular", noun, new_word=new)
 
     def nominal(self, children: list[object]) -> NounPhrase:
         head = children[-1]
@@ -549,7 +644,7 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
     def np(self, children: list[NounPhrase]) -> NounPhrase:
         nominal = children[-1]
         if len(children) == 1:
-            return replace(nominal, quantifier="existential")
+            return replace(nominal, quantifier="existential", bare=True)
         determiner = children[0]
         quantifier = determiner.quantifier
         number = determiner.number or nominal.number
@@ -560,6 +655,9 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
     def ref(self, children: list[object]) -> Reference:
         head = children[0]
         assert isinstance(head, NounPhrase)
+        after = [c for c in children[1:] if isinstance(c, _Modifiers)]  # "anything red"
+        if after:
+            head = replace(head, modifiers=head.modifiers + after[0].constraints)
         return Reference(head, tuple(c for c in children[1:] if isinstance(c, Prepositional)))
 
     def relation(self, children: list[object]) -> Prepositional:

@@ -1,4 +1,4 @@
-"""The conversation corpus: every utterance parsed to its dialogue act; accuracy at least 95 %."""
+"""The conversation corpus and the held-out sets: every utterance parsed to its dialogue act."""
 
 from __future__ import annotations
 
@@ -10,12 +10,17 @@ import yaml
 from kille.parser.events import UtteranceComplete
 from kille.parser.incremental import IncrementalParser
 
-CORPUS = Path(__file__).with_name("corpus.yaml")
+HERE = Path(__file__).parent
+CORPUS = HERE / "corpus.yaml"
+HELD_OUT = HERE / "heldout.yaml"
+"""Written before the grammar was changed for them (10 of 108 parsed right then)."""
+UNSEEN = HERE / "unseen.yaml"
+"""Written after the changes for HELD_OUT (26 of 50 parsed right then)."""
 TARGET = 0.95
 
 
-def utterances() -> list[dict[str, str]]:
-    data = yaml.safe_load(CORPUS.read_text("utf-8"))
+def utterances(path: Path = CORPUS) -> list[dict[str, str]]:
+    data = yaml.safe_load(path.read_text("utf-8"))
     return list(data["utterances"])
 
 
@@ -24,16 +29,16 @@ def act_of(parser: IncrementalParser, text: str) -> str:
     return str(next(e.act for e in trace[-1][1] if isinstance(e, UtteranceComplete)))
 
 
-def parse_accuracy() -> tuple[float, list[tuple[str, str, str]]]:
-    """The share of the corpus parsed to the expected act, and the misses (said, expected, got)."""
+def parse_accuracy(path: Path = CORPUS) -> tuple[float, list[tuple[str, str, str]]]:
+    """The share of a set parsed to the expected act, and the misses (said, expected, got)."""
     parser = IncrementalParser()
     misses = []
-    corpus = utterances()
-    for item in corpus:
+    items = utterances(path)
+    for item in items:
         got = act_of(parser, item["say"])
         if got != item["act"]:
             misses.append((item["say"], item["act"], got))
-    return 1 - len(misses) / len(corpus), misses
+    return 1 - len(misses) / len(items), misses
 
 
 def test_the_corpus_holds_at_least_300_utterances_of_many_acts() -> None:
@@ -43,9 +48,17 @@ def test_the_corpus_holds_at_least_300_utterances_of_many_acts() -> None:
     assert len(kinds) >= 20
 
 
-def test_parse_accuracy_reaches_the_target() -> None:
-    accuracy, misses = parse_accuracy()
-    print(f"parse accuracy {accuracy:.1%} of {len(utterances())}; misses: {misses}")
+def test_the_held_out_sets_hold_new_phrasings() -> None:
+    held_out = utterances(HELD_OUT) + utterances(UNSEEN)
+    assert len(held_out) >= 150
+    corpus = {item["say"].lower() for item in utterances()}
+    assert not [item["say"] for item in held_out if item["say"].lower() in corpus]
+
+
+@pytest.mark.parametrize("path", [CORPUS, HELD_OUT, UNSEEN], ids=lambda p: p.stem)
+def test_parse_accuracy_reaches_the_target(path: Path) -> None:
+    accuracy, misses = parse_accuracy(path)
+    print(f"{path.name}: parse accuracy {accuracy:.1%} of {len(utterances(path))}; misses: {misses}")
     assert accuracy >= TARGET, misses
 
 
@@ -54,3 +67,26 @@ def test_parse_accuracy_reaches_the_target() -> None:
 )
 def test_social_turns_are_never_read_as_teaching(item: dict[str, str]) -> None:
     assert act_of(IncrementalParser(), item["say"]) == item["act"]
+
+
+@pytest.mark.parametrize(
+    ("said", "word"),
+    [("go forward ten meters", "go"), ("blorf zorp", "blorf"), ("fly away now", "fly")],
+)
+def test_a_bare_phrase_of_unknown_words_is_not_a_description(said: str, word: str) -> None:
+    assert act_of(IncrementalParser(), said) == f"NotUnderstood({word})"
+
+
+@pytest.mark.parametrize(
+    ("said", "act"),
+    [
+        ("cups", "Mention(indef,[],cup)"),
+        ("the zorp", "Mention(def,[],zorp)"),
+        ("This is a cap.", "Teach(cap)"),  # one letter from "can": a new noun, not a typo
+        ("This is a tray.", "Teach(tray)"),  # one letter from "gray"
+        ("This is a hat.", "Teach(hat)"),  # one letter from "that"
+        ("This is a shoebox.", "Teach(shoebox)"),
+    ],
+)
+def test_known_nouns_and_new_nouns_stay_what_they_are(said: str, act: str) -> None:
+    assert act_of(IncrementalParser(), said) == act
