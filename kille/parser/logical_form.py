@@ -129,6 +129,10 @@ class DialogueAct:
 NOT_UNDERSTOOD = "NotUnderstood"
 
 
+MAX_BLAMED = 40
+"""Characters of the word a NotUnderstood act names (a run of 10,000 letters is not a word)."""
+
+
 def not_understood(word: str | None = None) -> DialogueAct:
     """The act for an utterance that cannot be interpreted, naming the word to blame if any."""
-    return DialogueAct(NOT_UNDERSTOOD, (term_atom(word),) if word else ())
+    return DialogueAct(NOT_UNDERSTOOD, (term_atom(word[:MAX_BLAMED]),) if word else ())

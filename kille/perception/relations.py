@@ -6,7 +6,10 @@ of", "behind", "near", ...) and the model is retrained whenever an example arriv
 paper, the offset's length is a fourth feature: topological descriptions ("near", "close to")
 depend on distance, which no linear function of the offset alone can express. Probabilities
 are the softmax of the linear SVC's decision values (a sigmoid with two descriptions); with a
-single description known it gets probability 1.
+single description known it gets probability 1. Features are centred and scaled before the SVC,
+each by its spread over the examples but never by less than :data:`MIN_SCALE`: with a few examples
+a dimension the tutor did not vary (1 mm of height between two objects side by side) would
+otherwise be blown up until the noise of the next observation decides the description.
 """
 
 from __future__ import annotations
@@ -17,8 +20,6 @@ from typing import Self
 
 import numpy as np
 from numpy.typing import NDArray
-from sklearn.pipeline import Pipeline, make_pipeline
-from sklearn.preprocessing import StandardScaler
 from sklearn.svm import LinearSVC
 
 from kille.errors import PerceptionError
@@ -27,6 +28,9 @@ DESCRIPTIONS = ("to the left of", "to the right of", "in front of", "behind", "n
 """The paper's six descriptions (any other string is a description too)."""
 
 Point = tuple[float, float, float]
+
+MIN_SCALE = 0.05
+"""Metres: the least spread a feature is scaled by (below it, a spread is observation noise)."""
 
 
 @dataclass(frozen=True)
@@ -77,12 +81,18 @@ class RelationClassifier:
                 f" {len(descriptions)} descriptions"
             )
         self.classes_ = np.array(sorted(set(descriptions)))
-        self.model_: Pipeline | None = None
+        self.shift_ = features.mean(axis=0)
+        self.scale_ = np.maximum(features.std(axis=0), MIN_SCALE)
+        self.model_: LinearSVC | None = None
         if len(self.classes_) > 1:
-            self.model_ = make_pipeline(
-                StandardScaler(), LinearSVC(C=self.C, random_state=self.random_state)
-            ).fit(features, np.asarray(descriptions))
+            self.model_ = LinearSVC(C=self.C, random_state=self.random_state).fit(
+                self._scaled(features), np.asarray(descriptions)
+            )
         return self
+
+    def _scaled(self, features: NDArray[np.float64]) -> NDArray[np.float64]:
+        scaled: NDArray[np.float64] = (features - self.shift_) / self.scale_
+        return scaled
 
     def predict_proba(self, offsets: NDArray[np.floating] | Sequence[Point]) -> NDArray[np.float64]:
         """N×K probabilities, columns in the order of ``classes_``."""
@@ -91,7 +101,9 @@ class RelationClassifier:
         features = _features(offsets)
         if self.model_ is None:
             return np.ones((len(features), 1))
-        decision = np.asarray(self.model_.decision_function(features), dtype=np.float64)
+        decision = np.asarray(
+            self.model_.decision_function(self._scaled(features)), dtype=np.float64
+        )
         if decision.ndim == 1:
             decision = np.stack([-decision, decision], axis=1) / 2.0
         logits = self.sharpness * decision
