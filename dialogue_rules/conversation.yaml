@@ -22,6 +22,9 @@ models:
         then:
           util: 1
           set: {u_m: "I can learn the names of objects you show me (This is a cup.) and where things are (The book is to the left of the box.). Ask me: What is this? Where is the book? Do you see a red object? How many cups are there? Which object is bigger? What colour is the cup?"}
+      - id: nothing-to-ask-again
+        if: {var: a_u, equals: "AskAgain(*)"}
+        then: {util: 1, set: {u_m: "Please ask me the whole question, for example: Where is the box?"}}
       - id: nothing-to-choose
         if: {var: a_u, equals: "Select(*)"}
         then: {util: 1, set: {u_m: "I did not ask you to choose between objects. What would you like to know?"}}

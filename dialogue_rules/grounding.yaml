@@ -6,6 +6,8 @@ initial_state:
   comparative(small): smaller
   comparative(tall): taller
   comparative(short): shorter
+  comparative(near): nearer
+  comparative(far): farther
 models:
   - id: grounding-replies
     trigger: a_u
@@ -13,7 +15,7 @@ models:
       - id: answer
         cases:
           - if:
-              not: {var: a_u, equals: "(AskSee|Mention|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct|Count|AskWhich|AskCompare|AssertCompare|AskWhat|AskWhere)(*)"}
+              not: {var: a_u, equals: "(AskSee|Mention|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct|Count|AskWhich|AskWhichIs|AskCompare|AssertCompare|AskWhat|AskWhere)(*)"}
             then: []
           - if: {var: a_u, equals: "(AskWhere(*,[],*)|AskWhat(dem,*)|AskWhich(*)|AskCompare(*)|AssertCompare(*))"}
             then: []
@@ -26,6 +28,17 @@ models:
             then: {util: 1, set: {u_m: "There are no {P}."}}
           - if: [{var: a_u, equals: "Count(*)"}, {var: search_outcome, equals: found}, {var: search_count, equals: "{N}"}, {var: search_plural, equals: "{P}"}]
             then: {util: 1, set: {u_m: "There are {N} {P}."}}
+          # "Which one is red?" "Which one is on the left?"
+          - if: [{var: a_u, equals: "AskWhichIs(*)"}, {var: search_outcome, equals: not-found}, {var: search_candidates, equals: "{C}"}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "None of the {C} is {A}."}}
+          - if: [{var: a_u, equals: "AskWhichIs(*)"}, {var: search_outcome, equals: found}, {var: search_count, equals: "1"}, {var: search_which_positions, equals: "{P}"}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "The one {P} is {A}."}}
+          - if: [{var: a_u, equals: "AskWhichIs(*)"}, {var: search_outcome, equals: found}, {var: search_which_positions, equals: "{P}"}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "The ones {P} are {A}."}}
+          - if: [{var: a_u, equals: "AskWhichIs(*)"}, {var: search_outcome, equals: found}, {var: search_count, equals: "1"}, {var: search_which_colours, equals: "{K}"}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "The {K} one is {A}."}}
+          - if: [{var: a_u, equals: "AskWhichIs(*)"}, {var: search_outcome, equals: found}, {var: search_which_colours, equals: "{K}"}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "The {K} ones are {A}."}}
           # property and place of one object
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "AskAttribute(*)"}, {var: search_attribute, equals: "{V}"}, {var: search_phrase, equals: "{D}"}]
             then: {util: 1, set: {u_m: "The {D} is {V}."}}
@@ -33,14 +46,19 @@ models:
             then: {util: 1, set: {u_m: "The {D} is {P}."}}
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "AskWhat(*)"}, {var: search_position, equals: "{P}"}, {var: search_phrase, equals: "{D}"}]
             then: {util: 1, set: {u_m: "The {D} is the one {P}. To tell you what it is, I need to see it up close: please show it to me and ask: What is this?"}}
-          - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Instruct(*)"}, {var: search_phrase, equals: "{D}"}]
-            then: {util: 1, set: {u_m: "I can see the {D}, but I cannot move objects."}}
+          # instructions: carried out (kille/agent/instructions.py), one object at a time
+          - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Instruct(*)"}, {var: search_instruction, equals: "{I}"}]
+            then: {util: 1, set: {a_m: "Carry({I})"}}
+          - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Instruct(*)"}]
+            then: {util: 1, set: {u_m: "I can only move one object at a time. Which one do you mean?"}}
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "Mention(*)"}]
             then: {util: 1, set: {u_m: "I see it."}}
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "AssertExists(*)"}]
             then: {util: 1, set: {u_m: "Yes, I see it too."}}
           - if: [{var: search_outcome, equals: found}, {var: search_position, equals: "{P}"}, {var: search_phrase, equals: "{D}"}]
             then: {util: 1, set: {u_m: "Yes: the {D} is the one {P}."}}
+          - if: [{var: search_outcome, equals: found}, {var: search_count, equals: "1"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "Yes, I see the {D}."}}
           - if: [{var: search_outcome, equals: found}, {var: search_count, equals: "{N}"}, {var: search_plural, equals: "{D}"}]
             then: {util: 1, set: {u_m: "Yes, I see {N} {D}."}}
           - if: {var: search_outcome, equals: found}
@@ -76,3 +94,29 @@ models:
             then: {util: 1, set: {u_m: "Yes, I see that the {X} is {C} than the {Y}."}}
           - if: [{var: a_u, equals: "AssertCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
             then: {util: 1, set: {u_m: "Are you sure? To me the {X} looks {C} than the {Y}."}}
+  - id: instruction-replies
+    trigger: percept
+    rules:
+      - id: carried
+        cases:
+          - if: [{var: percept, equals: "Carried(pickup)"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "I am picking up the {D}."}}
+          - if: [{var: percept, equals: "Carried(take)"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "I am taking the {D}."}}
+          - if: [{var: percept, equals: "Carried(give)"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "I am handing you the {D}."}}
+          - if: [{var: percept, equals: "Carried(put)"}, {var: search_phrase, equals: "{D}"}, {var: search_goal_phrase, equals: "{G}"}]
+            then: {util: 1, set: {u_m: "I am putting the {D} {G}."}}
+          - if: [{var: percept, equals: CannotCarry}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "I can see the {D}, but I cannot move objects here."}}
+          - if: [{var: percept, equals: CannotPlace}, {var: search_phrase, equals: "{D}"}, {var: search_goal_phrase, equals: "{G}"}]
+            then: {util: 1, set: {u_m: "I cannot put the {D} {G}."}}
+          - if: [{var: percept, equals: CannotPlace}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "I cannot do that with the {D}."}}
+  - id: early-feedback
+    trigger: early
+    rules:
+      # before the utterance ends: a word already leaves nothing to find ("the purple ...")
+      - id: nothing-found
+        if: [{var: early, equals: NothingFound}, {var: early_phrase, equals: "{D}"}]
+        then: {util: 1, set: {u_m: "I do not see any {D}."}}

@@ -18,10 +18,15 @@ models:
         cases:
           - if: [{var: a_u, equals: Confirm}, {var: percept, equals: "Recognised({L})"}]
             then: {util: 1, set: {a_m: "Reinforce({L})"}}
+          # percept stands for the turn after it only (the agent clears it)
+          - if: [{var: a_u, equals: Confirm}, {var: percept, equals: None}]
+            then: {util: 1, set: {u_m: "There is nothing for me to confirm yet. Show me an object and ask me: What is this?"}}
           - if: {var: a_u, equals: Confirm}
             then: {util: 1, set: {u_m: "Good."}}
           - if: [{var: a_u, equals: Reject}, {var: percept, equals: "(Learned|Reinforced|Renamed)(*)"}]
             then: {util: 1, set: {a_m: Unlearn}}
+          - if: [{var: a_u, equals: Reject}, {var: percept, equals: None}]
+            then: {util: 1, set: {u_m: "I have not said anything you could say no to. What do you mean?"}}
           - if: {var: a_u, equals: Reject}
             then: {util: 1, set: {u_m: "OK, sorry."}}
       - id: correction

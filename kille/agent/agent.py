@@ -17,17 +17,24 @@ from importlib import resources
 from pathlib import Path
 
 from kille.agent.actions import USER_ACT, PerceptionActions, write_facts
-from kille.agent.grounding import Grounder, GroundingResult
+from kille.agent.grounding import Grounder, GroundingResult, listed_count, phrase_of
+from kille.agent.instructions import Carrier, InstructionActions, scene_carrier
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.engine import DialogueSystem, Module, load_domain
 from kille.engine.recorder import ReplyRecorder
 from kille.errors import KilleError, ModelFileError, ParseError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.memory_folder import MANIFEST_FILE, MemoryFolder
-from kille.parser.events import EntityOpened, UtteranceComplete
+from kille.parser.events import (
+    EntityOpened,
+    Event,
+    HeadNoun,
+    ModifierAttached,
+    UtteranceComplete,
+)
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import Lexicon
-from kille.parser.logical_form import Description, DialogueAct, not_understood
+from kille.parser.logical_form import Constraint, Description, DialogueAct, not_understood
 from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
 from kille.perception.model_files import MEMORY_FILE
 from kille.perception.perceiver import Perception
@@ -52,6 +59,11 @@ MAX_WORDS = 60
 must not stall the session."""
 
 _SAFE_ACT = re.compile(r"^[\w\s,()\[\]'\-]*$")
+
+RETARGETED = frozenset({"AskWhere", "AskSee", "AskExists", "Count", "AskAttribute", "AskWhat",
+                        "AskProperty"})  # fmt: skip
+"""Questions "And the box?" (``AskAgain``) asks again about another object."""
+
 
 
 @dataclass(frozen=True)
@@ -111,6 +123,7 @@ class Agent:
         lexicon: Lexicon | None = None,
         actions: Module | None = None,
         nouns: NounRecogniser | None = None,
+        carrier: Carrier | None = None,
         salvage: bool = False,
     ) -> None:
         self.backend = backend
@@ -126,7 +139,11 @@ class Agent:
             learned=nouns if nouns is not None else LearnedNouns(self.perception)
         )
         self.actions = actions or PerceptionActions(self.perception, self.frames, self.save, scans)
+        self.instructions = InstructionActions(
+            carrier or scene_carrier(lambda: self.backend, self._frames_stale)
+        )
         self.recorder = ReplyRecorder()
+        self._outcomes = _PerceptWatch()
         self.parser: IncrementalParser
         self.grounder: Grounder
         self.system: DialogueSystem
@@ -135,6 +152,8 @@ class Agent:
         self._heard = 0
         self._words: list[str] = []
         self._unresolved: DialogueAct | None = None
+        self._last_question: DialogueAct | None = None
+        self._early: set[str] = set()
 
     def setup(self) -> Agent:
         """Load what was learned from the memory folder and the rules, and start the dialogue
@@ -154,7 +173,9 @@ class Agent:
         self.grounder = Grounder(self.searches, self.parser)
         self.system = DialogueSystem(load_domain(self.rules))
         self.system.attach(self.actions)
+        self.system.attach(self.instructions)
         self.system.attach(self.recorder)
+        self.system.attach(self._outcomes)
         self.system.start()
         self.recorder.take(self.system)
         return self
@@ -187,6 +208,10 @@ class Agent:
         scripted = self.told_of_changes and SCENE_CONTROL in self.backend.capabilities
         return scripted and not self._scene_changed
 
+    def _frames_stale(self) -> None:
+        """The agent moved something: the frames read so far no longer show the scene."""
+        self._scene_changed = True
+
     def switch_backend(self, backend: Backend) -> None:
         """Take frames from another open backend from now on."""
         self.backend = backend
@@ -198,7 +223,7 @@ class Agent:
         """The tutor says ``text``; the agent answers (always: unreadable input gets a polite
         reply from the rules)."""
         for word in words_of(text):
-            self.hear(word)
+            self._hear(word)
         return self.end_utterance(text)
 
     def say_nbest(self, hypotheses: Mapping[str, float]) -> Turn:
@@ -216,24 +241,63 @@ class Agent:
         best = max(hypotheses, key=lambda text: hypotheses[text])
         alternatives = {text: p for text, p in hypotheses.items() if text != best}
         for word in words_of(best):
-            self.hear(word)
+            self._hear(word)
         return self.end_utterance(best, alternatives, hypotheses[best])
 
-    def hear(self, word: str) -> None:
-        """The next word of the tutor's utterance: parsed at once, its searches started."""
-        self._heard += 1
-        if self._heard <= MAX_WORDS:
-            self._words.append(word)
-            self.grounder.add(word)
+    def hear(self, word: str) -> tuple[str, ...]:
+        """The next word of the tutor's utterance: parsed at once, its searches started and run
+        on the newest frame. Returns what the agent says before the utterance ends (usually
+        nothing): when a word leaves nothing to find ("the purple ..." with nothing purple in
+        view), it says so at once, as the grounding paper's robot does."""
+        events = self._hear(word)
+        if not any(isinstance(e, ModifierAttached | HeadNoun) for e in events):
+            return ()
+        return self._early_feedback()
 
-    def revoke(self) -> None:
-        """Take back the last word heard (a recogniser revised its hypothesis)."""
+    def _hear(self, word: str) -> tuple[Event, ...]:
+        self._heard += 1
         if self._heard > MAX_WORDS:
-            self._heard -= 1
-        elif self._words:
-            self._heard -= 1
-            self._words.pop()
-            self.grounder.revoke()
+            return ()
+        self._words.append(word)
+        return self.grounder.add(word)
+
+    def revoke(self, count: int = 1) -> int:
+        """Take back the last ``count`` words heard (a recogniser revised its hypothesis; the
+        console's ``:revoke``); returns how many were taken back. The searches are rebuilt."""
+        taken = 0
+        for _ in range(count):
+            if self._heard > MAX_WORDS:
+                self._heard -= 1
+            elif self._words:
+                self._heard -= 1
+                self._words.pop()
+                self.grounder.revoke()
+            else:
+                break
+            taken += 1
+        return taken
+
+    @property
+    def words(self) -> tuple[str, ...]:
+        """The words of the utterance heard so far (not yet ended)."""
+        return tuple(self._words)
+
+    def _early_feedback(self) -> tuple[str, ...]:
+        """Run the searches on the newest frame; say so for each description that already
+        finds nothing (once per utterance and description)."""
+        try:
+            missing = self.grounder.misses(self.frame())
+        except PerceptionError:
+            return ()
+        replies: list[str] = []
+        for description in missing:
+            if description.entity in self._early:
+                continue
+            self._early.add(description.entity)
+            write_facts(self.system, {"early_phrase": phrase_of(description)})
+            self.system.add_content("early", "NothingFound")
+            replies += self.recorder.take(self.system)
+        return tuple(replies)
 
     def end_utterance(
         self,
@@ -249,8 +313,12 @@ class Agent:
             confidence: The probability of the words heard.
         """
         words, self._words = self._words, []
-        grounding = self._clarified(self._ground(words))
+        self._early = set()
+        self._outcomes.seen = False
+        grounding = self._asked_again(self._clarified(self._ground(words)))
         self._unresolved = grounding.act if grounding.outcome == AMBIGUOUS else None
+        if grounding.act.kind in RETARGETED and grounding.act.arguments:
+            self._last_question = grounding.act
         act = _safe(grounding.act) if self._heard <= MAX_WORDS else not_understood()
         self._heard = 0
         write_facts(self.system, self.grounder.facts(grounding) if act is grounding.act else {})
@@ -263,7 +331,16 @@ class Agent:
         if not replies:
             self.system.add_content("unanswered", str(act))
             replies = self.recorder.take(self.system)
+        self._outcome_kept()
         return Turn(text, str(act), replies)
+
+    def _outcome_kept(self) -> None:
+        """A perception outcome (``percept``) stands for the turn after it only: feedback
+        ("yes", "no", "I said a book") answers what the agent just did, never an older turn."""
+        if not self._outcomes.seen:
+            self.system.add_content("percept", None)
+            self.recorder.take(self.system)
+        self._outcomes.seen = False
 
     def notice_scene_change(self) -> Turn:
         """Something changed in view: let the rules decide whether to look and speak.
@@ -290,6 +367,17 @@ class Agent:
         if selection.kind != "Select" or self._unresolved is None:
             return grounding
         question = narrowed(self._unresolved, selection.referents[0])
+        try:
+            return self.grounder.ground_act(question, self.frame())
+        except PerceptionError:
+            return GroundingResult(question, (), None, "no-view")
+
+    def _asked_again(self, grounding: GroundingResult) -> GroundingResult:
+        """ "And the box?" asks the last question again, about the box."""
+        again = grounding.act
+        if again.kind != "AskAgain" or self._last_question is None:
+            return grounding
+        question = retargeted(self._last_question, again.referents[0])
         try:
             return self.grounder.ground_act(question, self.frame())
         except PerceptionError:
@@ -373,6 +461,39 @@ def narrowed(question: DialogueAct, selection: Description) -> DialogueAct:
     old, new = main.canonical(), narrow.canonical()
     arguments = tuple(argument.replace(old, new, 1) for argument in question.arguments)
     return DialogueAct(question.kind, arguments, (narrow, *question.referents[1:]))
+
+
+def retargeted(question: DialogueAct, other: Description) -> DialogueAct:
+    """The question asked about ``other`` instead of its main referent ("Where is the cup?" →
+    "And the box?" → "Where is the box?"); properties asked about stay."""
+    main = question.referents[0]
+    if question.kind == "Count":
+        other = replace(other, quantifier="existential", number="plural")
+    asked: tuple[Constraint, ...] = ()
+    if question.kind == "AskProperty":
+        count = listed_count(question.arguments[1])
+        asked = main.modifiers[len(main.modifiers) - count :]
+        main = replace(main, modifiers=main.modifiers[: len(main.modifiers) - count])
+    old, new = main.canonical(), other.canonical()
+    arguments = tuple(argument.replace(old, new, 1) for argument in question.arguments)
+    subject = replace(other, modifiers=other.modifiers + asked)
+    return DialogueAct(question.kind, arguments, (subject, *question.referents[1:]))
+
+
+class _PerceptWatch:
+    """A module noting whether a turn gave a perception outcome (``percept`` updated)."""
+
+    def __init__(self) -> None:
+        self.seen = False
+
+    def start(self, system: DialogueSystem) -> None:
+        """Nothing seen yet."""
+        self.seen = False
+
+    def trigger(self, system: DialogueSystem, updated: set[str]) -> None:
+        """Note an outcome."""
+        if "percept" in updated:
+            self.seen = True
 
 
 def _safe(act: DialogueAct) -> DialogueAct:

@@ -9,6 +9,7 @@ and the determiner of the main referent decides the reply.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cache
@@ -31,7 +32,13 @@ from kille.parser.events import (
 )
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.parser.lexicon import plural_of
-from kille.parser.logical_form import Constraint, Description, DialogueAct
+from kille.parser.logical_form import (
+    PLACEHOLDER_NOUN,
+    Constraint,
+    Description,
+    DialogueAct,
+    Relation,
+)
 from kille.perception.visual_search import (
     AMBIGUOUS,
     FOUND,
@@ -57,6 +64,7 @@ GROUNDED_ACTS = frozenset(
         "Instruct",
         "Count",
         "AskWhich",
+        "AskWhichIs",
         "AskCompare",
         "AssertCompare",
     }
@@ -84,7 +92,17 @@ DETAIL_FACTS = (
     "search_loser",
     "search_holds",
     "search_measure",
+    "search_asked",
+    "search_candidates",
+    "search_which_positions",
+    "search_which_colours",
+    "search_instruction",
+    "search_goal_phrase",
 )
+PRONOUNS = frozenset({"anything", "something"})
+"""Nouns that say nothing of the kind: "anything green" is worded "green object"."""
+DISTANCE_WORDS = {"near": -1.0, "far": 1.0}
+"""Comparison words measured by the distance from the camera (nearer: the smaller)."""
 LOCATION_PHRASES = {
     "left": "on the left",
     "right": "on the right",
@@ -158,6 +176,27 @@ class Grounder:
         self.manager.process(frame)
         return {entity: self.manager.tokens(search) for entity, search in self._searches.items()}
 
+    def misses(self, frame: RGBDFrame) -> list[Description]:
+        """The descriptions heard so far whose search finds nothing on the frame (words no
+        processor handles aside: those are said at the end)."""
+        found = self.look(frame)
+        return [
+            self.partial(entity)
+            for entity, tokens in found.items()
+            if not tokens and not self.manager.unsupported(self._searches[entity])
+        ]
+
+    def partial(self, entity: str) -> Description:
+        """An entity's description as the events that stand so far make it."""
+        events = self.parser.events
+        opened = next(e for e in events if isinstance(e, EntityOpened) and e.entity == entity)
+        nouns = [e.noun for e in events if isinstance(e, HeadNoun) and e.entity == entity]
+        modifiers = tuple(
+            e.constraint for e in events if isinstance(e, ModifierAttached) and e.entity == entity
+        )
+        number = opened.number or "singular"
+        return Description(entity, opened.quantifier, number, nouns[-1] if nouns else None, modifiers)
+
     def commit(self, frame: RGBDFrame) -> GroundingResult:
         """End the utterance, run the searches on the frame and answer."""
         events = self.parser.commit()
@@ -208,8 +247,7 @@ class Grounder:
             "search_referents": frozenset(result.referents),
             "search_unsupported": self._unsupported_word(main),
         }
-        if main.number == "plural" or result.act.kind == "Count":
-            facts["search_plural"] = phrase_of(replace(main, noun=plural_of(main.type)))
+        facts["search_plural"] = phrase_of(replace(main, noun=plural_of(main.type)))
         facts["search_count"] = str(len(result.referents))
         if result.attribute:
             facts["search_attribute"] = " and ".join(result.attribute)
@@ -295,6 +333,8 @@ class Grounder:
 
     def measure(self, token: SearchToken, word: str) -> float:
         """How well ``word`` (big, small, tall, short) fits a token of the last frame."""
+        if word in DISTANCE_WORDS:
+            return DISTANCE_WORDS[word] * math.dist(token.segment.centroid, (0.0, 0.0, 0.0))
         processor = self.manager.config.processor_of(word)
         if processor is None:
             return 0.0
@@ -316,6 +356,33 @@ class Grounder:
             )
         if act.kind in COMPARING_ACTS:
             details.update(self._comparison(act, results))
+        if act.kind == "AskWhichIs":
+            details.update(self._which_is(act, tokens, scene))
+        if act.kind == "Instruct" and outcome == FOUND:
+            details.update(instruction_facts(act, [found for found, _ in results]))
+        return details
+
+    def _which_is(
+        self, act: DialogueAct, tokens: tuple[SearchToken, ...], scene: Iterable[SearchToken]
+    ) -> dict[str, str]:
+        """Which candidates have what was asked: by where they stand, or (asked where they
+        stand) by their colour."""
+        main = act.referents[0]
+        known = listed_count(act.arguments[0])
+        candidates = replace(main, modifiers=main.modifiers[:known], relations=())
+        asked = replace(main, modifiers=main.modifiers[known:])
+        details = {
+            "search_asked": predicate_of(asked),
+            "search_candidates": phrase_of(replace(candidates, noun=plural_of(candidates.type))),
+        }
+        ordered = sorted(tokens, key=_x)
+        if any(c.kind == "location" for c in asked.modifiers):
+            colours = [self.manager.rank_words(t, "colour")[0][0] for t in ordered]
+            details["search_which_colours"] = " and ".join(dict.fromkeys(colours))
+        elif ordered:
+            among = list(scene)
+            places = [position_word(t, among) for t in ordered]
+            details["search_which_positions"] = " and ".join(dict.fromkeys(places))
         return details
 
     def _comparison(self, act: DialogueAct, results: list[Judged]) -> dict[str, str]:
@@ -338,6 +405,56 @@ class Grounder:
             "search_loser": names[1] if holds else names[0],
             "search_holds": "yes" if holds else "no",
         }
+
+
+def listed_count(canonical: str) -> int:
+    """How many modifiers the canonical description ``q,[m1,m2(…)],noun`` lists."""
+    inner = canonical[canonical.index("[") + 1 : canonical.rindex("]")]
+    depth, count = 0, 0
+    for character in inner:
+        depth += {"(": 1, "[": 1, ")": -1, "]": -1}.get(character, 0)
+        count += character == "," and depth == 0
+    return count + 1 if inner else 0
+
+
+def predicate_of(description: Description) -> str:
+    """What a description says beyond its noun, as a predicate: "red", "on the left", "next to
+    the box" (several joined by "and")."""
+    words = [c.describe() for c in description.modifiers if c.kind != "location"]
+    words += [LOCATION_PHRASES.get(c.value, c.value) for c in description.modifiers
+              if c.kind == "location"]  # fmt: skip
+    words += [relation_phrase(r) for r in description.relations]
+    return " and ".join(words)
+
+
+def relation_phrase(relation: Relation) -> str:
+    """ "next to the red box"."""
+    preposition = RELATION_PHRASES.get(relation.relation, relation.relation.replace("_", " "))
+    return f"{preposition} the {phrase_of(relation.landmark)}"
+
+
+def instruction_facts(act: DialogueAct, found: list[tuple[SearchToken, ...]]) -> dict[str, str]:
+    """``search_instruction`` (verb, object id, and the goal: relation and landmark id, or
+    ``location`` and the region) and ``search_goal_phrase`` ("on the box"), when the object
+    and its landmark are each one object found."""
+    if any(len(tokens) != 1 for tokens in found):
+        return {}
+    verb, target = act.arguments[0], found[0][0].name
+    if len(act.arguments) < 3:
+        return {"search_instruction": f"{verb},{target}"}
+    goal = act.arguments[2]
+    relation = goal[: goal.index("(")]
+    if relation == "location":
+        region = goal[len("location(") : -1]
+        return {
+            "search_instruction": f"{verb},{target},location,{region}",
+            "search_goal_phrase": LOCATION_PHRASES.get(region, region),
+        }
+    landmark = act.referents[1]
+    return {
+        "search_instruction": f"{verb},{target},{relation},{found[1][0].name}",
+        "search_goal_phrase": relation_phrase(Relation(relation, landmark)),
+    }
 
 
 def position_word(token: SearchToken, among: Iterable[SearchToken]) -> str:
@@ -395,15 +512,13 @@ def exists(manager: SearchManager, description: Description, frame: RGBDFrame) -
 def phrase_of(description: Description) -> str:
     """The description in words, without determiner: "tall green object on the right"."""
     words = [c.describe() for c in description.modifiers if c.kind != "location"]
-    words.append(description.type)
+    words.append(PLACEHOLDER_NOUN if description.type in PRONOUNS else description.type)
     words += [
         LOCATION_PHRASES.get(c.value, c.value)
         for c in description.modifiers
         if c.kind == "location"
     ]
-    for relation in description.relations:
-        preposition = RELATION_PHRASES.get(relation.relation, relation.relation.replace("_", " "))
-        words.append(f"{preposition} the {phrase_of(relation.landmark)}")
+    words += [relation_phrase(relation) for relation in description.relations]
     return " ".join(words)
 
 

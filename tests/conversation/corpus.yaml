@@ -1,6 +1,8 @@
 # The conversation corpus: what a tutor says at the table top, each with the dialogue act
 # (docs/parser.md) it must give. Both papers' examples and many phrasings of the acts of
 # docs/state-variables.md. tests/conversation/test_corpus.py reports the parse accuracy.
+# `sessions` are whole conversations with an agent at a synthetic table (tests/conftest.py's
+# SCENES), each reply expected word for word (tests/conversation/test_conversation_replies.py).
 version: 1
 utterances:
 - say: This is a cup.
@@ -725,3 +727,60 @@ utterances:
   act: Instruct(put,def,[red],shoe,on(def,[],box))
 - say: What colour is the cup?
   act: AskAttribute(colour,def,[],cup)
+sessions:
+- name: questions at a table with two red boxes
+  table: two-red
+  turns:
+  - say: Hello!
+    reply: 'Hello! Show me an object and tell me what it is, for example: This is a cup.'
+  - say: Yes.
+    reply: 'There is nothing for me to confirm yet. Show me an object and ask me: What is this?'
+  - say: How many red objects are there?
+    reply: There are 2 red objects.
+  - say: Do you see the red object?
+    reply: 'Which red object: the one on the left or the one on the right?'
+  - say: The one on the right.
+    reply: Yes, I see the red object on the right.
+  - say: Which one is green?
+    reply: The one in the middle is green.
+  - say: What colour is the tall one?
+    reply: The tall object is green.
+  - say: And the biggest one?
+    reply: The biggest object is green.
+  - say: Which red object is bigger?
+    reply: The one on the right is bigger.
+  - say: Could you tell me where the green object is?
+    reply: The green object is in the middle.
+  - say: Pick up the green object.
+    reply: I am picking up the green object.
+  - say: Thank you.
+    reply: You are welcome.
+  - say: Goodbye.
+    reply: Goodbye! I will remember what you taught me.
+- name: instructions at a table with three boxes
+  table: three-boxes
+  turns:
+  - say: Hi there!
+    reply: 'Hello! Show me an object and tell me what it is, for example: This is a cup.'
+  - say: Put the red object to the right of the blue object.
+    reply: I am putting the red object to the right of the blue object.
+  - say: Is the red object to the right of the blue object?
+    reply: 'Yes: the red object to the right of the blue object is the one on the right.'
+  - say: Is the blue object to the right of the red object?
+    reply: I could not find any blue object to the right of the red object.
+  - say: Give me the green one, please.
+    reply: I am handing you the green object.
+  - say: How many objects are there?
+    reply: There are 2 objects.
+  - say: Is there anything green?
+    reply: I could not find any green object.
+  - say: No.
+    reply: I have not said anything you could say no to. What do you mean?
+  - say: Could you pick up the short blue object?
+    reply: I am picking up the short blue object.
+  - say: Put the purple object on the table.
+    reply: I could not find any purple object.
+  - say: Go forward ten meters.
+    reply: Sorry, I do not know the word 'go'.
+  - say: Thanks a lot!
+    reply: You are welcome.

@@ -181,7 +181,7 @@ def test_an_utterance_typed_is_grounded_word_by_word_and_answered(served: Served
     served.wait(lambda: served.js(candidates) == "apple-1,car-1")
     field.send_keys("object on the right?", Keys.ENTER)
     last = "document.querySelector('#dialogue li.kille:last-child .text')?.textContent"
-    assert served.wait(lambda: served.js(last)) == "Yes."
+    assert served.wait(lambda: served.js(last)) == "Yes, I see the red object on the right."
     referents = names("#overlay polygon.referent")
     served.wait(lambda: served.js(referents) == "car-1")
     served.wait(

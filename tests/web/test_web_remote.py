@@ -29,7 +29,7 @@ def test_the_agent_reads_a_camera_node_and_answers() -> None:
             assert frame.shape == (480, 640) and session.latest is not None
             assert "scene-control" not in session.camera.capabilities
             turn = session.submit(lambda: session.say("Do you see the red object on the right?"))
-            assert turn.result(timeout=60)["replies"] == ["Yes."]
+            assert turn.result(timeout=60)["replies"] == ["Yes, I see the red object on the right."]
             overlay = session.submit(session.look).result(timeout=60)
             assert len([s for s in overlay["segments"] if s["kind"] == "table"]) >= 8
             state = session.submit(session.state).result(timeout=60)

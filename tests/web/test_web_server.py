@@ -91,12 +91,12 @@ def test_state_holds_variables_scene_and_backend(client: TestClient) -> None:
 def test_an_utterance_gets_its_reply(client: TestClient) -> None:
     status, turn = post(client, {"type": "say", "text": "Do you see the red object on the right?"})
     assert status == 200 and turn["type"] == "turn"
-    assert turn["replies"] == ["Yes."] and turn["act"].startswith("AskSee(def,[red")
+    assert turn["replies"] == ["Yes, I see the red object on the right."] and turn["act"].startswith("AskSee(def,[red")
     assert turn["act_probability"] == 1.0
     dialogue = client.get("/api/state").json()["dialogue"]
     assert dialogue[-1] == {
         "speaker": "kille",
-        "text": "Yes.",
+        "text": "Yes, I see the red object on the right.",
         "act": turn["action"],
         "probability": turn["action_probability"],
     }
@@ -215,7 +215,7 @@ def test_malformed_socket_messages_get_errors_and_the_agent_goes_on(client: Test
         error = receive_until(socket, "error")
         assert error["request"] == 4 and "wrong type" in error["message"]
         socket.send_text(json.dumps({"type": "say", "text": "Do you see a red object?", "id": 5}))
-        assert receive_until(socket, "turn")["replies"] == ["Yes."]
+        assert receive_until(socket, "turn")["replies"] == ["Yes, I see 2 red objects."]
 
 
 def test_typing_grounds_the_words_so_far(client: TestClient) -> None:
