@@ -194,8 +194,8 @@ class Grounder:
         modifiers = tuple(
             e.constraint for e in events if isinstance(e, ModifierAttached) and e.entity == entity
         )
-        number = opened.number or "singular"
-        return Description(entity, opened.quantifier, number, nouns[-1] if nouns else None, modifiers)
+        noun = nouns[-1] if nouns else None
+        return Description(entity, opened.quantifier, opened.number or "singular", noun, modifiers)
 
     def commit(self, frame: RGBDFrame) -> GroundingResult:
         """End the utterance, run the searches on the frame and answer."""

@@ -282,7 +282,7 @@ class ActBuilder:
         """ "Which one is red?": AskWhichIs(all,[],object,[red]): the candidates that have the
         properties (or stand in the relations) asked about."""
         parts = _flat(children)
-        phrase = _phrase(parts) if any(isinstance(p, NounPhrase) for p in parts) else None
+        phrase = next((p for p in parts if isinstance(p, NounPhrase)), None)
         candidates = self._candidates(phrase)
         head = NounPhrase(phrase.start if phrase else -1, "universal", "plural", candidates.noun)
         constraints = tuple(c for p in parts if isinstance(p, _Modifiers) for c in p.constraints)
@@ -397,7 +397,7 @@ class ActBuilder:
         cop = _token(children, "COP")
         subject = _phrase(children)
         complement = next(c for c in children if isinstance(c, Tree))
-        statements = self._act_copular(subject, cop, complement)  # type: ignore[arg-type]
+        statements = self._act_copular(subject, cop, complement)
         return tuple(
             _asked(act, questions[act.kind]) if act.kind in questions else not_understood()
             for act in statements

@@ -69,7 +69,8 @@ def test_an_ambiguous_the_gets_the_papers_clarification_question_and_the_answer_
 
 def test_and_the_box_asks_the_last_question_again(agent: Agent) -> None:
     assert agent.say("What colour is the tall object?").reply == "The tall object is green."
-    assert agent.say("And the small one on the left?").reply == "The small object on the left is red."
+    again = agent.say("And the small one on the left?")
+    assert again.reply == "The small object on the left is red."
     assert agent.say("How many red objects are there?").reply == "There are 2 red objects."
     assert agent.say("What about green ones?").reply == "There is one green object."
 

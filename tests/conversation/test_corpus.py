@@ -58,7 +58,8 @@ def test_the_held_out_sets_hold_new_phrasings() -> None:
 @pytest.mark.parametrize("path", [CORPUS, HELD_OUT, UNSEEN], ids=lambda p: p.stem)
 def test_parse_accuracy_reaches_the_target(path: Path) -> None:
     accuracy, misses = parse_accuracy(path)
-    print(f"{path.name}: parse accuracy {accuracy:.1%} of {len(utterances(path))}; misses: {misses}")
+    size = len(utterances(path))
+    print(f"{path.name}: parse accuracy {accuracy:.1%} of {size}; misses: {misses}")
     assert accuracy >= TARGET, misses
 
 

@@ -210,7 +210,8 @@ def test_visual_search_over_topics(bus: InProcessBus) -> None:
     perception = PerceptionClient(InProcessSession(bus, "tutor"), timeout=30)
     found = perception.request("search", text="Is there an object on the left?")
     assert found["ok"] and found["outcome"] == "found", found
-    assert found["act"] == "AskExists(indef,[left],object)" and found["reply"] == "Yes, I see the object on the left."
+    assert found["act"] == "AskExists(indef,[left],object)"
+    assert found["reply"] == "Yes, I see the object on the left."
     (book,) = found["objects"]  # book-1, the only object left of the image's centre
     assert book["centroid"][0] < -0.05 and 0.5 < book["centroid"][2] < 2.0 and book["box"][2] > 0
     assert 0 < book["confidence"] <= 1

@@ -91,7 +91,8 @@ def test_state_holds_variables_scene_and_backend(client: TestClient) -> None:
 def test_an_utterance_gets_its_reply(client: TestClient) -> None:
     status, turn = post(client, {"type": "say", "text": "Do you see the red object on the right?"})
     assert status == 200 and turn["type"] == "turn"
-    assert turn["replies"] == ["Yes, I see the red object on the right."] and turn["act"].startswith("AskSee(def,[red")
+    assert turn["replies"] == ["Yes, I see the red object on the right."]
+    assert turn["act"].startswith("AskSee(def,[red")
     assert turn["act_probability"] == 1.0
     dialogue = client.get("/api/state").json()["dialogue"]
     assert dialogue[-1] == {
