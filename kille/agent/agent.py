@@ -275,6 +275,8 @@ class Agent:
             else:
                 break
             taken += 1
+        standing = {e.entity for e in self.parser.events if isinstance(e, EntityOpened)}
+        self._early &= standing  # a description taken back may be said again
         return taken
 
     @property

@@ -51,6 +51,10 @@ Commands:
   :load DIR [--salvage]        replace what was learned by DIR's memory (nothing changes if it
                                cannot be read whole; --salvage skips damaged files)
   :hear FILE.wav               say a recording (speech, docs/speech.md)
+  :word WORD ...               hear words of an utterance one by one, as a recogniser sends
+                               them (the robot may answer at once: "I do not see any purple ...")
+  :revoke [N]                  take back the last N words heard (default 1)
+  :end                         end the utterance heard word by word; the robot answers
   :help                        this text
   :quit                        leave (end of input does too)"""
 
@@ -115,6 +119,9 @@ class AgentConsole:
         commands: dict[str, Callable[[list[str]], None]] = {
             ":help": lambda _: self._say(HELP),
             ":hear": self._hear,
+            ":word": self._word,
+            ":revoke": self._revoke,
+            ":end": lambda _: self._turn(self.agent.end_utterance(" ".join(self.agent.words))),
             ":backend": self._backend,
             ":view": self._view,
             ":state": lambda a: self._state(a == ["--full"]),
@@ -251,6 +258,23 @@ class AgentConsole:
         if len(arguments) != 1:
             raise ValueError("usage: :hear FILE.wav")
         self.hear(arguments[0])
+
+    def _word(self, arguments: list[str]) -> None:
+        if not arguments:
+            raise ValueError("usage: :word WORD ... (then :end)")
+        for word in arguments:
+            for reply in self.agent.hear(word):
+                self._say(f"kille: {reply}")
+        self._say(f"heard so far: {' '.join(self.agent.words)}")
+
+    def _revoke(self, arguments: list[str]) -> None:
+        if len(arguments) > 1 or (arguments and not arguments[0].isdigit()):
+            raise ValueError("usage: :revoke [N]")
+        taken = self.agent.revoke(int(arguments[0]) if arguments else 1)
+        if taken == 0:
+            self._say("no word to take back")
+        else:
+            self._say(f"heard so far: {' '.join(self.agent.words) or '(nothing)'}")
 
     def _spoken(self, spoken: SpokenTurn) -> bool:
         """Print what was heard and the replies; True: go on listening."""

@@ -82,7 +82,7 @@ def test_bad_commands_and_input_do_not_stop_the_console(
     assert "Unknown command ':frobnicate'. Type :help for the commands." in lines
     assert any(line.startswith("error:") and "objects.json" in line for line in lines)
     assert any("unknown backend scheme" in line.lower() or "nosuch" in line for line in lines)
-    assert lines[-1] == "kille: Yes."
+    assert lines[-1] == "kille: Yes, I see 2 blue objects."
 
 
 def test_engine_only_console_still_works(
@@ -126,3 +126,32 @@ def test_an_nbest_line_weighs_the_acts(
     assert "a_u: Teach(book) (0.500), Teach(box) (0.400), None (0.100)" in lines
     assert "error: the probability of 'hello' must lie in [0, 1], not 2" in lines
     assert lines[-1] == "kille: Yes, this is a book."
+
+
+def test_words_heard_one_by_one_can_be_taken_back_and_get_early_feedback(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = run_console(
+        monkeypatch,
+        capsys,
+        ":word Do you see the",
+        ":word purple",
+        ":revoke",
+        ":word red",
+        ":revoke 9",
+        ":revoke",
+        ":word Is there a red",
+        ":revoke 2",
+        ":word a purple object",
+        ":end",
+        ":revoke x",
+    )
+    lines = out.splitlines()
+    assert "heard so far: Do you see the" in lines
+    assert "kille: I do not see any purple object." in lines
+    assert "heard so far: Do you see the red" in lines
+    assert "no word to take back" in lines
+    assert "heard so far: Is there" in lines
+    assert lines.count("kille: I do not see any purple object.") == 2
+    assert "kille: I could not find any purple object." in lines
+    assert any(line.startswith("error: usage: :revoke [N]") for line in lines)
