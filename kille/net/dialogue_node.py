@@ -27,6 +27,7 @@ from typing import Any
 
 from kille.agent.actions import ACTIONS
 from kille.agent.agent import LEXICON_FILE, RULES, Agent, Turn, read_lexicon
+from kille.agent.instructions import Instruction
 from kille.errors import KilleError, ModelFileError
 from kille.memory_folder import MemoryFolder
 from kille.net.network_camera import NetworkCamera
@@ -43,6 +44,7 @@ from kille.net.topics import (
     DIALOGUE_TURN,
     PERCEPTION_LABELS,
     REVOKE_WORD,
+    ROBOT_COMMAND,
     SCENE_CHANGED,
     STRING,
 )
@@ -112,6 +114,7 @@ class DialogueNode:
             lexicon=lexicon,
             actions=RemoteActions(client, ACTIONS),
             nouns=RemoteLearnedNouns(client, lambda: self._labels),
+            carrier=self._command,
         ).setup()
         self._utterances: queue.Queue[Heard | None] = queue.Queue()
         self._lock = threading.Lock()
@@ -121,11 +124,13 @@ class DialogueNode:
         self._worker = threading.Thread(target=self._serve, name="dialogue", daemon=True)
         self._say: Publisher | None = None
         self._turns: Publisher | None = None
+        self._commands: Publisher | None = None
 
     def start(self) -> DialogueNode:
         """Declare the topics and start answering; returns self."""
         self._say = self.session.publisher(DIALOGUE_SAY.name, STRING, DIALOGUE_SAY.qos)
         self._turns = self.session.publisher(DIALOGUE_TURN.name, STRING, DIALOGUE_TURN.qos)
+        self._commands = self.session.publisher(ROBOT_COMMAND.name, STRING, ROBOT_COMMAND.qos)
         self.session.subscribe(
             PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
         )
@@ -173,10 +178,22 @@ class DialogueNode:
                     self._words.pop()
                     self.agent.revoke()
                 return None
+            early = []
             for piece in words_of(word):
                 self._words.append(piece)
-                self.agent.hear(piece)
+                early += self.agent.hear(piece)
+        assert self._say is not None
+        for reply in early:  # "I do not see any purple object." before the utterance ends
+            self._say.put(self.session.wire.types[STRING](data=reply))
         return None
+
+    def _command(self, instruction: Instruction) -> str:
+        """An instruction the agent carries out, published for whatever moves things."""
+        if self._commands is None:
+            return "CannotCarry"
+        data = json.dumps(instruction.as_dict())
+        self._commands.put(self.session.wire.types[STRING](data=data))
+        return f"Carried({instruction.verb})"
 
     def notice_scene_change(self, source: Source | None = None) -> Turn:
         """The scene changed: the agent's own turn (perhaps silent) is published."""

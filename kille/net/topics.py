@@ -65,5 +65,9 @@ DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)
 """Each turn as JSON: ``{"user": ..., "act": ..., "replies": [...]}``."""
 DIALOGUE_EVENT = Topic("/kille/dialogue/event", STRING, COMMAND_QOS)
 """Events for the agent other than utterances: ``scene-changed`` (it may look and speak)."""
+ROBOT_COMMAND = Topic("/kille/robot/command", STRING, COMMAND_QOS)
+"""The instructions the agent carries out ("Put the red shoe on the box."), for whatever moves
+things: JSON ``{"verb", "target", "relation", "landmark"}`` (object ids as perception names them;
+``relation`` ``location`` with ``landmark`` a region such as ``left``)."""
 SCENE_CHANGED = "scene-changed"
 """The event on :data:`DIALOGUE_EVENT` that tells the agent something changed in view."""

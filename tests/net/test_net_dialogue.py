@@ -24,7 +24,14 @@ from kille.net.perception_commands import decode_facts, encode_facts
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
-from kille.net.topics import CAMERA_RGB, DIALOGUE_SAY, DIALOGUE_TURN, PERCEPTION_LABELS, STRING
+from kille.net.topics import (
+    CAMERA_RGB,
+    DIALOGUE_SAY,
+    DIALOGUE_TURN,
+    PERCEPTION_LABELS,
+    ROBOT_COMMAND,
+    STRING,
+)
 
 
 class Streaming:
@@ -219,3 +226,28 @@ def test_two_consoles_at_once_each_get_their_own_turns(
         thread.join()
     assert answers == {"What is this?": "What is this?", "Hello.": "Hello."}
     assert len({turn["reply_to"]["gid"] for turn in first.turns}) == 2
+
+
+def test_instructions_are_published_and_early_feedback_is_said(
+    world: tuple[InProcessBus, Path], dialogue: DialogueNode
+) -> None:
+    bus, _ = world
+    commands: list[dict[str, str | None]] = []
+    said: list[str] = []
+    listener = InProcessSession(bus, "listener")
+    listener.subscribe(
+        ROBOT_COMMAND.name, STRING, lambda r: commands.append(json.loads(r.message.data))
+    )
+    listener.subscribe(DIALOGUE_SAY.name, STRING, lambda r: said.append(r.message.data))
+    turn = dialogue.answer("Pick up the biggest object.")
+    assert turn.replies == ("I am picking up the biggest object.",)
+    (command,) = commands
+    assert command["verb"] == "pickup" and command["target"] and command["relation"] is None
+    for word in ("do", "you", "see", "the", "purple"):
+        dialogue.hear(word)
+    assert said[-1] == "I do not see any purple object."
+    dialogue.hear("<revoke>")
+    dialogue.hear("object")
+    turn_heard = dialogue.hear("")
+    assert turn_heard is not None and turn_heard.user == "do you see the object"
+    assert said[-1].startswith("Which object:")
