@@ -187,7 +187,12 @@ class IncrementalParser:
 
     def _near(self, word: str) -> list[str]:
         closed = self.lexicon.closed_class()
-        return [w for w in closed if typo_distance(word, w) <= MAX_TYPO_DISTANCE]
+        return [
+            w
+            for w in closed
+            if abs(len(w) - len(word)) <= MAX_TYPO_DISTANCE
+            and typo_distance(word, w) <= MAX_TYPO_DISTANCE
+        ]
 
     def _repaired(self, word: str) -> list[str]:
         """An unknown word as the lexicon may know it: two closed-class words run together

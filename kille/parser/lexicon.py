@@ -92,6 +92,7 @@ class Lexicon:
         self._nouns: dict[str, str] = {}
         self._closed: dict[str, set[str]] = {}
         self._words: set[str] = set()
+        self._closed_view: dict[str, frozenset[str]] | None = None
         for entry in _entries_of(self._data, source):
             self._index(entry)
 
@@ -155,7 +156,9 @@ class Lexicon:
     def closed_class(self) -> dict[str, frozenset[str]]:
         """Every word of a closed-class form (not a noun or an adjective) → the categories of the
         forms it begins (empty for a word only inside forms): what typos are corrected to."""
-        return {word: frozenset(categories) for word, categories in self._closed.items()}
+        if self._closed_view is None:
+            self._closed_view = {word: frozenset(c) for word, c in self._closed.items()}
+        return self._closed_view
 
     def knows_noun(self, noun: str) -> bool:
         """True when ``noun`` (singular) is a noun of this lexicon."""
@@ -190,6 +193,7 @@ class Lexicon:
         words = entry.form.split(" ")
         self._words.update(words)
         if entry.category not in OPEN_CLASS:
+            self._closed_view = None
             self._closed.setdefault(words[0], set()).add(entry.category)
             for word in words[1:]:
                 self._closed.setdefault(word, set())

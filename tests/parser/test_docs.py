@@ -22,7 +22,7 @@ def act_table() -> list[tuple[str, str]]:
     for line in section.splitlines():
         cells = [cell.strip() for cell in line.strip().strip("|").split("|")]
         if len(cells) == 4 and cells[3].startswith("`") and cells[0] != "act":
-            rows.append((cells[2], cells[3].strip("`")))
+            rows += [(said, cells[3].strip("`")) for said in cells[2].split(" / ")]
     return rows
 
 
