@@ -16,6 +16,7 @@ from kille.backends.replay.freenect_dump import write_dump
 from kille.backends.synthetic import SyntheticBackend
 from kille.cli import main
 from kille.errors import BackendError, DeviceError
+from kille.frame import RGBDFrame
 
 SHIM = """
 #include <libfreenect.h>
@@ -92,12 +93,24 @@ def test_kinect_specs() -> None:
         create_backend("kinect?depth=ir")
 
 
-def _fakenect_library() -> Path:
+def _fakenect_environment(frames: list[RGBDFrame], folder: Path) -> dict[str, str]:
+    """The environment of a process whose libfreenect is fakenect replaying `frames` from a
+    dump in `folder`, with the one symbol Debian's fakenect lacks preloaded."""
     found = sorted(Path("/usr/lib").glob("*/fakenect/libfreenect.so.0.5"))
     assert found, (
         "fakenect is missing: apt-get install libfreenect0.5 (.ci/install-system-packages)"
     )
-    return found[0].parent
+    write_dump(frames, folder / "dump")
+    shim = folder / "camera_to_world.so"
+    (folder / "shim.c").write_text(SHIM)
+    subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(shim), str(folder / "shim.c")], check=True)
+    return {
+        "PATH": "/usr/bin:/bin",
+        "FAKENECT_PATH": str(folder / "dump"),
+        "LD_LIBRARY_PATH": str(found[0].parent),
+        "LD_PRELOAD": str(shim),
+        "PYTHONPATH": ":".join(sys.path),
+    }
 
 
 @pytest.mark.slow
@@ -111,18 +124,7 @@ def test_frames_through_libfreenect_replaying_a_dump_with_fakenect(tmp_path: Pat
     # fakenect plays the dump at its recorded pace and stops at its end: one second of it (the
     # five frames over and over) leaves the two reads plenty of time on a busy machine
     played = [replace(frames[i % 5], timestamp=i / 30) for i in range(30)]
-    write_dump(played, tmp_path / "dump")
-    shim = tmp_path / "camera_to_world.so"
-    (tmp_path / "shim.c").write_text(SHIM)
-    subprocess.run(
-        ["gcc", "-shared", "-fPIC", "-o", str(shim), str(tmp_path / "shim.c")], check=True
-    )
-    environment = {
-        "PATH": "/usr/bin:/bin",
-        "FAKENECT_PATH": str(tmp_path / "dump"),
-        "LD_LIBRARY_PATH": str(_fakenect_library()),
-        "LD_PRELOAD": str(shim),
-    }
+    environment = _fakenect_environment(played, tmp_path)
     command = "import sys; from kille.cli import main; sys.exit(main(sys.argv[1:]))"
     out = tmp_path / "recorded"
     spec = "kinect:0?depth=raw"
@@ -240,19 +242,8 @@ def test_soak_frames_own_their_memory_through_fakenect(tmp_path: Path) -> None:
         scene.show("book-1")
         frames = [scene.read() for _ in range(6)]
     # ten seconds of playback (fakenect stops at the end of a dump): more than the reads need
-    write_dump([replace(frames[i % 6], timestamp=i / 6) for i in range(60)], tmp_path / "dump")
-    shim = tmp_path / "camera_to_world.so"
-    (tmp_path / "shim.c").write_text(SHIM)
-    subprocess.run(
-        ["gcc", "-shared", "-fPIC", "-o", str(shim), str(tmp_path / "shim.c")], check=True
-    )
-    environment = {
-        "PATH": "/usr/bin:/bin",
-        "FAKENECT_PATH": str(tmp_path / "dump"),
-        "LD_LIBRARY_PATH": str(_fakenect_library()),
-        "LD_PRELOAD": str(shim),
-        "PYTHONPATH": ":".join(sys.path),
-    }
+    played = [replace(frames[i % 6], timestamp=i / 6) for i in range(60)]
+    environment = _fakenect_environment(played, tmp_path)
     processes = [
         subprocess.Popen(
             [sys.executable, "-c", SOAK, "40"],
