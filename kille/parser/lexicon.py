@@ -155,7 +155,8 @@ class Lexicon:
 
     def closed_class(self) -> dict[str, frozenset[str]]:
         """Every word of a closed-class form (not a noun or an adjective) → the categories of the
-        forms it begins (empty for a word only inside forms): what typos are corrected to."""
+        forms it begins (empty for a word only inside forms): what typos are corrected to. The
+        mapping is shared: read it, do not change it."""
         if self._closed_view is None:
             self._closed_view = {word: frozenset(c) for word, c in self._closed.items()}
         return self._closed_view

@@ -58,12 +58,12 @@ def test_facts_of_a_single_label() -> None:
 @pytest.mark.parametrize(
     ("utterance", "reply"),
     [
-        ("That is not what I said.", "OK, sorry."),
+        ("That is not what I said.", "I have not said anything you could say no to."),
         ("Forget a cup.", "I do not know what a cup is, so there is nothing to forget."),
         ("What is this?", "I cannot see any object in front of me. Please show me one."),
         ("Where are the objects?", "I do not know how to say where things are yet."),
         ("The book is to the left of the mug.", "I cannot see a book here."),
-        ("That is correct.", "Good."),
+        ("That is correct.", "There is nothing for me to confirm yet."),
         ("This is not a cup.", "OK. What is it then?"),
         ("The red object is a cup.", "I learn what you show me."),
         ("Do you see the red object?", "I cannot make out the table and what stands on it."),
