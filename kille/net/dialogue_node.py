@@ -178,7 +178,7 @@ class DialogueNode:
                     self._words.pop()
                     self.agent.revoke()
                 return None
-            early = []
+            early: list[str] = []
             for piece in words_of(word):
                 self._words.append(piece)
                 early += self.agent.hear(piece)
