@@ -8,6 +8,12 @@ initial_state:
   comparative(short): shorter
   comparative(near): nearer
   comparative(far): farther
+  superlative(big): biggest
+  superlative(small): smallest
+  superlative(tall): tallest
+  superlative(short): shortest
+  superlative(near): nearest
+  superlative(far): farthest
 models:
   - id: grounding-replies
     trigger: a_u
@@ -84,6 +90,9 @@ models:
           # comparisons: "Which object is bigger?" "Is the book bigger than the cup?"
           - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_winner, equals: none}]
             then: {util: 1, set: {u_m: "I need to see at least two of them to compare them."}}
+          # among more than two, the superlative: "The one in the middle is the tallest."
+          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_among, equals: many}, {var: "superlative({W})", equals: "{S}"}]
+            then: {util: 1, set: {u_m: "The {X} is the {S}."}}
           - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: "comparative({W})", equals: "{C}"}]
             then: {util: 1, set: {u_m: "The {X} is {C}."}}
           - if: [{var: a_u, equals: "AskCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_holds, equals: "yes"}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]

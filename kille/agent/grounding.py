@@ -92,6 +92,7 @@ DETAIL_FACTS = (
     "search_loser",
     "search_holds",
     "search_measure",
+    "search_among",
     "search_asked",
     "search_candidates",
     "search_which_positions",
@@ -393,7 +394,11 @@ class Grounder:
             if len(tokens) < 2:
                 return {"search_measure": word, "search_winner": "none"}
             best = max(tokens, key=lambda token: self.measure(token, word))
-            return {"search_measure": word, "search_winner": f"one {position_word(best, tokens)}"}
+            return {
+                "search_measure": word,
+                "search_winner": f"one {position_word(best, tokens)}",
+                "search_among": "two" if len(tokens) == 2 else "many",
+            }
         if any(len(found) != 1 for found, _ in results[:2]):
             return {}
         first, second = (found[0] for found, _ in results[:2])

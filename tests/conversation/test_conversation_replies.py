@@ -26,7 +26,7 @@ def agent(table_agent: TableAgent) -> Agent:
         ("How many red objects are there?", "There are 2 red objects."),
         ("How many green objects do you see?", "There is one green object."),
         ("How many blue objects are there?", "There are no blue objects."),
-        ("Which object is the tallest?", "The one in the middle is taller."),
+        ("Which object is the tallest?", "The one in the middle is the tallest."),
         ("Which red object is bigger?", "The one on the right is bigger."),
         ("Where is the green object?", "The green object is in the middle."),
         ("Where is the tall object?", "The tall object is in the middle."),
@@ -98,10 +98,10 @@ def test_nearer_and_nearest_compare_the_distance_from_the_camera(
     agent = table_agent("three-boxes")
     agent.backend.move("green-1", 0.0, -0.2)  # type: ignore[attr-defined]
     agent.notice_scene_change()
-    assert agent.say("Which object is nearer?").reply == "The one in the middle is nearer."
+    assert agent.say("Which object is nearer?").reply == "The one in the middle is the nearest."
     assert agent.say("Which one is the farthest?").reply in (
-        "The one on the left is farther.",
-        "The one on the right is farther.",
+        "The one on the left is the farthest.",
+        "The one on the right is the farthest.",
     )
     assert agent.say("Is the green object nearer than the red object?").reply == (
         "Yes, the green object is nearer than the red object."
