@@ -153,7 +153,7 @@ function_words:
          i would like to know, i want to know, i wonder]
   IF: [if, whether]
   # "Show me the red cup.": where it is (the robot cannot point)
-  SHOW: [show me, find, point at, point to, point out, look for, locate]
+  SHOW: [show me, find, point at, point to, point out, look for, look at, locate]
   # "And the box?" "What about the red one?"
   AGAIN: [and, what about, how about, and what about, and how about]
   OF: [of]

@@ -618,9 +618,11 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
     def head(self, tokens: list[Token]) -> NounPhrase:
         units = [self._unit(token) for token in tokens]
         start = int(tokens[0].start_pos or 0)
-        if tokens[0].type == "ONE":  # "the red one": the noun is left to the context
+        if tokens[0].type == "ONE" and len(tokens) == 1:  # "the red one": noun from context
             number = "plural" if units[0].text == "ones" else "singular"
             return NounPhrase(start, "", number, None)
+        if tokens[0].type == "ONE":  # "one cup": a numeral
+            units = units[1:]
         noun = " ".join(unit.entry.lemma for unit in units)
         new = next((unit.text for unit in units if unit.new_word), None)
         return NounPhrase(start, "", units[-1].entry.number or "singular", noun, new_word=new)
