@@ -16,24 +16,21 @@ from __future__ import annotations
 import argparse
 import io
 import os
-import shutil
-import socket
 import statistics
-import tempfile
-import threading
+import sys
 import time
+from pathlib import Path
 from typing import Any
 
-import uvicorn
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "web"))
 
-from kille.agent.agent import Agent
-from kille.agent.console import AgentConsole
-from kille.backends.registry import open_backend
-from kille.web.app import create_app
-from kille.web.camera import FramePump, SharedCamera
-from kille.web.session import WebSession, open_session
+from headless_chromium import browser, served  # noqa: E402
+
+from kille.agent.agent import Agent  # noqa: E402
+from kille.agent.console import AgentConsole  # noqa: E402
+from kille.backends.registry import open_backend  # noqa: E402
+from kille.web.camera import FramePump, SharedCamera  # noqa: E402
+from kille.web.session import WebSession, open_session  # noqa: E402
 
 SESSION = (
     ("show", "cup-1"),
@@ -49,27 +46,6 @@ SESSION = (
     ("user", "What colour is the tall object on the right?"),
     ("user", "Where are the objects?"),
 )
-FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-)
-
-
-def browser(profile: str) -> Any:
-    """Headless Chromium through the system's chromedriver (nothing downloaded)."""
-    options = webdriver.ChromeOptions()
-    options.binary_location = "/usr/bin/chromium"
-    for flag in (*FLAGS, f"--user-data-dir={profile}"):
-        options.add_argument(flag)
-    return webdriver.Chrome(
-        service=Service(executable_path="/usr/bin/chromedriver"), options=options
-    )
 
 
 def wait(driver: Any, script: str, seconds: float = 30.0) -> Any:
@@ -82,20 +58,27 @@ def wait(driver: Any, script: str, seconds: float = 30.0) -> Any:
     raise TimeoutError(script)
 
 
-def page_session(driver: Any, session: WebSession, rounds: int) -> tuple[list[float], float, float]:
-    """Play the session in the page: per-utterance latencies (s), fps during it, seconds.
+def page_session(
+    driver: Any, session: WebSession, rounds: int
+) -> tuple[list[float], list[float], list[float], float, float]:
+    """Play the session in the page: per-utterance latencies, the agent's own time in each
+    turn and its thread's CPU time (s), fps during it, seconds.
 
     Like a tutor reading the reply (and the views) before typing on, each utterance waits
-    until the agent's thread has made the last one's views."""
+    until the scene step before it is done and the agent's thread has made the last one's
+    views."""
     frames = driver.execute_script("return kille.frames;")
     started = time.monotonic()
     latencies: list[float] = []
+    agent: list[float] = []
+    cpu: list[float] = []
     for _ in range(rounds):
         for kind, value in SESSION:
             if kind == "show":
-                done = driver.execute_script("return kille.states;")
-                driver.execute_script("scene('show', arguments[0]);", value)
-                wait(driver, f"kille.states > {done}")
+                request = driver.execute_script(
+                    "return send({type: 'scene', kind: 'show', value: arguments[0]});", value
+                )
+                wait(driver, f"kille.answered.includes({request})")
                 continue
             while not session.idle:
                 time.sleep(0.01)
@@ -107,15 +90,20 @@ def page_session(driver: Any, session: WebSession, rounds: int) -> tuple[list[fl
             )
             wait(driver, f"kille.latencies.length > {count}")
             latencies.append(driver.execute_script("return kille.latencies.at(-1);") / 1000)
+            agent.append(driver.execute_script("return kille.turns.at(-1).seconds;"))
+            cpu.append(driver.execute_script("return kille.turns.at(-1).cpu_seconds;"))
     seconds = time.monotonic() - started
     shown = driver.execute_script("return kille.frames;") - frames
-    return latencies, shown / seconds, seconds
+    return latencies, agent, cpu, shown / seconds, seconds
 
 
-def console_session(rounds: int, pump_fps: float | None = None) -> list[float]:
-    """The same session through the console on a fresh agent: seconds per utterance; with
-    ``pump_fps``, while a frame pump reads the camera at that rate (as the page's does)."""
-    timings = []
+def console_session(
+    rounds: int, pump_fps: float | None = None
+) -> tuple[list[float], list[float]]:
+    """The same session through the console on a fresh agent: seconds and CPU seconds (of the
+    console's thread) per utterance; with ``pump_fps``, while a frame pump reads the camera at
+    that rate (as the page's does)."""
+    timings, cpu = [], []
     with open_backend("synthetic:tabletop") as backend:
         camera = SharedCamera(backend)
         pump = FramePump(camera, pump_fps) if pump_fps else None
@@ -127,13 +115,14 @@ def console_session(rounds: int, pump_fps: float | None = None) -> list[float]:
         for _ in range(rounds):
             for kind, value in SESSION:
                 line = f":show {value}" if kind == "show" else value
-                started = time.perf_counter()
+                started, thread = time.perf_counter(), time.thread_time()
                 console.handle(line)
                 if kind == "user":
                     timings.append(time.perf_counter() - started)
+                    cpu.append(time.thread_time() - thread)
         if pump is not None:
             pump.stop()
-    return timings
+    return timings, cpu
 
 
 def ms(values: list[float]) -> str:
@@ -147,16 +136,8 @@ def main() -> None:
     parser.add_argument("--fps", type=float, default=15.0, help="the frame pump's rate")
     args = parser.parse_args()
     session = open_session("synthetic:tabletop", open_backend, fps=args.fps)
-    listener = socket.socket()
-    listener.bind(("127.0.0.1", 0))
-    port = listener.getsockname()[1]
-    server = uvicorn.Server(uvicorn.Config(create_app(session), log_level="warning"))
-    thread = threading.Thread(target=server.run, kwargs={"sockets": [listener]}, daemon=True)
-    thread.start()
-    profile = tempfile.mkdtemp(prefix="kille-bench-")
-    driver = browser(profile)
-    try:
-        driver.get(f"http://127.0.0.1:{port}/")
+    with served(session) as url, browser() as driver:
+        driver.get(url)
         wait(driver, "kille.frames > 5")
         idle_start = driver.execute_script("return kille.frames;")
         read, cpu = session.latest.seq if session.latest else 0, time.process_time()
@@ -166,17 +147,13 @@ def main() -> None:
         per_frame = (time.process_time() - cpu) / max(
             (session.latest.seq if session.latest else 0) - read, 1
         )
-        web, busy, seconds = page_session(driver, session, args.rounds)
-    finally:
-        driver.quit()
-        server.should_exit = True
-        thread.join(timeout=10)
-        shutil.rmtree(profile, ignore_errors=True)
-    console = console_session(args.rounds)
-    pumped = console_session(args.rounds, args.fps)
+        web, agent, web_cpu, busy, seconds = page_session(driver, session, args.rounds)
+    load = os.getloadavg()
+    console, console_cpu = console_session(args.rounds)
+    pumped, _ = console_session(args.rounds, args.fps)
     differences = [w - c for w, c in zip(web, console, strict=True)]
-    load = os.getloadavg()[0]
-    print(f"load average {load:.1f} on {os.cpu_count()} cores")
+    overheads = [w - a for w, a in zip(web, agent, strict=True)]
+    print(f"load average {load[0]:.1f} {load[1]:.1f} {load[2]:.1f} on {os.cpu_count()} cores")
     print(
         f"camera frames shown by the page: idle {idle:.1f} fps; while turns run {busy:.1f} fps "
         f"({len(web)} turns in {seconds:.1f} s; pump at {args.fps:g} fps)"
@@ -186,8 +163,16 @@ def main() -> None:
         f"{100 * cpu_share:.0f} % of a core"
     )
     print(f"utterance submitted -> reply in the page: {ms(web)}")
+    print(f"  of which the agent answering:           {ms(agent)}")
+    print(f"  of which socket, queue and page:        {ms(overheads)}")
     print(f"the same turns through the console:       {ms(console)}")
-    print(f"the console while a pump reads frames:  {ms(pumped)}")
+    cpu_differences = [w - c for w, c in zip(web_cpu, console_cpu, strict=True)]
+    print(
+        f"the agent's CPU time per turn: page {ms(web_cpu)}; console {ms(console_cpu)}; "
+        f"page minus console median {1000 * statistics.median(cpu_differences):+.0f} ms, "
+        f"max {1000 * max(cpu_differences):+.0f} ms"
+    )
+    print(f"the console while a pump reads frames:    {ms(pumped)}")
     print(
         f"page minus console, per turn: median {1000 * statistics.median(differences):+.0f} ms, "
         f"max {1000 * max(differences):+.0f} ms (target: within 100 ms)"

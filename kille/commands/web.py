@@ -52,7 +52,7 @@ def run_web(args: argparse.Namespace) -> int:
     try:
         import uvicorn
 
-        from kille.web.app import create_app, exposure_warning
+        from kille.web.app import create_app, exposure_warning, server_config
     except ModuleNotFoundError as error:
         raise KilleError(
             f"'kille web' needs the optional packages of kille[web] (missing module "
@@ -79,5 +79,5 @@ def run_web(args: argparse.Namespace) -> int:
             spec = CAMERA_NODE if spec == DEFAULT_BACKEND else spec
         session = open_session(spec, opener, args.memory, args.rules, args.scans, args.fps)
         print(f"kille web: http://{args.host}:{args.port}/", file=sys.stderr)
-        uvicorn.run(create_app(session), host=args.host, port=args.port, log_level="warning")
+        uvicorn.Server(server_config(create_app(session), args.host, args.port)).run()
     return 0

@@ -11,8 +11,10 @@
 Messages to the server: ``{"type": "say", "text"}``, ``{"type": "typing", "text"}``,
 ``{"type": "scene", "kind", "value"}``, ``{"type": "backend", "spec"}``,
 ``{"type": "save", "directory"}`` (directory optional), each with an optional ``id`` the answer
-carries as ``request``. A message that cannot be read gets ``{"type": "error"}`` back; nothing
-else happens.
+carries as ``request`` (a message with no result of its own, a ``say`` or a ``scene`` step, is
+answered ``{"type": "done"}`` once carried out; a ``say``'s turn went to every page before). A
+message that cannot be read (:mod:`kille.web.messages`: too long, too deep, not JSON, not a
+known message) gets ``{"type": "error"}`` back; nothing else happens.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from collections import deque
 from collections.abc import AsyncIterator, Callable
 from typing import Any
 
+import uvicorn
 from starlette.applications import Starlette
 from starlette.requests import Request
 from starlette.responses import FileResponse, JSONResponse, Response
@@ -34,7 +37,8 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from kille.backends.base import SCENE_CONTROL
 from kille.errors import KilleError
-from kille.web.session import Frames, Message, WebSession
+from kille.web.messages import MAX_MESSAGE_BYTES, Message, MessageError, parse_json, read_message
+from kille.web.session import DELIVERY_WAIT, Frames, WebSession
 from kille.web.worker import VIEW
 
 STATIC = ("kille.web", "static")
@@ -44,20 +48,9 @@ DEPTH_EVERY = 2
 """Every how many camera frames a depth image is sent."""
 QUEUE_LIMIT = 500
 """Messages waiting for a client beyond which it is dropped (a page that stopped reading)."""
-
-
-MESSAGE_FIELDS: dict[str, dict[str, tuple[type | tuple[type, ...], bool]]] = {
-    "say": {"text": (str, True)},
-    "typing": {"text": (str, True)},
-    "scene": {"kind": (str, True), "value": ((str, dict, type(None)), True)},
-    "backend": {"spec": (str, True)},
-    "save": {"directory": ((str, type(None)), False)},
-}
-"""Each message type's fields: name → (allowed JSON types, required)."""
-
-
-class MessageError(ValueError):
-    """A message from a page that cannot be carried out as it is."""
+SOCKET_MAX_BYTES = 1024 * 1024
+"""The transport closes a socket sending a longer message (code 1009); messages longer than
+:data:`~kille.web.messages.MAX_MESSAGE_BYTES` but within this get an error message."""
 
 
 class Client:
@@ -92,7 +85,8 @@ class Hub:
         self.loop = loop
         self.session.emit = lambda message: self._call(self.broadcast, message)
         self.session.on_frames = lambda frames: self._call(self.frames_ready, frames)
-        self.session.pump.wanted = lambda: bool(self.clients)
+        self.session.pump.wanted = lambda: bool(self.clients) and not self.session.turn_running
+        self.session.delivery_wait = DELIVERY_WAIT
 
     def _call(self, function: Callable[..., None], argument: object) -> None:
         loop = self.loop
@@ -101,33 +95,16 @@ class Hub:
                 loop.call_soon_threadsafe(function, argument)
 
     def broadcast(self, message: Message) -> None:
-        """Send a message to every page."""
+        """Send a message to every page (a turn with no page to go to is delivered at once)."""
         for client in self.clients:
             client.push(message)
+        if message.get("type") == "turn" and not self.clients:
+            self.session.delivered.set()
 
     def frames_ready(self, frames: Frames) -> None:
         """A new frame: wake every page's sender."""
         for client in self.clients:
             client.wake.set()
-
-
-def read_message(raw: Any) -> Message:
-    """Check a message from a page; raises :class:`MessageError` naming what is wrong."""
-    if not isinstance(raw, dict):
-        raise MessageError("a message must be a JSON object with a 'type'")
-    kind = raw.get("type")
-    fields = MESSAGE_FIELDS.get(kind, {}) if isinstance(kind, str) else {}
-    if not fields:
-        known = ", ".join(MESSAGE_FIELDS)
-        raise MessageError(f"unknown message type {kind!r} (one of {known})")
-    for name, (types, required) in fields.items():
-        if name not in raw:
-            if required:
-                raise MessageError(f"a '{kind}' message needs '{name}'")
-            continue
-        if not isinstance(raw[name], types):
-            raise MessageError(f"'{name}' of a '{kind}' message has the wrong type")
-    return raw
 
 
 async def carry_out(session: WebSession, message: Message) -> Message | None:
@@ -177,11 +154,11 @@ def create_app(session: WebSession) -> Starlette:
 
     async def api_message(request: Request) -> Response:
         try:
-            raw = json.loads(await request.body())
-        except (json.JSONDecodeError, UnicodeDecodeError) as error:
-            return JSONResponse({"type": "error", "message": f"not JSON: {error}"}, 400)
+            message = read_message(parse_json(await _bounded_body(request)))
+        except MessageError as error:
+            return JSONResponse({"type": "error", "message": str(error)}, 400)
         try:
-            result = await carry_out(session, read_message(raw))
+            result = await carry_out(session, message)
         except MessageError as error:
             return JSONResponse({"type": "error", "message": str(error)}, 400)
         return JSONResponse(result or {"type": "accepted"})
@@ -191,7 +168,7 @@ def create_app(session: WebSession) -> Starlette:
             latest = session.latest
             if latest is None:
                 return Response("no frame yet", 503)
-            data = latest.camera if which == "camera" else latest.depth
+            data = await _encoded(latest, which)
             return Response(data, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
 
         return serve
@@ -223,6 +200,20 @@ def create_app(session: WebSession) -> Starlette:
     return Starlette(routes=routes, lifespan=lifespan)
 
 
+def server_config(app: Starlette, host: str = "127.0.0.1", port: int = 8400) -> uvicorn.Config:
+    """uvicorn's settings for the page: socket messages are not compressed (JPEG does not
+    shrink, and deflating every frame costs the event loop time a reply would wait for), and a
+    socket message longer than :data:`SOCKET_MAX_BYTES` closes the socket."""
+    return uvicorn.Config(
+        app,
+        host=host,
+        port=port,
+        log_level="warning",
+        ws_per_message_deflate=False,
+        ws_max_size=SOCKET_MAX_BYTES,
+    )
+
+
 def exposure_warning(host: str) -> str | None:
     """A warning when ``host`` is not a loopback address (None for this machine only)."""
     try:
@@ -243,32 +234,53 @@ def _static_file(name: str) -> str:
     return str(files(STATIC[0]) / STATIC[1] / name)
 
 
+async def _bounded_body(request: Request) -> bytes:
+    """The request's body, refused past :data:`~kille.web.messages.MAX_MESSAGE_BYTES` (read no
+    further than that)."""
+    body = bytearray()
+    async for chunk in request.stream():
+        body += chunk
+        if len(body) > MAX_MESSAGE_BYTES:
+            declared = request.headers.get("content-length", "")
+            size = f"of {declared} bytes " if declared.isdigit() else ""
+            raise MessageError(
+                f"a message {size}is too long (at most {MAX_MESSAGE_BYTES} bytes)"
+            )
+    return bytes(body)
+
+
 async def _receive(client: Client, session: WebSession) -> None:
-    """Carry out the page's messages, one at a time, answering errors to it alone."""
+    """Carry out the page's messages, one at a time, answering errors to it alone; a message
+    with an ``id`` that has no result of its own is answered ``{"type": "done", "request"}``
+    once carried out."""
     while True:
         try:
-            text = await client.socket.receive_text()
+            received = await client.socket.receive()
         except (WebSocketDisconnect, RuntimeError):
             return
-        except KeyError:  # a binary message: receive_text finds no text
-            client.push({"type": "error", "message": "messages must be JSON text"})
+        if received["type"] == "websocket.disconnect":
+            return
+        text = received.get("text")
+        if text is None:
+            client.push({"type": "error", "message": "messages must be JSON text, not binary"})
             continue
         request = None
         try:
-            raw = json.loads(text)
+            raw = parse_json(text)
             request = raw.get("id") if isinstance(raw, dict) else None
             result = await carry_out(session, read_message(raw))
-        except json.JSONDecodeError as error:
-            client.push({"type": "error", "message": f"not JSON: {error}"})
         except MessageError as error:
             client.push({"type": "error", "message": str(error), "request": request})
         else:
             if result is not None and result.get("type") != "turn":
                 client.push(result)
+            elif request is not None:
+                client.push({"type": "done", "request": request})
 
 
 async def _send(client: Client, session: WebSession) -> None:
-    """Send the page its messages and each new frame (the newest only: a slow page skips)."""
+    """Send the page its messages and each new frame (the newest only: a slow page skips).
+    Images are encoded off the event loop, so a reply never waits for one."""
     socket = client.socket
     try:
         while True:
@@ -278,15 +290,25 @@ async def _send(client: Client, session: WebSession) -> None:
                 await socket.close(1008, "too many messages waiting")
                 return
             while client.messages:
-                await socket.send_text(json.dumps(client.messages.popleft()))
+                message = client.messages.popleft()
+                await socket.send_text(json.dumps(message))
+                if message.get("type") == "turn":
+                    session.delivered.set()
             latest = session.latest
             if latest is not None and latest.seq > client.frames_sent:
-                await socket.send_bytes(b"C" + latest.camera)
-                if latest.seq // DEPTH_EVERY > client.frames_sent // DEPTH_EVERY:
-                    await socket.send_bytes(b"D" + latest.depth)
+                depth = latest.seq // DEPTH_EVERY > client.frames_sent // DEPTH_EVERY
                 client.frames_sent = latest.seq
+                await socket.send_bytes(b"C" + await _encoded(latest, "camera"))
+                if depth:
+                    await socket.send_bytes(b"D" + await _encoded(latest, "depth"))
     except (WebSocketDisconnect, RuntimeError):
         return
+
+
+async def _encoded(frames: Frames, which: str) -> bytes:
+    """The frame's camera or depth JPEG, encoded on a thread of its own when not yet done."""
+    data: bytes = await asyncio.to_thread(getattr, frames, which)
+    return data
 
 
 async def _keep_looking(session: WebSession) -> None:

@@ -12,18 +12,23 @@ from __future__ import annotations
 import math
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from concurrent.futures import Future
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+from numpy.typing import NDArray
+
 from kille.agent.agent import Agent, Turn
+from kille.agent.console import NBEST
 from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.scene_steps import apply_scene_step
 from kille.backends.spec import loop_spec
+from kille.engine.console import parse_nbest
 from kille.engine.values import Value, format_value
 from kille.errors import KilleError, PerceptionError
 from kille.frame import RGBDFrame
@@ -58,16 +63,24 @@ SCENE_VALUES = {
 }
 """What each scene step's value is (as in scenario files)."""
 SCENE_KINDS = tuple(SCENE_VALUES)
+TURN_PAUSE = 0.25
+"""Seconds of a turn during which the frame pump stands aside (a longer turn streams again)."""
+DELIVERY_WAIT = 0.05
+"""Seconds the worker waits at most for a turn's message to be sent before going on."""
 
 
 @dataclass
 class Frames:
-    """The latest frame and its images for the page (the depth image made when first asked
-    for: pages get one with every other camera image)."""
+    """The latest frame and its images for the page, each encoded when first asked for (by
+    the server, off the thread that read the frame: the agent's turn never waits for it)."""
 
     seq: int
     frame: RGBDFrame
-    camera: bytes
+
+    @cached_property
+    def camera(self) -> bytes:
+        """The colour image as JPEG."""
+        return views.camera_jpeg(self.frame)
 
     @cached_property
     def depth(self) -> bytes:
@@ -100,6 +113,14 @@ class WebSession:
         self._frame_lock = threading.Lock()
         self._worker = Worker()
         self._typing: str | None = None
+        self._turn_started: float | None = None
+        self.delivered = threading.Event()
+        """Set by the server once a turn's message is written to the pages' sockets (or there
+        is no page): the worker waits for it before making the state, which would otherwise
+        hold the interpreter while the reply is sent."""
+        self.delivery_wait = 0.0
+        """Seconds to wait for :attr:`delivered` at most (the server sets
+        :data:`DELIVERY_WAIT`)."""
         self._typing_lock = threading.Lock()
         self._recognition: tuple[str | None, float] | None = None
         self._grounding: Message | None = None
@@ -138,12 +159,10 @@ class WebSession:
     # ------------------------------------------------------------------ frames
 
     def _frame_read(self, frame: RGBDFrame) -> None:
-        """Every frame read (by the agent or the pump): encode it for the page."""
-        camera = views.camera_jpeg(frame)
+        """Every frame read (by the agent or the pump): the newest for the page."""
         with self._frame_lock:
             self._seq += 1
-            self.latest = Frames(self._seq, frame, camera)
-            latest = self.latest
+            self.latest = latest = Frames(self._seq, frame)
         self.on_frames(latest)
 
     def newest_frame(self) -> RGBDFrame:
@@ -155,23 +174,45 @@ class WebSession:
 
     def say(self, text: str, request: object = None) -> Message:
         """The tutor says ``text`` (on the worker): the turn, then the state, the grounding of
-        the utterance and the segments are emitted; returns the turn message."""
+        the utterance and the segments are emitted; returns the turn message.
+
+        ``text`` with probabilities is a recogniser's n-best list, as in the console
+        (``this is a cup (0.6) ; this is a car (0.3)``: :func:`~kille.engine.console.parse_nbest`).
+        While the agent answers, the frame pump reads no frames (for up to :data:`TURN_PAUSE`
+        seconds): the frames the agent reads still reach the page, and the reply does not wait
+        for frames rendered or read beside it."""
         if len(text) > MAX_TEXT:
             raise KilleError(
                 f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})"
             )
         with self._typing_lock:
             self._typing = None
+        nbest = parse_nbest(text) if NBEST.search(text) else None
         learned, recognised = _memory_key(self.agent), self._recognition
-        started = time.perf_counter()
-        turn = self.agent.say(text)
-        message = self._turn_message(turn, request, time.perf_counter() - started)
+        started, cpu = time.perf_counter(), time.thread_time()
+        self._turn_started = time.monotonic()
+        try:
+            turn = self.agent.say_nbest(nbest) if nbest else self.agent.say(text)
+        finally:
+            self._turn_started = None
+        message = self._turn_message(turn, request, time.perf_counter() - started, nbest)
+        message["cpu_seconds"] = round(time.thread_time() - cpu, 4)
+        self.delivered.clear()
         self.emit(message)
+        self.delivered.wait(self.delivery_wait)  # the reply goes out before the state is made
         self.emit(self.state())
-        self.submit(lambda: self._ground(text, final=True), VIEW, "ground")
+        heard = turn.user or text
+        self.submit(lambda: self._ground(heard, final=True), VIEW, "ground")
         if learned != _memory_key(self.agent) or recognised != self._recognition:
             self.submit(self.look, VIEW, "look")  # the labels changed
         return message
+
+    @property
+    def turn_running(self) -> bool:
+        """Whether the agent is answering an utterance, for at most :data:`TURN_PAUSE`
+        seconds so far (the frame pump stands aside meanwhile: see :meth:`say`)."""
+        started = self._turn_started
+        return started is not None and time.monotonic() - started < TURN_PAUSE
 
     def typing(self, text: str) -> None:
         """What is typed so far (on the worker; only the newest text is grounded)."""
@@ -335,10 +376,11 @@ class WebSession:
             self._grounding = message
             self.emit(message)
             return message
-        config = self.agent.searches.config
+        config, learned = self.agent.searches.config, self.agent.searches.learned
         shown = []
         for entity, described in searches.items():
-            saliency = views.saliency_map(context, described["constraints"], config)
+            colours = views.noun_colours(context, described["noun"], learned)
+            saliency = views.saliency_map(context, described["constraints"], config, colours)
             tokens = found.get(entity, ())
             shown.append(
                 {
@@ -346,7 +388,11 @@ class WebSession:
                     "words": described["words"],
                     "noun": described["noun"],
                     "saliency": views.saliency_data_url(frame, saliency),
-                    "saliency_max": None if saliency is None else round(float(saliency.max()), 3),
+                    "saliency_max": _peak(saliency),
+                    "noun_colours": None
+                    if colours is None
+                    else views.saliency_data_url(frame, colours),
+                    "noun_colours_max": _peak(colours),
                     "candidates": [_candidate(frame, t) for t in tokens],
                 }
             )
@@ -357,13 +403,26 @@ class WebSession:
 
     # ------------------------------------------------------------------ dialogue
 
-    def _turn_message(self, turn: Turn, request: object, seconds: float) -> Message:
+    def _turn_message(
+        self,
+        turn: Turn,
+        request: object,
+        seconds: float,
+        nbest: Mapping[str, float] | None = None,
+    ) -> Message:
         system = self.agent.system
         act_value, act_p = _best(system.query("a_u").items()) if turn.act else (None, None)
         action, action_p = _best(system.query("a_m").items())
+        hypotheses = None if nbest is None else [[text, round(p, 4)] for text, p in nbest.items()]
         if turn.user is not None:
             self.dialogue.append(
-                {"speaker": "user", "text": turn.user, "act": turn.act, "probability": act_p}
+                {
+                    "speaker": "user",
+                    "text": turn.user,
+                    "act": turn.act,
+                    "probability": act_p,
+                    "nbest": hypotheses,
+                }
             )
         for reply in turn.replies:
             self.dialogue.append(
@@ -380,6 +439,7 @@ class WebSession:
             "action": action,
             "action_probability": action_p,
             "replies": list(turn.replies),
+            "nbest": hypotheses,
             "seconds": round(seconds, 4),
         }
 
@@ -391,6 +451,10 @@ def _best(items: list[tuple[Value, float]]) -> tuple[str | None, float | None]:
     if not items or items[0][0] is None:
         return None, None
     return format_value(items[0][0]), round(items[0][1], 4)
+
+
+def _peak(saliency: NDArray[np.float32] | None) -> float | None:
+    return None if saliency is None else round(float(saliency.max()), 3)
 
 
 def _finite(value: object) -> bool:

@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
+from kille.perception.learned_nouns import LearnedNounOperator, NounRecogniser
 from kille.perception.saliency import FrameContext, combined_saliency
 from kille.perception.search_config import SearchConfig
 from kille.perception.segment import SegmentedObject
@@ -122,12 +123,26 @@ def best_label(scores: Mapping[str, float]) -> tuple[str | None, float | None]:
     return label, float(scores[label])
 
 
+def noun_colours(
+    context: FrameContext, noun: str | None, learned: NounRecogniser | None
+) -> NDArray[np.float32] | None:
+    """The colour map of a taught noun: how typical each point's colour is of the objects
+    taught by that name, in [0, 1] (the saliency its search uses); None for a noun not taught."""
+    if noun is None or learned is None or not learned.knows(noun):
+        return None
+    return LearnedNounOperator(noun, learned).saliency(context).astype(np.float32, copy=False)
+
+
 def saliency_map(
-    context: FrameContext, constraints: Iterable[Sequence[str]], config: SearchConfig
+    context: FrameContext,
+    constraints: Iterable[Sequence[str]],
+    config: SearchConfig,
+    noun_map: NDArray[np.float32] | None = None,
 ) -> NDArray[np.float32] | None:
     """A search's saliency: the product over its constraints of the best of each constraint's
-    words ("red or blue": the larger of the two maps); None when no word has an operator."""
-    combined: NDArray[np.float32] | None = None
+    words ("red or blue": the larger of the two maps), and of its taught noun's colour map
+    (:func:`noun_colours`); None when no word has an operator."""
+    combined = noun_map
     for words in constraints:
         maps = [
             combined_saliency([config.operators[word]()], context)

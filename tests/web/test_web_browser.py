@@ -8,10 +8,6 @@ come from ``KILLE_SCREENSHOTS=docs/web``).
 from __future__ import annotations
 
 import os
-import shutil
-import socket
-import tempfile
-import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -22,38 +18,23 @@ import numpy as np
 import pytest
 
 pytest.importorskip("selenium")
-uvicorn = pytest.importorskip("uvicorn")
+pytest.importorskip("uvicorn")
 
-from selenium import webdriver  # noqa: E402
-from selenium.webdriver.chrome.service import Service  # noqa: E402
+from headless_chromium import browser, installed, served  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import Select  # noqa: E402
 
 from kille.backends.registry import open_backend  # noqa: E402
-from kille.web.app import create_app  # noqa: E402
 from kille.web.session import WebSession, open_session  # noqa: E402
 
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMEDRIVER = Path("/usr/bin/chromedriver")
-FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--window-size=1700,1100",
-)
 TABLE = (0, 255, 255)
 REFERENT = (255, 0, 255)
 """Outline colours of the page's style sheet (RGB)."""
 
 pytestmark = pytest.mark.slow  # a browser and a server: seconds
 
-if not (CHROMIUM.exists() and CHROMEDRIVER.exists()):
+if not installed():
     pytest.skip(
         "needs Debian's chromium and chromium-driver (bash .ci/install-system-packages)",
         allow_module_level=True,
@@ -93,32 +74,13 @@ def keep(name: str, png: bytes) -> None:
         (Path(folder) / name).write_bytes(png)
 
 
-@pytest.fixture(scope="module")
-def served(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Served]:
-    os.environ.setdefault("SE_OFFLINE", "true")  # Selenium Manager must not go online
+@pytest.fixture(scope="module", name="served")
+def served_page(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Served]:
     memory = tmp_path_factory.mktemp("memory")
     session = open_session("synthetic:tabletop", open_backend, memory, scans=2, fps=15)
-    listener = socket.socket()
-    listener.bind(("127.0.0.1", 0))
-    port = listener.getsockname()[1]
-    server = uvicorn.Server(uvicorn.Config(create_app(session), log_level="warning"))
-    thread = threading.Thread(target=server.run, kwargs={"sockets": [listener]}, daemon=True)
-    thread.start()
-    profile = tempfile.mkdtemp(prefix="kille-chromium-")
-    options = webdriver.ChromeOptions()
-    options.binary_location = str(CHROMIUM)
-    for flag in (*FLAGS, f"--user-data-dir={profile}"):
-        options.add_argument(flag)
-    driver = webdriver.Chrome(service=Service(executable_path=str(CHROMEDRIVER)), options=options)
-    try:
-        driver.get(f"http://127.0.0.1:{port}/")
-        yield Served(session, f"http://127.0.0.1:{port}/", driver, memory)
-    finally:
-        driver.quit()
-        server.should_exit = True
-        thread.join(timeout=10)
-        listener.close()
-        shutil.rmtree(profile, ignore_errors=True)
+    with served(session) as url, browser() as driver:
+        driver.get(url)
+        yield Served(session, url, driver, memory)
 
 
 def names(selector: str) -> str:
@@ -235,3 +197,23 @@ def test_relations_and_sampled_distributions_are_drawn(served: Served) -> None:
     summary = served.js("document.querySelector('#variables .var[data-name=height]').textContent")
     assert "1000 samples" in summary and "mean 0.200" in summary
     assert served.js("document.querySelectorAll('#variables .histogram div').length") == 3
+
+
+def test_an_nbest_list_and_a_taught_nouns_colours_are_shown(served: Served) -> None:
+    driver = served.driver  # a cup was taught above
+    field = driver.find_element(By.ID, "utterance")
+    field.send_keys("do you see a cup (0.6) ; do you see a cap (0.3)", Keys.ENTER)
+    hypotheses = (
+        "[...([...document.querySelectorAll('#dialogue li.user')].at(-1)"
+        "?.querySelectorAll('.nbest li') || [])]"
+        ".map(li => li.className + ':' + li.textContent).join('|')"
+    )
+    shown = served.wait(lambda: served.js(hypotheses))
+    assert shown == "heard:0.600do you see a cup|:0.300do you see a cap"
+    caption = "document.querySelector('#grounding .search.final .noun-colours figcaption')"
+    text = served.wait(lambda: served.js(f"{caption}?.textContent"))
+    assert "“cup”" in text and "1.00" in text
+    assert served.wait(
+        lambda: served.js("document.querySelector('#grounding .noun-colours img')?.naturalWidth")
+    ) == 320
+    keep("noun-colours.png", driver.find_element(By.ID, "talking").screenshot_as_png)

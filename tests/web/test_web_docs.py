@@ -12,7 +12,7 @@ import pytest
 pytest.importorskip("starlette")
 
 from kille.commands import web as web_command  # noqa: E402
-from kille.web.app import MESSAGE_FIELDS, read_message  # noqa: E402
+from kille.web.messages import MESSAGE_FIELDS, read_message  # noqa: E402
 
 DOC = (Path(__file__).resolve().parents[2] / "docs" / "web.md").read_text(encoding="utf-8")
 

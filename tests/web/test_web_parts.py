@@ -143,3 +143,35 @@ def test_the_pump_reads_only_while_someone_watches() -> None:
     threading.Event().wait(0.5)
     pump.stop()
     assert len(frames) >= 3
+
+
+def test_a_taught_nouns_colour_map_is_hot_on_its_objects() -> None:
+    from kille.web.session import _context, open_session
+
+    session = open_session("synthetic:tabletop", open_backend, scans=1, fps=5)
+    try:
+        session.scene("show", "cup-1")
+        assert session.say("This is a cup.")["replies"] == ["OK, I learned a cup."]
+        session.scene("show", "none")
+        frame = session.camera.read()
+        context, learned = _context(frame), session.agent.searches.learned
+        assert views.noun_colours(context, "book", learned) is None  # not taught
+        colours = views.noun_colours(context, "cup", learned)
+        assert colours is not None and colours.shape == frame.shape
+        means = {
+            name: float(colours[mask].mean())
+            for name, mask in frame.ground_truth["masks"].items()
+            if mask.any()
+        }
+        others = max(mean for name, mean in means.items() if name != "cup-1")
+        assert means["cup-1"] > 1.5 * others, means
+        config = session.agent.searches.config
+        assert views.saliency_map(context, [], config, colours) is colours
+        red = views.saliency_map(context, [["red"]], config, colours)
+        assert red is not None and float(red.max()) <= float(colours.max())
+        grounding = session._ground("do you see a cup", final=True)
+        search = grounding["searches"][0]
+        assert search["noun"] == "cup" and search["noun_colours_max"] == 1.0
+        assert search["noun_colours"].startswith("data:image/jpeg;base64,")
+    finally:
+        session.close()

@@ -16,7 +16,8 @@ pytest.importorskip("httpx2")
 from starlette.testclient import TestClient  # noqa: E402
 
 from kille.backends.registry import open_backend  # noqa: E402
-from kille.web.app import create_app, read_message  # noqa: E402
+from kille.web.app import create_app  # noqa: E402
+from kille.web.messages import read_message  # noqa: E402
 from kille.web.session import open_session  # noqa: E402
 
 JPEG = b"\xff\xd8\xff"
@@ -181,9 +182,13 @@ def test_switching_backends(client: TestClient) -> None:
         ('{"type": "say"}', "needs 'text'"),
         ('{"type": "say", "text": 5}', "wrong type"),
         ('{"type": "say", "text": "' + "a" * 3000 + '"}', "too long"),
+        ('{"type": "say", "text": "' + "a" * 70000 + '"}', "of 70027 bytes is too long"),
+        ("[" * 50 + "]" * 50, "nested more than 8 levels"),
+        ("[" * 30000 + "]" * 30000, "nested more than 8 levels"),
+        (b'{"type": "say", "text": "\xff"}', "UTF-8"),
     ],
 )
-def test_bad_messages_are_refused(client: TestClient, body: str, says: str) -> None:
+def test_bad_messages_are_refused(client: TestClient, body: str | bytes, says: str) -> None:
     response = client.post("/api/message", content=body)
     assert response.status_code == 400 and says in response.json()["message"]
 
@@ -214,8 +219,32 @@ def test_malformed_socket_messages_get_errors_and_the_agent_goes_on(client: Test
         socket.send_text(json.dumps({"type": "scene", "kind": "show", "value": 3, "id": 4}))
         error = receive_until(socket, "error")
         assert error["request"] == 4 and "wrong type" in error["message"]
+        socket.send_text(json.dumps({"type": "say", "text": "x" * 70000}))
+        assert "70027 bytes is too long" in receive_until(socket, "error")["message"]
+        socket.send_text('{"type": "say", "text": ' + "[" * 20000 + "]" * 20000 + "}")
+        assert "nested more than 8 levels" in receive_until(socket, "error")["message"]
         socket.send_text(json.dumps({"type": "say", "text": "Do you see a red object?", "id": 5}))
         assert receive_until(socket, "turn")["replies"] == ["Yes."]
+        assert receive_until(socket, "done")["request"] == 5
+
+
+def test_a_scene_step_is_answered_done(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as socket:
+        socket.send_text(json.dumps({"type": "scene", "kind": "show", "value": "none", "id": 9}))
+        assert receive_until(socket, "done")["request"] == 9
+
+
+def test_an_nbest_list_is_heard_as_the_console_hears_it(client: TestClient) -> None:
+    status, turn = post(
+        client, {"type": "say", "text": "do you see a red object (0.7) ; do you see a boat (0.2)"}
+    )
+    assert status == 200 and turn["user"] == "do you see a red object"
+    assert turn["nbest"] == [["do you see a red object", 0.7], ["do you see a boat", 0.2]]
+    assert turn["replies"] == ["Yes."]
+    user = client.get("/api/state").json()["dialogue"][-2]
+    assert user["speaker"] == "user" and user["nbest"] == turn["nbest"]
+    status, error = post(client, {"type": "say", "text": "a cup (0.7) ; a car (0.6)"})
+    assert status == 400 and "add up to 1.3" in error["message"]
 
 
 def test_typing_grounds_the_words_so_far(client: TestClient) -> None:

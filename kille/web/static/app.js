@@ -1,6 +1,6 @@
 // kille web: one websocket; JSON messages both ways, camera and depth images as binary frames.
 "use strict";
-const kille = (window.kille = { frames: 0, fps: 0, latencies: [], states: 0, errors: [], turns: [] });
+const kille = (window.kille = { frames: 0, fps: 0, latencies: [], states: 0, errors: [], turns: [], answered: [] });
 const $ = (id) => document.getElementById(id);
 const SVG = "http://www.w3.org/2000/svg";
 let socket = null, nextId = 1, overlay = null, grounding = null, selected = null;
@@ -43,8 +43,9 @@ setInterval(() => { kille.fps = kille.frames - counted; counted = kille.frames; 
 
 // ---------------------------------------------------------------- messages
 function receive(message) {
-  const handlers = { state, overlay: drawOverlay, grounding: drawGrounding, turn, notice, error };
+  const handlers = { state, overlay: drawOverlay, grounding: drawGrounding, turn, notice, error, done: () => {} };
   (handlers[message.type] || (() => {}))(message);
+  if (message.request != null && message.type !== "turn") { pending.delete(message.request); kille.answered.push(message.request); }
   if (message.type === "state") {
     if (message.views) message.views.forEach(receive);
   }
@@ -52,7 +53,7 @@ function receive(message) {
 
 function turn(message) {
   const started = pending.get(message.request);
-  if (message.user !== null) line({ speaker: "user", text: message.user, act: message.act, probability: message.act_probability });
+  if (message.user !== null) line({ speaker: "user", text: message.user, act: message.act, probability: message.act_probability, nbest: message.nbest });
   message.replies.forEach((text) => line({ speaker: "kille", text, act: message.action, probability: message.action_probability }));
   if (started !== undefined) {
     pending.delete(message.request);
@@ -80,6 +81,17 @@ function line(entry) {
   li.querySelector(".act").textContent = act;
   li.querySelector("b").textContent = entry.speaker === "user" ? "you:" : "kille:";
   li.querySelector(".text").textContent = entry.text;
+  if (entry.nbest) { // a recogniser's n-best list: each hypothesis with its probability
+    const list = document.createElement("ul");
+    list.className = "nbest";
+    for (const [text, p] of entry.nbest) {
+      const item = document.createElement("li");
+      item.appendChild(bar(text, p));
+      if (text === entry.text) item.className = "heard";
+      list.appendChild(item);
+    }
+    li.appendChild(list);
+  }
   $("dialogue").appendChild(li);
   $("dialogue").scrollTop = $("dialogue").scrollHeight;
 }
@@ -263,6 +275,19 @@ function drawGrounding(message) {
     text.querySelector(".peak").textContent = `saliency: ${peak}`;
     text.querySelector(".found").textContent = `${message.final ? "referents" : "candidates"}: ${names}`;
     div.append(img, text);
+    if (search.noun_colours) { // a taught noun: the colours of its instances, with a legend
+      const colours = document.createElement("figure");
+      colours.className = "noun-colours";
+      const map = document.createElement("img");
+      map.src = search.noun_colours;
+      map.alt = `colours of a taught ${search.noun}`;
+      const caption = document.createElement("figcaption");
+      caption.innerHTML = `<span class="ramp jet"></span> <span class="words"></span>`;
+      caption.querySelector(".words").textContent =
+        `colours of what you taught as “${search.noun}”: blue rare … red its commonest (${search.noun_colours_max.toFixed(2)}); dark: never seen on one`;
+      colours.append(map, caption);
+      div.appendChild(colours);
+    }
     box.appendChild(div);
   }
   if (!message.searches.length) box.insertAdjacentHTML("beforeend", `<p class="empty">nothing to look for</p>`);
