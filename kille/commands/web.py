@@ -38,6 +38,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help="read frames from a camera node reached here (backend node:camera; needs kille[net])",
     )
     parser.add_argument(
+        "--dialogue",
+        action="store_true",
+        help="with --connect: run no agent here; watch and talk to the dialogue node reached",
+    )
+    parser.add_argument(
         "--net-config", type=Path, metavar="FILE", help="network settings (docs/distributed.md)"
     )
     parser.set_defaults(handler=run_web)
@@ -60,8 +65,12 @@ def run_web(args: argparse.Namespace) -> int:
         ) from None
     from kille.backends.base import Backend
     from kille.backends.registry import open_backend
-    from kille.web.session import open_session
+    from kille.web.session import PageSession, open_session
 
+    if args.dialogue and not (args.connect or args.net_config):
+        raise KilleError(
+            "--dialogue watches a dialogue node: give --connect ENDPOINT or --net-config"
+        )
     warning = exposure_warning(args.host)
     if warning:
         print(warning, file=sys.stderr)
@@ -71,13 +80,17 @@ def run_web(args: argparse.Namespace) -> int:
         if args.connect or args.net_config:
             from kille.net.config import load_net_config
             from kille.net.session import ZenohSession
-            from kille.web.remote import CAMERA_NODE, camera_node_opener
+            from kille.web.remote import CAMERA_NODE, RemoteDialogue, camera_node_opener
 
             config = load_net_config(args.net_config, {}, connect=args.connect)
             network = stack.enter_context(ZenohSession(config, "kille_web"))
             opener = camera_node_opener(network, open_backend)
             spec = CAMERA_NODE if spec == DEFAULT_BACKEND else spec
-        session = open_session(spec, opener, args.memory, args.rules, args.scans, args.fps)
+        session: PageSession
+        if args.dialogue:
+            session = RemoteDialogue(network, args.fps)
+        else:
+            session = open_session(spec, opener, args.memory, args.rules, args.scans, args.fps)
         print(f"kille web: http://{args.host}:{args.port}/", file=sys.stderr)
         uvicorn.Server(server_config(create_app(session), args.host, args.port)).run()
     return 0

@@ -3,11 +3,12 @@
 Utterances arrive as ``std_msgs/String``: whole on ``/kille/hear``, word by word on
 ``/kille/hear/word`` (each word parsed and its searches narrowed as it arrives; an empty message
 ends the utterance), or as a recogniser's n-best list on ``/kille/hear/nbest``. Each reply goes
-out on ``/kille/say``, and the turn (utterance, act, replies) as JSON on ``/kille/dialogue/turn``
-(with an ``error`` instead when the input could not be taken). ``scene-changed`` on
-``/kille/dialogue/event`` lets the agent look and speak on its own (a turn without an
-utterance). The agent is kille's own :class:`~kille.agent.agent.Agent`: its visual searches read
-frames from the camera topics while it grounds an utterance
+out on ``/kille/say``, and the turn (utterance, act, replies, the probabilities of the act and
+of the agent's action) as JSON on ``/kille/dialogue/turn`` (with an ``error`` instead when the
+input could not be taken), then the information state on ``/kille/dialogue/state``.
+``scene-changed`` on ``/kille/dialogue/event`` lets the agent look and speak on its own (a turn
+without an utterance). The agent is kille's own :class:`~kille.agent.agent.Agent`: its visual
+searches read frames from the camera topics while it grounds an utterance
 (:class:`~kille.net.network_camera.NetworkCamera`) and its perception actions run on the
 perception node (:class:`~kille.net.remote_actions.RemoteActions`). The nouns perception knows
 (its transient-local labels topic) join the lexicon, so a restarted dialogue process that kept no
@@ -27,6 +28,7 @@ from typing import Any
 
 from kille.agent.actions import ACTIONS
 from kille.agent.agent import LEXICON_FILE, RULES, Agent, Turn, read_lexicon
+from kille.engine import summary
 from kille.errors import KilleError, ModelFileError
 from kille.memory_folder import MemoryFolder
 from kille.net.network_camera import NetworkCamera
@@ -40,6 +42,7 @@ from kille.net.topics import (
     DIALOGUE_HEAR_NBEST,
     DIALOGUE_HEAR_WORD,
     DIALOGUE_SAY,
+    DIALOGUE_STATE,
     DIALOGUE_TURN,
     PERCEPTION_LABELS,
     REVOKE_WORD,
@@ -121,11 +124,13 @@ class DialogueNode:
         self._worker = threading.Thread(target=self._serve, name="dialogue", daemon=True)
         self._say: Publisher | None = None
         self._turns: Publisher | None = None
+        self._state: Publisher | None = None
 
     def start(self) -> DialogueNode:
         """Declare the topics and start answering; returns self."""
         self._say = self.session.publisher(DIALOGUE_SAY.name, STRING, DIALOGUE_SAY.qos)
         self._turns = self.session.publisher(DIALOGUE_TURN.name, STRING, DIALOGUE_TURN.qos)
+        self._state = self.session.publisher(DIALOGUE_STATE.name, STRING, DIALOGUE_STATE.qos)
         self.session.subscribe(
             PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
         )
@@ -190,13 +195,15 @@ class DialogueNode:
         with self._lock:
             self._learn_nouns()
             if self._words and not ends_words:
-                self._publish(self._end_words(), self._words_source)
+                ended = self._end_words()
+                self._publish(ended, self._words_source, self._facts(ended))
             turn = take()
+            facts = self._facts(turn)
             lexicon_text = self.agent.parser.lexicon.dump()
             if self.memory is not None and lexicon_text != self._saved_lexicon:
                 MemoryFolder(self.memory).write({LEXICON_FILE: lexicon_text.encode("utf-8")})
                 self._saved_lexicon = lexicon_text
-        self._publish(turn, source)
+        self._publish(turn, source, facts)
         return turn
 
     def _end_words(self, nbest: Mapping[str, float] | None = None) -> Turn:
@@ -210,12 +217,25 @@ class DialogueNode:
         confidence = nbest.get(text, max(0.0, 1.0 - sum(others.values())))
         return self.agent.end_utterance(text, others, confidence)
 
-    def _publish(self, turn: Turn, source: Source | None) -> None:
-        assert self._say is not None
+    def _facts(self, turn: Turn) -> tuple[dict[str, Any], str]:
+        """What the turn's document says beside the turn (the act's probability, the agent's
+        action and its probability) and the state's JSON text (lock held)."""
+        system = self.agent.system
+        _, act_p = summary.most_likely(system, "a_u") if turn.act else (None, None)
+        action, action_p = summary.most_likely(system, "a_m")
+        extra = {"act_probability": act_p, "action": action, "action_probability": action_p}
+        return extra, json.dumps({"variables": summary.variables(system)})
+
+    def _publish(
+        self, turn: Turn, source: Source | None, facts: tuple[dict[str, Any], str]
+    ) -> None:
+        assert self._say is not None and self._state is not None
         for reply in turn.replies:
             self._say.put(self.session.wire.types[STRING](data=reply))
-        document = {"user": turn.user, "act": turn.act, "replies": list(turn.replies)}
+        extra, state = facts
+        document = {"user": turn.user, "act": turn.act, "replies": list(turn.replies), **extra}
         self._publish_turn(document, source)
+        self._state.put(self.session.wire.types[STRING](data=state))
 
     def _publish_turn(self, document: dict[str, Any], source: Source | None) -> None:
         assert self._turns is not None

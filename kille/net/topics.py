@@ -63,6 +63,11 @@ DIALOGUE_SAY = Topic("/kille/say", STRING, COMMAND_QOS)
 """What the agent says, one reply per message."""
 DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)
 """Each turn as JSON: ``{"user": ..., "act": ..., "replies": [...]}``."""
+DIALOGUE_STATE = Topic(
+    "/kille/dialogue/state", STRING, QoS(reliable=True, depth=1, transient_local=True)
+)
+"""The information state after every turn, as JSON ``{"variables": [...]}`` (each variable
+summarised by :func:`kille.engine.summary.summarise`); late joiners get the latest."""
 DIALOGUE_EVENT = Topic("/kille/dialogue/event", STRING, COMMAND_QOS)
 """Events for the agent other than utterances: ``scene-changed`` (it may look and speak)."""
 SCENE_CHANGED = "scene-changed"

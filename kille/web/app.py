@@ -38,7 +38,7 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from kille.backends.base import SCENE_CONTROL
 from kille.errors import KilleError
 from kille.web.messages import MAX_MESSAGE_BYTES, Message, MessageError, parse_json, read_message
-from kille.web.session import DELIVERY_WAIT, Frames, WebSession
+from kille.web.session import DELIVERY_WAIT, Frames, PageSession
 from kille.web.worker import VIEW
 
 STATIC = ("kille.web", "static")
@@ -75,7 +75,7 @@ class Client:
 class Hub:
     """The connected pages; thread-safe entry points for the session's worker and pump."""
 
-    def __init__(self, session: WebSession) -> None:
+    def __init__(self, session: PageSession) -> None:
         self.session = session
         self.clients: set[Client] = set()
         self.loop: asyncio.AbstractEventLoop | None = None
@@ -107,7 +107,7 @@ class Hub:
             client.wake.set()
 
 
-async def carry_out(session: WebSession, message: Message) -> Message | None:
+async def carry_out(session: PageSession, message: Message) -> Message | None:
     """Run a checked message on the session's worker; its result message (or None)."""
     kind = message["type"]
     request = message.get("id")
@@ -129,7 +129,7 @@ async def carry_out(session: WebSession, message: Message) -> Message | None:
     return None if result is None else result | {"request": request}
 
 
-def create_app(session: WebSession) -> Starlette:
+def create_app(session: PageSession) -> Starlette:
     """The application serving ``session``."""
     hub = Hub(session)
 
@@ -249,7 +249,7 @@ async def _bounded_body(request: Request) -> bytes:
     return bytes(body)
 
 
-async def _receive(client: Client, session: WebSession) -> None:
+async def _receive(client: Client, session: PageSession) -> None:
     """Carry out the page's messages, one at a time, answering errors to it alone; a message
     with an ``id`` that has no result of its own is answered ``{"type": "done", "request"}``
     once carried out."""
@@ -278,7 +278,7 @@ async def _receive(client: Client, session: WebSession) -> None:
                 client.push({"type": "done", "request": request})
 
 
-async def _send(client: Client, session: WebSession) -> None:
+async def _send(client: Client, session: PageSession) -> None:
     """Send the page its messages and each new frame (the newest only: a slow page skips).
     Images are encoded off the event loop, so a reply never waits for one."""
     socket = client.socket
@@ -311,7 +311,7 @@ async def _encoded(frames: Frames, which: str) -> bytes:
     return data
 
 
-async def _keep_looking(session: WebSession) -> None:
+async def _keep_looking(session: PageSession) -> None:
     """Segment a live camera's frames now and then while the agent is idle (a scene under the
     page's control is looked at after every change instead)."""
     looked = 0

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import threading
 import time
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
 from concurrent.futures import Future
 from dataclasses import dataclass
@@ -28,8 +29,8 @@ from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.scene_steps import apply_scene_step
 from kille.backends.spec import loop_spec
+from kille.engine import summary
 from kille.engine.console import parse_nbest
-from kille.engine.values import Value, format_value
 from kille.errors import KilleError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, HeadNoun, ModifierAttached, RelationAttached
@@ -39,7 +40,9 @@ from kille.perception.learned_nouns import LearnedNouns
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation
 from kille.perception.saliency import FrameContext
+from kille.perception.search_config import SearchConfig
 from kille.perception.seeded_segmentation import SeededSegmenter
+from kille.perception.segment import SegmentedObject
 from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import SearchToken
 from kille.web import state, views
@@ -88,20 +91,18 @@ class Frames:
         return views.depth_jpeg(self.frame)
 
 
-class WebSession:
-    """An agent served to browsers.
+class PageSession(ABC):
+    """What a page is served from: the camera and its frame pump, one worker thread that runs
+    every job in order, the dialogue and the views. :class:`WebSession` runs the agent here;
+    :class:`kille.web.remote.RemoteDialogue` watches a dialogue node in another process.
 
     Args:
-        agent: The agent; its backend must be ``camera``.
-        camera: The shared camera the agent reads from.
+        camera: The shared camera the page (and an agent here) reads from.
         opener: Opens a backend from a spec (for switching backends).
         fps: The rate the frame pump keeps the stream at.
     """
 
-    def __init__(
-        self, agent: Agent, camera: SharedCamera, opener: Opener, fps: float = 15.0
-    ) -> None:
-        self.agent = agent
+    def __init__(self, camera: SharedCamera, opener: Opener, fps: float = 15.0) -> None:
         self.camera = camera
         self.opener = opener
         self.backend_spec = "?"
@@ -125,13 +126,8 @@ class WebSession:
         self._recognition: tuple[str | None, float] | None = None
         self._grounding: Message | None = None
         self._overlay: Message | None = None
-        self._categories: list[Message] = []
-        self._categories_key: object = None
         camera.listener = self._frame_read
-        agent.perception.recognition_listeners.append(self._recognised)
         self.pump = FramePump(camera, fps, lambda text: self.emit(_error(text)))
-
-    # ------------------------------------------------------------------ life
 
     def start(self) -> None:
         """Read a first frame, start the frame pump and take the first look."""
@@ -156,7 +152,12 @@ class WebSession:
         """Run ``job`` on the agent's thread (see :class:`~kille.web.worker.Worker`)."""
         return self._worker.submit(job, priority, key)
 
-    # ------------------------------------------------------------------ frames
+    @property
+    def turn_running(self) -> bool:
+        """Whether the agent is answering an utterance, for at most :data:`TURN_PAUSE`
+        seconds so far (the frame pump stands aside meanwhile: see :meth:`say`)."""
+        started = self._turn_started
+        return started is not None and time.monotonic() - started < TURN_PAUSE
 
     def _frame_read(self, frame: RGBDFrame) -> None:
         """Every frame read (by the agent or the pump): the newest for the page."""
@@ -170,7 +171,125 @@ class WebSession:
         latest = self.latest
         return latest.frame if latest is not None else self.camera.read()
 
-    # ------------------------------------------------------------------ operations
+    def typing(self, text: str) -> None:
+        """What is typed so far (on the worker; only the newest text is grounded)."""
+        with self._typing_lock:
+            first = self._typing is None
+            self._typing = text[:MAX_TEXT]
+        if first:
+            self.submit(self._typed, VIEW)
+
+    def _typed(self) -> None:
+        with self._typing_lock:
+            text, self._typing = self._typing, None
+        if text is not None:
+            self._ground(text, final=False)
+
+    def last_views(self) -> list[Message]:
+        """The last overlay and grounding sent (for a page that just connected)."""
+        return [m for m in (self._overlay, self._grounding) if m is not None]
+
+    def _scene_state(self) -> Message:
+        inner = self.camera.inner
+        if SCENE_CONTROL not in self.camera.capabilities:
+            return {"controllable": False, "objects": [], "focus": None}
+        scene = getattr(inner, "scene", None)
+        objects = []
+        for item in getattr(scene, "objects", ()):
+            pose = inner.pose(item.id)  # type: ignore[attr-defined]
+            objects.append(
+                {
+                    "id": item.id,
+                    "category": item.category,
+                    "position": None if pose is None else [round(c, 3) for c in pose.position],
+                    "yaw": None if pose is None else round(pose.yaw, 1),
+                }
+            )
+        return {"controllable": True, "objects": objects, "focus": inner.focused}  # type: ignore[attr-defined]
+
+    def look(self) -> Message:
+        """Segment the newest frame: the objects on the table (labelled by
+        :meth:`_table_label`), the object in focus (by the agent's last recognition)."""
+        frame = self.newest_frame()
+        segmenter = SeededSegmenter(TabletopSegmenter(**self._segmentation()))
+        outlines = []
+        try:
+            table = list(segmenter.segments(segmenter.prepare(frame)))
+        except PerceptionError:
+            table = []
+        for number, segment in enumerate(table, start=1):
+            label, score = self._table_label(frame, segment)
+            name = views.name_of(frame, segment, f"seg-{number}")
+            outlines.append(views.outline(segment, name, "table", label, score))
+        label, score = self._recognition or (None, None)
+        for number, segment in enumerate(DepthBandSegmenter().segment(frame), start=1):
+            name = views.name_of(frame, segment, f"focus-{number}")
+            outlines.append(views.outline(segment, name, "focus", label, score))
+        height, width = frame.shape
+        self._overlay = {
+            "type": "overlay",
+            "size": [width, height],
+            "segments": [o.as_json() for o in outlines],
+            "focus": frame.ground_truth.get("focus"),
+        }
+        self.emit(self._overlay)
+        return self._overlay
+
+    # ------------------------------------------------------------------ what a page asks
+
+    @abstractmethod
+    def say(self, text: str, request: object = None) -> Message:
+        """The tutor says ``text`` (on the worker); the turn message, emitted to the pages."""
+
+    @abstractmethod
+    def scene(self, kind: str, value: object) -> Message:
+        """A scene step (on the worker)."""
+
+    @abstractmethod
+    def switch_backend(self, spec: str) -> Message:
+        """Read frames from another backend (on the worker)."""
+
+    @abstractmethod
+    def save(self, directory: str | None) -> Message:
+        """Write what was learned (on the worker)."""
+
+    @abstractmethod
+    def state(self) -> Message:
+        """Everything the page shows but the images and views (on the worker)."""
+
+    @abstractmethod
+    def _ground(self, text: str, final: bool) -> Message:
+        """The searches of ``text`` as the page shows them (on the worker)."""
+
+    def _segmentation(self) -> dict[str, Any]:
+        """The table-top segmenter's settings for :meth:`look`."""
+        return dict(SearchConfig.default().segmentation)
+
+    def _table_label(
+        self, frame: RGBDFrame, segment: SegmentedObject
+    ) -> tuple[str | None, float | None]:
+        """What :meth:`look` calls an object on the table, with its score (here: nothing)."""
+        return None, None
+
+
+class WebSession(PageSession):
+    """An agent served to browsers.
+
+    Args:
+        agent: The agent; its backend must be ``camera``.
+        camera: The shared camera the agent reads from.
+        opener: Opens a backend from a spec (for switching backends).
+        fps: The rate the frame pump keeps the stream at.
+    """
+
+    def __init__(
+        self, agent: Agent, camera: SharedCamera, opener: Opener, fps: float = 15.0
+    ) -> None:
+        super().__init__(camera, opener, fps)
+        self.agent = agent
+        self._categories: list[Message] = []
+        self._categories_key: object = None
+        agent.perception.recognition_listeners.append(self._recognised)
 
     def say(self, text: str, request: object = None) -> Message:
         """The tutor says ``text`` (on the worker): the turn, then the state, the grounding of
@@ -206,21 +325,6 @@ class WebSession:
         if learned != _memory_key(self.agent) or recognised != self._recognition:
             self.submit(self.look, VIEW, "look")  # the labels changed
         return message
-
-    @property
-    def turn_running(self) -> bool:
-        """Whether the agent is answering an utterance, for at most :data:`TURN_PAUSE`
-        seconds so far (the frame pump stands aside meanwhile: see :meth:`say`)."""
-        started = self._turn_started
-        return started is not None and time.monotonic() - started < TURN_PAUSE
-
-    def typing(self, text: str) -> None:
-        """What is typed so far (on the worker; only the newest text is grounded)."""
-        with self._typing_lock:
-            first = self._typing is None
-            self._typing = text[:MAX_TEXT]
-        if first:
-            self.submit(self._typed, VIEW)
 
     def scene(self, kind: str, value: object) -> Message:
         """A scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values as in
@@ -271,8 +375,6 @@ class WebSession:
         self.agent.save_to(target)
         return {"type": "notice", "message": f"saved what I learned in {target}"}
 
-    # ------------------------------------------------------------------ views
-
     def state(self) -> Message:
         """Everything the page shows but the images (call on the worker)."""
         agent = self.agent
@@ -282,73 +384,13 @@ class WebSession:
         return {
             "type": "state",
             "dialogue": self.dialogue[-DIALOGUE_KEPT:],
-            "variables": state.variables(agent.system),
+            "variables": summary.variables(agent.system),
             "categories": self._categories,
             "relations": state.relations(agent.perception),
             "scene": self._scene_state(),
             "backend": self.backend_spec,
             "memory": None if agent.memory is None else str(agent.memory),
         }
-
-    def last_views(self) -> list[Message]:
-        """The last overlay and grounding sent (for a page that just connected)."""
-        return [m for m in (self._overlay, self._grounding) if m is not None]
-
-    def _scene_state(self) -> Message:
-        inner = self.camera.inner
-        if SCENE_CONTROL not in self.camera.capabilities:
-            return {"controllable": False, "objects": [], "focus": None}
-        scene = getattr(inner, "scene", None)
-        objects = []
-        for item in getattr(scene, "objects", ()):
-            pose = inner.pose(item.id)  # type: ignore[attr-defined]
-            objects.append(
-                {
-                    "id": item.id,
-                    "category": item.category,
-                    "position": None if pose is None else [round(c, 3) for c in pose.position],
-                    "yaw": None if pose is None else round(pose.yaw, 1),
-                }
-            )
-        return {"controllable": True, "objects": objects, "focus": inner.focused}  # type: ignore[attr-defined]
-
-    def look(self) -> Message:
-        """Segment the newest frame: the objects on the table labelled by the object memory,
-        the object in focus by the agent's last recognition."""
-        frame = self.newest_frame()
-        config = self.agent.searches.config
-        segmenter = SeededSegmenter(TabletopSegmenter(**config.segmentation))
-        learned = LearnedNouns(self.agent.perception)
-        outlines = []
-        try:
-            table = list(segmenter.segments(segmenter.prepare(frame)))
-        except PerceptionError:
-            table = []
-        for number, segment in enumerate(table, start=1):
-            label, score = views.best_label(learned.scores(frame, segment))
-            if score is not None and score < learned.min_score:  # unknown, not a poor cup
-                label, score = None, None
-            name = views.name_of(frame, segment, f"seg-{number}")
-            outlines.append(views.outline(segment, name, "table", label, score))
-        label, score = self._recognition or (None, None)
-        for number, segment in enumerate(DepthBandSegmenter().segment(frame), start=1):
-            name = views.name_of(frame, segment, f"focus-{number}")
-            outlines.append(views.outline(segment, name, "focus", label, score))
-        height, width = frame.shape
-        self._overlay = {
-            "type": "overlay",
-            "size": [width, height],
-            "segments": [o.as_json() for o in outlines],
-            "focus": frame.ground_truth.get("focus"),
-        }
-        self.emit(self._overlay)
-        return self._overlay
-
-    def _typed(self) -> None:
-        with self._typing_lock:
-            text, self._typing = self._typing, None
-        if text is not None:
-            self._ground(text, final=False)
 
     def _ground(self, text: str, final: bool) -> Message:
         """The searches of ``text`` on the newest frame, as the page shows them: with each
@@ -401,8 +443,6 @@ class WebSession:
         self.emit(message)
         return message
 
-    # ------------------------------------------------------------------ dialogue
-
     def _turn_message(
         self,
         turn: Turn,
@@ -411,8 +451,8 @@ class WebSession:
         nbest: Mapping[str, float] | None = None,
     ) -> Message:
         system = self.agent.system
-        act_value, act_p = _best(system.query("a_u").items()) if turn.act else (None, None)
-        action, action_p = _best(system.query("a_m").items())
+        act_value, act_p = summary.most_likely(system, "a_u") if turn.act else (None, None)
+        action, action_p = summary.most_likely(system, "a_m")
         hypotheses = None if nbest is None else [[text, round(p, 4)] for text, p in nbest.items()]
         if turn.user is not None:
             self.dialogue.append(
@@ -446,11 +486,19 @@ class WebSession:
     def _recognised(self, observation: Observation, recognition: Recognition) -> None:
         self._recognition = (recognition.label, recognition.score)
 
+    def _segmentation(self) -> dict[str, Any]:
+        return dict(self.agent.searches.config.segmentation)
 
-def _best(items: list[tuple[Value, float]]) -> tuple[str | None, float | None]:
-    if not items or items[0][0] is None:
-        return None, None
-    return format_value(items[0][0]), round(items[0][1], 4)
+    def _table_label(
+        self, frame: RGBDFrame, segment: SegmentedObject
+    ) -> tuple[str | None, float | None]:
+        """The object memory's best label (none below its least score: unknown, not a poor
+        cup)."""
+        learned = LearnedNouns(self.agent.perception)
+        label, score = views.best_label(learned.scores(frame, segment))
+        if score is not None and score < learned.min_score:
+            return None, None
+        return label, score
 
 
 def _peak(saliency: NDArray[np.float32] | None) -> float | None:

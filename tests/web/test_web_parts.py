@@ -9,6 +9,7 @@ import pytest
 
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
+from kille.engine import summary as summary_of
 from kille.engine.distributions import Gaussian
 from kille.engine.state import Marginal
 from kille.web import state, views
@@ -38,21 +39,21 @@ def test_turns_go_before_views_and_a_newer_view_replaces_a_waiting_one() -> None
 def test_a_sampled_distribution_is_summarised_not_listed() -> None:
     rng = np.random.default_rng(0)
     samples = {float(v): 1 / 1000 for v in rng.normal(2.0, 0.5, 1000)}
-    summary = state.summarise("x", Marginal("x", samples, None))
+    summary = summary_of.summarise("x", Marginal("x", samples, None))
     assert summary["kind"] == "continuous" and summary["samples"] == 1000
     assert summary["mean"] == pytest.approx(2.0, abs=0.05)
     assert summary["sd"] == pytest.approx(0.5, abs=0.05)
-    assert len(summary["histogram"]) == state.HISTOGRAM_BINS
+    assert len(summary["histogram"]) == summary_of.HISTOGRAM_BINS
     assert sum(count for _, count in summary["histogram"]) == pytest.approx(1.0)
-    density = state.summarise("y", Marginal("y", {}, Gaussian(1.0, 0.2)))
+    density = summary_of.summarise("y", Marginal("y", {}, Gaussian(1.0, 0.2)))
     assert density["kind"] == "continuous" and density["mean"] == 1.0 and "describe" in density
 
 
 def test_a_categorical_distribution_shows_its_top_values_and_the_rest() -> None:
     table = {f"value{i}": p for i, p in enumerate([0.4, 0.2, 0.1, 0.1, 0.05, 0.05, 0.05, 0.05])}
-    summary = state.summarise("a", Marginal("a", table, None))
+    summary = summary_of.summarise("a", Marginal("a", table, None))
     assert summary["values"][0] == ["value0", 0.4]
-    assert len(summary["values"]) == state.TOP_VALUES + 1
+    assert len(summary["values"]) == summary_of.TOP_VALUES + 1
     assert summary["values"][-1] == ["other (2)", 0.1]
 
 

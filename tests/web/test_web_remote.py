@@ -1,17 +1,27 @@
-"""The page's agent on a camera node's frames (the in-process bus stands in for Zenoh)."""
+"""The page on the distributed processes (the in-process bus stands in for Zenoh): its own agent
+on a camera node's frames, or watching and talking to a dialogue node."""
 
 from __future__ import annotations
 
+import json
 import threading
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
 
 import pytest
 
 pytest.importorskip("zenoh")
+pytest.importorskip("starlette")
 
 from kille.backends.registry import open_backend  # noqa: E402
 from kille.net.camera_node import CameraNode  # noqa: E402
+from kille.net.console_client import ConsoleClient  # noqa: E402
+from kille.net.dialogue_node import DialogueNode  # noqa: E402
+from kille.net.perception_node import PerceptionNode  # noqa: E402
 from kille.net.session import InProcessBus, InProcessSession  # noqa: E402
-from kille.web.remote import CAMERA_NODE, camera_node_opener  # noqa: E402
+from kille.web.app import create_app  # noqa: E402
+from kille.web.remote import CAMERA_NODE, RemoteDialogue, camera_node_opener  # noqa: E402
 from kille.web.session import open_session  # noqa: E402
 
 
@@ -38,3 +48,76 @@ def test_the_agent_reads_a_camera_node_and_answers() -> None:
             stop.set()
             publishing.join(timeout=10)
             session.close()
+
+
+@pytest.fixture
+def nodes(tmp_path: Path) -> Iterator[InProcessBus]:
+    """Camera, perception and dialogue nodes on one in-process bus (Zenoh's stand-in)."""
+    bus = InProcessBus()
+    stop = threading.Event()
+    perception = PerceptionNode(InProcessSession(bus, "perception"), tmp_path, scans=2).start()
+    with open_backend("synthetic:tabletop") as backend:
+        camera = CameraNode(InProcessSession(bus, "camera"), backend, rate=20)
+        publishing = threading.Thread(target=camera.run, args=(stop,), daemon=True)
+        publishing.start()
+        dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+        try:
+            yield bus
+        finally:
+            dialogue.stop()
+            stop.set()
+            publishing.join(timeout=10)
+            perception.stop()
+
+
+def receive_until(socket: Any, wanted: Callable[[dict[str, Any]], bool]) -> dict[str, Any]:
+    for _ in range(500):
+        message = socket.receive()
+        if message.get("text") is not None and wanted(data := json.loads(message["text"])):
+            return data
+    raise AssertionError("no such message")
+
+
+def test_the_page_watches_and_talks_to_a_dialogue_node(nodes: InProcessBus) -> None:
+    pytest.importorskip("httpx2")
+    from starlette.testclient import TestClient
+
+    session = RemoteDialogue(InProcessSession(nodes, "kille_web"), fps=5)
+    console = ConsoleClient(InProcessSession(nodes, "console"), timeout=60)
+    with TestClient(create_app(session)) as client, client.websocket_connect("/ws") as socket:
+        assert receive_until(socket, lambda m: m["type"] == "state")["scene"] == {
+            "controllable": False,
+            "objects": [],
+            "focus": None,
+        }
+        say = {"type": "say", "text": "Do you see the red object on the right?", "id": 3}
+        socket.send_text(json.dumps(say))
+        turn = receive_until(socket, lambda m: m["type"] == "turn")
+        assert turn["request"] == 3 and turn["replies"] == ["Yes."]
+        assert turn["act"] == "AskSee(def,[red,right],object)" and turn["act_probability"] == 1.0
+        assert "action" in turn and "action_probability" in turn
+        state = receive_until(socket, lambda m: m["type"] == "state" and m["variables"])
+        assert "a_u" in {v["name"] for v in state["variables"]}
+        assert receive_until(socket, lambda m: m["type"] == "done")["request"] == 3
+        # a console's turn reaches the page too
+        assert console.say("Where are the objects?")
+        heard = receive_until(socket, lambda m: m["type"] == "turn")
+        assert heard["user"] == "Where are the objects?" and heard["request"] is None
+        # an n-best list in the console's syntax goes to the n-best topic
+        nbest = "do you see a red object (0.7) ; do you see a boat (0.2)"
+        socket.send_text(json.dumps({"type": "say", "text": nbest, "id": 4}))
+        turn = receive_until(socket, lambda m: m["type"] == "turn" and m["request"] == 4)
+        assert turn["user"] == "do you see a red object" and turn["replies"] == ["Yes."]
+        assert turn["nbest"] == [["do you see a red object", 0.7], ["do you see a boat", 0.2]]
+        # what the page cannot do here is an error to it, and it goes on
+        socket.send_text(json.dumps({"type": "save", "id": 5}))
+        error = receive_until(socket, lambda m: m["type"] == "error")
+        assert error["request"] == 5 and "--memory" in error["message"]
+        dialogue = client.get("/api/state").json()["dialogue"]
+        assert [line["text"] for line in dialogue if line["speaker"] == "user"] == [
+            "Do you see the red object on the right?",
+            "Where are the objects?",
+            "do you see a red object",
+        ]
+        frames = client.get("/camera.jpg")
+        assert frames.status_code == 200 and frames.content[:3] == b"\xff\xd8\xff"
