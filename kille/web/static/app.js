@@ -282,8 +282,8 @@ function drawGrounding(message) {
       map.src = search.noun_colours;
       map.alt = `colours of a taught ${search.noun}`;
       const caption = document.createElement("figcaption");
-      caption.innerHTML = `<span class="ramp jet"></span> <span class="words"></span>`;
-      caption.querySelector(".words").textContent =
+      caption.innerHTML = `<span class="ramp jet"></span> <span class="meaning"></span>`;
+      caption.querySelector(".meaning").textContent =
         `colours of what you taught as “${search.noun}”: blue rare … red its commonest (${search.noun_colours_max.toFixed(2)}); dark: never seen on one`;
       colours.append(map, caption);
       div.appendChild(colours);
