@@ -4,9 +4,11 @@ Serves the agent (``synthetic:tabletop``) with uvicorn on a loopback port and op
 headless Chromium (Selenium, the system's chromedriver). It counts the camera frames the page
 displays per second while idle and while a teaching session runs (target: at least 10), and
 times each utterance from the moment it is submitted in the page until its reply is in the
-page. The same session is then played through the console (``AgentConsole``) on a fresh agent,
-timing ``handle(line)`` per utterance; the difference per utterance is the page's overhead
-(target: the page within 100 ms of the console).
+page, split into the agent's own time in the turn and the rest (socket, queue, page). The same
+session is then played through the console (``AgentConsole``) on a fresh agent, timing
+``handle(line)`` per utterance (wall clock and the thread's CPU time); the difference per
+utterance is the page's overhead (target: every turn within 100 ms of the console). Server and
+browser start as in the tests (``tests/web/headless_chromium.py``).
 
     .venv/bin/python benchmarks/web.py [--rounds 2] [--fps 15]
 """

@@ -10,6 +10,7 @@ latest frame), ``grounding`` (the searches of what is being typed, or of the las
 from __future__ import annotations
 
 import math
+import re
 import threading
 import time
 from abc import ABC, abstractmethod
@@ -66,6 +67,8 @@ SCENE_VALUES = {
 }
 """What each scene step's value is (as in scenario files)."""
 SCENE_KINDS = tuple(SCENE_VALUES)
+TYPED_PROBABILITY = re.compile(r"\(\s*[-+]?[\d.eE+-]*\s*\)?\s*$")
+"""A probability being typed at the end of an n-best hypothesis: ``(0.6)``, ``(0.``, ``(``."""
 TURN_PAUSE = 0.25
 """Seconds of a turn during which the frame pump stands aside (a longer turn streams again)."""
 DELIVERY_WAIT = 0.05
@@ -172,10 +175,12 @@ class PageSession(ABC):
         return latest.frame if latest is not None else self.camera.read()
 
     def typing(self, text: str) -> None:
-        """What is typed so far (on the worker; only the newest text is grounded)."""
+        """What is typed so far (on the worker; only the newest text is grounded, and of an
+        n-best list being typed its first hypothesis, without its probability)."""
+        first_hypothesis = TYPED_PROBABILITY.sub("", text[:MAX_TEXT].split(";", 1)[0])
         with self._typing_lock:
             first = self._typing is None
-            self._typing = text[:MAX_TEXT]
+            self._typing = first_hypothesis
         if first:
             self.submit(self._typed, VIEW)
 

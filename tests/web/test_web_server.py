@@ -262,3 +262,14 @@ def test_typing_grounds_the_words_so_far(client: TestClient) -> None:
 def test_read_message_accepts_what_the_page_sends() -> None:
     assert read_message({"type": "save"}) == {"type": "save"}
     assert read_message({"type": "scene", "kind": "show", "value": None, "id": 3})["id"] == 3
+
+
+def test_typing_an_nbest_list_grounds_its_first_hypothesis(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as socket:
+        typed = "do you see the red object (0.6) ; do you"
+        socket.send_text(json.dumps({"type": "typing", "text": typed}))
+        grounding = receive_until(socket, "grounding")
+        while grounding["final"] or grounding["text"] != "do you see the red object ":
+            grounding = receive_until(socket, "grounding")  # the views sent on connecting
+        assert grounding["words"] == ["do", "you", "see", "the", "red", "object"]
+        assert {c["name"] for c in grounding["searches"][0]["candidates"]} == {"apple-1", "car-1"}
