@@ -108,6 +108,8 @@ def test_the_command_is_registered(capsys: pytest.CaptureFixture[str]) -> None:
     assert exit.value.code == 0
     shown = capsys.readouterr().out
     assert "--memory" in shown and "--connect" in shown and "127.0.0.1" in shown
+    assert main(["web", "--dialogue"]) != 0
+    assert "--dialogue watches a dialogue node: give --connect" in capsys.readouterr().err
 
 
 def test_the_shared_camera_passes_scene_control_through() -> None:
