@@ -155,9 +155,6 @@ def create_app(session: PageSession) -> Starlette:
     async def api_message(request: Request) -> Response:
         try:
             message = read_message(parse_json(await _bounded_body(request)))
-        except MessageError as error:
-            return JSONResponse({"type": "error", "message": str(error)}, 400)
-        try:
             result = await carry_out(session, message)
         except MessageError as error:
             return JSONResponse({"type": "error", "message": str(error)}, 400)
