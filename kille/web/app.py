@@ -121,7 +121,7 @@ async def carry_out(session: PageSession, message: Message) -> Message | None:
         "save": lambda: session.save(message.get("directory")),
     }
     try:
-        result = await asyncio.wrap_future(session.submit(jobs[kind]))
+        result = await asyncio.wrap_future(session.submit(jobs[kind], interrupts=True))
     except (KilleError, ValueError, TypeError, KeyError) as error:
         raise MessageError(str(error)) from error
     except OSError as error:
@@ -175,9 +175,9 @@ def create_app(session: PageSession) -> Starlette:
         client = Client(websocket)
         hub.clients.add(client)
         state = await asyncio.wrap_future(session.submit(session.state))
-        for message in [state, *session.last_views()]:
-            if message is not None:
-                client.push(message)
+        first = [m for m in [state, *session.last_views()] if m is not None]
+        client.messages.extendleft(reversed(first))  # before what was broadcast meanwhile
+        client.wake.set()
         sender = asyncio.create_task(_send(client, session))
         try:
             await _receive(client, session)

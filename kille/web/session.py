@@ -15,11 +15,12 @@ import threading
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
-from concurrent.futures import Future
+from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,7 +38,7 @@ from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, HeadNoun, ModifierAttached, RelationAttached
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.perception.depth_band import DepthBandSegmenter
-from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation
 from kille.perception.saliency import FrameContext
@@ -48,9 +49,10 @@ from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import SearchToken
 from kille.web import state, views
 from kille.web.camera import FramePump, SharedCamera
-from kille.web.worker import TURN, VIEW, Worker
+from kille.web.worker import TURN, VIEW, Superseded, Worker
 
 Message = dict[str, Any]
+T = TypeVar("T")
 Emit = Callable[[Message], None]
 Opener = Callable[[str], Backend]
 
@@ -69,6 +71,8 @@ SCENE_VALUES = {
 SCENE_KINDS = tuple(SCENE_VALUES)
 TYPED_PROBABILITY = re.compile(r"\(\s*[-+]?[\d.eE+-]*\s*\)?\s*$")
 """A probability being typed at the end of an n-best hypothesis: ``(0.6)``, ``(0.``, ``(``."""
+STEP_POLL = 0.005
+"""Seconds between a view's looks for a waiting turn while a long step runs."""
 TURN_PAUSE = 0.25
 """Seconds of a turn during which the frame pump stands aside (a longer turn streams again)."""
 DELIVERY_WAIT = 0.05
@@ -116,6 +120,7 @@ class PageSession(ABC):
         self._seq = 0
         self._frame_lock = threading.Lock()
         self._worker = Worker()
+        self._helper = ThreadPoolExecutor(1, thread_name_prefix="kille-web-view")
         self._typing: str | None = None
         self._turn_started: float | None = None
         self.delivered = threading.Event()
@@ -142,6 +147,7 @@ class PageSession(ABC):
         """Stop the pump and the worker and release the backend."""
         self.pump.stop()
         self._worker.close()
+        self._helper.shutdown(wait=False, cancel_futures=True)
         self.camera.close()
 
     @property
@@ -150,10 +156,14 @@ class PageSession(ABC):
         return self._worker.idle
 
     def submit(
-        self, job: Callable[[], Message | None], priority: int = TURN, key: str | None = None
+        self,
+        job: Callable[[], Message | None],
+        priority: int = TURN,
+        key: str | None = None,
+        interrupts: bool = False,
     ) -> Future[Message | None]:
         """Run ``job`` on the agent's thread (see :class:`~kille.web.worker.Worker`)."""
-        return self._worker.submit(job, priority, key)
+        return self._worker.submit(job, priority, key, interrupts)
 
     @property
     def turn_running(self) -> bool:
@@ -214,18 +224,50 @@ class PageSession(ABC):
 
     def look(self) -> Message:
         """Segment the newest frame: the objects on the table (labelled by
-        :meth:`_table_label`), the object in focus (by the agent's last recognition)."""
+        :meth:`_table_label`), the object in focus (by the agent's last recognition). As a
+        view it gives way to a turn between its steps and is looked at again after it."""
+        try:
+            return self._look()
+        except Superseded:
+            self.submit(self.look, VIEW, "look")
+            raise
+
+    def _step(self, work: Callable[[], T]) -> T:
+        """A long step of a view (segmenting, searching a frame), run on a helper thread while
+        the worker watches for the tutor: a turn waiting abandons the view
+        (:class:`~kille.web.worker.Superseded`) and runs at once, the step finishing unwatched.
+        A step only reads what the agent holds (the frame is its own, the searches a fresh
+        copy; it may set the support plane they share, which is the same camera's), so a turn
+        running beside it is unchanged by it. Outside a view the step simply runs."""
+        if not self._worker.in_view:
+            return work()
+        running = self._helper.submit(work)
+        while True:
+            try:
+                return running.result(timeout=STEP_POLL)
+            except FutureTimeout:
+                self._give_way()
+
+    def _give_way(self) -> None:
+        """Between the steps of a view: raise :class:`~kille.web.worker.Superseded` when a turn
+        waits for it."""
+        if self._worker.turn_waiting:
+            raise Superseded
+
+    def _look(self) -> Message:
         frame = self.newest_frame()
         segmenter = SeededSegmenter(TabletopSegmenter(**self._segmentation()))
         outlines = []
         try:
-            table = list(segmenter.segments(segmenter.prepare(frame)))
+            table = self._step(lambda: list(segmenter.segments(segmenter.prepare(frame))))
         except PerceptionError:
             table = []
         for number, segment in enumerate(table, start=1):
+            self._give_way()
             label, score = self._table_label(frame, segment)
             name = views.name_of(frame, segment, f"seg-{number}")
             outlines.append(views.outline(segment, name, "table", label, score))
+        self._give_way()
         label, score = self._recognition or (None, None)
         for number, segment in enumerate(DepthBandSegmenter().segment(frame), start=1):
             name = views.name_of(frame, segment, f"focus-{number}")
@@ -326,7 +368,7 @@ class WebSession(PageSession):
         self.delivered.wait(self.delivery_wait)  # the reply goes out before the state is made
         self.emit(self.state())
         heard = turn.user or text
-        self.submit(lambda: self._ground(heard, final=True), VIEW, "ground")
+        self.submit(lambda: self._final_grounding(heard), VIEW, "ground")
         if learned != _memory_key(self.agent) or recognised != self._recognition:
             self.submit(self.look, VIEW, "look")  # the labels changed
         return message
@@ -397,6 +439,15 @@ class WebSession(PageSession):
             "memory": None if agent.memory is None else str(agent.memory),
         }
 
+    def _final_grounding(self, text: str) -> Message:
+        """The searches of the utterance ``text`` (looked at again after a turn it gave way to,
+        unless another utterance's replaced it)."""
+        try:
+            return self._ground(text, final=True)
+        except Superseded:
+            self.submit(lambda: self._final_grounding(text), VIEW, "ground")
+            raise
+
     def _ground(self, text: str, final: bool) -> Message:
         """The searches of ``text`` on the newest frame, as the page shows them: with each
         search's words, saliency and candidates; ``final`` commits (the agent's reading)."""
@@ -405,19 +456,21 @@ class WebSession(PageSession):
         grounder = Grounder(self.agent.searches.fresh_copy(), parser)
         words = words_of(text)[:60]
         for word in words:
+            self._give_way()
             grounder.add(word)
         searches = _entities(parser)
         message: Message = {"type": "grounding", "text": text, "final": final, "words": words}
+        self._give_way()
         try:
             if final:
-                result = grounder.commit(frame)
+                result = self._step(lambda: grounder.commit(frame))
                 found = {_main_entity(result): result.tokens}
                 message |= {"outcome": result.outcome, "referents": list(result.referents)}
                 if result.outcome == "nothing-to-ground":
                     searches = {}
             else:
-                found = grounder.look(frame) if searches else {}
-            context = _context(frame)
+                found = self._step(lambda: grounder.look(frame)) if searches else {}
+            context = self._step(lambda: _context(frame))
         except PerceptionError as error:
             message |= {"searches": [], "outcome": "no-view", "error": str(error)}
             self._grounding = message
@@ -426,8 +479,10 @@ class WebSession(PageSession):
         config, learned = self.agent.searches.config, self.agent.searches.learned
         shown = []
         for entity, described in searches.items():
-            colours = views.noun_colours(context, described["noun"], learned)
-            saliency = views.saliency_map(context, described["constraints"], config, colours)
+            self._give_way()
+            colours, saliency = self._step(
+                lambda: _search_maps(context, described, config, learned)  # noqa: B023
+            )
             tokens = found.get(entity, ())
             shown.append(
                 {
@@ -504,6 +559,17 @@ class WebSession(PageSession):
         if score is not None and score < learned.min_score:
             return None, None
         return label, score
+
+
+def _search_maps(
+    context: FrameContext,
+    described: dict[str, Any],
+    config: SearchConfig,
+    learned: NounRecogniser | None,
+) -> tuple[NDArray[np.float32] | None, NDArray[np.float32] | None]:
+    """A search's taught-noun colour map and its saliency map (see :mod:`kille.web.views`)."""
+    colours = views.noun_colours(context, described["noun"], learned)
+    return colours, views.saliency_map(context, described["constraints"], config, colours)
 
 
 def _peak(saliency: NDArray[np.float32] | None) -> float | None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+from typing import Any
 
 import numpy as np
 import pytest
@@ -15,7 +16,7 @@ from kille.engine.state import Marginal
 from kille.web import state, views
 from kille.web.app import exposure_warning
 from kille.web.camera import FramePump, SharedCamera
-from kille.web.worker import TURN, VIEW, Worker
+from kille.web.worker import TURN, VIEW, Superseded, Worker
 
 
 def test_turns_go_before_views_and_a_newer_view_replaces_a_waiting_one() -> None:
@@ -176,5 +177,62 @@ def test_a_taught_nouns_colour_map_is_hot_on_its_objects() -> None:
         search = grounding["searches"][0]
         assert search["noun"] == "cup" and search["noun_colours_max"] == 1.0
         assert search["noun_colours"].startswith("data:image/jpeg;base64,")
+    finally:
+        session.close()
+
+
+def test_a_running_view_is_told_when_a_turn_waits_and_a_turn_never_is() -> None:
+    worker = Worker()
+    started, seen = threading.Event(), []
+
+    def view() -> None:
+        started.set()
+        for _ in range(500):
+            if worker.turn_waiting:
+                seen.append("turn waiting")
+                raise Superseded
+            threading.Event().wait(0.01)
+
+    looked = worker.submit(view, VIEW)
+    assert started.wait(5)
+    state = worker.submit(lambda: "state")  # not the tutor's: the view need not give way
+    threading.Event().wait(0.1)
+    assert not seen and not state.done()
+    assert worker.submit(lambda: worker.turn_waiting, interrupts=True).result(timeout=5) is False
+    with pytest.raises(Superseded):
+        looked.result(timeout=5)
+    assert seen == ["turn waiting"]
+    gate = threading.Event()
+    worker.submit(gate.wait)
+    turn = worker.submit(lambda: "no view ran", TURN, interrupts=True)
+    assert not worker.turn_waiting  # the running job is a turn: nothing to give way
+    gate.set()
+    assert turn.result(timeout=5) == "no view ran"
+    worker.close()
+
+
+def test_a_typed_view_gives_way_to_the_utterance() -> None:
+    from kille.web.session import open_session
+
+    session = open_session("synthetic:tabletop", open_backend, scans=1, fps=5)
+    try:
+        turns: list[Any] = []
+        give_way = session._give_way
+
+        def first_step_meets_a_turn() -> None:
+            if not turns:  # the tutor presses Enter while the typed words are grounded
+                said = lambda: session.say("Where are the objects?")  # noqa: E731
+                turns.append(session.submit(said, interrupts=True))
+            give_way()
+
+        session._give_way = first_step_meets_a_turn  # type: ignore[method-assign]
+        typed = "do you see the red object on the right"
+        view = session.submit(lambda: session._ground(typed, final=False), VIEW)
+        with pytest.raises(Superseded):
+            view.result(timeout=60)
+        assert turns[0].result(timeout=60)["replies"]
+        session._give_way = give_way  # type: ignore[method-assign]
+        looked = session.submit(session.look, VIEW).result(timeout=60)
+        assert looked is not None and looked["segments"]
     finally:
         session.close()
