@@ -48,6 +48,9 @@ SESSION = (
     ("user", "What colour is the tall object on the right?"),
     ("user", "Where are the objects?"),
 )
+TYPING = 0.15
+"""Seconds between the words typed in the page (a fast typist); the last word and Enter follow
+at once, so the utterance often arrives while the words before it are still being grounded."""
 
 
 def wait(driver: Any, script: str, seconds: float = 30.0) -> Any:
@@ -68,7 +71,8 @@ def page_session(
 
     Like a tutor reading the reply (and the views) before typing on, each utterance waits
     until the scene step before it is done and the agent's thread has made the last one's
-    views."""
+    views; then it is typed word by word (each word grounded in the page as it comes) and
+    submitted, its time taken from the submission."""
     frames = driver.execute_script("return kille.frames;")
     started = time.monotonic()
     latencies: list[float] = []
@@ -84,6 +88,14 @@ def page_session(
                 continue
             while not session.idle:
                 time.sleep(0.01)
+            words = value.split()
+            for end in range(1, len(words)):  # typed word by word: each grounded as it comes
+                driver.execute_script(
+                    "const f = document.getElementById('utterance'); f.value = arguments[0];"
+                    "f.dispatchEvent(new Event('input'));",
+                    " ".join(words[:end]) + " ",
+                )
+                time.sleep(TYPING)
             count = driver.execute_script("return kille.latencies.length;")
             driver.execute_script(
                 "const f = document.getElementById('utterance'); f.value = arguments[0];"
