@@ -93,7 +93,8 @@ def test_the_page_watches_and_talks_to_a_dialogue_node(nodes: InProcessBus) -> N
         say = {"type": "say", "text": "Do you see the red object on the right?", "id": 3}
         socket.send_text(json.dumps(say))
         turn = receive_until(socket, lambda m: m["type"] == "turn")
-        assert turn["request"] == 3 and turn["replies"] == ["Yes, I see the red object on the right."]
+        assert turn["request"] == 3
+        assert turn["replies"] == ["Yes, I see the red object on the right."]
         assert turn["act"] == "AskSee(def,[red,right],object)" and turn["act_probability"] == 1.0
         assert "action" in turn and "action_probability" in turn
         state = receive_until(socket, lambda m: m["type"] == "state" and m["variables"])
