@@ -21,18 +21,59 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 from kille.errors import KilleError, NetConfigError
 from kille.net.choices import DISTRO_NAMES, KEY_STYLES, MODES, TRANSPORTS, Mode, Transport
-from kille.net.wire import WireFormat
+from kille.net.wire import MAX_DOMAIN_ID, WireFormat
 from kille.yaml_reader import YamlMap, load_yaml
 
 LOOPBACK_ANY_PORT = "tcp/127.0.0.1:0"
 TX_QUEUE_BATCHES = 16
 """Batches Zenoh queues per link for data samples (its maximum)."""
+
+
+DOMAIN_VARIABLE = "ROS_DOMAIN_ID"
+DISTRO_VARIABLE = "ROS_DISTRO"
+
+
+def ros_environment() -> dict[str, Any]:
+    """The domain id and distro ROS 2's environment gives (:func:`environment_domain_id`,
+    :func:`environment_distro`), those it gives.
+
+    Raises:
+        NetConfigError: ``ROS_DOMAIN_ID`` is set and not valid.
+    """
+    settings = {"domain_id": environment_domain_id(), "distro": environment_distro()}
+    return {key: value for key, value in settings.items() if value is not None}
+
+
+def environment_domain_id() -> int | None:
+    """``ROS_DOMAIN_ID`` when set and not empty (ROS 2 takes an empty one for unset).
+
+    Raises:
+        NetConfigError: It is not a whole number in 0..232.
+    """
+    domain = os.environ.get(DOMAIN_VARIABLE, "").strip()
+    if not domain:
+        return None
+    if not domain.isdigit() or int(domain) > MAX_DOMAIN_ID:
+        raise NetConfigError(
+            f"{DOMAIN_VARIABLE} must be a whole number in 0..{MAX_DOMAIN_ID}, got {domain!r}"
+        )
+    return int(domain)
+
+
+def environment_distro() -> str | None:
+    """``ROS_DISTRO`` when it names a distro kille speaks (another one: None, kille's default)."""
+    distro = os.environ.get(DISTRO_VARIABLE)
+    return distro if distro in DISTRO_NAMES else None
+
+
+def _environment_wire() -> WireFormat:
+    return WireFormat(**ros_environment())
 
 
 @dataclass(frozen=True)
@@ -47,7 +88,8 @@ class NetConfig:
         connect: Endpoints to connect to (routers or peers); nothing else is contacted.
         shared_memory: Zenoh shared memory between processes on one host.
         retry_period_max_ms: Ceiling of the reconnect back-off, in milliseconds.
-        wire: Domain id, distro and key style of the messages.
+        wire: Domain id, distro and key style of the messages (default: the domain id and
+            distro of :func:`ros_environment`).
     """
 
     transport: Transport = "zenoh"
@@ -56,7 +98,7 @@ class NetConfig:
     connect: tuple[str, ...] = ()
     shared_memory: bool = True
     retry_period_max_ms: int = 1000
-    wire: WireFormat = field(default_factory=WireFormat)
+    wire: WireFormat = field(default_factory=_environment_wire)
 
     def __post_init__(self) -> None:
         if self.transport not in TRANSPORTS:
@@ -103,21 +145,20 @@ _LIST_KEYS = ("listen", "connect")
 def load_net_config(
     path: Path | None = None, defaults: dict[str, Any] | None = None, **overrides: Any
 ) -> NetConfig:
-    """Settings: ``defaults`` (the domain id and distro from ``ROS_DOMAIN_ID`` and
-    ``ROS_DISTRO`` when set), then a YAML file (optional), then ``overrides`` (flags; ``None``
-    means unset).
+    """Settings: ``defaults``, then a YAML file (optional), then ``overrides`` (flags; ``None``
+    means unset); a domain id or distro none of them gives comes from :func:`ros_environment`.
 
     Raises:
         NetConfigError: The file is missing, not YAML, or holds an unknown or ill-typed setting
-            (the message names the file).
+            (the message names the file); or ``ROS_DOMAIN_ID`` is needed and not valid.
     """
     document = dict(defaults or {})
-    if os.environ.get("ROS_DOMAIN_ID", "").isdigit():
-        document.setdefault("domain_id", int(os.environ["ROS_DOMAIN_ID"]))
-    if os.environ.get("ROS_DISTRO") in DISTRO_NAMES:
-        document.setdefault("distro", os.environ["ROS_DISTRO"])
     document.update(_read_yaml(path) if path is not None else {})
     document.update({key: value for key, value in overrides.items() if value is not None})
+    if "domain_id" not in document and (domain := environment_domain_id()) is not None:
+        document["domain_id"] = domain
+    if "distro" not in document and (distro := environment_distro()) is not None:
+        document["distro"] = distro
     try:
         return _config_from(document)
     except NetConfigError as error:
@@ -148,7 +189,7 @@ def _config_from(document: dict[str, Any]) -> NetConfig:
             document[key] = _endpoints(document[key], key)
     _check_types(document, wire_settings)
     try:
-        return replace(NetConfig(), wire=WireFormat(**wire_settings), **document)
+        return NetConfig(wire=WireFormat(**wire_settings), **document)
     except KilleError as error:
         raise NetConfigError(str(error)) from None
 

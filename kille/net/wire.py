@@ -162,6 +162,10 @@ def _topic_chunk(topic: str) -> str:
     return name
 
 
+MAX_DOMAIN_ID = 232
+"""The highest ROS domain id (DDS's port arithmetic leaves no room above it)."""
+
+
 @dataclass(frozen=True)
 class WireFormat:
     """How kille's messages are named and encoded for one ROS 2 world.
@@ -188,8 +192,8 @@ class WireFormat:
             raise WireError(f"unknown ROS 2 distro {self.distro!r}; known: {', '.join(DISTROS)}")
         if self.key_style not in KEY_STYLES:
             raise WireError(f"unknown key style {self.key_style!r}; known: {', '.join(KEY_STYLES)}")
-        if not 0 <= self.domain_id <= 232:
-            raise WireError(f"ROS domain id must be in 0..232, got {self.domain_id}")
+        if not 0 <= self.domain_id <= MAX_DOMAIN_ID:
+            raise WireError(f"ROS domain id must be in 0..{MAX_DOMAIN_ID}, got {self.domain_id}")
 
     @cached_property
     def typestore(self) -> Typestore:

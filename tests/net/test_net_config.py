@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -98,3 +99,25 @@ def test_transport_setting(tmp_path: Path) -> None:
     path.write_text("transport: dds\n")
     with pytest.raises(NetConfigError, match="unknown transport 'dds'"):
         load_net_config(path)
+
+
+def test_a_bare_config_honours_the_ros_environment(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("ROS_DOMAIN_ID", "42")
+    monkeypatch.setenv("ROS_DISTRO", "kilted")
+    assert NetConfig().wire == WireFormat(domain_id=42, distro="kilted")
+    monkeypatch.setenv("ROS_DOMAIN_ID", " ")  # empty: unset, as ROS 2 reads it
+    monkeypatch.delenv("ROS_DISTRO")
+    assert NetConfig().wire == WireFormat()
+    monkeypatch.delenv("ROS_DOMAIN_ID")
+    assert NetConfig().wire.domain_id == 0
+
+
+@pytest.mark.parametrize("value", ["abc", "-1", "233", "4.5", "0x10"])
+def test_an_invalid_ros_domain_id_is_refused(monkeypatch: pytest.MonkeyPatch, value: str) -> None:
+    monkeypatch.setenv("ROS_DOMAIN_ID", value)
+    message = rf"ROS_DOMAIN_ID must be a whole number in 0\.\.232, got '{re.escape(value)}'"
+    with pytest.raises(NetConfigError, match=message):
+        NetConfig()
+    with pytest.raises(NetConfigError, match=message):
+        load_net_config()
+    assert load_net_config(domain_id=7).wire.domain_id == 7  # the flag wins: not read
