@@ -201,12 +201,6 @@ def test_rclpy_nodes_work_with_kille_on_ros2(
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=False,
-    reason="known defect (issue 17, open): after a node is killed and restarted, Fast DDS can "
-    "still count the dead endpoint as matched, so a request in the next seconds is lost "
-    "(on a quiet machine 2 runs of 4 failed at one of the two restarts); docs/distributed.md",
-)
 def test_session_on_ros2_recovers_from_kills(processes: Processes, tmp_path: Path) -> None:
     """The Zenoh transport's process test on ROS 2: teach and ask through the dialogue node;
     SIGKILL perception, then the dialogue node; each restarted, nothing learned lost."""
@@ -240,14 +234,9 @@ def test_session_on_ros2_recovers_from_kills(processes: Processes, tmp_path: Pat
         processes.kille("perception", *perception)
         processes.wait_ready("perception")
         wait(lambda: len(detections) > before, "detections after the restart")
-        # DDS matches the dialogue node's command and result endpoints with the new perception
-        # process on its own time: a request in that window fails ("could not do that", nothing
-        # lost), so the question is asked until the pair is matched (docs/distributed.md).
-        replies = [console.say("Is this a cup?")]
-        while replies[-1] == ["Sorry, I could not do that."] and len(replies) < 5:
-            time.sleep(1.0)
-            replies.append(console.say("Is this a cup?"))
-        assert replies[-1] == ["Yes, this is a cup."], replies
+        # Asked at once: DDS may not have matched the new process yet, and may still count the
+        # dead one's endpoints; requests are sent again until answered (docs/distributed.md).
+        assert console.say("Is this a cup?") == ["Yes, this is a cup."]
 
         processes.kill("dialogue")
         processes.kille("dialogue", "node", "dialogue", *ROS2)
@@ -263,6 +252,3 @@ def wait(condition: Any, what: str, timeout: float = 30.0) -> None:
     while not condition():
         assert time.monotonic() < deadline, f"no {what}"
         time.sleep(0.05)
-
-
-

@@ -4,7 +4,8 @@ Steps on ``/kille/camera/command``, carried out between two frames, with the out
 ``/kille/camera/result``: the scene steps of scenario files for a backend that controls its scene
 (the synthetic one), ``{"id": "1", "step": "show", "value": "cup-1"}``, and ``backend`` steps
 that switch to another source, ``{"step": "backend", "value": "replay:session.bag", "base":
-"/home/tutor/scenarios"}`` (relative paths from ``base``, on the camera's machine).
+"/home/tutor/scenarios"}`` (relative paths from ``base``, on the camera's machine). A step sent
+again with the same id is carried out once (:class:`~kille.net.requests.RecentRequests`).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from kille.backends.scene_steps import SCENE_STEPS, apply_scene_step
 from kille.errors import BackendError, EndOfStream, KilleError
 from kille.net.choices import DEPTH_ENCODINGS
 from kille.net.frames import frame_to_messages
+from kille.net.requests import RecentRequests
 from kille.net.session import Received, Session
 from kille.net.topics import (
     CAMERA_COMMAND,
@@ -73,6 +75,7 @@ class CameraNode:
             for topic in (CAMERA_RGB, CAMERA_DEPTH, CAMERA_INFO_TOPIC)
         ]
         self._steps: queue.Queue[dict[str, Any]] = queue.Queue()
+        self._recent = RecentRequests()
         self._results = session.publisher(CAMERA_RESULT.name, STRING, CAMERA_RESULT.qos)
         session.subscribe(CAMERA_COMMAND.name, STRING, self._on_command, CAMERA_COMMAND.qos)
 
@@ -118,7 +121,11 @@ class CameraNode:
         if not isinstance(command, dict):
             self._answer({}, "a scene step is a JSON object")
             return
-        self._steps.put(command)
+        new, earlier = self._recent.arrived(str(command.get("id", "")))
+        if new:
+            self._steps.put(command)
+        elif earlier is not None:  # sent again: its result may not have arrived
+            self._results.put(self.session.wire.types[STRING](data=earlier))
 
     def _apply_scene_steps(self) -> None:
         """Carry out the scene steps that arrived since the last frame."""
@@ -174,7 +181,10 @@ class CameraNode:
         )
 
     def _answer(self, command: dict[str, Any], error: str | None) -> None:
-        result: dict[str, Any] = {"id": str(command.get("id", "")), "ok": error is None}
+        command_id = str(command.get("id", ""))
+        result: dict[str, Any] = {"id": command_id, "ok": error is None}
         if error is not None:
             result["error"] = error
-        self._results.put(self.session.wire.types[STRING](data=json.dumps(result)))
+        text = json.dumps(result)
+        self._recent.answered(command_id, text)
+        self._results.put(self.session.wire.types[STRING](data=text))

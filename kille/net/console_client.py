@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from collections.abc import Mapping
 from typing import Any
 
@@ -24,6 +25,8 @@ from kille.parser.incremental import words_of
 
 NO_GID = bytes(GID_SIZE).hex()
 """The gid of a message that came without an attachment."""
+RECHECK_S = 0.2
+"""Seconds between looks at whether the subscriptions a message went to are still there."""
 
 
 class ConsoleClient:
@@ -73,7 +76,9 @@ class ConsoleClient:
         return self._exchange(self._events, [SCENE_CHANGED])
 
     def _exchange(self, publisher: Publisher, messages: list[str]) -> Turn:
-        """Publish ``messages`` and wait for the one turn they make.
+        """Publish ``messages`` and wait for the one turn they make; sent again if every
+        subscription they were sent to has gone meanwhile (a dialogue node killed and restarted
+        at that moment: DDS matches the new one a little later).
 
         Raises:
             KilleError: Nobody listens, no turn in time, or the dialogue node could not take
@@ -81,26 +86,36 @@ class ConsoleClient:
         """
         if not publisher.wait_for_subscribers(self.timeout):
             raise KilleError(f"nobody listens on {publisher.topic}: is a dialogue node running?")
+        deadline = time.monotonic() + self.timeout
         with self._arrived:
             start = len(self.turns)
-            sequence = 0
-            for text in messages:
-                sequence = publisher.put(self.session.wire.types[STRING](data=text))
-            wanted = {"gid": publisher.gid.hex(), "sequence": sequence}
-            if not self._arrived.wait_for(
-                lambda: self._answer(start, wanted) is not None, self.timeout
-            ):
-                raise KilleError(
-                    f"no reply on {DIALOGUE_TURN.name} within {self.timeout:g} s:"
-                    " is a dialogue node running and connected?"
-                )
-            document = self._answer(start, wanted)
-            assert document is not None
+            readers, wanted = self._send(publisher, messages)
+            while (document := self._answer(start, wanted)) is None:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise KilleError(
+                        f"no reply on {DIALOGUE_TURN.name} within {self.timeout:g} s:"
+                        " is a dialogue node running and connected?"
+                    )
+                self._arrived.wait(min(RECHECK_S, left))
+                if _gone(readers, publisher.subscriber_gids()):
+                    readers, wanted = self._send(publisher, messages)
         if "error" in document:
             raise KilleError(f"the dialogue node could not take it: {document['error']}")
         replies = tuple(str(reply) for reply in document.get("replies", []))
         user, act = document.get("user"), document.get("act")
         return Turn(None if user is None else str(user), None if act is None else str(act), replies)
+
+    def _send(
+        self, publisher: Publisher, messages: list[str]
+    ) -> tuple[frozenset[bytes] | None, dict[str, Any]]:
+        """Publish ``messages``; the subscriptions known before, and the ``reply_to`` of the
+        turn they make."""
+        readers = publisher.subscriber_gids()
+        sequence = 0
+        for text in messages:
+            sequence = publisher.put(self.session.wire.types[STRING](data=text))
+        return readers, {"gid": publisher.gid.hex(), "sequence": sequence}
 
     def _answer(self, start: int, wanted: dict[str, Any]) -> dict[str, Any] | None:
         """The first turn since ``start`` in reply to ``wanted``; a turn that does not know what
@@ -124,3 +139,10 @@ class ConsoleClient:
             with self._arrived:
                 self.turns.append(turn)
                 self._arrived.notify_all()
+
+
+def _gone(readers: frozenset[bytes] | None, now: frozenset[bytes] | None) -> bool:
+    """Whether every subscription in ``readers`` has left, and another one is there now."""
+    if not readers or not now:
+        return False
+    return readers.isdisjoint(now)

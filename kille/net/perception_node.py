@@ -4,8 +4,9 @@ It subscribes to the camera's colour, depth and camera-info topics, pairs them b
 latest frames for commands, and publishes a Detection3DArray per frame (from a worker thread that
 always takes the newest frame, so a slow moment skips frames instead of queueing them). Commands
 (:mod:`kille.net.perception_commands`) run one at a time on another worker thread against the
-latest frames; after every learning command the memory is saved into its directory, and the known
-labels are republished on a transient-local topic (late joiners get them).
+latest frames, a command sent again with the same id only once; after every learning command the
+memory is saved into its directory, and the known labels are republished on a transient-local
+topic (late joiners get them).
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ from kille.net.perception_commands import (
     failure_json,
     result_json,
 )
+from kille.net.requests import RecentRequests
 from kille.net.session import Publisher, Received, Session
 from kille.net.topics import (
     CAMERA_DEPTH,
@@ -98,6 +100,7 @@ class PerceptionNode:
         self._newest = threading.Condition()
         self._newest_frame: RGBDFrame | None = None
         self._commands: queue.Queue[PerceptionCommand | None] = queue.Queue()
+        self._recent = RecentRequests()
         self._stopping = threading.Event()
         self._threads: list[threading.Thread] = []
         self._publishers: dict[str, Publisher] = {}
@@ -175,9 +178,15 @@ class PerceptionNode:
 
     def _on_command(self, received: Received) -> None:
         try:
-            self._commands.put(PerceptionCommand.from_json(received.message.data))
+            command = PerceptionCommand.from_json(received.message.data)
         except CommandError as error:
             self._publish_result(failure_json(_id_of(received.message.data), "", str(error)))
+            return
+        new, earlier = self._recent.arrived(command.id)
+        if new:
+            self._commands.put(command)
+        elif earlier is not None:  # sent again: its result may not have arrived
+            self._publish_result(earlier)
 
     def _detect_loop(self) -> None:
         while not self._stopping.is_set():
@@ -205,7 +214,9 @@ class PerceptionNode:
             command = self._commands.get()
             if command is None:
                 return
-            self._publish_result(self.handle(command))
+            result = self.handle(command)
+            self._recent.answered(command.id, result)
+            self._publish_result(result)
 
     def _publish_result(self, text: str) -> None:
         self._publishers[PERCEPTION_RESULT.name].put(self._string(text))

@@ -79,6 +79,12 @@ def _default_environment() -> None:
         os.environ["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profile)  # what Fast DDS 2.x reads
 
 
+def _gid(data: Any) -> bytes:
+    """A gid of rclpy's (the graph's ``endpoint_gid``, a message's ``publisher_gid``) in
+    :data:`~kille.net.wire.GID_SIZE` bytes."""
+    return bytes(data)[:GID_SIZE].ljust(GID_SIZE, b"\0")
+
+
 class Ros2Session(Session):
     """An rclpy node of its own context, its callbacks run by a background executor.
 
@@ -120,7 +126,8 @@ class Ros2Session(Session):
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
     ) -> Subscription:
         """An rclpy subscription taking the serialized bytes; ``callback`` gets the publisher's
-        sequence number and timestamp (rclpy does not tell the publisher's gid: zeros)."""
+        sequence number, timestamp and gid (zeros where rclpy does not pass the gid on: Jazzy's
+        rclpy 7.1 does not, Kilted's 9.1 does)."""
         self.wire.message_class(msgtype)
 
         def handle(data: bytes, info: dict[str, Any]) -> None:
@@ -130,7 +137,8 @@ class Ros2Session(Session):
                 print(f"kille: {topic}: dropped a sample: {error}", flush=True)
                 return
             sequence = info.get("publication_sequence_number") or 0
-            received = Received(message, sequence, info.get("source_timestamp") or 0)
+            gid = _gid(info.get("publisher_gid", {}).get("data", b""))
+            received = Received(message, sequence, info.get("source_timestamp") or 0, gid)
             _deliver(callback, received, topic)
 
         with self._lock:
@@ -166,11 +174,20 @@ class Ros2Session(Session):
         """The DDS gid of the publisher just created on ``topic`` (the graph's endpoint gid)."""
         name = self._node.get_name()
         for info in self._node.get_publishers_info_by_topic(topic):
-            gid = bytes(info.endpoint_gid)[:GID_SIZE].ljust(GID_SIZE, b"\0")
+            gid = _gid(info.endpoint_gid)
             if info.node_name == name and gid not in self._gids:
                 self._gids.add(gid)
                 return gid
         raise WireError(f"rclpy did not list the new publisher of {topic}")
+
+    def _subscriber_gids(self, topic: str) -> frozenset[bytes]:
+        """The gids of the subscriptions of ``topic`` in the graph (dead processes' included
+        until Fast DDS's lease on them runs out)."""
+        with self._lock:
+            if self._closed:
+                return frozenset()
+            endpoints = self._node.get_subscriptions_info_by_topic(topic)
+        return frozenset(_gid(info.endpoint_gid) for info in endpoints)
 
     def _destroy(self, entity: Any, publisher: bool) -> None:
         with self._lock:
@@ -213,6 +230,10 @@ class _Ros2Publisher(Publisher):
     def has_subscribers(self) -> bool:
         """Whether a subscription is matched (of any process, this one included)."""
         return bool(self._declared.get_subscription_count() > 0)
+
+    def subscriber_gids(self) -> frozenset[bytes]:
+        """The gids of the topic's subscriptions as the ROS 2 graph lists them."""
+        return self._session._subscriber_gids(self.topic)
 
     @property
     def gid(self) -> bytes:

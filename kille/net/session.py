@@ -95,6 +95,12 @@ class Publisher(ABC):
     def has_subscribers(self) -> bool:
         """Whether a subscriber matches the topic now."""
 
+    def subscriber_gids(self) -> frozenset[bytes] | None:
+        """The gids of the topic's subscriptions known now, dead ones included until the
+        transport notices; None where the transport cannot tell them (Zenoh and in process:
+        there a message reaches the subscriptions alive when it is sent)."""
+        return None
+
     @property
     @abstractmethod
     def gid(self) -> bytes:
