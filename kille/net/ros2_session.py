@@ -24,9 +24,9 @@ from importlib import resources
 from typing import Any
 
 import rclpy
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.context import Context
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.exceptions import InvalidHandle
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from kille.errors import WireError
@@ -36,8 +36,6 @@ from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
 PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")
 FAST_DDS = ("", "rmw_fastrtps_cpp")
-EXECUTOR_THREADS = 8
-"""Threads running callbacks; each subscription's callbacks run one at a time, in order."""
 
 
 def ros_qos(qos: QoS) -> QoSProfile:
@@ -86,7 +84,8 @@ def _gid(data: Any) -> bytes:
 
 
 class Ros2Session(Session):
-    """An rclpy node of its own context, its callbacks run by a background executor.
+    """An rclpy node of its own context, its callbacks run one at a time by a background
+    executor thread (callbacks must not wait for other messages).
 
     Args:
         wire: The distro's types (``domain_id`` is ``ROS_DOMAIN_ID``; the key style is Zenoh's
@@ -101,7 +100,10 @@ class Ros2Session(Session):
         self._context = Context()
         rclpy.init(context=self._context, domain_id=wire.domain_id)
         self._node = rclpy.create_node(node, namespace=namespace or None, context=self._context)
-        self._executor = MultiThreadedExecutor(EXECUTOR_THREADS, context=self._context)
+        # One thread takes every message and runs its callback, in order (kille's callbacks
+        # only hand messages on): rclpy's multi-threaded executor, with a pool of threads
+        # fighting for the interpreter, lost a third of 30 Hz frames and delayed the rest.
+        self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self._node)
         self._lock = threading.Lock()
         self._gids: set[bytes] = set()
@@ -129,8 +131,11 @@ class Ros2Session(Session):
         sequence number, timestamp and gid (zeros where rclpy does not pass the gid on: Jazzy's
         rclpy 7.1 does not, Kilted's 9.1 does)."""
         self.wire.message_class(msgtype)
+        subscription = _Ros2Subscription(self)
 
         def handle(data: bytes, info: dict[str, Any]) -> None:
+            if subscription.declared is None:  # undeclared while this message was taken
+                return
             try:
                 message = self.wire.deserialize(data, msgtype)
             except WireError as error:
@@ -142,15 +147,10 @@ class Ros2Session(Session):
             _deliver(callback, received, topic)
 
         with self._lock:
-            declared = self._node.create_subscription(
-                ros_message_class(msgtype),
-                topic,
-                handle,
-                ros_qos(qos),
-                callback_group=MutuallyExclusiveCallbackGroup(),
-                raw=True,
+            subscription.declared = self._node.create_subscription(
+                ros_message_class(msgtype), topic, handle, ros_qos(qos), raw=True
             )
-        return _Ros2Subscription(self, declared)
+        return subscription
 
     def close(self) -> None:
         """Stop the executor, destroy the node, shut the context down."""
@@ -165,10 +165,18 @@ class Ros2Session(Session):
             self._context.shutdown()
 
     def _spin(self) -> None:
-        try:
-            self._executor.spin()
-        except ExternalShutdownException:
-            pass
+        """Run the executor until the session closes. A subscription destroyed from another
+        thread while the executor builds its wait set makes rclpy raise InvalidHandle there
+        (it killed a dialogue node's executor, whose network camera ends its subscriptions
+        between groundings): the executor goes on with the next wait."""
+        while True:
+            try:
+                self._executor.spin()
+                return
+            except ExternalShutdownException:
+                return
+            except InvalidHandle:
+                continue
 
     def _new_gid(self, topic: str) -> bytes:
         """The DDS gid of the publisher just created on ``topic`` (the graph's endpoint gid)."""
@@ -189,26 +197,23 @@ class Ros2Session(Session):
             endpoints = self._node.get_subscriptions_info_by_topic(topic)
         return frozenset(_gid(info.endpoint_gid) for info in endpoints)
 
-    def _destroy(self, entity: Any, publisher: bool) -> None:
+    def _destroy(self, subscription: Any) -> None:
         with self._lock:
-            if self._closed:
-                return
-            if publisher:
-                self._node.destroy_publisher(entity)
-            else:
-                self._node.destroy_subscription(entity)
+            if not self._closed:
+                self._node.destroy_subscription(subscription)
 
 
 class _Ros2Subscription(Subscription):
-    def __init__(self, session: Ros2Session, declared: Any) -> None:
+    def __init__(self, session: Ros2Session) -> None:
         self._session = session
-        self._declared: Any = declared
+        self.declared: Any = None
 
     def undeclare(self) -> None:
-        """Destroy the rclpy subscription."""
-        declared, self._declared = self._declared, None
+        """Stop delivering (at once, also from a callback already taken) and destroy the rclpy
+        subscription."""
+        declared, self.declared = self.declared, None
         if declared is not None:
-            self._session._destroy(declared, publisher=False)
+            self._session._destroy(declared)
 
 
 class _Ros2Publisher(Publisher):

@@ -1,0 +1,99 @@
+"""kille's rclpy session in one process: the publisher's gid as ROS 2 reports it, and
+subscriptions ended from other threads while the executor runs (as the dialogue node's network
+camera does around every grounding)."""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from collections.abc import Iterator
+
+import pytest
+
+from kille.net.ros2_session import Ros2Session
+from kille.net.session import Received
+from kille.net.wire import WireFormat
+
+STRING = "std_msgs/msg/String"
+WIRE = WireFormat(domain_id=int(os.environ["ROS_DOMAIN_ID"]), distro=os.environ["ROS_DISTRO"])
+GIDS_PASSED = os.environ["ROS_DISTRO"] != "jazzy"
+"""Kilted's rclpy (9.1) hands a message's publisher gid to Python; Jazzy's (7.1) does not."""
+
+
+@pytest.fixture
+def sessions() -> Iterator[tuple[Ros2Session, Ros2Session]]:
+    talker, listener = Ros2Session(WIRE, "kille_talker"), Ros2Session(WIRE, "kille_listener")
+    try:
+        yield talker, listener
+    finally:
+        talker.close()
+        listener.close()
+
+
+def wait(condition: object, what: str, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():  # type: ignore[operator]
+        assert time.monotonic() < deadline, f"no {what}"
+        time.sleep(0.01)
+
+
+def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
+    sessions: tuple[Ros2Session, Ros2Session],
+) -> None:
+    talker, listener = sessions
+    got: list[Received] = []
+    listener.subscribe("/kille/test/gid", STRING, got.append)
+    publisher = talker.publisher("/kille/test/gid", STRING)
+    assert publisher.wait_for_subscribers(10)
+    graph = listener._node.get_publishers_info_by_topic
+    wait(lambda: graph("/kille/test/gid"), "publisher in the listener's graph")
+    assert [bytes(info.endpoint_gid)[:16] for info in graph("/kille/test/gid")] == [publisher.gid]
+    sequence = publisher.put(WIRE.types[STRING](data="hello"))
+    wait(lambda: got, "message")
+    assert got[0].message.data == "hello" and got[0].sequence == sequence
+    assert got[0].gid == (publisher.gid if GIDS_PASSED else bytes(16))
+    assert publisher.subscriber_gids() == frozenset(
+        bytes(info.endpoint_gid)[:16]
+        for info in talker._node.get_subscriptions_info_by_topic("/kille/test/gid")
+    )
+
+
+def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
+    sessions: tuple[Ros2Session, Ros2Session],
+) -> None:
+    talker, listener = sessions
+    publisher = talker.publisher("/kille/test/churn", STRING)
+    stop = threading.Event()
+
+    def publish() -> None:
+        while not stop.is_set():
+            publisher.put(WIRE.types[STRING](data="x"))
+            time.sleep(0.001)
+
+    def churn() -> None:
+        for _ in range(50):
+            listener.subscribe("/kille/test/churn", STRING, lambda received: None).undeclare()
+
+    publishing = threading.Thread(target=publish, daemon=True)
+    publishing.start()
+    churning = [threading.Thread(target=churn) for _ in range(2)]
+    try:
+        for thread in churning:
+            thread.start()
+        for thread in churning:
+            thread.join()
+    finally:
+        stop.set()
+        publishing.join()
+    assert listener._spinner.is_alive(), "the executor died"
+    late: list[Received] = []
+    ended: list[Received] = []
+    listener.subscribe("/kille/test/after", STRING, late.append)
+    gone = listener.subscribe("/kille/test/after", STRING, ended.append)
+    gone.undeclare()
+    after = talker.publisher("/kille/test/after", STRING)
+    assert after.wait_for_subscribers(30)
+    after.put(WIRE.types[STRING](data="still there"))
+    wait(lambda: late, "message after the churn", timeout=30)
+    assert late[0].message.data == "still there" and not ended
