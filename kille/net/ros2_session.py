@@ -30,6 +30,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from kille.errors import WireError
+from kille.net.allocator import keep_freed_buffers
 from kille.net.session import Callback, Publisher, Received, Session, Subscription, _deliver
 from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 
@@ -97,6 +98,7 @@ class Ros2Session(Session):
     def __init__(self, wire: WireFormat, node: str, namespace: str = "") -> None:
         super().__init__(wire, node)
         _default_environment()
+        keep_freed_buffers()
         self._context = Context()
         rclpy.init(context=self._context, domain_id=wire.domain_id)
         self._node = rclpy.create_node(node, namespace=namespace or None, context=self._context)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import platform
 import socket
 import threading
 from collections.abc import Iterator
@@ -10,6 +11,7 @@ from typing import Any
 import pytest
 import zenoh
 
+from kille.net.allocator import keep_freed_buffers
 from kille.net.config import NetConfig
 from kille.net.session import (
     AdvancedQoS,
@@ -250,3 +252,11 @@ def test_zenoh_undeclared_subscription_leaves_the_publisher_alone(
     heard = len(inbox.items)
     say.put(string(first, "unheard"))
     assert not inbox.has_more(heard, timeout=0.3)
+
+
+def test_freed_frame_buffers_stay_in_the_process() -> None:
+    if platform.libc_ver()[0] != "glibc":
+        assert keep_freed_buffers() is False
+        return
+    assert keep_freed_buffers() is True
+    assert keep_freed_buffers() is True  # again: the same settings
