@@ -118,14 +118,17 @@ class ConsoleClient:
         return readers, {"gid": publisher.gid.hex(), "sequence": sequence}
 
     def _answer(self, start: int, wanted: dict[str, Any]) -> dict[str, Any] | None:
-        """The first turn since ``start`` in reply to ``wanted``; a turn that does not know what
-        it answers (the node got no attachment: bridge style) is taken in order."""
+        """The first turn since ``start`` in reply to ``wanted``. A turn that does not know its
+        message's publisher (a zero gid: rclpy on Jazzy does not pass it on) answers the message
+        of its sequence number; one that knows neither (no attachment: bridge style) is taken in
+        order."""
         for document in self.turns[start:]:
             reply_to = document.get("reply_to")
-            if (
-                reply_to == wanted
-                or not isinstance(reply_to, dict)
-                or reply_to.get("gid") == NO_GID
+            if reply_to == wanted or not isinstance(reply_to, dict):
+                return document
+            if reply_to.get("gid") == NO_GID and reply_to.get("sequence") in (
+                0,
+                wanted["sequence"],
             ):
                 return document
         return None

@@ -176,3 +176,25 @@ def test_an_utterance_is_not_sent_again_while_a_subscription_it_reached_is_there
     assert not console_client._gone(frozenset({b"a"}), frozenset())  # nobody to send to yet
     assert not console_client._gone(None, frozenset({b"b"}))  # the transport cannot tell
     assert console_client._gone(frozenset({b"a"}), frozenset({b"b"}))
+
+
+def test_a_turn_without_its_publishers_gid_answers_the_message_of_its_sequence() -> None:
+    console = ConsoleClient(InProcessSession(InProcessBus(), "console"))
+    wanted = {"gid": "ab" * 16, "sequence": 7}
+    console.turns = [
+        {"replies": ["another console's"], "reply_to": {"gid": "cd" * 16, "sequence": 7}},
+        {
+            "replies": ["Jazzy's, for number 6"],
+            "reply_to": {"gid": console_client.NO_GID, "sequence": 6},
+        },
+        {
+            "replies": ["Jazzy's, for number 7"],
+            "reply_to": {"gid": console_client.NO_GID, "sequence": 7},
+        },
+    ]
+    assert console._answer(0, wanted) == console.turns[2]
+    console.turns.append({"replies": ["bridge style"]})
+    assert console._answer(3, wanted) == console.turns[3]
+    console.turns.append({"replies": ["mine"], "reply_to": wanted})
+    assert console._answer(4, wanted) == console.turns[4]
+    assert console._answer(5, wanted) is None
