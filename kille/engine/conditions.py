@@ -59,7 +59,8 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
         actual = lookup(variable)
     except KeyError:
         if variable in bindings:  # a slot another condition bound: ``Day > 0`` after ``{Day}``
-            actual = bindings[variable]
+            bound = bindings[variable]
+            actual = parse_value(bound) if isinstance(bound, str) else bound  # "[]": a set
         elif condition.relation is Relation.IN and condition.value is not None:
             return _enumerate(variable, condition.value, bindings)
         else:

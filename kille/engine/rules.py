@@ -107,7 +107,7 @@ class AnchoredRule:
                 return assignment[name]
             raise KeyError(name)
 
-        start: Bindings = dict(self.bindings)
+        start: Bindings = {**assignment, **dict(self.bindings)}  # slots name inputs too
         for case in self.rule.cases:
             found = groundings(case.condition, lookup, start)
             if not found:
@@ -206,15 +206,14 @@ def condition_variables(condition: Condition) -> list[str]:
     return condition_variables(condition.condition)
 
 
-def condition_slots(condition: Condition) -> set[str]:
-    """Slots a condition binds by matching (value templates and ``in`` enumerations)."""
+def condition_slots(condition: Condition) -> list[str]:
+    """The slots of a condition's variable and value templates, in order (OpenDial reads a slot
+    that names a state variable as an input: ``{i_u}`` in a value is the value of ``i_u``)."""
     if isinstance(condition, BasicCondition):
-        slots = set(template(condition.value).slots) if condition.value is not None else set()
-        if condition.relation is Relation.IN and not template(condition.variable).slots:
-            slots.add(condition.variable)
-        return slots
+        texts = [condition.variable] + ([condition.value] if condition.value is not None else [])
+        return [slot for text in texts for slot in template(text).slots]
     if isinstance(condition, ComplexCondition):
-        return set().union(*(condition_slots(part) for part in condition.conditions))
+        return [slot for part in condition.conditions for slot in condition_slots(part)]
     assert isinstance(condition, NegatedCondition)
     return condition_slots(condition.condition)
 
@@ -225,8 +224,7 @@ class _Reads:
 
     variables: tuple[str, ...]
     patterns: tuple[str, ...]
-    bound_by_conditions: frozenset[str]
-    effect_slots: tuple[str, ...]
+    slots: tuple[str, ...]
     parameters: frozenset[str]
 
 
@@ -234,9 +232,11 @@ class _Reads:
 def _reads(rule: Rule) -> _Reads:
     read = [name for case in rule.cases for name in condition_variables(case.condition)]
     patterns = tuple(name for name in dict.fromkeys(read) if template(name).slots)
-    bound = frozenset().union(*(condition_slots(c.condition) for c in rule.cases))
     effect_slots, parameters = _effect_references(rule)
-    return _Reads(tuple(read), patterns, bound, tuple(effect_slots), frozenset(parameters))
+    slots = [slot for case in rule.cases for slot in condition_slots(case.condition)]
+    return _Reads(
+        tuple(read), patterns, tuple(dict.fromkeys(slots + effect_slots)), frozenset(parameters)
+    )
 
 
 class StateNames:
@@ -254,8 +254,7 @@ def anchor(
     match of its variable-name templates."""
     names, known = state.sorted, state.known
     reads = _reads(rule)
-    read, bound_by_conditions = reads.variables, reads.bound_by_conditions
-    effect_slots, weight_parameters = reads.effect_slots, reads.parameters
+    read, slots, weight_parameters = reads.variables, reads.slots, reads.parameters
     anchorings = _anchorings(list(reads.patterns), names) if reads.patterns else [{}]
     anchored = []
     for bindings in anchorings:
@@ -264,10 +263,9 @@ def anchor(
             filled = template(name).fill(bindings)
             if filled in known and not is_parameter(filled):
                 inputs[filled] = None
-        for slot in effect_slots:
-            if slot not in bound_by_conditions and slot not in bindings and slot in known:
-                if not is_parameter(slot):
-                    inputs[slot] = None
+        for slot in slots:
+            if slot not in bindings and slot in known and not is_parameter(slot):
+                inputs[slot] = None
         params = tuple(sorted(p for p in weight_parameters if p in known and is_parameter(p)))
         anchored.append(
             AnchoredRule(rule, model_id, tuple(sorted(bindings.items())), tuple(inputs), params)

@@ -88,13 +88,14 @@ class Template:
         return bindings
 
     def fill(self, bindings: Mapping[str, Value]) -> str:
-        """The raw string with each bound slot replaced by its value (unbound slots stay)."""
+        """The raw string with each bound slot replaced by its value (unbound slots stay; a slot
+        bound to None reads ``None``, as in OpenDial)."""
         if not self.slots:
             return self.raw
 
         def replace(found: re.Match[str]) -> str:
             name = found.group(1)
-            if name in bindings and bindings[name] is not None:
+            if name in bindings:
                 return format_value(bindings[name])
             return found.group(0)
 

@@ -60,8 +60,8 @@ def test_literal_parentheses_are_not_alternatives() -> None:
 
 
 def test_fill_replaces_bound_slots_only() -> None:
-    filled = template("Do({X}) with {Y}").fill({"X": "A", "Y": None})
-    assert filled == "Do(A) with {Y}"
+    assert template("Do({X}) with {Y}").fill({"X": "A"}) == "Do(A) with {Y}"
+    assert template("Do({X}) with {Y}").fill({"X": "A", "Y": None}) == "Do(A) with None"
     assert template("{n}").fill({"n": 3.0}) == "3"
 
 
