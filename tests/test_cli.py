@@ -48,6 +48,8 @@ def test_help_texts_speak_to_users(capsys) -> None:  # type: ignore[no-untyped-d
     with pytest.raises(SystemExit):
         cli.main(["node", "camera", "--help"])
     assert "default 32FC1" in " ".join(capsys.readouterr().out.split())
+
+
 def test_the_command_line_starts_without_loading_the_parts() -> None:
     """``kille --help`` builds every command's parser; no engine, agent or perception loads."""
     import subprocess

@@ -22,7 +22,6 @@ from kille.engine.domain import (
     Condition,
     EffectMode,
     NegatedCondition,
-    Relation,
     Rule,
     RuleKind,
 )

@@ -51,10 +51,14 @@ def agent() -> Agent:
         ("Where is the tall object?", "The tall object is in the middle."),
         ("Do you see a green object?", "Yes: the green object is the one in the middle."),
         ("What colour is the tall object?", "The tall object is green."),
-        ("Is the green object taller than the big red object?",
-         "Yes, the green object is taller than the big red object."),
-        ("Is the small red object bigger than the green object?",
-         "No, the green object is bigger than the small red object."),
+        (
+            "Is the green object taller than the big red object?",
+            "Yes, the green object is taller than the big red object.",
+        ),
+        (
+            "Is the small red object bigger than the green object?",
+            "No, the green object is bigger than the small red object.",
+        ),
         ("Thank you.", "You are welcome."),
         ("Hello!", "Hello! Show me an object and tell me what it is, for example: This is a cup."),
     ],
@@ -91,7 +95,7 @@ THREE = {
 
 
 def test_relation_answers_agree_for_every_pair_both_ways() -> None:
-    """"Is A left of B" and "Is B left of A" never both hold; "left of" and "right of" agree."""
+    """ "Is A left of B" and "Is B left of A" never both hold; "left of" and "right of" agree."""
     backend = SyntheticBackend(parse_scene(yaml.safe_dump(THREE))).open()
     agent = Agent(backend, scans=1, told_of_changes=True).setup()
     colours = ["red", "green", "blue"]

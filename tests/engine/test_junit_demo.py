@@ -5,8 +5,6 @@ has no ``@Test`` and asserts nothing, it prints samples.)"""
 
 from pathlib import Path
 
-import pytest
-
 from kille.engine import DialogueSystem, load_domain
 
 DOMAIN = Path(__file__).parent / "data/opendial_repository/test/domains/domain-demo.xml"

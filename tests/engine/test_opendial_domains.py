@@ -45,7 +45,6 @@ REFUSED = {
 """The domains OpenDial refuses too (``benchmarks/opendial_java.py check`` shows its reasons)."""
 
 
-
 def test_every_domain_of_the_repository_is_here() -> None:
     assert len(DOMAINS) == 82
     assert set(REFUSED) <= set(DOMAINS)
