@@ -78,6 +78,8 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
 
 def _enumerate(variable: str, values_text: str, bindings: Bindings) -> list[Bindings]:
     values = parse_value(values_text)
+    if isinstance(values, tuple):  # a vector of numbers, in its order
+        return [{**bindings, variable: value} for value in values]
     if not isinstance(values, frozenset):
         return []
     return [{**bindings, variable: value} for value in sorted(values, key=sort_key)]
@@ -159,9 +161,10 @@ def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
 
 def _contains(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     pattern = template(expected_text)
-    if isinstance(actual, frozenset):
+    if isinstance(actual, frozenset | tuple):
         found: list[Mapping[str, Value]] = []
-        for item in sorted(actual, key=sort_key):
+        items = actual if isinstance(actual, tuple) else sorted(actual, key=sort_key)
+        for item in items:
             if pattern.underspecified:
                 match = pattern.match(format_value(item))
                 if match is not None and match not in found:
@@ -176,7 +179,7 @@ def _contains(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
 
 def _in(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     expected = parse_value(expected_text)
-    if isinstance(expected, frozenset):
+    if isinstance(expected, frozenset | tuple):
         return [{}] if any(values_equal(actual, item) for item in expected) else []
     if actual is None:
         return []

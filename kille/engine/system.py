@@ -26,6 +26,9 @@ from kille.engine.templates import template
 from kille.engine.values import Value, parse_value
 from kille.errors import EngineError
 
+TEMPORARY = ("^t", "^o")
+"""Suffixes of the variables that live for one round."""
+
 
 class Module(Protocol):
     """Python code attached to a system, triggered by updated variables."""
@@ -177,11 +180,19 @@ class DialogueSystem:
                         f"variable '{variable}' was updated more than {limit} times in one "
                         f"update (a rule cycle?); rules involved: {rules}"
                     )
+            self._drop_temporary(updated)
             self._round(updated, writers)
             if self.planner is not None and self.decisions.actions and self._depth == 0:
                 self._plan(self.planner)  # before the modules: OpenDial's planner is its first
             for module in self.modules:
                 module.trigger(self, updated)
+
+    def _drop_temporary(self, updated: set[str]) -> None:
+        """Sum out the temporary variables (``X^t``, ``X^o``) of earlier rounds: as in OpenDial,
+        they live for the round after the one that wrote them."""
+        old = [v for v in self.state.variables() if v.endswith(TEMPORARY) and v not in updated]
+        if old:
+            self.state.remove_many(old)
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: Fired = []

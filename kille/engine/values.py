@@ -8,12 +8,17 @@ Dirichlet parameter). Strings are kept as written; numbers written as integers p
 from __future__ import annotations
 
 import math
+import re
 from typing import TypeAlias
 
 Value: TypeAlias = "str | float | bool | None | frozenset[Value] | tuple[float, ...]"
 
 _TRUE = {"true"}
 _FALSE = {"false"}
+
+
+_NUMBER = r"[-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?"
+_ARRAY = re.compile(rf"^\[(?:{_NUMBER},\s*)*{_NUMBER}\]$")
 
 
 def parse_value(text: object) -> Value:
@@ -35,6 +40,8 @@ def parse_value(text: object) -> Value:
     number = _parse_number(raw)
     if number is not None:
         return number
+    if _ARRAY.match(raw):  # a list of numbers is a vector, in order (OpenDial's ArrayVal)
+        return tuple(float(part) for part in raw[1:-1].split(","))
     if raw.startswith("[") and raw.endswith("]") and balanced(raw[1:-1]):
         inner = raw[1:-1].strip()
         if not inner:
