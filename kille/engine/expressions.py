@@ -395,7 +395,7 @@ def evaluate_filled(text: str) -> Value:
             return evaluate(parse_expression(stripped), {})
         except ExpressionError:
             return parse_value(stripped)
-    if stripped.startswith("[") and stripped.endswith("]"):
+    if stripped.startswith("["):
         return _set_arithmetic(stripped)
     return parse_value(stripped)
 
@@ -412,11 +412,23 @@ def _set_arithmetic(text: str) -> Value:
             terms.append((op, text[start:index].strip()))
             op, start = char, index + 1
     terms.append((op, text[start:].strip()))
-    values = [parse_value(part) for _, part in terms]
-    if len(terms) == 1 or not all(isinstance(value, frozenset) for value in values):
+    values = [_as_set(parse_value(part)) for _, part in terms]
+    if len(terms) == 1 or not isinstance(values[0], frozenset) or None in values:
         return parse_value(text)
     result: frozenset[Value] = frozenset()
     for (op, _), value in zip(terms, values, strict=True):
-        assert isinstance(value, frozenset)
+        assert value is not None
         result = result - value if op == "-" else result | value
     return result
+
+
+def _as_set(value: Value) -> frozenset[Value] | None:
+    """A term of set arithmetic as a set: a set, a vector's numbers, or one number (OpenDial:
+    ``[1,2]+4`` is ``[1, 2, 4]``); None for anything else."""
+    if isinstance(value, frozenset):
+        return value
+    if isinstance(value, tuple):
+        return frozenset(value)
+    if isinstance(value, float) and not isinstance(value, bool):
+        return frozenset({value})
+    return None

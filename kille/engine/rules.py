@@ -170,7 +170,7 @@ def _reads_none(raw: str, slots: Bindings) -> bool:
 def _call(text: str, functions: Functions) -> Value:
     found = _CALL.match(text)
     if found and found.group(1) in functions:
-        arguments = [evaluate_filled(a) for a in split_top_level(found.group(2), ",") if a]
+        arguments = [_call(a, functions) for a in split_top_level(found.group(2), ",") if a]
         try:
             result = functions[found.group(1)](*arguments)
         except Exception as error:  # a user function failed: say which one
