@@ -23,7 +23,7 @@ from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor
 from kille.engine.settings import EngineSettings
 from kille.engine.state import InformationState, Marginal
 from kille.engine.templates import template
-from kille.engine.values import Value, parse_value
+from kille.engine.values import Value, format_value, parse_value
 from kille.errors import EngineError
 
 TEMPORARY = ("^t", "^o")
@@ -65,6 +65,8 @@ class DialogueSystem:
         self.state = InformationState(self.settings)
         self.decisions = Decisions()
         self._new: dict[str, None] = {}
+        self._incremental: set[str] = set()
+        self._partial = False
         self._depth = 0
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
@@ -75,6 +77,7 @@ class DialogueSystem:
         """Reset the state to the domain's initial state and run the first update."""
         self.state = InformationState(self.settings)
         self.decisions, self._new = Decisions(), {}
+        self._incremental = set()
         for spec in self.domain.parameters:
             self.state.parameters.add(spec.name)
             self.state.set_distribution(spec.name, spec.distribution)
@@ -103,6 +106,35 @@ class DialogueSystem:
     def add_user_input(self, nbest: Mapping[str, float] | str) -> None:
         """An n-best list of user utterances, on the user variable (``u_u`` by default)."""
         self.add_content(self.settings.user, nbest)
+
+    def add_incremental_content(
+        self, variable: str, distribution: object, follow_previous: bool
+    ) -> None:
+        """A unit of incremental content (as in :meth:`add_content`): with ``follow_previous``
+        and ``variable`` not yet committed, each of its values is concatenated with each new
+        one (``go`` then ``forward`` gives ``go forward``, probabilities multiplied); otherwise
+        the content starts anew. The variable stays incremental until :meth:`commit`. As in
+        OpenDial, the values derived from concatenated content do not meet the predictions made
+        for them (those wait for content that starts anew)."""
+        table = _table(distribution)
+        follows = follow_previous and variable in self._incremental and self.state.has(variable)
+        if follows:
+            table = _concatenate(self.query(variable).items(), table)
+        self._incremental.add(variable)
+        self._partial = follows
+        try:
+            self.observe(variable, table)
+            self.update()
+        finally:
+            self._partial = False
+
+    def commit(self, variable: str) -> None:
+        """End the incremental construction of ``variable``: new content starts a new value."""
+        self._incremental.discard(variable)
+
+    def is_incremental(self, variable: str) -> bool:
+        """Whether ``variable`` is being built incrementally (not committed yet)."""
+        return variable in self._incremental
 
     def clear_decisions(self) -> None:
         """Drop the pending action variables and utility rules."""
@@ -148,7 +180,8 @@ class DialogueSystem:
     def observe(self, variable: str, table: dict[Value, float]) -> None:
         """Evidence without an update: ``variable`` takes the distribution ``table``."""
         self.state.commit(None, (variable,), {(v,): p for v, p in table.items()})
-        self.state.observe_predictions((variable,), self.settings.none_prob)
+        if not self._partial:
+            self.state.observe_predictions((variable,), self.settings.none_prob)
         self._tidy(variable)
         self._new[variable] = None
 
@@ -258,7 +291,8 @@ class DialogueSystem:
         for cluster, outputs, table in parts:
             self.state.commit(cluster, outputs, table)
         for _, outputs, _ in parts:
-            self.state.observe_predictions(outputs, self.settings.none_prob)
+            if not self._partial:
+                self.state.observe_predictions(outputs, self.settings.none_prob)
             self._new.update(dict.fromkeys(outputs))
         self._tidy(*(v for _, outputs, _ in parts for v in outputs))
 
@@ -312,3 +346,17 @@ def _table(distribution: object) -> dict[Value, float]:
             table[None] = table.get(None, 0.0) + 1.0 - total
         return {v: p for v, p in table.items() if p > 0}
     return {parse_value(distribution): 1.0}
+
+
+def _concatenate(old: list[tuple[Value, float]], new: dict[Value, float]) -> dict[Value, float]:
+    """Every old value followed by every new one, as OpenDial concatenates values: texts joined
+    by a space, None leaving the other value as it is."""
+    table: dict[Value, float] = {}
+    for first, p in old:
+        for second, q in new.items():
+            if first is None or second is None:
+                joined = second if first is None else first
+            else:
+                joined = parse_value(f"{format_value(first)} {format_value(second)}")
+            table[joined] = table.get(joined, 0.0) + p * q
+    return table
