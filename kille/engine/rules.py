@@ -119,7 +119,11 @@ class AnchoredRule:
                     slots = {**assignment, **bound}
                     filled = _fill(outcome.effects, slots, self.rule.priority, functions)
                     if self.rule.kind is RuleKind.PROBABILITY:
-                        filled = [_specified(effect, functions) for effect in filled]
+                        filled = [
+                            _specified(ground, functions)
+                            for effect, ground in zip(outcome.effects, filled, strict=True)
+                            if not _reads_missing(effect, slots)
+                        ]
                     effects.extend(filled)
                     if index == 0:
                         weight = evaluate(outcome.weight, parameters, slots, functions)
@@ -160,6 +164,15 @@ def _specified(effect: GroundEffect, functions: Functions) -> GroundEffect:
 def _is_call(text: str, functions: Functions) -> bool:
     found = _CALL.match(text)
     return found is not None and found.group(1) in functions
+
+
+def _reads_missing(effect: BasicEffect, slots: Bindings) -> bool:
+    """Whether a probability rule's effect reads a slot that nothing fills (a variable not in
+    the state): OpenDial's rule then writes nothing (``a_m-prev = {a_m}`` keeps its value while
+    ``a_m`` is out of the state), where a variable that is None in some rows sets None there."""
+    if effect.mode is EffectMode.CLEAR or effect.value is None:
+        return False
+    return any(slot not in slots for slot in template(effect.value).slots)
 
 
 def _reads_none(raw: str, slots: Bindings) -> bool:

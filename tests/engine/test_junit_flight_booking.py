@@ -419,11 +419,6 @@ def test_dialogue2() -> None:
         assert system.query(variable).prob(value) == pytest.approx(1.0, abs=0.01)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="after Ground(Restart) OpenDial keeps a_m-prev; kille's planner, finding nothing "
-    "worth doing, sets a_m to None and a_m-prev follows it (not yet explained)",
-)
 def test_dialogue2_restarts() -> None:
     """The restarts of ``FlightBookingTest.dialogue2``: ``yes`` to another booking, from the
     state after the cancellation and from the state after the booking."""
