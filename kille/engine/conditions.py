@@ -151,11 +151,11 @@ def prediction_match(predicted: Value, actual: Value, none_prob: float) -> float
 
 def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     pattern = template(expected_text)
-    if pattern.underspecified:
-        if actual is None:
-            return []
+    if pattern.underspecified:  # None reads "None" (``*`` matches it); no slot is bound to None
         match = pattern.match(format_value(actual))
-        return [] if match is None else [dict(match)]
+        if match is None:
+            return []
+        return [{slot: text for slot, text in match.items() if parse_value(text) is not None}]
     return [{}] if values_equal(actual, parse_value(expected_text)) else []
 
 

@@ -107,31 +107,75 @@ class AnchoredRule:
             raise KeyError(name)
 
         start: Bindings = {**assignment, **dict(self.bindings)}  # slots name inputs too
+        return self._per_grounding(start, lookup, parameters, functions)
+
+    def _per_grounding(
+        self,
+        start: Bindings,
+        lookup: Callable[[str], Value],
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]] | None:
+        """The rule's outcomes as OpenDial's ``Rule.getOutput`` gives them: the groundings of all
+        its cases; for each, the first case that holds with it (every slot filled). A probability
+        rule combines the groundings' outcomes as independent draws (an outcome table repeated
+        by another grounding counts once); a utility rule gathers them (the last utility of an
+        outcome counts). None when no case holds at all."""
+        alternatives: list[Bindings] = []
         for case in self.rule.cases:
-            found = groundings(case.condition, lookup, start)
-            if not found:
+            for found in groundings(case.condition, lookup, start):
+                if not any(found.items() <= known.items() for known in alternatives):
+                    alternatives.append(found)
+        if not alternatives:
+            return None
+        if len(alternatives) > 1:
+            alternatives = [a for a in alternatives if a != start] or alternatives
+        if self.rule.kind is RuleKind.UTILITY:
+            gathered: dict[Effects, float] = {}
+            for full in alternatives:
+                gathered.update(self._first_case(full, lookup, parameters, functions))
+            return list(gathered.items())
+        combined: list[tuple[Effects, float]] = [((), 1.0)]
+        seen: list[set[tuple[Effects, float]]] = []
+        for full in alternatives:
+            outcomes = self._first_case(full, lookup, parameters, functions)
+            table = set(outcomes)
+            if outcomes == [((), 1.0)] or table in seen:
+                continue
+            seen.append(table)
+            merged: dict[Effects, float] = {}
+            for left, p in combined:
+                for right, q in outcomes:
+                    merged[left + right] = merged.get(left + right, 0.0) + p * q
+            combined = list(merged.items())
+        return combined
+
+    def _first_case(
+        self,
+        full: Bindings,
+        lookup: Callable[[str], Value],
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]]:
+        """The outcomes of the first case that holds with every slot filled by ``full``
+        (normalised for a probability rule; no outcome when no case holds)."""
+        for case in self.rule.cases:
+            found = groundings(case.condition, lookup, full)
+            if not any(g.keys() == full.keys() for g in found):
                 continue
             outcomes: list[tuple[Effects, float]] = []
             for outcome in case.outcomes:
-                effects: list[GroundEffect] = []
-                weight = 0.0
-                for index, bound in enumerate(found):
-                    slots = {**assignment, **bound}
-                    filled = _fill(outcome.effects, slots, self.rule.priority, functions)
-                    if self.rule.kind is RuleKind.PROBABILITY:
-                        filled = [
-                            _specified(ground, functions)
-                            for effect, ground in zip(outcome.effects, filled, strict=True)
-                            if not _reads_missing(effect, slots)
-                        ]
-                    effects.extend(filled)
-                    if index == 0:
-                        weight = evaluate(outcome.weight, parameters, slots, functions)
-                outcomes.append((tuple(effects), weight))
-            if self.rule.kind is RuleKind.PROBABILITY:
-                return _normalise(outcomes)
-            return outcomes
-        return None
+                filled = _fill(outcome.effects, full, self.rule.priority, functions)
+                if self.rule.kind is RuleKind.PROBABILITY:
+                    filled = [
+                        _specified(ground, functions)
+                        for effect, ground in zip(outcome.effects, filled, strict=True)
+                        if not _reads_missing(effect, full)
+                    ]
+                weight = evaluate(outcome.weight, parameters, full, functions)
+                outcomes.append((tuple(filled), weight))
+            return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
+        return [((), 1.0)] if self.rule.kind is RuleKind.PROBABILITY else []
 
 
 def _fill(

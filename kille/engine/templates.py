@@ -244,8 +244,8 @@ def _star(raw: str, index: int, out: list[str]) -> str:
     if index == 0 and _spaced_after(raw, index):
         return "(?:.+ |)"
     if spaced_before and _spaced_after(raw, index):
-        out.pop()  # the space before the star becomes part of the optional text
-        return "(?: .+|)"
+        out.pop()  # as OpenDial: the space before the star goes, "a * b" matches "an b"
+        return "(?:.+|)"
     if spaced_before and index == len(raw) - 1:
         out.pop()
         return "(?: .+|)"

@@ -90,8 +90,8 @@ ATTACHMENT = [
         },
     ),
 ]
-"""The checks of ``nluTest`` on "near the window (and) to your left", which kille does not pass
-yet (it reads "window and" as an attribute and a type)."""
+"""The checks of ``nluTest`` on "near the window (and) to your left" (kept apart: they hang on
+OpenDial's reading of ``*`` and of a None value matched by a template)."""
 
 
 def started(name: str) -> DialogueSystem:
@@ -128,10 +128,6 @@ def test_nlu() -> None:
     assert found.prob("[type=hook,attr=wred,def=def,nb=sg]") == pytest.approx(0.1, abs=0.01)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="kille parses 'near the window (and) to your left' unlike OpenDial (issue 15)",
-)
 def test_nlu_attachment() -> None:
     system = started("refres.xml")
     for utterance, expected in ATTACHMENT:
@@ -161,10 +157,6 @@ RESOLUTION: list[tuple[dict[str, float] | str, str, dict[str, tuple[float, float
 ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="kille's fusion of the match tables keeps object_3 where OpenDial drops it (issue 15)",
-)
 def test_resolution() -> None:
     system = started("refres.xml")
     for user, action, matches in RESOLUTION:
