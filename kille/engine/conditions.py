@@ -55,6 +55,14 @@ def _most_specific(found: list[Bindings]) -> list[Bindings]:
 
 def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
     variable = template(condition.variable).fill(bindings)
+    name = template(variable)
+    if name.slots:  # a name still to match: against the variables read (OpenDial's case 1)
+        found: list[Bindings] = []
+        for known in list(bindings):
+            match = name.match(known)
+            if match is not None and _readable(lookup, known):
+                found += _basic(condition, lookup, {**bindings, **match})
+        return found
     try:
         actual = lookup(variable)
     except KeyError:
@@ -74,6 +82,14 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
         expected_text = template(condition.value or "None").fill(bindings)
     found = _relation(condition.relation, actual, expected_text)
     return [{**bindings, **extra} for extra in found]
+
+
+def _readable(lookup: Lookup, variable: str) -> bool:
+    try:
+        lookup(variable)
+    except KeyError:
+        return False
+    return True
 
 
 def _enumerate(variable: str, values_text: str, bindings: Bindings) -> list[Bindings]:
@@ -151,11 +167,11 @@ def prediction_match(predicted: Value, actual: Value, none_prob: float) -> float
 
 def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     pattern = template(expected_text)
-    if pattern.underspecified:  # None reads "None" (``*`` matches it); no slot is bound to None
-        match = pattern.match(format_value(actual))
-        if match is None:
+    if pattern.underspecified:  # None reads "None" to a pattern without slots (``*``)
+        if actual is None and pattern.slots:
             return []
-        return [{slot: text for slot, text in match.items() if parse_value(text) is not None}]
+        match = pattern.match(format_value(actual))
+        return [] if match is None else [dict(match)]
     return [{}] if values_equal(actual, parse_value(expected_text)) else []
 
 

@@ -281,6 +281,7 @@ class _Reads:
     variables: tuple[str, ...]
     patterns: tuple[str, ...]
     slots: tuple[str, ...]
+    value_slots: frozenset[str]
     parameters: frozenset[str]
 
 
@@ -290,9 +291,24 @@ def _reads(rule: Rule) -> _Reads:
     patterns = tuple(name for name in dict.fromkeys(read) if template(name).slots)
     effect_slots, parameters = _effect_references(rule)
     slots = [slot for case in rule.cases for slot in condition_slots(case.condition)]
+    values = frozenset(slot for case in rule.cases for slot in value_slots(case.condition))
     return _Reads(
-        tuple(read), patterns, tuple(dict.fromkeys(slots + effect_slots)), frozenset(parameters)
+        tuple(read),
+        patterns,
+        tuple(dict.fromkeys(slots + effect_slots)),
+        values,
+        frozenset(parameters),
     )
+
+
+def value_slots(condition: Condition) -> list[str]:
+    """The slots of a condition's value templates (bound by matching values)."""
+    if isinstance(condition, BasicCondition):
+        return list(template(condition.value).slots) if condition.value is not None else []
+    if isinstance(condition, ComplexCondition):
+        return [slot for part in condition.conditions for slot in value_slots(part)]
+    assert isinstance(condition, NegatedCondition)
+    return value_slots(condition.condition)
 
 
 class StateNames:
@@ -307,17 +323,27 @@ def anchor(
     rule: Rule, model_id: str, state: StateNames, is_parameter: Callable[[str], bool]
 ) -> list[AnchoredRule]:
     """Anchor ``rule`` in a state with the given variables: one anchored rule per consistent
-    match of its variable-name templates."""
+    match of its variable-name templates.
+
+    A slot that a condition also binds from a value (``W`` in ``measure = {W}`` beside
+    ``comparative({W})``) is not anchored: the rule reads every variable the name matches and
+    picks one when the condition is evaluated, so a later case cannot fire once per other
+    match (OpenDial anchors such slots too, and its catch-all cases then win)."""
     names, known = state.sorted, state.known
     reads = _reads(rule)
     read, slots, weight_parameters = reads.variables, reads.slots, reads.parameters
-    anchorings = _anchorings(list(reads.patterns), names) if reads.patterns else [{}]
+    free = reads.value_slots
+    anchorings = _anchorings(list(reads.patterns), names, free) if reads.patterns else [{}]
     anchored = []
     for bindings in anchorings:
         inputs: dict[str, None] = {}
         for name in read:
             filled = template(name).fill(bindings)
-            if filled in known and not is_parameter(filled):
+            pattern = template(filled)
+            if pattern.slots:
+                matching = (n for n in names if pattern.match(n) is not None)
+                inputs.update(dict.fromkeys(n for n in matching if not is_parameter(n)))
+            elif filled in known and not is_parameter(filled):
                 inputs[filled] = None
         for slot in slots:
             if slot not in bindings and slot in known and not is_parameter(slot):
@@ -329,11 +355,13 @@ def anchor(
     return anchored
 
 
-def _anchorings(patterns: list[str], names: list[str]) -> list[dict[str, str]]:
+def _anchorings(
+    patterns: list[str], names: list[str], free: frozenset[str]
+) -> list[dict[str, str]]:
     options: list[list[dict[str, str]]] = []
     for pattern in patterns:
         matches = [m for m in (template(pattern).match(name) for name in names) if m is not None]
-        options.append(matches)
+        options.append([{k: v for k, v in m.items() if k not in free} for m in matches])
     if not options or any(not matches for matches in options):
         return [{}]
     result = []
