@@ -181,6 +181,7 @@ SETTINGS_DEFAULTS: Mapping[str, object] = MappingProxyType(
         "max_table_size": 20000,
         "seed": 0,
         "max_updates": 10,
+        "grounding_cases": "first",
     }
 )
 """Engine settings a domain (or the caller) may change, with their defaults."""

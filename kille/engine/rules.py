@@ -59,6 +59,7 @@ class AnchoredRule:
     bindings: tuple[tuple[str, str], ...]
     inputs: tuple[str, ...]
     parameters: tuple[str, ...]
+    every_case: bool = False
     _cache: dict[tuple[Value, ...], list[tuple[Effects, float]] | None] = field(
         default_factory=dict, compare=False, repr=False
     )
@@ -116,19 +117,26 @@ class AnchoredRule:
         parameters: Callable[[str], Value],
         functions: Functions,
     ) -> list[tuple[Effects, float]] | None:
-        """The rule's outcomes as OpenDial's ``Rule.getOutput`` gives them: the groundings of all
-        its cases; for each, the first case that holds with it (every slot filled). A probability
+        """The rule's outcomes: the groundings of the first case that holds and those of later
+        cases binding the same slots (with :attr:`every_case`, those of every case, as
+        OpenDial's ``Rule.getOutput``); for each, the first case that holds with it (every
+        slot filled). A probability
         rule combines the groundings' outcomes as independent draws (an outcome table repeated
         by another grounding counts once); a utility rule gathers them (the last utility of an
         outcome counts). None when no case holds at all."""
         alternatives: list[Bindings] = []
+        slots: set[frozenset[str]] = set()
         for case in self.rule.cases:
-            for found in groundings(case.condition, lookup, start):
-                if not any(found.items() <= known.items() for known in alternatives):
-                    alternatives.append(found)
+            found = groundings(case.condition, lookup, start)
+            if slots and not self.every_case:  # later cases enumerate the same slots further
+                found = [g for g in found if frozenset(g) in slots]
+            for grounding in found:
+                if not any(grounding.items() <= known.items() for known in alternatives):
+                    alternatives.append(grounding)
+            slots = slots or {frozenset(g) for g in found}
         if not alternatives:
             return None
-        if len(alternatives) > 1:
+        if self.every_case and len(alternatives) > 1:  # OpenDial drops the empty grounding
             alternatives = [a for a in alternatives if a != start] or alternatives
         if self.rule.kind is RuleKind.UTILITY:
             gathered: dict[Effects, float] = {}
@@ -320,7 +328,11 @@ class StateNames:
 
 
 def anchor(
-    rule: Rule, model_id: str, state: StateNames, is_parameter: Callable[[str], bool]
+    rule: Rule,
+    model_id: str,
+    state: StateNames,
+    is_parameter: Callable[[str], bool],
+    every_case: bool = False,
 ) -> list[AnchoredRule]:
     """Anchor ``rule`` in a state with the given variables: one anchored rule per consistent
     match of its variable-name templates.
@@ -350,7 +362,9 @@ def anchor(
                 inputs[slot] = None
         params = tuple(sorted(p for p in weight_parameters if p in known and is_parameter(p)))
         anchored.append(
-            AnchoredRule(rule, model_id, tuple(sorted(bindings.items())), tuple(inputs), params)
+            AnchoredRule(
+                rule, model_id, tuple(sorted(bindings.items())), tuple(inputs), params, every_case
+            )
         )
     return anchored
 

@@ -24,6 +24,7 @@ class EngineSettings:
     max_table_size: int
     seed: int
     max_updates: int
+    grounding_cases: str
     extra: Mapping[str, object]
 
     @classmethod
@@ -47,9 +48,24 @@ class EngineSettings:
             "max_table_size": int(_number(merged, "max_table_size", 10, 1e8, integer=True)),
             "seed": int(_number(merged, "seed", 0, 2**63, integer=True)),
             "max_updates": int(_number(merged, "max_updates", 1, 1e6, integer=True)),
+            "grounding_cases": _choice(merged, "grounding_cases", GROUNDING_CASES),
         }
         extra = {k: v for k, v in merged.items() if k not in known}
         return cls(**known, extra=MappingProxyType(extra))  # type: ignore[arg-type]
+
+
+GROUNDING_CASES = ("first", "all")
+"""Which cases' groundings a rule's output enumerates: those of its first case that holds
+(kille's default), or those of all its cases, each taking the first case it satisfies
+(OpenDial's ``Rule.getOutput``; OpenDial XML domains read with it)."""
+
+
+def _choice(merged: Mapping[str, object], key: str, choices: tuple[str, ...]) -> str:
+    value = merged[key]
+    if value not in choices:
+        names = " or ".join(repr(c) for c in choices)
+        raise DomainError(f"setting '{key}' must be {names}, not {value!r}")
+    return str(value)
 
 
 def _text(merged: Mapping[str, object], key: str) -> str:

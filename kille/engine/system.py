@@ -260,7 +260,8 @@ class DialogueSystem:
             if len(self._anchored) >= CACHE_SIZE:
                 self._anchored.clear()
                 self._distinct.clear()
-            fresh = anchor(rule, model_id, names, self.state.parameters.__contains__)
+            every_case = self.settings.grounding_cases == "all"
+            fresh = anchor(rule, model_id, names, self.state.parameters.__contains__, every_case)
             found = [self._distinct.setdefault(_identity(a), a) for a in fresh]
             self._anchored[key] = found
         return found

@@ -256,7 +256,8 @@ def test_imports_relative_in_order_with_own_settings_winning(tmp_path: Path) -> 
         """.replace("../opendial_copy/domain4.xml", str(OPENDIAL / "domain4.xml")),
     )
     assert [m.id for m in domain.models] == ["imported", "model1", "own"]
-    assert dict(domain.settings) == {"horizon": 2, "discount": 0.5}
+    # the OpenDial file brings OpenDial's rule outputs along (grounding_cases: all)
+    assert dict(domain.settings) == {"horizon": 2, "discount": 0.5, "grounding_cases": "all"}
     state = {spec.name: spec.distribution for spec in domain.initial_state}
     assert state["v"] == Categorical((("new", 1.0),))
     assert state["w"] == Categorical((("kept", 1.0),))

@@ -201,6 +201,7 @@ def test_settings_map_opendial_names_and_keep_unknown_ones(tmp_path: Path) -> No
         tmp_path, "full.xml", FULL.replace('<?xml version="1.0" encoding="UTF-8"?>\n', "")
     )
     assert dict(domain.settings) == {
+        "grounding_cases": "all",
         "horizon": 2,
         "discount": 0.5,
         "user": "u_in",

@@ -56,7 +56,9 @@ def test_full_yaml_domain_round_trips_and_writing_is_stable(tmp_path: Path) -> N
 
 def test_written_yaml_reads_like_a_hand_written_domain() -> None:
     text = write_yaml(load_domain(OPENDIAL / "example-step-by-step_fixed.xml"))
-    assert text.startswith("version: 1\nname: example-step-by-step_fixed\nmodels:\n")
+    assert text.startswith(
+        "version: 1\nname: example-step-by-step_fixed\nsettings:\n  grounding_cases: all\nmodels:\n"
+    )
     assert "      - id: movement\n" in text
     assert '        if: {var: a_u, equals: "Request({X})"}\n' in text
     assert '        then: {util: 1, set: {a_m: "Move({X})"}}\n' in text

@@ -109,6 +109,7 @@ class _FileReader:
             self.part(self.root, parts)
         else:
             raise self.root.where.error(f"<{self.root.tag}> is not an OpenDial domain element")
+        parts.own_settings.setdefault("grounding_cases", "all")  # OpenDial's rule outputs
         return parts.build(self.file.stem, self.file)
 
     def part(self, element: XmlElement, parts: DomainParts) -> None:
