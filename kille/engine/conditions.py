@@ -57,12 +57,12 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
     variable = template(condition.variable).fill(bindings)
     name = template(variable)
     if name.slots:  # a name still to match: against the variables read (OpenDial's case 1)
-        found: list[Bindings] = []
+        named: list[Bindings] = []
         for known in list(bindings):
             match = name.match(known)
             if match is not None and _readable(lookup, known):
-                found += _basic(condition, lookup, {**bindings, **match})
-        return found
+                named += _basic(condition, lookup, {**bindings, **match})
+        return named
     try:
         actual = lookup(variable)
     except KeyError:
@@ -80,8 +80,7 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
             expected_text = "None"
     else:
         expected_text = template(condition.value or "None").fill(bindings)
-    found = _relation(condition.relation, actual, expected_text)
-    return [{**bindings, **extra} for extra in found]
+    return [{**bindings, **extra} for extra in _relation(condition.relation, actual, expected_text)]
 
 
 def _readable(lookup: Lookup, variable: str) -> bool:
