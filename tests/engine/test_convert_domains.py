@@ -13,6 +13,7 @@ from kille.engine.readers.loader import load_domain
 from kille.engine.system import DialogueSystem
 from kille.engine.values import format_value
 from kille.engine.writers.domain_compare import comparable
+from kille.errors import DomainError, EngineError
 
 ROOT = Path(__file__).resolve().parents[2]
 CONVERT = Path(__file__).parent / "data" / "convert"
@@ -62,3 +63,38 @@ def test_every_domain_converts_and_behaves_the_same(
     assert "Traceback" not in capsys.readouterr().err
     assert comparable(load_domain(output)) == comparable(load_domain(path))
     assert _run(output) == _run(path)
+
+
+REPOSITORY = Path(__file__).parent / "data" / "opendial_repository"
+REPOSITORY_DOMAINS = sorted(REPOSITORY.glob("**/*.xml"))
+"""The 82 XML domains of OpenDial's repository (``domains/`` and ``test/domains/``)."""
+
+
+@pytest.mark.parametrize("path", REPOSITORY_DOMAINS, ids=lambda p: str(p.relative_to(REPOSITORY)))
+def test_every_opendial_domain_round_trips(
+    path: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Each domain of OpenDial's repository converts to YAML that loads as the same domain and
+    plays the same turns; one OpenDial refuses is refused by ``convert`` too, with the reason."""
+    output = tmp_path / f"{path.stem}.yaml"
+    try:
+        original = load_domain(path)
+    except DomainError as error:
+        assert main(["domain", "convert", str(path), "-o", str(output)]) != 0
+        err = capsys.readouterr().err
+        assert "Traceback" not in err and error.message.split(":")[0] in err
+        assert not output.exists()
+        return
+    assert main(["domain", "convert", str(path), "-o", str(output)]) == 0
+    assert "Traceback" not in capsys.readouterr().err
+    assert comparable(load_domain(output)) == comparable(original)
+    assert _behaviour(output) == _behaviour(path)
+
+
+def _behaviour(path: Path) -> object:
+    """The states of :func:`_run`, or the error it stops with (its message and rule: a domain
+    whose parameters OpenDial's tests read from another file cannot play alone)."""
+    try:
+        return _run(path)
+    except EngineError as error:
+        return error.message, error.rule
