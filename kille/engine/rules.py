@@ -18,6 +18,7 @@ from kille.engine.conditions import Bindings, groundings
 from kille.engine.domain import (
     BasicCondition,
     BasicEffect,
+    Case,
     ComplexCondition,
     Condition,
     EffectMode,
@@ -117,36 +118,50 @@ class AnchoredRule:
         parameters: Callable[[str], Value],
         functions: Functions,
     ) -> list[tuple[Effects, float]] | None:
-        """The rule's outcomes: the groundings of the first case that holds and those of later
-        cases binding the same slots (with :attr:`every_case`, those of every case, as
-        OpenDial's ``Rule.getOutput``); for each, the first case that holds with it (every
-        slot filled). A probability
+        """The rule's outcomes: those of the first case that holds, for each of its groundings;
+        with :attr:`every_case`, as OpenDial's ``Rule.getOutput``: the groundings of every case,
+        each taking the first case that holds with it (every slot filled). A probability
         rule combines the groundings' outcomes as independent draws (an outcome table repeated
         by another grounding counts once); a utility rule gathers them (the last utility of an
         outcome counts). None when no case holds at all."""
         alternatives: list[Bindings] = []
-        slots: set[frozenset[str]] = set()
         for case in self.rule.cases:
             found = groundings(case.condition, lookup, start)
-            if slots and not self.every_case:  # later cases enumerate the same slots further
-                found = [g for g in found if frozenset(g) in slots]
+            if found and not self.every_case:  # the first case that holds decides
+                return self._case_outcomes(case, found, parameters, functions)
             for grounding in found:
                 if not any(grounding.items() <= known.items() for known in alternatives):
                     alternatives.append(grounding)
-            slots = slots or {frozenset(g) for g in found}
         if not alternatives:
             return None
         if self.every_case and len(alternatives) > 1:  # OpenDial drops the empty grounding
             alternatives = [a for a in alternatives if a != start] or alternatives
+        return self._combine(
+            [self._first_case(full, lookup, parameters, functions) for full in alternatives]
+        )
+
+    def _case_outcomes(
+        self,
+        case: Case,
+        found: list[Bindings],
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]]:
+        """The outcomes of one case, for each of its groundings, combined."""
+        return self._combine([self._outcomes(case, g, parameters, functions) for g in found])
+
+    def _combine(self, tables: list[list[tuple[Effects, float]]]) -> list[tuple[Effects, float]]:
+        """The outcomes of several groundings together: a probability rule's as independent
+        draws (a table repeated by another grounding counts once), a utility rule's gathered
+        (the last utility of an outcome counts)."""
         if self.rule.kind is RuleKind.UTILITY:
             gathered: dict[Effects, float] = {}
-            for full in alternatives:
-                gathered.update(self._first_case(full, lookup, parameters, functions))
+            for outcomes in tables:
+                gathered.update(outcomes)
             return list(gathered.items())
         combined: list[tuple[Effects, float]] = [((), 1.0)]
         seen: list[set[tuple[Effects, float]]] = []
-        for full in alternatives:
-            outcomes = self._first_case(full, lookup, parameters, functions)
+        for outcomes in tables:
             table = set(outcomes)
             if outcomes == [((), 1.0)] or table in seen:
                 continue
@@ -169,21 +184,30 @@ class AnchoredRule:
         (normalised for a probability rule; no outcome when no case holds)."""
         for case in self.rule.cases:
             found = groundings(case.condition, lookup, full)
-            if not any(g.keys() == full.keys() for g in found):
-                continue
-            outcomes: list[tuple[Effects, float]] = []
-            for outcome in case.outcomes:
-                filled = _fill(outcome.effects, full, self.rule.priority, functions)
-                if self.rule.kind is RuleKind.PROBABILITY:
-                    filled = [
-                        _specified(ground, functions)
-                        for effect, ground in zip(outcome.effects, filled, strict=True)
-                        if not _reads_missing(effect, full)
-                    ]
-                weight = evaluate(outcome.weight, parameters, full, functions)
-                outcomes.append((tuple(filled), weight))
-            return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
+            if any(g.keys() == full.keys() for g in found):
+                return self._outcomes(case, full, parameters, functions)
         return [((), 1.0)] if self.rule.kind is RuleKind.PROBABILITY else []
+
+    def _outcomes(
+        self,
+        case: Case,
+        full: Bindings,
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]]:
+        """A case's outcomes with the slots ``full`` (normalised for a probability rule)."""
+        outcomes: list[tuple[Effects, float]] = []
+        for outcome in case.outcomes:
+            filled = _fill(outcome.effects, full, self.rule.priority, functions)
+            if self.rule.kind is RuleKind.PROBABILITY:
+                filled = [
+                    _specified(ground, functions)
+                    for effect, ground in zip(outcome.effects, filled, strict=True)
+                    if not _reads_missing(effect, full)
+                ]
+            weight = evaluate(outcome.weight, parameters, full, functions)
+            outcomes.append((tuple(filled), weight))
+        return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
 
 
 def _fill(
