@@ -70,6 +70,7 @@ REPOSITORY_DOMAINS = sorted(REPOSITORY.glob("**/*.xml"))
 """The 82 XML domains of OpenDial's repository (``domains/`` and ``test/domains/``)."""
 
 
+@pytest.mark.slow  # 82 domains: about a minute
 @pytest.mark.parametrize("path", REPOSITORY_DOMAINS, ids=lambda p: str(p.relative_to(REPOSITORY)))
 def test_every_opendial_domain_round_trips(
     path: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
