@@ -3,18 +3,20 @@
 from __future__ import annotations
 
 import threading
+from typing import Any
 
 import numpy as np
 import pytest
 
 from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
+from kille.engine import summary as summary_of
 from kille.engine.distributions import Gaussian
 from kille.engine.state import Marginal
 from kille.web import state, views
 from kille.web.app import exposure_warning
 from kille.web.camera import FramePump, SharedCamera
-from kille.web.worker import TURN, VIEW, Worker
+from kille.web.worker import TURN, VIEW, Superseded, Worker
 
 
 def test_turns_go_before_views_and_a_newer_view_replaces_a_waiting_one() -> None:
@@ -38,21 +40,21 @@ def test_turns_go_before_views_and_a_newer_view_replaces_a_waiting_one() -> None
 def test_a_sampled_distribution_is_summarised_not_listed() -> None:
     rng = np.random.default_rng(0)
     samples = {float(v): 1 / 1000 for v in rng.normal(2.0, 0.5, 1000)}
-    summary = state.summarise("x", Marginal("x", samples, None))
+    summary = summary_of.summarise("x", Marginal("x", samples, None))
     assert summary["kind"] == "continuous" and summary["samples"] == 1000
     assert summary["mean"] == pytest.approx(2.0, abs=0.05)
     assert summary["sd"] == pytest.approx(0.5, abs=0.05)
-    assert len(summary["histogram"]) == state.HISTOGRAM_BINS
+    assert len(summary["histogram"]) == summary_of.HISTOGRAM_BINS
     assert sum(count for _, count in summary["histogram"]) == pytest.approx(1.0)
-    density = state.summarise("y", Marginal("y", {}, Gaussian(1.0, 0.2)))
+    density = summary_of.summarise("y", Marginal("y", {}, Gaussian(1.0, 0.2)))
     assert density["kind"] == "continuous" and density["mean"] == 1.0 and "describe" in density
 
 
 def test_a_categorical_distribution_shows_its_top_values_and_the_rest() -> None:
     table = {f"value{i}": p for i, p in enumerate([0.4, 0.2, 0.1, 0.1, 0.05, 0.05, 0.05, 0.05])}
-    summary = state.summarise("a", Marginal("a", table, None))
+    summary = summary_of.summarise("a", Marginal("a", table, None))
     assert summary["values"][0] == ["value0", 0.4]
-    assert len(summary["values"]) == state.TOP_VALUES + 1
+    assert len(summary["values"]) == summary_of.TOP_VALUES + 1
     assert summary["values"][-1] == ["other (2)", 0.1]
 
 
@@ -107,6 +109,8 @@ def test_the_command_is_registered(capsys: pytest.CaptureFixture[str]) -> None:
     assert exit.value.code == 0
     shown = capsys.readouterr().out
     assert "--memory" in shown and "--connect" in shown and "127.0.0.1" in shown
+    assert main(["web", "--dialogue"]) != 0
+    assert "--dialogue watches a dialogue node: give --connect" in capsys.readouterr().err
 
 
 def test_the_shared_camera_passes_scene_control_through() -> None:
@@ -143,3 +147,92 @@ def test_the_pump_reads_only_while_someone_watches() -> None:
     threading.Event().wait(0.5)
     pump.stop()
     assert len(frames) >= 3
+
+
+def test_a_taught_nouns_colour_map_is_hot_on_its_objects() -> None:
+    from kille.web.session import _context, open_session
+
+    session = open_session("synthetic:tabletop", open_backend, scans=1, fps=5)
+    try:
+        session.scene("show", "cup-1")
+        assert session.say("This is a cup.")["replies"] == ["OK, I learned a cup."]
+        session.scene("show", "none")
+        frame = session.camera.read()
+        context, learned = _context(frame), session.agent.searches.learned
+        assert views.noun_colours(context, "book", learned) is None  # not taught
+        colours = views.noun_colours(context, "cup", learned)
+        assert colours is not None and colours.shape == frame.shape
+        means = {
+            name: float(colours[mask].mean())
+            for name, mask in frame.ground_truth["masks"].items()
+            if mask.any()
+        }
+        others = max(mean for name, mean in means.items() if name != "cup-1")
+        assert means["cup-1"] > 1.5 * others, means
+        config = session.agent.searches.config
+        assert views.saliency_map(context, [], config, colours) is colours
+        red = views.saliency_map(context, [["red"]], config, colours)
+        assert red is not None and float(red.max()) <= float(colours.max())
+        grounding = session._ground("do you see a cup", final=True)
+        search = grounding["searches"][0]
+        assert search["noun"] == "cup" and search["noun_colours_max"] == 1.0
+        assert search["noun_colours"].startswith("data:image/jpeg;base64,")
+    finally:
+        session.close()
+
+
+def test_a_running_view_is_told_when_a_turn_waits_and_a_turn_never_is() -> None:
+    worker = Worker()
+    started, seen = threading.Event(), []
+
+    def view() -> None:
+        started.set()
+        for _ in range(500):
+            if worker.turn_waiting:
+                seen.append("turn waiting")
+                raise Superseded
+            threading.Event().wait(0.01)
+
+    looked = worker.submit(view, VIEW)
+    assert started.wait(5)
+    state = worker.submit(lambda: "state")  # not the tutor's: the view need not give way
+    threading.Event().wait(0.1)
+    assert not seen and not state.done()
+    assert worker.submit(lambda: worker.turn_waiting, interrupts=True).result(timeout=5) is False
+    with pytest.raises(Superseded):
+        looked.result(timeout=5)
+    assert seen == ["turn waiting"]
+    gate = threading.Event()
+    worker.submit(gate.wait)
+    turn = worker.submit(lambda: "no view ran", TURN, interrupts=True)
+    assert not worker.turn_waiting  # the running job is a turn: nothing to give way
+    gate.set()
+    assert turn.result(timeout=5) == "no view ran"
+    worker.close()
+
+
+def test_a_typed_view_gives_way_to_the_utterance() -> None:
+    from kille.web.session import open_session
+
+    session = open_session("synthetic:tabletop", open_backend, scans=1, fps=5)
+    try:
+        turns: list[Any] = []
+        give_way = session._give_way
+
+        def first_step_meets_a_turn() -> None:
+            if not turns:  # the tutor presses Enter while the typed words are grounded
+                said = lambda: session.say("Where are the objects?")  # noqa: E731
+                turns.append(session.submit(said, interrupts=True))
+            give_way()
+
+        session._give_way = first_step_meets_a_turn  # type: ignore[method-assign]
+        typed = "do you see the red object on the right"
+        view = session.submit(lambda: session._ground(typed, final=False), VIEW)
+        with pytest.raises(Superseded):
+            view.result(timeout=60)
+        assert turns[0].result(timeout=60)["replies"]
+        session._give_way = give_way  # type: ignore[method-assign]
+        looked = session.submit(session.look, VIEW).result(timeout=60)
+        assert looked is not None and looked["segments"]
+    finally:
+        session.close()
