@@ -124,20 +124,23 @@ class AnchoredRule:
         rule combines the groundings' outcomes as independent draws (an outcome table repeated
         by another grounding counts once); a utility rule gathers them (the last utility of an
         outcome counts). None when no case holds at all."""
-        alternatives: list[Bindings] = []
-        for case in self.rule.cases:
+        alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
+        for index, case in enumerate(self.rule.cases):
             found = groundings(case.condition, lookup, start)
             if found and not self.every_case:  # the first case that holds decides
                 return self._case_outcomes(case, found, parameters, functions)
             for grounding in found:
-                if not any(grounding.items() <= known.items() for known in alternatives):
-                    alternatives.append(grounding)
+                if not any(grounding.items() <= known.items() for known, _ in alternatives):
+                    alternatives.append((grounding, index))
         if not alternatives:
             return None
         if self.every_case and len(alternatives) > 1:  # OpenDial drops the empty grounding
-            alternatives = [a for a in alternatives if a != start] or alternatives
+            alternatives = [a for a in alternatives if a[0] != start] or alternatives
         return self._combine(
-            [self._first_case(full, lookup, parameters, functions) for full in alternatives]
+            [
+                self._first_case(full, holds_in, lookup, parameters, functions)
+                for full, holds_in in alternatives
+            ]
         )
 
     def _case_outcomes(
@@ -176,17 +179,19 @@ class AnchoredRule:
     def _first_case(
         self,
         full: Bindings,
+        holds_in: int,
         lookup: Callable[[str], Value],
         parameters: Callable[[str], Value],
         functions: Functions,
     ) -> list[tuple[Effects, float]]:
-        """The outcomes of the first case that holds with every slot filled by ``full``
-        (normalised for a probability rule; no outcome when no case holds)."""
-        for case in self.rule.cases:
+        """The outcomes of the first case that holds with every slot filled by ``full``, a
+        grounding of case ``holds_in`` (so only the cases before it need checking; normalised
+        for a probability rule)."""
+        for case in self.rule.cases[:holds_in]:
             found = groundings(case.condition, lookup, full)
             if any(g.keys() == full.keys() for g in found):
                 return self._outcomes(case, full, parameters, functions)
-        return [((), 1.0)] if self.rule.kind is RuleKind.PROBABILITY else []
+        return self._outcomes(self.rule.cases[holds_in], full, parameters, functions)
 
     def _outcomes(
         self,
