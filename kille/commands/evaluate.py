@@ -99,14 +99,13 @@ def _protocol(
         "--out", type=Path, help=f"folder of the report (default {DEFAULT_OUT}/{name})"
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
-    if name != "attention":
-        parser.add_argument(
-            "--world",
-            choices=WORLD_NAMES,
-            default="easy",
-            help="easy: procedural objects, empty table; hard: photographs, clutter, a hand, "
-            "sensor faults (default easy; docs/scenes.md)",
-        )
+    parser.add_argument(
+        "--world",
+        choices=WORLD_NAMES,
+        default="easy",
+        help="easy: procedural objects, empty table; hard: photographs, clutter, a hand, "
+        "sensor faults (default easy; docs/scenes.md)",
+    )
     return parser
 
 
@@ -270,7 +269,9 @@ def attention_command(args: argparse.Namespace) -> int:
 
     started = time.monotonic()
     args = _filled(args)
-    setting = AttentionSetting(args.seed, tuple(args.sizes), args.repetitions, args.scenes)
+    setting = AttentionSetting(
+        args.seed, tuple(args.sizes), args.repetitions, args.scenes, world=args.world
+    )
     run_attention(setting, _out(args), _progress(args, len(setting.sizes) * setting.scenes))
     return _done(_out(args), started)
 

@@ -23,7 +23,7 @@ import yaml
 
 from kille.agent.grounding import Grounder
 from kille.backends.synthetic.backend import SyntheticBackend
-from kille.backends.synthetic.scene_reader import parse_scene
+from kille.backends.synthetic.scene_reader import bundled_scene_path, parse_scene
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, bar_chart, write_csv
 from kille.frame import RGBDFrame
@@ -63,8 +63,16 @@ class Target:
         return " ".join(["Do you see the", *adjectives, "object", *places]) + "?"
 
 
-def scene_document(count: int, seed: int) -> dict[str, Any]:
-    """A scene of ``count`` objects on a jittered grid over the table (docs/scenes.md format)."""
+HARD_SECTIONS = ("sensor", "lights")
+"""What the hard world lends an attention scene: its sensor faults (Kinect v1 projector shadows
+and edge holes, auto-exposure and white-balance drift, colour noise) and its light (highlights,
+shadows cast on the table). Its objects are the attention scene's own, of one colour each, so
+that colour words can single them out."""
+
+
+def scene_document(count: int, seed: int, world: str = "easy") -> dict[str, Any]:
+    """A scene of ``count`` objects on a jittered grid over the table (docs/scenes.md format),
+    with the sensor and light of the hard world's scene when ``world`` is ``hard``."""
     rng = np.random.default_rng(seed)
     columns = 5 if count > 10 else 4
     rows = -(-count // columns)
@@ -89,7 +97,11 @@ def scene_document(count: int, seed: int) -> dict[str, Any]:
                 "place": {"x": round(x, 3), "y": round(y, 3), "yaw": float(rng.uniform(0, 90))},
             }
         )
-    return {"version": 1, "seed": seed, "objects": objects}
+    document: dict[str, Any] = {"version": 1, "seed": seed, "objects": objects}
+    if world == "hard":
+        hard = yaml.safe_load(bundled_scene_path("tabletop-hard").read_text(encoding="utf-8"))
+        document.update({section: hard[section] for section in HARD_SECTIONS})
+    return document
 
 
 def frames_of(document: dict[str, Any], count: int) -> list[RGBDFrame]:
@@ -164,6 +176,7 @@ def run_size(
     first_seed: int,
     scenes: int = SCENES,
     on_scene: Callable[[], None] | None = None,
+    world: str = "easy",
 ) -> tuple[Trials, list[list[Target]]]:
     """All trials of one scene size (``on_scene`` is called after each scene)."""
     trials = Trials([], [])
@@ -171,7 +184,7 @@ def run_size(
     seed = first_seed
     while len(described) < scenes:
         seed += 1
-        document = scene_document(count, seed)
+        document = scene_document(count, seed, world)
         frames = frames_of(document, repetitions)
         targets = unique_targets(frames)[:TARGETS]
         if len(targets) < TARGETS:
@@ -215,12 +228,15 @@ class AttentionSetting:
         sizes: Objects per scene.
         repetitions: Frames per description.
         scenes: Scenes per size.
+        world: ``easy``, or ``hard``: the hard world's sensor faults and light
+            (:data:`HARD_SECTIONS`).
     """
 
     seed: int = 0
     sizes: tuple[int, ...] = SIZES
     repetitions: int = REPETITIONS
     scenes: int = SCENES
+    world: str = "easy"
 
 
 def run_attention(
@@ -237,6 +253,7 @@ def run_attention(
             first_seed=count * 1000 + setting.seed,
             scenes=setting.scenes,
             on_scene=progress.advance,
+            world=setting.world,
         )
         for count in setting.sizes
     }
@@ -278,7 +295,8 @@ def write_attention_report(
     )  # fmt: skip
     report = Report("Language-steered attention: time to identify the referent")
     report.text(
-        f"Seed {setting.seed}; {setting.scenes} scenes per size, {TARGETS} uniquely described "
+        f"{_world_text(setting.world)}Seed {setting.seed}; {setting.scenes} scenes per size, "
+        f"{TARGETS} uniquely described "
         f"objects per scene, each description grounded in {setting.repetitions} frames with and "
         "without attention. Times are the searching thread's CPU time until the target is "
         "judged, in milliseconds (mean ± standard deviation). Raw times: `times.csv`. The "
@@ -347,3 +365,14 @@ def _flat(nested: Sequence[Sequence[float]]) -> list[float]:
 
 def _pm(mean: float | None, spread: float | None) -> str:
     return "–" if mean is None else f"{mean:.2f} ± {spread or 0.0:.2f}"
+
+
+def _world_text(world: str) -> str:
+    if world != "hard":
+        return ""
+    return (
+        "World: the hard world's sensor and light (scene `tabletop-hard`'s `sensor` and "
+        "`lights`: Kinect v1 projector shadows and holes at depth edges, auto-exposure and "
+        "white-balance drift, colour noise, specular highlights and shadows cast on the table) "
+        "over the attention scenes' plain-coloured objects. "
+    )

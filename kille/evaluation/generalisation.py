@@ -15,14 +15,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.evaluation.objects import (
-    BASELINE_FOLDER,
     ObjectsSetting,
-    baseline_models,
     caption,
     colour_text,
     hardest,
     objects_steps,
     prepare_models,
+    run_with_baseline,
 )
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, ratio_text, write_csv
@@ -60,16 +59,16 @@ def run_generalisation(
     """Run the protocol and write report.md, generalisation.csv and the plot into ``out``."""
     steps = generalisation_steps(setting, instances)
     progress = progress or Progress(steps, "generalisation", enabled=False)
-    out.mkdir(parents=True, exist_ok=True)
-    trials = _trials(setting, models, instances, progress)
-    baseline = None
-    if setting.baseline:
-        paper = setting.paper_algorithm
-        baseline = _trials(paper, baseline_models(models), instances, progress)
-        write_generalisation_report(paper, baseline, instances, models, out / BASELINE_FOLDER)
-    progress.close()
-    write_generalisation_report(setting, trials, instances, models, out, baseline)
-    return trials
+    return run_with_baseline(
+        setting,
+        out,
+        models,
+        progress,
+        lambda run, run_models: _trials(run, run_models, instances, progress),
+        lambda run, trials, folder, baseline: write_generalisation_report(
+            run, trials, instances, models, folder, baseline
+        ),
+    )
 
 
 def _trials(

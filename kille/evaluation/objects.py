@@ -9,9 +9,10 @@ recognised as), the C-NI score per object, accuracy per round and every confusio
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -185,6 +186,33 @@ def baseline_models(models: Path | None) -> Path | None:
     return None if models is None else models / BASELINE_FOLDER
 
 
+Result = TypeVar("Result")
+
+
+def run_with_baseline(
+    setting: ObjectsSetting,
+    out: Path,
+    models: Path | None,
+    progress: Progress,
+    trials: Callable[[ObjectsSetting, Path | None], list[Result]],
+    write: Callable[[ObjectsSetting, Sequence[Result], Path, Sequence[Result] | None], None],
+) -> list[Result]:
+    """Run a protocol (``trials`` of a setting with its models folder) with ``setting``, then,
+    when ``setting.baseline``, with the paper's algorithm on its models (``models/baseline``)
+    into its own report (``out/baseline``); close ``progress`` and ``write`` kille's report
+    with the baseline's results beside it."""
+    out.mkdir(parents=True, exist_ok=True)
+    results = trials(setting, models)
+    baseline = None
+    if setting.baseline:
+        paper = setting.paper_algorithm
+        baseline = trials(paper, baseline_models(models))
+        write(paper, baseline, out / BASELINE_FOLDER, None)
+    progress.close()
+    write(setting, results, out, baseline)
+    return results
+
+
 def run_objects(
     setting: ObjectsSetting,
     out: Path,
@@ -194,15 +222,14 @@ def run_objects(
     """Run the protocol, write the report, CSV files and plots into ``out`` and the final
     models into ``models`` (when given)."""
     progress = progress or Progress(objects_steps(setting), "objects", enabled=False)
-    out.mkdir(parents=True, exist_ok=True)
-    queries = _queries(setting, models, progress)
-    baseline = None
-    if setting.baseline:
-        baseline = _queries(setting.paper_algorithm, baseline_models(models), progress)
-        write_objects_report(setting.paper_algorithm, baseline, out / BASELINE_FOLDER)
-    progress.close()
-    write_objects_report(setting, queries, out, baseline)
-    return queries
+    return run_with_baseline(
+        setting,
+        out,
+        models,
+        progress,
+        lambda run, run_models: _queries(run, run_models, progress),
+        write_objects_report,
+    )
 
 
 def _queries(setting: ObjectsSetting, models: Path | None, progress: Progress) -> list[Query]:

@@ -16,14 +16,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.evaluation.objects import (
-    BASELINE_FOLDER,
     ObjectsSetting,
-    baseline_models,
     caption,
     colour_text,
     hardest,
     objects_steps,
     prepare_models,
+    run_with_baseline,
 )
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, ratio_text, write_csv
@@ -60,16 +59,16 @@ def run_rotation(
 ) -> list[Trial]:
     """Run the protocol and write report.md, rotation.csv and the plot into ``out``."""
     progress = progress or Progress(rotation_steps(setting, angles), "rotation", enabled=False)
-    out.mkdir(parents=True, exist_ok=True)
-    trials = _trials(setting, models, angles, progress)
-    baseline = None
-    if setting.baseline:
-        paper = setting.paper_algorithm
-        baseline = _trials(paper, baseline_models(models), angles, progress)
-        write_rotation_report(paper, baseline, angles, models, out / BASELINE_FOLDER)
-    progress.close()
-    write_rotation_report(setting, trials, angles, models, out, baseline)
-    return trials
+    return run_with_baseline(
+        setting,
+        out,
+        models,
+        progress,
+        lambda run, run_models: _trials(run, run_models, angles, progress),
+        lambda run, trials, folder, baseline: write_rotation_report(
+            run, trials, angles, models, folder, baseline
+        ),
+    )
 
 
 def _trials(

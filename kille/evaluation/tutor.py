@@ -22,6 +22,7 @@ from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene import Lighting, Scene, SceneObject, Texture
 from kille.backends.synthetic.scene_reader import load_scene
 from kille.errors import SceneError
+from kille.perception.hand import HandMask
 from kille.perception.memory import ObjectMemory
 
 CATEGORIES = (
@@ -232,10 +233,13 @@ class SimulatedTutor:
         colour_weight: The weight of colour in the agent's recognition scores (0: none, as
             in the paper), or None for the agent's default.
         recogniser: :data:`KILLE` (the agent's own) or :data:`PAPER_ALGORITHM` (the baseline:
-            the paper's pairwise FLANN matching without colour; ``colour_weight`` is ignored).
+            the paper's pairwise FLANN matching without colour or size, on segments with the
+            hand left in, naming the closest match however low its score; ``colour_weight`` is
+            ignored).
 
     The scene's hands (objects of shape ``hand``), if any, take turns at holding what is shown:
-    one drawn at random per presentation.
+    one drawn at random per presentation; kille's agent then takes the hand out of what it sees
+    (:class:`~kille.perception.hand.HandMask`), the paper's algorithm keeps it.
     """
 
     def __init__(
@@ -252,7 +256,7 @@ class SimulatedTutor:
         self.agent = Agent(self.backend, scans=scans).setup()
         if recogniser == PAPER_ALGORITHM:
             self.agent.perception.memory = ObjectMemory(
-                matcher="pairwise", colour_weight=0.0, size_weight=0.0
+                matcher="pairwise", colour_weight=0.0, size_weight=0.0, refuse_unknown=False
             )
         elif colour_weight is not None:
             self.agent.perception.memory = ObjectMemory(colour_weight=colour_weight)
@@ -260,6 +264,8 @@ class SimulatedTutor:
         self._rng = np.random.default_rng([seed, 17])
         self._default_light = scene.lighting
         self.hands = tuple(o.id for o in scene.objects if o.shape == "hand")
+        if self.hands and recogniser == KILLE:
+            self.agent.perception.observer.hand_mask = HandMask()
 
     def close(self) -> None:
         """Release the backend."""

@@ -145,6 +145,8 @@ class ObjectMemory:
         neighbours: Neighbours per descriptor the indexed matcher looks up.
         location_features: Best matches whose keypoints locate a recognised object.
         random_state: Seed of FLANN's randomised trees (None: unseeded, results may vary).
+        refuse_unknown: Whether an object scoring below its best label's calibrated threshold
+            is unknown (False: the closest match is always named, as the paper's algorithm did).
     """
 
     def __init__(
@@ -156,6 +158,7 @@ class ObjectMemory:
         neighbours: int = 8,
         location_features: int = LOCATION_FEATURES,
         random_state: int | None = 0,
+        refuse_unknown: bool = True,
     ) -> None:
         if matcher not in MATCHERS:
             raise PerceptionError(f"unknown matcher {matcher!r} (known: {', '.join(MATCHERS)})")
@@ -178,6 +181,7 @@ class ObjectMemory:
         self.neighbours = neighbours
         self.location_features = location_features
         self.random_state = random_state
+        self.refuse_unknown = refuse_unknown
         self.instances_: list[StoredInstance] = []
         self._fitted: Matcher | None = None
         self._thresholds: dict[str, float] = {}
@@ -274,7 +278,8 @@ class ObjectMemory:
         best = int(np.argmax(scores))
         label, score = ranking[0]
         location = self._locate(observation, best)
-        return Recognition(label, score, ranking, location, self.unknown_threshold(label))
+        threshold = self.unknown_threshold(label) if self.refuse_unknown else 0.0
+        return Recognition(label, score, ranking, location, threshold)
 
     def unknown_threshold(self, label: str) -> float:
         """The score an object needs to be a ``label`` at all, calibrated on the memory.

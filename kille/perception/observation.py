@@ -14,6 +14,7 @@ from kille.frame import RGBDFrame
 from kille.perception.colour import HUE_BINS, SATURATION_BINS, hue_saturation_histogram
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.features import ObjectFeatures, SiftExtractor
+from kille.perception.hand import HandMask
 from kille.perception.segment import SegmentedObject
 
 
@@ -79,7 +80,8 @@ class Segmenter(Protocol):
 
 
 class Observer:
-    """Turns frames into observations: segmentation, SIFT and colour per scan.
+    """Turns frames into observations: segmentation, the holding hand taken out, SIFT and colour
+    per scan.
 
     Args:
         segmenter: Finds the objects in a frame (default: the 0.7–1.0 m depth band).
@@ -88,6 +90,10 @@ class Observer:
         saturation_bins: Saturation bins of the colour histogram.
         track_distance: Largest move (metres) of an object's centroid between two scans for
             :meth:`observe_all` to treat it as the same object.
+        hand_mask: Takes the hand of a tutor who holds objects up out of each segment before
+            features are computed (None, the default: segments are used as found, as the
+            paper's algorithm did on its glass pedestals; a skin-coloured lower part of an
+            object shown without a hand would be taken for one).
     """
 
     def __init__(
@@ -97,15 +103,19 @@ class Observer:
         hue_bins: int = HUE_BINS,
         saturation_bins: int = SATURATION_BINS,
         track_distance: float = 0.05,
+        hand_mask: HandMask | None = None,
     ) -> None:
         self.segmenter: Segmenter = segmenter or DepthBandSegmenter()
         self.extractor = extractor or SiftExtractor()
         self.hue_bins = hue_bins
         self.saturation_bins = saturation_bins
         self.track_distance = track_distance
+        self.hand_mask = hand_mask
 
     def view(self, frame: RGBDFrame, segment: SegmentedObject) -> View:
-        """Features and colour of one segmented object."""
+        """Features and colour of one segmented object (without the hand holding it)."""
+        if self.hand_mask is not None:
+            segment = self.hand_mask.remove(frame, segment)
         colour = hue_saturation_histogram(
             frame.rgb, segment.mask, self.hue_bins, self.saturation_bins
         )

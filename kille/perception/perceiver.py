@@ -150,4 +150,5 @@ def _empty_like(memory: ObjectMemory) -> ObjectMemory:
         neighbours=memory.neighbours,
         location_features=memory.location_features,
         random_state=memory.random_state,
+        refuse_unknown=memory.refuse_unknown,
     )

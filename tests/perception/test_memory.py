@@ -175,6 +175,16 @@ def test_an_untaught_object_is_unknown_while_taught_ones_are_known(taught, probe
         assert recognition.score < recognition.threshold
 
 
+def test_the_papers_algorithm_names_the_closest_match_of_an_untaught_object(taught, probes):
+    known = {label: taught[label] for label in ("cup", "book", "car", "shoe")}
+    settings = {"matcher": "pairwise", "colour_weight": 0.0, "size_weight": 0.0}
+    refusing, naming = _memory(known, **settings), _memory(known, refuse_unknown=False, **settings)
+    for stranger in ("apple", "bear"):
+        refused, named = refusing.recognise(probes[stranger]), naming.recognise(probes[stranger])
+        assert not refused.known and named.known and named.threshold == 0.0
+        assert (named.label, named.score) == (refused.label, refused.score)
+
+
 def test_the_unknown_threshold_is_calibrated_per_label(taught, probes):
     memory = _memory(taught, colour_weight=0.25, size_weight=0.0)  # others match at 0.27-0.33
     thresholds = {label: memory.unknown_threshold(label) for label in taught}

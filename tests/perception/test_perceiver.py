@@ -76,3 +76,22 @@ def test_histograms_of_other_bins_do_not_load(tmp_path):
     perception.save(tmp_path)
     with pytest.raises(ModelFileError, match="colour histograms have 128 bins"):
         Perception(observer=Observer(hue_bins=8)).load(tmp_path)
+
+
+def test_loading_keeps_the_memorys_settings(tmp_path):
+    from kille.perception.memory import ObjectMemory
+
+    papers = ObjectMemory(matcher="pairwise", colour_weight=0.0, size_weight=0.0,
+                          refuse_unknown=False)  # fmt: skip
+    perception = Perception(memory=papers)
+    perception.observe(_frames(1))
+    perception.learn("cup")
+    perception.save(tmp_path)
+    loaded = Perception(memory=ObjectMemory(**_settings(papers))).load(tmp_path).memory
+    assert loaded is not papers and loaded.labels == ["cup"]
+    assert _settings(loaded) == _settings(papers)
+
+
+def _settings(memory):
+    names = ("matcher", "colour_weight", "size_weight", "refuse_unknown")
+    return {name: getattr(memory, name) for name in names}
