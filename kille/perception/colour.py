@@ -2,6 +2,12 @@
 
 SIFT works on grey values, so objects of similar shape and texture but different colour (the
 paper's cap and banana) look alike to it; the histogram tells them apart.
+
+A camera's auto white balance and exposure change the colours of everything in the frame by one
+gain per channel (the von Kries model), and hue moves with them: greyish and brownish objects
+change hue bins under a few per cent of white-balance drift. :func:`grey_world_gains` estimates
+those gains from the scene around the object (the grey-world assumption, Buchsbaum 1980: the
+surround averages to grey) so that histograms of one object under two white balances agree.
 """
 
 from __future__ import annotations
@@ -12,6 +18,35 @@ from numpy.typing import NDArray
 
 HUE_BINS = 16
 SATURATION_BINS = 8
+_STRIDE = 4
+"""Every how many rows and columns the surround is sampled."""
+
+
+def grey_world_gains(rgb: NDArray[np.uint8], mask: NDArray[np.bool_]) -> NDArray[np.float64]:
+    """Per-channel gains that make the pixels outside ``mask`` average to grey (their mean
+    brightness kept); ones when there are none. Clipped pixels are kept: leaving them out would
+    change the sample with the exposure, and bias the estimate more than they do."""
+    surround = rgb[::_STRIDE, ::_STRIDE][~mask[::_STRIDE, ::_STRIDE]].astype(np.float64)
+    if surround.shape[0] == 0:
+        return np.ones(3)
+    means = surround.mean(axis=0)
+    return np.asarray(means.mean() / np.maximum(means, 1.0), dtype=np.float64)
+
+
+def balanced_histogram(
+    rgb: NDArray[np.uint8],
+    mask: NDArray[np.bool_],
+    hue_bins: int = HUE_BINS,
+    saturation_bins: int = SATURATION_BINS,
+) -> NDArray[np.float32]:
+    """:func:`hue_saturation_histogram` of the masked pixels after the grey-world correction
+    (:func:`grey_world_gains`) of the frame's white balance."""
+    rows, columns = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+    if rows.size == 0:
+        return hue_saturation_histogram(rgb, mask, hue_bins, saturation_bins)
+    box = slice(rows[0], rows[-1] + 1), slice(columns[0], columns[-1] + 1)
+    corrected = np.clip(rgb[box] * grey_world_gains(rgb, mask), 0, 255).astype(np.uint8)
+    return hue_saturation_histogram(corrected, mask[box], hue_bins, saturation_bins)
 
 
 def hue_saturation_histogram(

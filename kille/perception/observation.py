@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.colour import HUE_BINS, SATURATION_BINS, hue_saturation_histogram
+from kille.perception.colour import HUE_BINS, SATURATION_BINS, balanced_histogram
 from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.features import ObjectFeatures, SiftExtractor
 from kille.perception.hand import HandMask
@@ -25,7 +25,8 @@ class View:
     Attributes:
         segment: Where the object is in the frame.
         features: Its SIFT features.
-        colour: Its normalised hue-saturation histogram (float32, flattened).
+        colour: Its normalised hue-saturation histogram (float32, flattened), after the frame's
+            white balance was corrected from the scene around it.
         timestamp: The frame's timestamp.
     """
 
@@ -116,9 +117,7 @@ class Observer:
         """Features and colour of one segmented object (without the hand holding it)."""
         if self.hand_mask is not None:
             segment = self.hand_mask.remove(frame, segment)
-        colour = hue_saturation_histogram(
-            frame.rgb, segment.mask, self.hue_bins, self.saturation_bins
-        )
+        colour = balanced_histogram(frame.rgb, segment.mask, self.hue_bins, self.saturation_bins)
         return View(segment, self.extractor.extract(frame, segment), colour, frame.timestamp)
 
     def focus_segment(self, frame: RGBDFrame) -> SegmentedObject:
