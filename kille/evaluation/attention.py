@@ -23,7 +23,8 @@ import yaml
 
 from kille.agent.grounding import Grounder
 from kille.backends.synthetic.backend import SyntheticBackend
-from kille.backends.synthetic.scene_reader import bundled_scene_path, parse_scene
+from kille.backends.synthetic.scene import bundled_scene_path
+from kille.backends.synthetic.scene_reader import parse_scene
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, bar_chart, write_csv
 from kille.frame import RGBDFrame

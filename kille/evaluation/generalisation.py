@@ -21,11 +21,12 @@ from kille.evaluation.objects import (
     hardest,
     objects_steps,
     prepare_models,
+    ratio_sentence,
     run_with_baseline,
 )
 from kille.evaluation.progress import Progress
-from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, ratio_text, write_csv
-from kille.evaluation.tutor import ANSWER_COLUMNS, Answer, instance_id, paper_name
+from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, write_csv
+from kille.evaluation.tutor import ANSWER_COLUMNS, WORLDS, Answer, instance_id, paper_name
 
 NEW_INSTANCES = 3
 """New instances tested per category, as in the paper."""
@@ -124,14 +125,20 @@ def write_generalisation_report(
     )
     report = Report("Generalisation to new instances")
     source = f"loaded from `{models}`" if models is not None else "run afresh"
+    if setting.world == "hard":
+        made = "2, 3 and 4 of the scene, each a different photograph of the category's shape"
+        shared = "a shape and a size (within 8 %) and, for some categories, a colour"
+    else:
+        made = "2 and 3 of the bundled scene, further ones generated alike"
+        shared = "a colour (within a few grey levels) and a texture style, not the texture"
     report.text(
-        f"Seed {setting.seed}; the final models of {setting.rounds} rounds of the objects "
-        f"protocol ({source}, taught on instance 1 of each category); {instances} new instances "
-        "per category (2 and 3 of the bundled scene, further ones generated alike) queried with "
+        f"World: {WORLDS[setting.world].text}. Seed {setting.seed}; the final models of "
+        f"{setting.rounds} rounds of the objects protocol ({source}, taught on instance 1 of "
+        f"each category); {instances} new instances per category ({made}) queried with "
         '"What is this?". Raw results: `generalisation.csv`. Colour weight '
-        f"{colour_text(setting)}: instances of a category share a colour (within a few grey "
-        "levels) and a texture style, not the texture itself, so colour carries much of the "
-        "generalisation; `--colour-weight 0` measures SIFT alone, as in the paper."
+        f"{colour_text(setting)}: instances of a category share {shared}, so colour and size "
+        "carry much of the generalisation; `--colour-weight 0` takes colour out and "
+        "`--baseline` sets the paper's algorithm (SIFT alone) beside kille."
     )
     report.heading("Correct per category, beside the paper")
     theirs = None if baseline is None else confusion_counts(baseline, categories)
@@ -161,16 +168,21 @@ def write_generalisation_report(
     )
     report.image("generalisation.png", "confusion heat map")
     _hardest_section(report, trials, baseline, out)
+    report.heading("Target")
+    ranked = sum(t.answer.ranked_first for t in trials)
+    replied = sum(t.answer.correct for t in trials)
+    report.text(
+        f"New instances whose highest score is their category (the paper's measure): kille "
+        f"{ranked} of {len(trials)}; replies naming it: {replied} of {len(trials)} "
+        f"({sum(t.answer.refused for t in trials)} refused). Target at least 20 of 30: "
+        f"{'met' if ranked >= 20 else 'NOT met'} by the highest score, "
+        f"{'met' if replied >= 20 else 'NOT met'} by the replies."
+    )
     if baseline is not None:
-        ours = sum(t.answer.correct for t in trials)
-        others = sum(t.answer.correct for t in baseline)
-        verdict = "met" if ours >= 1.5 * others else "NOT met"
-        report.heading("Target")
         report.text(
-            f"New instances recognised: kille {ours} of {len(trials)}, the paper's algorithm "
-            f"{others} of {len(baseline)}: {ratio_text(ours, others)} the baseline (targets: "
-            f"at least 20 of 30 ({'met' if ours >= 20 else 'NOT met'}), at least 1.5× the "
-            f"baseline ({verdict}))."
+            ratio_sentence(
+                [t.answer for t in trials], [t.answer for t in baseline], "the new instance"
+            )
         )
     report.write(out / "report.md")
 

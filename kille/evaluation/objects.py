@@ -456,13 +456,22 @@ def _rounds_section(
     headers = ["round", "reply names the object", "ranking's top is the object"]
     if baseline is not None:
         headers += ["baseline: reply", "baseline: top"]
-        rows.append(["all", accuracy(queries), None, accuracy(baseline), None])
+        rows.append(
+            ["all", accuracy(queries), top_accuracy(queries), accuracy(baseline),
+             top_accuracy(baseline)]
+        )  # fmt: skip
     report.table(headers, rows)
 
 
 def accuracy(queries: Sequence[Query]) -> float:
     """Fraction of the queries whose reply named the object shown."""
     return sum(q.answer.correct for q in queries) / max(len(queries), 1)
+
+
+def top_accuracy(queries: Sequence[Query]) -> float:
+    """Fraction of the queries whose highest score was the object's category (the paper's
+    measure)."""
+    return sum(q.answer.ranked_first for q in queries) / max(len(queries), 1)
 
 
 def _confusions_section(
@@ -518,6 +527,37 @@ def caption(answer: Answer) -> str:
     return f"{answer.object_id} -> {said} (C-NI {answer.correct_next_incorrect:+.2f})"
 
 
+def ratio_sentence(ours: Sequence[Answer], theirs: Sequence[Answer], what: str) -> str:
+    """kille's accuracy against the baseline's, by the paper's measure (the highest score) and
+    by the replies (which may refuse: "I do not know what this is."), with the 1.5× target."""
+    parts = []
+    for name, measure in (
+        ("Highest score names " + what + " (the paper's measure)", _ranked_share),
+        ("Replies naming " + what, _reply_share),
+    ):
+        mine, baseline = measure(ours), measure(theirs)
+        verdict = "met" if mine >= 1.5 * baseline else "NOT met"
+        parts.append(
+            f"{name}: kille {mine:.3f}, the paper's algorithm {baseline:.3f}: "
+            f"{ratio_text(mine, baseline)} the baseline (target: at least 1.5×): {verdict}."
+        )
+    refused = sum(a.refused for a in ours)
+    parts.append(
+        f'kille refused {refused} of {len(ours)} ("I do not know what this is.": the best '
+        "score below its label's calibrated unknown-object threshold); the paper's algorithm "
+        "names the closest match, as the paper did."
+    )
+    return " ".join(parts)
+
+
+def _ranked_share(answers: Sequence[Answer]) -> float:
+    return sum(a.ranked_first for a in answers) / max(len(answers), 1)
+
+
+def _reply_share(answers: Sequence[Answer]) -> float:
+    return sum(a.correct for a in answers) / max(len(answers), 1)
+
+
 def _targets_section(
     report: Report,
     matrix: NDArray[np.float64],
@@ -536,9 +576,6 @@ def _targets_section(
         f"Target (all on the diagonal, every C-NI positive): {'met' if met else 'NOT met'}."
     )
     if baseline is not None:
-        ours, theirs = accuracy(queries), accuracy(baseline)
-        verdict = "met" if ours >= 1.5 * theirs else "NOT met"
         report.text(
-            f"Replies naming the object: kille {ours:.3f}, the paper's algorithm {theirs:.3f}: "
-            f"{ratio_text(ours, theirs)} the baseline (target: at least 1.5×): {verdict}."
+            ratio_sentence([q.answer for q in queries], [q.answer for q in baseline], "the object")
         )

@@ -22,10 +22,11 @@ from kille.evaluation.objects import (
     hardest,
     objects_steps,
     prepare_models,
+    ratio_sentence,
     run_with_baseline,
 )
 from kille.evaluation.progress import Progress
-from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, ratio_text, write_csv
+from kille.evaluation.reporting import Cell, Report, heat_map, picture_sheet, write_csv
 from kille.evaluation.tutor import ANSWER_COLUMNS, WORLDS, Answer, instance_id, paper_name
 
 ANGLES = (0, 45, 90, 135, 180, 225, 270, 315)
@@ -101,6 +102,17 @@ def wrong_at(trials: Sequence[Trial], angle: int) -> int:
     return sum(not t.answer.correct for t in trials if t.angle == angle)
 
 
+def refused_at(trials: Sequence[Trial], angle: int) -> int:
+    """How many objects the reply refused ("I do not know what this is.") at ``angle``."""
+    return sum(t.answer.refused for t in trials if t.angle == angle)
+
+
+def misranked_at(trials: Sequence[Trial], angle: int) -> int:
+    """How many objects' highest score was another category at ``angle`` (the paper's
+    measure)."""
+    return sum(not t.answer.ranked_first for t in trials if t.angle == angle)
+
+
 def write_rotation_report(
     setting: ObjectsSetting,
     trials: Sequence[Trial],
@@ -149,7 +161,11 @@ def write_rotation_report(
         report.table(["object", *columns], _label_rows(baseline, categories, angles))
     report.image("rotation.png", "own-category score by angle")
     report.heading("Misrecognised objects per angle")
-    rows: list[list[Cell]] = [["kille", *(wrong_at(trials, a) for a in angles)]]
+    rows: list[list[Cell]] = [
+        ["kille: reply", *(wrong_at(trials, a) for a in angles)],
+        ["kille: refused", *(refused_at(trials, a) for a in angles)],
+        ["kille: highest score", *(misranked_at(trials, a) for a in angles)],
+    ]
     if baseline is not None:
         rows.append(["baseline", *(wrong_at(baseline, a) for a in angles)])
     rows.append(["paper", *(PAPER_WRONG_AT_45 if a == 45 else None for a in angles)])
@@ -157,25 +173,20 @@ def write_rotation_report(
     _hardest_section(report, trials, baseline, out)
     report.heading("Target")
     if 45 in angles:
-        wrong = wrong_at(trials, 45)
-        verdict = "met" if wrong <= 2 else "NOT met"
+        wrong, misranked = wrong_at(trials, 45), misranked_at(trials, 45)
         report.text(
-            f"At 45°: {wrong} of {len(categories)} misrecognised (paper: {PAPER_WRONG_AT_45} of "
-            f"10; target: at most 2): {verdict}."
+            f"At 45°: the highest score named another category for {misranked} of "
+            f"{len(categories)} (the paper's measure; paper: {PAPER_WRONG_AT_45} of 10; target: "
+            f"at most 2): {'met' if misranked <= 2 else 'NOT met'}. The reply was wrong for "
+            f"{wrong} ({refused_at(trials, 45)} of them refused): "
+            f"{'met' if wrong <= 2 else 'NOT met'}."
         )
     if baseline is not None:
-        ours, theirs = _accuracy(trials), _accuracy(baseline)
-        verdict = "met" if ours >= 1.5 * theirs else "NOT met"
         report.text(
-            f"Replies naming the object over all angles: kille {ours:.3f}, the paper's "
-            f"algorithm {theirs:.3f}: {ratio_text(ours, theirs)} the baseline (target: at "
-            f"least 1.5×): {verdict}."
+            "Over all angles: "
+            + ratio_sentence([t.answer for t in trials], [t.answer for t in baseline], "the object")
         )
     report.write(out / "report.md")
-
-
-def _accuracy(trials: Sequence[Trial]) -> float:
-    return sum(t.answer.correct for t in trials) / max(len(trials), 1)
 
 
 def _hardest_section(

@@ -194,6 +194,17 @@ class Answer:
         """Whether the reply named the true category."""
         return self.label == self.category
 
+    @property
+    def ranked_first(self) -> bool:
+        """Whether the true category has the highest score (the paper's measure: "We choose
+        the name of the object with the highest recognition score"), whatever the reply."""
+        return bool(self.ranking) and self.ranking[0][0] == self.category
+
+    @property
+    def refused(self) -> bool:
+        """Whether the reply named no category ("I do not know what this is.")."""
+        return self.label is None
+
     def score(self, category: str) -> float:
         """The ranking's score for ``category`` (0 when it is not known)."""
         return dict(self.ranking).get(category, 0.0)
@@ -214,10 +225,13 @@ class Answer:
             int(self.correct),
             self.score(self.category),
             self.correct_next_incorrect,
+            int(self.ranked_first),
         ]
 
 
-ANSWER_COLUMNS = ["object", "category", "reply", "answered", "correct", "own_score", "cni"]
+ANSWER_COLUMNS = [
+    "object", "category", "reply", "answered", "correct", "own_score", "cni", "ranked_first",
+]  # fmt: skip
 """The CSV columns of an :class:`Answer`."""
 
 

@@ -38,7 +38,11 @@ _CLOSING = np.ones((7, 7), np.uint8)
 
 def skin_pixels(rgb: NDArray[np.uint8]) -> NDArray[np.bool_]:
     """Pixels whose chrominance is in the skin range."""
-    return _in_skin_range(cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2YCrCb))
+    return _in_skin_range(_ycrcb(rgb))
+
+
+def _ycrcb(rgb: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    return np.asarray(cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2YCrCb), np.uint8)
 
 
 def _in_skin_range(ycrcb: NDArray[np.uint8]) -> NDArray[np.bool_]:
@@ -80,7 +84,7 @@ class HandMask:
         """The pixels of ``segment`` taken for a holding hand (all False when none)."""
         rows, columns = segment.box.slices()
         inside = segment.mask[rows, columns]
-        ycrcb = cv2.cvtColor(np.ascontiguousarray(frame.rgb[rows, columns]), cv2.COLOR_RGB2YCrCb)
+        ycrcb = _ycrcb(frame.rgb[rows, columns])
         skin = _in_skin_range(ycrcb) & inside
         lowest = max(int(np.ceil(segment.box.height * self.bottom)), 1)
         seed = np.zeros_like(skin)

@@ -52,7 +52,14 @@ def test_generalisation_on_the_worlds_own_new_instances(hard_objects: Path, tmp_
     ]
     assert len(read_csv(tmp_path / "baseline" / "generalisation.csv")) == 6
     text = (tmp_path / "report.md").read_text(encoding="utf-8")
-    assert "| category | kille | baseline | paper |" in text and "the baseline (targets:" in text
+    assert "| category | kille | baseline | paper |" in text
+    ranked = sum(r["ranked_first"] == "1" for r in rows)
+    replied = sum(r["correct"] == "1" for r in rows)
+    assert f"(the paper's measure): kille {ranked} of 6; replies naming it: {replied} of 6" in text
+    theirs = read_csv(tmp_path / "baseline" / "generalisation.csv")
+    assert all(r["answered"] for r in theirs)  # the paper's algorithm names the closest match
+    assert all((r["correct"] == "1") == (r["ranked_first"] == "1") for r in theirs)
+    assert "the paper's algorithm names the closest match" in text
 
 
 def test_the_hard_world_makes_no_more_instances_than_it_has(hard_objects: Path) -> None:

@@ -38,8 +38,14 @@ def test_rotation_table_and_counts_follow_the_raw_results(
             assert f"{float(row['own_score']):.3f}" in cell
             assert cell.endswith("✗") == (row["correct"] == "0")
     wrong = report_table(tmp_path / "report.md", "Misrecognised")
-    for angle, cell in zip((0, 45, 180), wrong[1][1:], strict=True):
-        assert int(cell) == sum(r["correct"] == "0" for r in rows if int(r["angle"]) == angle)
+    assert [line[0] for line in wrong[1:4]] == [
+        "kille: reply", "kille: refused", "kille: highest score",
+    ]  # fmt: skip
+    for column, angle in enumerate((0, 45, 180), start=1):
+        at = [r for r in rows if int(r["angle"]) == angle]
+        assert int(wrong[1][column]) == sum(r["correct"] == "0" for r in at)
+        assert int(wrong[2][column]) == sum(not r["answered"] for r in at)
+        assert int(wrong[3][column]) == sum(r["ranked_first"] == "0" for r in at)
     assert "At 45°:" in (tmp_path / "report.md").read_text(encoding="utf-8")
 
 
