@@ -95,7 +95,7 @@ class HandMask:
         chroma = ycrcb[..., 1:].astype(np.float64)
         like = _near(chroma, chroma[seed], self.tone_distance) & skin
         joined = cv2.morphologyEx(like.astype(np.uint8), cv2.MORPH_CLOSE, _CLOSING)
-        count, labels = cv2.connectedComponents(joined, connectivity=8)
+        _, labels = cv2.connectedComponents(joined, connectivity=8)
         touching = np.unique(labels[seed & like])
         hand = np.isin(labels, touching[touching > 0]) & like
         if hand.sum() < self.min_pixels or hand.sum() > self.max_fraction * inside.sum():
