@@ -15,9 +15,10 @@ FOUNDATION = {
     "kille.yaml_limits",
     "kille.files",
     "kille.memory_folder",
+    "kille.colour_temperature",
 }
 """Top-level modules every part may use: the errors, the RGB-D frame, the YAML reader and its
-limits, the one file writer, the checked memory folder."""
+limits, the one file writer, the checked memory folder, the colour of light."""
 
 BELOW_AGENT = ("engine", "parser", "perception", "backends", "speech")
 

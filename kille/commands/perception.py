@@ -112,11 +112,14 @@ def run_perceive(args: argparse.Namespace) -> int:
     the scene object it shows where the backend knows (synthetic scenes)."""
     from kille.perception.depth_band import DepthBandSegmenter
     from kille.perception.observation import Observer
+    from kille.perception.search_config import SearchConfig
     from kille.perception.tabletop import TabletopSegmenter
 
     frame = _read_frames(args, 1)[0]
     segmenter: Segmenter = (
-        TabletopSegmenter() if args.segmenter == "tabletop" else DepthBandSegmenter()
+        TabletopSegmenter(**SearchConfig.default().segmentation)
+        if args.segmenter == "tabletop"
+        else DepthBandSegmenter()
     )
     observer = Observer(segmenter)
     objects = [_object_summary(observer, frame, s) for s in segmenter.segment(frame)]

@@ -39,7 +39,7 @@ from kille.evaluation.grounding_cases import (
     fitting,
     generate_cases,
 )
-from kille.evaluation.grounding_scenes import GeneratedScene, generate_scene
+from kille.evaluation.grounding_scenes import GeneratedScene, generate_scene, light_temperature
 from kille.evaluation.progress import Progress
 from kille.evaluation.reporting import Cell, Report, write_csv
 from kille.evaluation.unknown import UnknownResults, run_unknown
@@ -221,7 +221,8 @@ def paper_scene(seed: int) -> tuple[GeneratedScene, list[tuple[str, Description]
 
 def run_paper(setting: GroundingSetting, results: Results, progress: Progress) -> None:
     """The paper's experiment: each utterance grounded in ``repetitions`` frames, the light
-    drawn afresh for each (ambient 0.2–0.7, intensity 0.3–1.1, any direction from above)."""
+    drawn afresh for each (ambient 0.2–0.7, intensity 0.3–1.1, any direction from above, colour
+    temperature 2700–8000 K)."""
     rng = np.random.default_rng(setting.seed + 1)
     parser = IncrementalParser()
     made = 0
@@ -239,6 +240,7 @@ def run_paper(setting: GroundingSetting, results: Results, progress: Progress) -
                     intensity=float(rng.uniform(0.3, 1.1)),
                     ambient=float(rng.uniform(0.2, 0.7)),
                     direction=(*rng.uniform(-0.8, 0.8, 2), 1.0),
+                    temperature=light_temperature(rng),
                 )
                 frames.append(backend.read())
         for number, (target, description) in enumerate(targets, start=1):

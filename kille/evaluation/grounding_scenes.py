@@ -46,6 +46,8 @@ BODIES = {
 TABLE_X = (-0.5, 0.5)
 TABLE_Y = (1.2, 1.8)
 """Where objects stand (within the default table, all of it in view)."""
+TEMPERATURES = (2700.0, 8000.0)
+"""Colour temperatures of the light (Kelvin): from a warm bulb to a cool overcast day."""
 GAP = 0.025
 """Least clearance between two objects' footprints (metres)."""
 
@@ -125,9 +127,10 @@ class GeneratedScene:
 def generate_scene(seed: int, count: int | None = None, name: str | None = None) -> GeneratedScene:
     """A scene of ``count`` objects (0–20 drawn from the seed when None) on the table.
 
-    Lighting, table colour and the objects' colours, bodies, textures and places all come from
-    the seed; objects stand at least :data:`GAP` apart. Some objects are placed deliberately in
-    front of, behind or beside another, so that projective relations are tested at their edges.
+    Lighting (its strength, direction and colour temperature), table colour and the objects'
+    colours, bodies, textures and places all come from the seed; objects stand at least
+    :data:`GAP` apart. Some objects are placed deliberately in front of, behind or beside
+    another, so that projective relations are tested at their edges.
     """
     rng = np.random.default_rng(seed)
     count = int(rng.integers(0, 21)) if count is None else count
@@ -144,6 +147,7 @@ def generate_scene(seed: int, count: int | None = None, name: str | None = None)
         "ambient": round(float(rng.uniform(0.25, 0.6)), 3),
         "intensity": round(float(rng.uniform(0.45, 1.0)), 3),
         "direction": [round(float(v), 3) for v in (*rng.uniform(-0.6, 0.6, 2), 1.0)],
+        "temperature": light_temperature(rng),
     }
     document = {
         "version": 1,
@@ -154,6 +158,12 @@ def generate_scene(seed: int, count: int | None = None, name: str | None = None)
     }
     properties = _properties(objects, dark, lights)
     return GeneratedScene(name or f"scene-{seed}", document, tuple(objects), properties)
+
+
+def light_temperature(rng: np.random.Generator) -> float:
+    """A light's colour temperature: uniform in mired (10^6 / K) from :data:`TEMPERATURES`."""
+    low, high = (1e6 / kelvin for kelvin in TEMPERATURES)
+    return round(1e6 / float(rng.uniform(high, low)), -1)
 
 
 def _object(rng: np.random.Generator, index: int, placed: list[SceneObject]) -> SceneObject | None:
@@ -247,6 +257,9 @@ def _properties(objects: list[SceneObject], dark: bool, lights: dict[str, Any]) 
     found = [f"objects {size}", "dark table" if dark else "wooden table"]
     light = float(lights["ambient"]) + float(lights["intensity"])
     found.append("dim light" if light < 0.9 else "bright light" if light > 1.3 else "medium light")
+    kelvin = float(lights["temperature"])
+    warmth = "warm" if kelvin < 4500 else "cool" if kelvin > 7500 else "white"
+    found.append(f"{warmth} light")
     colours = [o.colour for o in objects]
     if len(colours) != len(set(colours)):
         found.append("repeated colours")

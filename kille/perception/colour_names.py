@@ -9,11 +9,14 @@ Kinect tends to see them) that tolerates shading:
   compared with each prototype *dimmed or brightened to the pixel's lightness* (within
   ``shading``, the range of brightness factors a lit surface shows), so only its chromaticity
   and any lightness outside that range count;
+- **light colour**: pixels come already corrected for the light's colour
+  (:mod:`kille.perception.illumination`), so a white cup under a warm bulb is named white;
 - **dominant colour**: an object's colour is the name most of its pixels get, a label band or
   print does not change it. Names that differ only in lightness (white, grey, black) are told
-  apart on the object's lit side: the 70th percentile of the lightness of its achromatic
-  pixels, relative to the frame's bright reference, is given the nearest of their prototype
-  lightnesses (so grey is not white, however the light falls).
+  apart by the object's *reflectance* (its luminance as if it faced the light, over the frame's
+  brightest surface: :class:`~kille.perception.illumination.Illumination`): the median over its
+  achromatic pixels gets the family name whose reflectance is nearest on a log scale (so a
+  white box in its own shade is not grey, nor a grey box in full light white).
 """
 
 from __future__ import annotations
@@ -25,11 +28,14 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
+from kille.errors import PerceptionError
+
 FloatArray = NDArray[np.float32]
 
 FAMILIES: tuple[tuple[str, ...], ...] = (("white", "grey", "black"),)
-"""Names that differ in lightness only: decided by the lit side's lightness."""
-LIT_PERCENTILE = 70.0
+"""Names that differ in lightness only: decided by the object's reflectance."""
+REFLECTANCES = {"white": 0.95, "grey": 0.5, "black": 0.12}
+"""Reflectance of each lightness name (relative to the frame's brightest surface)."""
 
 
 def rgb_to_lab(rgb: NDArray[np.uint8]) -> FloatArray:
@@ -57,6 +63,8 @@ class ColourNames:
         shading: Range of ``(L + 16)`` ratios between a pixel and a prototype that count as the
             same surface under other light (no lightness penalty inside it).
         scale: Lab distance at which a pixel's closeness to a word reaches 0 (the map).
+        reflectances: Reflectance of the words that differ in lightness only (white, grey,
+            black), relative to the frame's brightest surface.
     """
 
     words: tuple[str, ...]
@@ -64,7 +72,7 @@ class ColourNames:
     owners: NDArray[np.intp]
     shading: tuple[float, float] = (0.5, 1.2)
     scale: float = 40.0
-    _lightness: dict[str, float] = field(default_factory=dict, compare=False)
+    reflectances: Mapping[str, float] = field(default_factory=lambda: dict(REFLECTANCES))
 
     @classmethod
     def from_rgb(
@@ -72,14 +80,20 @@ class ColourNames:
         words: Mapping[str, Sequence[Sequence[int]]],
         shading: tuple[float, float] = (0.5, 1.2),
         scale: float = 40.0,
+        reflectances: Mapping[str, float] | None = None,
     ) -> ColourNames:
         """The model of ``{word: [[r, g, b], ...]}`` prototypes."""
         names = tuple(words)
         rgb = [colour for word in names for colour in words[word]]
         owners = np.asarray([i for i, word in enumerate(names) for _ in words[word]], np.intp)
         lab = rgb_to_lab(np.asarray(rgb, dtype=np.uint8).reshape(-1, 3))
-        lightness = {w: float(lab[owners == i, 0].mean()) for i, w in enumerate(names)}
-        return cls(names, lab.astype(np.float32), owners, shading, scale, lightness)
+        known = dict(REFLECTANCES if reflectances is None else reflectances)
+        wrong = [w for w, v in known.items() if w not in names or not 0.0 < v <= 1.5]
+        if wrong:
+            raise PerceptionError(
+                f"colour reflectances must be of known colour words and in (0, 1.5]: {wrong}"
+            )
+        return cls(names, lab.astype(np.float32), owners, shading, scale, known)
 
     def distances(self, lab: FloatArray) -> FloatArray:
         """N×W shading-tolerant Lab distance of each pixel to each word's nearest prototype."""
@@ -106,13 +120,15 @@ class ColourNames:
         closeness: FloatArray = np.clip(1.0 - distances[:, index] / self.scale, 0.0, 1.0)
         return closeness.astype(np.float32)
 
-    def shares(self, lab: FloatArray, reference: float = 100.0) -> dict[str, float]:
+    def shares(
+        self, lab: FloatArray, reflectance: FloatArray | None = None
+    ) -> dict[str, float]:
         """The share of an object's pixels each word names (summing to 1; {} for no pixels).
 
         Args:
-            lab: The object's pixels (N×3 Lab).
-            reference: The frame's bright reference lightness (see :func:`reference_lightness`);
-                lightness families are judged relative to it.
+            lab: The object's pixels (N×3 Lab, corrected for the light's colour).
+            reflectance: Their reflectances (N; see the module's description); without them,
+                the lightness names are told apart by Lab lightness alone.
         """
         pixels = np.asarray(lab, dtype=np.float32).reshape(-1, 3)
         if len(pixels) == 0:
@@ -120,27 +136,25 @@ class ColourNames:
         nearest = self.distances(pixels).argmin(axis=1)
         counts = np.bincount(nearest, minlength=len(self.words)).astype(np.float64)
         for family in FAMILIES:
-            members = [self.words.index(w) for w in family if w in self.words]
+            members = [self.words.index(w) for w in family if w in self.reflectances]
             inside = np.isin(nearest, members)
             if len(members) < 2 or not inside.any():
                 continue
-            lit = float(np.percentile(pixels[inside, 0], LIT_PERCENTILE)) * 100.0 / reference
-            chosen = min(members, key=lambda i: abs(self._lightness[self.words[i]] - lit))
+            if reflectance is None:
+                value = float(np.median(pixels[inside, 0])) / 100.0
+            else:
+                value = float(np.median(np.asarray(reflectance).reshape(-1)[inside]))
+            logged = np.log(max(value, 1e-3))
+            chosen = min(
+                members, key=lambda i: abs(np.log(self.reflectances[self.words[i]]) - logged)
+            )
             total = counts[members].sum()
             counts[members] = 0.0
             counts[chosen] = total
         shares = counts / counts.sum()
         return {word: float(shares[i]) for i, word in enumerate(self.words) if shares[i] > 0}
 
-    def dominant(self, lab: FloatArray, reference: float = 100.0) -> str | None:
+    def dominant(self, lab: FloatArray, reflectance: FloatArray | None = None) -> str | None:
         """The name most of the object's pixels get (None for no pixels)."""
-        shares = self.shares(lab, reference)
+        shares = self.shares(lab, reflectance)
         return max(shares, key=lambda word: shares[word]) if shares else None
-
-
-def reference_lightness(lab: FloatArray) -> float:
-    """The frame's bright reference: the 99th percentile of its lightness (at least 30)."""
-    pixels = np.asarray(lab, dtype=np.float32).reshape(-1, 3)
-    if len(pixels) == 0:
-        return 100.0
-    return max(float(np.percentile(pixels[:, 0], 99.0)), 30.0)

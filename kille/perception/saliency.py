@@ -19,7 +19,8 @@ from numpy.typing import NDArray
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.colour_names import ColourNames, reference_lightness, rgb_to_lab
+from kille.perception.colour_names import ColourNames, rgb_to_lab
+from kille.perception.illumination import Illumination, estimate_illumination, surface_normals
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 
@@ -65,10 +66,31 @@ class FrameContext:
         return (int(self.region.shape[0]), int(self.region.shape[1]))
 
     @cached_property
-    def lab(self) -> FloatMap:
-        """N×3 CIE Lab colours of the region's points (L 0–100, a and b about −128–127)."""
+    def illumination(self) -> Illumination:
+        """The frame's light (:mod:`kille.perception.illumination`)."""
+        up = tuple(float(v) for v in self.plane.normal)
+        return estimate_illumination(self.frame, (up[0], up[1], up[2]), self.region, self.stride)
+
+    @cached_property
+    def rgb(self) -> NDArray[np.uint8]:
+        """N×3 colours of the region's points, as under white light."""
         rgb = self.frame.rgb[:: self.stride, :: self.stride]
-        return rgb_to_lab(rgb[self.rows, self.columns])
+        return self.illumination.neutral(rgb[self.rows, self.columns])
+
+    @cached_property
+    def lab(self) -> FloatMap:
+        """N×3 CIE Lab colours of the region's points as under white light (L 0–100, a and b
+        about −128–127)."""
+        return rgb_to_lab(self.rgb)
+
+    @cached_property
+    def reflectance(self) -> FloatMap:
+        """N reflectances of the region's points: luminance as if facing the light, over the
+        frame's brightest surface (:class:`~kille.perception.illumination.Illumination`)."""
+        grid = self.frame.points()[:: self.stride, :: self.stride]
+        normals = surface_normals(grid)[self.rows, self.columns]
+        rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
+        return self.illumination.reflectance(rgb, normals)
 
     @cached_property
     def points(self) -> NDArray[np.float32]:
@@ -177,12 +199,9 @@ def object_colours(
     """The share of each colour name among an object's pixels (computed once per frame)."""
     key = ("colours", id(model), id(segment))
     if key not in context.memo:
-        reference_key = ("colour-reference",)
-        if reference_key not in context.memo:
-            rgb = context.frame.rgb[:: 4 * context.stride, :: 4 * context.stride]
-            context.memo[reference_key] = reference_lightness(rgb_to_lab(rgb))
-        lab = context.lab[context.members(segment)]
-        context.memo[key] = (segment, model.shares(lab, context.memo[reference_key]))
+        members = context.members(segment)
+        shares = model.shares(context.lab[members], context.reflectance[members])
+        context.memo[key] = (segment, shares)
     return dict(context.memo[key][1])
 
 

@@ -173,7 +173,13 @@ def _operator_factories(spec: Mapping[str, Any]) -> dict[str, OperatorFactory]:
         low, high = (float(v) for v in spec.get("shading", (0.5, 1.2)))
         named = {str(w): list(p) for w, p in spec["words"].items() if not isinstance(p, str)}
         aliases = {str(w): str(p) for w, p in spec["words"].items() if isinstance(p, str)}
-        model = ColourNames.from_rgb(named, (low, high), float(spec.get("scale", 40.0)))
+        reflectances = spec.get("reflectance")
+        model = ColourNames.from_rgb(
+            named,
+            (low, high),
+            float(spec.get("scale", 40.0)),
+            None if reflectances is None else {str(w): float(v) for w, v in reflectances.items()},
+        )
         for alias, word in aliases.items():
             if word not in named:
                 raise PerceptionError(f"colour {alias!r} is another name for unknown {word!r}")

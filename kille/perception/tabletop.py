@@ -63,7 +63,8 @@ class TabletopSegmenter:
         max_planes: Planes looked for before choosing the support.
         min_plane_fraction: A plane needs at least this fraction of the points to count.
         parallel_degrees: Largest angle between the dominant plane and a candidate support.
-        cluster_radius: Largest gap (metres) inside one object.
+        cluster_radius: Largest gap (metres) inside one object (the packaged visual-search
+            configuration's: objects 1.5 cm apart stay two segments).
         min_points: Smallest cluster, in subsampled points.
         random_state: Seed of the RANSAC sampling.
     """
@@ -78,7 +79,7 @@ class TabletopSegmenter:
         max_planes: int = 3,
         min_plane_fraction: float = 0.1,
         parallel_degrees: float = 20.0,
-        cluster_radius: float = 0.02,
+        cluster_radius: float = 0.012,
         min_points: int = 40,
         random_state: int = 0,
     ) -> None:

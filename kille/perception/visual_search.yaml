@@ -13,6 +13,10 @@ processors:
     threshold: 0.75        # a colour holds when it covers at least 3/4 of what the dominant one does
     scale: 40.0            # Lab distance at which a pixel stops being salient
     shading: [0.5, 1.2]    # (L + 16) ratios to a prototype that count as the same surface
+    reflectance:           # white, grey, black: told apart by reflectance (the brightest surface in view ~1)
+      white: 0.95
+      grey: 0.5
+      black: 0.12
     words:                 # prototypes: the XKCD survey's centroid, then colours as a Kinect sees them
       red: [[229, 0, 0], [150, 35, 30], [200, 40, 40]]
       green: [[21, 176, 26], [40, 110, 50], [60, 160, 70]]

@@ -261,6 +261,8 @@ def test_perceive_says_why_it_sees_nothing_and_names_what_it_sees(capsys) -> Non
     )
     lines = out.splitlines()[1:]
     assert code == 0 and all(line.startswith("  segment ") for line in lines)
-    assert {"book-1", "teddy-bear-1"} <= {line.rsplit("shows ", 1)[-1] for line in lines}
+    shown = [line.rsplit("shows ", 1)[-1] for line in lines]
+    assert len(shown) == len(set(shown)), "a segment is one physical object, reported once"
+    assert {"book-1", "shoe-box-1", "teddy-bear-1"} <= set(shown)
     code, out, _ = _run(capsys, "perceive", "--backend", "synthetic:small", "--show", "cup-1")
     assert out.splitlines()[1].endswith("shows cup-1")

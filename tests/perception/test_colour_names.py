@@ -1,11 +1,13 @@
-"""The named-colour model: shading-tolerant names, the dominant colour, grey is not white."""
+"""The named-colour model: shading-tolerant names, the dominant colour, grey is not white (by
+reflectance, which :mod:`kille.perception.illumination` estimates; tests/perception/
+test_illumination.py renders it)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from kille.perception.colour_names import ColourNames, reference_lightness, rgb_to_lab
+from kille.perception.colour_names import ColourNames, rgb_to_lab
 from kille.perception.saliency import ColourSaliency
 from kille.perception.search_config import SearchConfig
 
@@ -28,24 +30,32 @@ def shaded(rgb: tuple[int, int, int], factor: float, count: int = 50) -> np.ndar
     return rgb_to_lab(pixels.astype(np.uint8))
 
 
+def reflectance(rgb: tuple[int, int, int], count: int = 50) -> np.ndarray:
+    """What the illumination estimate gives a surface, whatever the light: its luminance over
+    that of the brightest surface in view (here a white slightly brighter than the author's)."""
+    luma = float(np.dot(rgb, (0.299, 0.587, 0.114)))
+    return np.full(count, luma / 250.0, dtype=np.float32)
+
+
 @pytest.mark.parametrize("name", list(AUTHORS))
 @pytest.mark.parametrize("factor", [0.6, 0.8, 1.0])
 def test_an_author_s_colour_keeps_its_name_in_shade(name: str, factor: float) -> None:
-    # the frame's bright reference dims with the light (a white wall, lit alike)
-    reference = float(shaded((238, 238, 232), factor)[0, 0])
-    assert model().dominant(shaded(AUTHORS[name], factor), reference) == name
+    assert model().dominant(shaded(AUTHORS[name], factor), reflectance(AUTHORS[name])) == name
 
 
-def test_grey_is_not_white_and_white_is_not_grey() -> None:
-    reference = 95.0
-    assert model().dominant(shaded(AUTHORS["grey"], 1.0), reference) == "grey"
-    assert model().dominant(shaded(AUTHORS["white"], 0.85), reference) == "white"
+def test_grey_is_not_white_and_white_is_not_grey_whatever_their_lightness() -> None:
+    # a white face in shade is darker than a grey face in full light: reflectance decides
+    dim_white, lit_grey = shaded(AUTHORS["white"], 0.4), shaded(AUTHORS["grey"], 1.5)
+    assert dim_white[0, 0] < lit_grey[0, 0]
+    assert model().dominant(dim_white, reflectance(AUTHORS["white"])) == "white"
+    assert model().dominant(lit_grey, reflectance(AUTHORS["grey"])) == "grey"
+    assert model().dominant(shaded(AUTHORS["black"], 1.5), reflectance(AUTHORS["black"])) == "black"
 
 
 def test_a_label_band_does_not_change_the_dominant_colour() -> None:
     body = shaded(AUTHORS["orange"], 0.9, 70)
     band = shaded((240, 240, 235), 0.9, 30)
-    shares = model().shares(np.concatenate([body, band]), 95.0)
+    shares = model().shares(np.concatenate([body, band]), reflectance(AUTHORS["orange"], 100))
     assert max(shares, key=shares.__getitem__) == "orange"
     assert shares["orange"] == pytest.approx(0.7, abs=0.05)
 
@@ -54,10 +64,18 @@ def test_no_pixels_name_nothing() -> None:
     assert model().shares(np.zeros((0, 3), dtype=np.float32)) == {}
     assert model().dominant(np.zeros((0, 3), dtype=np.float32)) is None
     assert rgb_to_lab(np.zeros((0, 3), dtype=np.uint8)).shape == (0, 3)
-    assert reference_lightness(np.zeros((0, 3), dtype=np.float32)) == 100.0
 
 
 def test_gray_is_another_name_for_grey() -> None:
     config = SearchConfig.default()
     gray, grey = config.operators["gray"](), config.operators["grey"]()
     assert isinstance(gray, ColourSaliency) and gray.word == grey.word == "grey"
+
+
+def test_reflectances_must_be_of_known_words_and_positive() -> None:
+    from kille.errors import PerceptionError
+
+    with pytest.raises(PerceptionError, match="reflectances"):
+        ColourNames.from_rgb({"white": [[255, 255, 255]]}, reflectances={"grey": 0.5})
+    with pytest.raises(PerceptionError, match="reflectances"):
+        ColourNames.from_rgb({"white": [[255, 255, 255]]}, reflectances={"white": 0.0})

@@ -24,6 +24,7 @@ from kille.backends.synthetic.scene import Lighting, Pose, Scene, TablePlace, bu
 from kille.backends.synthetic.scene_reader import load_scene
 from kille.backends.synthetic.sensor_model import SensorModel
 from kille.backends.synthetic.shapes import HAND_CONTACT
+from kille.colour_temperature import RANGE
 from kille.errors import SceneError
 from kille.frame import RGBDFrame
 
@@ -144,15 +145,21 @@ class SyntheticBackend(Backend):
         intensity: float | None = None,
         direction: tuple[float, float, float] | None = None,
         ambient: float | None = None,
+        temperature: float | None = None,
     ) -> None:
-        """Change the directional light's intensity or direction, or the ambient light."""
+        """Change the directional light's intensity or direction, the ambient light, or the
+        light's colour temperature (Kelvin)."""
         if direction is not None and not any(direction):
             raise SceneError("a light direction cannot be zero", path=self.scene.source)
+        if temperature is not None and not RANGE[0] <= temperature <= RANGE[1]:
+            message = f"a light's colour temperature must be {RANGE[0]:g}-{RANGE[1]:g} K"
+            raise SceneError(message, path=self.scene.source)
         self._lighting = replace(
             self._lighting,
             ambient=self._lighting.ambient if ambient is None else ambient,
             intensity=self._lighting.intensity if intensity is None else intensity,
             direction=self._lighting.direction if direction is None else direction,
+            temperature=self._lighting.temperature if temperature is None else temperature,
         )
 
     def jitter(self, position: float = 0.005, degrees: float = 4.0) -> None:

@@ -17,6 +17,7 @@ from kille.backends.synthetic.photos import photo_texture
 from kille.backends.synthetic.scene import Lighting, Pose, Scene, SceneObject
 from kille.backends.synthetic.shapes import Shape, make_shape
 from kille.backends.synthetic.textures import PHOTO, TEXEL, TEXTURE_SIZE, make_texture
+from kille.colour_temperature import light_gains
 
 Float = NDArray[np.float32]
 MAX_BLUR_LEVEL = 3
@@ -92,7 +93,8 @@ class Renderer:
     def _static_colour(self, lighting: Lighting) -> Float:
         if self._static_rgb is None or self._static_rgb[0] != lighting:
             shade = _shade(self._static.normals, lighting, _unit(lighting.direction))
-            self._static_rgb = (lighting, self._static.albedo * shade[..., None])
+            tinted = shade[..., None] * _gains(lighting)
+            self._static_rgb = (lighting, self._static.albedo * tinted)
         return self._static_rgb[1]
 
     def _cast_static(self) -> _Surface:
@@ -155,10 +157,11 @@ class Renderer:
         distance = self.camera_point(pose.position)[2]
         colour = _sample(self._texture(object_id, distance), coords)
         world_normals = _rotate_rows(normals, turn)
-        colour *= _shade(world_normals, lighting, light)[:, None]
+        gains = _gains(lighting)
+        colour *= _shade(world_normals, lighting, light)[:, None] * gains
         if lighting.specular > 0:
             view = -block.reshape(-1, 3)[nearer]
-            colour += _highlight(world_normals, view, lighting, light)[:, None]
+            colour += _highlight(world_normals, view, lighting, light)[:, None] * gains
         mask = nearer.reshape(block.shape[:2])
         rgb[rows, cols][mask] = colour
         depth[rows, cols][mask] = t[nearer]
@@ -291,6 +294,11 @@ def _highlight(normals: Float, view: Float, lighting: Lighting, light: Float) ->
     lit = (normals @ light) > 0
     strength = 255.0 * lighting.specular * lighting.intensity
     return np.asarray(strength * facing**lighting.shininess * lit, dtype=np.float32)
+
+
+def _gains(lighting: Lighting) -> Float:
+    """The light's colour as R, G, B gains (1, 1, 1 for white light)."""
+    return np.asarray(light_gains(lighting.temperature), dtype=np.float32)
 
 
 def _shade(normals: Float, lighting: Lighting, light: Float) -> Float:

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 
+from kille.colour_temperature import NEUTRAL
 from kille.errors import SceneError
 from kille.frame import Intrinsics
 
@@ -88,6 +89,8 @@ class Lighting:
         shininess: Blinn-Phong exponent of the highlights (higher: smaller, sharper).
         shadows: How much of the directional light objects take from the table and floor beneath
             them (0: no cast shadows, 1: only ambient light in the shadow).
+        temperature: Colour temperature of the light in Kelvin (6500: white; 2700: a warm
+            bulb, 10000: an overcast sky), see :mod:`kille.colour_temperature`.
     """
 
     ambient: float = 0.4
@@ -96,6 +99,7 @@ class Lighting:
     specular: float = 0.0
     shininess: float = 40.0
     shadows: float = 0.0
+    temperature: float = NEUTRAL
 
 
 @dataclass(frozen=True)

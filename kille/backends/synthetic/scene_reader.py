@@ -21,6 +21,7 @@ from kille.backends.synthetic.scene import (
 )
 from kille.backends.synthetic.textures import PHOTO, STYLES
 from kille.backends.synthetic.yaml_nodes import NodeReader
+from kille.colour_temperature import RANGE
 from kille.errors import SceneError
 from kille.frame import Intrinsics
 
@@ -133,7 +134,7 @@ def _sensor(node: NodeReader) -> Sensor:
 
 def _lighting(node: NodeReader) -> Lighting:
     entries = node.mapping(
-        {"ambient", "intensity", "direction", "specular", "shininess", "shadows"}
+        {"ambient", "intensity", "direction", "specular", "shininess", "shadows", "temperature"}
     )
     default = Lighting()
 
@@ -147,6 +148,7 @@ def _lighting(node: NodeReader) -> Lighting:
         specular=number("specular", default.specular, 0, 4),
         shininess=number("shininess", default.shininess, 1, 1000),
         shadows=number("shadows", default.shadows, 0, 1),
+        temperature=number("temperature", default.temperature, *RANGE),
     )
 
 

@@ -123,6 +123,18 @@ def test_relight_changes_brightness(small: SyntheticBackend) -> None:
         small.relight(direction=(0, 0, 0))
 
 
+def test_a_warm_light_reddens_and_a_cool_one_blues_the_scene(small: SyntheticBackend) -> None:
+    red, _, blue = small.read().rgb.reshape(-1, 3).astype(float).mean(axis=0)
+    small.relight(temperature=2700)
+    warm_red, _, warm_blue = small.read().rgb.reshape(-1, 3).astype(float).mean(axis=0)
+    assert warm_red > red + 10 and warm_blue < blue - 20
+    small.relight(temperature=10000)
+    cool_red, _, cool_blue = small.read().rgb.reshape(-1, 3).astype(float).mean(axis=0)
+    assert cool_red < red and cool_blue > blue
+    with pytest.raises(SceneError, match="colour temperature"):
+        small.relight(temperature=100)
+
+
 def test_frames_are_deterministic_given_the_seed() -> None:
     first = SyntheticBackend("small", seed=5).open()
     second = SyntheticBackend("small", seed=5).open()

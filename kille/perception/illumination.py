@@ -1,0 +1,216 @@
+"""The light falling on a frame, estimated from the frame itself, so colour naming can discount it.
+
+Colour words name surfaces, not the light on them: a white cup is white under a warm bulb and in
+the shade of its own side. Three estimates, each from the frame alone (a coarse grid of it):
+
+- **shading**: the ambient light plus one directional light, as a direction and a strength
+  (directional over ambient). A surface of one reflectance brightens with its normal's cosine to
+  the light, so over each connected part of what stands on the table (mostly one object: its
+  top, front and sides) the log luminance minus the log shading is about constant. The light is
+  the hypothesis (directions over the hemisphere above the table, a few strengths) that makes it
+  most nearly so (least absolute deviation; prints and labels are outliers it tolerates);
+- **anchor**: the luminance of the brightest surface, as if it faced the light (99th
+  percentile): the frame's white, as in lightness anchoring (Gilchrist). An object's
+  *reflectance* is its own fully-lit luminance over the anchor (about 0.9 for white paint, 0.5
+  for mid grey, 0.1 for black), whatever the light's strength and direction;
+- **colour** (von Kries): of the light temperatures 2500–10000 K, the one under which the most
+  of the frame's bright surfaces turn neutral (CIELAB chroma below :data:`NEUTRAL_CHROMA`);
+  a tie goes to the temperature nearest white light. Colours are then divided by that light's
+  gains (:mod:`kille.colour_temperature`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from kille.colour_temperature import LUMINANCE, NEUTRAL, light_gains
+from kille.frame import RGBDFrame
+
+FloatArray = NDArray[np.float32]
+
+FIT_POINTS = 4000
+"""Points of the parts above the table the shading is fitted on (at most)."""
+ANCHOR_POINTS = 6000
+"""Points of the whole frame the anchor and the light's colour are judged on (at most)."""
+STRENGTHS = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0)
+"""Directional over ambient light strengths tried."""
+DIRECTIONS = 120
+"""Light directions tried (a Fibonacci sphere's points above the table)."""
+KELVINS = tuple(float(1e6 / mired) for mired in np.linspace(100.0, 400.0, 31))
+"""Light temperatures tried: 2500–10000 K, evenly in mired."""
+NEUTRAL_CHROMA = 9.0
+"""CIELAB chroma below which a surface counts as neutral (white, grey)."""
+BRIGHT = 0.6
+"""Surfaces at least this share of the anchor are the bright ones the light colour is judged on."""
+DEPTH_STEP = 0.03
+"""Neighbouring grid points farther apart in depth than this are an edge: no normal there."""
+
+
+@dataclass(frozen=True)
+class Illumination:
+    """The light of one frame.
+
+    Attributes:
+        direction: Unit vector towards the directional light (camera frame).
+        strength: Directional light over ambient light.
+        anchor: Fully-lit luminance (0–255 scale) of the frame's brightest surface.
+        kelvin: The light's colour temperature.
+    """
+
+    direction: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    strength: float = 0.0
+    anchor: float = 255.0
+    kelvin: float = NEUTRAL
+
+    @property
+    def gains(self) -> FloatArray:
+        """The light's R, G, B gains."""
+        return _gains(self.kelvin)
+
+    def neutral(self, rgb: NDArray[np.uint8]) -> NDArray[np.uint8]:
+        """The colours as under white light (von Kries: each channel over the light's gain)."""
+        values = np.asarray(rgb, dtype=np.float32) / self.gains
+        neutral: NDArray[np.uint8] = np.clip(values + 0.5, 0, 255).astype(np.uint8)
+        return neutral
+
+    def reflectance(self, rgb: NDArray[np.uint8], normals: FloatArray) -> FloatArray:
+        """Per point: luminance as if facing the light, over the anchor (white ≈ 0.9)."""
+        luminance = np.asarray(self.neutral(rgb), dtype=np.float32) @ LUMINANCE.astype(np.float32)
+        shade = self._shade(normals)
+        result: FloatArray = (luminance / shade * (1.0 + self.strength) / self.anchor).astype(
+            np.float32
+        )
+        return result
+
+    def _shade(self, normals: FloatArray) -> FloatArray:
+        facing = np.nan_to_num(normals @ np.asarray(self.direction, dtype=np.float32), nan=0.0)
+        shade: FloatArray = (1.0 + self.strength * np.maximum(facing, 0.0)).astype(np.float32)
+        return shade
+
+
+def estimate_illumination(
+    frame: RGBDFrame, up: tuple[float, float, float], region: NDArray[np.bool_], stride: int
+) -> Illumination:
+    """The frame's light (see the module's description).
+
+    Args:
+        frame: The RGB-D frame.
+        up: The table's normal (camera frame).
+        region: bool grid (every ``stride``-th pixel) of the points above the table: each of
+            its connected parts is taken for a surface of one reflectance in the shading fit.
+        stride: Pixel step of ``region``.
+    """
+    points = frame.points()[::stride, ::stride]
+    normals = surface_normals(points).reshape(-1, 3)
+    rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
+    luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
+    usable = np.isfinite(normals).all(axis=1) & (rgb.max(axis=1) < 250) & (luminance > 4.0)
+    _, parts = cv2.connectedComponents(np.ascontiguousarray(region, dtype=np.uint8), connectivity=8)
+    parts = np.asarray(parts, dtype=np.intp).reshape(-1)
+    chosen = np.flatnonzero(usable & (parts > 0))
+    chosen = chosen[:: max(1, chosen.size // FIT_POINTS)]
+    direction, strength = _fit_shading(luminance[chosen], normals[chosen], parts[chosen], up)
+    light = Illumination(direction, strength)
+    whole = np.flatnonzero(usable)
+    whole = whole[:: max(1, whole.size // ANCHOR_POINTS)]
+    if whole.size == 0:
+        return light
+    lit = light.reflectance(rgb[whole], normals[whole]) * light.anchor
+    anchor = max(float(np.percentile(lit, 99)), 1.0)
+    kelvin = _light_colour(rgb[whole][lit >= BRIGHT * anchor])
+    light = Illumination(direction, strength, anchor, kelvin)
+    lit = light.reflectance(rgb[whole], normals[whole]) * anchor
+    return Illumination(direction, strength, max(float(np.percentile(lit, 99)), 1.0), kelvin)
+
+
+def surface_normals(points: FloatArray) -> FloatArray:
+    """H×W×3 unit normals of an organised point cloud, facing the camera (NaN where the depth
+    jumps: the slope to one neighbour differs from the slope to the other by :data:`DEPTH_STEP`)."""
+    across = np.full_like(points, np.nan)
+    down = np.full_like(points, np.nan)
+    across[:, 1:-1] = points[:, 2:] - points[:, :-2]
+    down[1:-1] = points[2:] - points[:-2]
+    depth = points[..., 2]
+    jump = np.zeros(depth.shape, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        jump[:, 1:-1] |= np.abs(depth[:, 2:] + depth[:, :-2] - 2 * depth[:, 1:-1]) > DEPTH_STEP
+        jump[1:-1] |= np.abs(depth[2:] + depth[:-2] - 2 * depth[1:-1]) > DEPTH_STEP
+    normals = np.cross(across, down)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+        away = np.sum(normals * points, axis=-1) > 0
+    normals[away] *= -1.0
+    normals[jump] = np.nan
+    result: FloatArray = normals.astype(np.float32)
+    return result
+
+
+def _fit_shading(
+    luminance: FloatArray,
+    normals: FloatArray,
+    parts: NDArray[np.intp],
+    up: tuple[float, float, float],
+) -> tuple[tuple[float, float, float], float]:
+    """The light direction and strength under which each part's luminance, shading removed,
+    deviates least from the part's own mean (summed absolute deviation)."""
+    order = np.argsort(parts, kind="stable")
+    _, counts = np.unique(parts[order], return_counts=True)
+    keep = np.repeat(counts >= 5, counts)
+    order, counts = order[keep], counts[counts >= 5]
+    if order.size == 0:
+        return (0.0, 0.0, -1.0), 0.0
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    log_luminance = np.log(luminance[order])
+    candidates = _directions(up)
+    facing = np.maximum(normals[order] @ candidates.T, 0.0)
+    best = (np.inf, candidates[0], 0.0)
+    for strength in STRENGTHS:
+        residual = log_luminance[:, None] - np.log1p(strength * facing)
+        means = np.add.reduceat(residual, starts, axis=0) / counts[:, None]
+        cost = np.abs(residual - np.repeat(means, counts, axis=0)).sum(axis=0)
+        choice = int(np.argmin(cost))
+        if cost[choice] < best[0] - 1e-6:
+            best = (float(cost[choice]), candidates[choice], strength)
+    x, y, z = (float(v) for v in best[1])
+    return (x, y, z), best[2]
+
+
+def _directions(up: tuple[float, float, float]) -> FloatArray:
+    """Unit directions more than ~10° above the table's plane (a Fibonacci sphere)."""
+    count = 2 * DIRECTIONS
+    index = np.arange(count) + 0.5
+    polar = np.arccos(1.0 - 2.0 * index / count)
+    azimuth = np.pi * (1.0 + 5**0.5) * index
+    sphere = np.stack(
+        [np.cos(azimuth) * np.sin(polar), np.sin(azimuth) * np.sin(polar), np.cos(polar)], axis=1
+    )
+    result: FloatArray = sphere[sphere @ np.asarray(up) > 0.17].astype(np.float32)
+    return result
+
+
+def _light_colour(bright: NDArray[np.uint8]) -> float:
+    """The temperature under which most bright surfaces are neutral (nearest white on a tie)."""
+    if len(bright) == 0:
+        return NEUTRAL
+    scores = []
+    for kelvin in KELVINS:
+        corrected = np.clip(bright.astype(np.float32) / _gains(kelvin), 0, 255).astype(np.uint8)
+        lab = cv2.cvtColor(corrected.reshape(-1, 1, 3), cv2.COLOR_RGB2Lab).reshape(-1, 3)
+        a, b = (lab[:, channel].astype(np.float32) - 128.0 for channel in (1, 2))
+        chroma = np.hypot(a, b)
+        scores.append(int(np.count_nonzero(chroma < NEUTRAL_CHROMA)))
+    best = max(scores)
+    if best == 0:
+        return NEUTRAL
+    tied = [k for k, s in zip(KELVINS, scores, strict=True) if s == best]
+    return min(tied, key=lambda k: abs(1e6 / k - 1e6 / NEUTRAL))
+
+
+@cache
+def _gains(kelvin: float) -> FloatArray:
+    return np.asarray(light_gains(kelvin), dtype=np.float32)

@@ -1,0 +1,83 @@
+"""The light estimated from a rendered frame: its colour temperature, and colour names that do
+not change with the light's colour, strength or direction."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kille.backends.synthetic.backend import SyntheticBackend
+from kille.backends.synthetic.scene_reader import parse_scene
+from kille.colour_temperature import light_gains
+from kille.errors import KilleError
+from kille.perception.illumination import Illumination
+from kille.perception.saliency import ColourSaliency, FrameContext, object_colours
+from kille.perception.search_config import SearchConfig
+from kille.perception.tabletop import TabletopSegmenter
+from kille.perception.visual_search import ground_truth_label
+
+OBJECTS = {
+    "white": ([238, 238, 232], "box", [0.12, 0.08, 0.07], -0.35, 1.35),
+    "grey": ([128, 128, 128], "box", [0.14, 0.1, 0.12], -0.1, 1.55),
+    "black": ([32, 32, 34], "cylinder", [0.07, 0.07, 0.2], 0.12, 1.35),
+    "red": ([200, 35, 35], "box", [0.09, 0.09, 0.09], 0.35, 1.5),
+    "blue": ([40, 70, 175], "cylinder", [0.06, 0.06, 0.15], 0.0, 1.75),
+    "yellow": ([232, 205, 50], "box", [0.1, 0.1, 0.05], 0.3, 1.25),
+}
+
+
+def scene_text(kelvin: float, ambient: float, intensity: float, direction: list[float]) -> str:
+    objects = "\n".join(
+        f"  - {{id: {name}, category: thing, shape: {shape}, size: {size}, colour: {colour},"
+        f" place: {{x: {x}, y: {y}, yaw: 20}}}}"
+        for name, (colour, shape, size, x, y) in OBJECTS.items()
+    )
+    return (
+        f"version: 1\nlights: {{ambient: {ambient}, intensity: {intensity}, direction: "
+        f"{direction}, temperature: {kelvin}}}\ntable: {{colour: [150, 112, 78], texture: "
+        f"{{style: wood}}}}\nobjects:\n{objects}\n"
+    )
+
+
+LIGHTS = [
+    (2900.0, 0.3, 0.6, [0.4, 0.3, 1.0]),
+    (6500.0, 0.25, 1.0, [-0.5, -0.4, 1.0]),
+    (8500.0, 0.55, 0.9, [0.1, -0.6, 1.0]),
+]
+
+
+@pytest.mark.parametrize("light", LIGHTS, ids=lambda light: f"{light[0]:.0f}K")
+def test_colours_are_named_alike_under_warm_white_and_cool_light(light) -> None:
+    config = SearchConfig.default()
+    operator = config.operators["red"]()
+    assert isinstance(operator, ColourSaliency)
+    segmenter = TabletopSegmenter(**config.segmentation)
+    with SyntheticBackend(parse_scene(scene_text(*light))) as backend:
+        frame = backend.read()
+    prepared = segmenter.prepare(frame)
+    context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
+    kelvin = context.illumination.kelvin
+    assert abs(1e6 / kelvin - 1e6 / light[0]) < 25  # mired: within a tenth of the range tried
+    named = {}
+    for segment in segmenter.segments(prepared):
+        shares = object_colours(context, segment, operator.model)
+        named[ground_truth_label(frame, segment)] = max(shares, key=shares.__getitem__)
+    assert named == {name: name for name in OBJECTS}
+
+
+def test_white_light_has_unit_gains_and_warm_light_is_red() -> None:
+    assert np.allclose(light_gains(6500.0), 1.0)
+    red, _, blue = light_gains(2700.0)
+    assert red > 1.2 and blue < 0.6
+    red, _, blue = light_gains(10000.0)
+    assert red < 1.0 < blue
+    with pytest.raises(KilleError, match="colour temperature"):
+        light_gains(500.0)
+
+
+def test_von_kries_undoes_the_light_s_colour() -> None:
+    grey = np.asarray([[128, 128, 128]], dtype=np.float32)
+    under_bulb = np.clip(grey * light_gains(3000.0), 0, 255).astype(np.uint8)
+    assert under_bulb[0, 0] - under_bulb[0, 2] > 40
+    restored = Illumination(kelvin=3000.0).neutral(under_bulb).astype(int)
+    assert np.abs(restored - grey).max() <= 1
