@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from weakref import WeakKeyDictionary
 
 import cv2
 import numpy as np
@@ -93,10 +94,17 @@ class Illumination:
         return shade
 
 
+_ESTIMATES: WeakKeyDictionary[RGBDFrame, dict[tuple[object, ...], Illumination]] = (
+    WeakKeyDictionary()
+)
+"""Estimates already made, per frame (searches of one frame share them)."""
+
+
 def estimate_illumination(
     frame: RGBDFrame, up: tuple[float, float, float], region: NDArray[np.bool_], stride: int
 ) -> Illumination:
-    """The frame's light (see the module's description).
+    """The frame's light (see the module's description), estimated once per frame, table and
+    region.
 
     Args:
         frame: The RGB-D frame.
@@ -105,8 +113,28 @@ def estimate_illumination(
             its connected parts is taken for a surface of one reflectance in the shading fit.
         stride: Pixel step of ``region``.
     """
-    points = frame.points()[::stride, ::stride]
-    normals = surface_normals(points).reshape(-1, 3)
+    key = (tuple(round(float(v), 5) for v in up), stride, hash(np.packbits(region).tobytes()))
+    known = _ESTIMATES.setdefault(frame, {})
+    if key not in known:
+        known[key] = _estimate(frame, up, region, stride)
+    return known[key]
+
+
+_NORMALS: WeakKeyDictionary[RGBDFrame, dict[int, FloatArray]] = WeakKeyDictionary()
+
+
+def frame_normals(frame: RGBDFrame, stride: int) -> FloatArray:
+    """The frame's surface normals on every ``stride``-th pixel (computed once per frame)."""
+    known = _NORMALS.setdefault(frame, {})
+    if stride not in known:
+        known[stride] = surface_normals(frame.points()[::stride, ::stride])
+    return known[stride]
+
+
+def _estimate(
+    frame: RGBDFrame, up: tuple[float, float, float], region: NDArray[np.bool_], stride: int
+) -> Illumination:
+    normals = frame_normals(frame, stride).reshape(-1, 3)
     rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
     luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
     usable = np.isfinite(normals).all(axis=1) & (rgb.max(axis=1) < 250) & (luminance > 4.0)

@@ -180,7 +180,7 @@ class ObjectMemory:
         self.random_state = random_state
         self.instances_: list[StoredInstance] = []
         self._fitted: Matcher | None = None
-        self._thresholds: dict[str, float] = {}
+        self._thresholds: dict[str, tuple[dict[str, float], float]] = {}
 
     # -- learning ---------------------------------------------------------------------------
 
@@ -274,9 +274,11 @@ class ObjectMemory:
         best = int(np.argmax(scores))
         label, score = ranking[0]
         location = self._locate(observation, best)
-        return Recognition(label, score, ranking, location, self.unknown_threshold(label))
+        runner_up = ranking[1][0] if len(ranking) > 1 else None
+        threshold = self.unknown_threshold(label, runner_up)
+        return Recognition(label, score, ranking, location, threshold)
 
-    def unknown_threshold(self, label: str) -> float:
+    def unknown_threshold(self, label: str, runner_up: str | None = None) -> float:
         """The score an object needs to be a ``label`` at all, calibrated on the memory.
 
         From the memory's own score distributions: the *others* are the scores of every other
@@ -286,30 +288,42 @@ class ObjectMemory:
         :data:`UNKNOWN_MARGIN`, at least :data:`UNKNOWN_FLOOR`, never above the lowest own score
         (a taught example must stay known) nor :data:`UNKNOWN_CEILING`.
 
+        Args:
+            label: The best label.
+            runner_up: The second-best label of the object judged: its own scores against
+                ``label`` are left out of the others. An object that looks like both (a new
+                cup beside the paint cans of one shape) is one of two *known* categories, a
+                question for the ranking ("it might also be a paint can"), not an unknown one.
+
         Raises:
             PerceptionError: The label is unknown.
         """
         if label not in self._thresholds:
             self._thresholds[label] = self._calibrate(label)
-        return self._thresholds[label]
+        others, ceiling = self._thresholds[label]
+        highest = max((s for other, s in others.items() if other != runner_up), default=0.0)
+        return float(min(max(highest + UNKNOWN_MARGIN, UNKNOWN_FLOOR), ceiling))
 
-    def _calibrate(self, label: str) -> float:
+    def _calibrate(self, label: str) -> tuple[dict[str, float], float]:
+        """The best score of each other label against the label, and the threshold's ceiling
+        (the lowest own score, at most :data:`UNKNOWN_CEILING`)."""
         members = np.asarray([i.label == label for i in self.instances_])
         if not members.any():
             raise PerceptionError(f"no object is called {label!r}")
         own: list[float] = []
-        others: list[float] = []
+        others: dict[str, float] = {}
         for index, instance in enumerate(self.instances_):
             scores = self._scores(instance.features.descriptors, instance.colour, instance.size)
             mine = members.copy()
             mine[index] = False
             if not mine.any():
                 continue
-            (own if members[index] else others).append(float(scores[mine].max()))
-        threshold = max(max(others, default=0.0) + UNKNOWN_MARGIN, UNKNOWN_FLOOR)
-        if own:
-            threshold = min(threshold, min(own))
-        return float(min(threshold, UNKNOWN_CEILING))
+            best = float(scores[mine].max())
+            if members[index]:
+                own.append(best)
+            else:
+                others[instance.label] = max(others.get(instance.label, 0.0), best)
+        return others, float(min([UNKNOWN_CEILING, *own]))
 
     def reliability(self, label: str) -> Reliability:
         """Leave-one-out recognition of the label's instances by the rest of the memory.

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
 from kille.perception.colour_names import ColourNames, rgb_to_lab
-from kille.perception.illumination import Illumination, estimate_illumination, surface_normals
+from kille.perception.illumination import Illumination, estimate_illumination, frame_normals
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 
@@ -87,8 +87,7 @@ class FrameContext:
     def reflectance(self) -> FloatMap:
         """N reflectances of the region's points: luminance as if facing the light, over the
         frame's brightest surface (:class:`~kille.perception.illumination.Illumination`)."""
-        grid = self.frame.points()[:: self.stride, :: self.stride]
-        normals = surface_normals(grid)[self.rows, self.columns]
+        normals = frame_normals(self.frame, self.stride)[self.rows, self.columns]
         rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
         return self.illumination.reflectance(rgb, normals)
 

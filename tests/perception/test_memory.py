@@ -188,3 +188,16 @@ def test_the_unknown_threshold_is_calibrated_per_label(taught, probes):
     assert memory.recognise(probes["cup"]).known
     with pytest.raises(PerceptionError):
         memory.unknown_threshold("unicorn")
+
+
+def test_the_runner_up_does_not_raise_the_threshold_it_shares(taught, probes):
+    """An object like both the best label and its runner-up (a new cup among paint cans of one
+    shape) is one of two known categories: only the other labels' likeness counts."""
+    memory = _memory(taught, colour_weight=0.25, size_weight=0.0)  # others match at 0.27-0.33
+    alone = memory.unknown_threshold("cup")
+    shared = [memory.unknown_threshold("cup", runner_up=o) for o in taught if o != "cup"]
+    assert all(0.18 <= threshold <= alone for threshold in shared)
+    assert min(shared) < alone  # leaving out the closest other label lowers it
+    assert memory.unknown_threshold("cup", runner_up="no such label") == memory.unknown_threshold(
+        "cup"
+    )
