@@ -63,3 +63,11 @@ def test_expected_answers_come_from_the_scene_definition() -> None:
             assert case.determiner == "the" and len(case.referents) > 1
         if case.expected == "one":
             assert len(case.referents) == 1
+
+
+def test_generated_scenes_are_lit_by_light_of_varied_colour() -> None:
+    scenes = [generate_scene(seed, count=2) for seed in range(12)]
+    kelvins = [scene.document["lights"]["temperature"] for scene in scenes]
+    assert all(2700 <= k <= 8000 for k in kelvins) and max(kelvins) - min(kelvins) > 2000
+    warmths = {p for scene in scenes for p in scene.properties if p.endswith(" light")}
+    assert {"warm light", "white light"} <= warmths
