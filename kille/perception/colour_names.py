@@ -87,7 +87,9 @@ class ColourNames:
         rgb = [colour for word in names for colour in words[word]]
         owners = np.asarray([i for i, word in enumerate(names) for _ in words[word]], np.intp)
         lab = rgb_to_lab(np.asarray(rgb, dtype=np.uint8).reshape(-1, 3))
-        known = dict(REFLECTANCES if reflectances is None else reflectances)
+        known = dict(reflectances) if reflectances is not None else {
+            word: value for word, value in REFLECTANCES.items() if word in names
+        }
         wrong = [w for w, v in known.items() if w not in names or not 0.0 < v <= 1.5]
         if wrong:
             raise PerceptionError(
