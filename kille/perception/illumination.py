@@ -48,6 +48,8 @@ NEUTRAL_CHROMA = 9.0
 """CIELAB chroma below which a surface counts as neutral (white, grey)."""
 BRIGHT = 0.6
 """Surfaces at least this share of the anchor are the bright ones the light colour is judged on."""
+CLIPPED = 250
+"""A channel this bright is taken for clipped by the camera."""
 DEPTH_STEP = 0.03
 """Neighbouring grid points farther apart in depth than this are an edge: no normal there."""
 
@@ -74,8 +76,17 @@ class Illumination:
         return _gains(self.kelvin)
 
     def neutral(self, rgb: NDArray[np.uint8]) -> NDArray[np.uint8]:
-        """The colours as under white light (von Kries: each channel over the light's gain)."""
-        values = np.asarray(rgb, dtype=np.float32) / self.gains
+        """The colours as under white light (von Kries: each channel over the light's gain).
+
+        A clipped channel (:data:`CLIPPED` or more) was at least as bright as it shows: it is
+        raised to the pixel's brightest corrected channel that was not clipped (a white cup
+        under a warm bulb clips in red, and would otherwise turn cyan)."""
+        raw = np.asarray(rgb)
+        values = raw.astype(np.float32) / self.gains
+        clipped = raw >= CLIPPED
+        if clipped.any():
+            unclipped = np.where(clipped, 0.0, values).max(axis=-1, keepdims=True)
+            values = np.where(clipped, np.maximum(values, unclipped), values)
         neutral: NDArray[np.uint8] = np.clip(values + 0.5, 0, 255).astype(np.uint8)
         return neutral
 
@@ -137,7 +148,7 @@ def _estimate(
     normals = frame_normals(frame, stride).reshape(-1, 3)
     rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
     luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
-    usable = np.isfinite(normals).all(axis=1) & (rgb.max(axis=1) < 250) & (luminance > 4.0)
+    usable = np.isfinite(normals).all(axis=1) & (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
     _, parts = cv2.connectedComponents(np.ascontiguousarray(region, dtype=np.uint8), connectivity=8)
     parts = np.asarray(parts, dtype=np.intp).reshape(-1)
     chosen = np.flatnonzero(usable & (parts > 0))

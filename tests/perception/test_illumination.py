@@ -81,3 +81,11 @@ def test_von_kries_undoes_the_light_s_colour() -> None:
     assert under_bulb[0, 0] - under_bulb[0, 2] > 40
     restored = Illumination(kelvin=3000.0).neutral(under_bulb).astype(int)
     assert np.abs(restored - grey).max() <= 1
+
+
+def test_a_white_clipped_in_red_by_a_warm_light_stays_white() -> None:
+    white = np.asarray([[238, 238, 232]], dtype=np.float32)
+    under_bulb = np.clip(white * light_gains(2700.0), 0, 255).astype(np.uint8)
+    assert under_bulb[0, 0] == 255  # the camera clipped the red channel
+    restored = Illumination(kelvin=2700.0).neutral(under_bulb).astype(int)
+    assert np.abs(restored - white).max() <= 10
