@@ -18,11 +18,11 @@ from kille.engine.conditions import Bindings, groundings
 from kille.engine.domain import (
     BasicCondition,
     BasicEffect,
+    Case,
     ComplexCondition,
     Condition,
     EffectMode,
     NegatedCondition,
-    Relation,
     Rule,
     RuleKind,
 )
@@ -60,6 +60,7 @@ class AnchoredRule:
     bindings: tuple[tuple[str, str], ...]
     inputs: tuple[str, ...]
     parameters: tuple[str, ...]
+    every_case: bool = False
     _cache: dict[tuple[Value, ...], list[tuple[Effects, float]] | None] = field(
         default_factory=dict, compare=False, repr=False
     )
@@ -107,28 +108,106 @@ class AnchoredRule:
                 return assignment[name]
             raise KeyError(name)
 
-        start: Bindings = dict(self.bindings)
+        start: Bindings = {**assignment, **dict(self.bindings)}  # slots name inputs too
+        return self._per_grounding(start, lookup, parameters, functions)
+
+    def _per_grounding(
+        self,
+        start: Bindings,
+        lookup: Callable[[str], Value],
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]] | None:
+        """The rule's outcomes: those of the first case that holds, for each of its groundings;
+        with :attr:`every_case`, as OpenDial's ``Rule.getOutput``: the groundings of every case,
+        each taking the first case that holds with it (every slot filled). A probability
+        rule combines the groundings' outcomes as independent draws (an outcome table repeated
+        by another grounding counts once); a utility rule gathers them (the last utility of an
+        outcome counts). None when no case holds at all."""
+        alternatives: list[Bindings] = []
         for case in self.rule.cases:
             found = groundings(case.condition, lookup, start)
-            if not found:
+            if found and not self.every_case:  # the first case that holds decides
+                return self._case_outcomes(case, found, parameters, functions)
+            for grounding in found:
+                if not any(grounding.items() <= known.items() for known in alternatives):
+                    alternatives.append(grounding)
+        if not alternatives:
+            return None
+        if self.every_case and len(alternatives) > 1:  # OpenDial drops the empty grounding
+            alternatives = [a for a in alternatives if a != start] or alternatives
+        return self._combine(
+            [self._first_case(full, lookup, parameters, functions) for full in alternatives]
+        )
+
+    def _case_outcomes(
+        self,
+        case: Case,
+        found: list[Bindings],
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]]:
+        """The outcomes of one case, for each of its groundings, combined."""
+        return self._combine([self._outcomes(case, g, parameters, functions) for g in found])
+
+    def _combine(self, tables: list[list[tuple[Effects, float]]]) -> list[tuple[Effects, float]]:
+        """The outcomes of several groundings together: a probability rule's as independent
+        draws (a table repeated by another grounding counts once), a utility rule's gathered
+        (the last utility of an outcome counts)."""
+        if self.rule.kind is RuleKind.UTILITY:
+            gathered: dict[Effects, float] = {}
+            for outcomes in tables:
+                gathered.update(outcomes)
+            return list(gathered.items())
+        combined: list[tuple[Effects, float]] = [((), 1.0)]
+        seen: list[set[tuple[Effects, float]]] = []
+        for outcomes in tables:
+            table = set(outcomes)
+            if outcomes == [((), 1.0)] or table in seen:
                 continue
-            outcomes: list[tuple[Effects, float]] = []
-            for outcome in case.outcomes:
-                effects: list[GroundEffect] = []
-                weight = 0.0
-                for index, bound in enumerate(found):
-                    slots = {**assignment, **bound}
-                    filled = _fill(outcome.effects, slots, self.rule.priority, functions)
-                    if self.rule.kind is RuleKind.PROBABILITY:
-                        filled = [_specified(effect, functions) for effect in filled]
-                    effects.extend(filled)
-                    if index == 0:
-                        weight = evaluate(outcome.weight, parameters, slots, functions)
-                outcomes.append((tuple(effects), weight))
+            seen.append(table)
+            merged: dict[Effects, float] = {}
+            for left, p in combined:
+                for right, q in outcomes:
+                    merged[left + right] = merged.get(left + right, 0.0) + p * q
+            combined = list(merged.items())
+        return combined
+
+    def _first_case(
+        self,
+        full: Bindings,
+        lookup: Callable[[str], Value],
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]]:
+        """The outcomes of the first case that holds with every slot filled by ``full``
+        (normalised for a probability rule; no outcome when no case holds)."""
+        for case in self.rule.cases:
+            found = groundings(case.condition, lookup, full)
+            if any(g.keys() == full.keys() for g in found):
+                return self._outcomes(case, full, parameters, functions)
+        return [((), 1.0)] if self.rule.kind is RuleKind.PROBABILITY else []
+
+    def _outcomes(
+        self,
+        case: Case,
+        full: Bindings,
+        parameters: Callable[[str], Value],
+        functions: Functions,
+    ) -> list[tuple[Effects, float]]:
+        """A case's outcomes with the slots ``full`` (normalised for a probability rule)."""
+        outcomes: list[tuple[Effects, float]] = []
+        for outcome in case.outcomes:
+            filled = _fill(outcome.effects, full, self.rule.priority, functions)
             if self.rule.kind is RuleKind.PROBABILITY:
-                return _normalise(outcomes)
-            return outcomes
-        return None
+                filled = [
+                    _specified(ground, functions)
+                    for effect, ground in zip(outcome.effects, filled, strict=True)
+                    if not _reads_missing(effect, full)
+                ]
+            weight = evaluate(outcome.weight, parameters, full, functions)
+            outcomes.append((tuple(filled), weight))
+        return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
 
 
 def _fill(
@@ -163,6 +242,15 @@ def _is_call(text: str, functions: Functions) -> bool:
     return found is not None and found.group(1) in functions
 
 
+def _reads_missing(effect: BasicEffect, slots: Bindings) -> bool:
+    """Whether a probability rule's effect reads a slot that nothing fills (a variable not in
+    the state): OpenDial's rule then writes nothing (``a_m-prev = {a_m}`` keeps its value while
+    ``a_m`` is out of the state), where a variable that is None in some rows sets None there."""
+    if effect.mode is EffectMode.CLEAR or effect.value is None:
+        return False
+    return any(slot not in slots for slot in template(effect.value).slots)
+
+
 def _reads_none(raw: str, slots: Bindings) -> bool:
     """Whether the value reads a variable that is None (the effect then sets None)."""
     return any(slot in slots and slots[slot] is None for slot in template(raw).slots)
@@ -171,7 +259,7 @@ def _reads_none(raw: str, slots: Bindings) -> bool:
 def _call(text: str, functions: Functions) -> Value:
     found = _CALL.match(text)
     if found and found.group(1) in functions:
-        arguments = [evaluate_filled(a) for a in split_top_level(found.group(2), ",") if a]
+        arguments = [_call(a, functions) for a in split_top_level(found.group(2), ",") if a]
         try:
             result = functions[found.group(1)](*arguments)
         except Exception as error:  # a user function failed: say which one
@@ -206,15 +294,14 @@ def condition_variables(condition: Condition) -> list[str]:
     return condition_variables(condition.condition)
 
 
-def condition_slots(condition: Condition) -> set[str]:
-    """Slots a condition binds by matching (value templates and ``in`` enumerations)."""
+def condition_slots(condition: Condition) -> list[str]:
+    """The slots of a condition's variable and value templates, in order (OpenDial reads a slot
+    that names a state variable as an input: ``{i_u}`` in a value is the value of ``i_u``)."""
     if isinstance(condition, BasicCondition):
-        slots = set(template(condition.value).slots) if condition.value is not None else set()
-        if condition.relation is Relation.IN and not template(condition.variable).slots:
-            slots.add(condition.variable)
-        return slots
+        texts = [condition.variable] + ([condition.value] if condition.value is not None else [])
+        return [slot for text in texts for slot in template(text).slots]
     if isinstance(condition, ComplexCondition):
-        return set().union(*(condition_slots(part) for part in condition.conditions))
+        return [slot for part in condition.conditions for slot in condition_slots(part)]
     assert isinstance(condition, NegatedCondition)
     return condition_slots(condition.condition)
 
@@ -225,8 +312,8 @@ class _Reads:
 
     variables: tuple[str, ...]
     patterns: tuple[str, ...]
-    bound_by_conditions: frozenset[str]
-    effect_slots: tuple[str, ...]
+    slots: tuple[str, ...]
+    value_slots: frozenset[str]
     parameters: frozenset[str]
 
 
@@ -234,9 +321,26 @@ class _Reads:
 def _reads(rule: Rule) -> _Reads:
     read = [name for case in rule.cases for name in condition_variables(case.condition)]
     patterns = tuple(name for name in dict.fromkeys(read) if template(name).slots)
-    bound = frozenset().union(*(condition_slots(c.condition) for c in rule.cases))
     effect_slots, parameters = _effect_references(rule)
-    return _Reads(tuple(read), patterns, bound, tuple(effect_slots), frozenset(parameters))
+    slots = [slot for case in rule.cases for slot in condition_slots(case.condition)]
+    values = frozenset(slot for case in rule.cases for slot in value_slots(case.condition))
+    return _Reads(
+        tuple(read),
+        patterns,
+        tuple(dict.fromkeys(slots + effect_slots)),
+        values,
+        frozenset(parameters),
+    )
+
+
+def value_slots(condition: Condition) -> list[str]:
+    """The slots of a condition's value templates (bound by matching values)."""
+    if isinstance(condition, BasicCondition):
+        return list(template(condition.value).slots) if condition.value is not None else []
+    if isinstance(condition, ComplexCondition):
+        return [slot for part in condition.conditions for slot in value_slots(part)]
+    assert isinstance(condition, NegatedCondition)
+    return value_slots(condition.condition)
 
 
 class StateNames:
@@ -248,38 +352,54 @@ class StateNames:
 
 
 def anchor(
-    rule: Rule, model_id: str, state: StateNames, is_parameter: Callable[[str], bool]
+    rule: Rule,
+    model_id: str,
+    state: StateNames,
+    is_parameter: Callable[[str], bool],
+    every_case: bool = False,
 ) -> list[AnchoredRule]:
     """Anchor ``rule`` in a state with the given variables: one anchored rule per consistent
-    match of its variable-name templates."""
+    match of its variable-name templates.
+
+    A slot that a condition also binds from a value (``W`` in ``measure = {W}`` beside
+    ``comparative({W})``) is not anchored: the rule reads every variable the name matches and
+    picks one when the condition is evaluated, so a later case cannot fire once per other
+    match (OpenDial anchors such slots too, and its catch-all cases then win)."""
     names, known = state.sorted, state.known
     reads = _reads(rule)
-    read, bound_by_conditions = reads.variables, reads.bound_by_conditions
-    effect_slots, weight_parameters = reads.effect_slots, reads.parameters
-    anchorings = _anchorings(list(reads.patterns), names) if reads.patterns else [{}]
+    read, slots, weight_parameters = reads.variables, reads.slots, reads.parameters
+    free = reads.value_slots
+    anchorings = _anchorings(list(reads.patterns), names, free) if reads.patterns else [{}]
     anchored = []
     for bindings in anchorings:
         inputs: dict[str, None] = {}
         for name in read:
             filled = template(name).fill(bindings)
-            if filled in known and not is_parameter(filled):
+            pattern = template(filled)
+            if pattern.slots:
+                matching = (n for n in names if pattern.match(n) is not None)
+                inputs.update(dict.fromkeys(n for n in matching if not is_parameter(n)))
+            elif filled in known and not is_parameter(filled):
                 inputs[filled] = None
-        for slot in effect_slots:
-            if slot not in bound_by_conditions and slot not in bindings and slot in known:
-                if not is_parameter(slot):
-                    inputs[slot] = None
+        for slot in slots:
+            if slot not in bindings and slot in known and not is_parameter(slot):
+                inputs[slot] = None
         params = tuple(sorted(p for p in weight_parameters if p in known and is_parameter(p)))
         anchored.append(
-            AnchoredRule(rule, model_id, tuple(sorted(bindings.items())), tuple(inputs), params)
+            AnchoredRule(
+                rule, model_id, tuple(sorted(bindings.items())), tuple(inputs), params, every_case
+            )
         )
     return anchored
 
 
-def _anchorings(patterns: list[str], names: list[str]) -> list[dict[str, str]]:
+def _anchorings(
+    patterns: list[str], names: list[str], free: frozenset[str]
+) -> list[dict[str, str]]:
     options: list[list[dict[str, str]]] = []
     for pattern in patterns:
         matches = [m for m in (template(pattern).match(name) for name in names) if m is not None]
-        options.append(matches)
+        options.append([{k: v for k, v in m.items() if k not in free} for m in matches])
     if not options or any(not matches for matches in options):
         return [{}]
     result = []
