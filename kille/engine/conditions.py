@@ -55,11 +55,20 @@ def _most_specific(found: list[Bindings]) -> list[Bindings]:
 
 def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
     variable = template(condition.variable).fill(bindings)
+    name = template(variable)
+    if name.slots:  # a name still to match: against the variables read (OpenDial's case 1)
+        named: list[Bindings] = []
+        for known in list(bindings):
+            match = name.match(known)
+            if match is not None and _readable(lookup, known):
+                named += _basic(condition, lookup, {**bindings, **match})
+        return named
     try:
         actual = lookup(variable)
     except KeyError:
         if variable in bindings:  # a slot another condition bound: ``Day > 0`` after ``{Day}``
-            actual = bindings[variable]
+            bound = bindings[variable]
+            actual = parse_value(bound) if isinstance(bound, str) else bound  # "[]": a set
         elif condition.relation is Relation.IN and condition.value is not None:
             return _enumerate(variable, condition.value, bindings)
         else:
@@ -71,12 +80,21 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
             expected_text = "None"
     else:
         expected_text = template(condition.value or "None").fill(bindings)
-    found = _relation(condition.relation, actual, expected_text)
-    return [{**bindings, **extra} for extra in found]
+    return [{**bindings, **extra} for extra in _relation(condition.relation, actual, expected_text)]
+
+
+def _readable(lookup: Lookup, variable: str) -> bool:
+    try:
+        lookup(variable)
+    except KeyError:
+        return False
+    return True
 
 
 def _enumerate(variable: str, values_text: str, bindings: Bindings) -> list[Bindings]:
     values = parse_value(values_text)
+    if isinstance(values, tuple):  # a vector of numbers, in its order
+        return [{**bindings, variable: value} for value in values]
     if not isinstance(values, frozenset):
         return []
     return [{**bindings, variable: value} for value in sorted(values, key=sort_key)]
@@ -148,8 +166,8 @@ def prediction_match(predicted: Value, actual: Value, none_prob: float) -> float
 
 def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     pattern = template(expected_text)
-    if pattern.underspecified:
-        if actual is None:
+    if pattern.underspecified:  # None reads "None" to a pattern without slots (``*``)
+        if actual is None and pattern.slots:
             return []
         match = pattern.match(format_value(actual))
         return [] if match is None else [dict(match)]
@@ -158,9 +176,10 @@ def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
 
 def _contains(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     pattern = template(expected_text)
-    if isinstance(actual, frozenset):
+    if isinstance(actual, frozenset | tuple):
         found: list[Mapping[str, Value]] = []
-        for item in sorted(actual, key=sort_key):
+        items = actual if isinstance(actual, tuple) else sorted(actual, key=sort_key)
+        for item in items:
             if pattern.underspecified:
                 match = pattern.match(format_value(item))
                 if match is not None and match not in found:
@@ -175,7 +194,7 @@ def _contains(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
 
 def _in(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
     expected = parse_value(expected_text)
-    if isinstance(expected, frozenset):
+    if isinstance(expected, frozenset | tuple):
         return [{}] if any(values_equal(actual, item) for item in expected) else []
     if actual is None:
         return []
