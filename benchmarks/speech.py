@@ -6,10 +6,15 @@ speech to the first sample of the reply; Debian's human recordings (pocketsphinx
 
     python benchmarks/speech.py [--voices SPEC ...] [--stock-voices SPEC ...] [--snr DB]
                                 [--corpus FILE ...] [--models kille stock] [--no-latency]
+                                [--seen-voices SPEC ...]
 
-The corpus is every tutor utterance of scenarios/*.yaml (the games) plus any --corpus files
-(scenarios, or text files with one utterance a line). Targets, kille's model on the festival
-voices: WER <= 10 %, right act >= 90 %; real-time factor <= 0.3; median latency <= 300 ms.
+The corpus is every tutor utterance of scenarios/*.yaml (the games) and of the conversation
+corpus (tests/conversation/corpus.yaml), plus any --corpus files (scenarios, or text files with
+one utterance a line). Its held-out part (the utterances whose pattern, nouns and adjectives
+read as classes, language_model.held_out keeps out of the model's training sentences) gives
+the figures; the seen part is measured beside it for the --seen-voices. Targets, kille's model
+on the festival voices: WER <= 10 %, right act >= 90 %; real-time factor <= 0.3; median latency
+<= 300 ms.
 """
 
 from __future__ import annotations
@@ -30,7 +35,7 @@ from kille.backends.registry import open_backend
 from kille.parser.incremental import IncrementalParser
 from kille.parser.lexicon import Lexicon
 from kille.speech.audio import add_noise, chunks, read_wav
-from kille.speech.language_model import normalise
+from kille.speech.language_model import abstract, held_out, normalise, vocabulary_of
 from kille.speech.lexicon_recogniser import LexiconRecogniser
 from kille.speech.recogniser import SphinxRecogniser
 from kille.speech.scoring import word_error_rate
@@ -44,18 +49,28 @@ VOICES = (
     "espeak:en-us+f3@140",
 )
 TESTDATA = Path("/usr/share/pocketsphinx/test/data")
+CONVERSATION = ROOT / "tests" / "conversation" / "corpus.yaml"
 
 
 def corpus(extra: list[Path]) -> list[str]:
-    """The tutor's utterances of the scenarios (and of extra files), each once."""
+    """The tutor's utterances of the scenarios, the conversation corpus and extra files, each
+    once."""
     texts: list[str] = []
-    for path in [*sorted((ROOT / "scenarios").glob("*.yaml")), *extra]:
+    for path in [*sorted((ROOT / "scenarios").glob("*.yaml")), CONVERSATION, *extra]:
         if path.suffix in (".yaml", ".yml"):
-            steps = (yaml.safe_load(path.read_text("utf-8")) or {}).get("steps", [])
-            texts += [str(s["user"]) for s in steps if isinstance(s, dict) and "user" in s]
+            data = yaml.safe_load(path.read_text("utf-8")) or {}
+            texts += [str(s["user"]) for s in data.get("steps", []) if "user" in s]
+            texts += [str(u["say"]) for u in data.get("utterances", []) if "say" in u]
         else:
             texts += [line.strip() for line in path.read_text("utf-8").splitlines() if line.strip()]
     return list(dict.fromkeys(texts))
+
+
+def split(texts: list[str]) -> tuple[list[str], list[str]]:
+    """The held-out and the seen utterances (by their pattern over the packaged lexicon)."""
+    vocabulary = vocabulary_of(Lexicon.default())
+    held = [t for t in texts if held_out(abstract(normalise(t), vocabulary))]
+    return held, [t for t in texts if t not in held]
 
 
 def taught_lexicon(texts: list[str]) -> Lexicon:
@@ -164,9 +179,16 @@ def main() -> None:
     )
     parser.add_argument("--models", nargs="+", default=["kille", "stock"])
     parser.add_argument("--no-latency", action="store_true", help="skip the latency figure")
+    parser.add_argument(
+        "--seen-voices", nargs="*", default=list(VOICES[:2]), help="voices for the seen part"
+    )
     args = parser.parse_args()
     texts = corpus(args.corpus)
-    print(f"corpus: {len(texts)} utterances; noise {args.snr:g} dB SNR")
+    held, seen = split(texts)
+    print(
+        f"corpus: {len(texts)} utterances, {len(held)} held out, {len(seen)} of patterns in the"
+        f" model's training text; noise {args.snr:g} dB SNR"
+    )
     lexicon = taught_lexicon(texts)
     saved = Path(tempfile.mkdtemp(prefix="kille-bench-")) / "lexicon.yaml"
     lexicon.save(saved)
@@ -175,17 +197,24 @@ def main() -> None:
     models = {
         name: LexiconRecogniser(stock=name == "stock").recogniser(lexicon) for name in args.models
     }
-    print(f"{'voice':34} {'model':6} {'WER':>6} {'right act':>9} {'RTF':>5} {'revokes/utt':>11}")
+    print(
+        f"{'voice':34} {'model':6} {'part':5} {'WER':>6} {'right act':>9} {'RTF':>5}"
+        f" {'revokes/utt':>11}"
+    )
     for voice in args.voices:
         for name, recogniser in models.items():
             if name == "stock" and voice not in args.stock_voices:
                 continue
-            r = evaluate(recogniser, voice, texts, args.snr, saved)
-            print(
-                f"{voice:34} {name:6} {r['wer']:6.1%} {r['acts']:9.1%} {r['rtf']:5.2f}"
-                f" {r['revokes']:11.2f}",
-                flush=True,
-            )
+            parts = [("held", held)]
+            if name == "kille" and voice in args.seen_voices:
+                parts.append(("seen", seen))
+            for part, chosen in parts:
+                r = evaluate(recogniser, voice, chosen, args.snr, saved)
+                print(
+                    f"{voice:34} {name:6} {part:5} {r['wer']:6.1%} {r['acts']:9.1%}"
+                    f" {r['rtf']:5.2f} {r['revokes']:11.2f}",
+                    flush=True,
+                )
     if not args.no_latency:
         times = latencies("festival:kal_diphone", args.snr)
         for label, values in (("wall", [w for w, _ in times]), ("CPU", [c for _, c in times])):

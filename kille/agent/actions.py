@@ -25,6 +25,8 @@ ACTION_VARIABLE = "a_m"
 
 USER_ACT = "a_u"
 """The variable the tutor's dialogue act is written to."""
+USER_UTTERANCE = "u_u"
+"""The variable the tutor's words are written to (a recogniser's n-best list)."""
 
 ORDER_MARGIN = 0.05
 """How much better the other order of a pair must be described to be said instead of the

@@ -16,11 +16,12 @@ from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 
-from kille.agent.actions import USER_ACT, PerceptionActions, write_facts
+from kille.agent.actions import USER_ACT, USER_UTTERANCE, PerceptionActions, write_facts
 from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.engine import DialogueSystem, Module, load_domain
 from kille.engine.recorder import ReplyRecorder
+from kille.engine.values import parse_value
 from kille.errors import KilleError, ModelFileError, ParseError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.memory_folder import MANIFEST_FILE, MemoryFolder
@@ -255,10 +256,13 @@ class Agent:
         self._heard = 0
         write_facts(self.system, self.grounder.facts(grounding) if act is grounding.act else {})
         acts = {str(act): confidence}
+        heard = {" ".join(words): confidence}
         for alternative, probability in (alternatives or {}).items():
             other = str(_safe(self._parse(words_of(alternative)[:MAX_WORDS])))
             acts[other] = acts.get(other, 0.0) + probability
-        self.system.add_content(USER_ACT, acts)
+            said = " ".join(words_of(alternative))
+            heard[said] = heard.get(said, 0.0) + probability
+        self.system.add_contents({USER_UTTERANCE: _utterances(heard), USER_ACT: acts})
         replies = self.recorder.take(self.system)
         if not replies:
             self.system.add_content("unanswered", str(act))
@@ -373,6 +377,12 @@ def narrowed(question: DialogueAct, selection: Description) -> DialogueAct:
     old, new = main.canonical(), narrow.canonical()
     arguments = tuple(argument.replace(old, new, 1) for argument in question.arguments)
     return DialogueAct(question.kind, arguments, (narrow, *question.referents[1:]))
+
+
+def _utterances(heard: Mapping[str, float]) -> dict[str, float]:
+    """The utterances heard as values of ``u_u``: those a domain file would read as another
+    value (a number, a set, ``None``) left out, their probability going to None."""
+    return {text: p for text, p in heard.items() if text and parse_value(text) == text}
 
 
 def _safe(act: DialogueAct) -> DialogueAct:

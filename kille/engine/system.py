@@ -97,6 +97,13 @@ class DialogueSystem:
         self.observe(variable, _table(distribution))
         self.update()
 
+    def add_contents(self, contents: Mapping[str, object]) -> None:
+        """New evidence on several variables at once (each as in :meth:`add_content`), then
+        one update: rules triggered by any of them see all of them."""
+        for variable, distribution in contents.items():
+            self.observe(variable, _table(distribution))
+        self.update()
+
     def add_user_input(self, nbest: Mapping[str, float] | str) -> None:
         """An n-best list of user utterances, on the user variable (``u_u`` by default)."""
         self.add_content(self.settings.user, nbest)

@@ -29,6 +29,11 @@ IPA_TO_ARPABET = {
 }  # fmt: skip
 """espeak-ng's US English phonemes (length and stress marks removed) in the model's ARPAbet."""
 
+REDUCED = {"UH": "AH"}
+"""Vowels fluent (and synthesised) speech often reduces: each pronunciation with one gets a
+variant with it reduced (festival's HTS voice says "book" nearer B AH K than B UH K, which the
+acoustic model otherwise hears as "mug")."""
+
 _MARKS = re.compile("[ˈˌːˑ\u200d\u0361-]")
 
 
@@ -78,13 +83,13 @@ class Pronouncer:
         """
         word = word.lower()
         if word in self.entries:
-            return self.entries[word]
+            return with_variants(self.entries[word])
         if self.espeak is None:
             raise SpeechError(
                 f"cannot pronounce {word!r}: it is not in the pronouncing dictionary and"
                 " espeak-ng is not installed (the recogniser will not hear it)"
             )
-        return (self._from_espeak(word),)
+        return with_variants((self._from_espeak(word),))
 
     def _from_espeak(self, word: str) -> str:
         assert self.espeak is not None
@@ -107,6 +112,12 @@ class Pronouncer:
     def known(self, word: str) -> bool:
         """Whether the dictionary holds the word (no fallback needed)."""
         return word.lower() in self.entries
+
+
+def with_variants(pronunciations: tuple[str, ...]) -> tuple[str, ...]:
+    """The pronunciations and, after them, their variants with :data:`REDUCED` vowels."""
+    reduced = (" ".join(REDUCED.get(p, p) for p in pron.split()) for pron in pronunciations)
+    return tuple(dict.fromkeys([*pronunciations, *reduced]))
 
 
 def _arpabet(phone: str) -> str:

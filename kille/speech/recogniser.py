@@ -8,11 +8,12 @@ of just its words) or with the wheel's general English model (:meth:`SphinxRecog
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 import tempfile
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -22,7 +23,7 @@ import numpy as np
 from kille.errors import SpeechError
 from kille.speech.audio import RATE, chunks
 from kille.speech.increments import STABLE_AFTER, Stabiliser, WordEdit
-from kille.speech.language_model import arpa_model
+from kille.speech.language_model import LanguageModel, arpa_model, is_tag, tag, weighted
 from kille.speech.pronunciation import Pronouncer
 
 NBEST = 10
@@ -37,6 +38,12 @@ MIN_PROBABILITY = 0.01
 """Hypotheses less probable than this are left out of the n-best list."""
 DECODER_OPTIONS: dict[str, Any] = {"bestpath": False}
 """PocketSphinx settings for kille's language model."""
+VARIANTS = 4
+"""Pronunciations kept for a class member of several words (the product of its words')."""
+NOT_UNDERSTOOD = 0.01
+"""With a judge (the parser), a hypothesis it does not understand keeps this share of its
+probability: the most probable hypothesis the parser understands comes first, unless one it
+does not is a hundred times more probable."""
 _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+)$")
 
 
@@ -107,6 +114,7 @@ class SphinxRecogniser:
         final: One with batch normalisation for the final hypotheses.
         stable_after: Partial hypotheses that must agree before a word is added.
         words: The vocabulary, when the decoders were built with kille's language model.
+        judge: Whether the parser understands a hypothesis (see :data:`NOT_UNDERSTOOD`).
     """
 
     def __init__(
@@ -115,11 +123,13 @@ class SphinxRecogniser:
         final: Any,
         stable_after: int = STABLE_AFTER,
         words: frozenset[str] | None = None,
+        judge: Callable[[str], bool] | None = None,
     ) -> None:
         self.decoder = decoder
         self.final = final
         self.stable_after = stable_after
         self.words = words
+        self.judge = judge
         self._warm = False
         self._utterance: _Utterance | None = None
 
@@ -133,22 +143,49 @@ class SphinxRecogniser:
         cls, sentences: Sequence[str], pronouncer: Pronouncer | None = None
     ) -> tuple[SphinxRecogniser, list[str]]:
         """A recogniser biased to these sentences: a trigram model of them and a dictionary of
-        just their words.
+        just their words (see :meth:`for_model`)."""
+        return cls.for_model(LanguageModel(tuple(sentences)), pronouncer)
+
+    @classmethod
+    def for_model(
+        cls,
+        model: LanguageModel,
+        pronouncer: Pronouncer | None = None,
+        judge: Callable[[str], bool] | None = None,
+    ) -> tuple[SphinxRecogniser, list[str]]:
+        """A recogniser of a class-based model: its n-grams, a class definition per class
+        (members equally likely) and a dictionary of just its words.
+
+        Args:
+            model: The sentences and classes.
+            pronouncer: Pronunciations (default: the CMU dictionary, then espeak-ng).
+            judge: Whether a hypothesis is understood (the parser); see :data:`NOT_UNDERSTOOD`.
 
         Returns:
             The recogniser, and one message per word it cannot pronounce (sentences with such a
-            word are left out of the model).
+            word, and class members, are left out of the model).
         """
         pronouncer = pronouncer or Pronouncer()
-        entries, problems = _pronunciations(sentences, pronouncer)
-        kept = [s for s in sentences if all(w in entries for w in s.split())]
+        words = {w for line in model.lines for w in line.split() if not is_tag(w)}
+        entries, problems = _pronunciations(words, pronouncer)
+        members: dict[str, dict[str, tuple[str, ...]]] = {}
+        for name, forms in model.classes.items():
+            members[name], missing = _member_pronunciations(name, forms, pronouncer)
+            problems += missing
+        shares = {
+            name: {_member_token(form, name): w for form, w in found.items()}
+            for name, found in model.shares.items()
+        }
+        lines = [
+            line
+            for line in model.lines
+            if all(w in entries or (is_tag(w) and members.get(w[1:-1])) for w in line.split())
+        ]
         with tempfile.TemporaryDirectory(prefix="kille-speech-") as folder:
-            model, dictionary = Path(folder) / "kille.arpa", Path(folder) / "kille.dict"
-            model.write_text(arpa_model(kept), "utf-8")
-            dictionary.write_text(_dictionary_text(entries), "utf-8")
-            files = {"lm": str(model), "dict": str(dictionary), **DECODER_OPTIONS}
+            files = _model_files(Path(folder), lines, members, entries, model.weights, shares)
             live, final = _decoder(cmn="live", **files), _decoder(cmn="batch", **files)
-        return cls(live, final, words=frozenset(entries)), problems
+        heard = set(entries) | {_word_of(t) for found in members.values() for t in found}
+        return cls(live, final, words=frozenset(heard), judge=judge), problems
 
     def start(self) -> None:
         """Begin an utterance."""
@@ -224,7 +261,8 @@ class SphinxRecogniser:
             if text and hypothesis.score > 0:
                 score = float(logmath.log(hypothesis.score))
                 scores[text] = max(scores.get(text, -math.inf), score)
-        return _probabilities(scores)
+        nbest = _probabilities(scores)
+        return nbest if self.judge is None else rescore(nbest, self.judge)
 
 
 def _probabilities(scores: dict[str, float]) -> list[tuple[str, float]]:
@@ -245,6 +283,19 @@ def _probabilities(scores: dict[str, float]) -> list[tuple[str, float]]:
     return [(text, round(p, 4)) for text, p in ranked if p >= MIN_PROBABILITY]
 
 
+def rescore(
+    nbest: Sequence[tuple[str, float]], judge: Callable[[str], bool]
+) -> list[tuple[str, float]]:
+    """An n-best list reweighted by a judge: hypotheses it does not understand keep
+    :data:`NOT_UNDERSTOOD` of their probability; renormalised to the same total, the most
+    probable first."""
+    weights = [(text, p * (1.0 if judge(text) else NOT_UNDERSTOOD)) for text, p in nbest]
+    total = sum(p for _, p in weights) or 1.0
+    mass = sum(p for _, p in nbest)
+    ranked = sorted(((t, p / total * mass) for t, p in weights), key=lambda item: -item[1])
+    return [(text, round(p, 4)) for text, p in ranked]
+
+
 def _first(items: Iterable[Any], count: int) -> list[Any]:
     out: list[Any] = []
     for item in items:
@@ -255,18 +306,85 @@ def _first(items: Iterable[Any], count: int) -> list[Any]:
 
 
 def _words(hypothesis: str) -> list[str]:
-    """The words of a hypothesis, fillers and alternative-pronunciation marks removed."""
-    words = (re.sub(r"\(\d+\)$", "", word) for word in hypothesis.split())
-    return [word for word in words if not _FILLER.match(word)]
+    """The words of a hypothesis: fillers and alternative-pronunciation marks removed, class
+    members (``teddy_bear:noun``) as their words."""
+    tokens = (re.sub(r"\(\d+\)$", "", token) for token in hypothesis.split())
+    return [w for token in tokens if not _FILLER.match(token) for w in _word_of(token).split()]
+
+
+def _word_of(token: str) -> str:
+    """A dictionary token's words: ``teddy_bear:noun`` → ``teddy bear``."""
+    return token.split(":", 1)[0].replace("_", " ")
+
+
+def _member_token(form: str, name: str) -> str:
+    """A class member's dictionary token (in-class words must differ from the others)."""
+    return f"{form.replace(' ', '_')}:{name}"
+
+
+def _member_pronunciations(
+    name: str, forms: Sequence[str], pronouncer: Pronouncer
+) -> tuple[dict[str, tuple[str, ...]], list[str]]:
+    """A class's members' tokens with their pronunciations, and a message per member without."""
+    found: dict[str, tuple[str, ...]] = {}
+    problems: list[str] = []
+    for form in forms:
+        try:
+            parts = [pronounce(pronouncer, word) for word in form.split()]
+        except SpeechError as error:
+            problems.append(error.message)
+            continue
+        joined = (" ".join(p) for p in itertools.product(*parts))
+        found[_member_token(form, name)] = tuple(itertools.islice(joined, VARIANTS))
+    return found, problems
+
+
+def _model_files(
+    folder: Path,
+    lines: Sequence[str],
+    members: dict[str, dict[str, tuple[str, ...]]],
+    entries: dict[str, tuple[str, ...]],
+    weights: Mapping[str, float],
+    shares: Mapping[str, Mapping[str, float]],
+) -> dict[str, Any]:
+    """The model's files in a folder (ARPA n-grams, class definitions, their control file, the
+    dictionary) as PocketSphinx options."""
+    model, dictionary = folder / "kille.arpa", folder / "kille.dict"
+    model.write_text(weighted(arpa_model(lines), {tag(n): w for n, w in weights.items()}), "utf-8")
+    every = dict(entries)
+    for found in members.values():
+        every |= found
+    dictionary.write_text(_dictionary_text(every), "utf-8")
+    if not any(members.values()):
+        return {"lm": str(model), "dict": str(dictionary), **DECODER_OPTIONS}
+    definitions, tags = [], []
+    for name, found in members.items():
+        if found:
+            path = folder / f"{name}.classdef"
+            path.write_text(_class_text(name, list(found), shares.get(name, {})), "utf-8")
+            definitions.append(str(path))
+            tags.append(tag(name))
+    control = folder / "kille.lmctl"
+    control.write_text(
+        f"{{ {' '.join(definitions)} }}\n{model} kille {{ {' '.join(sorted(tags))} }}\n", "utf-8"
+    )
+    return {"lmctl": str(control), "lmname": "kille", "dict": str(dictionary), **DECODER_OPTIONS}
+
+
+def _class_text(name: str, tokens: Sequence[str], shares: Mapping[str, float]) -> str:
+    """A class definition: members as likely as their shares say (alike when not given)."""
+    total = sum(shares.get(token, 1.0) for token in tokens)
+    body = "".join(f"{token} {shares.get(token, 1.0) / total:.8g}\n" for token in tokens)
+    return f"LMCLASS {tag(name)}\n{body}END {tag(name)}\n"
 
 
 def _pronunciations(
-    sentences: Sequence[str], pronouncer: Pronouncer
+    words: Iterable[str], pronouncer: Pronouncer
 ) -> tuple[dict[str, tuple[str, ...]], list[str]]:
-    """Pronunciations of every word of the sentences, and a message per word without one."""
+    """Pronunciations of the words, and a message per word without one."""
     entries: dict[str, tuple[str, ...]] = {}
     problems: list[str] = []
-    for word in sorted({w for s in sentences for w in s.split()}):
+    for word in sorted(set(words)):
         try:
             entries[word] = pronounce(pronouncer, word)
         except SpeechError as error:

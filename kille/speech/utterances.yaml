@@ -1,8 +1,13 @@
-# What a tutor says to kille: the games' utterances (docs/agent.md) and the parser's acts
-# (docs/parser.md) as templates. Slots are filled from the lexicon: {noun} a singular noun,
-# {nouns} a plural, {a_noun} a noun with its article, {colour}, {height}, {size},
-# {orientation}, {adjective} (any of those), {location}, {relation} (a preposition).
-# The recogniser's language model is estimated from them (kille/speech/language_model.py).
+# What a tutor says to kille, the training text of the recogniser's language model
+# (kille/speech/language_model.py, docs/speech.md).
+# templates: the games' utterances (docs/agent.md) and the parser's acts (docs/parser.md) with
+# slots: {noun} a singular noun, {nouns} a plural, {a_noun} a noun with its article, {colour},
+# {height}, {size}, {orientation}, {adjective} (any of those), {location}, {relation} (a
+# preposition). Each slot is a word class of the model (relations are spelt out).
+# sentences: utterances of scenarios/*.yaml and tests/conversation/corpus.yaml, one per pattern
+# (the sentence with its nouns and adjectives as classes), the patterns of the training part
+# only: a third of the patterns (language_model.held_out) is kept out, for
+# benchmarks/speech.py to measure on.
 version: 1
 templates:
   # game 1: teaching; game 3: what is this; game 4: feedback; games 6-8: unlearning, renaming
@@ -82,3 +87,61 @@ templates:
   - put the {adjective} {noun} on the {noun}
   - place the {noun} at the {location}
   - put the {noun} on the {location}
+sentences:
+  - This is a cup.
+  - What is this?
+  - The book is to the right of the mug.
+  - That is correct.
+  - Is this a cup?
+  - The book is to the left of the box.
+  - That is not what I said.
+  - Forget a book.
+  - I said a book.
+  - Do you see the red object?
+  - Pick up the purple object.
+  - Is there a brown object?
+  - Is there a cup?
+  - This is an apple.
+  - Is the cup to the right of an apple?
+  - That is a cup.
+  - It's a cup
+  - This is not a cup.
+  - Forget the cup.
+  - How many cups do you see?
+  - What is it?
+  - Can you see the yellow book?
+  - How many green balls are there?
+  - Where is the green box?
+  - What color is the box?
+  - Is the cup blue?
+  - Is the ball next to the cup?
+  - Which shoe is bigger?
+  - Which is shorter, the vase or the shoe?
+  - The book is bigger than the shoe.
+  - Which object is the shortest?
+  - What is the smallest box?
+  - Where is the biggest vase?
+  - Please put the green vase on the shoe.
+  - What colour is the book?
+  - Is the vase behind the box?
+  - Is the cup to the right of the ball?
+  - The shoe is next to the book.
+  - Is the cup under the box?
+  - Thank you.
+  - What do you know?
+  - What could you do?
+  - Correct.
+  - That's right.
+  - No.
+  - Wrong.
+  - That is wrong.
+  - No, that is not what I meant.
+  - The one on the left.
+  - the one on the right
+  - The left one.
+  - the right one
+  - On the left.
+  - The one in the middle.
+  - Do you see the red or blue object?
+  - What is the tall object?
+  - Pick up the short blue object.

@@ -4,13 +4,14 @@ n-best list becomes a_u; the console hears recordings."""
 from __future__ import annotations
 
 import io
+import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from kille.agent.agent import Agent
+from kille.agent.agent import RULES, Agent
 from kille.agent.console import AgentConsole
 from kille.agent.speech import SpokenSession
 from kille.backends.registry import open_backend
@@ -94,6 +95,45 @@ def test_nbest_becomes_the_user_act_distribution(agent: Agent) -> None:
     a_u = agent.system.query("a_u")
     assert a_u.prob("Teach(cup)") == pytest.approx(0.6, abs=0.01)
     assert a_u.prob("Teach(cop)") == pytest.approx(0.3, abs=0.01)
+
+
+def test_the_nbest_utterances_are_u_u_beside_the_acts(agent: Agent) -> None:
+    edits = [add("what", 0), add("is", 1), add("this", 2)]
+    scripted = Scripted(edits, [], {"what is this": 0.7, "what is that": 0.2})
+    SpokenSession(agent, Fixed(scripted)).hear(np.zeros(16000, np.int16))
+    u_u, a_u = agent.system.query("u_u"), agent.system.query("a_u")
+    assert u_u.prob("what is this") == pytest.approx(0.7, abs=0.01)
+    assert u_u.prob("what is that") == pytest.approx(0.2, abs=0.01)
+    assert a_u.prob("AskWhat") == pytest.approx(0.9, abs=0.01)
+
+
+def test_a_domain_rule_reads_recognition_uncertainty_from_u_u(tmp_path: Path) -> None:
+    rules = tmp_path / "rules"
+    shutil.copytree(RULES.parent, rules)
+    (rules / "doubt.yaml").write_text(
+        """name: doubt
+models:
+  - id: doubt
+    trigger: u_u
+    rules:
+      - id: check
+        cases:
+          - if: {var: u_u, equals: "this is a box"}
+            then: {set: {doubt: box}}
+""",
+        encoding="utf-8",
+    )
+    kille = rules / "kille.yaml"
+    kille.write_text(kille.read_text("utf-8").replace("imports:\n", "imports:\n  - doubt.yaml\n"))
+    with open_backend("synthetic:tabletop") as camera:
+        agent = Agent(camera, rules=kille, scans=2, told_of_changes=True).setup()
+        camera.show("cup-1")  # type: ignore[attr-defined]
+        agent.notice_scene_change()
+        turn = agent.say_nbest({"this is a cup": 0.5, "this is a box": 0.4})
+        assert turn.reply == "OK, I learned a cup."
+        assert agent.system.query("doubt").prob("box") == pytest.approx(0.4, abs=0.01)
+        agent.say("What is this?")
+        assert agent.system.query("u_u").prob("what is this") == pytest.approx(1.0)
 
 
 def test_real_speech_teaches_and_replies_are_spoken(agent: Agent) -> None:
