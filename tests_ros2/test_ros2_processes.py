@@ -1,6 +1,7 @@
 """kille's nodes on native ROS 2 (``--transport ros2``: rclpy on Fast DDS), with ROS 2 nodes
 written with rclpy alone in other processes: a camera driver feeding kille's perception, a
-listener reading the dialogue's replies, commands published by rclpy; and the process tests of
+listener reading the dialogue's replies, commands published by rclpy, kille's speech node
+saying recordings to the dialogue; and the process tests of
 the Zenoh transport (kill and restart perception and the dialogue; nothing learned lost).
 Loopback only, a domain of this run's own (conftest); every process is stopped by its PID."""
 
@@ -266,3 +267,30 @@ def wait(condition: Any, what: str, timeout: float = 30.0) -> None:
 
 
 
+
+
+@pytest.mark.slow
+def test_the_speech_node_speaks_to_the_dialogue_on_ros2(
+    processes: Processes, tmp_path: Path
+) -> None:
+    """Recordings said to kille's speech node on ROS 2: its words and n-best lists reach the
+    dialogue node, whose replies an rclpy listener and the speech node both hear."""
+    from kille.speech.audio import write_wav
+    from kille.speech.synthesis import cached_speech
+
+    recordings = []
+    for name, text in (("cup", "This is a cup."), ("what", "What is this?")):
+        recordings.append(str(tmp_path / f"{name}.wav"))
+        write_wav(recordings[-1], cached_speech("festival:kal_diphone", text))
+    processes.start("camera", sys.executable, "-m", "tests_ros2.rclpy_camera", "10")
+    processes.start("listener", sys.executable, "-m", "tests_ros2.rclpy_listener", "/kille/say")
+    memory = str(tmp_path / "memory")
+    processes.kille("perception", "node", "perception", *ROS2, "--memory", memory, "--scans", "3")
+    processes.kille("dialogue", "node", "dialogue", *ROS2)
+    processes.wait_ready("camera", "listener", "perception", "dialogue")
+    processes.kille("speech", "node", "speech", *ROS2, "--speech", *recordings)
+    assert processes.wait_line("speech", "heard:", timeout=60) == "heard: this is a cup"
+    processes.wait_line("listener", "OK, I learned a cup.")
+    assert "OK, I learned a cup." in processes.wait_line("speech", "kille: OK")
+    processes.wait_line("speech", "heard: what is this")
+    assert "cup" in processes.wait_line("listener", "I think this is a cup")
