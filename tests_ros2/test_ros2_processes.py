@@ -266,9 +266,6 @@ def wait(condition: Any, what: str, timeout: float = 30.0) -> None:
         time.sleep(0.05)
 
 
-
-
-
 @pytest.mark.slow
 def test_the_speech_node_speaks_to_the_dialogue_on_ros2(
     processes: Processes, tmp_path: Path
