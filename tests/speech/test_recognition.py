@@ -10,7 +10,7 @@ from kille.parser.lexicon import Lexicon
 from kille.speech.audio import add_noise
 from kille.speech.language_model import normalise
 from kille.speech.lexicon_recogniser import LexiconRecogniser
-from kille.speech.recogniser import Recognition, SphinxRecogniser
+from kille.speech.recogniser import Recognition, SphinxRecogniser, rescore
 from kille.speech.scoring import word_error_rate
 from kille.speech.synthesis import cached_speech
 
@@ -82,3 +82,40 @@ def test_the_stock_model_beside() -> None:
     recognition = hear(stock, "festival:cmu_us_slt_arctic_hts", "This is a cup.", snr=40)
     assert recognition.text.startswith("this is a")  # general English: "camp" is as likely
     assert "this is a cup" in dict(recognition.nbest)
+
+
+@pytest.mark.parametrize("spec", VOICES[:2])
+def test_a_dictionary_noun_the_lexicon_lacks_is_heard_in_a_teaching_sentence(
+    kille_recogniser: SphinxRecogniser, spec: str
+) -> None:
+    assert "zebra" not in Lexicon.default().nouns
+    assert hear(kille_recogniser, spec, "This is a zebra.").text == "this is a zebra"
+    # outside teaching sentences the open class is not heard: known nouns are
+    assert hear(kille_recogniser, spec, "Is there a teddy bear?").text == "is there a teddy bear"
+
+
+def test_a_known_noun_wins_its_teaching_sentence(kille_recogniser: SphinxRecogniser) -> None:
+    for noun in ("cup", "mug", "book", "box", "bottle"):
+        heard = hear(kille_recogniser, "festival:cmu_us_slt_arctic_hts", f"This is a {noun}.")
+        assert heard.text.endswith(f" a {noun}"), heard.nbest
+
+
+def test_without_wordnet_new_nouns_cannot_be_taught_by_voice_and_it_says_so(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import kille.speech.lexicon_recogniser as module
+
+    monkeypatch.setattr(module, "dictionary_nouns", lambda words: {})
+    models = LexiconRecogniser()
+    models.recogniser(Lexicon.default())
+    assert models.problems == [module.NO_WORDNET]
+    assert "wordnet-base" in models.problems[0]
+
+
+def test_the_parser_reorders_the_nbest_list() -> None:
+    nbest = [("is the top to the right of an apple", 0.6), ("is the cup to the right", 0.3)]
+    rescored = rescore(nbest, lambda text: "top" not in text)
+    assert rescored[0][0] == "is the cup to the right"
+    assert sum(p for _, p in rescored) == pytest.approx(0.9, abs=1e-3)
+    assert rescored[1] == ("is the top to the right of an apple", pytest.approx(0.0176, abs=1e-3))
+    assert rescore(nbest, lambda text: True) == nbest

@@ -185,3 +185,18 @@ def test_console_with_a_scripted_stream(agent: Agent) -> None:
     speech = cached_speech("festival:kal_diphone", "Where are the objects?")
     console.listen(iter([silence, speech, silence, silence, silence, silence]))
     assert "heard: where are the objects" in out.getvalue()
+
+
+def test_a_new_noun_is_taught_by_voice_and_heard_from_then_on(agent: Agent) -> None:
+    agent.backend.show("cup-1")  # type: ignore[attr-defined]
+    agent.notice_scene_change()
+    notes: list[str] = []
+    session = SpokenSession(agent, note=notes.append)
+    assert "stapler" not in agent.parser.lexicon.nouns
+    spoken = session.hear(cached_speech("festival:kal_diphone", "This is a stapler."))
+    assert spoken.turn.act == "Teach(stapler)"
+    assert spoken.turn.reply == "OK, I learned a stapler."
+    assert "stapler" in agent.parser.lexicon.nouns
+    asked = session.hear(cached_speech("festival:kal_diphone", "Is this a stapler?"))
+    assert asked.recognition.text == "is this a stapler"
+    assert notes == []
