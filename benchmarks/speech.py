@@ -6,7 +6,7 @@ speech to the first sample of the reply; Debian's human recordings (pocketsphinx
 
     python benchmarks/speech.py [--voices SPEC ...] [--stock-voices SPEC ...] [--snr DB]
                                 [--corpus FILE ...] [--models kille stock] [--no-latency]
-                                [--seen-voices SPEC ...]
+                                [--seen-voices SPEC ...] [--audio-cache DIR]
 
 The corpus is every tutor utterance of scenarios/*.yaml (the games) and of the conversation
 corpus (tests/conversation/corpus.yaml), plus any --corpus files (scenarios, or text files with
@@ -20,6 +20,7 @@ on the festival voices: WER <= 10 %, right act >= 90 %; real-time factor <= 0.3;
 from __future__ import annotations
 
 import argparse
+import hashlib
 import re
 import statistics
 import tempfile
@@ -87,13 +88,28 @@ def act_of(text: str, lexicon: Path) -> str:
     return str(IncrementalParser(Lexicon.load(lexicon)).parse(text)[-1][1][-1].act)
 
 
+AUDIO_CACHE: Path | None = None
+"""A folder keeping synthesised utterances between runs (--audio-cache), or None."""
+
+
+def spoken(voice: str, text: str) -> np.ndarray:
+    """The text said by the voice, from the audio cache when it holds it."""
+    if AUDIO_CACHE is None:
+        return cached_speech(voice, text)
+    path = AUDIO_CACHE / f"{hashlib.md5(f'{voice}|{text}'.encode()).hexdigest()}.npy"
+    if not path.exists():
+        AUDIO_CACHE.mkdir(parents=True, exist_ok=True)
+        np.save(path, cached_speech(voice, text))
+    return np.load(path)
+
+
 def evaluate(
     recogniser: SphinxRecogniser, voice: str, texts: list[str], snr: float, lexicon: Path
 ) -> dict:
     """WER, act accuracy, real-time factor and revokes of one model on one voice."""
     pairs, right, cpu, seconds, revokes = [], 0, 0.0, 0.0, 0
     for index, text in enumerate(texts):
-        samples = add_noise(cached_speech(voice, text), snr, seed=index)
+        samples = add_noise(spoken(voice, text), snr, seed=index)
         recognition = recogniser.recognise(samples)
         pairs.append((normalise(text), recognition.text))
         right += act_of(text, lexicon) == act_of(recognition.text, lexicon)
@@ -129,7 +145,7 @@ def latencies(voice: str, snr: float) -> list[tuple[float, float]]:
                 agent.notice_scene_change()
             if "user" not in step:
                 continue
-            pieces = chunks(add_noise(cached_speech(voice, step["user"]), snr, seed=1))
+            pieces = chunks(add_noise(spoken(voice, step["user"]), snr, seed=1))
             recogniser.start()
             for piece in pieces[:-1]:
                 session_sink(agent, recogniser.feed(piece))
@@ -182,7 +198,10 @@ def main() -> None:
     parser.add_argument(
         "--seen-voices", nargs="*", default=list(VOICES[:2]), help="voices for the seen part"
     )
+    parser.add_argument("--audio-cache", type=Path, help="keep synthesised audio in this folder")
     args = parser.parse_args()
+    global AUDIO_CACHE
+    AUDIO_CACHE = args.audio_cache
     texts = corpus(args.corpus)
     held, seen = split(texts)
     print(
