@@ -107,15 +107,20 @@ class SpokenSession:
 
 
 def attach_speech(
-    console: AgentConsole, stock: bool, voice_spec: str | None, folder: Path | None
+    console: AgentConsole,
+    stock: bool,
+    voice_spec: str | None,
+    folder: Path | None,
+    new_nouns: bool = False,
 ) -> None:
-    """Give a console ears (kille's language model, or the stock one) and, with a voice or a
-    folder, a voice: replies played on the sound device, or written as WAV files.
+    """Give a console ears (kille's language model, with new nouns in teaching sentences when
+    asked, or the stock one) and, with a voice or a folder, a voice: replies played on the sound
+    device, or written as WAV files.
 
     Raises:
         SpeechError: PocketSphinx, the synthesiser or the sound device is missing.
     """
-    models = LexiconRecogniser(stock=stock)
+    models = LexiconRecogniser(stock=stock, open_nouns=new_nouns)
     console.session = SpokenSession(console.agent, models, note=console.note)
     console.session.models.recogniser(console.agent.parser.lexicon)
     if folder is not None:

@@ -49,6 +49,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     speech.add_argument(
         "--stock-model", action="store_true", help="PocketSphinx's general English model"
     )
+    speech.add_argument(
+        "--new-nouns",
+        action="store_true",
+        help="let a spoken teaching sentence name a noun the lexicon lacks (WordNet's)",
+    )
     speech.add_argument("--voice", help="speak replies on the sound device (espeak:en-us ...)")
     speech.add_argument("--say-to", type=Path, metavar="DIR", help="write replies as WAV files")
     parser.set_defaults(handler=run_console)
@@ -132,7 +137,7 @@ def _speech(console: AgentConsole, args: argparse.Namespace) -> bool:
     from kille.agent.speech import attach_speech
     from kille.speech.devices import microphone
 
-    attach_speech(console, args.stock_model, args.voice, args.say_to)
+    attach_speech(console, args.stock_model, args.voice, args.say_to, args.new_nouns)
     for path in args.speech or []:
         console.hear(path)
     if not args.microphone:

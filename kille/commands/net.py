@@ -67,6 +67,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     speech.add_argument("--speech", nargs="+", type=Path, metavar="FILE.wav", help="say these")
     speech.add_argument("--microphone", action="store_true", help="listen on the microphone")
     speech.add_argument("--stock-model", action="store_true", help="PocketSphinx's general model")
+    speech.add_argument(
+        "--new-nouns", action="store_true", help="teaching sentences may name new nouns"
+    )
     speech.add_argument("--voice", help="speak replies on the sound device (espeak:en-us ...)")
     speech.add_argument("--say-to", type=Path, metavar="DIR", help="write replies as WAV files")
     speech.add_argument(
@@ -243,7 +246,9 @@ def run_speech(args: argparse.Namespace) -> int:
     blocks = microphone() if args.microphone else None
     config = _net_config(args)
     with _stop_on_signals() as stop, open_session(config, "kille_speech") as session:
-        node = SpeechNode(session, LexiconRecogniser(stock=args.stock_model), speak).start()
+        node = SpeechNode(
+            session, LexiconRecogniser(stock=args.stock_model, open_nouns=args.new_nouns), speak
+        ).start()
         node.models.recogniser(node.lexicon)
         _announce("speech", session)
         try:

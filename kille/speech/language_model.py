@@ -48,7 +48,7 @@ CLASSED = (
 each: any of them is as likely as the others where one is."""
 TEACHING = ("this is", "that is", "it is", "no this is", "no it is", "i said")
 """Openings of the sentences whose noun may be a new one ("this is a [new]")."""
-NEW_WEIGHT = 0.001
+NEW_WEIGHT = 1e-6
 """The probability mass the open class's members share (a closed class's share 1)."""
 
 
@@ -112,11 +112,6 @@ class LanguageModel:
         words = {w for line in self.lines for w in line.split() if not is_tag(w)}
         return words | {w for members in self.classes.values() for m in members for w in m.split()}
 
-    def sentences(self) -> list[str]:
-        """The lines with each tag replaced by its first member (a readable sample)."""
-        first = {tag(name): members[0] for name, members in self.classes.items()}
-        return [" ".join(first.get(w, w) for w in line.split()) for line in self.lines]
-
 
 def tag(name: str) -> str:
     """A class's tag in the training text (``noun`` → ``[noun]``)."""
@@ -133,11 +128,6 @@ def training_text() -> tuple[tuple[str, ...], tuple[str, ...]]:
     text = resources.files("kille.speech").joinpath("utterances.yaml").read_text("utf-8")
     data = yaml.safe_load(text)
     return tuple(str(t) for t in data["templates"]), tuple(str(s) for s in data["sentences"])
-
-
-def templates() -> tuple[str, ...]:
-    """The packaged utterance templates."""
-    return training_text()[0]
 
 
 def build(
@@ -169,8 +159,8 @@ def build(
 
 
 def _teaching_lines(lines: Sequence[str]) -> list[str]:
-    """The teaching sentences ("this is a [noun]") again with the open class in the noun slot:
-    as likely as a known noun there, shared among all the class's nouns."""
+    """The teaching sentences ("this is [a_noun]") again with the open class in the noun slot
+    (weighted by :data:`NEW_WEIGHT` when the model is written)."""
     openings = [f"{opening} {tag(A_NOUN)}" for opening in TEACHING]
     return [line.replace(tag(A_NOUN), tag(NEW)) for line in lines if line in openings]
 

@@ -21,18 +21,19 @@ NO_WORDNET = (
 class LexiconRecogniser:
     """kille's language model of a lexicon's words, or the stock general English one.
 
-    kille's model has the lexicon's nouns in its noun class, WordNet's concrete nouns in the
-    open class of teaching sentences (``open_nouns``), and the parser as its judge: the most
-    probable hypothesis the parser understands comes first.
+    kille's model has the lexicon's nouns in its noun class, with ``open_nouns`` WordNet's
+    concrete nouns in the open class of teaching sentences, and the parser as its judge: the
+    most probable hypothesis the parser understands comes first.
 
     Args:
         stock: Use the wheel's general language model instead of kille's.
         extra: Sentences added to the language model's training text.
-        open_nouns: Let a teaching sentence name a noun the lexicon lacks.
+        open_nouns: Let a teaching sentence name a noun the lexicon lacks (off by default: a
+            known noun said unclearly may then be heard as a new one).
     """
 
     def __init__(
-        self, stock: bool = False, extra: Sequence[str] = (), open_nouns: bool = True
+        self, stock: bool = False, extra: Sequence[str] = (), open_nouns: bool = False
     ) -> None:
         self.stock = stock
         self.extra = tuple(extra)

@@ -288,12 +288,13 @@ def rescore(
 ) -> list[tuple[str, float]]:
     """An n-best list reweighted by a judge: hypotheses it does not understand keep
     :data:`NOT_UNDERSTOOD` of their probability; renormalised to the same total, the most
-    probable first."""
+    probable first, those below :data:`MIN_PROBABILITY` then left out."""
     weights = [(text, p * (1.0 if judge(text) else NOT_UNDERSTOOD)) for text, p in nbest]
     total = sum(p for _, p in weights) or 1.0
     mass = sum(p for _, p in nbest)
     ranked = sorted(((t, p / total * mass) for t, p in weights), key=lambda item: -item[1])
-    return [(text, round(p, 4)) for text, p in ranked]
+    kept = [(text, math.floor(p * 1e4) / 1e4) for text, p in ranked]
+    return [(text, p) for text, p in kept if p >= MIN_PROBABILITY]
 
 
 def _first(items: Iterable[Any], count: int) -> list[Any]:

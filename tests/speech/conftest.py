@@ -13,3 +13,9 @@ from kille.speech.recogniser import SphinxRecogniser
 def kille_recogniser() -> SphinxRecogniser:
     """PocketSphinx with kille's language model of the packaged lexicon."""
     return LexiconRecogniser().recogniser(Lexicon.default())
+
+
+@pytest.fixture(scope="session")
+def open_recogniser() -> SphinxRecogniser:
+    """kille's language model with WordNet's nouns in the teaching sentences."""
+    return LexiconRecogniser(open_nouns=True).recogniser(Lexicon.default())

@@ -86,17 +86,18 @@ def test_the_stock_model_beside() -> None:
 
 @pytest.mark.parametrize("spec", VOICES[:2])
 def test_a_dictionary_noun_the_lexicon_lacks_is_heard_in_a_teaching_sentence(
-    kille_recogniser: SphinxRecogniser, spec: str
+    open_recogniser: SphinxRecogniser, kille_recogniser: SphinxRecogniser, spec: str
 ) -> None:
     assert "zebra" not in Lexicon.default().nouns
-    assert hear(kille_recogniser, spec, "This is a zebra.").text == "this is a zebra"
+    assert hear(open_recogniser, spec, "This is a zebra.").text == "this is a zebra"
+    assert "zebra" not in hear(kille_recogniser, spec, "This is a zebra.").text
     # outside teaching sentences the open class is not heard: known nouns are
-    assert hear(kille_recogniser, spec, "Is there a teddy bear?").text == "is there a teddy bear"
+    assert hear(open_recogniser, spec, "Is there a teddy bear?").text == "is there a teddy bear"
 
 
-def test_a_known_noun_wins_its_teaching_sentence(kille_recogniser: SphinxRecogniser) -> None:
+def test_a_known_noun_wins_its_teaching_sentence(open_recogniser: SphinxRecogniser) -> None:
     for noun in ("cup", "mug", "book", "box", "bottle"):
-        heard = hear(kille_recogniser, "festival:cmu_us_slt_arctic_hts", f"This is a {noun}.")
+        heard = hear(open_recogniser, "festival:cmu_us_slt_arctic_hts", f"This is a {noun}.")
         assert heard.text.endswith(f" a {noun}"), heard.nbest
 
 
@@ -106,7 +107,7 @@ def test_without_wordnet_new_nouns_cannot_be_taught_by_voice_and_it_says_so(
     import kille.speech.lexicon_recogniser as module
 
     monkeypatch.setattr(module, "dictionary_nouns", lambda words: {})
-    models = LexiconRecogniser()
+    models = LexiconRecogniser(open_nouns=True)
     models.recogniser(Lexicon.default())
     assert models.problems == [module.NO_WORDNET]
     assert "wordnet-base" in models.problems[0]
@@ -118,4 +119,5 @@ def test_the_parser_reorders_the_nbest_list() -> None:
     assert rescored[0][0] == "is the cup to the right"
     assert sum(p for _, p in rescored) == pytest.approx(0.9, abs=1e-3)
     assert rescored[1] == ("is the top to the right of an apple", pytest.approx(0.0176, abs=1e-3))
+    assert rescore([("a", 0.5), ("b", 0.5)], lambda text: text == "a") == [("a", 0.99)]
     assert rescore(nbest, lambda text: True) == nbest

@@ -191,7 +191,7 @@ def test_a_new_noun_is_taught_by_voice_and_heard_from_then_on(agent: Agent) -> N
     agent.backend.show("cup-1")  # type: ignore[attr-defined]
     agent.notice_scene_change()
     notes: list[str] = []
-    session = SpokenSession(agent, note=notes.append)
+    session = SpokenSession(agent, LexiconRecogniser(open_nouns=True), note=notes.append)
     assert "stapler" not in agent.parser.lexicon.nouns
     spoken = session.hear(cached_speech("festival:kal_diphone", "This is a stapler."))
     assert spoken.turn.act == "Teach(stapler)"
