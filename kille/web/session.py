@@ -10,38 +10,49 @@ latest frame), ``grounding`` (the searches of what is being typed, or of the las
 from __future__ import annotations
 
 import math
+import re
 import threading
 import time
-from collections.abc import Callable
-from concurrent.futures import Future
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Mapping
+from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
+
+import numpy as np
+from numpy.typing import NDArray
 
 from kille.agent.agent import Agent, Turn
+from kille.agent.console import NBEST
 from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.backends.scene_steps import apply_scene_step
 from kille.backends.spec import loop_spec
-from kille.engine.values import Value, format_value
+from kille.engine import summary
+from kille.engine.console import parse_nbest
 from kille.errors import KilleError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.parser.events import EntityOpened, HeadNoun, ModifierAttached, RelationAttached
 from kille.parser.incremental import IncrementalParser, words_of
 from kille.perception.depth_band import DepthBandSegmenter
-from kille.perception.learned_nouns import LearnedNouns
+from kille.perception.learned_nouns import LearnedNouns, NounRecogniser
 from kille.perception.memory import Recognition
 from kille.perception.observation import Observation
 from kille.perception.saliency import FrameContext
+from kille.perception.search_config import SearchConfig
 from kille.perception.seeded_segmentation import SeededSegmenter
+from kille.perception.segment import SegmentedObject
 from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import SearchToken
 from kille.web import state, views
 from kille.web.camera import FramePump, SharedCamera
-from kille.web.worker import TURN, VIEW, Worker
+from kille.web.worker import TURN, VIEW, Superseded, Worker
 
 Message = dict[str, Any]
+T = TypeVar("T")
 Emit = Callable[[Message], None]
 Opener = Callable[[str], Backend]
 
@@ -58,16 +69,28 @@ SCENE_VALUES = {
 }
 """What each scene step's value is (as in scenario files)."""
 SCENE_KINDS = tuple(SCENE_VALUES)
+TYPED_PROBABILITY = re.compile(r"\(\s*[-+]?[\d.eE+-]*\s*\)?\s*$")
+"""A probability being typed at the end of an n-best hypothesis: ``(0.6)``, ``(0.``, ``(``."""
+STEP_POLL = 0.005
+"""Seconds between a view's looks for a waiting turn while a long step runs."""
+TURN_PAUSE = 0.25
+"""Seconds of a turn during which the frame pump stands aside (a longer turn streams again)."""
+DELIVERY_WAIT = 0.05
+"""Seconds the worker waits at most for a turn's message to be sent before going on."""
 
 
 @dataclass
 class Frames:
-    """The latest frame and its images for the page (the depth image made when first asked
-    for: pages get one with every other camera image)."""
+    """The latest frame and its images for the page, each encoded when first asked for (by
+    the server, off the thread that read the frame: the agent's turn never waits for it)."""
 
     seq: int
     frame: RGBDFrame
-    camera: bytes
+
+    @cached_property
+    def camera(self) -> bytes:
+        """The colour image as JPEG."""
+        return views.camera_jpeg(self.frame)
 
     @cached_property
     def depth(self) -> bytes:
@@ -75,7 +98,228 @@ class Frames:
         return views.depth_jpeg(self.frame)
 
 
-class WebSession:
+class PageSession(ABC):
+    """What a page is served from: the camera and its frame pump, one worker thread that runs
+    every job in order, the dialogue and the views. :class:`WebSession` runs the agent here;
+    :class:`kille.web.remote.RemoteDialogue` watches a dialogue node in another process.
+
+    Args:
+        camera: The shared camera the page (and an agent here) reads from.
+        opener: Opens a backend from a spec (for switching backends).
+        fps: The rate the frame pump keeps the stream at.
+    """
+
+    def __init__(self, camera: SharedCamera, opener: Opener, fps: float = 15.0) -> None:
+        self.camera = camera
+        self.opener = opener
+        self.backend_spec = "?"
+        self.emit: Emit = lambda message: None
+        self.on_frames: Callable[[Frames], None] = lambda frames: None
+        self.dialogue: list[Message] = []
+        self.latest: Frames | None = None
+        self._seq = 0
+        self._frame_lock = threading.Lock()
+        self._worker = Worker()
+        self._helper = ThreadPoolExecutor(1, thread_name_prefix="kille-web-view")
+        self._typing: str | None = None
+        self._turn_started: float | None = None
+        self.delivered = threading.Event()
+        """Set by the server once a turn's message is written to the pages' sockets (or there
+        is no page): the worker waits for it before making the state, which would otherwise
+        hold the interpreter while the reply is sent."""
+        self.delivery_wait = 0.0
+        """Seconds to wait for :attr:`delivered` at most (the server sets
+        :data:`DELIVERY_WAIT`)."""
+        self._typing_lock = threading.Lock()
+        self._recognition: tuple[str | None, float] | None = None
+        self._grounding: Message | None = None
+        self._overlay: Message | None = None
+        camera.listener = self._frame_read
+        self.pump = FramePump(camera, fps, lambda text: self.emit(_error(text)))
+
+    def start(self) -> None:
+        """Read a first frame, start the frame pump and take the first look."""
+        self.camera.read()
+        self.pump.start()
+        self.submit(self.look, VIEW, "look")
+
+    def close(self) -> None:
+        """Stop the pump and the worker and release the backend."""
+        self.pump.stop()
+        self._worker.close()
+        self._helper.shutdown(wait=False, cancel_futures=True)
+        self.camera.close()
+
+    @property
+    def idle(self) -> bool:
+        """Whether the worker has nothing to do."""
+        return self._worker.idle
+
+    def submit(
+        self,
+        job: Callable[[], Message | None],
+        priority: int = TURN,
+        key: str | None = None,
+        interrupts: bool = False,
+    ) -> Future[Message | None]:
+        """Run ``job`` on the agent's thread (see :class:`~kille.web.worker.Worker`)."""
+        return self._worker.submit(job, priority, key, interrupts)
+
+    @property
+    def turn_running(self) -> bool:
+        """Whether the agent is answering an utterance, for at most :data:`TURN_PAUSE`
+        seconds so far (the frame pump stands aside meanwhile: see :meth:`say`)."""
+        started = self._turn_started
+        return started is not None and time.monotonic() - started < TURN_PAUSE
+
+    def _frame_read(self, frame: RGBDFrame) -> None:
+        """Every frame read (by the agent or the pump): the newest for the page."""
+        with self._frame_lock:
+            self._seq += 1
+            self.latest = latest = Frames(self._seq, frame)
+        self.on_frames(latest)
+
+    def newest_frame(self) -> RGBDFrame:
+        """The newest frame read, reading one when there is none."""
+        latest = self.latest
+        return latest.frame if latest is not None else self.camera.read()
+
+    def typing(self, text: str) -> None:
+        """What is typed so far (on the worker; only the newest text is grounded, and of an
+        n-best list being typed its first hypothesis, without its probability)."""
+        first_hypothesis = TYPED_PROBABILITY.sub("", text[:MAX_TEXT].split(";", 1)[0])
+        with self._typing_lock:
+            first = self._typing is None
+            self._typing = first_hypothesis
+        if first:
+            self.submit(self._typed, VIEW)
+
+    def _typed(self) -> None:
+        with self._typing_lock:
+            text, self._typing = self._typing, None
+        if text is not None:
+            self._ground(text, final=False)
+
+    def last_views(self) -> list[Message]:
+        """The last overlay and grounding sent (for a page that just connected)."""
+        return [m for m in (self._overlay, self._grounding) if m is not None]
+
+    def _scene_state(self) -> Message:
+        inner = self.camera.inner
+        if SCENE_CONTROL not in self.camera.capabilities:
+            return {"controllable": False, "objects": [], "focus": None}
+        scene = getattr(inner, "scene", None)
+        objects = []
+        for item in getattr(scene, "objects", ()):
+            pose = inner.pose(item.id)  # type: ignore[attr-defined]
+            objects.append(
+                {
+                    "id": item.id,
+                    "category": item.category,
+                    "position": None if pose is None else [round(c, 3) for c in pose.position],
+                    "yaw": None if pose is None else round(pose.yaw, 1),
+                }
+            )
+        return {"controllable": True, "objects": objects, "focus": inner.focused}  # type: ignore[attr-defined]
+
+    def look(self) -> Message:
+        """Segment the newest frame: the objects on the table (labelled by
+        :meth:`_table_label`), the object in focus (by the agent's last recognition). As a
+        view it gives way to a turn between its steps and is looked at again after it."""
+        try:
+            return self._look()
+        except Superseded:
+            self.submit(self.look, VIEW, "look")
+            raise
+
+    def _step(self, work: Callable[[], T]) -> T:
+        """A long step of a view (segmenting, searching a frame), run on a helper thread while
+        the worker watches for the tutor: a turn waiting abandons the view
+        (:class:`~kille.web.worker.Superseded`) and runs at once, the step finishing unwatched.
+        A step only reads what the agent holds (the frame is its own, the searches a fresh
+        copy; it may set the support plane they share, which is the same camera's), so a turn
+        running beside it is unchanged by it. Outside a view the step simply runs."""
+        if not self._worker.in_view:
+            return work()
+        running = self._helper.submit(work)
+        while True:
+            try:
+                return running.result(timeout=STEP_POLL)
+            except FutureTimeout:
+                self._give_way()
+
+    def _give_way(self) -> None:
+        """Between the steps of a view: raise :class:`~kille.web.worker.Superseded` when a turn
+        waits for it."""
+        if self._worker.turn_waiting:
+            raise Superseded
+
+    def _look(self) -> Message:
+        frame = self.newest_frame()
+        segmenter = SeededSegmenter(TabletopSegmenter(**self._segmentation()))
+        outlines = []
+        try:
+            table = self._step(lambda: list(segmenter.segments(segmenter.prepare(frame))))
+        except PerceptionError:
+            table = []
+        for number, segment in enumerate(table, start=1):
+            self._give_way()
+            label, score = self._table_label(frame, segment)
+            name = views.name_of(frame, segment, f"seg-{number}")
+            outlines.append(views.outline(segment, name, "table", label, score))
+        self._give_way()
+        label, score = self._recognition or (None, None)
+        for number, segment in enumerate(DepthBandSegmenter().segment(frame), start=1):
+            name = views.name_of(frame, segment, f"focus-{number}")
+            outlines.append(views.outline(segment, name, "focus", label, score))
+        height, width = frame.shape
+        self._overlay = {
+            "type": "overlay",
+            "size": [width, height],
+            "segments": [o.as_json() for o in outlines],
+            "focus": frame.ground_truth.get("focus"),
+        }
+        self.emit(self._overlay)
+        return self._overlay
+
+    # ------------------------------------------------------------------ what a page asks
+
+    @abstractmethod
+    def say(self, text: str, request: object = None) -> Message:
+        """The tutor says ``text`` (on the worker); the turn message, emitted to the pages."""
+
+    @abstractmethod
+    def scene(self, kind: str, value: object) -> Message:
+        """A scene step (on the worker)."""
+
+    @abstractmethod
+    def switch_backend(self, spec: str) -> Message:
+        """Read frames from another backend (on the worker)."""
+
+    @abstractmethod
+    def save(self, directory: str | None) -> Message:
+        """Write what was learned (on the worker)."""
+
+    @abstractmethod
+    def state(self) -> Message:
+        """Everything the page shows but the images and views (on the worker)."""
+
+    @abstractmethod
+    def _ground(self, text: str, final: bool) -> Message:
+        """The searches of ``text`` as the page shows them (on the worker)."""
+
+    def _segmentation(self) -> dict[str, Any]:
+        """The table-top segmenter's settings for :meth:`look`."""
+        return dict(SearchConfig.default().segmentation)
+
+    def _table_label(
+        self, frame: RGBDFrame, segment: SegmentedObject
+    ) -> tuple[str | None, float | None]:
+        """What :meth:`look` calls an object on the table, with its score (here: nothing)."""
+        return None, None
+
+
+class WebSession(PageSession):
     """An agent served to browsers.
 
     Args:
@@ -88,98 +332,46 @@ class WebSession:
     def __init__(
         self, agent: Agent, camera: SharedCamera, opener: Opener, fps: float = 15.0
     ) -> None:
+        super().__init__(camera, opener, fps)
         self.agent = agent
-        self.camera = camera
-        self.opener = opener
-        self.backend_spec = "?"
-        self.emit: Emit = lambda message: None
-        self.on_frames: Callable[[Frames], None] = lambda frames: None
-        self.dialogue: list[Message] = []
-        self.latest: Frames | None = None
-        self._seq = 0
-        self._frame_lock = threading.Lock()
-        self._worker = Worker()
-        self._typing: str | None = None
-        self._typing_lock = threading.Lock()
-        self._recognition: tuple[str | None, float] | None = None
-        self._grounding: Message | None = None
-        self._overlay: Message | None = None
         self._categories: list[Message] = []
         self._categories_key: object = None
-        camera.listener = self._frame_read
         agent.perception.recognition_listeners.append(self._recognised)
-        self.pump = FramePump(camera, fps, lambda text: self.emit(_error(text)))
-
-    # ------------------------------------------------------------------ life
-
-    def start(self) -> None:
-        """Read a first frame, start the frame pump and take the first look."""
-        self.camera.read()
-        self.pump.start()
-        self.submit(self.look, VIEW, "look")
-
-    def close(self) -> None:
-        """Stop the pump and the worker and release the backend."""
-        self.pump.stop()
-        self._worker.close()
-        self.camera.close()
-
-    @property
-    def idle(self) -> bool:
-        """Whether the worker has nothing to do."""
-        return self._worker.idle
-
-    def submit(
-        self, job: Callable[[], Message | None], priority: int = TURN, key: str | None = None
-    ) -> Future[Message | None]:
-        """Run ``job`` on the agent's thread (see :class:`~kille.web.worker.Worker`)."""
-        return self._worker.submit(job, priority, key)
-
-    # ------------------------------------------------------------------ frames
-
-    def _frame_read(self, frame: RGBDFrame) -> None:
-        """Every frame read (by the agent or the pump): encode it for the page."""
-        camera = views.camera_jpeg(frame)
-        with self._frame_lock:
-            self._seq += 1
-            self.latest = Frames(self._seq, frame, camera)
-            latest = self.latest
-        self.on_frames(latest)
-
-    def newest_frame(self) -> RGBDFrame:
-        """The newest frame read, reading one when there is none."""
-        latest = self.latest
-        return latest.frame if latest is not None else self.camera.read()
-
-    # ------------------------------------------------------------------ operations
 
     def say(self, text: str, request: object = None) -> Message:
         """The tutor says ``text`` (on the worker): the turn, then the state, the grounding of
-        the utterance and the segments are emitted; returns the turn message."""
+        the utterance and the segments are emitted; returns the turn message.
+
+        ``text`` with probabilities is a recogniser's n-best list, as in the console
+        (``this is a cup (0.6) ; this is a car (0.3)``: :func:`~kille.engine.console.parse_nbest`).
+        While the agent answers, the frame pump reads no frames (for up to :data:`TURN_PAUSE`
+        seconds): the frames the agent reads still reach the page, and the reply does not wait
+        for frames rendered or read beside it."""
         if len(text) > MAX_TEXT:
             raise KilleError(
                 f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})"
             )
         with self._typing_lock:
             self._typing = None
+        nbest = parse_nbest(text) if NBEST.search(text) else None
         learned, recognised = _memory_key(self.agent), self._recognition
-        started = time.perf_counter()
-        turn = self.agent.say(text)
-        message = self._turn_message(turn, request, time.perf_counter() - started)
+        started, cpu = time.perf_counter(), time.thread_time()
+        self._turn_started = time.monotonic()
+        try:
+            turn = self.agent.say_nbest(nbest) if nbest else self.agent.say(text)
+        finally:
+            self._turn_started = None
+        message = self._turn_message(turn, request, time.perf_counter() - started, nbest)
+        message["cpu_seconds"] = round(time.thread_time() - cpu, 4)
+        self.delivered.clear()
         self.emit(message)
+        self.delivered.wait(self.delivery_wait)  # the reply goes out before the state is made
         self.emit(self.state())
-        self.submit(lambda: self._ground(text, final=True), VIEW, "ground")
+        heard = turn.user or text
+        self.submit(lambda: self._final_grounding(heard), VIEW, "ground")
         if learned != _memory_key(self.agent) or recognised != self._recognition:
             self.submit(self.look, VIEW, "look")  # the labels changed
         return message
-
-    def typing(self, text: str) -> None:
-        """What is typed so far (on the worker; only the newest text is grounded)."""
-        with self._typing_lock:
-            first = self._typing is None
-            self._typing = text[:MAX_TEXT]
-        if first:
-            self.submit(self._typed, VIEW)
 
     def scene(self, kind: str, value: object) -> Message:
         """A scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values as in
@@ -230,8 +422,6 @@ class WebSession:
         self.agent.save_to(target)
         return {"type": "notice", "message": f"saved what I learned in {target}"}
 
-    # ------------------------------------------------------------------ views
-
     def state(self) -> Message:
         """Everything the page shows but the images (call on the worker)."""
         agent = self.agent
@@ -241,7 +431,7 @@ class WebSession:
         return {
             "type": "state",
             "dialogue": self.dialogue[-DIALOGUE_KEPT:],
-            "variables": state.variables(agent.system),
+            "variables": summary.variables(agent.system),
             "categories": self._categories,
             "relations": state.relations(agent.perception),
             "scene": self._scene_state(),
@@ -249,65 +439,14 @@ class WebSession:
             "memory": None if agent.memory is None else str(agent.memory),
         }
 
-    def last_views(self) -> list[Message]:
-        """The last overlay and grounding sent (for a page that just connected)."""
-        return [m for m in (self._overlay, self._grounding) if m is not None]
-
-    def _scene_state(self) -> Message:
-        inner = self.camera.inner
-        if SCENE_CONTROL not in self.camera.capabilities:
-            return {"controllable": False, "objects": [], "focus": None}
-        scene = getattr(inner, "scene", None)
-        objects = []
-        for item in getattr(scene, "objects", ()):
-            pose = inner.pose(item.id)  # type: ignore[attr-defined]
-            objects.append(
-                {
-                    "id": item.id,
-                    "category": item.category,
-                    "position": None if pose is None else [round(c, 3) for c in pose.position],
-                    "yaw": None if pose is None else round(pose.yaw, 1),
-                }
-            )
-        return {"controllable": True, "objects": objects, "focus": inner.focused}  # type: ignore[attr-defined]
-
-    def look(self) -> Message:
-        """Segment the newest frame: the objects on the table labelled by the object memory,
-        the object in focus by the agent's last recognition."""
-        frame = self.newest_frame()
-        config = self.agent.searches.config
-        segmenter = SeededSegmenter(TabletopSegmenter(**config.segmentation))
-        learned = LearnedNouns(self.agent.perception)
-        outlines = []
+    def _final_grounding(self, text: str) -> Message:
+        """The searches of the utterance ``text`` (looked at again after a turn it gave way to,
+        unless another utterance's replaced it)."""
         try:
-            table = list(segmenter.segments(segmenter.prepare(frame)))
-        except PerceptionError:
-            table = []
-        for number, segment in enumerate(table, start=1):
-            label, score = views.best_label(learned.scores(frame, segment))
-            if score is not None and score < learned.min_score:  # unknown, not a poor cup
-                label, score = None, None
-            name = views.name_of(frame, segment, f"seg-{number}")
-            outlines.append(views.outline(segment, name, "table", label, score))
-        label, score = self._recognition or (None, None)
-        for number, segment in enumerate(DepthBandSegmenter().segment(frame), start=1):
-            name = views.name_of(frame, segment, f"focus-{number}")
-            outlines.append(views.outline(segment, name, "focus", label, score))
-        height, width = frame.shape
-        self._overlay = {
-            "type": "overlay",
-            "size": [width, height],
-            "segments": [o.as_json() for o in outlines],
-            "focus": frame.ground_truth.get("focus"),
-        }
-        self.emit(self._overlay)
-        return self._overlay
-
-    def _typed(self) -> None:
-        with self._typing_lock:
-            text, self._typing = self._typing, None
-        if text is not None:
-            self._ground(text, final=False)
+            return self._ground(text, final=True)
+        except Superseded:
+            self.submit(lambda: self._final_grounding(text), VIEW, "ground")
+            raise
 
     def _ground(self, text: str, final: bool) -> Message:
         """The searches of ``text`` on the newest frame, as the page shows them: with each
@@ -317,28 +456,33 @@ class WebSession:
         grounder = Grounder(self.agent.searches.fresh_copy(), parser)
         words = words_of(text)[:60]
         for word in words:
+            self._give_way()
             grounder.add(word)
         searches = _entities(parser)
         message: Message = {"type": "grounding", "text": text, "final": final, "words": words}
+        self._give_way()
         try:
             if final:
-                result = grounder.commit(frame)
+                result = self._step(lambda: grounder.commit(frame))
                 found = {_main_entity(result): result.tokens}
                 message |= {"outcome": result.outcome, "referents": list(result.referents)}
                 if result.outcome == "nothing-to-ground":
                     searches = {}
             else:
-                found = grounder.look(frame) if searches else {}
-            context = _context(frame)
+                found = self._step(lambda: grounder.look(frame)) if searches else {}
+            context = self._step(lambda: _context(frame))
         except PerceptionError as error:
             message |= {"searches": [], "outcome": "no-view", "error": str(error)}
             self._grounding = message
             self.emit(message)
             return message
-        config = self.agent.searches.config
+        config, learned = self.agent.searches.config, self.agent.searches.learned
         shown = []
         for entity, described in searches.items():
-            saliency = views.saliency_map(context, described["constraints"], config)
+            self._give_way()
+            colours, saliency = self._step(
+                lambda: _search_maps(context, described, config, learned)  # noqa: B023
+            )
             tokens = found.get(entity, ())
             shown.append(
                 {
@@ -346,7 +490,11 @@ class WebSession:
                     "words": described["words"],
                     "noun": described["noun"],
                     "saliency": views.saliency_data_url(frame, saliency),
-                    "saliency_max": None if saliency is None else round(float(saliency.max()), 3),
+                    "saliency_max": _peak(saliency),
+                    "noun_colours": None
+                    if colours is None
+                    else views.saliency_data_url(frame, colours),
+                    "noun_colours_max": _peak(colours),
                     "candidates": [_candidate(frame, t) for t in tokens],
                 }
             )
@@ -355,15 +503,26 @@ class WebSession:
         self.emit(message)
         return message
 
-    # ------------------------------------------------------------------ dialogue
-
-    def _turn_message(self, turn: Turn, request: object, seconds: float) -> Message:
+    def _turn_message(
+        self,
+        turn: Turn,
+        request: object,
+        seconds: float,
+        nbest: Mapping[str, float] | None = None,
+    ) -> Message:
         system = self.agent.system
-        act_value, act_p = _best(system.query("a_u").items()) if turn.act else (None, None)
-        action, action_p = _best(system.query("a_m").items())
+        act_value, act_p = summary.most_likely(system, "a_u") if turn.act else (None, None)
+        action, action_p = summary.most_likely(system, "a_m")
+        hypotheses = None if nbest is None else [[text, round(p, 4)] for text, p in nbest.items()]
         if turn.user is not None:
             self.dialogue.append(
-                {"speaker": "user", "text": turn.user, "act": turn.act, "probability": act_p}
+                {
+                    "speaker": "user",
+                    "text": turn.user,
+                    "act": turn.act,
+                    "probability": act_p,
+                    "nbest": hypotheses,
+                }
             )
         for reply in turn.replies:
             self.dialogue.append(
@@ -380,17 +539,41 @@ class WebSession:
             "action": action,
             "action_probability": action_p,
             "replies": list(turn.replies),
+            "nbest": hypotheses,
             "seconds": round(seconds, 4),
         }
 
     def _recognised(self, observation: Observation, recognition: Recognition) -> None:
         self._recognition = (recognition.label, recognition.score)
 
+    def _segmentation(self) -> dict[str, Any]:
+        return dict(self.agent.searches.config.segmentation)
 
-def _best(items: list[tuple[Value, float]]) -> tuple[str | None, float | None]:
-    if not items or items[0][0] is None:
-        return None, None
-    return format_value(items[0][0]), round(items[0][1], 4)
+    def _table_label(
+        self, frame: RGBDFrame, segment: SegmentedObject
+    ) -> tuple[str | None, float | None]:
+        """The object memory's best label (none below its least score: unknown, not a poor
+        cup)."""
+        learned = LearnedNouns(self.agent.perception)
+        label, score = views.best_label(learned.scores(frame, segment))
+        if score is not None and score < learned.min_score:
+            return None, None
+        return label, score
+
+
+def _search_maps(
+    context: FrameContext,
+    described: dict[str, Any],
+    config: SearchConfig,
+    learned: NounRecogniser | None,
+) -> tuple[NDArray[np.float32] | None, NDArray[np.float32] | None]:
+    """A search's taught-noun colour map and its saliency map (see :mod:`kille.web.views`)."""
+    colours = views.noun_colours(context, described["noun"], learned)
+    return colours, views.saliency_map(context, described["constraints"], config, colours)
+
+
+def _peak(saliency: NDArray[np.float32] | None) -> float | None:
+    return None if saliency is None else round(float(saliency.max()), 3)
 
 
 def _finite(value: object) -> bool:
