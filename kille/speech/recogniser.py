@@ -280,7 +280,8 @@ def _probabilities(scores: dict[str, float]) -> list[tuple[str, float]]:
     ranked = sorted(((t, w / total) for t, w in weights.items()), key=lambda item: -item[1])
     if ranked[0][0] != first:
         ranked.sort(key=lambda item: item[0] != first)
-    return [(text, round(p, 4)) for text, p in ranked if p >= MIN_PROBABILITY]
+    floored = ((text, math.floor(p * 1e4) / 1e4) for text, p in ranked)
+    return [(text, p) for text, p in floored if p >= MIN_PROBABILITY]
 
 
 def rescore(

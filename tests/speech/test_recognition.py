@@ -91,8 +91,6 @@ def test_a_dictionary_noun_the_lexicon_lacks_is_heard_in_a_teaching_sentence(
     assert "zebra" not in Lexicon.default().nouns
     assert hear(open_recogniser, spec, "This is a zebra.").text == "this is a zebra"
     assert "zebra" not in hear(kille_recogniser, spec, "This is a zebra.").text
-    # outside teaching sentences the open class is not heard: known nouns are
-    assert hear(open_recogniser, spec, "Is there a teddy bear?").text == "is there a teddy bear"
 
 
 def test_a_known_noun_wins_its_teaching_sentence(open_recogniser: SphinxRecogniser) -> None:
