@@ -85,12 +85,16 @@ def test_the_stock_model_beside() -> None:
 
 
 @pytest.mark.parametrize("spec", VOICES[:2])
-def test_a_dictionary_noun_the_lexicon_lacks_is_heard_in_a_teaching_sentence(
+def test_dictionary_nouns_the_lexicon_lacks_are_heard_in_teaching_sentences(
     open_recogniser: SphinxRecogniser, kille_recogniser: SphinxRecogniser, spec: str
 ) -> None:
-    assert "zebra" not in Lexicon.default().nouns
-    assert hear(open_recogniser, spec, "This is a zebra.").text == "this is a zebra"
-    assert "zebra" not in hear(kille_recogniser, spec, "This is a zebra.").text
+    nouns = ("zebra", "stapler", "banana", "hammer", "pencil", "spoon")
+    assert not set(nouns) & set(Lexicon.default().nouns)
+    said = [f"This is a {noun}." for noun in nouns]
+    heard = [hear(open_recogniser, spec, text).text for text in said]
+    assert sum(h == normalise(t) for h, t in zip(heard, said, strict=True)) >= 3, heard
+    closed = [hear(kille_recogniser, spec, text).text for text in said]
+    assert not any(noun in h for noun, h in zip(nouns, closed, strict=True)), closed
 
 
 def test_a_known_noun_wins_its_teaching_sentence(open_recogniser: SphinxRecogniser) -> None:
