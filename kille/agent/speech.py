@@ -2,8 +2,9 @@
 
 The recogniser's words go to the agent as they stabilise (:meth:`Agent.hear`) and are taken back
 when a later hypothesis changes them (:meth:`Agent.revoke`), so the parser and the visual searches
-follow the recogniser; at the end of the utterance its n-best list becomes ``a_u`` with each
-hypothesis' probability. The recogniser's language model follows the agent's lexicon.
+follow the recogniser; at the end of the utterance its n-best list becomes ``u_u`` and, parsed,
+``a_u``, each with its hypothesis' probability. The recogniser's language model follows the
+agent's lexicon.
 """
 
 from __future__ import annotations
