@@ -24,20 +24,19 @@ from importlib import resources
 from typing import Any
 
 import rclpy
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.context import Context
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.exceptions import InvalidHandle
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from kille.errors import WireError
+from kille.net.allocator import keep_freed_buffers
 from kille.net.session import Callback, Publisher, Received, Session, Subscription, _deliver
 from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
 PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")
 FAST_DDS = ("", "rmw_fastrtps_cpp")
-EXECUTOR_THREADS = 8
-"""Threads running callbacks; each subscription's callbacks run one at a time, in order."""
 
 
 def ros_qos(qos: QoS) -> QoSProfile:
@@ -79,8 +78,15 @@ def _default_environment() -> None:
         os.environ["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profile)  # what Fast DDS 2.x reads
 
 
+def _gid(data: Any) -> bytes:
+    """A gid of rclpy's (the graph's ``endpoint_gid``, a message's ``publisher_gid``) in
+    :data:`~kille.net.wire.GID_SIZE` bytes."""
+    return bytes(data)[:GID_SIZE].ljust(GID_SIZE, b"\0")
+
+
 class Ros2Session(Session):
-    """An rclpy node of its own context, its callbacks run by a background executor.
+    """An rclpy node of its own context, its callbacks run one at a time by a background
+    executor thread (callbacks must not wait for other messages).
 
     Args:
         wire: The distro's types (``domain_id`` is ``ROS_DOMAIN_ID``; the key style is Zenoh's
@@ -92,10 +98,14 @@ class Ros2Session(Session):
     def __init__(self, wire: WireFormat, node: str, namespace: str = "") -> None:
         super().__init__(wire, node)
         _default_environment()
+        keep_freed_buffers()
         self._context = Context()
         rclpy.init(context=self._context, domain_id=wire.domain_id)
         self._node = rclpy.create_node(node, namespace=namespace or None, context=self._context)
-        self._executor = MultiThreadedExecutor(EXECUTOR_THREADS, context=self._context)
+        # One thread takes every message and runs its callback, in order (kille's callbacks
+        # only hand messages on): rclpy's multi-threaded executor, with a pool of threads
+        # fighting for the interpreter, lost a third of 30 Hz frames and delayed the rest.
+        self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self._node)
         self._lock = threading.Lock()
         self._gids: set[bytes] = set()
@@ -120,29 +130,29 @@ class Ros2Session(Session):
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
     ) -> Subscription:
         """An rclpy subscription taking the serialized bytes; ``callback`` gets the publisher's
-        sequence number and timestamp (rclpy does not tell the publisher's gid: zeros)."""
+        sequence number, timestamp and gid (zeros where rclpy does not pass the gid on: Jazzy's
+        rclpy 7.1 does not, Kilted's 9.1 does)."""
         self.wire.message_class(msgtype)
+        subscription = _Ros2Subscription(self)
 
         def handle(data: bytes, info: dict[str, Any]) -> None:
+            if subscription.declared is None:  # undeclared while this message was taken
+                return
             try:
                 message = self.wire.deserialize(data, msgtype)
             except WireError as error:
                 print(f"kille: {topic}: dropped a sample: {error}", flush=True)
                 return
             sequence = info.get("publication_sequence_number") or 0
-            received = Received(message, sequence, info.get("source_timestamp") or 0)
+            gid = _gid(info.get("publisher_gid", {}).get("data", b""))
+            received = Received(message, sequence, info.get("source_timestamp") or 0, gid)
             _deliver(callback, received, topic)
 
         with self._lock:
-            declared = self._node.create_subscription(
-                ros_message_class(msgtype),
-                topic,
-                handle,
-                ros_qos(qos),
-                callback_group=MutuallyExclusiveCallbackGroup(),
-                raw=True,
+            subscription.declared = self._node.create_subscription(
+                ros_message_class(msgtype), topic, handle, ros_qos(qos), raw=True
             )
-        return _Ros2Subscription(self, declared)
+        return subscription
 
     def close(self) -> None:
         """Stop the executor, destroy the node, shut the context down."""
@@ -157,41 +167,55 @@ class Ros2Session(Session):
             self._context.shutdown()
 
     def _spin(self) -> None:
-        try:
-            self._executor.spin()
-        except ExternalShutdownException:
-            pass
+        """Run the executor until the session closes. A subscription destroyed from another
+        thread while the executor builds its wait set makes rclpy raise InvalidHandle there
+        (it killed a dialogue node's executor, whose network camera ends its subscriptions
+        between groundings): the executor goes on with the next wait."""
+        while True:
+            try:
+                self._executor.spin()
+                return
+            except ExternalShutdownException:
+                return
+            except InvalidHandle:
+                continue
 
     def _new_gid(self, topic: str) -> bytes:
         """The DDS gid of the publisher just created on ``topic`` (the graph's endpoint gid)."""
         name = self._node.get_name()
         for info in self._node.get_publishers_info_by_topic(topic):
-            gid = bytes(info.endpoint_gid)[:GID_SIZE].ljust(GID_SIZE, b"\0")
+            gid = _gid(info.endpoint_gid)
             if info.node_name == name and gid not in self._gids:
                 self._gids.add(gid)
                 return gid
         raise WireError(f"rclpy did not list the new publisher of {topic}")
 
-    def _destroy(self, entity: Any, publisher: bool) -> None:
+    def _subscriber_gids(self, topic: str) -> frozenset[bytes]:
+        """The gids of the subscriptions of ``topic`` in the graph (dead processes' included
+        until Fast DDS's lease on them runs out)."""
         with self._lock:
             if self._closed:
-                return
-            if publisher:
-                self._node.destroy_publisher(entity)
-            else:
-                self._node.destroy_subscription(entity)
+                return frozenset()
+            endpoints = self._node.get_subscriptions_info_by_topic(topic)
+        return frozenset(_gid(info.endpoint_gid) for info in endpoints)
+
+    def _destroy(self, subscription: Any) -> None:
+        with self._lock:
+            if not self._closed:
+                self._node.destroy_subscription(subscription)
 
 
 class _Ros2Subscription(Subscription):
-    def __init__(self, session: Ros2Session, declared: Any) -> None:
+    def __init__(self, session: Ros2Session) -> None:
         self._session = session
-        self._declared: Any = declared
+        self.declared: Any = None
 
     def undeclare(self) -> None:
-        """Destroy the rclpy subscription."""
-        declared, self._declared = self._declared, None
+        """Stop delivering (at once, also from a callback already taken) and destroy the rclpy
+        subscription."""
+        declared, self.declared = self.declared, None
         if declared is not None:
-            self._session._destroy(declared, publisher=False)
+            self._session._destroy(declared)
 
 
 class _Ros2Publisher(Publisher):
@@ -213,6 +237,10 @@ class _Ros2Publisher(Publisher):
     def has_subscribers(self) -> bool:
         """Whether a subscription is matched (of any process, this one included)."""
         return bool(self._declared.get_subscription_count() > 0)
+
+    def subscriber_gids(self) -> frozenset[bytes]:
+        """The gids of the topic's subscriptions as the ROS 2 graph lists them."""
+        return self._session._subscriber_gids(self.topic)
 
     @property
     def gid(self) -> bytes:

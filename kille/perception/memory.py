@@ -145,6 +145,8 @@ class ObjectMemory:
         neighbours: Neighbours per descriptor the indexed matcher looks up.
         location_features: Best matches whose keypoints locate a recognised object.
         random_state: Seed of FLANN's randomised trees (None: unseeded, results may vary).
+        refuse_unknown: Whether an object scoring below its best label's calibrated threshold
+            is unknown (False: the closest match is always named, as the paper's algorithm did).
     """
 
     def __init__(
@@ -156,6 +158,7 @@ class ObjectMemory:
         neighbours: int = 8,
         location_features: int = LOCATION_FEATURES,
         random_state: int | None = 0,
+        refuse_unknown: bool = True,
     ) -> None:
         if matcher not in MATCHERS:
             raise PerceptionError(f"unknown matcher {matcher!r} (known: {', '.join(MATCHERS)})")
@@ -178,9 +181,10 @@ class ObjectMemory:
         self.neighbours = neighbours
         self.location_features = location_features
         self.random_state = random_state
+        self.refuse_unknown = refuse_unknown
         self.instances_: list[StoredInstance] = []
         self._fitted: Matcher | None = None
-        self._thresholds: dict[str, float] = {}
+        self._thresholds: dict[str, tuple[dict[str, float], float]] = {}
 
     # -- learning ---------------------------------------------------------------------------
 
@@ -274,9 +278,11 @@ class ObjectMemory:
         best = int(np.argmax(scores))
         label, score = ranking[0]
         location = self._locate(observation, best)
-        return Recognition(label, score, ranking, location, self.unknown_threshold(label))
+        runner_up = ranking[1][0] if len(ranking) > 1 else None
+        threshold = self.unknown_threshold(label, runner_up) if self.refuse_unknown else 0.0
+        return Recognition(label, score, ranking, location, threshold)
 
-    def unknown_threshold(self, label: str) -> float:
+    def unknown_threshold(self, label: str, runner_up: str | None = None) -> float:
         """The score an object needs to be a ``label`` at all, calibrated on the memory.
 
         From the memory's own score distributions: the *others* are the scores of every other
@@ -286,30 +292,42 @@ class ObjectMemory:
         :data:`UNKNOWN_MARGIN`, at least :data:`UNKNOWN_FLOOR`, never above the lowest own score
         (a taught example must stay known) nor :data:`UNKNOWN_CEILING`.
 
+        Args:
+            label: The best label.
+            runner_up: The second-best label of the object judged: its own scores against
+                ``label`` are left out of the others. An object that looks like both (a new
+                cup beside the paint cans of one shape) is one of two *known* categories, a
+                question for the ranking ("it might also be a paint can"), not an unknown one.
+
         Raises:
             PerceptionError: The label is unknown.
         """
         if label not in self._thresholds:
             self._thresholds[label] = self._calibrate(label)
-        return self._thresholds[label]
+        others, ceiling = self._thresholds[label]
+        highest = max((s for other, s in others.items() if other != runner_up), default=0.0)
+        return float(min(max(highest + UNKNOWN_MARGIN, UNKNOWN_FLOOR), ceiling))
 
-    def _calibrate(self, label: str) -> float:
+    def _calibrate(self, label: str) -> tuple[dict[str, float], float]:
+        """The best score of each other label against the label, and the threshold's ceiling
+        (the lowest own score, at most :data:`UNKNOWN_CEILING`)."""
         members = np.asarray([i.label == label for i in self.instances_])
         if not members.any():
             raise PerceptionError(f"no object is called {label!r}")
         own: list[float] = []
-        others: list[float] = []
+        others: dict[str, float] = {}
         for index, instance in enumerate(self.instances_):
             scores = self._scores(instance.features.descriptors, instance.colour, instance.size)
             mine = members.copy()
             mine[index] = False
             if not mine.any():
                 continue
-            (own if members[index] else others).append(float(scores[mine].max()))
-        threshold = max(max(others, default=0.0) + UNKNOWN_MARGIN, UNKNOWN_FLOOR)
-        if own:
-            threshold = min(threshold, min(own))
-        return float(min(threshold, UNKNOWN_CEILING))
+            best = float(scores[mine].max())
+            if members[index]:
+                own.append(best)
+            else:
+                others[instance.label] = max(others.get(instance.label, 0.0), best)
+        return others, float(min([UNKNOWN_CEILING, *own]))
 
     def reliability(self, label: str) -> Reliability:
         """Leave-one-out recognition of the label's instances by the rest of the memory.
