@@ -14,8 +14,10 @@ from typing import Protocol
 
 import cv2
 import numpy as np
+from numpy.typing import NDArray
 
 from kille.frame import RGBDFrame
+from kille.perception.colour import grey_world_gains
 from kille.perception.observation import Observation
 from kille.perception.perceiver import Perception
 from kille.perception.saliency import FloatMap, FrameContext
@@ -91,13 +93,27 @@ class LearnedNouns:
         peak = float(mean.max())
         if peak <= 0:
             return np.zeros(context.rows.size, dtype=np.float32)
-        rgb = context.frame.rgb[:: context.stride, :: context.stride][context.rows, context.columns]
+        rgb = _balanced_points(context)
         hsv = cv2.cvtColor(np.ascontiguousarray(rgb[:, None, :]), cv2.COLOR_RGB2HSV)[:, 0, :]
         hue_bins, saturation_bins = observer.hue_bins, observer.saturation_bins
         hue = np.minimum(hsv[:, 0].astype(np.intp) * hue_bins // 180, hue_bins - 1)
         saturation = hsv[:, 1].astype(np.intp) * saturation_bins // 256
         result: FloatMap = (mean[hue, saturation] / peak).astype(np.float32)
         return result
+
+
+def _balanced_points(context: FrameContext) -> NDArray[np.uint8]:
+    """The region's points in the frame's colours after the grey-world white-balance correction
+    of what lies around them, as the instances' histograms were made
+    (:func:`~kille.perception.colour.balanced_histogram`)."""
+    frame, stride = context.frame.rgb, context.stride
+    sampled = frame[::stride, ::stride]
+    marked = np.zeros(sampled.shape[:2], dtype=bool)
+    marked[context.rows, context.columns] = True
+    region = marked.repeat(stride, axis=0).repeat(stride, axis=1)
+    region = region[: frame.shape[0], : frame.shape[1]]
+    points = sampled[context.rows, context.columns]
+    return np.clip(points * grey_world_gains(frame, region), 0, 255).astype(np.uint8)
 
 
 @dataclass(frozen=True)

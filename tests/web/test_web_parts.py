@@ -167,8 +167,12 @@ def test_a_taught_nouns_colour_map_is_hot_on_its_objects() -> None:
             for name, mask in frame.ground_truth["masks"].items()
             if mask.any()
         }
-        others = max(mean for name, mean in means.items() if name != "cup-1")
-        assert means["cup-1"] > 1.5 * others, means
+        # the white shoe and the grey paint can share the white cup's colours: colour alone
+        # cannot tell them apart; every object of another colour is cold
+        alike = {"cup-1", "shoe-1", "paint-can-1"}
+        others = max(mean for name, mean in means.items() if name not in alike)
+        assert means["cup-1"] > 5 * others, means
+        assert min(means[name] for name in alike) > 2 * others, means
         config = session.agent.searches.config
         assert views.saliency_map(context, [], config, colours) is colours
         red = views.saliency_map(context, [["red"]], config, colours)
