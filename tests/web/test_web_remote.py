@@ -78,6 +78,24 @@ def receive_until(socket: Any, wanted: Callable[[dict[str, Any]], bool]) -> dict
     raise AssertionError("no such message")
 
 
+def receive_both(
+    socket: Any, first: Callable[[dict[str, Any]], bool], second: Callable[[dict[str, Any]], bool]
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The first message of each of two kinds, whichever order they come in."""
+    found: dict[int, dict[str, Any]] = {}
+    for _ in range(500):
+        message = socket.receive()
+        if message.get("text") is None:
+            continue
+        data = json.loads(message["text"])
+        for index, wanted in enumerate((first, second)):
+            if index not in found and wanted(data):
+                found[index] = data
+        if len(found) == 2:
+            return found[0], found[1]
+    raise AssertionError(f"no such messages (found {sorted(found)})")
+
+
 def test_the_page_watches_and_talks_to_a_dialogue_node(nodes: InProcessBus) -> None:
     pytest.importorskip("httpx2")
     from starlette.testclient import TestClient
@@ -97,9 +115,14 @@ def test_the_page_watches_and_talks_to_a_dialogue_node(nodes: InProcessBus) -> N
         assert turn["replies"] == ["Yes, I see the red object on the right."]
         assert turn["act"] == "AskSee(def,[red,right],object)" and turn["act_probability"] == 1.0
         assert "action" in turn and "action_probability" in turn
-        state = receive_until(socket, lambda m: m["type"] == "state" and m["variables"])
+        # the node's state comes on a topic of its own: before or after the request's "done"
+        state, done = receive_both(
+            socket,
+            lambda m: m["type"] == "state" and bool(m["variables"]),
+            lambda m: m["type"] == "done",
+        )
         assert "a_u" in {v["name"] for v in state["variables"]}
-        assert receive_until(socket, lambda m: m["type"] == "done")["request"] == 3
+        assert done["request"] == 3
         # a console's turn reaches the page too
         assert console.say("Where are the objects?")
         heard = receive_until(socket, lambda m: m["type"] == "turn")
