@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.clustering import euclidean_clusters
+from kille.perception.clustering import Clusters, find_clusters
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
 
@@ -147,32 +147,32 @@ class TabletopSegmenter:
 
         Args:
             prepared: The frame from :meth:`prepare`.
-            saliency: Optional H×W map in [0, 1]; clusters then grow from the most salient
-                point first (see :func:`kille.perception.clustering.euclidean_clusters`).
-                Without it, seeds go in row order from the top of the image.
+            saliency: Optional H×W map in [0, 1]; clusters then come by their most salient
+                point (see :mod:`kille.perception.clustering`); without it, in row order from
+                the top of the image.
 
         Raises:
             PerceptionError: ``saliency`` does not match the frame.
         """
-        grid_saliency = None
-        if saliency is not None:
-            if np.shape(saliency) != prepared.frame.shape:
-                raise PerceptionError(
-                    f"saliency map has shape {np.shape(saliency)}, frame {prepared.frame.shape}"
-                )
-            stride = prepared.stride
-            grid_saliency = np.asarray(saliency)[::stride, ::stride][prepared.above]
-        positions = np.flatnonzero(prepared.above)
-        clusters = euclidean_clusters(
+        clusters = self.clusters(prepared)
+        for object_id, index in enumerate(clusters.order(grid_saliency(prepared, saliency))):
+            yield self.segment_of(prepared, clusters.members[index], object_id)
+
+    def clusters(self, prepared: PreparedFrame) -> Clusters:
+        """The clusters of a prepared frame's points (in any order: see :meth:`segments`)."""
+        return find_clusters(
             prepared.points,
             self.cluster_radius,
             self.min_points,
-            saliency=grid_saliency,
             links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
         )
-        for object_id, cluster in enumerate(clusters):
-            mask = _full_mask(positions[cluster], prepared)
-            yield segment_from_mask(prepared.frame, mask & prepared.full_above, object_id)
+
+    def segment_of(
+        self, prepared: PreparedFrame, cluster: NDArray[np.intp], object_id: int
+    ) -> SegmentedObject:
+        """The object of one cluster (indices into the prepared points), at full resolution."""
+        mask = _full_mask(np.flatnonzero(prepared.above)[cluster], prepared)
+        return segment_from_mask(prepared.frame, mask & prepared.full_above, object_id)
 
     def segment(
         self, frame: RGBDFrame, saliency: NDArray[np.floating] | None = None
@@ -219,6 +219,25 @@ class TabletopSegmenter:
         """Points with a reading no farther than ``max_depth``."""
         with np.errstate(invalid="ignore"):
             return np.isfinite(points[:, 2]) & (points[:, 2] <= self.max_depth)
+
+
+def grid_saliency(
+    prepared: PreparedFrame, saliency: NDArray[np.floating] | None
+) -> NDArray[np.floating] | None:
+    """An H×W saliency map's values at the prepared points (None without a map).
+
+    Raises:
+        PerceptionError: ``saliency`` does not match the frame.
+    """
+    if saliency is None:
+        return None
+    if np.shape(saliency) != prepared.frame.shape:
+        raise PerceptionError(
+            f"saliency map has shape {np.shape(saliency)}, frame {prepared.frame.shape}"
+        )
+    stride = prepared.stride
+    values: NDArray[np.floating] = np.asarray(saliency)[::stride, ::stride][prepared.above]
+    return values
 
 
 def grazing_links(prepared: PreparedFrame, bridge: float) -> NDArray[np.intp]:

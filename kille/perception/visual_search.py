@@ -159,6 +159,11 @@ class SearchManager:
         return copy
 
     @property
+    def segmenter(self) -> SeededSegmenter:
+        """The segmenter (shared with the copies: views of a frame share its work)."""
+        return self._segmenter
+
+    @property
     def searches(self) -> tuple[int, ...]:
         """The ids of the searches that have not ended."""
         return tuple(self._searches)

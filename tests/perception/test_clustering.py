@@ -43,3 +43,35 @@ def test_saliency_clustering_is_lazy():
 def test_saliency_needs_one_value_per_point():
     with pytest.raises(PerceptionError, match="saliency has 3 values for 351 points"):
         list(euclidean_clusters(_blobs(), saliency=np.ones(3)))
+
+
+def _grown(points, radius, min_size, saliency, links):
+    """Clusters grown from seed after seed by breadth-first search (the definition)."""
+    near = np.linalg.norm(points[:, None] - points[None], axis=-1) <= radius
+    for a, b in links:
+        near[a, b] = near[b, a] = True
+    seeds = np.argsort(-saliency, kind="stable")
+    visited = np.zeros(len(points), dtype=bool)
+    for seed in seeds:
+        if visited[seed]:
+            continue
+        cluster, frontier = [seed], [seed]
+        visited[seed] = True
+        while frontier:
+            found = np.flatnonzero(near[frontier].any(axis=0) & ~visited)
+            visited[found] = True
+            cluster += list(found)
+            frontier = list(found)
+        if len(cluster) >= min_size:
+            yield sorted(int(i) for i in cluster)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_clusters_are_those_grown_from_seeds_in_saliency_order(seed):
+    rng = np.random.default_rng(seed)
+    points = rng.uniform(0, 0.3, (400, 3))
+    saliency = rng.uniform(0, 1, 400).round(1)  # ties too
+    links = rng.integers(0, 400, (10, 2))
+    found = [list(c) for c in euclidean_clusters(points, 0.03, 3, saliency, links)]
+    assert found == list(_grown(points, 0.03, 3, saliency, links))
+    assert len(found) > 3

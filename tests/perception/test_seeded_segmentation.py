@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
 
 import numpy as np
@@ -9,7 +10,7 @@ import pytest
 from search_scenes import scene_frame
 
 from kille.errors import PerceptionError
-from kille.perception.seeded_segmentation import SeededSegmenter
+from kille.perception.seeded_segmentation import FRAMES_KEPT, SeededSegmenter
 from kille.perception.visual_search import ground_truth_label
 
 
@@ -60,3 +61,41 @@ def test_the_support_plane_is_kept_while_it_holds() -> None:
     assert refitted is not first and refitted.offset == pytest.approx(first.offset * 1.1, rel=0.02)
     fresh = SeededSegmenter().prepare(lowered).plane
     assert refitted.normal == pytest.approx(fresh.normal) and refitted.offset == fresh.offset
+
+
+def test_a_frame_is_prepared_and_clustered_once_for_every_search() -> None:
+    segmenter = SeededSegmenter()
+    frame = scene_frame()
+    prepared = segmenter.prepare(frame)
+    assert segmenter.prepare(frame) is prepared
+    ramp = np.broadcast_to(np.linspace(0.0, 1.0, 640, dtype=np.float32), frame.shape)
+    left_first = list(segmenter.segments(prepared, 1.0 - ramp))
+    right_first = list(segmenter.segments(prepared, ramp))
+    assert [s.id for s in right_first] == list(range(len(left_first)))
+    masks = {s.mask.tobytes() for s in left_first}
+    assert {s.mask.tobytes() for s in right_first} == masks and len(masks) == 4
+    assert ground_truth_label(frame, left_first[0]) != ground_truth_label(frame, right_first[0])
+    uncached = list(SeededSegmenter(segmenter.segmenter).segments(prepared, ramp))  # not its own
+    assert [s.mask.tobytes() for s in uncached] == [s.mask.tobytes() for s in right_first]
+    assert [s.box for s in uncached] == [s.box for s in right_first]
+
+
+def test_only_the_latest_frames_are_kept() -> None:
+    segmenter = SeededSegmenter()
+    frames = [scene_frame(seed) for seed in range(FRAMES_KEPT + 1)]
+    first = segmenter.prepare(frames[0])
+    for frame in frames[1:]:
+        segmenter.prepare(frame)
+    assert segmenter.prepare(frames[-1]) is segmenter.prepare(frames[-1])
+    assert segmenter.prepare(frames[0]) is not first  # dropped: prepared anew
+
+
+def test_threads_asking_for_one_frame_share_its_work() -> None:
+    segmenter = SeededSegmenter()
+    frame = scene_frame()
+    with ThreadPoolExecutor(4) as pool:
+        prepared = list(pool.map(lambda _: segmenter.prepare(frame), range(4)))
+        found = list(pool.map(lambda p: list(segmenter.segments(p)), prepared))
+    assert all(p is prepared[0] for p in prepared)
+    assert all(s.mask is t.mask for f in found for s, t in zip(f, found[0], strict=True))
+    assert len(found[0]) == 4
