@@ -11,7 +11,7 @@ is the system utterance variable (``u_m``). Every word of a reply is written in 
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
@@ -203,6 +203,11 @@ class Agent:
         """The newest frame read, reading one when there is none yet."""
         return self._recent[-1] if self._recent else self.frames(1)[0]
 
+    def current_frame(self) -> RGBDFrame | None:
+        """The newest frame read while it still shows the scene (of a scene under the caller's
+        control, unchanged since: the frame the next turn grounds on), else None."""
+        return self._recent[-1] if self._recent and self._unchanged() else None
+
     def _unchanged(self) -> bool:
         """Whether the frames read so far still show the scene."""
         scripted = self.told_of_changes and SCENE_CONTROL in self.backend.capabilities
@@ -253,6 +258,25 @@ class Agent:
         if not any(isinstance(e, ModifierAttached | HeadNoun) for e in events):
             return ()
         return self._early_feedback()
+
+    def follow(self, words: Sequence[str], early: bool = True) -> tuple[str, ...]:
+        """The utterance so far is ``words`` (a typist's or recogniser's latest hypothesis): the
+        words heard that differ from it are taken back (:meth:`revoke`) and the rest heard, each
+        as by :meth:`hear`. Returns the early feedback said meanwhile (none without ``early``:
+        the utterance is about to end)."""
+        kept = 0
+        for heard, word in zip(self._words, words, strict=False):
+            if heard != word:
+                break
+            kept += 1
+        self.revoke(self._heard - kept)
+        replies: list[str] = []
+        for word in words[kept:]:
+            if early:
+                replies += self.hear(word)
+            else:
+                self._hear(word)
+        return tuple(replies)
 
     def _hear(self, word: str) -> tuple[Event, ...]:
         self._heard += 1

@@ -36,14 +36,16 @@ class SharedCamera(Backend):
         self.listener = listener
         self.capabilities = backend.capabilities
         self.last_read = 0.0
-        """``time.monotonic()`` of the last frame read."""
+        """``time.monotonic()`` when the last frame read began to be read (a pump keeps its
+        period from there, whatever a frame takes to read)."""
         self._is_open = True
 
     def read(self) -> RGBDFrame:
         """The inner backend's next frame (published to the listener)."""
         with self.lock:
+            started = time.monotonic()
             frame = self.inner.read()
-            self.last_read = time.monotonic()
+            self.last_read = started
         if self.listener is not None:
             self.listener(frame)
         return frame
@@ -76,7 +78,7 @@ class SharedCamera(Backend):
 
 
 class FramePump:
-    """A thread that reads a frame from the camera whenever none was read for one period.
+    """A thread that reads a frame from the camera whenever no read began for one period.
 
     Args:
         camera: The shared camera.

@@ -4,7 +4,12 @@ frame, in order; what happens is sent to the page as JSON messages.
 Messages to the page (``emit``): ``turn`` (an exchange, as soon as the agent replied), ``state``
 (dialogue, information state, categories, relations, scene), ``overlay`` (the segments of the
 latest frame), ``grounding`` (the searches of what is being typed, or of the last utterance),
-``notice`` and ``error``. Camera and depth images go by :attr:`WebSession.on_frames`.
+``feedback`` (what the agent says while the words are typed, before the utterance ends: "I do not
+see any purple object."), ``notice`` and ``error``. Camera and depth images go by
+:attr:`WebSession.on_frames`.
+
+The views look at the frame the agent grounds on while it still shows the scene (a scene under
+the page's control), so they share its work (:mod:`kille.perception.seeded_segmentation`).
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from typing import Any, TypeVar
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.agent.agent import Agent, Turn
+from kille.agent.agent import MAX_WORDS, Agent, Turn
 from kille.agent.console import NBEST
 from kille.agent.grounding import Grounder, GroundingResult
 from kille.backends.base import SCENE_CONTROL, Backend
@@ -134,6 +139,7 @@ class PageSession(ABC):
         self._recognition: tuple[str | None, float] | None = None
         self._grounding: Message | None = None
         self._overlay: Message | None = None
+        self._segmenter = SeededSegmenter(TabletopSegmenter(**SearchConfig.default().segmentation))
         camera.listener = self._frame_read
         self.pump = FramePump(camera, fps, lambda text: self.emit(_error(text)))
 
@@ -184,6 +190,15 @@ class PageSession(ABC):
         latest = self.latest
         return latest.frame if latest is not None else self.camera.read()
 
+    def view_frame(self) -> RGBDFrame:
+        """The frame the views look at (here: the newest)."""
+        return self.newest_frame()
+
+    @property
+    def segmenter(self) -> SeededSegmenter:
+        """What segments the frames of the views (keeping the work of the latest frames)."""
+        return self._segmenter
+
     def typing(self, text: str) -> None:
         """What is typed so far (on the worker; only the newest text is grounded, and of an
         n-best list being typed its first hypothesis, without its probability)."""
@@ -198,7 +213,11 @@ class PageSession(ABC):
         with self._typing_lock:
             text, self._typing = self._typing, None
         if text is not None:
+            self._follow(text)
             self._ground(text, final=False)
+
+    def _follow(self, text: str) -> None:  # noqa: B027 (nothing by default)
+        """The words typed so far, heard (here: by nobody)."""
 
     def last_views(self) -> list[Message]:
         """The last overlay and grounding sent (for a page that just connected)."""
@@ -255,8 +274,8 @@ class PageSession(ABC):
             raise Superseded
 
     def _look(self) -> Message:
-        frame = self.newest_frame()
-        segmenter = SeededSegmenter(TabletopSegmenter(**self._segmentation()))
+        frame = self.view_frame()
+        segmenter = self.segmenter
         outlines = []
         try:
             table = self._step(lambda: list(segmenter.segments(segmenter.prepare(frame))))
@@ -308,10 +327,6 @@ class PageSession(ABC):
     def _ground(self, text: str, final: bool) -> Message:
         """The searches of ``text`` as the page shows them (on the worker)."""
 
-    def _segmentation(self) -> dict[str, Any]:
-        """The table-top segmenter's settings for :meth:`look`."""
-        return dict(SearchConfig.default().segmentation)
-
     def _table_label(
         self, frame: RGBDFrame, segment: SegmentedObject
     ) -> tuple[str | None, float | None]:
@@ -338,6 +353,26 @@ class WebSession(PageSession):
         self._categories_key: object = None
         agent.perception.recognition_listeners.append(self._recognised)
 
+    @property
+    def segmenter(self) -> SeededSegmenter:
+        """The agent's segmenter: the views share its work on a frame."""
+        return self.agent.searches.segmenter
+
+    def view_frame(self) -> RGBDFrame:
+        """The frame the agent grounds the next utterance on while it still shows the scene
+        (a scene the page controls: the views share the agent's work), else the newest."""
+        return self.agent.current_frame() or self.newest_frame()
+
+    def _follow(self, text: str) -> None:
+        """The agent hears the words typed so far (those changed since taken back), as from a
+        recogniser; what it says before the utterance ends goes to the dialogue at once."""
+        words = words_of(text)[:MAX_WORDS]
+        for reply in self.agent.follow(words):
+            line = {"speaker": "kille", "text": reply, "act": "early", "heard": " ".join(words)}
+            self.dialogue.append(line)
+            del self.dialogue[:-DIALOGUE_KEPT]
+            self.emit({"type": "feedback"} | line)
+
     def say(self, text: str, request: object = None) -> Message:
         """The tutor says ``text`` (on the worker): the turn, then the state, the grounding of
         the utterance and the segments are emitted; returns the turn message.
@@ -358,7 +393,7 @@ class WebSession(PageSession):
         started, cpu = time.perf_counter(), time.thread_time()
         self._turn_started = time.monotonic()
         try:
-            turn = self.agent.say_nbest(nbest) if nbest else self.agent.say(text)
+            turn = self._answer(text, nbest)
         finally:
             self._turn_started = None
         message = self._turn_message(turn, request, time.perf_counter() - started, nbest)
@@ -372,6 +407,16 @@ class WebSession(PageSession):
         if learned != _memory_key(self.agent) or recognised != self._recognition:
             self.submit(self.look, VIEW, "look")  # the labels changed
         return message
+
+    def _answer(self, text: str, nbest: Mapping[str, float] | None) -> Turn:
+        """The agent's turn: the words typed and heard so far are kept where the utterance
+        still has them (an n-best list is heard anew)."""
+        agent = self.agent
+        if nbest:
+            agent.follow([], early=False)
+            return agent.say_nbest(nbest)
+        agent.follow(words_of(text), early=False)
+        return agent.end_utterance(text)
 
     def scene(self, kind: str, value: object) -> Message:
         """A scene step (``show``, ``place``, ``move``, ``rotate``, ``remove``; values as in
@@ -394,7 +439,7 @@ class WebSession(PageSession):
         message = self._turn_message(
             self.agent.notice_scene_change(), None, time.perf_counter() - started
         )
-        self.camera.read()
+        self.agent.frames(1)  # the changed scene, for the views and the next turn
         if message["replies"]:
             self.emit(message)
         self.emit(self.state())
@@ -451,7 +496,7 @@ class WebSession(PageSession):
     def _ground(self, text: str, final: bool) -> Message:
         """The searches of ``text`` on the newest frame, as the page shows them: with each
         search's words, saliency and candidates; ``final`` commits (the agent's reading)."""
-        frame = self.agent.frame() if final else self.newest_frame()
+        frame = self.agent.frame() if final else self.view_frame()
         parser = IncrementalParser(self.agent.parser.lexicon)
         grounder = Grounder(self.agent.searches.fresh_copy(), parser)
         words = words_of(text)[:60]
@@ -470,7 +515,7 @@ class WebSession(PageSession):
                     searches = {}
             else:
                 found = self._step(lambda: grounder.look(frame)) if searches else {}
-            context = self._step(lambda: _context(frame))
+            context = self._step(lambda: _context(self.segmenter, frame))
         except PerceptionError as error:
             message |= {"searches": [], "outcome": "no-view", "error": str(error)}
             self._grounding = message
@@ -546,9 +591,6 @@ class WebSession(PageSession):
     def _recognised(self, observation: Observation, recognition: Recognition) -> None:
         self._recognition = (recognition.label, recognition.score)
 
-    def _segmentation(self) -> dict[str, Any]:
-        return dict(self.agent.searches.config.segmentation)
-
     def _table_label(
         self, frame: RGBDFrame, segment: SegmentedObject
     ) -> tuple[str | None, float | None]:
@@ -596,8 +638,8 @@ def _error(text: str) -> Message:
     return {"type": "error", "message": text}
 
 
-def _context(frame: RGBDFrame) -> FrameContext:
-    prepared = SeededSegmenter().prepare(frame)
+def _context(segmenter: SeededSegmenter, frame: RGBDFrame) -> FrameContext:
+    prepared = segmenter.prepare(frame)
     return FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
 
 

@@ -25,7 +25,9 @@ JPEG_QUALITY = 80
 DEPTH_RANGE = (0.4, 3.0)
 """Metres mapped onto the depth image's colour scale (nearer is warmer)."""
 SALIENCY_WIDTH = 320
-"""Width of the saliency images (half the Kinect's)."""
+"""Width of the saliency images (half the Kinect's; the page shows them smaller)."""
+DEPTH_WIDTH = 320
+"""Width of the depth image (the page shows it at half the Kinect's size)."""
 
 
 @dataclass(frozen=True)
@@ -74,9 +76,10 @@ def camera_jpeg(frame: RGBDFrame) -> bytes:
 
 
 def depth_jpeg(frame: RGBDFrame) -> bytes:
-    """The depth image as JPEG: near red, far blue, no reading black."""
+    """The depth image as JPEG, :data:`DEPTH_WIDTH` wide: near red, far blue, no reading black."""
     low, high = DEPTH_RANGE
-    depth = np.nan_to_num(frame.depth, nan=0.0)
+    step = max(1, round(frame.shape[1] / DEPTH_WIDTH))
+    depth = np.nan_to_num(frame.depth[::step, ::step], nan=0.0)
     valid = depth > 0
     levels = np.clip((high - depth) / (high - low), 0, 1) * 255
     coloured = cv2.applyColorMap(levels.astype(np.uint8), cv2.COLORMAP_JET)
@@ -160,16 +163,16 @@ def saliency_map(
 def saliency_data_url(frame: RGBDFrame, saliency: NDArray[np.floating] | None) -> str:
     """The saliency map as a JPEG data URL: a heat map (blue 0 to red at its maximum) over the
     dimmed frame; without a map, the frame alone."""
-    image = cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2BGR)
+    size = (SALIENCY_WIDTH, round(frame.shape[0] * SALIENCY_WIDTH / frame.shape[1]))
+    bgr = cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2BGR)
+    image = cv2.resize(bgr, size, interpolation=cv2.INTER_AREA)
     if saliency is not None:
+        values = saliency.astype(np.float32, copy=False)
+        small = cv2.resize(values, size, interpolation=cv2.INTER_AREA)
         peak = float(saliency.max())
-        scaled = saliency / peak if peak > 0 else saliency
+        scaled = small / peak if peak > 0 else small
         levels = (np.clip(scaled, 0, 1) * 255).astype(np.uint8)
         heat = cv2.applyColorMap(levels, cv2.COLORMAP_JET)
         blended = cv2.addWeighted(image // 3, 0.35, heat, 0.65, 0)
-        image = np.where(saliency[..., None] > 0, blended, image // 3).astype(np.uint8)
-    height = round(image.shape[0] * SALIENCY_WIDTH / image.shape[1])
-    small = cv2.resize(image, (SALIENCY_WIDTH, height), interpolation=cv2.INTER_AREA)
-    return "data:image/jpeg;base64," + base64.b64encode(jpeg(small.astype(np.uint8), 75)).decode(
-        "ascii"
-    )
+        image = np.where(small[..., None] > 0, blended, image // 3).astype(np.uint8)
+    return "data:image/jpeg;base64," + base64.b64encode(jpeg(image, 75)).decode("ascii")

@@ -168,6 +168,20 @@ def test_revoked_words_are_heard_no_more(table_agent: TableAgent) -> None:
     assert agent.revoke(3) == 0  # nothing heard
 
 
+def test_an_utterance_followed_as_it_is_revised(table_agent: TableAgent) -> None:
+    """A typist's or recogniser's hypotheses so far: the words that changed are taken back."""
+    agent = table_agent("three-boxes")
+    assert agent.follow(["do", "you", "see"]) == ()
+    assert agent.follow(["do", "you", "see", "the", "purple"]) == (
+        "I do not see any purple object.",
+    )
+    assert agent.follow(["do", "you", "see", "the", "purple"]) == ()  # nothing new
+    assert agent.follow(["do", "you", "see", "a", "green"]) == ()  # "the purple" taken back
+    assert agent.words == ("do", "you", "see", "a", "green")
+    assert agent.follow(["do", "you", "see", "a", "green", "object"], early=False) == ()
+    assert agent.end_utterance().reply == agent.say("Do you see a green object?").reply
+
+
 def test_relation_answers_agree_for_every_pair_both_ways(table_agent: TableAgent) -> None:
     """ "Is A left of B" and "Is B left of A" never both hold; "left of" and "right of" agree."""
     agent = table_agent("three-boxes")

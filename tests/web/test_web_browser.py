@@ -109,7 +109,8 @@ def test_the_page_loads_and_follows_the_camera(served: Served) -> None:
     assert "kille" in served.driver.title
     served.wait(lambda: served.js("kille.frames") >= 5)
     assert served.driver.find_element(By.ID, "status").text == "connected"
-    assert served.js("document.getElementById('depth').naturalWidth") == 640
+    depth = "document.getElementById('depth').naturalWidth"  # every other frame has one
+    assert served.wait(lambda: served.js(depth)) == 320  # as the page shows it
 
 
 def test_the_outlined_boxes_are_where_the_scene_says(served: Served) -> None:
@@ -156,6 +157,26 @@ def test_an_utterance_typed_is_grounded_word_by_word_and_answered(served: Served
     assert magenta.sum() - inside < inside / 4, "something else is highlighted"
     assert served.js("kille.latencies.length") >= 1
     keep("page.png", served.driver.get_screenshot_as_png())
+
+
+def test_early_feedback_is_shown_as_the_words_arrive(served: Served) -> None:
+    """ "I do not see any purple object." in the dialogue before the utterance ends (the
+    agent hears the words as they are typed, as from a recogniser)."""
+    field = served.driver.find_element(By.ID, "utterance")
+    early = "document.querySelector('#dialogue li.kille.early:last-child')"
+    field.send_keys("Do you see the purple ")
+    shown = served.wait(lambda: served.js(f"{early}?.querySelector('.text').textContent"))
+    assert shown == "I do not see any purple object."
+    heard = served.js(f"{early}.querySelector('.heard-so-far').textContent")
+    assert heard == " (while you typed “do you see the purple …”)"
+    assert served.js("document.getElementById('utterance').value") == "Do you see the purple "
+    assert served.js("kille.feedback") == ["I do not see any purple object."]
+    field.send_keys("object?", Keys.ENTER)
+    last = "document.querySelector('#dialogue li.kille:last-child .text')?.textContent"
+    assert served.wait(lambda: served.js(last) == "I could not find any purple object.")
+    lines = served.js("[...document.querySelectorAll('#dialogue li')].map(li => li.className)")
+    assert lines[-3:] == ["kille early", "user", "kille"]  # said before the utterance ended
+    assert served.js("kille.feedback.length") == 1  # once per description
 
 
 def test_the_state_view_updates_after_a_turn(served: Served) -> None:

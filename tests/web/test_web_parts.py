@@ -158,7 +158,7 @@ def test_a_taught_nouns_colour_map_is_hot_on_its_objects() -> None:
         assert session.say("This is a cup.")["replies"] == ["OK, I learned a cup."]
         session.scene("show", "none")
         frame = session.camera.read()
-        context, learned = _context(frame), session.agent.searches.learned
+        context, learned = _context(session.segmenter, frame), session.agent.searches.learned
         assert views.noun_colours(context, "book", learned) is None  # not taught
         colours = views.noun_colours(context, "cup", learned)
         assert colours is not None and colours.shape == frame.shape

@@ -1,6 +1,6 @@
 // kille web: one websocket; JSON messages both ways, camera and depth images as binary frames.
 "use strict";
-const kille = (window.kille = { frames: 0, fps: 0, latencies: [], states: 0, errors: [], turns: [], answered: [] });
+const kille = (window.kille = { frames: 0, fps: 0, latencies: [], states: 0, errors: [], turns: [], answered: [], feedback: [] });
 const $ = (id) => document.getElementById(id);
 const SVG = "http://www.w3.org/2000/svg";
 let socket = null, nextId = 1, overlay = null, grounding = null, selected = null;
@@ -43,7 +43,7 @@ setInterval(() => { kille.fps = kille.frames - counted; counted = kille.frames; 
 
 // ---------------------------------------------------------------- messages
 function receive(message) {
-  const handlers = { state, overlay: drawOverlay, grounding: drawGrounding, turn, notice, error, done: () => {} };
+  const handlers = { state, overlay: drawOverlay, grounding: drawGrounding, turn, feedback, notice, error, done: () => {} };
   (handlers[message.type] || (() => {}))(message);
   if (message.request != null && message.type !== "turn") { pending.delete(message.request); kille.answered.push(message.request); }
   if (message.type === "state") {
@@ -62,6 +62,9 @@ function turn(message) {
   kille.turns.push(message);
 }
 
+// said while the words are typed, before the utterance ends ("I do not see any purple object.")
+function feedback(message) { kille.feedback.push(message.text); line(message); }
+
 function notice(message) { flash(message.message, "#2e7d32"); }
 function error(message) { kille.errors.push(message.message); flash(message.message, "#c62828"); }
 function flash(text, colour) {
@@ -75,12 +78,15 @@ function flash(text, colour) {
 // ---------------------------------------------------------------- dialogue
 function line(entry) {
   const li = document.createElement("li");
-  li.className = entry.speaker;
+  const early = entry.heard != null; // said before the utterance ended
+  li.className = entry.speaker + (early ? " early" : "");
   const act = entry.act ? `${entry.act}${entry.probability != null ? ` (${entry.probability.toFixed(2)})` : ""}` : "";
   li.innerHTML = `<span class="act"></span><b></b> <span class="text"></span>`;
   li.querySelector(".act").textContent = act;
   li.querySelector("b").textContent = entry.speaker === "user" ? "you:" : "kille:";
   li.querySelector(".text").textContent = entry.text;
+  if (early) li.insertAdjacentHTML("beforeend", `<span class="heard-so-far"></span>`);
+  if (early) li.querySelector(".heard-so-far").textContent = ` (while you typed “${entry.heard} …”)`;
   if (entry.nbest) { // a recogniser's n-best list: each hypothesis with its probability
     const list = document.createElement("ul");
     list.className = "nbest";
@@ -343,13 +349,14 @@ $("say-form").addEventListener("submit", (e) => {
   e.preventDefault();
   say($("utterance").value);
   $("utterance").value = "";
+  typed = "";
 });
-let typed = "";
+let typed = ""; // the words finished so far, as last sent (the agent hears them as they come)
 $("utterance").addEventListener("input", () => {
   const text = $("utterance").value;
   const complete = text.replace(/\S+$/, "").trim(); // the words finished so far
   const open = socket && socket.readyState === WebSocket.OPEN;
-  if (complete !== typed && open) { typed = complete; if (complete) socket.send(JSON.stringify({ type: "typing", text: complete })); }
+  if (complete !== typed && open) { typed = complete; socket.send(JSON.stringify({ type: "typing", text: complete })); }
 });
 document.querySelectorAll("[data-say]").forEach((b) => b.addEventListener("click", () => say(b.dataset.say)));
 $("correct-form").addEventListener("submit", (e) => {
