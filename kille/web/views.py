@@ -175,4 +175,5 @@ def saliency_data_url(frame: RGBDFrame, saliency: NDArray[np.floating] | None) -
         heat = cv2.applyColorMap(levels, cv2.COLORMAP_JET)
         blended = cv2.addWeighted(image // 3, 0.35, heat, 0.65, 0)
         image = np.where(small[..., None] > 0, blended, image // 3).astype(np.uint8)
-    return "data:image/jpeg;base64," + base64.b64encode(jpeg(image, 75)).decode("ascii")
+    encoded = jpeg(np.asarray(image, dtype=np.uint8), 75)
+    return "data:image/jpeg;base64," + base64.b64encode(encoded).decode("ascii")
