@@ -1,5 +1,6 @@
 """The page served on a free loopback port and opened in Debian's headless Chromium (Selenium,
-the system's chromedriver: nothing is downloaded). Shared by tests/web and benchmarks/web.py."""
+the system's chromedriver: nothing is downloaded; or, for timing, Chromium alone, as a tutor's
+browser runs without a driver attached). Shared by tests/web and benchmarks/web.py."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import contextlib
 import os
 import shutil
 import socket
+import subprocess
 import tempfile
 import threading
 import time
@@ -17,6 +19,7 @@ from typing import Any
 import uvicorn
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
+from starlette.routing import BaseRoute
 
 from kille.web.app import create_app, server_config
 from kille.web.session import WebSession
@@ -42,12 +45,15 @@ def installed() -> bool:
 
 
 @contextlib.contextmanager
-def served(session: WebSession) -> Iterator[str]:
-    """Serve ``session`` with uvicorn on a free loopback port; yields the page's URL."""
+def served(session: WebSession, routes: tuple[BaseRoute, ...] = ()) -> Iterator[str]:
+    """Serve ``session`` with uvicorn on a free loopback port (with ``routes`` besides the
+    page's); yields the page's URL."""
     listener = socket.socket()
     listener.bind(("127.0.0.1", 0))
     port = listener.getsockname()[1]
-    server = uvicorn.Server(server_config(create_app(session), port=port))
+    app = create_app(session)
+    app.router.routes.extend(routes)
+    server = uvicorn.Server(server_config(app, port=port))
     thread = threading.Thread(target=server.run, kwargs={"sockets": [listener]}, daemon=True)
     thread.start()
     deadline = time.monotonic() + 60
@@ -77,4 +83,23 @@ def browser() -> Iterator[Any]:
         yield driver
     finally:
         driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def plain_chromium(url: str) -> Iterator[subprocess.Popen[bytes]]:
+    """Headless Chromium on ``url`` with a fresh profile and no driver: no DevTools session,
+    which with Selenium costs the browser about 25 ms of CPU per websocket message."""
+    profile = tempfile.mkdtemp(prefix="kille-chromium-")
+    command = [str(CHROMIUM), *FLAGS, f"--user-data-dir={profile}", url]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        yield process
+    finally:
+        process.terminate()
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()
         shutil.rmtree(profile, ignore_errors=True)
