@@ -1,93 +1,97 @@
-"""Euclidean clustering of 3-D points, handed out most salient first.
+"""Euclidean clustering of 3-D points, optionally grown from the most salient point first.
 
 This is the hook of incremental visual search (Schlangen et al.'s modification of PCL's Euclidean
-clustering): rather than thresholding a saliency map, clusters are handed out in order of their
-most salient point, so the salient objects come first and a consumer can stop after the first one
-it likes. Clusters are what growing from seed after seed would find: the connected parts of the
-graph joining points within the radius (found at once by :func:`find_clusters`, a few
-milliseconds for a frame's grid); the saliency only orders them (:meth:`Clusters.order`), so the
-searches of one frame share its clustering.
+clustering): rather than thresholding a saliency map, points are visited in order of decreasing
+saliency, the cluster around the most salient unvisited point is grown greedily and handed out at
+once, then the next. A consumer can stop after the first cluster it likes; the salient objects
+come out first.
+
+:class:`ClusterGrowth` keeps the clusters grown on one point set, so the searches of one frame,
+each visiting the points in the order of its own saliency, grow each cluster once between them
+(the clusters are the same whatever the order: the connected parts of the points within the
+radius of each other).
 """
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Iterator
-from dataclasses import dataclass
+from itertools import chain
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
+from scipy.sparse import coo_matrix, csr_matrix
 from scipy.spatial import cKDTree
 
 from kille.errors import PerceptionError
 
 
-@dataclass(frozen=True, eq=False)
-class Clusters:
-    """The clusters of a point set.
+class ClusterGrowth:
+    """The clusters of one point set, each grown once, when a seed in it is first visited.
 
-    Attributes:
-        count: The number of points clustered.
-        members: The clusters of at least the least size, each a sorted array of indices into
-            the points, ordered by their first index (the row order of a grid).
-    """
-
-    count: int
-    members: tuple[NDArray[np.intp], ...]
-
-    def order(self, saliency: NDArray[np.floating] | None = None) -> list[int]:
-        """Indices into :attr:`members` in the order seeds would reach them: by each cluster's
-        most salient point (the earliest point breaks ties), or by first index without
-        ``saliency``.
-
-        Raises:
-            PerceptionError: ``saliency`` does not have one value per point.
-        """
-        if saliency is None:
-            return list(range(len(self.members)))
-        values = np.asarray(saliency, dtype=np.float64).ravel()
-        if values.shape != (self.count,):
-            raise PerceptionError(f"saliency has {values.size} values for {self.count} points")
-        rank = np.empty(self.count, dtype=np.intp)
-        rank[np.argsort(-values, kind="stable")] = np.arange(self.count)
-        firsts = [int(rank[cluster].min()) for cluster in self.members]
-        return sorted(range(len(self.members)), key=firsts.__getitem__)
-
-
-def find_clusters(
-    points: NDArray[np.floating],
-    radius: float = 0.02,
-    min_size: int = 50,
-    links: NDArray[np.intp] | None = None,
-) -> Clusters:
-    """The clusters of ``points``: two points are in one cluster when a chain of points, each
-    within ``radius`` of the next (or joined by one of ``links``), joins them; clusters of fewer
-    than ``min_size`` points are left out.
+    Two points are in one cluster when a chain of points, each within ``radius`` of the next
+    (or joined by one of ``links``), joins them. Thread-safe: searches on other threads share
+    the clusters grown.
 
     Args:
         points: N×3 finite points, in metres.
         radius: Largest gap (metres) between neighbouring points of one cluster.
-        min_size: Smallest cluster kept.
+        min_size: Smallest cluster handed out.
         links: Optional K×2 index pairs that belong together whatever their distance (the
             table-top segmenter links the rows of a surface seen at a grazing angle).
     """
-    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    count = len(pts)
-    if count == 0:
-        return Clusters(0, ())
-    pairs = cKDTree(pts).query_pairs(radius, output_type="ndarray")
-    if links is not None and len(links):
-        pairs = np.concatenate([pairs, np.asarray(links, dtype=pairs.dtype).reshape(-1, 2)])
-    graph = coo_matrix(
-        (np.ones(len(pairs), dtype=np.int8), (pairs[:, 0], pairs[:, 1])), shape=(count, count)
-    )
-    _, labels = connected_components(graph, directed=False)
-    by_label = np.argsort(labels, kind="stable")  # each cluster's points in index order
-    sizes = np.bincount(labels)
-    parts = np.split(by_label, np.cumsum(sizes)[:-1])
-    kept = sorted((part for part in parts if len(part) >= min_size), key=lambda p: int(p[0]))
-    return Clusters(count, tuple(part.astype(np.intp) for part in kept))
+
+    def __init__(
+        self,
+        points: NDArray[np.floating],
+        radius: float = 0.02,
+        min_size: int = 50,
+        links: NDArray[np.intp] | None = None,
+    ) -> None:
+        self._points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        self.radius = radius
+        self.min_size = min_size
+        self._tree = cKDTree(self._points)
+        self._linked = _link_matrix(links, len(self._points))
+        self._visited = np.zeros(len(self._points), dtype=bool)
+        self._label = np.full(len(self._points), -1, dtype=np.intp)
+        self._members: list[NDArray[np.intp]] = []
+        self._lock = threading.Lock()
+
+    def labels(self, saliency: NDArray[np.floating] | None = None) -> Iterator[int]:
+        """The clusters of at least ``min_size`` points as they are reached, by decreasing
+        ``saliency`` of the seeds (ties keep index order), else by index; each is grown when
+        first reached (see :meth:`members`).
+
+        Raises:
+            PerceptionError: ``saliency`` does not have one value per point.
+        """
+        handed: set[int] = set()
+        for seed in _seed_order(len(self._points), saliency):
+            label = int(self._label[seed])
+            if label in handed:
+                continue
+            if label < 0:
+                label = self._grown(int(seed))
+            handed.add(label)
+            if len(self._members[label]) >= self.min_size:
+                yield label
+
+    def members(self, label: int) -> NDArray[np.intp]:
+        """The cluster's points: a sorted array of indices into the points."""
+        return self._members[label]
+
+    def _grown(self, seed: int) -> int:
+        with self._lock:
+            label = int(self._label[seed])
+            if label < 0:
+                cluster = _grow(
+                    self._tree, self._points, seed, self.radius, self._visited, self._linked
+                )
+                label = len(self._members)
+                self._members.append(cluster)
+                self._label[cluster] = label
+            return label
 
 
 def euclidean_clusters(
@@ -97,13 +101,69 @@ def euclidean_clusters(
     saliency: NDArray[np.floating] | None = None,
     links: NDArray[np.intp] | None = None,
 ) -> Iterator[NDArray[np.intp]]:
-    """Yield the clusters of ``points`` (see :func:`find_clusters`), each a sorted array of
-    indices into ``points``: by decreasing ``saliency`` of their most salient point when it is
-    given (ties keep index order), else by index.
+    """Yield clusters of points, each a sorted array of indices into ``points``.
+
+    Two points are in one cluster when a chain of points, each within ``radius`` of the next
+    (or joined by one of ``links``), joins them. Clusters are grown from seeds taken in order:
+    by decreasing ``saliency`` when it is given (ties keep index order), else by index.
+    Clusters of fewer than ``min_size`` points are skipped (their points are not seeds again).
+
+    Args:
+        points: N×3 finite points, in metres.
+        radius: Largest gap (metres) between neighbouring points of one cluster.
+        min_size: Smallest cluster handed out.
+        saliency: Optional N saliency values in [0, 1], one per point.
+        links: Optional K×2 index pairs that belong together whatever their distance (the
+            table-top segmenter links the rows of a surface seen at a grazing angle).
 
     Raises:
         PerceptionError: ``saliency`` does not have one value per point.
     """
-    clusters = find_clusters(points, radius, min_size, links)
-    for index in clusters.order(saliency):
-        yield clusters.members[index]
+    growth = ClusterGrowth(points, radius, min_size, links)
+    for label in growth.labels(saliency):
+        yield growth.members(label)
+
+
+def _seed_order(count: int, saliency: NDArray[np.floating] | None) -> NDArray[np.intp]:
+    """Point indices in the order clusters are seeded."""
+    if saliency is None:
+        return np.arange(count)
+    values = np.asarray(saliency, dtype=np.float64).ravel()
+    if values.shape != (count,):
+        raise PerceptionError(f"saliency has {values.size} values for {count} points")
+    return np.argsort(-values, kind="stable")
+
+
+def _link_matrix(links: NDArray[np.intp] | None, count: int) -> csr_matrix | None:
+    """The links as a symmetric sparse adjacency matrix (None without links)."""
+    if links is None or len(links) == 0:
+        return None
+    pairs = np.asarray(links, dtype=np.intp).reshape(-1, 2)
+    rows = np.concatenate([pairs[:, 0], pairs[:, 1]])
+    columns = np.concatenate([pairs[:, 1], pairs[:, 0]])
+    ones = np.ones(len(rows), dtype=np.int8)
+    return coo_matrix((ones, (rows, columns)), shape=(count, count)).tocsr()
+
+
+def _grow(
+    tree: cKDTree,
+    points: NDArray[np.float64],
+    seed: int,
+    radius: float,
+    visited: NDArray[np.bool_],
+    linked: csr_matrix | None = None,
+) -> NDArray[np.intp]:
+    """Breadth-first growth of the cluster around ``seed``; marks its points visited."""
+    visited[seed] = True
+    members = [np.array([seed])]
+    frontier = members[0]
+    while frontier.size:
+        neighbours = tree.query_ball_point(points[frontier], radius, return_sorted=False)
+        found = np.fromiter(chain.from_iterable(neighbours), dtype=np.intp)
+        if linked is not None:
+            found = np.concatenate([found, linked[frontier].indices.astype(np.intp)])
+        candidates = np.unique(found)
+        frontier = candidates[~visited[candidates]]
+        visited[frontier] = True
+        members.append(frontier)
+    return np.sort(np.concatenate(members))

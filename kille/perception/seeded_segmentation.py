@@ -2,11 +2,11 @@
 
 Several visual searches segment the same frame, each with its own saliency, so the frame is
 prepared once (:meth:`~kille.perception.tabletop.TabletopSegmenter.prepare`: support plane,
-points above it on the subsampling grid) and clustered once
-(:meth:`~kille.perception.tabletop.TabletopSegmenter.clusters`); each search's saliency only
-orders the clusters. The work of the last :data:`FRAMES_KEPT` frames is kept: the agent's turn,
-the searches checking its readings and a live view of the same frame (from other threads too)
-share it, whoever asks first doing it while the others wait for it.
+points above it on the subsampling grid) and each cluster grown once
+(:class:`~kille.perception.clustering.ClusterGrowth`: a search grows the clusters its saliency
+reaches first, the next finds them grown). The work of the last :data:`FRAMES_KEPT` frames is
+kept: the agent's turn, the searches checking its readings and a live view of the same frame
+(from other threads too) share it, whoever asks first doing it while the others wait for it.
 
 The table does not move between frames of a session, so the support plane found for one frame is
 kept while it still holds: while at least
@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.frame import RGBDFrame
-from kille.perception.clustering import Clusters
+from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 from kille.perception.tabletop import PreparedFrame, TabletopSegmenter, grid_saliency
@@ -42,7 +42,7 @@ class _FrameWork:
         self.frame = frame
         self.lock = threading.Lock()
         self.prepared: PreparedFrame | None = None
-        self.clusters: Clusters | None = None
+        self.growth: ClusterGrowth | None = None
         self.objects: dict[int, SegmentedObject] = {}
 
 
@@ -90,20 +90,24 @@ class SeededSegmenter:
         if work is None or work.prepared is not prepared:  # prepared elsewhere: nothing kept
             return self.segmenter.segments(prepared, saliency)
         with work.lock:
-            if work.clusters is None:
-                work.clusters = self.segmenter.clusters(prepared)
-            clusters = work.clusters
-        return self._objects(work, prepared, clusters, clusters.order(values))
+            if work.growth is None:
+                work.growth = self.segmenter.growth(prepared)
+            growth = work.growth
+        return self._objects(work, prepared, growth, values)
 
     def _objects(
-        self, work: _FrameWork, prepared: PreparedFrame, clusters: Clusters, order: list[int]
+        self,
+        work: _FrameWork,
+        prepared: PreparedFrame,
+        growth: ClusterGrowth,
+        saliency: NDArray[np.floating] | None,
     ) -> Iterator[SegmentedObject]:
-        for object_id, index in enumerate(order):
+        for object_id, label in enumerate(growth.labels(saliency)):
             with work.lock:
-                known = work.objects.get(index)
+                known = work.objects.get(label)
                 if known is None:
-                    known = self.segmenter.segment_of(prepared, clusters.members[index], index)
-                    work.objects[index] = known
+                    known = self.segmenter.segment_of(prepared, growth.members(label), object_id)
+                    work.objects[label] = known
             yield known if known.id == object_id else dataclasses.replace(known, id=object_id)
 
     def _work(self, frame: RGBDFrame) -> _FrameWork:

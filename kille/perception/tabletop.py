@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.clustering import Clusters, find_clusters
+from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
 
@@ -147,20 +147,21 @@ class TabletopSegmenter:
 
         Args:
             prepared: The frame from :meth:`prepare`.
-            saliency: Optional H×W map in [0, 1]; clusters then come by their most salient
-                point (see :mod:`kille.perception.clustering`); without it, in row order from
-                the top of the image.
+            saliency: Optional H×W map in [0, 1]; clusters then grow from the most salient
+                point first (see :mod:`kille.perception.clustering`); without it, seeds go in
+                row order from the top of the image.
 
         Raises:
             PerceptionError: ``saliency`` does not match the frame.
         """
-        clusters = self.clusters(prepared)
-        for object_id, index in enumerate(clusters.order(grid_saliency(prepared, saliency))):
-            yield self.segment_of(prepared, clusters.members[index], object_id)
+        growth = self.growth(prepared)
+        for object_id, label in enumerate(growth.labels(grid_saliency(prepared, saliency))):
+            yield self.segment_of(prepared, growth.members(label), object_id)
 
-    def clusters(self, prepared: PreparedFrame) -> Clusters:
-        """The clusters of a prepared frame's points (in any order: see :meth:`segments`)."""
-        return find_clusters(
+    def growth(self, prepared: PreparedFrame) -> ClusterGrowth:
+        """The clusters of a prepared frame's points, grown as seeds reach them (see
+        :meth:`segments`)."""
+        return ClusterGrowth(
             prepared.points,
             self.cluster_radius,
             self.min_points,

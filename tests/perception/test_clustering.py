@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from kille.errors import PerceptionError
-from kille.perception.clustering import euclidean_clusters
+from kille.perception.clustering import ClusterGrowth, euclidean_clusters
 
 
 def _blobs() -> np.ndarray:
@@ -75,3 +75,14 @@ def test_clusters_are_those_grown_from_seeds_in_saliency_order(seed):
     found = [list(c) for c in euclidean_clusters(points, 0.03, 3, saliency, links)]
     assert found == list(_grown(points, 0.03, 3, saliency, links))
     assert len(found) > 3
+
+
+def test_a_growth_grows_each_cluster_once_for_every_order():
+    growth = ClusterGrowth(_blobs(), radius=0.02, min_size=10)
+    left_first = [growth.members(label) for label in growth.labels()]
+    saliency = np.zeros(351)
+    saliency[260] = 1.0
+    right_first = [growth.members(label) for label in growth.labels(saliency)]
+    assert [len(c) for c in left_first] == [200, 150]
+    assert [len(c) for c in right_first] == [150, 200]
+    assert right_first[0] is left_first[1] and right_first[1] is left_first[0]  # grown once
