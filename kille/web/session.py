@@ -260,6 +260,7 @@ class PageSession(ABC):
         running beside it is unchanged by it. Outside a view the step simply runs."""
         if not self._worker.in_view:
             return work()
+        self._give_way()  # a step not begun costs the turn nothing
         running = self._helper.submit(work)
         while True:
             try:
