@@ -495,8 +495,9 @@ class WebSession(PageSession):
             raise
 
     def _ground(self, text: str, final: bool) -> Message:
-        """The searches of ``text`` on the newest frame, as the page shows them: with each
-        search's words, saliency and candidates; ``final`` commits (the agent's reading)."""
+        """The searches of ``text`` on the views' frame (:meth:`view_frame`; the utterance's
+        own when ``final``), as the page shows them: with each search's words, saliency and
+        candidates; ``final`` commits (the agent's reading)."""
         frame = self.agent.frame() if final else self.view_frame()
         parser = IncrementalParser(self.agent.parser.lexicon)
         grounder = Grounder(self.agent.searches.fresh_copy(), parser)
