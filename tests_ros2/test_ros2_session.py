@@ -17,8 +17,6 @@ from kille.net.wire import WireFormat
 
 STRING = "std_msgs/msg/String"
 WIRE = WireFormat(domain_id=int(os.environ["ROS_DOMAIN_ID"]), distro=os.environ["ROS_DISTRO"])
-GIDS_PASSED = os.environ["ROS_DISTRO"] != "jazzy"
-"""Kilted's rclpy (9.1) hands a message's publisher gid to Python; Jazzy's (7.1) does not."""
 
 
 @pytest.fixture
@@ -52,7 +50,7 @@ def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
     sequence = publisher.put(WIRE.types[STRING](data="hello"))
     wait(lambda: got, "message")
     assert got[0].message.data == "hello" and got[0].sequence == sequence
-    assert got[0].gid == (publisher.gid if GIDS_PASSED else bytes(16))
+    assert got[0].gid == publisher.gid  # rcl's message info, also where rclpy leaves it out
     assert publisher.subscriber_gids() == frozenset(
         bytes(info.endpoint_gid)[:16]
         for info in talker._node.get_subscriptions_info_by_topic("/kille/test/gid")

@@ -119,9 +119,9 @@ class ConsoleClient:
 
     def _answer(self, start: int, wanted: dict[str, Any]) -> dict[str, Any] | None:
         """The first turn since ``start`` in reply to ``wanted``. A turn that does not know its
-        message's publisher (a zero gid: rclpy on Jazzy does not pass it on) answers the message
-        of its sequence number; one that knows neither (no attachment: bridge style) is taken in
-        order."""
+        message's publisher (a zero gid: a sender whose transport did not report it) answers
+        the message of its sequence number; one that knows neither (no attachment: bridge
+        style) is taken in order."""
         for document in self.turns[start:]:
             reply_to = document.get("reply_to")
             if reply_to == wanted or not isinstance(reply_to, dict):

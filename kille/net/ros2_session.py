@@ -4,8 +4,10 @@ With rclpy importable (ROS 2's PyPI wheels, or a sourced ROS 2 installation), ki
 as rclpy nodes on the RMW ROS 2 picks (``RMW_IMPLEMENTATION``; Fast DDS by default), with the
 same topics, types and QoS as over Zenoh, so ``ros2 topic echo /kille/say`` or a camera driver
 publishing ``sensor_msgs/Image`` meet them directly. Messages still go through kille's CDR
-(rosbags): rclpy publishes and takes the serialized bytes, so the nodes see the same typed
-messages on either transport; rclpy's message classes are only needed for their type support.
+(rosbags): rclpy publishes the serialized bytes and rcl's serialized take
+(:mod:`kille.net.rcl_take`) hands them over with the publisher's gid, so the nodes see the same
+typed messages on either transport; rclpy's message classes are only needed for their type
+support.
 
 Defaults, each only when the environment does not say otherwise: discovery stays on this host
 (``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, unless it or ``ROS_LOCALHOST_ONLY`` is set), as
@@ -31,6 +33,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from kille.errors import WireError
 from kille.net.allocator import keep_freed_buffers
+from kille.net.rcl_take import SerializedTaker
 from kille.net.session import Callback, Publisher, Received, Session, Subscription, _deliver
 from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 
@@ -105,7 +108,8 @@ class Ros2Session(Session):
         # One thread takes every message and runs its callback, in order (kille's callbacks
         # only hand messages on): rclpy's multi-threaded executor, with a pool of threads
         # fighting for the interpreter, lost a third of 30 Hz frames and delayed the rest.
-        self._executor = SingleThreadedExecutor(context=self._context)
+        self._taker = SerializedTaker()
+        self._executor = _Executor(self._taker, self._context)
         self._executor.add_node(self._node)
         self._lock = threading.Lock()
         self._gids: set[bytes] = set()
@@ -130,8 +134,7 @@ class Ros2Session(Session):
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
     ) -> Subscription:
         """An rclpy subscription taking the serialized bytes; ``callback`` gets the publisher's
-        sequence number, timestamp and gid (zeros where rclpy does not pass the gid on: Jazzy's
-        rclpy 7.1 does not, Kilted's 9.1 does)."""
+        sequence number, timestamp and gid (rcl's message info)."""
         self.wire.message_class(msgtype)
         subscription = _Ros2Subscription(self)
 
@@ -162,6 +165,7 @@ class Ros2Session(Session):
             self._closed = True
         self._executor.shutdown(timeout_sec=2.0)
         self._spinner.join(timeout=2.0)
+        self._taker.close()
         self._node.destroy_node()
         if self._context.ok():
             self._context.shutdown()
@@ -203,6 +207,33 @@ class Ros2Session(Session):
         with self._lock:
             if not self._closed:
                 self._node.destroy_subscription(subscription)
+
+
+class _Executor(SingleThreadedExecutor):
+    """rclpy's single-threaded executor, taking raw subscriptions' messages through rcl's
+    serialized take (:class:`~kille.net.rcl_take.SerializedTaker`): the message info then
+    carries the publisher's gid on every distro (Jazzy's rclpy leaves it out)."""
+
+    def __init__(self, taker: SerializedTaker, context: Context) -> None:
+        super().__init__(context=context)
+        self._taker = taker
+
+    def _take_subscription(self, sub: Any) -> Any:
+        if not sub.raw:
+            return super()._take_subscription(sub)
+        try:
+            with sub.handle:
+                taken = self._taker.take(sub.handle)
+        except InvalidHandle:  # destroyed from another thread meanwhile
+            return None
+        if taken is None:
+            return None
+        callback = sub.callback
+
+        async def execute() -> None:
+            callback(*taken)
+
+        return execute
 
 
 class _Ros2Subscription(Subscription):
