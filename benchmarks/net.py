@@ -55,6 +55,7 @@ from kille.net.camera_node import CameraNode
 from kille.net.choices import Transport
 from kille.net.config import load_net_config
 from kille.net.console_client import ConsoleClient
+from kille.net.fastdds_shm import mapped_files, remove_unused
 from kille.net.frames import stamp_ns
 from kille.net.session import Received, Session, open_session
 from kille.net.topics import PERCEPTION_DETECTIONS
@@ -148,8 +149,10 @@ def measure(
                 report_turns(session, camera, turns, rendered, clock)
         finally:
             for process in running:
+                files = mapped_files(process.pid)
                 os.kill(process.pid, signal.SIGKILL)
                 process.wait()
+                remove_unused(files)  # the Fast DDS shared memory a killed process leaves
 
 
 def start_listener(transport: str, endpoint: str, shared_memory: bool) -> subprocess.Popen[str]:

@@ -3,7 +3,8 @@ written with rclpy alone in other processes: a camera driver feeding kille's per
 listener reading the dialogue's replies, commands published by rclpy, kille's speech node
 saying recordings to the dialogue; and the process tests of
 the Zenoh transport (kill and restart perception and the dialogue; nothing learned lost).
-Loopback only, a domain of this run's own (conftest); every process is stopped by its PID."""
+Loopback only, a domain of this run's own (conftest); every process is stopped by its PID, and
+the Fast DDS shared memory it leaves is removed."""
 
 from __future__ import annotations
 
@@ -27,6 +28,7 @@ from std_msgs.msg import String
 from vision_msgs.msg import Detection3DArray
 
 from kille.net.console_client import ConsoleClient
+from kille.net.fastdds_shm import mapped_files, remove_unused
 from kille.net.ros2_session import Ros2Session
 from kille.net.wire import SENSOR_QOS, WireFormat
 
@@ -79,9 +81,12 @@ class Processes:
         raise AssertionError(f"{name} never printed {wanted!r}: {self.lines[name]}")
 
     def kill(self, name: str) -> None:
+        """SIGKILL the process, then remove the Fast DDS shared memory it leaves behind."""
         process = self.running.pop(name)
+        files = mapped_files(process.pid)
         os.kill(process.pid, signal.SIGKILL)
         process.wait(timeout=10)
+        remove_unused(files)
 
     def stop_all(self) -> None:
         for name in list(self.running):
