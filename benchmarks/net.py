@@ -134,6 +134,8 @@ def measure(
             perception = ["node", "perception", *network, "--scans", str(DEFAULT_SCANS)]
             running.append(start([*perception, "--memory", str(Path(memory) / "memory")]))
             running.append(start(["node", "dialogue", *network]))
+            names = ["router"] if transport == "zenoh" else []
+            processes = dict(zip([*names, "perception", "dialogue"], running, strict=True))
             config = load_net_config(  # as the processes read it: ROS_DOMAIN_ID included
                 None, transport=transport, connect=[endpoint], shared_memory=shared_memory
             )
@@ -142,7 +144,7 @@ def measure(
                 FunctionBackend.from_frames(rendered, loop=True) as source,
             ):
                 camera = CameraNode(session, source, rate)
-                clock = report_frames(session, camera, frames)
+                clock = report_frames(session, camera, frames, processes)
                 listener = start_listener(transport, endpoint, shared_memory)
                 running.append(listener)
                 report_transport(listener, camera, frames)
@@ -192,9 +194,21 @@ def prerendered_frames() -> list[RGBDFrame]:
         return [backend.read() for _ in range(PRERENDERED)]
 
 
-def report_frames(session: Session, camera: CameraNode, frames: int) -> DetectionClock:
-    """Warm up until detections flow, publish ``frames`` frames and print the figures; return
-    the clock (it goes on timing detections)."""
+def cpu_seconds(pid: int) -> float:
+    """The CPU time (user and system, all threads) process ``pid`` has used."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def report_frames(
+    session: Session,
+    camera: CameraNode,
+    frames: int,
+    processes: dict[str, subprocess.Popen[str]],
+) -> DetectionClock:
+    """Warm up until detections flow, publish ``frames`` frames and print the figures (with
+    the CPU time each process spent per frame meanwhile); return the clock (it goes on timing
+    detections)."""
     clock = DetectionClock()
     topic = PERCEPTION_DETECTIONS
     session.subscribe(topic.name, topic.msgtype, clock, topic.qos)
@@ -203,9 +217,14 @@ def report_frames(session: Session, camera: CameraNode, frames: int) -> Detectio
         camera.run(stop, camera.published + 1)
         time.sleep(camera.period)
     time.sleep(0.5)
+    pids = {"camera": os.getpid(), **{name: p.pid for name, p in processes.items()}}
+    cpu_before = {name: cpu_seconds(pid) for name, pid in pids.items()}
     first_stamp = time.time_ns()
     camera.run(stop, camera.published + frames)
     time.sleep(1.0)
+    used = {
+        name: (cpu_seconds(pid) - cpu_before[name]) * 1000 / frames for name, pid in pids.items()
+    }
     latencies = (
         np.array([latency for stamp, latency in clock.latency_ns.items() if stamp >= first_stamp])
         / 1e6
@@ -213,6 +232,11 @@ def report_frames(session: Session, camera: CameraNode, frames: int) -> Detectio
     lost = frames - latencies.size
     print(f"frames published {frames} at {1 / camera.period:.0f} Hz, frames lost {lost}")
     print_latency("frame latency camera -> perception -> detections", latencies)
+    shares = ", ".join(f"{name} {ms:.2f}" for name, ms in used.items())
+    print(
+        f"CPU per frame (ms; the camera's includes timing detections): {shares};"
+        f" all {sum(used.values()):.2f}; load average {os.getloadavg()[0]:.1f}"
+    )
     return clock
 
 
