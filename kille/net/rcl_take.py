@@ -7,12 +7,14 @@ module calls it through ctypes on the rcl that rclpy's extension is linked with,
 that is reused for every message (rclpy allocates and frees one per message).
 
 The structures are those of ``rmw/types.h`` and ``rcutils/types/uint8_array.h`` of Jazzy and
-Kilted (the gid storage is 16 bytes since Iron; Humble's is 24 and is not supported).
+Kilted (the gid storage is 16 bytes since Iron); with an older rclpy (Humble's 3.x, 24-byte gids)
+:func:`supported` is False and rclpy's own take is used (no gid).
 """
 
 from __future__ import annotations
 
 import ctypes
+import importlib.metadata
 import threading
 from typing import Any
 
@@ -26,6 +28,17 @@ GID_STORAGE_SIZE = 16
 """``RMW_GID_STORAGE_SIZE`` of Jazzy and later."""
 INITIAL_CAPACITY = 4096
 """The buffer's first size; rmw grows it to the largest message taken."""
+FIRST_SUPPORTED_RCLPY = 4
+"""rclpy's major version of Iron, the first distro with 16-byte gids."""
+
+
+def supported() -> bool:
+    """Whether the installed rclpy's rcl has the structures this module knows."""
+    try:
+        major = importlib.metadata.version("rclpy").split(".")[0]
+    except importlib.metadata.PackageNotFoundError:
+        return False
+    return major.isdigit() and int(major) >= FIRST_SUPPORTED_RCLPY
 
 
 class _Allocator(ctypes.Structure):
@@ -153,6 +166,6 @@ class SerializedTaker:
                 self._rcl.rcutils_uint8_array_fini(ctypes.byref(self._message))
 
     def _error(self) -> str:
-        message = self._rcl.rcutils_get_error_string().str.decode(errors="replace")
+        message = bytes(self._rcl.rcutils_get_error_string().str)
         self._rcl.rcutils_reset_error()
-        return message
+        return message.decode(errors="replace")

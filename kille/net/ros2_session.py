@@ -33,7 +33,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from kille.errors import WireError
 from kille.net.allocator import keep_freed_buffers
-from kille.net.rcl_take import SerializedTaker
+from kille.net.rcl_take import SerializedTaker, supported
 from kille.net.session import Callback, Publisher, Received, Session, Subscription, _deliver
 from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 
@@ -108,7 +108,7 @@ class Ros2Session(Session):
         # One thread takes every message and runs its callback, in order (kille's callbacks
         # only hand messages on): rclpy's multi-threaded executor, with a pool of threads
         # fighting for the interpreter, lost a third of 30 Hz frames and delayed the rest.
-        self._taker = SerializedTaker()
+        self._taker = SerializedTaker() if supported() else None
         self._executor = _Executor(self._taker, self._context)
         self._executor.add_node(self._node)
         self._lock = threading.Lock()
@@ -134,7 +134,8 @@ class Ros2Session(Session):
         self, topic: str, msgtype: str, callback: Callback, qos: QoS = COMMAND_QOS
     ) -> Subscription:
         """An rclpy subscription taking the serialized bytes; ``callback`` gets the publisher's
-        sequence number, timestamp and gid (rcl's message info)."""
+        sequence number, timestamp and gid (rcl's message info; zeros with an rclpy older than
+        Iron's)."""
         self.wire.message_class(msgtype)
         subscription = _Ros2Subscription(self)
 
@@ -165,7 +166,8 @@ class Ros2Session(Session):
             self._closed = True
         self._executor.shutdown(timeout_sec=2.0)
         self._spinner.join(timeout=2.0)
-        self._taker.close()
+        if self._taker is not None:
+            self._taker.close()
         self._node.destroy_node()
         if self._context.ok():
             self._context.shutdown()
@@ -209,17 +211,18 @@ class Ros2Session(Session):
                 self._node.destroy_subscription(subscription)
 
 
-class _Executor(SingleThreadedExecutor):
+class _Executor(SingleThreadedExecutor):  # type: ignore[misc]  # rclpy is untyped here
     """rclpy's single-threaded executor, taking raw subscriptions' messages through rcl's
     serialized take (:class:`~kille.net.rcl_take.SerializedTaker`): the message info then
-    carries the publisher's gid on every distro (Jazzy's rclpy leaves it out)."""
+    carries the publisher's gid on Jazzy too (its rclpy leaves it out). Without a taker (an
+    rclpy older than Iron's) rclpy's own take, without the gid."""
 
-    def __init__(self, taker: SerializedTaker, context: Context) -> None:
+    def __init__(self, taker: SerializedTaker | None, context: Context) -> None:
         super().__init__(context=context)
         self._taker = taker
 
     def _take_subscription(self, sub: Any) -> Any:
-        if not sub.raw:
+        if not sub.raw or self._taker is None:
             return super()._take_subscription(sub)
         try:
             with sub.handle:
