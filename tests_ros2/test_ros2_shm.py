@@ -8,7 +8,7 @@ import signal
 import subprocess
 import sys
 
-from kille.net.fastdds_shm import mapped_files, remove_unused
+from kille.net.fastdds_shm import in_use, mapped_files, remove_unused
 from kille.net.ros2_session import Ros2Session
 from kille.net.wire import WireFormat
 
@@ -30,19 +30,17 @@ def test_a_killed_processs_segments_are_removed_and_a_live_ones_kept() -> None:
     )
     try:
         assert doomed.stdout is not None and "ready" in doomed.stdout.readline()
-        files = mapped_files(doomed.pid)
-        segments = {file for file in files if "port" not in file.name}
-        assert segments, "the process mapped no Fast DDS segment"
-        ours = mapped_files(os.getpid())
-        assert ours and not segments & ours
+        files = mapped_files(doomed.pid)  # its own segments and ports, and peers' it reads
         os.kill(doomed.pid, signal.SIGKILL)
         doomed.wait(timeout=10)
-        assert all(file.exists() for file in segments), "SIGKILL left nothing behind?"
+        ours = {file for file in mapped_files(os.getpid()) if in_use(file)}
+        left = {file for file in files if file.exists() and not in_use(file)}
+        segments = {file for file in left if "port" not in file.name}
+        assert segments, "SIGKILL left no segment behind?"
         removed = set(remove_unused(files | ours))
-        assert segments <= removed
+        assert left <= removed and not any(file.exists() for file in left)
         assert {file.with_name(file.name + "_el") for file in segments} <= removed
-        assert not any(file.exists() for file in segments)
-        assert all(file.exists() for file in ours) and not removed & ours
+        assert ours and all(file.exists() for file in ours) and not removed & ours
     finally:
         if doomed.poll() is None:
             doomed.kill()

@@ -44,9 +44,9 @@ def remove_unused(files: Iterable[Path]) -> list[Path]:
     lock files and semaphore, unless a live process holds one of its locks; the paths removed."""
     removed = []
     for file in files:
-        locks = [file.with_name(file.name + suffix) for suffix in LOCK_SUFFIXES]
-        if any(_held(lock) for lock in locks):
+        if in_use(file):
             continue
+        locks = [file.with_name(file.name + suffix) for suffix in LOCK_SUFFIXES]
         for path in (file, *locks, file.with_name(f"sem.{file.name}_mutex")):
             try:
                 path.unlink()
@@ -54,6 +54,11 @@ def remove_unused(files: Iterable[Path]) -> list[Path]:
                 continue
             removed.append(path)
     return removed
+
+
+def in_use(file: Path) -> bool:
+    """Whether a live process holds one of the segment's or port's lock files."""
+    return any(_held(file.with_name(file.name + suffix)) for suffix in LOCK_SUFFIXES)
 
 
 def _held(lock: Path) -> bool:

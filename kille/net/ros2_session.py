@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import importlib
 import os
+import sys
 import threading
 from importlib import resources
 from typing import Any
@@ -228,6 +229,9 @@ class _Executor(SingleThreadedExecutor):  # type: ignore[misc]  # rclpy is untyp
             with sub.handle:
                 taken = self._taker.take(sub.handle)
         except InvalidHandle:  # destroyed from another thread meanwhile
+            return None
+        except WireError as error:  # reported; the executor goes on
+            print(f"kille: {sub.topic_name}: {error}", file=sys.stderr, flush=True)
             return None
         if taken is None:
             return None
