@@ -280,6 +280,12 @@ def grounding_command(args: argparse.Namespace) -> int:
     """``kille eval grounding``."""
     from kille.evaluation.grounding import GroundingSetting, grounding_steps, run_grounding
 
+    if args.world != "easy":
+        raise KilleError(
+            f"kille eval grounding: --world {args.world} is not supported: the benchmark "
+            "generates its own scenes (kille's scene format, lit at 2700–8000 K), which have no "
+            "photographs, hands or sensor faults; run it without --world"
+        )
     started = time.monotonic()
     default = GroundingSetting()
     setting = GroundingSetting(

@@ -38,6 +38,7 @@ from kille.evaluation.grounding_cases import (
     View,
     fitting,
     generate_cases,
+    indefinite,
 )
 from kille.evaluation.grounding_scenes import GeneratedScene, generate_scene, light_temperature
 from kille.evaluation.progress import Progress
@@ -245,7 +246,9 @@ def run_paper(setting: GroundingSetting, results: Results, progress: Progress) -
                 frames.append(backend.read())
         for number, (target, description) in enumerate(targets, start=1):
             determiner = "a" if number == 2 else "the"
-            utterance = f"Do you see {determiner} {description.words()}?"
+            words = description.words()
+            article = indefinite(words) if determiner == "a" else determiner
+            utterance = f"Do you see {article} {words}?"
             case = Case(name, utterance, f"O{number}", determiner, "AskSee",
                         "one" if determiner == "the" else "any", (target,))  # fmt: skip
             for frame in frames:

@@ -245,6 +245,11 @@ FORMS: dict[str, Callable[[str], str]] = {
 DETERMINERS = ("the", "a", "all the", "the (plural)", "every", "bare plural")
 
 
+def indefinite(words: str) -> str:
+    """The indefinite article before ``words``: "an" before a vowel ("an orange object")."""
+    return "an" if words[:1].lower() in tuple("aeiou") else "a"
+
+
 def generate_cases(
     scene: GeneratedScene, view: View, count: int, rng: np.random.Generator
 ) -> list[Case]:
@@ -333,7 +338,7 @@ def _case(
     words = description.words(plural)
     phrase = {
         "the": f"the {words}",
-        "a": f"{'an' if words[0] in 'aeiou' else 'a'} {words}",
+        "a": f"{indefinite(words)} {words}",
         "all the": f"all the {words}",
         "the (plural)": f"the {words}",
         "every": f"every {words}",

@@ -123,12 +123,25 @@ class Reliability:
 
 
 UNKNOWN_FLOOR = 0.18
-"""No label needs less than this score: an object of a category never taught scores up to about
-this against one that was (a red toy car against a red apple), whatever the others taught."""
+"""No label needs less than this score from one cue alone: an object of a category never taught
+scores up to about this against one that was by colour alone (a red toy car against a red apple),
+whatever the others taught."""
+UNKNOWN_SHAPE_FLOOR = 0.14
+"""The floor when the object's size agrees with the label's best instance (see
+:data:`SIZE_AGREES`): size and the rest of the score corroborate each other. A new instance of a
+taught category (another print on the same shape) shares little SIFT and often no colour with
+the taught one, and scores 0.15–0.3 mostly by its size."""
+SIZE_AGREES = 0.6
+"""Size similarity (:func:`size_similarity`) at which an object's size agrees with an instance's:
+widths and heights within about 15 %."""
 UNKNOWN_CEILING = 0.5
 """No label needs more than this score."""
-UNKNOWN_MARGIN = 0.05
-"""An object must beat the best match of another label's examples by this much."""
+UNKNOWN_MARGIN = 0.02
+"""An object must beat the calibrating score (another label's examples' match) by this much."""
+UNKNOWN_LOOKALIKES = 1
+"""Other labels, closest first, left out of the calibration besides the object's runner-up: a
+category taught with the label's shape (the cup and the paint can) matches it as a new instance
+does, and would set the threshold above every new instance."""
 
 
 class ObjectMemory:
@@ -279,18 +292,26 @@ class ObjectMemory:
         label, score = ranking[0]
         location = self._locate(observation, best)
         runner_up = ranking[1][0] if len(ranking) > 1 else None
-        threshold = self.unknown_threshold(label, runner_up) if self.refuse_unknown else 0.0
+        threshold = 0.0
+        if self.refuse_unknown:
+            shaped = self.size_weight > 0 and _size_agrees(observation, self.instances_[best])
+            threshold = self.unknown_threshold(label, runner_up, shaped)
         return Recognition(label, score, ranking, location, threshold)
 
-    def unknown_threshold(self, label: str, runner_up: str | None = None) -> float:
+    def unknown_threshold(
+        self, label: str, runner_up: str | None = None, size_agrees: bool = False
+    ) -> float:
         """The score an object needs to be a ``label`` at all, calibrated on the memory.
 
         From the memory's own score distributions: the *others* are the scores of every other
         label's instances against the label's instances (how well things that are not a
-        ``label`` match it), the *own* the leave-one-out scores of the label's instances against
-        its other instances. The threshold is the highest other score plus
-        :data:`UNKNOWN_MARGIN`, at least :data:`UNKNOWN_FLOOR`, never above the lowest own score
-        (a taught example must stay known) nor :data:`UNKNOWN_CEILING`.
+        ``label`` match it; per other label, its best), the *own* the leave-one-out scores of
+        the label's instances against its other instances. The threshold is the highest other
+        score, leaving out the runner-up and the :data:`UNKNOWN_LOOKALIKES` closest other
+        labels, plus :data:`UNKNOWN_MARGIN`; at least :data:`UNKNOWN_FLOOR`
+        (:data:`UNKNOWN_SHAPE_FLOOR` when the object's size agrees with the label's best
+        instance and size counts in the scores), never above the lowest own score (a taught
+        example must stay known) nor :data:`UNKNOWN_CEILING`.
 
         Args:
             label: The best label.
@@ -298,6 +319,8 @@ class ObjectMemory:
                 ``label`` are left out of the others. An object that looks like both (a new
                 cup beside the paint cans of one shape) is one of two *known* categories, a
                 question for the ranking ("it might also be a paint can"), not an unknown one.
+            size_agrees: Whether the object's size agrees with the label's best instance
+                (:data:`SIZE_AGREES`).
 
         Raises:
             PerceptionError: The label is unknown.
@@ -305,8 +328,10 @@ class ObjectMemory:
         if label not in self._thresholds:
             self._thresholds[label] = self._calibrate(label)
         others, ceiling = self._thresholds[label]
-        highest = max((s for other, s in others.items() if other != runner_up), default=0.0)
-        return float(min(max(highest + UNKNOWN_MARGIN, UNKNOWN_FLOOR), ceiling))
+        rest = sorted((s for other, s in others.items() if other != runner_up), reverse=True)
+        highest = rest[UNKNOWN_LOOKALIKES] if len(rest) > UNKNOWN_LOOKALIKES else 0.0
+        floor = UNKNOWN_SHAPE_FLOOR if size_agrees else UNKNOWN_FLOOR
+        return float(min(max(highest + UNKNOWN_MARGIN, floor), ceiling))
 
     def _calibrate(self, label: str) -> tuple[dict[str, float], float]:
         """The best score of each other label against the label, and the threshold's ceiling
@@ -415,6 +440,12 @@ class ObjectMemory:
             if centroid is not None:
                 return centroid
         return observation.location
+
+
+def _size_agrees(observation: Observation, instance: StoredInstance) -> bool:
+    """Whether the observation's size agrees with the instance's (mean over its scans)."""
+    alike = [size_similarity(view.size, [instance.size])[0] for view in observation.views]
+    return float(np.mean(alike)) >= SIZE_AGREES
 
 
 def _checked_label(label: str) -> str:

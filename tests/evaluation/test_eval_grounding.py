@@ -10,7 +10,13 @@ from eval_tables import is_png, number, report_table
 
 from kille.cli import main
 from kille.evaluation.grounding import render, view_of
-from kille.evaluation.grounding_cases import Description, fitting, generate_cases, relation_truth
+from kille.evaluation.grounding_cases import (
+    Description,
+    fitting,
+    generate_cases,
+    indefinite,
+    relation_truth,
+)
 from kille.evaluation.grounding_scenes import SceneObject, generate_scene
 from kille.evaluation.reporting import read_csv
 
@@ -28,8 +34,22 @@ def test_a_tiny_suite_writes_a_report_that_follows_its_cases(tmp_path: Path) -> 
     assert number(targets[1][1]) == pytest.approx(right, abs=0.001)
     paper = read_csv(tmp_path / "paper.csv")
     assert len(paper) == 5 and all(r["expected"] in ("one", "any") for r in paper)
+    asked = [r["utterance"].split()[3] for r in paper if r["determiner"] == "a"]
+    assert asked and all(a in ("a", "an") for a in asked)
+    assert not any(" a orange" in r["utterance"] for r in paper)
     for picture in (tmp_path / "failures").glob("*.png"):
         assert is_png(picture)
+
+
+def test_the_indefinite_article_fits_the_next_word() -> None:
+    assert indefinite("orange object") == "an"
+    assert indefinite("red object") == "a"
+    assert indefinite("") == "a"
+
+
+def test_the_hard_world_is_refused_with_the_reason(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["eval", "grounding", "--world", "hard", "--no-progress"]) != 0
+    assert "--world hard is not supported" in capsys.readouterr().err
 
 
 def item(object_id: str, x: float, y: float, size: float = 0.06) -> SceneObject:
