@@ -41,6 +41,9 @@ class Trial:
 
     number: int
     answer: Answer
+    untaught_refused: bool | None = None
+    """Whether the same presentation is refused by the models without its category (an object
+    of a category never taught); None for a recogniser that never refuses."""
 
 
 def generalisation_steps(setting: ObjectsSetting, instances: int = NEW_INSTANCES) -> int:
@@ -78,10 +81,15 @@ def _trials(
     trials: list[Trial] = []
     with setting.tutor(extra_instances=setting.extra_instances(instances)) as tutor:
         prepare_models(tutor, setting, models, progress)
+        perception = tutor.agent.perception
         for category in setting.categories:
+            untaught = perception.memory.without(category)
             for number in range(2, 2 + instances):
                 answer = tutor.ask(instance_id(category, number), category)
-                trials.append(Trial(number, answer))
+                refused = None
+                if untaught.refuse_unknown and perception.last_observation is not None:
+                    refused = not untaught.recognise(perception.last_observation).known
+                trials.append(Trial(number, answer, refused))
                 progress.advance()
     return trials
 
@@ -178,6 +186,13 @@ def write_generalisation_report(
         f"{'met' if ranked >= 20 else 'NOT met'} by the highest score, "
         f"{'met' if replied >= 20 else 'NOT met'} by the replies."
     )
+    untaught = [t.untaught_refused for t in trials if t.untaught_refused is not None]
+    if untaught:
+        report.text(
+            "Unknown objects in this world: the same presentations recognised by the models "
+            "without the category shown (what an object of a category never taught meets): "
+            f"refused {sum(untaught)} of {len(untaught)} ({sum(untaught) / len(untaught):.0%})."
+        )
     if baseline is not None:
         report.text(
             ratio_sentence(

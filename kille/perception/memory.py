@@ -268,6 +268,16 @@ class ObjectMemory:
         self._thresholds = {}
         return renamed
 
+    def without(self, label: str) -> ObjectMemory:
+        """A memory of the same settings that was never taught ``label``: every other instance."""
+        memory = ObjectMemory(self.matcher, self.colour_weight, self.ratio, self.size_weight,
+                              self.neighbours, self.location_features, self.random_state,
+                              self.refuse_unknown)  # fmt: skip
+        for instance in self.instances_:
+            if instance.label != label:
+                memory.add(instance)
+        return memory
+
     @property
     def labels(self) -> list[str]:
         """The known labels, sorted."""

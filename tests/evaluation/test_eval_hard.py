@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -60,6 +61,8 @@ def test_generalisation_on_the_worlds_own_new_instances(hard_objects: Path, tmp_
     assert all(r["answered"] for r in theirs)  # the paper's algorithm names the closest match
     assert all((r["correct"] == "1") == (r["ranked_first"] == "1") for r in theirs)
     assert "the paper's algorithm names the closest match" in text
+    assert re.search(r"without the category shown .*: refused [0-6] of 6 \(", text)
+    assert "without the category shown" not in (tmp_path / "baseline" / "report.md").read_text()
 
 
 def test_the_hard_world_makes_no_more_instances_than_it_has(hard_objects: Path) -> None:

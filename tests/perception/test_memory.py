@@ -4,7 +4,12 @@ from perception_frames import observe
 
 from kille.errors import PerceptionError
 from kille.perception.matching import PairwiseMatcher
-from kille.perception.memory import ObjectMemory, StoredInstance
+from kille.perception.memory import (
+    UNKNOWN_FLOOR,
+    UNKNOWN_SHAPE_FLOOR,
+    ObjectMemory,
+    StoredInstance,
+)
 
 RED, YELLOW = (250, 130, 110), (190, 170, 30)  # equally bright: the same to SIFT
 
@@ -212,3 +217,37 @@ def test_the_runner_up_does_not_raise_the_threshold_it_shares(taught, probes):
     assert memory.unknown_threshold("cup", runner_up="no such label") == memory.unknown_threshold(
         "cup"
     )
+
+
+def test_a_size_that_agrees_lowers_the_floor_of_the_threshold(taught, probes):
+    """Two cues, the size and the rest of the score, may accept what one alone may not: a new
+    instance of a category (another print on its shape) scores mostly by its size."""
+    memory = ObjectMemory(colour_weight=0.0, size_weight=0.2)
+    for index, (label, observation) in enumerate(taught.items()):  # sizes far apart
+        view = observation.representative
+        side = 0.05 * 1.5**index
+        memory.add(StoredInstance(label, view.features, view.colour, (side, side)))
+    for label in taught:
+        alone, shaped = memory.unknown_threshold(label), memory.unknown_threshold(label, None, True)
+        assert (alone, shaped) == (UNKNOWN_FLOOR, UNKNOWN_SHAPE_FLOOR)  # the others match little
+    recognition = memory.recognise(probes["cup"])  # about the size of no stored instance
+    assert recognition.threshold == memory.unknown_threshold("cup", recognition.ranking[1][0])
+    sized = ObjectMemory(colour_weight=0.0, size_weight=0.2)
+    for label, observation in taught.items():
+        sized.learn(observation, label)
+    recognition = sized.recognise(probes["cup"])  # the same object: its size agrees
+    runner_up = recognition.ranking[1][0]
+    assert recognition.threshold == sized.unknown_threshold("cup", runner_up, size_agrees=True)
+    sizeless = _memory(taught, colour_weight=0.0, size_weight=0.0)  # size not in the scores
+    recognition = sizeless.recognise(probes["cup"])
+    runner_up = recognition.ranking[1][0]
+    assert recognition.threshold == sizeless.unknown_threshold("cup", runner_up)
+
+
+def test_a_memory_without_a_label_is_one_never_taught_it(taught, probes):
+    memory = _memory(taught, colour_weight=0.1, size_weight=0.1, refuse_unknown=False)
+    untaught = memory.without("cup")
+    assert "cup" not in untaught.labels and len(untaught.labels) == len(taught) - 1
+    assert (untaught.colour_weight, untaught.size_weight) == (0.1, 0.1)
+    assert not untaught.refuse_unknown and memory.labels == sorted(taught)  # the original stays
+    assert untaught.recognise(probes["cup"]).label != "cup"
