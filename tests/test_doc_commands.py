@@ -29,7 +29,7 @@ ELSEWHERE = {
     "my-scene.yaml": "a file the page shows only in part (its docs test writes it)",
     "pip install": "installs kille",
     "kille web": "a server that runs until stopped (tests/web/ start it)",
-    "--microphone": "needs a sound device (tests/speech/test_microphone.py makes a recording the device)",
+    "--microphone": "a sound device (tests/speech/test_microphone.py: a recording)",
     "--speech": "WAV files of the tutor's own (tests/speech/ synthesise and play them)",
 }
 SHOWN_DAMAGED = {

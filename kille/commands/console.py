@@ -135,14 +135,16 @@ def _speech(console: AgentConsole, args: argparse.Namespace) -> bool:
     """Give the console ears and a voice, say the recordings; True when the microphone was
     listened to (until Ctrl-C), so the session is over."""
     from kille.agent.speech import attach_speech
-    from kille.speech.devices import microphone
+    from kille.speech.devices import Microphone
 
     attach_speech(console, args.stock_model, args.voice, args.say_to, args.new_nouns)
     for path in args.speech or []:
         console.hear(path)
     if not args.microphone:
         return False
-    blocks = microphone()
+    blocks = Microphone()
+    if console.speak is not None:
+        console.speak = blocks.muting(console.speak)
     print("listening on the microphone; Ctrl-C ends the session", flush=True)
     try:
         console.listen(blocks)

@@ -234,7 +234,7 @@ def run_speech(args: argparse.Namespace) -> int:
     until SIGTERM or SIGINT; without a microphone the node ends after the recordings, if any."""
     from kille.net.session import open_session
     from kille.net.speech_node import SpeechNode
-    from kille.speech.devices import microphone
+    from kille.speech.devices import Microphone
     from kille.speech.lexicon_recogniser import LexiconRecogniser
     from kille.speech.synthesis import DEFAULT_VOICE, Loudspeaker, WavFolder, voice
 
@@ -243,7 +243,9 @@ def run_speech(args: argparse.Namespace) -> int:
         speak = WavFolder(args.say_to, voice(args.voice or DEFAULT_VOICE)).speak
     elif args.voice is not None:
         speak = Loudspeaker(voice(args.voice)).speak
-    blocks = microphone() if args.microphone else None
+    blocks = Microphone() if args.microphone else None
+    if blocks is not None and speak is not None:
+        speak = blocks.muting(speak)
     config = _net_config(args)
     with _stop_on_signals() as stop, open_session(config, "kille_speech") as session:
         node = SpeechNode(

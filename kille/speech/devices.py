@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+import threading
+from collections.abc import Callable, Iterator
 from typing import Any, Literal
 
 import numpy as np
@@ -32,17 +33,50 @@ def sound_device(kind: Literal["input", "output"]) -> Any:
     return sounddevice
 
 
-def microphone(block: int = 1600) -> Iterator[np.ndarray]:
-    """Blocks of 16 kHz mono int16 samples from the default microphone, until closed.
+class Microphone:
+    """Blocks of 16 kHz mono int16 samples from the default microphone, until closed; deaf while
+    the agent speaks (:meth:`muting`), so that its own replies are not heard as the tutor's.
+
+    Args:
+        block: Samples a block (1,600: 100 ms).
 
     Raises:
         SpeechError: No sounddevice, PortAudio or microphone (at once, see :func:`sound_device`).
     """
-    return _blocks(sound_device("input"), block)
 
+    def __init__(self, block: int = 1600) -> None:
+        self.block = block
+        self._sd = sound_device("input")
+        self._lock = threading.Lock()
+        self._speaking = 0
+        self._recorded_while_speaking = False
 
-def _blocks(sd: Any, block: int) -> Iterator[np.ndarray]:
-    with sd.InputStream(samplerate=RATE, channels=1, dtype="int16", blocksize=block) as stream:
-        while True:
-            data, _ = stream.read(block)
-            yield np.asarray(data, np.int16).reshape(-1)
+    def __iter__(self) -> Iterator[np.ndarray]:
+        options = {"samplerate": RATE, "channels": 1, "dtype": "int16", "blocksize": self.block}
+        with self._sd.InputStream(**options) as stream:
+            while True:
+                data, _ = stream.read(self.block)
+                if self._speaking:
+                    continue
+                if self._recorded_while_speaking:  # what waited in the buffer was the reply
+                    self._recorded_while_speaking = False
+                    stream.read(stream.read_available)
+                    continue
+                yield np.asarray(data, np.int16).reshape(-1)
+
+    def muting(self, speak: Callable[[str], object]) -> Callable[[str], object]:
+        """``speak`` with the microphone deaf while it runs (in this thread or another): blocks
+        read meanwhile are dropped, and so is what the device recorded until the next read."""
+
+        def muted(text: str) -> object:
+            with self._lock:
+                self._speaking += 1
+            try:
+                return speak(text)
+            finally:
+                with self._lock:
+                    self._speaking -= 1
+                    if not self._speaking:
+                        self._recorded_while_speaking = True
+
+        return muted

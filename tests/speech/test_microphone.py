@@ -5,10 +5,11 @@ and writes what is played to another (an ``.asoundrc`` in the console's HOME).""
 from __future__ import annotations
 
 import os
-import select
+import queue
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -40,18 +41,18 @@ def alsa_home(folder: Path) -> Path:
 
 def console_lines(process: subprocess.Popen[str], wanted: int, seconds: float) -> list[str]:
     """The console's output lines until ``wanted`` replies were printed (or time ran out)."""
+    lines: queue.Queue[str] = queue.Queue()
     assert process.stdout is not None
-    lines: list[str] = []
+    stdout = process.stdout
+    threading.Thread(target=lambda: [lines.put(line) for line in stdout], daemon=True).start()
+    out: list[str] = []
     deadline = time.monotonic() + seconds
-    while sum(line.startswith("kille:") for line in lines) < wanted:
-        left = deadline - time.monotonic()
-        if left <= 0 or not select.select([process.stdout], [], [], left)[0]:
+    while sum(line.startswith("kille:") for line in out) < wanted:
+        try:
+            out.append(lines.get(timeout=max(0.0, deadline - time.monotonic())).rstrip("\n"))
+        except queue.Empty:
             break
-        line = process.stdout.readline()
-        if not line:
-            break
-        lines.append(line.rstrip("\n"))
-    return lines
+    return out
 
 
 @pytest.mark.slow
@@ -61,21 +62,52 @@ def test_the_console_listens_on_the_microphone_and_speaks_on_the_loudspeaker(
     home = alsa_home(tmp_path)
     command = [sys.executable, "-c", "from kille.cli import entry_point; entry_point()"]
     command += ["console", "--microphone", "--voice", "espeak:en-us"]
-    process = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        env={**os.environ, "HOME": str(home)},
-    )  # fmt: skip
-    try:
-        lines = console_lines(process, len(SAID), seconds=90)
-    finally:
-        process.send_signal(signal.SIGINT)  # Ctrl-C ends a microphone session
-        _, errors = process.communicate(timeout=30)
+    log = tmp_path / "stderr.txt"  # a file, not a pipe: PocketSphinx's log would fill one
+    with log.open("w") as stderr:
+        process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=stderr, text=True,
+            env={**os.environ, "HOME": str(home)},
+        )  # fmt: skip
+        try:
+            lines = console_lines(process, len(SAID), seconds=90)
+        finally:
+            process.send_signal(signal.SIGINT)  # Ctrl-C ends a microphone session
+            process.communicate(timeout=30)
+    errors = log.read_text()[-2000:]
     assert lines[0] == "listening on the microphone; Ctrl-C ends the session", (lines, errors)
     assert [line for line in lines if line.startswith("heard:")] == [
         "heard: is there a book", "heard: where is the book",
     ], (lines, errors)  # fmt: skip
     replies = [line for line in lines if line.startswith("kille:")]
-    assert len(replies) == 2 and all(len(reply) > len("kille: ") for reply in replies)
+    assert len(replies) == 2 and all(len(reply) > len("kille: ") for reply in replies), errors
     assert process.returncode == 0, errors
     played = np.fromfile(home / "played.raw", "<i2")
     assert len(played) > 16_000 and np.abs(played).max() > 1000  # seconds of speech, not silence
+
+
+MUTING = """
+import numpy as np
+from kille.speech.devices import Microphone
+
+microphone = Microphone(block=800)
+blocks = iter(microphone)
+starts = [int(next(blocks)[0]) * 2 for _ in range(3)]
+microphone.muting(lambda text: None)("a reply")  # the agent speaks: the buffer fills meanwhile
+starts.append(int(next(blocks)[0]) * 2)
+print(*starts)
+"""
+
+
+def test_what_the_microphone_records_while_the_agent_speaks_is_dropped(tmp_path: Path) -> None:
+    """The recording is a ramp (sample i is i // 2), so each block says where it began."""
+    (np.arange(60_000) // 2).astype("<i2").tofile(tmp_path / "recording.raw")
+    rc = ASOUNDRC.format(recording=tmp_path / "recording.raw", played=tmp_path / "played.raw")
+    (tmp_path / ".asoundrc").write_text(rc)
+    done = subprocess.run(
+        [sys.executable, "-c", MUTING], capture_output=True, text=True, timeout=60,
+        env={**os.environ, "HOME": str(tmp_path)},
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    starts = [int(word) for word in done.stdout.split()]
+    assert starts[1] - starts[0] == starts[2] - starts[1] == 800  # read in order, none lost
+    assert starts[3] - starts[2] > 2 * 800  # the block and the buffer behind it are gone

@@ -167,14 +167,14 @@ def test_console_hears_recordings(tmp_path: Path, capsys: pytest.CaptureFixture[
 
 def test_no_microphone_is_said_clearly() -> None:
     from kille.errors import SpeechError
-    from kille.speech.devices import microphone
+    from kille.speech.devices import Microphone
 
     try:
-        blocks = microphone()
+        blocks = Microphone()
     except SpeechError as error:
         assert "sound input device" in str(error) or "PortAudio" in str(error)
     else:  # a machine with a microphone: blocks of 100 ms arrive
-        assert len(next(blocks)) == 1600
+        assert len(next(iter(blocks))) == 1600
 
 
 def test_console_with_a_scripted_stream(agent: Agent) -> None:
