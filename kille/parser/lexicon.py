@@ -22,6 +22,10 @@ from kille.yaml_reader import YamlMap, load_yaml
 
 LEXICON_VERSION = 1
 PACKAGED_LEXICON = "kille/parser/lexicon.yaml"
+PACKAGED = "packaged"
+"""The value of ``extends`` in a lexicon that adds nouns to the packaged one."""
+RETIRED_CATEGORIES = {"PLEASE": "FILLER"}
+"""Categories earlier versions of kille wrote into lexicons, and what they are read as now."""
 OPEN_CLASS = frozenset({"NOUN", "ADJ"})
 """Categories whose words a tutor may be teaching or inventing: never typo targets."""
 # Lookup order: a form in several sections tries function words first ("can you" before "a can").
@@ -86,7 +90,10 @@ class Lexicon:
 
     def __init__(self, data: Mapping[str, Any], source: str = "<lexicon>") -> None:
         self.source = source
-        self._data = _validated(data, source)
+        self.extends_packaged = source == PACKAGED_LEXICON or "extends" in data
+        """True when the lexicon is the packaged one with nouns added: it is saved as those
+        nouns alone, and read back over the packaged lexicon of the kille that reads it."""
+        self._data = _validated(_extended(data, source), source)
         self._entries: dict[str, list[LexicalEntry]] = {}
         self._prefixes: set[str] = set()
         self._nouns: dict[str, str] = {}
@@ -124,9 +131,17 @@ class Lexicon:
         return cls(_parse_yaml(text, source), source)
 
     def dump(self) -> str:
-        """The lexicon, learned nouns included, as YAML text."""
-        document = dict(self._data)
-        document["nouns"] = {noun: _noun_spec(noun, plural) for noun, plural in self._nouns.items()}
+        """The lexicon, learned nouns included, as YAML text: the nouns added to the packaged
+        lexicon alone when it :attr:`extends_packaged` (so a newer kille reads them over its own
+        words), else every section."""
+        nouns = list(self._nouns.items())
+        if self.extends_packaged:
+            packaged = _packaged_data().get("nouns") or {}
+            document: dict[str, Any] = {"version": LEXICON_VERSION, "extends": PACKAGED}
+            nouns = [(noun, plural) for noun, plural in nouns if noun not in packaged]
+        else:
+            document = dict(self._data)
+        document["nouns"] = {noun: _noun_spec(noun, plural) for noun, plural in nouns}
         return yaml.safe_dump(document, sort_keys=False, allow_unicode=True)
 
     def save(self, path: str | Path) -> None:
@@ -224,6 +239,21 @@ def _line(data: Mapping[str, Any], key: str) -> int | None:
     return data.line_of(key) if isinstance(data, YamlMap) else None
 
 
+def _extended(data: Mapping[str, Any], source: str) -> Mapping[str, Any]:
+    """A lexicon that ``extends: packaged``: the packaged sections, its nouns added."""
+    if "extends" not in data:
+        return data
+    if data["extends"] != PACKAGED or set(data) - {"version", "extends", "nouns"}:
+        raise ParseError(
+            f"a lexicon that extends another is 'extends: {PACKAGED}' with nouns only",
+            path=source,
+            line=_line(data, "extends"),
+        )
+    packaged = _packaged_data()
+    nouns = {**(packaged.get("nouns") or {}), **(data.get("nouns") or {})}
+    return {**packaged, "version": data.get("version"), "nouns": nouns}
+
+
 def _validated(data: Mapping[str, Any], source: str) -> dict[str, Any]:
     version = data.get("version")
     if version != LEXICON_VERSION:
@@ -304,8 +334,9 @@ def _nouns(body: Mapping[str, Mapping[str, str] | None]) -> Iterable[LexicalEntr
 def _function_words(body: Mapping[str, list[str] | Mapping[str, str]]) -> Iterable[LexicalEntry]:
     for category, words in body.items():
         pairs = words.items() if isinstance(words, Mapping) else ((w, w) for w in words)
+        category = RETIRED_CATEGORIES.get(str(category), str(category))
         for word, lemma in pairs:
-            yield LexicalEntry(_form(word), str(category), _form(lemma))
+            yield LexicalEntry(_form(word), category, _form(lemma))
 
 
 _SECTION_READERS: dict[str, Callable[[Any], Iterable[LexicalEntry]]] = {

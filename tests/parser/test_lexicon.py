@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+import yaml
 
 from kille.errors import ParseError
 from kille.parser.incremental import IncrementalParser
@@ -73,6 +74,40 @@ def test_learned_nouns_survive_save_and_load(tmp_path: Path) -> None:
     assert mice.lemma == "mouse"
     assert loaded.lookup("to the left of") == Lexicon.default().lookup("to the left of")
     assert list(tmp_path.iterdir()) == [path]
+
+
+def test_a_taught_lexicon_is_saved_as_its_nouns_and_read_over_the_packaged_one(
+    tmp_path: Path,
+) -> None:
+    lexicon = Lexicon.default()
+    lexicon.add_noun("mouse", plural="mice")
+    path = tmp_path / "lexicon.yaml"
+    lexicon.save(path)
+    assert yaml.safe_load(path.read_text()) == {
+        "version": 1, "extends": "packaged", "nouns": {"mouse": {"plural": "mice"}},
+    }  # fmt: skip
+    loaded = Lexicon.load(path)
+    assert loaded.extends_packaged and loaded.nouns == lexicon.nouns
+    assert sorted(map(repr, loaded.entries())) == sorted(map(repr, lexicon.entries()))
+
+
+def test_a_lexicon_extends_the_packaged_one_with_nouns_only(tmp_path: Path) -> None:
+    path = tmp_path / "lexicon.yaml"
+    path.write_text("version: 1\nextends: packaged\nlocations: {up: top}\n")
+    with pytest.raises(ParseError, match=r"lexicon.yaml:2: .*'extends: packaged' with nouns only"):
+        Lexicon.load(path)
+    path.write_text("version: 1\nextends: mine.yaml\n")
+    with pytest.raises(ParseError, match="extends: packaged"):
+        Lexicon.load(path)
+
+
+def test_a_memory_lexicon_from_an_earlier_kille_loads() -> None:
+    """Before session 4 the packaged lexicon had a category PLEASE, since merged into FILLER."""
+    lexicon = Lexicon.load(Path(__file__).parent / "data" / "memory-lexicon-before-session4.yaml")
+    assert {"apple", "banana", "cap", "car"} <= set(lexicon.nouns)
+    assert [e.category for e in lexicon.lookup("please")] == ["FILLER"]
+    trace = IncrementalParser(lexicon).parse("Please pick up the banana.")
+    assert str(trace[-1][1][-1].act) == "Instruct(pickup,def,[],banana)"
 
 
 def test_unknown_version_is_refused_naming_the_file(tmp_path: Path) -> None:
