@@ -87,6 +87,36 @@ templates:
   - put the {adjective} {noun} on the {noun}
   - place the {noun} at the {location}
   - put the {noun} on the {location}
+  # Kinds the parser learnt after the split (session 5): showing, counting, comparing, asking
+  # about places and corrections; none reads as a held-out pattern of the corpus (two that did
+  # were left out), so the benchmark's held-out figure is not raised by them.
+  - show me the {noun}
+  - show me the {adjective} object
+  - can you show me the {adjective} {noun}
+  - point to the {noun}
+  - point at the {adjective} object
+  - find the {adjective} {noun}
+  - where did you put the {noun}
+  - how many {nouns} are there
+  - how many {adjective} objects are there
+  - how many objects do you see
+  - how many {adjective} {nouns} do you see
+  - which {noun} is {comparative}
+  - which object is {comparative}
+  - which object is the {superlative}
+  - which is the {superlative} {noun}
+  - the {noun} is {comparative} than the {noun}
+  - which is {comparative} the {noun} or the {noun}
+  - is there anything {relation} the {noun}
+  - is there {a_noun} {relation} the {noun}
+  - what is {relation} the {noun}
+  - is it {colour}
+  - is the {noun} {colour} or {colour}
+  - where is the {size} {colour} {noun}
+  - move the {noun} to the {location}
+  - no the {noun}
+  - no the {adjective} one
+  - not the {noun} the {noun}
 sentences:
   - This is a cup.
   - What is this?
