@@ -108,6 +108,10 @@ EXAMPLE_DIALOGUES = {
     "pizzas-v2": "example-pizzas-v2.xml",
 }
 """The scripted example dialogues: script name -> domain of ``domains/examples``."""
+SIMULATED_DIALOGUES = {"simulator": ("example-step-by-step_params.xml", "example-simulator.xml")}
+"""Dialogues with OpenDial's simulated user: name -> (system domain, user domain)."""
+SIMULATED_TURNS = 20
+SIMULATED_RUNS = 4
 
 
 def write_transcripts(java: JavaOpenDial, runs: int) -> None:
@@ -125,6 +129,15 @@ def write_transcripts(java: JavaOpenDial, runs: int) -> None:
         for index, text in enumerate(seen, 1):
             (TRANSCRIPTS / f"{name}.{index}.txt").write_text(text, encoding="utf-8")
         print(f"{name}: {len(seen)} distinct transcript(s) in {runs} runs")
+    for name, (domain, user) in SIMULATED_DIALOGUES.items():
+        for stale in TRANSCRIPTS.glob(f"{name}.*.txt"):
+            stale.unlink()
+        for index in range(1, SIMULATED_RUNS + 1):  # each differs: OpenDial's user samples
+            text = java.run(
+                "simulate", str(EXAMPLES / domain), str(EXAMPLES / user), str(SIMULATED_TURNS)
+            )
+            (TRANSCRIPTS / f"{name}.{index}.txt").write_text(text, encoding="utf-8")
+        print(f"{name}: {SIMULATED_RUNS} simulated dialogues of {SIMULATED_TURNS} turns")
 
 
 def main() -> None:

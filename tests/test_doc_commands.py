@@ -16,6 +16,7 @@ import pytest
 from kille.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "tests/engine/data/opendial_repository/domains/examples"
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 ELSEWHERE = {
     "kinect": "needs a Kinect (tests/backends/test_kinect.py runs the backend through fakenect)",
@@ -79,6 +80,8 @@ def folders(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
             ROOT / "tests/engine/data/opendial/example-step-by-step_fixed.xml",
             folder / "example-step-by-step.xml",
         )
+        for example in ("example-step-by-step_params.xml", "example-simulator.xml"):
+            shutil.copy(EXAMPLES / example, folder / example)
         made[page.name] = folder
     return made
 

@@ -7,6 +7,9 @@
 //   probe DOMAIN SCRIPT VAR...      the distributions of VARs after each turn
 //   bench DOMAIN SCRIPT WARM RUNS  median and p90 milliseconds per user turn at steady state
 //   rules N WARM RUNS              milliseconds of one update firing N rules
+//   simulate DOMAIN SIMULATOR TURNS  a dialogue with OpenDial's simulated user: per turn the
+//                                  system's action, the reward, the user's act and what the
+//                                  system observed; then the parameters' means
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -49,6 +52,9 @@ public class KilleDriver {
 		case "bench":
 			bench(args[1], script(args[2]), Integer.parseInt(args[3]),
 					Integer.parseInt(args[4]));
+			break;
+		case "simulate":
+			simulate(args[1], args[2], Integer.parseInt(args[3]));
 			break;
 		case "rules":
 			rules(Integer.parseInt(args[1]), Integer.parseInt(args[2]),
@@ -184,6 +190,80 @@ public class KilleDriver {
 			}
 		});
 		system.addUserInput(nbest(turns.get(upto - 1)));
+	}
+
+	/** OpenDial's Simulator on a domain, for TURNS simulated user turns (it runs in threads of
+	 * its own: the driver waits until the turns are done). */
+	static void simulate(String domainFile, String simulatorFile, int turns) throws Exception {
+		Domain domain = XMLDomainReader.extractDomain(domainFile);
+		DialogueSystem system = new DialogueSystem(domain);
+		system.getSettings().showGUI = false;
+		final List<String> lines = java.util.Collections.synchronizedList(new ArrayList<String>());
+		final int[] done = { 0 };
+		final opendial.modules.simulation.Simulator simulator =
+				new opendial.modules.simulation.Simulator(system,
+						XMLDomainReader.extractDomain(simulatorFile));
+		final java.lang.reflect.Field simState =
+				opendial.modules.simulation.Simulator.class.getDeclaredField("simulatorState");
+		simState.setAccessible(true);
+		final String userVar = system.getSettings().userInput;
+		final String systemVar = system.getSettings().systemOutput;
+		system.attachModule(new opendial.modules.Module() {
+			public void start() {
+			}
+
+			public void trigger(opendial.DialogueState state, java.util.Collection<String> vars) {
+				if (vars.contains(systemVar) && done[0] < turns) {
+					lines.add("system: " + best(state, systemVar));
+				}
+				if (vars.contains(userVar) && done[0] < turns) {
+					for (String var : state.getEvidence().getVariables()) {
+						if (var.startsWith("R(")) {
+							lines.add("reward: " + state.getEvidence().getValue(var));
+						}
+					}
+					try {
+						opendial.DialogueState sim = (opendial.DialogueState) simState.get(simulator);
+						lines.add("user: " + best(sim, userVar));
+					}
+					catch (IllegalAccessException e) {
+						throw new RuntimeException(e);
+					}
+					lines.add("observed: " + state.queryProb(userVar).toString().replaceAll("\\s+", " "));
+					done[0]++;
+				}
+			}
+
+			public void pause(boolean toPause) {
+			}
+
+			public boolean isRunning() {
+				return true;
+			}
+		});
+		system.attachModule(simulator);
+		system.startSystem();
+		for (int wait = 0; wait < 6000 && done[0] < turns; wait++) {
+			Thread.sleep(10);
+		}
+		system.detachModule(opendial.modules.simulation.Simulator.class);
+		Thread.sleep(200);
+		synchronized (lines) {
+			for (String line : lines) {
+				System.out.println(line);
+			}
+		}
+		for (String param : new java.util.TreeSet<String>(system.getState().getParameterIds())) {
+			System.out.println("parameter " + param + ": "
+					+ system.getContent(param).toContinuous().getFunction().getMean()[0]);
+		}
+	}
+
+	static String best(opendial.DialogueState state, String variable) {
+		if (!state.hasChanceNode(variable)) {
+			return "None";
+		}
+		return state.queryProb(variable).getBest().toString();
 	}
 
 	static void bench(String domainFile, List<String> turns, int warm, int runs) {

@@ -4,6 +4,9 @@
   summary; an invalid domain exits with 1 and the error (file:line:column, rule) on stderr.
 - ``kille domain convert IN [-o OUT]`` writes the equivalent YAML domain to OUT (atomically) or
   to stdout.
+- ``kille domain simulate FILE --user USER [--turns N]`` plays FILE against the simulated user of
+  the domain USER (OpenDial's ``-Dsimulator=USER``) and prints each turn: the system's action,
+  its reward, the user's act and what the system observed; then the parameters' means.
 """
 
 from __future__ import annotations
@@ -30,6 +33,13 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     convert.add_argument("input", help="the domain file to convert")
     convert.add_argument("-o", "--output", help="the YAML file to write (default: stdout)")
     convert.set_defaults(handler=run_convert)
+    simulate = commands.add_parser(
+        "simulate", help="play a domain against a simulated user (OpenDial's simulator)"
+    )
+    simulate.add_argument("file", help="the system's domain file")
+    simulate.add_argument("--user", required=True, help="the simulated user's domain file")
+    simulate.add_argument("--turns", type=_positive, default=10, help="user turns (default 10)")
+    simulate.set_defaults(handler=run_simulate)
 
 
 def run_check(args: argparse.Namespace) -> int:
@@ -56,6 +66,33 @@ def run_convert(args: argparse.Namespace) -> int:
     write_atomically(Path(args.output), text)
     print(f"wrote {args.output}", file=sys.stderr)
     return 0
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    """Play the simulated dialogue and print its transcript."""
+    from kille.engine.readers.loader import load_domain
+    from kille.engine.simulator import Simulator
+    from kille.engine.system import DialogueSystem
+    system = DialogueSystem(load_domain(args.file))
+    simulator = Simulator(system, load_domain(args.user))
+    system.attach(simulator)
+    system.start()
+    for turn in simulator.run(args.turns):
+        for line in turn.lines(system.settings.system, system.settings.user):
+            print(line)
+    for name in sorted(p.name for p in system.domain.parameters):
+        mean = system.query(name).mean()
+        numbers = mean if isinstance(mean, tuple) else (mean,)
+        shown = ", ".join("?" if x is None else f"{x:.3f}" for x in numbers)
+        print(f"parameter {name}: mean {shown}")
+    return 0
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
+    return value
 
 
 def summary(domain: Domain) -> str:

@@ -79,11 +79,22 @@ class Decisions:
             names, table = state.joint(rule.inputs)
             for key, p in table.items():
                 values = dict(zip(names, key, strict=True))
-                inputs = tuple(values.get(v) for v in rule.inputs)
-                for effects, utility in rule.output(inputs, parameter, functions) or []:
-                    if all(_satisfied(effect, assignment) for effect in effects):
-                        total += p * utility
+                total += p * _rule_utility(rule, values, parameter, functions, assignment)
         return total
+
+    def utility_of(
+        self,
+        values: Mapping[str, Value],
+        parameters: Callable[[str], Value],
+        functions: Mapping[str, Callable[..., object]],
+        assignment: Mapping[str, Value],
+    ) -> float:
+        """Utility of joint actions given values of the state variables the rules read (one
+        sample of the state, say) and the parameters' values."""
+        return sum(
+            _rule_utility(rule, values, parameters, functions, assignment)
+            for rule in self.utilities.values()
+        )
 
     def joint_actions(self) -> list[dict[str, Value]]:
         """Every joint assignment of the pending action variables (None included)."""
@@ -131,6 +142,21 @@ class ForwardPlanner:
             options = branch.decisions.joint_actions() or [{}]
             future += p * max(self.q_value(branch, a, horizon - 1) for a in options)
         return value + system.settings.discount * future
+
+
+def _rule_utility(
+    rule: AnchoredRule,
+    values: Mapping[str, Value],
+    parameters: Callable[[str], Value],
+    functions: Mapping[str, Callable[..., object]],
+    assignment: Mapping[str, Value],
+) -> float:
+    inputs = tuple(values.get(v) for v in rule.inputs)
+    return sum(
+        utility
+        for effects, utility in rule.output(inputs, parameters, functions) or []
+        if all(_satisfied(effect, assignment) for effect in effects)
+    )
 
 
 def _predicted_observations(

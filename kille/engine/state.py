@@ -268,6 +268,23 @@ class InformationState:
                 draws[name] = [table[i][0] for i in picks]
         return [{name: draws[name][i] for name in names} for i in range(count)]
 
+    def draw(self) -> dict[str, Value]:
+        """One joint draw of the variables held in clusters (densities are not drawn)."""
+        drawn: dict[str, Value] = {}
+        for cluster in self._clusters.values():
+            rows = list(cluster.rows)
+            weights = np.asarray([cluster.rows[row] for row in rows])
+            row = rows[int(self._rng.choice(len(rows), p=weights / weights.sum()))]
+            drawn.update(zip(cluster.variables, row, strict=True))
+        return drawn
+
+    def fix(self, variable: str, value: Value) -> None:
+        """The variable takes ``value`` for certain (evidence: a parameter loses its density
+        until it is given one again)."""
+        self.remove(variable)
+        self._priors.pop(variable, None)
+        self._add_cluster(Cluster((variable,), {(value,): 1.0}))
+
     def set_posterior(self, name: str, samples: list[Value], weights: np.ndarray) -> None:
         """Fit the parameter's density family to weighted samples and make it its density."""
         prior = self._priors[name]

@@ -75,19 +75,28 @@ class DialogueSystem:
 
     def start(self) -> None:
         """Reset the state to the domain's initial state and run the first update."""
-        self.state = InformationState(self.settings)
-        self.decisions, self._new = Decisions(), {}
-        self._incremental = set()
-        for spec in self.domain.parameters:
-            self.state.parameters.add(spec.name)
-            self.state.set_distribution(spec.name, spec.distribution)
-        for spec in self.domain.initial_state:
-            self.state.set_distribution(spec.name, spec.distribution)
-            self._tidy(spec.name)
-            self._new[spec.name] = None
+        self.reset()
+        self._new = {spec.name: None for spec in self.domain.initial_state}
         for module in self.modules:
             module.start(self)
         self.update()
+
+    def reset(self) -> None:
+        """Reset the state to the domain's initial state and parameters, without an update
+        (nothing is new)."""
+        self.state = InformationState(self.settings)
+        self.decisions, self._new = Decisions(), {}
+        self._incremental = set()
+        self.reset_parameters()
+        for spec in self.domain.initial_state:
+            self.state.set_distribution(spec.name, spec.distribution)
+            self._tidy(spec.name)
+
+    def reset_parameters(self) -> None:
+        """Give every parameter of the domain its prior distribution again."""
+        for spec in self.domain.parameters:
+            self.state.parameters.add(spec.name)
+            self.state.set_distribution(spec.name, spec.distribution)
 
     def attach(self, module: Module) -> None:
         """Attach a module; it is triggered after every round from now on."""
@@ -285,8 +294,8 @@ class DialogueSystem:
             if result is None:
                 continue
             for effects, _ in result:
-                if effects:
-                    relevant = True
+                if effects or anchored.rule.kind is RuleKind.UTILITY:
+                    relevant = True  # as in OpenDial, a utility without effects counts too
                 outputs.update(dict.fromkeys(e.variable for e in effects))
         return tuple(outputs) if relevant else None
 
