@@ -73,6 +73,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from kille.engine.readers.loader import load_domain
     from kille.engine.simulator import Simulator
     from kille.engine.system import DialogueSystem
+
     system = DialogueSystem(load_domain(args.file))
     simulator = Simulator(system, load_domain(args.user))
     system.attach(simulator)

@@ -54,15 +54,17 @@ def _most_specific(found: list[Bindings]) -> list[Bindings]:
 
 
 def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
-    variable = template(condition.variable).fill(bindings)
-    name = template(variable)
-    if name.slots:  # a name still to match: against the variables read (OpenDial's case 1)
-        named: list[Bindings] = []
-        for known in list(bindings):
-            match = name.match(known)
-            if match is not None and _readable(lookup, known):
-                named += _basic(condition, lookup, {**bindings, **match})
-        return named
+    variable = condition.variable
+    if "{" in variable:
+        variable = template(variable).fill(bindings)
+        name = template(variable)
+        if name.slots:  # a name still to match: against the variables read (OpenDial's case 1)
+            named: list[Bindings] = []
+            for known in list(bindings):
+                match = name.match(known)
+                if match is not None and _readable(lookup, known):
+                    named += _basic(condition, lookup, {**bindings, **match})
+            return named
     try:
         actual = lookup(variable)
     except KeyError:
@@ -79,7 +81,9 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
         except KeyError:
             expected_text = "None"
     else:
-        expected_text = template(condition.value or "None").fill(bindings)
+        expected_text = condition.value or "None"
+        if "{" in expected_text:
+            expected_text = template(expected_text).fill(bindings)
     return [{**bindings, **extra} for extra in _relation(condition.relation, actual, expected_text)]
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import cached_property
 from itertools import product
 
 from kille.engine.conditions import Bindings, groundings
@@ -125,10 +125,12 @@ class AnchoredRule:
         by another grounding counts once); a utility rule gathers them (the last utility of an
         outcome counts). None when no case holds at all."""
         alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
+        held: list[bool] = []
         for index, case in enumerate(self.rule.cases):
             found = groundings(case.condition, lookup, start)
             if found and not self.every_case:  # the first case that holds decides
                 return self._case_outcomes(case, found, parameters, functions)
+            held.append(bool(found))
             for grounding in found:
                 if not any(grounding.items() <= known.items() for known, _ in alternatives):
                     alternatives.append((grounding, index))
@@ -138,7 +140,7 @@ class AnchoredRule:
             alternatives = [a for a in alternatives if a[0] != start] or alternatives
         return self._combine(
             [
-                self._first_case(full, holds_in, lookup, parameters, functions)
+                self._first_case(full, holds_in, lookup, parameters, functions, held, start)
                 for full, holds_in in alternatives
             ]
         )
@@ -183,11 +185,19 @@ class AnchoredRule:
         lookup: Callable[[str], Value],
         parameters: Callable[[str], Value],
         functions: Functions,
+        held: list[bool],
+        start: Bindings,
     ) -> list[tuple[Effects, float]]:
         """The outcomes of the first case that holds with every slot filled by ``full``, a
         grounding of case ``holds_in`` (so only the cases before it need checking; normalised
-        for a probability rule)."""
-        for case in self.rule.cases[:holds_in]:
+        for a probability rule). A case that did not hold with the ``start`` bindings and reads
+        none of the slots ``full`` adds cannot hold with ``full`` either."""
+        added = full.keys() - start.keys()
+        names = _reads(self.rule).case_names
+        for index, case in enumerate(self.rule.cases[:holds_in]):
+            read = names[index]
+            if not held[index] and read is not None and read.isdisjoint(added):
+                continue
             found = groundings(case.condition, lookup, full)
             if any(g.keys() == full.keys() for g in found):
                 return self._outcomes(case, full, parameters, functions)
@@ -320,10 +330,32 @@ class _Reads:
     slots: tuple[str, ...]
     value_slots: frozenset[str]
     parameters: frozenset[str]
+    case_names: tuple[frozenset[str] | None, ...]
+    """Per case, every name its condition reads (variables and slots); None when a variable
+    name has a slot (such a condition may read any binding)."""
+
+    @cached_property
+    def candidates(self) -> tuple[str, ...]:
+        """Every plain name the rule may read (variables, slots naming variables, parameters)."""
+        return tuple(dict.fromkeys(self.variables + self.slots + tuple(sorted(self.parameters))))
 
 
-@lru_cache(maxsize=4096)
+_READS: dict[int, tuple[Rule, _Reads]] = {}
+"""What each rule reads, by the rule's identity (the rule is kept, so its id is not reused)."""
+
+
 def _reads(rule: Rule) -> _Reads:
+    found = _READS.get(id(rule))
+    if found is not None and found[0] is rule:
+        return found[1]
+    if len(_READS) >= CACHE_SIZE:
+        _READS.clear()
+    reads = _read_by(rule)
+    _READS[id(rule)] = (rule, reads)
+    return reads
+
+
+def _read_by(rule: Rule) -> _Reads:
     read = [name for case in rule.cases for name in condition_variables(case.condition)]
     patterns = tuple(name for name in dict.fromkeys(read) if template(name).slots)
     effect_slots, parameters = _effect_references(rule)
@@ -335,7 +367,15 @@ def _reads(rule: Rule) -> _Reads:
         tuple(dict.fromkeys(slots + effect_slots)),
         values,
         frozenset(parameters),
+        tuple(_case_names(case.condition) for case in rule.cases),
     )
+
+
+def _case_names(condition: Condition) -> frozenset[str] | None:
+    variables = condition_variables(condition)
+    if any(template(name).slots for name in variables):
+        return None
+    return frozenset(variables) | frozenset(condition_slots(condition))
 
 
 def value_slots(condition: Condition) -> list[str]:
@@ -346,6 +386,17 @@ def value_slots(condition: Condition) -> list[str]:
         return [slot for part in condition.conditions for slot in value_slots(part)]
     assert isinstance(condition, NegatedCondition)
     return value_slots(condition.condition)
+
+
+def anchoring_key(rule: Rule, state: StateNames) -> frozenset[str] | tuple[str, ...]:
+    """What the anchoring of ``rule`` depends on in a state with these variables: for a rule
+    whose variable names have no slots, the names it may read that the state has; otherwise
+    every name of the state."""
+    reads = _reads(rule)
+    if reads.patterns:
+        return state.known
+    known = state.known
+    return tuple(name for name in reads.candidates if name in known)
 
 
 class StateNames:

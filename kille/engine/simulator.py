@@ -191,9 +191,7 @@ class Simulator:
 
     def _observe(self, updated: set[str]) -> None:
         """Add the observations written this round (``X^o`` read as ``X``) to the system."""
-        written = [
-            v for v in self.user.variables() if v.endswith(OBSERVED) and v not in updated
-        ]
+        written = [v for v in self.user.variables() if v.endswith(OBSERVED) and v not in updated]
         if not written:
             return
         observed = {

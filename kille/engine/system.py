@@ -19,7 +19,7 @@ from kille.engine.domain import Domain, Model, Rule, RuleKind
 from kille.engine.inference import Fired, independent_parts, joint_table
 from kille.engine.learning import WizardLearner
 from kille.engine.planner import Decisions, ForwardPlanner
-from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor
+from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor, anchoring_key
 from kille.engine.settings import EngineSettings
 from kille.engine.state import InformationState, Marginal
 from kille.engine.templates import template
@@ -68,7 +68,8 @@ class DialogueSystem:
         self._incremental: set[str] = set()
         self._partial = False
         self._depth = 0
-        self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
+        self._anchored: dict[tuple[int, str, object], list[AnchoredRule]] = {}
+        self._round_supports: dict[str, list[Value]] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
 
     # ----------------------------------------------------------------- public API
@@ -245,6 +246,7 @@ class DialogueSystem:
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: Fired = []
+        self._round_supports = {}  # the state does not change until the round's rules are in
         names = StateNames(self.state.variables())
         for model in self.domain.models:
             if not _triggered(model, updated):
@@ -270,7 +272,7 @@ class DialogueSystem:
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
         """The rule anchored in a state with these variables, kept (with the anchored rules'
         caches of outputs) while the domain lives: rules are keyed by identity, not by value."""
-        key = (id(rule), model_id, names.known)
+        key = (id(rule), model_id, anchoring_key(rule, names))
         found = self._anchored.get(key)
         if found is None:
             if len(self._anchored) >= CACHE_SIZE:
@@ -283,7 +285,13 @@ class DialogueSystem:
         return found
 
     def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
-        return list(product(*(self.state.support(v) for v in variables)))
+        return list(product(*(self._support(v) for v in variables)))
+
+    def _support(self, variable: str) -> list[Value]:
+        found = self._round_supports.get(variable)
+        if found is None:
+            found = self._round_supports[variable] = self.state.support(variable)
+        return found
 
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
         """The variables the rule may write, or None when it is not relevant in this state."""

@@ -79,9 +79,24 @@ class Template:
             fallback = fallback or results
         return fallback
 
+    @cached_property
+    def _slot_order(self) -> tuple[str, ...]:
+        return tuple(_slot_order(self.raw))
+
+    @cached_property
+    def _pieces(self) -> tuple[tuple[str, str | None], ...]:
+        """The raw text as (literal text, slot name or None) pieces, for :meth:`fill`."""
+        pieces: list[tuple[str, str | None]] = []
+        start = 0
+        for found in _SLOT.finditer(self.raw):
+            pieces.append((self.raw[start : found.start()], found.group(1)))
+            start = found.end()
+        pieces.append((self.raw[start:], None))
+        return tuple(pieces)
+
     def _bindings(self, found: re.Match[str]) -> dict[str, str]:
         bindings: dict[str, str] = {}
-        for group, slot in zip(self._groups, _slot_order(self.raw), strict=True):
+        for group, slot in zip(self._groups, self._slot_order, strict=True):
             value = found.group(group)
             if value is not None and slot not in bindings:
                 bindings[slot] = value.strip()
@@ -92,14 +107,12 @@ class Template:
         bound to None reads ``None``, as in OpenDial)."""
         if not self.slots:
             return self.raw
-
-        def replace(found: re.Match[str]) -> str:
-            name = found.group(1)
-            if name in bindings:
-                return format_value(bindings[name])
-            return found.group(0)
-
-        return _SLOT.sub(replace, self.raw)
+        parts: list[str] = []
+        for text, name in self._pieces:
+            parts.append(text)
+            if name is not None:
+                parts.append(format_value(bindings[name]) if name in bindings else f"{{{name}}}")
+        return "".join(parts)
 
     def is_filled_by(self, bindings: Mapping[str, Value]) -> bool:
         """Whether every slot has a (non-None) binding."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import re
+from functools import lru_cache
 from typing import TypeAlias
 
 Value: TypeAlias = "str | float | bool | None | frozenset[Value] | tuple[float, ...]"
@@ -29,7 +30,13 @@ def parse_value(text: object) -> Value:
         return float(text)
     if isinstance(text, list | set):
         return frozenset(parse_value(item) for item in text)
-    raw = str(text).strip()
+    return _parse_text(str(text))
+
+
+@lru_cache(maxsize=65536)
+def _parse_text(text: str) -> Value:
+    """A written value (values are immutable: one parse serves every reading)."""
+    raw = text.strip()
     if raw in ("None", "none", ""):
         return None
     lowered = raw.lower()
@@ -94,6 +101,8 @@ def split_top_level(text: str, separator: str) -> list[str]:
 
 def format_value(value: Value) -> str:
     """Write a value as in domain files (sets sorted, so the text is deterministic)."""
+    if isinstance(value, str):
+        return value
     if value is None:
         return "None"
     if isinstance(value, bool):
@@ -104,7 +113,7 @@ def format_value(value: Value) -> str:
         return "[" + ", ".join(sorted(format_value(item) for item in value)) + "]"
     if isinstance(value, tuple):
         return "[" + ",".join(format_number(item) for item in value) + "]"
-    return value
+    return str(value)
 
 
 def format_number(number: float) -> str:
