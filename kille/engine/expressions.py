@@ -23,6 +23,7 @@ import math
 import re
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 
 from kille.engine.values import Value, as_number, format_number, parse_value
 from kille.errors import ExpressionError
@@ -386,6 +387,7 @@ def _apply(op: str, left: float, right: float) -> float:
 _NUMERIC_ARITHMETIC = re.compile(r"[-+]?[\d.]+(?:\s*[-+*/]\s*\(*\s*[-+]?[\d.]+\s*\)*)+")
 
 
+@lru_cache(maxsize=65536)
 def evaluate_filled(text: str) -> Value:
     """Evaluate a filled template value when it is arithmetic (``3+1`` → 4, ``[a,b]+[c]`` → a
     union, ``[a,b]-[a]`` → a difference); any other text is read as a plain value."""

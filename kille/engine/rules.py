@@ -335,9 +335,9 @@ class _Reads:
     name has a slot (such a condition may read any binding)."""
 
     @cached_property
-    def candidates(self) -> tuple[str, ...]:
+    def candidates(self) -> frozenset[str]:
         """Every plain name the rule may read (variables, slots naming variables, parameters)."""
-        return tuple(dict.fromkeys(self.variables + self.slots + tuple(sorted(self.parameters))))
+        return frozenset(self.variables + self.slots) | self.parameters
 
 
 _READS: dict[int, tuple[Rule, _Reads]] = {}
@@ -388,15 +388,14 @@ def value_slots(condition: Condition) -> list[str]:
     return value_slots(condition.condition)
 
 
-def anchoring_key(rule: Rule, state: StateNames) -> frozenset[str] | tuple[str, ...]:
+def anchoring_key(rule: Rule, state: StateNames) -> frozenset[str]:
     """What the anchoring of ``rule`` depends on in a state with these variables: for a rule
     whose variable names have no slots, the names it may read that the state has; otherwise
     every name of the state."""
     reads = _reads(rule)
     if reads.patterns:
         return state.known
-    known = state.known
-    return tuple(name for name in reads.candidates if name in known)
+    return reads.candidates & state.known
 
 
 class StateNames:

@@ -68,8 +68,9 @@ class DialogueSystem:
         self._incremental: set[str] = set()
         self._partial = False
         self._depth = 0
-        self._anchored: dict[tuple[int, str, object], list[AnchoredRule]] = {}
+        self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
         self._round_supports: dict[str, list[Value]] = {}
+        self._outputs: dict[tuple[int, tuple[tuple[Value, ...], ...]], tuple[str, ...] | None] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
 
     # ----------------------------------------------------------------- public API
@@ -278,6 +279,7 @@ class DialogueSystem:
             if len(self._anchored) >= CACHE_SIZE:
                 self._anchored.clear()
                 self._distinct.clear()
+                self._outputs.clear()  # keyed by the identity of anchored rules just dropped
             every_case = self.settings.grounding_cases == "all"
             fresh = anchor(rule, model_id, names, self.state.parameters.__contains__, every_case)
             found = [self._distinct.setdefault(_identity(a), a) for a in fresh]
@@ -294,7 +296,18 @@ class DialogueSystem:
         return found
 
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
-        """The variables the rule may write, or None when it is not relevant in this state."""
+        """The variables the rule may write, or None when it is not relevant in this state
+        (the same as last time when the values its inputs may take are; parameters aside)."""
+        if anchored.parameters:
+            return self._find_outputs(anchored)
+        key = (id(anchored), tuple(tuple(self._support(v)) for v in anchored.inputs))
+        if key not in self._outputs:
+            if len(self._outputs) >= CACHE_SIZE:
+                self._outputs.clear()
+            self._outputs[key] = self._find_outputs(anchored)
+        return self._outputs[key]
+
+    def _find_outputs(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
         outputs: dict[str, None] = {}
         relevant = False
         for values in self._supports(anchored.inputs):
