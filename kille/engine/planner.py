@@ -67,16 +67,21 @@ class Decisions:
         functions: Mapping[str, Callable[..., object]],
         assignment: Mapping[str, Value],
         parameters: Mapping[str, Value] | None = None,
+        tables: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] | None = None,
     ) -> float:
-        """Expected utility of joint actions; parameters at their expected value unless given."""
+        """Expected utility of joint actions; parameters at their expected value unless given.
+        ``tables`` keeps the rules' input tables between calls on the same state."""
         fixed = parameters or {}
+        tables = {} if tables is None else tables
 
         def parameter(name: str) -> Value:
             return fixed[name] if name in fixed else state.parameter_value(name)
 
         total = 0.0
-        for rule in self.utilities.values():
-            names, table = state.joint(rule.inputs)
+        for rule_name, rule in self.utilities.items():
+            if rule_name not in tables:
+                tables[rule_name] = state.joint(rule.inputs)
+            names, table = tables[rule_name]
             for key, p in table.items():
                 values = dict(zip(names, key, strict=True))
                 total += p * _rule_utility(rule, values, parameter, functions, assignment)
@@ -111,8 +116,9 @@ class ForwardPlanner:
         horizon = system.settings.horizon
         best: dict[str, Value] | None = None
         best_value = float("-inf")
+        tables: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] = {}
         for assignment in system.decisions.joint_actions():
-            utility = self.q_value(system, assignment, horizon)
+            utility = self.q_value(system, assignment, horizon, tables)
             if utility > best_value + 1e-12:
                 best, best_value = assignment, utility
         if best is None or best_value < ACTION_THRESHOLD:
@@ -120,10 +126,17 @@ class ForwardPlanner:
         return best
 
     def q_value(
-        self, system: DialogueSystem, assignment: Mapping[str, Value], horizon: int
+        self,
+        system: DialogueSystem,
+        assignment: Mapping[str, Value],
+        horizon: int,
+        tables: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] | None = None,
     ) -> float:
-        """Expected utility of ``assignment`` now plus the discounted best value afterwards."""
-        value = system.decisions.expected_utility(system.state, system.functions, assignment)
+        """Expected utility of ``assignment`` now plus the discounted best value afterwards
+        (``tables``: the utility rules' input tables in this state, kept between calls)."""
+        value = system.decisions.expected_utility(
+            system.state, system.functions, assignment, tables=tables
+        )
         if horizon <= 1:
             return value
         future = 0.0
@@ -140,7 +153,8 @@ class ForwardPlanner:
                 branch.observe(variable, {observed: 1.0})
             branch.update()
             options = branch.decisions.joint_actions() or [{}]
-            future += p * max(self.q_value(branch, a, horizon - 1) for a in options)
+            kept: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] = {}
+            future += p * max(self.q_value(branch, a, horizon - 1, kept) for a in options)
         return value + system.settings.discount * future
 
 

@@ -70,6 +70,7 @@ class DialogueSystem:
         self._depth = 0
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
         self._round_supports: dict[str, list[Value]] = {}
+        self._triggers: dict[tuple[int, frozenset[str]], tuple[Model, bool]] = {}
         self._outputs: dict[tuple[int, tuple[tuple[Value, ...], ...]], tuple[str, ...] | None] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
 
@@ -249,8 +250,9 @@ class DialogueSystem:
         probability: Fired = []
         self._round_supports = {}  # the state does not change until the round's rules are in
         names = StateNames(self.state.variables())
+        fired = frozenset(updated)
         for model in self.domain.models:
-            if not _triggered(model, updated):
+            if not self._triggered(model, fired):
                 continue
             changed = False
             for rule in model.rules:
@@ -269,6 +271,15 @@ class DialogueSystem:
                 break
         if probability:
             self._apply(probability)
+
+    def _triggered(self, model: Model, updated: frozenset[str]) -> bool:
+        key = (id(model), updated)  # the model is kept with its answer: its id stays its own
+        found = self._triggers.get(key)
+        if found is None:
+            if len(self._triggers) >= CACHE_SIZE:
+                self._triggers.clear()
+            found = self._triggers[key] = (model, _triggered(model, updated))
+        return found[1]
 
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
         """The rule anchored in a state with these variables, kept (with the anchored rules'
@@ -363,7 +374,7 @@ def _identity(anchored: AnchoredRule) -> tuple[object, ...]:
     )
 
 
-def _triggered(model: Model, updated: set[str]) -> bool:
+def _triggered(model: Model, updated: Iterable[str]) -> bool:
     return any(
         template(trigger).match(variable) is not None
         for trigger in model.triggers
