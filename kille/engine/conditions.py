@@ -84,7 +84,10 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
         expected_text = condition.value or "None"
         if "{" in expected_text:
             expected_text = template(expected_text).fill(bindings)
-    return [{**bindings, **extra} for extra in _relation(condition.relation, actual, expected_text)]
+    found = _relation(condition.relation, actual, expected_text)
+    return [
+        {**bindings, **extra} if extra else bindings for extra in found
+    ]  # shared: never changed
 
 
 def _readable(lookup: Lookup, variable: str) -> bool:

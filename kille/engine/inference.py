@@ -6,6 +6,7 @@ would have more than ``max_table_size`` rows, sampled with the state's seeded ge
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 from collections.abc import Callable, Mapping
 
@@ -53,7 +54,7 @@ def joint_table(
         values = dict(zip(columns, row, strict=True))
         distributions = [_group_output(state, functions, group, values) for group in groups]
         per_row.append((row, weight, distributions))
-        size += int(np.prod([len(d) for d in distributions]))
+        size += math.prod(len(d) for d in distributions)
     if size > settings.max_table_size:
         return cluster, outputs, _sampled_table(state, settings.sample_count, per_row, positions)
     table: dict[Row, float] = {}

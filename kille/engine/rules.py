@@ -23,6 +23,7 @@ from kille.engine.domain import (
     Condition,
     EffectMode,
     NegatedCondition,
+    Relation,
     Rule,
     RuleKind,
 )
@@ -126,7 +127,11 @@ class AnchoredRule:
         outcome counts). None when no case holds at all."""
         alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
         held: list[bool] = []
+        binds = _reads(self.rule).case_binds
         for index, case in enumerate(self.rule.cases):
+            if alternatives and not binds[index]:  # it could only add ``start``, which an
+                held.append(True)  # alternative extends (so check it with each grounding)
+                continue
             found = groundings(case.condition, lookup, start)
             if found and not self.every_case:  # the first case that holds decides
                 return self._case_outcomes(case, found, parameters, functions)
@@ -330,6 +335,8 @@ class _Reads:
     slots: tuple[str, ...]
     value_slots: frozenset[str]
     parameters: frozenset[str]
+    case_binds: tuple[bool, ...]
+    """Per case, whether its condition may bind a slot (a slot in a template, ``in``)."""
     case_names: tuple[frozenset[str] | None, ...]
     """Per case, every name its condition reads (variables and slots); None when a variable
     name has a slot (such a condition may read any binding)."""
@@ -367,8 +374,18 @@ def _read_by(rule: Rule) -> _Reads:
         tuple(dict.fromkeys(slots + effect_slots)),
         values,
         frozenset(parameters),
+        tuple(_may_bind(case.condition) for case in rule.cases),
         tuple(_case_names(case.condition) for case in rule.cases),
     )
+
+
+def _may_bind(condition: Condition) -> bool:
+    if isinstance(condition, ComplexCondition):
+        return any(_may_bind(part) for part in condition.conditions)
+    if isinstance(condition, NegatedCondition):
+        return False  # a negation holds with the bindings it is given, or not at all
+    texts = [condition.variable, condition.value or "", condition.other_variable or ""]
+    return condition.relation is Relation.IN or any(template(t).slots for t in texts)
 
 
 def _case_names(condition: Condition) -> frozenset[str] | None:
