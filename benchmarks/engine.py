@@ -3,7 +3,8 @@ booking, pizzas) with their scripted users, an update firing 10 / 100 / 1,000 ru
 over a long dialogue; Java OpenDial measured in the same run, at steady state, when ``javac`` and
 ``java`` are here (see ``benchmarks/opendial_java.py``).
 
-Run: ``python benchmarks/engine.py`` (``--quick`` for a short run, ``--no-java`` without Java).
+Run: ``python benchmarks/engine.py`` (``--quick`` for a short run, ``--no-java`` without Java,
+``--cpu`` to time kille by CPU time on a loaded machine).
 """
 
 from __future__ import annotations
@@ -66,6 +67,11 @@ TURNS: list[dict[str, float]] = [
 ]
 
 
+CLOCK = [time.perf_counter]
+"""How kille's figures are timed: wall clock, or with ``--cpu`` the process's CPU time (fair
+on a loaded machine; Java's figures stay wall clock)."""
+
+
 def many_rules(count: int) -> Domain:
     """A domain whose one model holds ``count`` rules, all triggered by ``u_u``."""
     rules = tuple(
@@ -99,9 +105,9 @@ def time_per_update(count: int, repeats: int) -> float:
     system.start()
     times = []
     for i in range(repeats):
-        start = time.perf_counter()
+        start = CLOCK[0]()
         system.add_user_input({f"say word{i % count} now": 0.7, "something else": 0.2})
-        times.append((time.perf_counter() - start) * 1000)
+        times.append((CLOCK[0]() - start) * 1000)
     return statistics.median(times)
 
 
@@ -131,10 +137,10 @@ def example_turns(name: str, turns: int) -> list[float]:
     while len(times) < turns:
         system = example_system(EXAMPLES / EXAMPLE_DIALOGUES[name])
         for turn in inputs:
-            start = time.perf_counter()
+            start = CLOCK[0]()
             system.add_user_input(turn)
             if passes:
-                times.append((time.perf_counter() - start) * 1000)
+                times.append((CLOCK[0]() - start) * 1000)
         passes += 1
     return times
 
@@ -187,7 +193,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repetitions")
     parser.add_argument("--no-java", action="store_true", help="do not measure Java OpenDial")
+    parser.add_argument(
+        "--cpu", action="store_true", help="time kille by CPU time (for a loaded machine)"
+    )
     args = parser.parse_args()
+    if args.cpu:
+        CLOCK[0] = time.process_time
+        print("kille's figures are CPU time")
     turns, warm, memory_turns = (200, 1000, 2_000) if args.quick else (1000, 3000, 10_000)
     with tempfile.TemporaryDirectory(prefix="opendial-") as directory:
         reason = "--no-java" if args.no_java else opendial_java.unavailable()

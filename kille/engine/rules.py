@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import product
 
@@ -254,7 +254,9 @@ def _specified(effect: GroundEffect, functions: Functions) -> GroundEffect:
         underspecified = template(value).underspecified
     except TemplateError:
         return effect
-    return replace(effect, value=None) if underspecified else effect
+    if not underspecified:
+        return effect
+    return GroundEffect(effect.variable, effect.mode, None, effect.priority)
 
 
 def _is_call(text: str, functions: Functions) -> bool:
