@@ -7,7 +7,8 @@ OpenDial's GUI and plugins (``benchmarks/opendial/stubs`` stand in for the three
 classes the core refers to).
 
 Run ``python benchmarks/opendial_java.py transcripts`` to write the reference transcripts of
-``tests/engine/data/opendial_transcripts/`` (several runs each: OpenDial samples).
+``tests/engine/data/opendial_transcripts/`` (several runs each: OpenDial samples), the dialogues
+with OpenDial's simulated user included (``simulator.*.txt``: every run differs).
 """
 
 from __future__ import annotations
