@@ -1,4 +1,4 @@
-"""``kille domain check`` and ``kille domain convert``, called in-process."""
+"""``kille domain check``, ``convert`` and ``simulate``, called in-process."""
 
 from pathlib import Path
 
@@ -112,3 +112,32 @@ def test_check_warns_of_a_read_nothing_writes_with_the_nearest_name(
         " did you mean 'search_referents'?\n"
     )
     assert "ok:" in captured.out
+
+
+EXAMPLES = Path(__file__).parent / "data/opendial_repository/domains/examples"
+
+
+def test_simulate_prints_each_turn_and_the_parameters(capsys: pytest.CaptureFixture[str]) -> None:
+    arguments = [
+        "domain",
+        "simulate",
+        str(EXAMPLES / "example-step-by-step_params.xml"),
+        "--user",
+        str(EXAMPLES / "example-simulator.xml"),
+        "--turns",
+        "4",
+    ]
+    assert main(arguments) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    assert sum(line.startswith("system: a_m=") for line in lines) == 4
+    assert sum(line.startswith("observed: a_u: ") for line in lines) == 4
+    assert lines[-2].startswith("parameter theta_repeat: mean ")
+    assert main(arguments) == 0
+    assert capsys.readouterr().out == out  # the simulated user draws from a seeded generator
+
+
+def test_simulate_refuses_zero_turns(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit):
+        main(["domain", "simulate", "a.xml", "--user", "b.xml", "--turns", "0"])
+    assert "must be at least 1" in capsys.readouterr().err
