@@ -91,7 +91,8 @@ class RewardLearner:
         if kept is None:
             return
         state, decisions = kept
-        names = sorted({p for rule in decisions.utilities.values() for p in rule.parameters})
+        read = {p for rule in decisions.utilities.values() for p in rule.parameters}
+        names = sorted(name for name in read if system.state.learnable(name))
         if not names:
             return
         count = system.settings.sample_count

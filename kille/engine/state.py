@@ -285,6 +285,10 @@ class InformationState:
         self._priors.pop(variable, None)
         self._add_cluster(Cluster((variable,), {(value,): 1.0}))
 
+    def learnable(self, name: str) -> bool:
+        """Whether ``name`` has a density family that :meth:`set_posterior` can fit."""
+        return name in self._priors
+
     def set_posterior(self, name: str, samples: list[Value], weights: np.ndarray) -> None:
         """Fit the parameter's density family to weighted samples and make it its density."""
         prior = self._priors[name]
