@@ -19,7 +19,7 @@ from kille.engine.domain import Domain, Model, Rule, RuleKind
 from kille.engine.inference import Fired, independent_parts, joint_table
 from kille.engine.learning import WizardLearner
 from kille.engine.planner import Decisions, ForwardPlanner
-from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor
+from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor, anchoring_key
 from kille.engine.settings import EngineSettings
 from kille.engine.state import InformationState, Marginal
 from kille.engine.templates import template
@@ -69,25 +69,37 @@ class DialogueSystem:
         self._partial = False
         self._depth = 0
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
+        self._round_supports: dict[str, list[Value]] = {}
+        self._triggers: dict[tuple[int, frozenset[str]], tuple[Model, bool]] = {}
+        self._outputs: dict[tuple[int, tuple[tuple[Value, ...], ...]], tuple[str, ...] | None] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
 
     # ----------------------------------------------------------------- public API
 
     def start(self) -> None:
         """Reset the state to the domain's initial state and run the first update."""
-        self.state = InformationState(self.settings)
-        self.decisions, self._new = Decisions(), {}
-        self._incremental = set()
-        for spec in self.domain.parameters:
-            self.state.parameters.add(spec.name)
-            self.state.set_distribution(spec.name, spec.distribution)
-        for spec in self.domain.initial_state:
-            self.state.set_distribution(spec.name, spec.distribution)
-            self._tidy(spec.name)
-            self._new[spec.name] = None
+        self.reset()
+        self._new = {spec.name: None for spec in self.domain.initial_state}
         for module in self.modules:
             module.start(self)
         self.update()
+
+    def reset(self) -> None:
+        """Reset the state to the domain's initial state and parameters, without an update
+        (nothing is new)."""
+        self.state = InformationState(self.settings)
+        self.decisions, self._new = Decisions(), {}
+        self._incremental = set()
+        self.reset_parameters()
+        for spec in self.domain.initial_state:
+            self.state.set_distribution(spec.name, spec.distribution)
+            self._tidy(spec.name)
+
+    def reset_parameters(self) -> None:
+        """Give every parameter of the domain its prior distribution again."""
+        for spec in self.domain.parameters:
+            self.state.parameters.add(spec.name)
+            self.state.set_distribution(spec.name, spec.distribution)
 
     def attach(self, module: Module) -> None:
         """Attach a module; it is triggered after every round from now on."""
@@ -236,9 +248,11 @@ class DialogueSystem:
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: Fired = []
+        self._round_supports = {}  # the state does not change until the round's rules are in
         names = StateNames(self.state.variables())
+        fired = frozenset(updated)
         for model in self.domain.models:
-            if not _triggered(model, updated):
+            if not self._triggered(model, fired):
                 continue
             changed = False
             for rule in model.rules:
@@ -258,15 +272,25 @@ class DialogueSystem:
         if probability:
             self._apply(probability)
 
+    def _triggered(self, model: Model, updated: frozenset[str]) -> bool:
+        key = (id(model), updated)  # the model is kept with its answer: its id stays its own
+        found = self._triggers.get(key)
+        if found is None:
+            if len(self._triggers) >= CACHE_SIZE:
+                self._triggers.clear()
+            found = self._triggers[key] = (model, _triggered(model, updated))
+        return found[1]
+
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
         """The rule anchored in a state with these variables, kept (with the anchored rules'
         caches of outputs) while the domain lives: rules are keyed by identity, not by value."""
-        key = (id(rule), model_id, names.known)
+        key = (id(rule), model_id, anchoring_key(rule, names))
         found = self._anchored.get(key)
         if found is None:
             if len(self._anchored) >= CACHE_SIZE:
                 self._anchored.clear()
                 self._distinct.clear()
+                self._outputs.clear()  # keyed by the identity of anchored rules just dropped
             every_case = self.settings.grounding_cases == "all"
             fresh = anchor(rule, model_id, names, self.state.parameters.__contains__, every_case)
             found = [self._distinct.setdefault(_identity(a), a) for a in fresh]
@@ -274,10 +298,27 @@ class DialogueSystem:
         return found
 
     def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
-        return list(product(*(self.state.support(v) for v in variables)))
+        return list(product(*(self._support(v) for v in variables)))
+
+    def _support(self, variable: str) -> list[Value]:
+        found = self._round_supports.get(variable)
+        if found is None:
+            found = self._round_supports[variable] = self.state.support(variable)
+        return found
 
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
-        """The variables the rule may write, or None when it is not relevant in this state."""
+        """The variables the rule may write, or None when it is not relevant in this state
+        (the same as last time when the values its inputs may take are; parameters aside)."""
+        if anchored.parameters:
+            return self._find_outputs(anchored)
+        key = (id(anchored), tuple(tuple(self._support(v)) for v in anchored.inputs))
+        if key not in self._outputs:
+            if len(self._outputs) >= CACHE_SIZE:
+                self._outputs.clear()
+            self._outputs[key] = self._find_outputs(anchored)
+        return self._outputs[key]
+
+    def _find_outputs(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
         outputs: dict[str, None] = {}
         relevant = False
         for values in self._supports(anchored.inputs):
@@ -285,8 +326,8 @@ class DialogueSystem:
             if result is None:
                 continue
             for effects, _ in result:
-                if effects:
-                    relevant = True
+                if effects or anchored.rule.kind is RuleKind.UTILITY:
+                    relevant = True  # as in OpenDial, a utility without effects counts too
                 outputs.update(dict.fromkeys(e.variable for e in effects))
         return tuple(outputs) if relevant else None
 
@@ -333,7 +374,7 @@ def _identity(anchored: AnchoredRule) -> tuple[object, ...]:
     )
 
 
-def _triggered(model: Model, updated: set[str]) -> bool:
+def _triggered(model: Model, updated: Iterable[str]) -> bool:
     return any(
         template(trigger).match(variable) is not None
         for trigger in model.triggers
