@@ -67,23 +67,39 @@ class Decisions:
         functions: Mapping[str, Callable[..., object]],
         assignment: Mapping[str, Value],
         parameters: Mapping[str, Value] | None = None,
+        tables: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] | None = None,
     ) -> float:
-        """Expected utility of joint actions; parameters at their expected value unless given."""
+        """Expected utility of joint actions; parameters at their expected value unless given.
+        ``tables`` keeps the rules' input tables between calls on the same state."""
         fixed = parameters or {}
+        tables = {} if tables is None else tables
 
         def parameter(name: str) -> Value:
             return fixed[name] if name in fixed else state.parameter_value(name)
 
         total = 0.0
-        for rule in self.utilities.values():
-            names, table = state.joint(rule.inputs)
+        for rule_name, rule in self.utilities.items():
+            if rule_name not in tables:
+                tables[rule_name] = state.joint(rule.inputs)
+            names, table = tables[rule_name]
             for key, p in table.items():
                 values = dict(zip(names, key, strict=True))
-                inputs = tuple(values.get(v) for v in rule.inputs)
-                for effects, utility in rule.output(inputs, parameter, functions) or []:
-                    if all(_satisfied(effect, assignment) for effect in effects):
-                        total += p * utility
+                total += p * _rule_utility(rule, values, parameter, functions, assignment)
         return total
+
+    def utility_of(
+        self,
+        values: Mapping[str, Value],
+        parameters: Callable[[str], Value],
+        functions: Mapping[str, Callable[..., object]],
+        assignment: Mapping[str, Value],
+    ) -> float:
+        """Utility of joint actions given values of the state variables the rules read (one
+        sample of the state, say) and the parameters' values."""
+        return sum(
+            _rule_utility(rule, values, parameters, functions, assignment)
+            for rule in self.utilities.values()
+        )
 
     def joint_actions(self) -> list[dict[str, Value]]:
         """Every joint assignment of the pending action variables (None included)."""
@@ -100,8 +116,9 @@ class ForwardPlanner:
         horizon = system.settings.horizon
         best: dict[str, Value] | None = None
         best_value = float("-inf")
+        tables: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] = {}
         for assignment in system.decisions.joint_actions():
-            utility = self.q_value(system, assignment, horizon)
+            utility = self.q_value(system, assignment, horizon, tables)
             if utility > best_value + 1e-12:
                 best, best_value = assignment, utility
         if best is None or best_value < ACTION_THRESHOLD:
@@ -109,10 +126,17 @@ class ForwardPlanner:
         return best
 
     def q_value(
-        self, system: DialogueSystem, assignment: Mapping[str, Value], horizon: int
+        self,
+        system: DialogueSystem,
+        assignment: Mapping[str, Value],
+        horizon: int,
+        tables: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] | None = None,
     ) -> float:
-        """Expected utility of ``assignment`` now plus the discounted best value afterwards."""
-        value = system.decisions.expected_utility(system.state, system.functions, assignment)
+        """Expected utility of ``assignment`` now plus the discounted best value afterwards
+        (``tables``: the utility rules' input tables in this state, kept between calls)."""
+        value = system.decisions.expected_utility(
+            system.state, system.functions, assignment, tables=tables
+        )
         if horizon <= 1:
             return value
         future = 0.0
@@ -129,8 +153,24 @@ class ForwardPlanner:
                 branch.observe(variable, {observed: 1.0})
             branch.update()
             options = branch.decisions.joint_actions() or [{}]
-            future += p * max(self.q_value(branch, a, horizon - 1) for a in options)
+            kept: dict[str, tuple[tuple[str, ...], dict[tuple[Value, ...], float]]] = {}
+            future += p * max(self.q_value(branch, a, horizon - 1, kept) for a in options)
         return value + system.settings.discount * future
+
+
+def _rule_utility(
+    rule: AnchoredRule,
+    values: Mapping[str, Value],
+    parameters: Callable[[str], Value],
+    functions: Mapping[str, Callable[..., object]],
+    assignment: Mapping[str, Value],
+) -> float:
+    inputs = tuple(values.get(v) for v in rule.inputs)
+    return sum(
+        utility
+        for effects, utility in rule.output(inputs, parameters, functions) or []
+        if all(_satisfied(effect, assignment) for effect in effects)
+    )
 
 
 def _predicted_observations(
