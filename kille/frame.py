@@ -31,6 +31,9 @@ class RGBDFrame:
         intrinsics: The camera's pinhole intrinsics.
         timestamp: Seconds (any epoch; monotonic within one source).
         ground_truth: Optional per-source extras (synthetic scenes put ids, masks and poses here).
+        stamp_ns: The source's own stamp in nanoseconds, when it gave one (a ROS 2 header's):
+            ``timestamp`` as a float is about 200 ns coarse at today's epoch, so replies that
+            must carry the images' exact stamp read this.
     """
 
     rgb: NDArray[np.uint8]
@@ -38,6 +41,7 @@ class RGBDFrame:
     intrinsics: Intrinsics = KINECT_V1
     timestamp: float = 0.0
     ground_truth: dict[str, object] = field(default_factory=dict)
+    stamp_ns: int | None = None
 
     def __post_init__(self) -> None:
         if self.rgb.dtype != np.uint8 or self.rgb.ndim != 3 or self.rgb.shape[2] != 3:

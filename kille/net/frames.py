@@ -49,8 +49,8 @@ def stamp_ns(message: Any) -> int:
 
 def frame_stamp(frame: RGBDFrame) -> int:
     """The camera stamp (ns) of a frame read from messages, the same in every process that
-    received them."""
-    return round(frame.timestamp * NS_PER_SECOND)
+    received them and equal to the images' header stamp."""
+    return frame.stamp_ns if frame.stamp_ns is not None else round(frame.timestamp * NS_PER_SECOND)
 
 
 def frame_to_messages(
@@ -139,7 +139,8 @@ def messages_to_frame(messages: FrameMessages) -> RGBDFrame:
         raise WireError(f"colour is {rgb.shape[:2]} and depth {depth.shape}: not one frame")
     k = messages.camera_info.k
     intrinsics = Intrinsics(float(k[0]), float(k[4]), float(k[2]), float(k[5]))
-    return RGBDFrame(rgb, depth, intrinsics, stamp_ns(messages.rgb) / NS_PER_SECOND)
+    stamp = stamp_ns(messages.rgb)
+    return RGBDFrame(rgb, depth, intrinsics, stamp / NS_PER_SECOND, stamp_ns=stamp)
 
 
 def _rows(image: Any, channels: int, itemsize: int) -> NDArray[np.uint8]:

@@ -16,12 +16,19 @@ from kille.backends.base import FunctionBackend
 from kille.errors import CommandError, PerceptionError, WireError
 from kille.frame import Intrinsics, RGBDFrame
 from kille.net.camera_node import CameraNode
-from kille.net.frames import FrameMessages, FramePairer, frame_to_messages, messages_to_frame
+from kille.net.frames import (
+    FrameMessages,
+    FramePairer,
+    frame_stamp,
+    frame_to_messages,
+    messages_to_frame,
+)
 from kille.net.noun_ranking import segment_arguments, segment_from_arguments
 from kille.net.perception_commands import PerceptionCommand
 from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession, Received
 from kille.net.topics import (
+    CAMERA_RGB,
     PERCEPTION_COMMAND,
     PERCEPTION_DETECTIONS,
     PERCEPTION_LABELS,
@@ -77,6 +84,8 @@ def test_frame_round_trip_through_cdr() -> None:
     np.testing.assert_array_equal(back.depth, frame.depth)
     assert back.intrinsics == frame.intrinsics
     assert back.timestamp == pytest.approx(12.5)
+    today = 1_797_580_000_123_456_789  # a stamp of today: a float of seconds loses its last digits
+    assert frame_stamp(messages_to_frame(wired(frame_to_messages(WIRE, frame, today)))) == today
 
 
 def test_bgr_colour_and_millimetre_depth_are_read() -> None:
@@ -232,6 +241,10 @@ def test_recognitions_carry_every_label_as_a_hypothesis(
     assert recognitions[0].message.header.stamp.sec > 0
 
 
+def stamp_of(message: Any) -> tuple[int, int]:
+    return (message.header.stamp.sec, message.header.stamp.nanosec)
+
+
 def test_detections_describe_the_objects(bus: InProcessBus, camera: CameraNode) -> None:
     arrived = threading.Event()
     seen: list[Received] = []
@@ -241,11 +254,18 @@ def test_detections_describe_the_objects(bus: InProcessBus, camera: CameraNode) 
         PERCEPTION_DETECTIONS.msgtype,
         lambda received: (seen.append(received), arrived.set()),
     )
+    images: set[tuple[int, int]] = set()
+    listener.subscribe(
+        CAMERA_RGB.name,
+        CAMERA_RGB.msgtype,
+        lambda received: images.add(stamp_of(received.message)),
+    )
     perception = start_perception(bus, Path("/nonexistent-kille-memory"))
     try:
         assert arrived.wait(timeout=30)
     finally:
         perception.stop()
+    assert stamp_of(seen[0].message) in images  # the images' stamp to the nanosecond
     detections = seen[0].message.detections
     assert len(detections) >= 1
     box = detections[0].bbox
