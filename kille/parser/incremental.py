@@ -89,6 +89,7 @@ class IncrementalParser:
     def __init__(self, lexicon: Lexicon | None = None) -> None:
         self.lexicon = lexicon if lexicon is not None else Lexicon.default()
         self._state = _UtteranceState.fresh()
+        self._rereading = False
 
     @property
     def words(self) -> tuple[str, ...]:
@@ -144,6 +145,42 @@ class IncrementalParser:
         return trace
 
     def _add_word(self, word: str) -> list[Increment]:
+        failed = self._state.failure is not None
+        before = list(self._state.events)
+        events = self._read_word(word)
+        if failed or self._state.failure is None or self._rereading:
+            return events
+        return self._reread(before) or events
+
+    def _reread(self, before: list[WordEvent]) -> list[Increment] | None:
+        """The utterance so far read again with another category for an earlier word that has
+        several ("one" the head of "the red one" or the numeral of "one red ball"; "actually" a
+        correction or a filler), latest word first; None when no reading fits. Returns the
+        events the new reading revokes and adds."""
+        state = self._state
+        self._rereading = True
+        try:
+            for unit in reversed(state.units):
+                tried = {unit.category, state.preferred.get(unit.position)}
+                others = {e.category for e in self.lexicon.lookup(unit.text)} - tried
+                for category in sorted(others):
+                    self._state = _UtteranceState.fresh()
+                    self._state.preferred = {**state.preferred, unit.position: category}
+                    for word in state.words:
+                        self._read_word(word)
+                    if self._state.failure is None:
+                        after = self._state.events
+                        undone = [e for e in before if e not in after]
+                        revoked: list[Increment] = [
+                            EventRevoked(len(state.words) - 1, e) for e in reversed(undone)
+                        ]
+                        return revoked + [e for e in after if e not in before]
+            self._state = state
+            return None
+        finally:
+            self._rereading = False
+
+    def _read_word(self, word: str) -> list[Increment]:
         state = self._state
         state.words.append(word)
         position = len(state.words) - 1
@@ -248,7 +285,10 @@ class IncrementalParser:
     def _feed(self, entries: Iterable[LexicalEntry], text: str, position: int) -> list[Increment]:
         state = self._state
         acceptable = state.acceptable()
-        entries = tuple(entries)
+        preferred = state.preferred.get(position)
+        if preferred == FILLER:
+            return []
+        entries = tuple(sorted(entries, key=lambda entry: entry.category != preferred))
         for entry in entries:
             if entry.category in acceptable:
                 unit = LexicalUnit(entry, position, text)
@@ -319,6 +359,8 @@ class _UtteranceState:
     units: list[LexicalUnit] = field(default_factory=list)
     events: list[WordEvent] = field(default_factory=list)
     failure: WordNotUnderstood | None = None
+    preferred: dict[int, str] = field(default_factory=dict)
+    """Word position → the category to read it as first (set when re-reading)."""
 
     @classmethod
     def fresh(cls) -> _UtteranceState:

@@ -95,6 +95,20 @@ class Lexicon:
         self._closed_view: dict[str, frozenset[str]] | None = None
         for entry in _entries_of(self._data, source):
             self._index(entry)
+        for entry in self._partial_prepositions():
+            self._index(entry)
+
+    def _partial_prepositions(self) -> list[LexicalEntry]:
+        """A preposition "... of" without its "of", before "or": "to the left (or to the right of
+        the book)". Only stems whose first word is no form of its own ("to"), so that "on the
+        left" stays "on" + "the left"."""
+        stems = []
+        for form, entries in self._entries.items():
+            stem = form.removesuffix(" of")
+            if stem == form or self.lookup(stem) or self.lookup(stem.split(" ")[0]):
+                continue
+            stems += [LexicalEntry(stem, "PARTIAL", e.lemma) for e in entries if e.category == "PREP"]
+        return stems
 
     @classmethod
     def default(cls) -> Lexicon:

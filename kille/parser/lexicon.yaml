@@ -102,18 +102,22 @@ nouns:
 function_words:
   # Dropped before the grammar: hesitations, politeness and discourse markers.
   FILLER: [um, uh, erm, er, hmm, please, kindly, look, well, so, now, just, actually, exactly,
-           else, or not, robot, kille]
+           else, or not, robot, kille, for me, actually]
+  # "actually" before a statement marks a correction; elsewhere it is a filler.
+  ACTUALLY: [actually]
+  KIND: [kind of, kinds of, sort of, sorts of, type of, types of]
   COP: [is, are]
   WHAT: [what]
   WHERE: [where]
-  DO: [do, does, can, could, would, will]
+  DO: [do, does, did, can, could, would, will]
   YOU: [you]
   SEE: [see, find, spot]
   THERE: [there]
   PICK: {pick up: pickup, pick: pickup, grab: pickup, lift: pickup, take: take, get: take,
          give me: give, hand me: give, bring me: give, pass me: give}
   PUT: {put: put, place: put, move: put, set: put}
-  FORGET: {forget: forget, forget about: forget, unlearn: forget}
+  FORGET: {forget: forget, forget about: forget, unlearn: forget, forget the word: forget,
+           forget the name: forget}
   I: [i]
   SAID: [said, meant, mean, say]
   NOT: [not]
@@ -138,16 +142,21 @@ function_words:
   SOCIAL: {thank you: thanks, thanks: thanks, thank you very much: thanks, thanks a lot: thanks, thank you so much: thanks,
            thanks so much: thanks,
            many thanks: thanks, cheers: thanks, hello: greeting, hello there: greeting,
+           how are you: greeting, how are you doing: greeting, nice to meet you: greeting,
            hi: greeting, hi there: greeting, hey: greeting, hey there: greeting,
            good morning: greeting, good afternoon: greeting, good evening: greeting,
            goodbye: farewell, bye: farewell, bye bye: farewell, see you: farewell,
            see you later: farewell, bye for now: farewell, good night: farewell, sorry: apology, great: praise,
            well done: praise, good job: praise, good: praise, nice: praise,
-           nice work: praise, excellent: praise, perfect: praise, awesome: praise}
+           nice work: praise, good work: praise, great job: praise, great work: praise,
+           nice job: praise, excellent work: praise, brilliant: praise, fantastic: praise,
+           amazing: praise, wonderful: praise, excellent: praise, perfect: praise, awesome: praise}
   ABILITY: [know, learn, understand]
   ABLE: [able to]
-  HELP: [help]
+  HELP: [help, help me, i need help, i need some help, i need your help]
   ONE: [one, ones]
+  # "one red ball": the numeral, read when "one" as the head does not fit
+  NUMERAL: [one]
   # "Could you tell me where the cup is?": a wrapper around an indirect question.
   TELL: [tell me, can you tell me, could you tell me, would you tell me, do you know,
          i would like to know, i want to know, i wonder]

@@ -255,7 +255,9 @@ class ActBuilder:
         subject = _phrase(children)
         assert isinstance(subject, Reference)
         pps = subject.pps + tuple(p for p in children if isinstance(p, Prepositional))
-        counted = Reference(replace(subject.head, quantifier="existential", number="plural"), pps)
+        asked = tuple(c for m in children if isinstance(m, _Modifiers) for c in m.constraints)
+        head = replace(subject.head, modifiers=subject.head.modifiers + asked)  # "of them are red"
+        counted = Reference(replace(head, quantifier="existential", number="plural"), pps)
         return tuple(_about("Count", d) for d in self.reference_readings(counted))
 
     def _act_count(self, _verb: Token, subject: Reference) -> tuple[DialogueAct, ...]:
@@ -561,7 +563,7 @@ def _is_all_objects(described: Description) -> bool:
 
 
 def _is_entity(node: Tree[Token]) -> bool:
-    return node.data in ("np", "pronoun")
+    return node.data in ("np", "pronoun", "demonstrative")
 
 
 def _sentence(tree: Tree[object]) -> Tree[object]:
@@ -584,6 +586,8 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
 
     def determiner(self, tokens: list[Token]) -> NounPhrase:
         first = self._unit(tokens[0]).entry
+        if tokens[0].type == "NUMERAL":  # "one red ball"
+            return NounPhrase(int(tokens[0].start_pos or 0), "existential", "singular", None)
         number = next(
             (self._unit(t).entry.number for t in tokens if self._unit(t).entry.number), None
         )
@@ -602,6 +606,13 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
             entry.number or "singular",
             None,
         )
+
+    def demonstrative(self, children: list[object]) -> NounPhrase:
+        """A demonstrative with a head noun after "is": "is this one ...", "is this thing ..."."""
+        token, head = children
+        assert isinstance(token, Token) and isinstance(head, NounPhrase)
+        pronoun = self.pronoun([token])
+        return replace(head, start=pronoun.start, quantifier="demonstrative", number=pronoun.number)
 
     def modifier(self, tokens: list[Token]) -> tuple[int, Constraint]:
         if tokens[0].type == "LOC":  # "the left one"
@@ -666,6 +677,14 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
         preposition, landmark = children
         assert isinstance(preposition, Token) and isinstance(landmark, NounPhrase)
         return Prepositional(self._unit(preposition).entry.lemma, landmark, None)
+
+    def alternative(self, children: list[object]) -> Prepositional:
+        """One landmark, a choice of relations: or(left_of,right_of)."""
+        first, _or, second, landmark = children
+        assert isinstance(first, Token) and isinstance(second, Token)
+        assert isinstance(landmark, NounPhrase)
+        lemmas = dict.fromkeys(self._unit(t).entry.lemma for t in (first, second))
+        return Prepositional(f"or({','.join(lemmas)})", landmark, None)
 
     def select(self, children: list[object]) -> Tree[object]:
         """Keeps the determiner's position and a bare location ("the left one") as a

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from kille.parser.events import UtteranceComplete
+from kille.parser.events import HeadNoun, UtteranceComplete, WordNotUnderstood
 from kille.parser.incremental import IncrementalParser
 
 HERE = Path(__file__).parent
@@ -16,6 +16,8 @@ HELD_OUT = HERE / "heldout.yaml"
 """Written before the grammar was changed for them (10 of 108 parsed right then)."""
 UNSEEN = HERE / "unseen.yaml"
 """Written after the changes for HELD_OUT (26 of 50 parsed right then)."""
+UNSEEN2 = HERE / "unseen2.yaml"
+"""Written in session 5 before its grammar changes (54 of 75 parsed right then)."""
 TARGET = 0.95
 
 
@@ -49,13 +51,13 @@ def test_the_corpus_holds_at_least_300_utterances_of_many_acts() -> None:
 
 
 def test_the_held_out_sets_hold_new_phrasings() -> None:
-    held_out = utterances(HELD_OUT) + utterances(UNSEEN)
-    assert len(held_out) >= 150
+    held_out = utterances(HELD_OUT) + utterances(UNSEEN) + utterances(UNSEEN2)
+    assert len(held_out) >= 225
     corpus = {item["say"].lower() for item in utterances()}
     assert not [item["say"] for item in held_out if item["say"].lower() in corpus]
 
 
-@pytest.mark.parametrize("path", [CORPUS, HELD_OUT, UNSEEN], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2], ids=lambda p: p.stem)
 def test_parse_accuracy_reaches_the_target(path: Path) -> None:
     accuracy, misses = parse_accuracy(path)
     size = len(utterances(path))
@@ -68,6 +70,30 @@ def test_parse_accuracy_reaches_the_target(path: Path) -> None:
 )
 def test_social_turns_are_never_read_as_teaching(item: dict[str, str]) -> None:
     assert act_of(IncrementalParser(), item["say"]) == item["act"]
+
+
+@pytest.mark.parametrize(
+    ("said", "act"),
+    [
+        ("Do you see one red ball?", "AskSee(indef,[red],ball)"),  # the numeral
+        ("Is the red one big?", "AskProperty(def,[red],object,[big])"),  # the head
+        ("Which one is red?", "AskWhichIs(all,[],object,[red])"),
+        ("Actually, what is this?", "AskWhat"),  # "actually" a filler here
+        ("Actually, this is a cup.", "Correct(cup)"),  # a correction here
+    ],
+)
+def test_a_word_of_two_categories_is_read_as_the_rest_fits(said: str, act: str) -> None:
+    assert act_of(IncrementalParser(), said) == act
+
+
+def test_a_word_read_again_gives_the_events_of_the_new_reading() -> None:
+    parser = IncrementalParser()
+    for word in "do you see one red".split():
+        parser.add(word)
+    events = parser.add("ball")
+    assert [e.noun for e in events if isinstance(e, HeadNoun)] == ["ball"]
+    assert not [e for e in parser.events if isinstance(e, WordNotUnderstood)]
+    assert parser.commit()[-1].act.arguments == ("indef,[red],ball",)
 
 
 @pytest.mark.parametrize(

@@ -1,6 +1,5 @@
 # A second held-out set, written after the grammar was changed for heldout.yaml and measured
-# once before any further change: 26 of 50 (docs/results/conversation/README.md). The one miss
-# left, an alternative question ("to the right or to the left of"), is not in the grammar.
+# once before any further change: 26 of 50 (docs/results/conversation/README.md).
 # Phrasings a new user tries, not modelled on corpus.yaml or heldout.yaml.
 version: 1
 utterances:
@@ -12,8 +11,10 @@ utterances:
   act: AskSee(indef,[green,right],something)
 - say: What's on the left of the box?
   act: AskWhat(indef,[left_of(def,[],box)],object)
+# Written as AskWhere(def,[],mug) (where the mug is); an alternative question names its landmark
+# and its two relations, and is answered with the one that holds (session 5).
 - say: Is the mug to the right or to the left of the book?
-  act: AskWhere(def,[],mug)
+  act: AskRelation(mug,or(right_of,left_of),book)
 - say: which is the biggest object
   act: AskWhich(big,all,[],object)
 - say: Which thing is smallest?

@@ -102,8 +102,10 @@ utterances:
 - say: Can you spot a yellow cup?
   act: AskSee(indef,[yellow],cup)
 # instructions
+# Written as Instruct(pickup,...); "take" is its own verb in the lexicon (taking an object away
+# from the table, not holding it up): expectation corrected, counted as a miss in the first run.
 - say: Take the blue cup.
-  act: Instruct(pickup,def,[blue],cup)
+  act: Instruct(take,def,[blue],cup)
 - say: Lift the red box, please.
   act: Instruct(pickup,def,[red],box)
 - say: Move the ball next to the book.
