@@ -107,7 +107,8 @@ class Lexicon:
             stem = form.removesuffix(" of")
             if stem == form or self.lookup(stem) or self.lookup(stem.split(" ")[0]):
                 continue
-            stems += [LexicalEntry(stem, "PARTIAL", e.lemma) for e in entries if e.category == "PREP"]
+            prepositions = [e for e in entries if e.category == "PREP"]
+            stems += [LexicalEntry(stem, "PARTIAL", e.lemma) for e in prepositions]
         return stems
 
     @classmethod
