@@ -23,10 +23,28 @@ models:
           - if:
               not: {var: a_u, equals: "(AskSee|Mention|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct|Count|AskWhich|AskWhichIs|AskCompare|AssertCompare|AskWhat|AskWhere)(*)"}
             then: []
-          - if: {var: a_u, equals: "(AskWhere(*,[],*)|AskWhat(dem,*)|AskWhich(*)|AskCompare(*)|AssertCompare(*))"}
+          - if: {var: a_u, equals: "(AskWhere(*,[],*)|AskWhat(dem,*))"}
             then: []
           - if: {var: search_outcome, equals: no-view}
             then: {util: 1, set: {u_m: "I cannot make out the table and what stands on it."}}
+          # comparisons: "Which object is bigger?" "Is the book bigger than the cup?"
+          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_winner, equals: none}]
+            then: {util: 1, set: {u_m: "I need to see at least two of them to compare them."}}
+          # among more than two, the superlative: "The one in the middle is the tallest."
+          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_among, equals: many}, {var: "superlative({W})", equals: "{S}"}]
+            then: {util: 1, set: {u_m: "The {X} is the {S}."}}
+          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: "comparative({W})", equals: "{C}"}]
+            then: {util: 1, set: {u_m: "The {X} is {C}."}}
+          - if: [{var: a_u, equals: "AskCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_holds, equals: "yes"}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
+            then: {util: 1, set: {u_m: "Yes, the {X} is {C} than the {Y}."}}
+          - if: [{var: a_u, equals: "AskCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
+            then: {util: 1, set: {u_m: "No, the {X} is {C} than the {Y}."}}
+          - if: [{var: a_u, equals: "AssertCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_holds, equals: "yes"}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
+            then: {util: 1, set: {u_m: "Yes, I see that the {X} is {C} than the {Y}."}}
+          - if: [{var: a_u, equals: "AssertCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
+            then: {util: 1, set: {u_m: "Are you sure? To me the {X} looks {C} than the {Y}."}}
+          - if: {var: a_u, equals: "(AskWhich(*)|AskCompare(*)|AssertCompare(*))"}
+            then: []
           # counting: "How many red objects are there?"
           - if: [{var: a_u, equals: "Count(*)"}, {var: search_count, equals: "1"}, {var: search_phrase, equals: "{D}"}]
             then: {util: 1, set: {u_m: "There is one {D}."}}
@@ -45,6 +63,16 @@ models:
             then: {util: 1, set: {u_m: "The {K} one is {A}."}}
           - if: [{var: a_u, equals: "AskWhichIs(*)"}, {var: search_outcome, equals: found}, {var: search_which_colours, equals: "{K}"}, {var: search_asked, equals: "{A}"}]
             then: {util: 1, set: {u_m: "The {K} ones are {A}."}}
+          # alternative questions: "Is the box green or red?" "Is the cup to the left or to the right of the book?"
+          - if: [{var: search_outcome, equals: found}, {var: search_choice, equals: "{V}"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "The {D} is {V}."}}
+          - if: [{var: search_outcome, equals: found}, {var: search_neither, equals: "{A}"}, {var: search_nor, equals: "{B}"}, {var: search_actual, equals: "{V}"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "The {D} is neither {A} nor {B}: it is {V}."}}
+          - if: [{var: search_outcome, equals: found}, {var: search_neither, equals: "{A}"}, {var: search_nor, equals: "{B}"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "The {D} is neither {A} nor {B}."}}
+          # "Is the cup red?" of a cup that is not red
+          - if: [{var: search_outcome, equals: not-found}, {var: search_subject, equals: "{S}"}, {var: search_denied, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "No, the {S} is not {A}."}}
           # property and place of one object
           - if: [{var: search_outcome, equals: found}, {var: a_u, equals: "AskAttribute(*)"}, {var: search_attribute, equals: "{V}"}, {var: search_phrase, equals: "{D}"}]
             then: {util: 1, set: {u_m: "The {D} is {V}."}}
@@ -80,29 +108,6 @@ models:
             then: {util: 1, set: {u_m: "I do not know what a {W} looks like."}}
           - if: [{var: search_outcome, equals: unsupported}, {var: search_unsupported, equals: "{W}"}]
             then: {util: 1, set: {u_m: "I do not know how to see '{W}'."}}
-  - id: comparison-replies
-    trigger: a_u
-    rules:
-      - id: compare
-        cases:
-          - if: {var: search_outcome, equals: no-view}
-            then: []
-          # comparisons: "Which object is bigger?" "Is the book bigger than the cup?"
-          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_winner, equals: none}]
-            then: {util: 1, set: {u_m: "I need to see at least two of them to compare them."}}
-          # among more than two, the superlative: "The one in the middle is the tallest."
-          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_among, equals: many}, {var: "superlative({W})", equals: "{S}"}]
-            then: {util: 1, set: {u_m: "The {X} is the {S}."}}
-          - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: "comparative({W})", equals: "{C}"}]
-            then: {util: 1, set: {u_m: "The {X} is {C}."}}
-          - if: [{var: a_u, equals: "AskCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_holds, equals: "yes"}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
-            then: {util: 1, set: {u_m: "Yes, the {X} is {C} than the {Y}."}}
-          - if: [{var: a_u, equals: "AskCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
-            then: {util: 1, set: {u_m: "No, the {X} is {C} than the {Y}."}}
-          - if: [{var: a_u, equals: "AssertCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_holds, equals: "yes"}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
-            then: {util: 1, set: {u_m: "Yes, I see that the {X} is {C} than the {Y}."}}
-          - if: [{var: a_u, equals: "AssertCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
-            then: {util: 1, set: {u_m: "Are you sure? To me the {X} looks {C} than the {Y}."}}
   - id: instruction-replies
     trigger: percept
     rules:

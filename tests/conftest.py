@@ -50,6 +50,16 @@ SCENES: dict[str, dict[str, Any]] = {
             box("red-2", [0.12, 0.12, 0.1], RED, 0.3, 1.35),
         ],
     },
+    # the three-boxes colours in the right half of the image: a red, a green, a red box
+    "right-half": {
+        "version": 1,
+        "seed": 5,
+        "objects": [
+            box("red-1", [0.08, 0.08, 0.06], RED, 0.12, 1.35),
+            box("green-1", [0.07, 0.07, 0.12], [40, 160, 60], 0.25, 1.4),
+            box("red-2", [0.1, 0.1, 0.08], RED, 0.38, 1.35),
+        ],
+    },
 }
 """Synthetic table tops the grounding and conversation tests talk about, by name."""
 

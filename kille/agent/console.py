@@ -242,13 +242,19 @@ class AgentConsole:
         if self.session is None:
             from kille.agent.speech import SpokenSession
 
-            self.session = SpokenSession(self.agent, note=self.note)
+            self.session = SpokenSession(self.agent, note=self.note, early=self.early)
         self._spoken(self.session.hear_file(path))
 
     def listen(self, blocks: Iterable[np.ndarray]) -> None:
         """Utterances from a stream of audio blocks (a microphone), each answered."""
         assert self.session is not None
         self.session.listen(blocks, self._spoken)
+
+    def early(self, reply: str) -> None:
+        """What the agent says before a spoken utterance ends, at once (as ``:word`` does)."""
+        self._say(f"kille: {reply}")
+        if self.speak is not None:
+            self.speak(reply)
 
     def note(self, message: str) -> None:
         """A message for the user, e.g. about a taught word the recogniser cannot hear."""

@@ -42,6 +42,7 @@ from kille.parser.logical_form import (
 from kille.perception.visual_search import (
     AMBIGUOUS,
     FOUND,
+    NOT_FOUND,
     SearchConstraints,
     SearchManager,
     SearchToken,
@@ -99,6 +100,12 @@ DETAIL_FACTS = (
     "search_which_colours",
     "search_instruction",
     "search_goal_phrase",
+    "search_choice",
+    "search_actual",
+    "search_neither",
+    "search_nor",
+    "search_subject",
+    "search_denied",
 )
 PRONOUNS = frozenset({"anything", "something"})
 """Nouns that say nothing of the kind: "anything green" is worded "green object"."""
@@ -279,6 +286,8 @@ class Grounder:
             act = resolve_attachment(
                 readings, lambda d: exists(self.manager.fresh_copy(), d, frame)
             )
+        asked, alternatives = split_alternative(act)
+        act = replace(act, referents=asked)
         referents = [d for d in act.referents if is_groundable(d)]
         if act.kind not in GROUNDED_ACTS or not referents:
             return GroundingResult(act, (), None, "nothing-to-ground")
@@ -297,7 +306,51 @@ class Grounder:
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
         details = self._details(act, searches, results)
+        if act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND:
+            details.update(self._denial(act, frame))
+        if alternatives is not None and outcome == FOUND and len(tokens) == 1:
+            details.update(self._choice(act, alternatives, tokens[0], frame))
         return GroundingResult(act, names, seconds, outcome, tokens, attribute, details)
+
+    def _choice(
+        self, act: DialogueAct, alternatives: Constraint | Relation, token: SearchToken,
+        frame: RGBDFrame,
+    ) -> dict[str, str]:
+        """Which alternative of "is it red or blue?", "is the cup to the left or to the right of
+        the book?" holds: ``search_choice``, else ``search_neither``/``search_nor`` (and
+        ``search_actual``, what holds instead, for a property)."""
+        if isinstance(alternatives, Constraint):
+            words = alternatives.words
+            processor = self.manager.config.processor_of(words[0])
+            ranked = [word for word, _ in self.manager.rank_words(token, processor or "")]
+            if ranked and ranked[0] in words:
+                return {"search_choice": ranked[0]}
+            neither = {"search_neither": " nor ".join(words[:-1]), "search_nor": words[-1]}
+            return neither | ({"search_actual": ranked[0]} if ranked else {})
+        subject, landmark = act.referents[0], alternatives.landmark
+        relations = alternatives.relation[len("or(") : -1].split(",")
+        holding = [
+            relation_phrase(Relation(r, landmark))
+            for r in relations
+            if exists(self.manager.fresh_copy(), _related(subject, r, landmark), frame)
+        ]
+        if holding:
+            return {"search_choice": " and ".join(holding)}
+        phrases = [relation_phrase(Relation(r, landmark)) for r in relations]
+        first = RELATION_PHRASES.get(relations[0], relations[0].replace("_", " "))
+        if phrases[-1].split(" the ")[0].endswith(" of"):  # "to the left nor to the right of"
+            first = first.removesuffix(" of")
+        return {"search_neither": first, "search_nor": phrases[-1]}
+
+    def _denial(self, act: DialogueAct, frame: RGBDFrame) -> dict[str, str]:
+        """ "Is the cup red?" when the cup is found but not red: ``search_subject`` (the cup)
+        and ``search_denied`` (red), for "No, the cup is not red."."""
+        main = act.referents[0]
+        subject = replace(main, modifiers=main.modifiers[: listed_count(act.arguments[0])])
+        if not exists(self.manager.fresh_copy(), subject, frame):
+            return {}
+        denied = replace(main, modifiers=main.modifiers[len(subject.modifiers) :], relations=())
+        return {"search_subject": phrase_of(subject), "search_denied": predicate_of(denied)}
 
     def _search_matching(self, description: Description) -> int:
         """The incremental search for the description if it looks for exactly this (the
@@ -410,6 +463,28 @@ class Grounder:
             "search_loser": names[1] if holds else names[0],
             "search_holds": "yes" if holds else "no",
         }
+
+
+def split_alternative(
+    act: DialogueAct,
+) -> tuple[tuple[Description, ...], Constraint | Relation | None]:
+    """An alternative question's referents without the alternatives (vision finds the object,
+    then chooses among them), and the alternatives: a property ``or(red,blue)`` or a relation
+    ``or(left_of,right_of)`` towards a landmark; (referents, None) for other acts."""
+    main, rest = act.referents[0] if act.referents else None, act.referents[1:]
+    if main is None:
+        return act.referents, None
+    if act.kind == "AskProperty" and main.modifiers and main.modifiers[-1].alternatives:
+        asked = main.modifiers[listed_count(act.arguments[0]) :]
+        if len(asked) == 1:
+            return (replace(main, modifiers=main.modifiers[:-1]), *rest), asked[0]
+    if act.kind == "AskRelation" and main.relations and main.relations[-1].relation[:3] == "or(":
+        return (replace(main, relations=main.relations[:-1]), *rest), main.relations[-1]
+    return act.referents, None
+
+
+def _related(subject: Description, relation: str, landmark: Description) -> Description:
+    return replace(subject, relations=(Relation(relation, landmark),))
 
 
 def listed_count(canonical: str) -> int:

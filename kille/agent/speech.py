@@ -2,9 +2,10 @@
 
 The recogniser's words go to the agent as they stabilise (:meth:`Agent.hear`) and are taken back
 when a later hypothesis changes them (:meth:`Agent.revoke`), so the parser and the visual searches
-follow the recogniser; at the end of the utterance its n-best list becomes ``u_u`` and, parsed,
-``a_u``, each with its hypothesis' probability. The recogniser's language model follows the
-agent's lexicon.
+follow the recogniser; what the agent says before the utterance ends (early feedback: "I do not
+see any purple object.") is said at once; at the end of the utterance its n-best list becomes
+``u_u`` and, parsed, ``a_u``, each with its hypothesis' probability. The recogniser's language
+model follows the agent's lexicon.
 """
 
 from __future__ import annotations
@@ -33,16 +34,21 @@ class SpokenTurn:
 
     recognition: Recognition
     turn: Turn
+    early: tuple[str, ...] = ()
+    """What the agent said while the utterance was still heard (early feedback)."""
 
 
 class _AgentSink:
-    """Words to the agent as the recogniser adds and revokes them."""
+    """Words to the agent as the recogniser adds and revokes them; what the agent says to a
+    word goes to ``said``."""
 
-    def __init__(self, agent: Agent) -> None:
+    def __init__(self, agent: Agent, said: Callable[[str], None]) -> None:
         self.agent = agent
+        self.said = said
 
     def add(self, word: str) -> None:
-        self.agent.hear(word)
+        for reply in self.agent.hear(word):
+            self.said(reply)
 
     def revoke(self) -> None:
         self.agent.revoke()
@@ -56,6 +62,8 @@ class SpokenSession:
         models: The recogniser for the agent's lexicon (kille's language model by default).
         speak: Called with each reply (a synthesiser's ``speak``), or None.
         note: Called with messages for the user, e.g. about a taught word that cannot be heard.
+        early: Called at once with each reply the agent gives before the utterance ends (the
+            console prints it), besides ``speak``.
     """
 
     def __init__(
@@ -64,15 +72,28 @@ class SpokenSession:
         models: LexiconRecogniser | None = None,
         speak: Callable[[str], object] | None = None,
         note: Callable[[str], None] | None = None,
+        early: Callable[[str], None] | None = None,
     ) -> None:
         self.agent = agent
         self.models = models or LexiconRecogniser()
         self.speak = speak
         self.note = note
+        self.early = early
+        self._early: list[str] = []
+
+    def _sink(self) -> _AgentSink:
+        return _AgentSink(self.agent, self._said_early)
+
+    def _said_early(self, reply: str) -> None:
+        self._early.append(reply)
+        if self.speak is not None:
+            self.speak(reply)
+        if self.early is not None:
+            self.early(reply)
 
     def hear(self, samples: np.ndarray) -> SpokenTurn:
         """One utterance of audio (16 kHz mono int16): recognised, answered, the reply spoken."""
-        recognition = listen(self._recogniser(), samples, _AgentSink(self.agent))
+        recognition = listen(self._recogniser(), samples, self._sink())
         return self._answer(recognition)
 
     def hear_file(self, path: str | Path) -> SpokenTurn:
@@ -86,7 +107,7 @@ class SpokenSession:
         def heard(recognition: Recognition) -> bool:
             return answered(self._answer(recognition))
 
-        listen_stream(self._recogniser(), blocks, _AgentSink(self.agent), heard)
+        listen_stream(self._recogniser(), blocks, self._sink(), heard)
 
     def _recogniser(self) -> SphinxRecogniser:
         recogniser = self.models.recogniser(self.agent.parser.lexicon)
@@ -104,7 +125,8 @@ class SpokenSession:
             for reply in turn.replies:
                 self.speak(reply)
         self._recogniser()  # a noun taught this turn: the next utterance can use it
-        return SpokenTurn(recognition, turn)
+        early, self._early = tuple(self._early), []
+        return SpokenTurn(recognition, turn, early)
 
 
 def attach_speech(
@@ -122,7 +144,7 @@ def attach_speech(
         SpeechError: PocketSphinx, the synthesiser or the sound device is missing.
     """
     models = LexiconRecogniser(stock=stock, open_nouns=new_nouns)
-    console.session = SpokenSession(console.agent, models, note=console.note)
+    console.session = SpokenSession(console.agent, models, note=console.note, early=console.early)
     console.session.models.recogniser(console.agent.parser.lexicon)
     if folder is not None:
         console.speak = WavFolder(folder, voice(voice_spec or DEFAULT_VOICE)).speak

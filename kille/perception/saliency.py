@@ -231,12 +231,20 @@ class LocationSaliency:
         return context.to_map(self._value(across, down))
 
     def confidence(self, context: FrameContext, segment: SegmentedObject) -> float:
-        """The map's value at the object's pixel centroid."""
+        """The map's value at the object's pixel centroid (in the image; a visual search makes
+        it relative to the other objects: ``SearchManager``)."""
+        return self.value_at(*self.centroid(context, segment))
+
+    def centroid(self, context: FrameContext, segment: SegmentedObject) -> tuple[float, float]:
+        """The object's pixel centroid as relative image positions (across, down)."""
         rows, columns = np.nonzero(segment.mask)
         height, width = context.frame.shape
-        across = np.asarray([columns.mean() / max(width - 1, 1)], dtype=np.float32)
-        down = np.asarray([rows.mean() / max(height - 1, 1)], dtype=np.float32)
-        return float(self._value(across, down)[0])
+        return float(columns.mean() / max(width - 1, 1)), float(rows.mean() / max(height - 1, 1))
+
+    def value_at(self, across: float, down: float) -> float:
+        """The map's value at relative positions (0 = left or top border, 1 = right or bottom)."""
+        position = (np.asarray([across], np.float32), np.asarray([down], np.float32))
+        return float(self._value(*position)[0])
 
     def _value(self, across: FloatMap, down: FloatMap) -> FloatMap:
         """The map at relative image positions (0 = left or top border, 1 = right or bottom)."""

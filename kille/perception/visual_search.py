@@ -27,6 +27,7 @@ from kille.perception.relation_constraints import relation_confidence, support_c
 from kille.perception.saliency import (
     AnyOfSaliency,
     FrameContext,
+    LocationSaliency,
     SaliencyOperator,
     combined_saliency,
 )
@@ -329,6 +330,7 @@ class SearchManager:
         for segment in self._segments(search, context, prepared):
             confidences = {op.word: op.confidence(context, segment) for op in search.all_operators}
             judged.append((segment, confidences, time.thread_time() - start))
+        self._relative_locations(search, context, judged)
         tracks = search.tracker.update([segment for segment, _, _ in judged])
         return tuple(
             SearchToken(
@@ -344,6 +346,37 @@ class SearchManager:
                 zip(tracks, judged, strict=True), start=1
             )
         )
+
+    def _relative_locations(
+        self,
+        search: _Search,
+        context: FrameContext,
+        judged: list[tuple[SegmentedObject, dict[str, float], float]],
+    ) -> None:
+        """Location words relative to the others (the grounding paper's "relative location"):
+        among the objects that satisfy the search's other words (every object judged when fewer
+        than two do), positions are measured from the leftmost to the rightmost and from the
+        topmost to the bottommost of them, so "the left one" is the leftmost candidate and "the
+        one in the middle" the middle one wherever they stand in the image. Along a direction in
+        which the candidates do not spread (less than :data:`LEAST_SPREAD` of the image) the
+        image position counts; with one object, the image decides."""
+        located = [op for op in search.operators if isinstance(op, LocationSaliency)]
+        if not located or len(judged) < 2:
+            return
+        words = {op.word for op in located}
+        threshold = self.config.threshold_of
+        candidates = [
+            (segment, confidences)
+            for segment, confidences, _ in judged
+            if all(v >= threshold(w) for w, v in confidences.items() if w not in words)
+        ]
+        if len(candidates) < 2:
+            candidates = [(segment, confidences) for segment, confidences, _ in judged]
+        places = [located[0].centroid(context, segment) for segment, _ in candidates]
+        relative = list(zip(*(_spread(axis) for axis in zip(*places, strict=True)), strict=True))
+        for op in located:
+            for (_, confidences), (across, down) in zip(candidates, relative, strict=True):
+                confidences[op.word] = op.value_at(across, down)
 
     def _satisfies(self, search: _Search, confidences: Mapping[str, float]) -> bool:
         if search.unsupported:
@@ -391,6 +424,20 @@ class SearchManager:
             token.seconds,
             token.label,
         )
+
+
+LEAST_SPREAD = 0.05
+"""The least spread of the candidates' positions (a fraction of the image) along a direction for
+location words to be measured among them there."""
+
+
+def _spread(values: Sequence[float]) -> list[float]:
+    """Positions rescaled from their least (0) to their greatest (1); as they are when they
+    spread less than :data:`LEAST_SPREAD`."""
+    low, high = min(values), max(values)
+    if high - low < LEAST_SPREAD:
+        return list(values)
+    return [(value - low) / (high - low) for value in values]
 
 
 def support_segment(prepared: PreparedFrame) -> SegmentedObject:

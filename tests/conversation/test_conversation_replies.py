@@ -131,6 +131,20 @@ def test_instructions_are_carried_out_on_the_synthetic_scene(table_agent: TableA
     )
 
 
+def test_an_object_put_on_another_is_seen_standing_on_it(table_agent: TableAgent) -> None:
+    agent = table_agent("three-boxes")
+    assert agent.say("Put the red object on the blue object.").reply == (
+        "I am putting the red object on the blue object."
+    )
+    assert agent.say("How many objects are there?").reply == "There are 3 objects."
+    assert agent.say("Is the red object on the blue object?").reply == (
+        "Yes: the red object on the blue object is the one on the right."
+    )
+    assert agent.say("Is the blue object on the red object?").reply == (
+        "I could not find any blue object on the red object."
+    )
+
+
 def test_an_instruction_that_cannot_be_done_says_why(table_agent: TableAgent) -> None:
     agent = table_agent("three-boxes")
     for said in (
@@ -143,6 +157,56 @@ def test_an_instruction_that_cannot_be_done_says_why(table_agent: TableAgent) ->
     )
     assert agent.say("Put the red object under the blue object.").reply == (
         "I cannot put the red object under the blue object."
+    )
+
+
+@pytest.mark.parametrize(
+    ("said", "expected"),
+    [
+        ("Is the red object to the left or to the right of the blue object?",
+         "The red object is to the left of the blue object."),
+        ("Is the blue object to the left or to the right of the red object?",
+         "The blue object is to the right of the red object."),
+        ("Is the red object green or red?", "The red object is red."),
+        ("Is the tall object red or blue?",
+         "The tall object is neither red nor blue: it is green."),
+        ("Is the red one blue?", "No, the red object is not blue."),
+        ("Is the tall object small?", "No, the tall object is not small."),
+        ("Which is taller, the red object or the green object?", "The green object is taller."),
+        ("Do you see one blue object?", "Yes: the blue object is the one on the right."),
+        ("How many of the objects are red?", "There is one red object."),
+    ],
+)  # fmt: skip
+def test_alternative_and_property_questions_say_what_holds(
+    table_agent: TableAgent, said: str, expected: str
+) -> None:
+    assert table_agent("three-boxes").say(said).reply == expected
+
+
+@pytest.mark.parametrize(
+    ("said", "expected"),
+    [
+        ("Which one is on the left?", "The red one is on the left."),
+        ("Which one is in the middle?", "The green one is in the middle."),
+        ("Is the green object on the left?", "No, the green object is not on the left."),
+        ("Is the red object on the left?", "Yes, I see the red object on the left."),
+    ],
+)  # fmt: skip
+def test_location_words_are_relative_to_the_other_objects(
+    table_agent: TableAgent, said: str, expected: str
+) -> None:
+    """Every object stands in the right half of the image: "on the left" is the leftmost."""
+    assert table_agent("right-half").say(said).reply == expected
+
+
+def test_the_left_one_chooses_among_the_candidates(table_agent: TableAgent) -> None:
+    agent = table_agent("right-half")
+    assert agent.say("Do you see the red object?").reply == (
+        "Which red object: the one on the left or the one on the right?"
+    )
+    assert agent.say("The one on the right.").reply == "Yes, I see the red object on the right."
+    assert agent.say("Do you see the red object on the left?").reply == (
+        "Yes, I see the red object on the left."
     )
 
 

@@ -200,3 +200,15 @@ def test_a_new_noun_is_taught_by_voice_and_heard_from_then_on(agent: Agent) -> N
     asked = session.hear(cached_speech("festival:kal_diphone", "Is this a stapler?"))
     assert asked.recognition.text == "is this a stapler"
     assert notes == []
+
+
+def test_early_feedback_is_said_while_the_utterance_is_heard(agent: Agent) -> None:
+    words = ["do", "you", "see", "the", "purple", "object"]
+    edits = [add(word, index) for index, word in enumerate(words)]
+    scripted = Scripted(edits, [], {"do you see the purple object": 0.9})
+    said: list[tuple[str, int]] = []
+    session = SpokenSession(agent, Fixed(scripted), early=lambda r: said.append((r, scripted.fed)))
+    spoken = session.hear(np.zeros(16000, np.int16))
+    assert said == [("I do not see any purple object.", 5)]  # at "purple", not at the end
+    assert spoken.early == ("I do not see any purple object.",)
+    assert spoken.turn.reply is not None
