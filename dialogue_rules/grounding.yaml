@@ -43,7 +43,7 @@ models:
             then: {util: 1, set: {u_m: "Yes, I see that the {X} is {C} than the {Y}."}}
           - if: [{var: a_u, equals: "AssertCompare(*)"}, {var: search_measure, equals: "{W}"}, {var: search_outcome, equals: found}, {var: search_winner, equals: "{X}"}, {var: search_loser, equals: "{Y}"}, {var: "comparative({W})", equals: "{C}"}]
             then: {util: 1, set: {u_m: "Are you sure? To me the {X} looks {C} than the {Y}."}}
-          - if: {var: a_u, equals: "(AskWhich(*)|AskCompare(*)|AssertCompare(*))"}
+          - if: [{var: a_u, equals: "(AskWhich(*)|AskCompare(*)|AssertCompare(*))"}, {var: search_outcome, equals: found}]
             then: []
           # counting: "How many red objects are there?"
           - if: [{var: a_u, equals: "Count(*)"}, {var: search_count, equals: "1"}, {var: search_phrase, equals: "{D}"}]

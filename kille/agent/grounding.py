@@ -306,7 +306,8 @@ class Grounder:
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
         details = self._details(act, searches, results)
-        if act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND:
+        named = act.referents[0].quantifier != "demonstrative"  # not "is it red?"
+        if act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND and named:
             details.update(self._denial(act, frame))
         if alternatives is not None and outcome == FOUND and len(tokens) == 1:
             details.update(self._choice(act, alternatives, tokens[0], frame))
@@ -405,9 +406,7 @@ class Grounder:
         if outcome == FOUND and len(tokens) == 1 and not said_where:
             details["search_position"] = position_word(tokens[0], scene)
         if outcome == AMBIGUOUS:
-            details["search_choices"] = " or ".join(
-                f"the one {position_word(t, tokens)}" for t in sorted(tokens, key=_x)
-            )
+            details.update(self._choices(tokens))
         if act.kind in COMPARING_ACTS:
             details.update(self._comparison(act, results))
         if act.kind == "AskWhichIs":
@@ -415,6 +414,19 @@ class Grounder:
         if act.kind == "Instruct" and outcome == FOUND:
             details.update(instruction_facts(act, [found for found, _ in results]))
         return details
+
+    def _choices(self, tokens: tuple[SearchToken, ...]) -> dict[str, str]:
+        """``search_choices`` of a clarification question: the objects by where they stand
+        ("the one on the left or the one on the right"), else by colour ("the red one or the
+        blue one"); none when neither tells them apart."""
+        ordered = sorted(tokens, key=_x)
+        places = [f"the one {position_word(t, ordered)}" for t in ordered]
+        if len(set(places)) == len(places):
+            return {"search_choices": listed(places, "or")}
+        colours = [f"the {self.manager.rank_words(t, 'colour')[0][0]} one" for t in ordered]
+        if len(set(colours)) == len(colours):
+            return {"search_choices": listed(colours, "or")}
+        return {}
 
     def _which_is(
         self, act: DialogueAct, tokens: tuple[SearchToken, ...], scene: Iterable[SearchToken]
@@ -432,11 +444,11 @@ class Grounder:
         ordered = sorted(tokens, key=_x)
         if any(c.kind == "location" for c in asked.modifiers):
             colours = [self.manager.rank_words(t, "colour")[0][0] for t in ordered]
-            details["search_which_colours"] = " and ".join(dict.fromkeys(colours))
+            details["search_which_colours"] = listed(list(dict.fromkeys(colours)))
         elif ordered:
             among = list(scene)
             places = [position_word(t, among) for t in ordered]
-            details["search_which_positions"] = " and ".join(dict.fromkeys(places))
+            details["search_which_positions"] = listed(list(dict.fromkeys(places)))
         return details
 
     def _comparison(self, act: DialogueAct, results: list[Judged]) -> dict[str, str]:
@@ -485,6 +497,13 @@ def split_alternative(
 
 def _related(subject: Description, relation: str, landmark: Description) -> Description:
     return replace(subject, relations=(Relation(relation, landmark),))
+
+
+def listed(items: list[str], conjunction: str = "and") -> str:
+    """ "a", "a and b", "a, b and c"."""
+    if len(items) < 3:
+        return f" {conjunction} ".join(items)
+    return f"{', '.join(items[:-1])} {conjunction} {items[-1]}"
 
 
 def listed_count(canonical: str) -> int:

@@ -102,7 +102,7 @@ nouns:
 function_words:
   # Dropped before the grammar: hesitations, politeness and discourse markers.
   FILLER: [um, uh, erm, er, hmm, please, kindly, look, well, so, now, just, actually, exactly,
-           else, or not, robot, kille, for me, actually]
+           else, or not, robot, kille, for me, to me, actually]
   # "actually" before a statement marks a correction; elsewhere it is a filler.
   ACTUALLY: [actually]
   KIND: [kind of, kinds of, sort of, sorts of, type of, types of]
@@ -162,7 +162,7 @@ function_words:
          i would like to know, i want to know, i wonder]
   IF: [if, whether]
   # "Show me the red cup.": where it is (the robot cannot point)
-  SHOW: [show me, find, point at, point to, point out, look for, look at, locate]
+  SHOW: [show me, show, find, point at, point to, point out, look for, look at, locate]
   # "And the box?" "What about the red one?"
   AGAIN: [and, what about, how about, and what about, and how about]
   OF: [of]
