@@ -154,7 +154,7 @@ def test_alternatives_accept_any_of_their_words(three_boxes: RGBDFrame) -> None:
 def test_questions_about_properties_and_relations_are_verified(three_boxes: RGBDFrame) -> None:
     assert ground(three_boxes, "Is the red object on the left?") == ("Yes.", ("red-1",))
     assert ground(three_boxes, "Is the blue object on the left?") == (
-        NONE.format("blue object on the left"),
+        "No, the blue object is not on the left.",  # found, but not there
         (),
     )
     assert ground(three_boxes, "Is the blue object to the right of the red object?") == (

@@ -21,17 +21,6 @@ GRAZING_HEIGHT = 0.008
 """Metres of height difference within which two grid rows are one horizontal surface."""
 GRAZING_BRIDGE = 3.0
 """Such rows are linked up to this many clustering radii apart."""
-STACK_STEP = 0.004
-"""Metres between the heights tried as the top of an object another one stands on."""
-STACK_WINDOW = 0.03
-"""Metres of the cluster below and above such a height whose colours are compared."""
-STACK_LEAST_HEIGHT = 0.02
-"""Metres above the support below which no top of a supporting object is looked for."""
-STACK_CHROMA = 20.0
-"""Least distance in CIELAB chroma (a*, b*) between the colours below and above the top."""
-STACK_CONTRAST = 2.0
-"""That distance must be this many times the colours' spread (standard deviation) on either
-side."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -174,83 +163,16 @@ class TabletopSegmenter:
             stride = prepared.stride
             grid_saliency = np.asarray(saliency)[::stride, ::stride][prepared.above]
         positions = np.flatnonzero(prepared.above)
-        links = grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE)
         clusters = euclidean_clusters(
             prepared.points,
             self.cluster_radius,
             self.min_points,
             saliency=grid_saliency,
-            links=links,
+            links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
         )
-        cloud = _Cloud(prepared.points, prepared.plane.distances(prepared.points),
-                       _grid_chroma(prepared), links)  # fmt: skip
-        stacks = (part for cluster in clusters for part in self._unstacked(cluster, cloud))
-        for object_id, cluster in enumerate(stacks):
+        for object_id, cluster in enumerate(clusters):
             mask = _full_mask(positions[cluster], prepared)
             yield segment_from_mask(prepared.frame, mask & prepared.full_above, object_id)
-
-    def _unstacked(self, cluster: NDArray[np.intp], cloud: _Cloud) -> list[NDArray[np.intp]]:
-        """A cluster split where one object stands on another ("put the cup on the book"): at
-        the height where the colour changes from the lower object's to the upper one's (each
-        side of it even in colour, the two far apart in chroma), with at least ``min_points``
-        on either side. Each part is clustered again (a stack on a stack is split again).
-        Objects of one colour, or of greys, stacked stay one segment."""
-        heights = cloud.heights[cluster]
-        level = self._support_level(heights, cloud.chroma[cluster])
-        if level is None:
-            return [cluster]
-        parts = []
-        for part in (cluster[heights < level], cluster[heights >= level]):
-            inside = np.full(len(cloud.heights), -1, dtype=np.intp)
-            inside[part] = np.arange(len(part))
-            links = cloud.links
-            kept = links[(inside[links[:, 0]] >= 0) & (inside[links[:, 1]] >= 0)]
-            pieces = euclidean_clusters(
-                cloud.points[part], self.cluster_radius, self.min_points, links=inside[kept]
-            )
-            for piece in pieces:
-                parts += self._unstacked(part[piece], cloud)
-        return parts or [cluster]
-
-    def _support_level(
-        self, heights: NDArray[np.floating], chroma: NDArray[np.float32]
-    ) -> float | None:
-        """The height at which a cluster's colour changes most, if it changes enough: each
-        height a multiple of :data:`STACK_STEP`, the colours below and above it within
-        :data:`STACK_WINDOW` compared by their means and spreads (from running sums)."""
-        if len(heights) < 2 * self.min_points:
-            return None
-        bins = np.floor(heights / STACK_STEP).astype(np.intp)
-        first = int(bins.min())
-        bins -= first
-        size = int(bins.max()) + 1
-        sums = np.zeros((size + 1, 4))
-        np.add.at(sums[1:], bins, np.column_stack([np.ones(len(bins)), chroma, (chroma**2).sum(1)]))
-        running = np.cumsum(sums, axis=0)  # running[k]: the bins below k
-        window = max(1, round(STACK_WINDOW / STACK_STEP))
-        levels = np.arange(1, size)
-        low, high = np.maximum(levels - window, 0), np.minimum(levels + window, size)
-        below, above = running[levels] - running[low], running[high] - running[levels]
-        enough = (
-            (running[levels, 0] >= self.min_points)
-            & (running[size, 0] - running[levels, 0] >= self.min_points)
-            & (below[:, 0] >= self.min_points / 2)
-            & (above[:, 0] >= self.min_points / 2)
-            & ((levels + first) * STACK_STEP >= STACK_LEAST_HEIGHT)
-        )
-        if not enough.any():
-            return None
-        below, above, levels = below[enough], above[enough], levels[enough]
-        lower, upper = below[:, 1:3] / below[:, :1], above[:, 1:3] / above[:, :1]
-        spread = np.sqrt(np.maximum(np.maximum(
-            below[:, 3] / below[:, 0] - (lower**2).sum(1),
-            above[:, 3] / above[:, 0] - (upper**2).sum(1)), 0.0))  # fmt: skip
-        distance = np.linalg.norm(lower - upper, axis=1)
-        fits = (distance > STACK_CHROMA) & (distance >= STACK_CONTRAST * spread)
-        if not fits.any():
-            return None
-        best = int(np.argmax(np.where(fits, distance, -1.0)))
-        return float((levels[best] + first) * STACK_STEP)
 
     def segment(
         self, frame: RGBDFrame, saliency: NDArray[np.floating] | None = None
@@ -321,24 +243,6 @@ def grazing_links(prepared: PreparedFrame, bridge: float) -> NDArray[np.intp]:
     gaps = np.linalg.norm(points[first] - points[second], axis=1)
     keep = same_height & (gaps <= bridge)
     return np.stack([first[keep], second[keep]], axis=1)
-
-
-@dataclass(frozen=True)
-class _Cloud:
-    """The grid points above the support with their heights, colours and grazing links."""
-
-    points: NDArray[np.float32]
-    heights: NDArray[np.floating]
-    chroma: NDArray[np.float32]
-    links: NDArray[np.intp]
-
-
-def _grid_chroma(prepared: PreparedFrame) -> NDArray[np.float32]:
-    """CIELAB (a*, b*) of each grid point above the support (N×2)."""
-    stride = prepared.stride
-    grid = np.ascontiguousarray(prepared.frame.rgb[::stride, ::stride])
-    lab = cv2.cvtColor((grid / 255.0).astype(np.float32), cv2.COLOR_RGB2LAB)
-    return np.asarray(lab[prepared.above][:, 1:], dtype=np.float32)
 
 
 def _full_mask(positions: NDArray[np.intp], prepared: PreparedFrame) -> NDArray[np.bool_]:

@@ -354,12 +354,13 @@ class SearchManager:
         judged: list[tuple[SegmentedObject, dict[str, float], float]],
     ) -> None:
         """Location words relative to the others (the grounding paper's "relative location"):
-        among the objects that satisfy the search's other words (every object judged when fewer
-        than two do), positions are measured from the leftmost to the rightmost and from the
+        among the objects that satisfy the search's other words, when two or more do, positions
+        are measured from the leftmost to the rightmost and from the
         topmost to the bottommost of them, so "the left one" is the leftmost candidate and "the
-        one in the middle" the middle one wherever they stand in the image. Along a direction in
-        which the candidates do not spread (less than :data:`LEAST_SPREAD` of the image) the
-        image position counts; with one object, the image decides."""
+        one in the middle" the middle one wherever they stand in the image (up and down in the
+        image for the middle: :data:`CENTRE_WORDS`). Along a direction in which the candidates
+        do not spread (less than :data:`LEAST_SPREAD` of the image), and for a single candidate,
+        the image position counts."""
         located = [op for op in search.operators if isinstance(op, LocationSaliency)]
         if not located or len(judged) < 2:
             return
@@ -371,12 +372,15 @@ class SearchManager:
             if all(v >= threshold(w) for w, v in confidences.items() if w not in words)
         ]
         if len(candidates) < 2:
-            candidates = [(segment, confidences) for segment, confidences, _ in judged]
+            return
         places = [located[0].centroid(context, segment) for segment, _ in candidates]
         relative = list(zip(*(_spread(axis) for axis in zip(*places, strict=True)), strict=True))
         for op in located:
-            for (_, confidences), (across, down) in zip(candidates, relative, strict=True):
-                confidences[op.word] = op.value_at(across, down)
+            centre = op.word in CENTRE_WORDS
+            for (_, confidences), (across, down), (_, image_down) in zip(
+                candidates, relative, places, strict=True
+            ):
+                confidences[op.word] = op.value_at(across, image_down if centre else down)
 
     def _satisfies(self, search: _Search, confidences: Mapping[str, float]) -> bool:
         if search.unsupported:
@@ -426,6 +430,10 @@ class SearchManager:
         )
 
 
+CENTRE_WORDS = frozenset({"centre", "middle"})
+"""Location words measured across among the objects, and up and down in the image (the objects
+on a table stand at different depths, so their rows differ: the middle one is not the one whose
+row is in the middle)."""
 LEAST_SPREAD = 0.05
 """The least spread of the candidates' positions (a fraction of the image) along a direction for
 location words to be measured among them there."""
