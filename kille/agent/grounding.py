@@ -107,6 +107,12 @@ DETAIL_FACTS = (
     "search_subject",
     "search_denied",
 )
+CONTRASTIVE = frozenset({"referential", "demonstrative"})
+"""Quantifiers whose location words place the object among the other candidates ("the one on the
+left"; ``SearchManager.start_search``); with "a", bare plurals and "all" where the objects stand
+is asked of the image ("is there a cup on the left?", "all the objects on the right")."""
+CONTRASTING_ACTS = frozenset({"AskWhichIs"})
+"""Acts that choose among their candidates by location ("Which one is on the left?")."""
 PRONOUNS = frozenset({"anything", "something"})
 """Nouns that say nothing of the kind: "anything green" is worded "green object"."""
 DISTANCE_WORDS = {"near": -1.0, "far": 1.0}
@@ -232,7 +238,8 @@ class Grounder:
         manager = self.manager
         for event in events:
             if isinstance(event, EntityOpened):
-                self._searches[event.entity] = manager.start_search()
+                relative = event.quantifier in CONTRASTIVE
+                self._searches[event.entity] = manager.start_search(relative)
             elif isinstance(event, ModifierAttached):
                 add_modifier(manager, self._searches[event.entity], event.constraint)
             elif isinstance(event, HeadNoun):
@@ -291,7 +298,8 @@ class Grounder:
         referents = [d for d in act.referents if is_groundable(d)]
         if act.kind not in GROUNDED_ACTS or not referents:
             return GroundingResult(act, (), None, "nothing-to-ground")
-        searches = [self._search_matching(d) for d in referents]
+        contrasting = act.kind in CONTRASTING_ACTS
+        searches = [self._search_matching(d, contrasting) for d in referents]
         self.manager.process(frame)
         results = [self._judge(search, d) for search, d in zip(searches, referents, strict=True)]
         tokens, outcome = results[0]
@@ -353,19 +361,25 @@ class Grounder:
         denied = replace(main, modifiers=main.modifiers[len(subject.modifiers) :], relations=())
         return {"search_subject": phrase_of(subject), "search_denied": predicate_of(denied)}
 
-    def _search_matching(self, description: Description) -> int:
+    def _search_matching(self, description: Description, contrasting: bool = False) -> int:
         """The incremental search for the description if it looks for exactly this (the
-        preferred reading), else a new search built from the description."""
+        preferred reading), else a new search built from the description (``contrasting``:
+        its location words relative to the other candidates whatever its quantifier)."""
         landmarks = [self._search_matching(r.landmark) for r in description.relations]
+        relative = contrasting or description.quantifier in CONTRASTIVE
         expected = SearchConstraints(
             tuple(c.describe() for c in description.modifiers if c.kind != SUPERLATIVE),
             description.type,
             tuple((r.relation, s) for r, s in zip(description.relations, landmarks, strict=True)),
         )
         existing = self._searches.get(description.entity)
-        if existing is not None and self.manager.constraints(existing) == expected:
+        if (
+            existing is not None
+            and self.manager.constraints(existing) == expected
+            and self.manager.relative(existing) == relative
+        ):
             return existing
-        search = search_for(self.manager, replace(description, relations=()), {})
+        search = search_for(self.manager, replace(description, relations=()), {}, relative)
         for relation, landmark in zip(description.relations, landmarks, strict=True):
             self.manager.add_relation(search, relation.relation, landmark)
         self._searches[f"{description.entity}/{search}"] = search
@@ -587,9 +601,17 @@ def add_modifier(manager: SearchManager, search: int, constraint: Constraint) ->
     return manager.add_constraint(search, constraint.value)
 
 
-def search_for(manager: SearchManager, description: Description, searches: dict[str, int]) -> int:
-    """Start a search for the description and, recursively, for its landmarks."""
-    search = manager.start_search()
+def search_for(
+    manager: SearchManager,
+    description: Description,
+    searches: dict[str, int],
+    relative: bool | None = None,
+) -> int:
+    """Start a search for the description and, recursively, for its landmarks (location words
+    relative to the other candidates when ``relative``; by default for :data:`CONTRASTIVE`
+    quantifiers)."""
+    relative = description.quantifier in CONTRASTIVE if relative is None else relative
+    search = manager.start_search(relative)
     searches[description.entity] = search
     for constraint in description.modifiers:
         add_modifier(manager, search, constraint)

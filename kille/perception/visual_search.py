@@ -113,6 +113,7 @@ class _Search:
     unsupported: list[str] = field(default_factory=list)
     tracker: Tracker = field(default_factory=Tracker)
     judged: tuple[SearchToken, ...] = ()
+    relative: bool = False
 
     @property
     def all_operators(self) -> list[SaliencyOperator]:
@@ -164,12 +165,22 @@ class SearchManager:
         """The ids of the searches that have not ended."""
         return tuple(self._searches)
 
-    def start_search(self) -> int:
-        """Start a new search (it finds every object until constrained); return its id."""
+    def start_search(self, relative: bool = False) -> int:
+        """Start a new search (it finds every object until constrained); return its id.
+
+        Args:
+            relative: Location words relative to the other candidates ("the one on the left",
+                the grounder's choice for definite references); False: the image position, as
+                the saliency operator gives it ("is there an object on the left?").
+        """
         search_id = self._next_id
         self._next_id += 1
-        self._searches[search_id] = _Search(search_id)
+        self._searches[search_id] = _Search(search_id, relative=relative)
         return search_id
+
+    def relative(self, search_id: int) -> bool:
+        """Whether the search's location words are relative to the other candidates."""
+        return self._search(search_id).relative
 
     def add_constraint(self, search_id: int, word: str) -> bool:
         """Narrow the search by a word (red, left, tall, horizontal, or a noun such as object).
@@ -362,7 +373,7 @@ class SearchManager:
         do not spread (less than :data:`LEAST_SPREAD` of the image), and for a single candidate,
         the image position counts."""
         located = [op for op in search.operators if isinstance(op, LocationSaliency)]
-        if not located or len(judged) < 2:
+        if not search.relative or not located or len(judged) < 2:
             return
         words = {op.word for op in located}
         threshold = self.config.threshold_of

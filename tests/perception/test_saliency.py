@@ -101,11 +101,9 @@ def test_the_most_salient_object_comes_first(
 def test_bottom_prefers_the_nearest_objects(
     judged: dict[str, list[tuple[str | None, float, bool]]],
 ) -> None:
-    """All objects stand beyond the image middle; the nearest lead, and location words being
-    relative to the other objects, the nearest are at the bottom."""
+    """All objects stand beyond the image middle, so none is at the bottom; the nearest lead."""
     assert judged["bottom"][0][0] in {"red-box", "blue-box"}
-    at_bottom = {label for label, _, satisfied in judged["bottom"] if satisfied}
-    assert at_bottom and at_bottom <= {"red-box", "blue-box"}
+    assert not any(satisfied for _, _, satisfied in judged["bottom"])
 
 
 @pytest.mark.parametrize(("word", "expected"), sorted(SATISFIED.items()))
