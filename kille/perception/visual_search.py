@@ -27,6 +27,7 @@ from kille.perception.relation_constraints import relation_confidence, support_c
 from kille.perception.saliency import (
     AnyOfSaliency,
     FrameContext,
+    LocationSaliency,
     SaliencyOperator,
     combined_saliency,
 )
@@ -112,6 +113,7 @@ class _Search:
     unsupported: list[str] = field(default_factory=list)
     tracker: Tracker = field(default_factory=Tracker)
     judged: tuple[SearchToken, ...] = ()
+    relative: bool = False
 
     @property
     def all_operators(self) -> list[SaliencyOperator]:
@@ -163,12 +165,22 @@ class SearchManager:
         """The ids of the searches that have not ended."""
         return tuple(self._searches)
 
-    def start_search(self) -> int:
-        """Start a new search (it finds every object until constrained); return its id."""
+    def start_search(self, relative: bool = False) -> int:
+        """Start a new search (it finds every object until constrained); return its id.
+
+        Args:
+            relative: Location words relative to the other candidates ("the one on the left",
+                the grounder's choice for definite references); False: the image position, as
+                the saliency operator gives it ("is there an object on the left?").
+        """
         search_id = self._next_id
         self._next_id += 1
-        self._searches[search_id] = _Search(search_id)
+        self._searches[search_id] = _Search(search_id, relative=relative)
         return search_id
+
+    def relative(self, search_id: int) -> bool:
+        """Whether the search's location words are relative to the other candidates."""
+        return self._search(search_id).relative
 
     def add_constraint(self, search_id: int, word: str) -> bool:
         """Narrow the search by a word (red, left, tall, horizontal, or a noun such as object).
@@ -329,6 +341,7 @@ class SearchManager:
         for segment in self._segments(search, context, prepared):
             confidences = {op.word: op.confidence(context, segment) for op in search.all_operators}
             judged.append((segment, confidences, time.thread_time() - start))
+        self._relative_locations(search, context, judged)
         tracks = search.tracker.update([segment for segment, _, _ in judged])
         return tuple(
             SearchToken(
@@ -344,6 +357,41 @@ class SearchManager:
                 zip(tracks, judged, strict=True), start=1
             )
         )
+
+    def _relative_locations(
+        self,
+        search: _Search,
+        context: FrameContext,
+        judged: list[tuple[SegmentedObject, dict[str, float], float]],
+    ) -> None:
+        """Location words relative to the others (the grounding paper's "relative location"):
+        among the objects that satisfy the search's other words, when two or more do, positions
+        are measured from the leftmost to the rightmost and from the
+        topmost to the bottommost of them, so "the left one" is the leftmost candidate and "the
+        one in the middle" the middle one wherever they stand in the image (up and down in the
+        image for the middle: :data:`CENTRE_WORDS`). Along a direction in which the candidates
+        do not spread (less than :data:`LEAST_SPREAD` of the image), and for a single candidate,
+        the image position counts."""
+        located = [op for op in search.operators if isinstance(op, LocationSaliency)]
+        if not search.relative or not located or len(judged) < 2:
+            return
+        words = {op.word for op in located}
+        threshold = self.config.threshold_of
+        candidates = [
+            (segment, confidences)
+            for segment, confidences, _ in judged
+            if all(v >= threshold(w) for w, v in confidences.items() if w not in words)
+        ]
+        if len(candidates) < 2:
+            return
+        places = [located[0].centroid(context, segment) for segment, _ in candidates]
+        relative = list(zip(*(_spread(axis) for axis in zip(*places, strict=True)), strict=True))
+        for op in located:
+            centre = op.word in CENTRE_WORDS
+            for (_, confidences), (across, down), (_, image_down) in zip(
+                candidates, relative, places, strict=True
+            ):
+                confidences[op.word] = op.value_at(across, image_down if centre else down)
 
     def _satisfies(self, search: _Search, confidences: Mapping[str, float]) -> bool:
         if search.unsupported:
@@ -391,6 +439,24 @@ class SearchManager:
             token.seconds,
             token.label,
         )
+
+
+CENTRE_WORDS = frozenset({"centre", "middle"})
+"""Location words measured across among the objects, and up and down in the image (the objects
+on a table stand at different depths, so their rows differ: the middle one is not the one whose
+row is in the middle)."""
+LEAST_SPREAD = 0.05
+"""The least spread of the candidates' positions (a fraction of the image) along a direction for
+location words to be measured among them there."""
+
+
+def _spread(values: Sequence[float]) -> list[float]:
+    """Positions rescaled from their least (0) to their greatest (1); as they are when they
+    spread less than :data:`LEAST_SPREAD`."""
+    low, high = min(values), max(values)
+    if high - low < LEAST_SPREAD:
+        return list(values)
+    return [(value - low) / (high - low) for value in values]
 
 
 def support_segment(prepared: PreparedFrame) -> SegmentedObject:
