@@ -7,7 +7,8 @@ OpenDial's GUI and plugins (``benchmarks/opendial/stubs`` stand in for the three
 classes the core refers to).
 
 Run ``python benchmarks/opendial_java.py transcripts`` to write the reference transcripts of
-``tests/engine/data/opendial_transcripts/`` (several runs each: OpenDial samples).
+``tests/engine/data/opendial_transcripts/`` (several runs each: OpenDial samples), the dialogues
+with OpenDial's simulated user included (``simulator.*.txt``: every run differs).
 """
 
 from __future__ import annotations
@@ -108,6 +109,10 @@ EXAMPLE_DIALOGUES = {
     "pizzas-v2": "example-pizzas-v2.xml",
 }
 """The scripted example dialogues: script name -> domain of ``domains/examples``."""
+SIMULATED_DIALOGUES = {"simulator": ("example-step-by-step_params.xml", "example-simulator.xml")}
+"""Dialogues with OpenDial's simulated user: name -> (system domain, user domain)."""
+SIMULATED_TURNS = 20
+SIMULATED_RUNS = 4
 
 
 def write_transcripts(java: JavaOpenDial, runs: int) -> None:
@@ -125,6 +130,15 @@ def write_transcripts(java: JavaOpenDial, runs: int) -> None:
         for index, text in enumerate(seen, 1):
             (TRANSCRIPTS / f"{name}.{index}.txt").write_text(text, encoding="utf-8")
         print(f"{name}: {len(seen)} distinct transcript(s) in {runs} runs")
+    for name, (domain, user) in SIMULATED_DIALOGUES.items():
+        for stale in TRANSCRIPTS.glob(f"{name}.*.txt"):
+            stale.unlink()
+        for index in range(1, SIMULATED_RUNS + 1):  # each differs: OpenDial's user samples
+            text = java.run(
+                "simulate", str(EXAMPLES / domain), str(EXAMPLES / user), str(SIMULATED_TURNS)
+            )
+            (TRANSCRIPTS / f"{name}.{index}.txt").write_text(text, encoding="utf-8")
+        print(f"{name}: {SIMULATED_RUNS} simulated dialogues of {SIMULATED_TURNS} turns")
 
 
 def main() -> None:

@@ -42,6 +42,7 @@ from kille.parser.logical_form import (
 from kille.perception.visual_search import (
     AMBIGUOUS,
     FOUND,
+    NOT_FOUND,
     SearchConstraints,
     SearchManager,
     SearchToken,
@@ -99,7 +100,19 @@ DETAIL_FACTS = (
     "search_which_colours",
     "search_instruction",
     "search_goal_phrase",
+    "search_choice",
+    "search_actual",
+    "search_neither",
+    "search_nor",
+    "search_subject",
+    "search_denied",
 )
+CONTRASTIVE = frozenset({"referential", "demonstrative"})
+"""Quantifiers whose location words place the object among the other candidates ("the one on the
+left"; ``SearchManager.start_search``); with "a", bare plurals and "all" where the objects stand
+is asked of the image ("is there a cup on the left?", "all the objects on the right")."""
+CONTRASTING_ACTS = frozenset({"AskWhichIs"})
+"""Acts that choose among their candidates by location ("Which one is on the left?")."""
 PRONOUNS = frozenset({"anything", "something"})
 """Nouns that say nothing of the kind: "anything green" is worded "green object"."""
 DISTANCE_WORDS = {"near": -1.0, "far": 1.0}
@@ -225,7 +238,8 @@ class Grounder:
         manager = self.manager
         for event in events:
             if isinstance(event, EntityOpened):
-                self._searches[event.entity] = manager.start_search()
+                relative = event.quantifier in CONTRASTIVE
+                self._searches[event.entity] = manager.start_search(relative)
             elif isinstance(event, ModifierAttached):
                 add_modifier(manager, self._searches[event.entity], event.constraint)
             elif isinstance(event, HeadNoun):
@@ -279,10 +293,13 @@ class Grounder:
             act = resolve_attachment(
                 readings, lambda d: exists(self.manager.fresh_copy(), d, frame)
             )
+        asked, alternatives = split_alternative(act)
+        act = replace(act, referents=asked)
         referents = [d for d in act.referents if is_groundable(d)]
         if act.kind not in GROUNDED_ACTS or not referents:
             return GroundingResult(act, (), None, "nothing-to-ground")
-        searches = [self._search_matching(d) for d in referents]
+        contrasting = act.kind in CONTRASTING_ACTS
+        searches = [self._search_matching(d, contrasting) for d in referents]
         self.manager.process(frame)
         results = [self._judge(search, d) for search, d in zip(searches, referents, strict=True)]
         tokens, outcome = results[0]
@@ -297,21 +314,72 @@ class Grounder:
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
         details = self._details(act, searches, results)
+        named = act.referents[0].quantifier != "demonstrative"  # not "is it red?"
+        if act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND and named:
+            details.update(self._denial(act, frame))
+        if alternatives is not None and outcome == FOUND and len(tokens) == 1:
+            details.update(self._choice(act, alternatives, tokens[0], frame))
         return GroundingResult(act, names, seconds, outcome, tokens, attribute, details)
 
-    def _search_matching(self, description: Description) -> int:
+    def _choice(
+        self, act: DialogueAct, alternatives: Constraint | Relation, token: SearchToken,
+        frame: RGBDFrame,
+    ) -> dict[str, str]:
+        """Which alternative of "is it red or blue?", "is the cup to the left or to the right of
+        the book?" holds: ``search_choice``, else ``search_neither``/``search_nor`` (and
+        ``search_actual``, what holds instead, for a property)."""
+        if isinstance(alternatives, Constraint):
+            words = alternatives.words
+            processor = self.manager.config.processor_of(words[0])
+            ranked = [word for word, _ in self.manager.rank_words(token, processor or "")]
+            if ranked and ranked[0] in words:
+                return {"search_choice": ranked[0]}
+            neither = {"search_neither": " nor ".join(words[:-1]), "search_nor": words[-1]}
+            return neither | ({"search_actual": ranked[0]} if ranked else {})
+        subject, landmark = act.referents[0], alternatives.landmark
+        relations = alternatives.relation[len("or(") : -1].split(",")
+        holding = [
+            relation_phrase(Relation(r, landmark))
+            for r in relations
+            if exists(self.manager.fresh_copy(), _related(subject, r, landmark), frame)
+        ]
+        if holding:
+            return {"search_choice": " and ".join(holding)}
+        phrases = [relation_phrase(Relation(r, landmark)) for r in relations]
+        first = RELATION_PHRASES.get(relations[0], relations[0].replace("_", " "))
+        if phrases[-1].split(" the ")[0].endswith(" of"):  # "to the left nor to the right of"
+            first = first.removesuffix(" of")
+        return {"search_neither": first, "search_nor": phrases[-1]}
+
+    def _denial(self, act: DialogueAct, frame: RGBDFrame) -> dict[str, str]:
+        """ "Is the cup red?" when the cup is found but not red: ``search_subject`` (the cup)
+        and ``search_denied`` (red), for "No, the cup is not red."."""
+        main = act.referents[0]
+        subject = replace(main, modifiers=main.modifiers[: listed_count(act.arguments[0])])
+        if not exists(self.manager.fresh_copy(), subject, frame):
+            return {}
+        denied = replace(main, modifiers=main.modifiers[len(subject.modifiers) :], relations=())
+        return {"search_subject": phrase_of(subject), "search_denied": predicate_of(denied)}
+
+    def _search_matching(self, description: Description, contrasting: bool = False) -> int:
         """The incremental search for the description if it looks for exactly this (the
-        preferred reading), else a new search built from the description."""
+        preferred reading), else a new search built from the description (``contrasting``:
+        its location words relative to the other candidates whatever its quantifier)."""
         landmarks = [self._search_matching(r.landmark) for r in description.relations]
+        relative = contrasting or description.quantifier in CONTRASTIVE
         expected = SearchConstraints(
             tuple(c.describe() for c in description.modifiers if c.kind != SUPERLATIVE),
             description.type,
             tuple((r.relation, s) for r, s in zip(description.relations, landmarks, strict=True)),
         )
         existing = self._searches.get(description.entity)
-        if existing is not None and self.manager.constraints(existing) == expected:
+        if (
+            existing is not None
+            and self.manager.constraints(existing) == expected
+            and self.manager.relative(existing) == relative
+        ):
             return existing
-        search = search_for(self.manager, replace(description, relations=()), {})
+        search = search_for(self.manager, replace(description, relations=()), {}, relative)
         for relation, landmark in zip(description.relations, landmarks, strict=True):
             self.manager.add_relation(search, relation.relation, landmark)
         self._searches[f"{description.entity}/{search}"] = search
@@ -352,9 +420,7 @@ class Grounder:
         if outcome == FOUND and len(tokens) == 1 and not said_where:
             details["search_position"] = position_word(tokens[0], scene)
         if outcome == AMBIGUOUS:
-            details["search_choices"] = " or ".join(
-                f"the one {position_word(t, tokens)}" for t in sorted(tokens, key=_x)
-            )
+            details.update(self._choices(tokens))
         if act.kind in COMPARING_ACTS:
             details.update(self._comparison(act, results))
         if act.kind == "AskWhichIs":
@@ -362,6 +428,19 @@ class Grounder:
         if act.kind == "Instruct" and outcome == FOUND:
             details.update(instruction_facts(act, [found for found, _ in results]))
         return details
+
+    def _choices(self, tokens: tuple[SearchToken, ...]) -> dict[str, str]:
+        """``search_choices`` of a clarification question: the objects by where they stand
+        ("the one on the left or the one on the right"), else by colour ("the red one or the
+        blue one"); none when neither tells them apart."""
+        ordered = sorted(tokens, key=_x)
+        places = [f"the one {position_word(t, ordered)}" for t in ordered]
+        if len(set(places)) == len(places):
+            return {"search_choices": listed(places, "or")}
+        colours = [f"the {self.manager.rank_words(t, 'colour')[0][0]} one" for t in ordered]
+        if len(set(colours)) == len(colours):
+            return {"search_choices": listed(colours, "or")}
+        return {}
 
     def _which_is(
         self, act: DialogueAct, tokens: tuple[SearchToken, ...], scene: Iterable[SearchToken]
@@ -379,11 +458,11 @@ class Grounder:
         ordered = sorted(tokens, key=_x)
         if any(c.kind == "location" for c in asked.modifiers):
             colours = [self.manager.rank_words(t, "colour")[0][0] for t in ordered]
-            details["search_which_colours"] = " and ".join(dict.fromkeys(colours))
+            details["search_which_colours"] = listed(list(dict.fromkeys(colours)))
         elif ordered:
             among = list(scene)
             places = [position_word(t, among) for t in ordered]
-            details["search_which_positions"] = " and ".join(dict.fromkeys(places))
+            details["search_which_positions"] = listed(list(dict.fromkeys(places)))
         return details
 
     def _comparison(self, act: DialogueAct, results: list[Judged]) -> dict[str, str]:
@@ -410,6 +489,35 @@ class Grounder:
             "search_loser": names[1] if holds else names[0],
             "search_holds": "yes" if holds else "no",
         }
+
+
+def split_alternative(
+    act: DialogueAct,
+) -> tuple[tuple[Description, ...], Constraint | Relation | None]:
+    """An alternative question's referents without the alternatives (vision finds the object,
+    then chooses among them), and the alternatives: a property ``or(red,blue)`` or a relation
+    ``or(left_of,right_of)`` towards a landmark; (referents, None) for other acts."""
+    main, rest = act.referents[0] if act.referents else None, act.referents[1:]
+    if main is None:
+        return act.referents, None
+    if act.kind == "AskProperty" and main.modifiers and main.modifiers[-1].alternatives:
+        asked = main.modifiers[listed_count(act.arguments[0]) :]
+        if len(asked) == 1:
+            return (replace(main, modifiers=main.modifiers[:-1]), *rest), asked[0]
+    if act.kind == "AskRelation" and main.relations and main.relations[-1].relation[:3] == "or(":
+        return (replace(main, relations=main.relations[:-1]), *rest), main.relations[-1]
+    return act.referents, None
+
+
+def _related(subject: Description, relation: str, landmark: Description) -> Description:
+    return replace(subject, relations=(Relation(relation, landmark),))
+
+
+def listed(items: list[str], conjunction: str = "and") -> str:
+    """ "a", "a and b", "a, b and c"."""
+    if len(items) < 3:
+        return f" {conjunction} ".join(items)
+    return f"{', '.join(items[:-1])} {conjunction} {items[-1]}"
 
 
 def listed_count(canonical: str) -> int:
@@ -493,9 +601,17 @@ def add_modifier(manager: SearchManager, search: int, constraint: Constraint) ->
     return manager.add_constraint(search, constraint.value)
 
 
-def search_for(manager: SearchManager, description: Description, searches: dict[str, int]) -> int:
-    """Start a search for the description and, recursively, for its landmarks."""
-    search = manager.start_search()
+def search_for(
+    manager: SearchManager,
+    description: Description,
+    searches: dict[str, int],
+    relative: bool | None = None,
+) -> int:
+    """Start a search for the description and, recursively, for its landmarks (location words
+    relative to the other candidates when ``relative``; by default for :data:`CONTRASTIVE`
+    quantifiers)."""
+    relative = description.quantifier in CONTRASTIVE if relative is None else relative
+    search = manager.start_search(relative)
     searches[description.entity] = search
     for constraint in description.modifiers:
         add_modifier(manager, search, constraint)

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from dataclasses import dataclass, field
+from functools import cached_property
 from itertools import product
 
 from kille.engine.conditions import Bindings, groundings
@@ -23,6 +23,7 @@ from kille.engine.domain import (
     Condition,
     EffectMode,
     NegatedCondition,
+    Relation,
     Rule,
     RuleKind,
 )
@@ -125,10 +126,16 @@ class AnchoredRule:
         by another grounding counts once); a utility rule gathers them (the last utility of an
         outcome counts). None when no case holds at all."""
         alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
+        held: list[bool] = []
+        binds = _reads(self.rule).case_binds
         for index, case in enumerate(self.rule.cases):
+            if alternatives and not binds[index]:  # it could only add ``start``, which an
+                held.append(True)  # alternative extends (so check it with each grounding)
+                continue
             found = groundings(case.condition, lookup, start)
             if found and not self.every_case:  # the first case that holds decides
                 return self._case_outcomes(case, found, parameters, functions)
+            held.append(bool(found))
             for grounding in found:
                 if not any(grounding.items() <= known.items() for known, _ in alternatives):
                     alternatives.append((grounding, index))
@@ -138,7 +145,7 @@ class AnchoredRule:
             alternatives = [a for a in alternatives if a[0] != start] or alternatives
         return self._combine(
             [
-                self._first_case(full, holds_in, lookup, parameters, functions)
+                self._first_case(full, holds_in, lookup, parameters, functions, held, start)
                 for full, holds_in in alternatives
             ]
         )
@@ -183,11 +190,19 @@ class AnchoredRule:
         lookup: Callable[[str], Value],
         parameters: Callable[[str], Value],
         functions: Functions,
+        held: list[bool],
+        start: Bindings,
     ) -> list[tuple[Effects, float]]:
         """The outcomes of the first case that holds with every slot filled by ``full``, a
         grounding of case ``holds_in`` (so only the cases before it need checking; normalised
-        for a probability rule)."""
-        for case in self.rule.cases[:holds_in]:
+        for a probability rule). A case that did not hold with the ``start`` bindings and reads
+        none of the slots ``full`` adds cannot hold with ``full`` either."""
+        added = full.keys() - start.keys()
+        names = _reads(self.rule).case_names
+        for index, case in enumerate(self.rule.cases[:holds_in]):
+            read = names[index]
+            if not held[index] and read is not None and read.isdisjoint(added):
+                continue
             found = groundings(case.condition, lookup, full)
             if any(g.keys() == full.keys() for g in found):
                 return self._outcomes(case, full, parameters, functions)
@@ -239,7 +254,9 @@ def _specified(effect: GroundEffect, functions: Functions) -> GroundEffect:
         underspecified = template(value).underspecified
     except TemplateError:
         return effect
-    return replace(effect, value=None) if underspecified else effect
+    if not underspecified:
+        return effect
+    return GroundEffect(effect.variable, effect.mode, None, effect.priority)
 
 
 def _is_call(text: str, functions: Functions) -> bool:
@@ -320,10 +337,34 @@ class _Reads:
     slots: tuple[str, ...]
     value_slots: frozenset[str]
     parameters: frozenset[str]
+    case_binds: tuple[bool, ...]
+    """Per case, whether its condition may bind a slot (a slot in a template, ``in``)."""
+    case_names: tuple[frozenset[str] | None, ...]
+    """Per case, every name its condition reads (variables and slots); None when a variable
+    name has a slot (such a condition may read any binding)."""
+
+    @cached_property
+    def candidates(self) -> frozenset[str]:
+        """Every plain name the rule may read (variables, slots naming variables, parameters)."""
+        return frozenset(self.variables + self.slots) | self.parameters
 
 
-@lru_cache(maxsize=4096)
+_READS: dict[int, tuple[Rule, _Reads]] = {}
+"""What each rule reads, by the rule's identity (the rule is kept, so its id is not reused)."""
+
+
 def _reads(rule: Rule) -> _Reads:
+    found = _READS.get(id(rule))
+    if found is not None and found[0] is rule:
+        return found[1]
+    if len(_READS) >= CACHE_SIZE:
+        _READS.clear()
+    reads = _read_by(rule)
+    _READS[id(rule)] = (rule, reads)
+    return reads
+
+
+def _read_by(rule: Rule) -> _Reads:
     read = [name for case in rule.cases for name in condition_variables(case.condition)]
     patterns = tuple(name for name in dict.fromkeys(read) if template(name).slots)
     effect_slots, parameters = _effect_references(rule)
@@ -335,7 +376,25 @@ def _reads(rule: Rule) -> _Reads:
         tuple(dict.fromkeys(slots + effect_slots)),
         values,
         frozenset(parameters),
+        tuple(_may_bind(case.condition) for case in rule.cases),
+        tuple(_case_names(case.condition) for case in rule.cases),
     )
+
+
+def _may_bind(condition: Condition) -> bool:
+    if isinstance(condition, ComplexCondition):
+        return any(_may_bind(part) for part in condition.conditions)
+    if isinstance(condition, NegatedCondition):
+        return False  # a negation holds with the bindings it is given, or not at all
+    texts = [condition.variable, condition.value or "", condition.other_variable or ""]
+    return condition.relation is Relation.IN or any(template(t).slots for t in texts)
+
+
+def _case_names(condition: Condition) -> frozenset[str] | None:
+    variables = condition_variables(condition)
+    if any(template(name).slots for name in variables):
+        return None
+    return frozenset(variables) | frozenset(condition_slots(condition))
 
 
 def value_slots(condition: Condition) -> list[str]:
@@ -346,6 +405,16 @@ def value_slots(condition: Condition) -> list[str]:
         return [slot for part in condition.conditions for slot in value_slots(part)]
     assert isinstance(condition, NegatedCondition)
     return value_slots(condition.condition)
+
+
+def anchoring_key(rule: Rule, state: StateNames) -> frozenset[str]:
+    """What the anchoring of ``rule`` depends on in a state with these variables: for a rule
+    whose variable names have no slots, the names it may read that the state has; otherwise
+    every name of the state."""
+    reads = _reads(rule)
+    if reads.patterns:
+        return state.known
+    return reads.candidates & state.known
 
 
 class StateNames:

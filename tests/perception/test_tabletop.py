@@ -59,3 +59,4 @@ def test_each_object_of_the_bundled_table_is_one_segment_in_every_frame():
             for segment in segmenter.segment(frame):
                 covered = [i for i, m in masks.items() if (m & segment.mask).sum() > 0.2 * m.sum()]
                 assert len(covered) <= 1
+

@@ -167,14 +167,14 @@ def test_console_hears_recordings(tmp_path: Path, capsys: pytest.CaptureFixture[
 
 def test_no_microphone_is_said_clearly() -> None:
     from kille.errors import SpeechError
-    from kille.speech.devices import microphone
+    from kille.speech.devices import Microphone
 
     try:
-        blocks = microphone()
+        blocks = Microphone()
     except SpeechError as error:
         assert "sound input device" in str(error) or "PortAudio" in str(error)
     else:  # a machine with a microphone: blocks of 100 ms arrive
-        assert len(next(blocks)) == 1600
+        assert len(next(iter(blocks))) == 1600
 
 
 def test_console_with_a_scripted_stream(agent: Agent) -> None:
@@ -200,3 +200,15 @@ def test_a_new_noun_is_taught_by_voice_and_heard_from_then_on(agent: Agent) -> N
     asked = session.hear(cached_speech("festival:kal_diphone", "Is this a stapler?"))
     assert asked.recognition.text == "is this a stapler"
     assert notes == []
+
+
+def test_early_feedback_is_said_while_the_utterance_is_heard(agent: Agent) -> None:
+    words = ["do", "you", "see", "the", "purple", "object"]
+    edits = [add(word, index) for index, word in enumerate(words)]
+    scripted = Scripted(edits, [], {"do you see the purple object": 0.9})
+    said: list[tuple[str, int]] = []
+    session = SpokenSession(agent, Fixed(scripted), early=lambda r: said.append((r, scripted.fed)))
+    spoken = session.hear(np.zeros(16000, np.int16))
+    assert said == [("I do not see any purple object.", 5)]  # at "purple", not at the end
+    assert spoken.early == ("I do not see any purple object.",)
+    assert spoken.turn.reply is not None
