@@ -21,12 +21,13 @@ rendering does not set the pace), listens to perception's detections and is the 
   recognises), and the same with kille's in-process agent on the same frames delivered at the same
   rate, as from a live camera. Target: within 50 ms of in process.
 
-Zenoh over TCP by default, ``--shared-memory`` for its shared memory path. ROS 2 needs rclpy
+Zenoh over its shared memory by default, as kille's nodes run on one host
+(``--no-shared-memory``: TCP on loopback, as between hosts). ROS 2 needs rclpy
 (ROS 2's wheels: the ``ros2-test`` extra, or a sourced ROS 2; for vision_msgs see
 ``.ci/build_vision_msgs.py``); it runs in a ROS domain of its own, discovery on this host only.
 
 Run: ``python benchmarks/net.py [--transport zenoh|ros2|both] [--frames 300] [--rate 30]
-[--turns 10] [--shared-memory]``
+[--turns 10] [--no-shared-memory]``
 """
 
 from __future__ import annotations
@@ -313,7 +314,12 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--rate", type=float, default=30.0)
     parser.add_argument("--turns", type=int, default=10)
-    parser.add_argument("--shared-memory", action="store_true", help="Zenoh: shared memory")
+    parser.add_argument(
+        "--shared-memory",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="Zenoh: shared memory (the nodes' default) or TCP on loopback",
+    )
     args = parser.parse_args()
     os.environ.setdefault("ROS_DOMAIN_ID", str(100 + os.getpid() % 100))
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
