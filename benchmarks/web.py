@@ -16,7 +16,7 @@ second), which this 2-core machine would take from the server. ``--selenium`` dr
 through Selenium as the tests do. Server and browser start as in the tests
 (``tests/web/headless_chromium.py``).
 
-    .venv/bin/python benchmarks/web.py [--rounds 2] [--fps 15] [--selenium]
+    .venv/bin/python benchmarks/web.py [--rounds 2] [--fps 15] [--selenium] [--typing 0.3]
 """
 
 from __future__ import annotations
@@ -60,9 +60,11 @@ SESSION = (
     ("user", "What colour is the tall object on the right?"),
     ("user", "Where are the objects?"),
 )
-TYPING = 0.15
-"""Seconds between the words typed in the page (a fast typist); the last word and Enter follow
-at once, so the utterance often arrives while the words before it are still being grounded."""
+TYPING = 0.3
+"""Seconds between the words typed in the page by default: 200 words a minute, faster than all
+but record typists (``--typing``; sessions 3-4 measured at 0.15, faster than anyone types). The
+last word and Enter follow at once, so with fast typing the utterance arrives while the word
+before it is still being grounded."""
 IDLE = 3.0
 """Seconds the idle frame rate is counted over."""
 
@@ -139,7 +141,7 @@ def _seq(session: WebSession) -> int:
     return session.latest.seq if session.latest else 0
 
 
-def played_by_the_page(session: WebSession, rounds: int) -> Figures:
+def played_by_the_page(session: WebSession, rounds: int, typing: float) -> Figures:
     """The session played by the page's own script, in Chromium without a driver."""
     figures, done = Figures(), threading.Event()
     marks: dict[str, tuple[float, float, int]] = {}
@@ -159,7 +161,7 @@ def played_by_the_page(session: WebSession, rounds: int) -> Figures:
         done.set()
         return Response("")
 
-    plan = {"session": SESSION, "rounds": rounds, "typing": TYPING, "idle": IDLE}
+    plan = {"session": SESSION, "rounds": rounds, "typing": typing, "idle": IDLE}
     routes = (
         Route("/bench", lambda request: HTMLResponse(page)),
         Route("/bench.js", lambda request: Response(DRIVER, media_type="text/javascript")),
@@ -179,7 +181,7 @@ def played_by_the_page(session: WebSession, rounds: int) -> Figures:
     return figures
 
 
-def played_through_selenium(session: WebSession, rounds: int) -> Figures:
+def played_through_selenium(session: WebSession, rounds: int, typing: float) -> Figures:
     """The session played through Selenium, as the tests drive the page."""
     figures = Figures()
     with served(session) as url, browser() as driver:
@@ -192,12 +194,14 @@ def played_through_selenium(session: WebSession, rounds: int) -> Figures:
         figures.cpu_share = (time.process_time() - cpu) / (time.monotonic() - started)
         figures.cpu_per_frame = (time.process_time() - cpu) / max(_seq(session) - read, 1)
         cpu = time.process_time()
-        page_session(driver, session, rounds, figures)
+        page_session(driver, session, rounds, figures, typing)
         figures.busy_share = (time.process_time() - cpu) / figures.seconds
     return figures
 
 
-def page_session(driver: Any, session: WebSession, rounds: int, figures: Figures) -> None:
+def page_session(
+    driver: Any, session: WebSession, rounds: int, figures: Figures, typing: float
+) -> None:
     """Play the session in the page through Selenium.
 
     Like a tutor reading the reply (and the views) before typing on, each utterance waits
@@ -223,7 +227,7 @@ def page_session(driver: Any, session: WebSession, rounds: int, figures: Figures
                     "f.dispatchEvent(new Event('input'));",
                     " ".join(words[:end]) + " ",
                 )
-                time.sleep(TYPING)
+                time.sleep(typing)
             count = driver.execute_script("return kille.latencies.length;")
             driver.execute_script(
                 "const f = document.getElementById('utterance'); f.value = arguments[0];"
@@ -278,10 +282,13 @@ def main() -> None:
     parser.add_argument(
         "--selenium", action="store_true", help="drive the page through Selenium (as the tests)"
     )
+    parser.add_argument(
+        "--typing", type=float, default=TYPING, help="seconds between the words typed"
+    )
     args = parser.parse_args()
     session = open_session("synthetic:tabletop", open_backend, fps=args.fps)
     play = played_through_selenium if args.selenium else played_by_the_page
-    page = play(session, args.rounds)
+    page = play(session, args.rounds, args.typing)
     load = os.getloadavg()
     console, console_cpu = console_session(args.rounds)
     pumped, _ = console_session(args.rounds, args.fps)
