@@ -286,20 +286,26 @@ async def _send(client: Client, session: PageSession) -> None:
             if client.overflowed:
                 await socket.close(1008, "too many messages waiting")
                 return
-            while client.messages:
-                message = client.messages.popleft()
-                await socket.send_text(json.dumps(message))
-                if message.get("type") == "turn":
-                    session.delivered.set()
+            await _send_messages(client, session)
             latest = session.latest
             if latest is not None and latest.seq > client.frames_sent:
                 depth = latest.seq // DEPTH_EVERY > client.frames_sent // DEPTH_EVERY
                 client.frames_sent = latest.seq
-                await socket.send_bytes(b"C" + await _encoded(latest, "camera"))
-                if depth:
-                    await socket.send_bytes(b"D" + await _encoded(latest, "depth"))
+                for which, kind in (("camera", b"C"), ("depth", b"D"))[: 2 if depth else 1]:
+                    image = await _encoded(latest, which)
+                    await _send_messages(client, session)  # a reply made meanwhile goes first
+                    await socket.send_bytes(kind + image)
     except (WebSocketDisconnect, RuntimeError):
         return
+
+
+async def _send_messages(client: Client, session: PageSession) -> None:
+    """Send the page every message waiting for it."""
+    while client.messages:
+        message = client.messages.popleft()
+        await client.socket.send_text(json.dumps(message))
+        if message.get("type") == "turn":
+            session.delivered.set()
 
 
 async def _encoded(frames: Frames, which: str) -> bytes:
