@@ -60,7 +60,8 @@ class Microphone:
                     continue
                 if self._recorded_while_speaking:  # what waited in the buffer was the reply
                     self._recorded_while_speaking = False
-                    stream.read(stream.read_available)
+                    if stream.read_available:
+                        stream.read(stream.read_available)
                     continue
                 yield np.asarray(data, np.int16).reshape(-1)
 
