@@ -11,8 +11,8 @@ from typing import Any
 
 import numpy as np
 import pytest
+from net_helpers import streaming_camera
 
-from kille.backends.base import FunctionBackend
 from kille.errors import CommandError, PerceptionError, WireError
 from kille.frame import Intrinsics, RGBDFrame
 from kille.net.camera_node import CameraNode
@@ -174,16 +174,8 @@ def bus() -> InProcessBus:
 @pytest.fixture
 def camera(bus: InProcessBus, cup_frames: list[RGBDFrame]) -> Iterator[CameraNode]:
     """A camera node streaming at 30 Hz while the test runs."""
-    with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
-        node = CameraNode(InProcessSession(bus, "camera"), backend)
-        stop = threading.Event()
-        streaming = threading.Thread(target=node.run, args=(stop,), daemon=True)
-        streaming.start()
-        try:
-            yield node
-        finally:
-            stop.set()
-            streaming.join()
+    with streaming_camera(bus, cup_frames) as node:
+        yield node
 
 
 def start_perception(bus: InProcessBus, memory: Path) -> PerceptionNode:

@@ -12,8 +12,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from net_helpers import streaming_camera
 
-from kille.backends.base import FunctionBackend
 from kille.errors import KilleError
 from kille.frame import RGBDFrame
 from kille.net import console_client, requests
@@ -84,16 +84,8 @@ def test_recent_requests_are_carried_out_once() -> None:
 @pytest.fixture
 def camera(cup_frames: list[RGBDFrame]) -> Iterator[tuple[InProcessBus, CameraNode]]:
     bus = InProcessBus()
-    with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
-        node = CameraNode(InProcessSession(bus, "camera"), backend)
-        stop = threading.Event()
-        streaming = threading.Thread(target=node.run, args=(stop,), daemon=True)
-        streaming.start()
-        try:
-            yield bus, node
-        finally:
-            stop.set()
-            streaming.join()
+    with streaming_camera(bus, cup_frames) as node:
+        yield bus, node
 
 
 def test_perception_learns_once_from_a_learn_sent_twice(

@@ -10,9 +10,9 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from net_helpers import streaming_camera
 
 from kille.agent.scenario import Step, load_scenario
-from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
 from kille.errors import KilleError, NetConfigError, ScenarioError
 from kille.frame import RGBDFrame
@@ -149,18 +149,10 @@ def test_unknown_object_is_an_error_of_the_step(bus: InProcessBus) -> None:
 
 def test_a_camera_without_scene_control_says_so(cup_frames: list[RGBDFrame]) -> None:
     bus = InProcessBus()
-    with FunctionBackend.from_frames(cup_frames, loop=True) as backend:
-        camera = CameraNode(InProcessSession(bus, "camera"), backend)
+    with streaming_camera(bus, cup_frames):
         scene = SceneClient(InProcessSession(bus, "runner"), timeout=5)
-        stop = threading.Event()
-        streaming = threading.Thread(target=camera.run, args=(stop,), daemon=True)
-        streaming.start()
-        try:
-            with pytest.raises(KilleError, match="cannot change its scene"):
-                scene.apply(Step("show", "cup-1", 0))
-        finally:
-            stop.set()
-            streaming.join()
+        with pytest.raises(KilleError, match="cannot change its scene"):
+            scene.apply(Step("show", "cup-1", 0))
 
 
 def test_relations_learned_and_described_over_topics(bus: InProcessBus) -> None:
