@@ -268,11 +268,22 @@ class ObjectMemory:
         self._thresholds = {}
         return renamed
 
+    def empty_like(self) -> ObjectMemory:
+        """A new, empty memory with the same settings."""
+        return ObjectMemory(
+            matcher=self.matcher,
+            colour_weight=self.colour_weight,
+            size_weight=self.size_weight,
+            ratio=self.ratio,
+            neighbours=self.neighbours,
+            location_features=self.location_features,
+            random_state=self.random_state,
+            refuse_unknown=self.refuse_unknown,
+        )
+
     def without(self, label: str) -> ObjectMemory:
         """A memory of the same settings that was never taught ``label``: every other instance."""
-        memory = ObjectMemory(self.matcher, self.colour_weight, self.ratio, self.size_weight,
-                              self.neighbours, self.location_features, self.random_state,
-                              self.refuse_unknown)  # fmt: skip
+        memory = self.empty_like()
         for instance in self.instances_:
             if instance.label != label:
                 memory.add(instance)

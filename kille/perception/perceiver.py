@@ -117,7 +117,7 @@ class Perception:
                 histograms do not fit this observer's bins.
         """
         directory = as_folder(directory)
-        memory = load_memory(directory, _empty_like(self.memory))
+        memory = load_memory(directory, self.memory.empty_like())
         settings = self.relations
         relations = load_relations(
             directory, RelationModel(settings.C, settings.sharpness, settings.random_state)
@@ -138,17 +138,3 @@ class Perception:
         if self.last_observation is None:
             raise PerceptionError("nothing observed yet")
         return self.last_observation
-
-
-def _empty_like(memory: ObjectMemory) -> ObjectMemory:
-    """A new, empty memory with the same hyper-parameters."""
-    return ObjectMemory(
-        matcher=memory.matcher,
-        colour_weight=memory.colour_weight,
-        size_weight=memory.size_weight,
-        ratio=memory.ratio,
-        neighbours=memory.neighbours,
-        location_features=memory.location_features,
-        random_state=memory.random_state,
-        refuse_unknown=memory.refuse_unknown,
-    )
