@@ -91,6 +91,7 @@ def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
         stop.set()
         publishing.join()
     assert listener._spinner.is_alive(), "the executor died"
+    assert listener._loop._thread.is_alive(), "the take loop died"
     late: list[Received] = []
     ended: list[Received] = []
     listener.subscribe("/kille/test/after", STRING, late.append)

@@ -23,6 +23,8 @@ import importlib
 import os
 import sys
 import threading
+from collections.abc import Callable
+from contextlib import ExitStack
 from importlib import resources
 from typing import Any
 
@@ -30,6 +32,8 @@ import rclpy
 from rclpy.context import Context
 from rclpy.exceptions import InvalidHandle
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.guard_condition import GuardCondition
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from kille.errors import WireError
@@ -106,11 +110,14 @@ class Ros2Session(Session):
         self._context = Context()
         rclpy.init(context=self._context, domain_id=wire.domain_id)
         self._node = rclpy.create_node(node, namespace=namespace or None, context=self._context)
-        # One thread takes every message and runs its callback, in order (kille's callbacks
-        # only hand messages on): rclpy's multi-threaded executor, with a pool of threads
-        # fighting for the interpreter, lost a third of 30 Hz frames and delayed the rest.
+        # One thread takes every message of kille's subscriptions and runs its callback, in
+        # order (kille's callbacks only hand messages on), on a wait set of their own; rclpy's
+        # executor serves the rest of the node (parameter and type description services) on
+        # another. rclpy's multi-threaded executor, with a pool of threads fighting for the
+        # interpreter, lost a third of 30 Hz frames and delayed the rest.
         self._taker = SerializedTaker() if supported() else None
-        self._executor = _Executor(self._taker, self._context)
+        self._loop = _TakeLoop(self._taker, self._context, f"rclpy-take-{node}")
+        self._executor = _Executor(self._loop, self._context)
         self._executor.add_node(self._node)
         self._lock = threading.Lock()
         self._gids: set[bytes] = set()
@@ -157,6 +164,7 @@ class Ros2Session(Session):
             subscription.declared = self._node.create_subscription(
                 ros_message_class(msgtype), topic, handle, ros_qos(qos), raw=True
             )
+            self._loop.add(subscription.declared, handle)
         return subscription
 
     def close(self) -> None:
@@ -165,6 +173,7 @@ class Ros2Session(Session):
             if self._closed:
                 return
             self._closed = True
+        self._loop.stop()
         self._executor.shutdown(timeout_sec=2.0)
         self._spinner.join(timeout=2.0)
         if self._taker is not None:
@@ -209,38 +218,151 @@ class Ros2Session(Session):
     def _destroy(self, subscription: Any) -> None:
         with self._lock:
             if not self._closed:
+                self._loop.remove(subscription)
                 self._node.destroy_subscription(subscription)
 
 
 class _Executor(SingleThreadedExecutor):  # type: ignore[misc]  # rclpy is untyped here
-    """rclpy's single-threaded executor, taking raw subscriptions' messages through rcl's
-    serialized take (:class:`~kille.net.rcl_take.SerializedTaker`): the message info then
-    carries the publisher's gid on Jazzy too (its rclpy leaves it out). Without a taker (an
-    rclpy older than Iron's) rclpy's own take, without the gid."""
+    """rclpy's single-threaded executor for everything of the node but what ``loop`` serves
+    (kille's subscriptions and their QoS events)."""
 
-    def __init__(self, taker: SerializedTaker | None, context: Context) -> None:
+    def __init__(self, loop: _TakeLoop, context: Context) -> None:
         super().__init__(context=context)
+        self._loop = loop
+
+    def can_execute(self, entity: Any) -> bool:
+        return not self._loop.serves(entity) and bool(super().can_execute(entity))
+
+
+WAIT_NS = 1_000_000_000
+"""The longest the take loop waits before it looks whether the context was shut down."""
+Taken = tuple[bytes, dict[str, Any]]
+
+
+class _TakeLoop:
+    """Takes the messages of raw rclpy subscriptions on a thread of its own and runs their
+    callbacks with the CDR bytes and the message info.
+
+    One rcl wait set serves as long as the subscriptions stay the same (rclpy's executor builds
+    a wait set of every entity of the node for each message it takes: about 0.4 ms of Python, the
+    interpreter held, per message); a guard condition wakes the loop when they change. Messages
+    are taken through rcl's serialized take (:class:`~kille.net.rcl_take.SerializedTaker`: the
+    info then carries the publisher's gid on Jazzy too, whose rclpy leaves it out), or without
+    a taker (an rclpy older than Iron's) through rclpy's own take, without the gid. One message
+    per ready subscription per wake, so a flood on one topic does not starve the others.
+
+    The subscriptions' QoS events (rclpy's handlers: the warning about a publisher of
+    incompatible QoS) are waited for in the same wait set: Fast DDS wakes the wait set that
+    holds a subscription's events on each of its messages, so rclpy's executor, waiting on the
+    events alone, spun once per message for nothing.
+    """
+
+    def __init__(self, taker: SerializedTaker | None, context: Context, name: str) -> None:
         self._taker = taker
+        self._context = context
+        self._guard = GuardCondition(None, None, context=context)
+        self._callbacks: dict[Any, Callable[[bytes, dict[str, Any]], None]] = {}
+        self._served: set[int] = set()
+        self._changes = 0
+        self._stopping = False
+        self._lock = threading.Lock()
+        self._thread = threading.Thread(target=self._run, name=name, daemon=True)
+        self._thread.start()
 
-    def _take_subscription(self, sub: Any) -> Any:
-        if not sub.raw or self._taker is None:
-            return super()._take_subscription(sub)
+    def add(self, subscription: Any, callback: Callable[[bytes, dict[str, Any]], None]) -> None:
+        """Take ``subscription``'s messages from now on."""
+        with self._lock:
+            self._callbacks[subscription] = callback
+            self._served |= {id(subscription), *map(id, subscription.event_handlers)}
+            self._changed()
+
+    def remove(self, subscription: Any) -> None:
+        """Take no more of ``subscription``'s messages (its handle is let go before the next
+        wait, so destroying it then completes)."""
+        with self._lock:
+            self._callbacks.pop(subscription, None)
+            self._served -= {id(subscription), *map(id, subscription.event_handlers)}
+            self._changed()
+
+    def serves(self, entity: Any) -> bool:
+        """Whether the loop waits for ``entity`` (a subscription or one of its event handlers)."""
+        return id(entity) in self._served
+
+    def stop(self) -> None:
+        """End the loop (a callback running is finished first)."""
+        with self._lock:
+            self._stopping = True
+            self._changed()
+        self._thread.join(timeout=2.0)
+        self._guard.destroy()
+
+    def _changed(self) -> None:
+        self._changes += 1
+        self._guard.trigger()
+
+    def _run(self) -> None:
+        while True:
+            with self._lock:
+                if self._stopping:
+                    return
+                callbacks, changes = dict(self._callbacks), self._changes
+            try:
+                self._serve(callbacks, changes)
+            except InvalidHandle:  # a subscription destroyed meanwhile: the next set
+                continue
+            if not self._context.ok():
+                return
+
+    def _serve(self, callbacks: dict[Any, Callable[..., None]], changes: int) -> None:
+        """Wait and take on ``callbacks``' subscriptions until they change or the context ends."""
+        events = [handler for subscription in callbacks for handler in subscription.event_handlers]
+        with ExitStack() as held:
+            for subscription in callbacks:
+                held.enter_context(subscription.handle)
+            for handler in events:
+                held.enter_context(handler)
+            held.enter_context(self._guard.handle)
+            held.enter_context(self._context.handle)
+            count = len(callbacks)
+            wait_set = _rclpy.WaitSet(count, 1, 0, 0, 0, len(events), self._context.handle)
+            while self._changes == changes and self._context.ok():
+                wait_set.clear_entities()
+                for subscription in callbacks:
+                    wait_set.add_subscription(subscription.handle)
+                for handler in events:
+                    handler.add_to_wait_set(wait_set)
+                wait_set.add_guard_condition(self._guard.handle)
+                wait_set.wait(WAIT_NS)
+                ready = wait_set.get_ready_entities("subscription")
+                for subscription, callback in callbacks.items():
+                    if subscription.handle.pointer in ready:
+                        taken = self._take(subscription)
+                        if taken is not None:
+                            callback(*taken)
+                for handler in events:
+                    if handler.is_ready(wait_set):
+                        _run_to_end(handler.execute(handler.take_data()))
+
+    def _take(self, subscription: Any) -> Taken | None:
+        """The subscription's next message and its info; None when none is waiting (or it
+        could not be taken: reported)."""
+        if self._taker is None:
+            taken: Taken | None = subscription.handle.take_message(subscription.msg_type, True)
+            return taken
         try:
-            with sub.handle:
-                taken = self._taker.take(sub.handle)
-        except InvalidHandle:  # destroyed from another thread meanwhile
+            return self._taker.take(subscription.handle)
+        except WireError as error:  # reported; the loop goes on
+            print(f"kille: {subscription.topic_name}: {error}", file=sys.stderr, flush=True)
             return None
-        except WireError as error:  # reported; the executor goes on
-            print(f"kille: {sub.topic_name}: {error}", file=sys.stderr, flush=True)
-            return None
-        if taken is None:
-            return None
-        callback = sub.callback
 
-        async def execute() -> None:
-            callback(*taken)
 
-        return execute
+def _run_to_end(coroutine: Any) -> None:
+    """Run a coroutine that never awaits (an rclpy event handler's ``execute``)."""
+    try:
+        coroutine.send(None)
+    except StopIteration:
+        return
+    coroutine.close()
 
 
 class _Ros2Subscription(Subscription):
