@@ -30,6 +30,7 @@ import zenoh
 import zenoh.ext
 
 from kille.errors import WireError
+from kille.net.allocator import keep_freed_buffers
 from kille.net.config import NetConfig
 from kille.net.wire import (
     COMMAND_QOS,
@@ -356,6 +357,7 @@ class ZenohSession(Session):
         super().__init__(config.wire, node)
         self.config = config
         self.namespace = namespace
+        keep_freed_buffers()
         self._session = zenoh.open(zenoh_config(config))
         self.zid = str(self._session.zid())
         self._entity_ids = itertools.count(1)
@@ -498,7 +500,7 @@ class _ZenohPublisher(Publisher):
         return self._gid_bytes
 
     def _send(self, message: Any, attachment: Attachment) -> None:
-        payload = self._wire.serialize(message, self.msgtype)
+        payload = self._wire.serialize_buffer(message, self.msgtype)
         self._declared.put(payload, attachment=attachment.encode())
 
 

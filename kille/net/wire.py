@@ -255,11 +255,20 @@ class WireFormat:
 
     def serialize(self, message: Any, msgtype: str) -> bytes:
         """``message`` as CDR bytes with the 4-byte header."""
+        return bytes(self.serialize_buffer(message, msgtype))
+
+    def serialize_buffer(self, message: Any, msgtype: str) -> bytearray:
+        """The CDR bytes of :meth:`serialize` in the buffer they were written to, not copied
+        (a 2 MB frame's copy into a fresh ``bytes`` cost more than writing it)."""
         self.message_class(msgtype)
         try:
-            return bytes(self.typestore.serialize_cdr(message, msgtype))
+            view = self.typestore.serialize_cdr(message, msgtype)
         except (AttributeError, TypeError, ValueError, struct.error) as error:
             raise WireError(f"cannot serialise a {msgtype}: {error}") from error
+        buffer = view.obj
+        if isinstance(buffer, bytearray) and view.nbytes == len(buffer):
+            return buffer
+        return bytearray(view)
 
     def deserialize(self, data: bytes, msgtype: str) -> Any:
         """A typed message from CDR bytes.
