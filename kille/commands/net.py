@@ -149,6 +149,10 @@ def _stop_on_signals() -> Iterator[threading.Event]:
 
 
 def _announce(what: str, session: Session) -> None:
+    """Settle the process (:func:`kille.net.process.settle`) and print the ready line."""
+    from kille.net.process import settle
+
+    settle()
     zid = getattr(session, "zid", None)  # a Zenoh session's id; an rclpy node has its name
     where = f"zid {zid}" if zid is not None else f"node {session.node}"
     print(f"kille: {what} ready, {where}", flush=True)
