@@ -13,7 +13,7 @@ import pytest
 
 from kille.net.ros2_session import Ros2Session
 from kille.net.session import Received
-from kille.net.wire import WireFormat
+from kille.net.wire import COMMAND_QOS, SENSOR_QOS, WireFormat
 
 STRING = "std_msgs/msg/String"
 WIRE = WireFormat(domain_id=int(os.environ["ROS_DOMAIN_ID"]), distro=os.environ["ROS_DISTRO"])
@@ -102,3 +102,21 @@ def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     after.put(WIRE.types[STRING](data="still there"))
     wait(lambda: late, "message after the churn", timeout=30)
     assert late[0].message.data == "still there" and not ended
+
+
+def test_the_take_loop_reports_a_publisher_of_incompatible_qos(
+    sessions: tuple[Ros2Session, Ros2Session], capfd: pytest.CaptureFixture[str]
+) -> None:
+    talker, listener = sessions
+    got: list[Received] = []
+    listener.subscribe("/kille/test/qos", STRING, got.append, COMMAND_QOS)  # reliable
+    talker.publisher("/kille/test/qos", STRING, SENSOR_QOS)  # best effort: never matched
+    reported = ""
+    deadline = time.monotonic() + 10
+    while "offering incompatible QoS" not in reported and time.monotonic() < deadline:
+        time.sleep(0.05)
+        reported += capfd.readouterr().err
+    assert "New publisher discovered on topic '/kille/test/qos', offering incompatible QoS" in (
+        reported
+    )
+    assert not any(map(listener._executor.can_execute, listener._node.subscriptions))

@@ -111,7 +111,7 @@ def _library() -> ctypes.CDLL:
 
 class SerializedTaker:
     """Takes serialized messages of rclpy subscriptions into one buffer of its own; one thread
-    at a time (an executor's), the lock guards against :meth:`close` meanwhile."""
+    at a time (a take loop's), the lock guards against :meth:`close` meanwhile."""
 
     def __init__(self) -> None:
         self._rcl = _library()

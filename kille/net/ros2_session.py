@@ -93,8 +93,8 @@ def _gid(data: Any) -> bytes:
 
 
 class Ros2Session(Session):
-    """An rclpy node of its own context, its callbacks run one at a time by a background
-    executor thread (callbacks must not wait for other messages).
+    """An rclpy node of its own context, its subscription callbacks run one at a time by a
+    background thread (:class:`_TakeLoop`; callbacks must not wait for other messages).
 
     Args:
         wire: The distro's types (``domain_id`` is ``ROS_DOMAIN_ID``; the key style is Zenoh's
