@@ -160,11 +160,20 @@ def start(arguments: list[str], command: list[str] = KILLE) -> subprocess.Popen[
     raise RuntimeError(f"kille {' '.join(arguments)} exited with {process.wait()}")
 
 
-def stop(process: subprocess.Popen[str]) -> None:
-    """SIGKILL ``process`` and remove the Fast DDS shared memory it leaves."""
+def stop(process: subprocess.Popen[str], grace: float = 0.0) -> None:
+    """Stop ``process``: SIGTERM and up to ``grace`` seconds to leave the network (its
+    endpoints then leave the graph at once), else SIGKILL; remove the Fast DDS shared memory it
+    leaves."""
     files = mapped_files(process.pid)
-    os.kill(process.pid, signal.SIGKILL)
-    process.wait()
+    if grace > 0:
+        process.terminate()
+        try:
+            process.wait(grace)
+        except subprocess.TimeoutExpired:
+            pass
+    if process.poll() is None:
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait()
     remove_unused(files)
 
 
@@ -223,9 +232,9 @@ def measure(
                 camera = CameraNode(session, source, rate)
                 clock = report_frames(session, camera, frames, processes, log)
                 report_turns(session, camera, turns, rendered, clock, log)
-                for node in nodes:
+                for node in nodes:  # so that the camera sends its frames to the listener alone
                     running.remove(node)
-                    stop(node)
+                    stop(node, grace=10.0)
                 listener = start_listener(LISTENER, transport, endpoint, shared_memory)
                 running.append(listener)
                 report_hop(
