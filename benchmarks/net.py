@@ -194,9 +194,10 @@ class DetectionClock:
 def delivered(log: Path) -> dict[int, dict[str, int]]:
     """The timed perception's log: by frame stamp, each part's arrival (ns)."""
     arrivals: dict[int, dict[str, int]] = {}
-    for line in log.read_text().splitlines():
-        part, stamp, now = line.split()
-        arrivals.setdefault(int(stamp), {})[part] = int(now)
+    for line in log.read_text().splitlines(keepends=True):
+        if line.endswith("\n"):  # not the line being written now
+            part, stamp, now = line.split()
+            arrivals.setdefault(int(stamp), {})[part] = int(now)
     return arrivals
 
 
@@ -285,7 +286,8 @@ def report_hop(
 
 def publish_with_rclpy(rendered: list[RGBDFrame], frames: int, rate: float) -> None:
     """Publish ``frames`` colour and depth images at ``rate`` with rclpy's own publisher and
-    message class, the stamp taken just before each frame's first ``publish``."""
+    message class, the stamp taken just before each frame's first ``publish`` (from this
+    process, whose glibc thresholds kille's session raised: ``kille.net.allocator``)."""
     import rclpy
     from rclpy.context import Context
     from sensor_msgs.msg import Image

@@ -310,6 +310,9 @@ class _TakeLoop:
                 self._serve(callbacks, changes)
             except InvalidHandle:  # a subscription destroyed meanwhile: the next set
                 continue
+            except Exception:  # rcl fails once the context is shut down from elsewhere
+                if self._context.ok():
+                    raise
             if not self._context.ok():
                 return
 
