@@ -247,7 +247,7 @@ def measure(
                 report_hop(peer, lambda: publish_with_rclpy(rendered, frames, rate), "rclpy")
         finally:
             for process in running:
-                stop(process)
+                stop(process, grace=10.0)  # a killed Zenoh process leaves its shared memory
 
 
 def start_listener(
