@@ -57,12 +57,6 @@ def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
     )
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="Fast DDS: after such churn one direction of endpoint discovery sometimes stalls for"
-    " good (the talker never matches any new subscription of the listener, a third participant's"
-    " it does; 7 of 120 rounds in session 5, docs/distributed.md); the executor stays alive",
-)
 def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     sessions: tuple[Ros2Session, Ros2Session],
 ) -> None:
