@@ -10,13 +10,19 @@ ranked by their best instance; a label's score is the mean of its leading run of
 ranked above any instance of another label (the paper: "if there are several top-ranking
 candidates of the same category, their category is returned with their mean recognition
 score").
+
+A memory may be read from several threads while one of them teaches (a page's views recognise
+objects while a turn learns one): every method that reads or changes the instances holds the
+memory's lock.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import functools
+import threading
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Self
+from typing import Concatenate, ParamSpec, Self, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -143,6 +149,22 @@ UNKNOWN_LOOKALIKES = 1
 category taught with the label's shape (the cup and the paint can) matches it as a new instance
 does, and would set the threshold above every new instance."""
 
+P = ParamSpec("P")
+R = TypeVar("R")
+
+
+def _locked(
+    method: Callable[Concatenate[ObjectMemory, P], R],
+) -> Callable[Concatenate[ObjectMemory, P], R]:
+    """The method, run holding the memory's lock."""
+
+    @functools.wraps(method)
+    def locked(self: ObjectMemory, /, *args: P.args, **kwargs: P.kwargs) -> R:
+        with self._lock:
+            return method(self, *args, **kwargs)
+
+    return locked
+
 
 class ObjectMemory:
     """Learn, recognise and forget objects by their stored observations.
@@ -198,9 +220,11 @@ class ObjectMemory:
         self.instances_: list[StoredInstance] = []
         self._fitted: Matcher | None = None
         self._thresholds: dict[str, tuple[dict[str, float], float]] = {}
+        self._lock = threading.RLock()
 
     # -- learning ---------------------------------------------------------------------------
 
+    @_locked
     def fit(self, observations: Sequence[Observation], labels: Sequence[str]) -> Self:
         """Forget everything, then learn each observation under its label."""
         if len(observations) != len(labels):
@@ -219,6 +243,7 @@ class ObjectMemory:
             StoredInstance(_checked_label(label), view.features, view.colour, view.size)
         )
 
+    @_locked
     def add(self, instance: StoredInstance) -> StoredInstance:
         """Store an instance as it is (loading a saved memory uses this)."""
         self.instances_.append(instance)
@@ -227,6 +252,7 @@ class ObjectMemory:
             self._fitted = self._fitted.partial_fit([instance.features.descriptors])
         return instance
 
+    @_locked
     def unlearn_last(self) -> StoredInstance:
         """Remove and return the most recently learned instance.
 
@@ -239,6 +265,7 @@ class ObjectMemory:
         self._thresholds = {}
         return self.instances_.pop()
 
+    @_locked
     def forget(self, label: str) -> int:
         """Remove every instance of ``label``; returns how many there were.
 
@@ -254,6 +281,7 @@ class ObjectMemory:
         self._thresholds = {}
         return removed
 
+    @_locked
     def rename_last(self, label: str) -> StoredInstance:
         """Give the most recently learned instance another label.
 
@@ -281,6 +309,7 @@ class ObjectMemory:
             refuse_unknown=self.refuse_unknown,
         )
 
+    @_locked
     def without(self, label: str) -> ObjectMemory:
         """A memory of the same settings that was never taught ``label``: every other instance."""
         memory = self.empty_like()
@@ -296,6 +325,7 @@ class ObjectMemory:
 
     # -- recognition ------------------------------------------------------------------------
 
+    @_locked
     def instance_scores(self, observation: Observation) -> NDArray[np.float64]:
         """Score of the observation against each stored instance, averaged over its scans."""
         per_view = [
@@ -303,6 +333,7 @@ class ObjectMemory:
         ]
         return np.mean(per_view, axis=0) if self.instances_ else np.zeros(0)
 
+    @_locked
     def recognise(self, observation: Observation) -> Recognition:
         """The best label for the observation, with the full ranking and the object's location."""
         if not self.instances_:
@@ -319,6 +350,7 @@ class ObjectMemory:
             threshold = self.unknown_threshold(label, runner_up, shaped)
         return Recognition(label, score, ranking, location, threshold)
 
+    @_locked
     def unknown_threshold(
         self, label: str, runner_up: str | None = None, size_agrees: bool = False
     ) -> float:
@@ -375,6 +407,7 @@ class ObjectMemory:
                 others[instance.label] = max(others.get(instance.label, 0.0), best)
         return others, float(min([UNKNOWN_CEILING, *own]))
 
+    @_locked
     def reliability(self, label: str) -> Reliability:
         """Leave-one-out recognition of the label's instances by the rest of the memory.
 

@@ -1,3 +1,6 @@
+import threading
+import time
+
 import numpy as np
 import pytest
 from perception_frames import observe
@@ -251,3 +254,39 @@ def test_a_memory_without_a_label_is_one_never_taught_it(taught, probes):
     assert (untaught.colour_weight, untaught.size_weight) == (0.1, 0.1)
     assert not untaught.refuse_unknown and memory.labels == sorted(taught)  # the original stays
     assert untaught.recognise(probes["cup"]).label != "cup"
+
+
+def test_recognising_on_another_thread_while_teaching_sees_a_whole_memory(taught, probes):
+    # a page's views recognise objects at a high rate while a turn teaches: every reading sees
+    # the memory before or after a change, never half way (a matcher of N instances beside
+    # N + 1 of them failed with "operands could not be broadcast together")
+    memory = ObjectMemory()
+    memory.learn(taught["cup"], "cup")
+    stop, errors, labels = threading.Event(), [], set()
+
+    def read() -> None:
+        while not stop.is_set():
+            try:
+                recognition = memory.recognise(probes["book"])
+                labels.update(name for name, _ in recognition.ranking)
+                memory.unknown_threshold("cup")
+            except Exception as error:  # noqa: BLE001 (the test reports every failure)
+                errors.append(repr(error))
+            time.sleep(0.0005)
+
+    reader = threading.Thread(target=read)
+    reader.start()
+    try:
+        for _ in range(3):
+            for label, observation in taught.items():
+                memory.learn(observation, label)
+                time.sleep(0.003)
+            memory.forget("car")
+            memory.rename_last("teddy")
+            memory.unlearn_last()
+    finally:
+        stop.set()
+        reader.join(timeout=30)
+    assert not errors, errors[:3]
+    assert labels >= {"cup", "book"}
+    assert memory.recognise(probes["book"]).label == "book"

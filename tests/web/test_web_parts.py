@@ -240,3 +240,43 @@ def test_a_typed_view_gives_way_to_the_utterance() -> None:
         assert looked is not None and looked["segments"]
     finally:
         session.close()
+
+
+def test_the_views_read_the_memory_while_a_turn_teaches() -> None:
+    # what the page's views read of the object memory (the labels of the table's objects, a
+    # taught noun's colours), at a high rate on a thread of their own while turns teach
+    from kille.perception.learned_nouns import LearnedNouns
+    from kille.web.session import _context, open_session
+
+    session = open_session("synthetic:tabletop", open_backend, scans=1, fps=5)
+    stop, errors, seen = threading.Event(), [], set()
+    reads = [0]
+    frame = session.camera.read()
+    segmenter = session.segmenter
+    table = list(segmenter.segments(segmenter.prepare(frame)))
+    context = _context(segmenter, frame)
+
+    def look() -> None:
+        learned = LearnedNouns(session.agent.perception)
+        while not stop.is_set():
+            try:
+                for segment in table:
+                    seen.update(learned.scores(frame, segment))
+                    views.noun_colours(context, "cup", session.agent.searches.learned)
+                    reads[0] += 1
+            except Exception as error:  # noqa: BLE001 (the test reports every failure)
+                errors.append(repr(error))
+
+    looker = threading.Thread(target=look)
+    try:
+        looker.start()
+        for name in ("cup", "book", "car", "shoe", "cap", "banana"):
+            session.submit(lambda n=name: session.scene("show", f"{n}-1")).result(timeout=60)  # type: ignore[misc]
+            turn = session.submit(lambda n=name: session.say(f"This is a {n}.")).result(timeout=60)  # type: ignore[misc]
+            assert turn is not None and turn["replies"] == [f"OK, I learned a {name}."]
+    finally:
+        stop.set()
+        looker.join(timeout=30)
+        session.close()
+    assert not errors, errors[:3]
+    assert reads[0] > 20 and {"cup", "book", "banana"} <= seen
