@@ -39,6 +39,7 @@ from kille.net.remote_actions import RemoteActions
 from kille.net.session import Publisher, Received, Session
 from kille.net.topics import (
     DIALOGUE_EVENT,
+    DIALOGUE_FEEDBACK,
     DIALOGUE_HEAR,
     DIALOGUE_HEAR_NBEST,
     DIALOGUE_HEAR_WORD,
@@ -129,6 +130,7 @@ class DialogueNode:
         self._turns: Publisher | None = None
         self._commands: Publisher | None = None
         self._state: Publisher | None = None
+        self._feedback: Publisher | None = None
 
     def start(self) -> DialogueNode:
         """Declare the topics and start answering; returns self."""
@@ -136,6 +138,9 @@ class DialogueNode:
         self._turns = self.session.publisher(DIALOGUE_TURN.name, STRING, DIALOGUE_TURN.qos)
         self._commands = self.session.publisher(ROBOT_COMMAND.name, STRING, ROBOT_COMMAND.qos)
         self._state = self.session.publisher(DIALOGUE_STATE.name, STRING, DIALOGUE_STATE.qos)
+        self._feedback = self.session.publisher(
+            DIALOGUE_FEEDBACK.name, STRING, DIALOGUE_FEEDBACK.qos
+        )
         self.session.subscribe(
             PERCEPTION_LABELS.name, STRING, self._on_labels, PERCEPTION_LABELS.qos
         )
@@ -187,9 +192,15 @@ class DialogueNode:
             for piece in words_of(word):
                 self._words.append(piece)
                 early += self.agent.hear(piece)
-        assert self._say is not None
+            heard = " ".join(self._words)
+        assert self._say is not None and self._feedback is not None
+        string = self.session.wire.types[STRING]
         for reply in early:  # "I do not see any purple object." before the utterance ends
-            self._say.put(self.session.wire.types[STRING](data=reply))
+            self._say.put(string(data=reply))
+            document: dict[str, Any] = {"text": reply, "heard": heard}
+            if source is not None:
+                document["reply_to"] = source.as_json()
+            self._feedback.put(string(data=json.dumps(document)))
         return None
 
     def _command(self, instruction: Instruction) -> str:

@@ -61,6 +61,10 @@ DIALOGUE_HEAR_NBEST = Topic("/kille/hear/nbest", STRING, COMMAND_QOS)
 words of an utterance are pending it ends that utterance, its words being the best hypothesis."""
 DIALOGUE_SAY = Topic("/kille/say", STRING, COMMAND_QOS)
 """What the agent says, one reply per message."""
+DIALOGUE_FEEDBACK = Topic("/kille/dialogue/feedback", STRING, COMMAND_QOS)
+"""What the agent says before an utterance heard word by word ends ("I do not see any purple
+object."), as JSON ``{"text", "heard", "reply_to"}``: the reply (also on :data:`DIALOGUE_SAY`),
+the words heard so far and the word message it answers (as a turn's ``reply_to``)."""
 DIALOGUE_TURN = Topic("/kille/dialogue/turn", STRING, COMMAND_QOS)
 """Each turn as JSON: ``{"user": ..., "act": ..., "replies": [...]}``."""
 DIALOGUE_STATE = Topic(

@@ -4,8 +4,11 @@ Two ways. With the backend spec :data:`CAMERA_NODE` the agent runs in the web pr
 frames a ``kille node camera`` publishes (:func:`camera_node_opener`). With ``--dialogue``
 (:class:`RemoteDialogue`) no agent runs here: the page watches and talks to a ``kille node
 dialogue`` — every turn on ``/kille/dialogue/turn`` (whoever spoke: a console, a speech node or
-this page), the information state on ``/kille/dialogue/state``, the camera node's frames — and
-what is typed goes to ``/kille/hear`` (an n-best list to ``/kille/hear/nbest``).
+this page), the information state on ``/kille/dialogue/state``, the camera node's frames, what
+the agent says before an utterance ends on ``/kille/dialogue/feedback`` — and what is typed goes
+word by word to ``/kille/hear/word`` as it is typed (so the node hears it as it would a
+recogniser, and may answer early), an utterance ending there (one not typed in the page, such as
+a pasted one, goes whole to ``/kille/hear``; an n-best list to ``/kille/hear/nbest``).
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+from kille.agent.agent import MAX_WORDS
 from kille.agent.console import NBEST
 from kille.backends.base import Backend
 from kille.engine.console import parse_nbest
@@ -23,12 +27,16 @@ from kille.errors import KilleError
 from kille.net.network_camera import NetworkCamera
 from kille.net.session import Received, Session
 from kille.net.topics import (
+    DIALOGUE_FEEDBACK,
     DIALOGUE_HEAR,
     DIALOGUE_HEAR_NBEST,
+    DIALOGUE_HEAR_WORD,
     DIALOGUE_STATE,
     DIALOGUE_TURN,
+    REVOKE_WORD,
     STRING,
 )
+from kille.parser.incremental import words_of
 from kille.web.camera import SharedCamera
 from kille.web.session import DIALOGUE_KEPT, MAX_TEXT, Message, PageSession
 
@@ -75,12 +83,43 @@ class RemoteDialogue(PageSession):
         self._requests: dict[tuple[str, int], tuple[object, float, Any]] = {}
         self._hear = network.publisher(DIALOGUE_HEAR.name, STRING, DIALOGUE_HEAR.qos)
         self._nbest = network.publisher(DIALOGUE_HEAR_NBEST.name, STRING, DIALOGUE_HEAR_NBEST.qos)
+        self._word = network.publisher(DIALOGUE_HEAR_WORD.name, STRING, DIALOGUE_HEAR_WORD.qos)
+        self._sent: list[str] = []
+        """The words typed here that the node is hearing (on the worker's thread)."""
+        self._words_ended = threading.Event()
+        """Set when the node ended those words itself (someone else spoke meanwhile)."""
         network.subscribe(DIALOGUE_TURN.name, STRING, self._on_turn, DIALOGUE_TURN.qos)
         network.subscribe(DIALOGUE_STATE.name, STRING, self._on_state, DIALOGUE_STATE.qos)
+        network.subscribe(
+            DIALOGUE_FEEDBACK.name, STRING, self._on_feedback, DIALOGUE_FEEDBACK.qos
+        )
+
+    def _follow(self, text: str) -> None:
+        """The words typed so far go to the node as from a recogniser: those changed since are
+        taken back (``<revoke>``), the new ones sent (nothing while no node listens)."""
+        if self._word.has_subscribers():
+            self._send_words(words_of(text)[:MAX_WORDS])
+
+    def _send_words(self, words: list[str]) -> None:
+        """Bring the words the node hears from this page to ``words``."""
+        if self._words_ended.is_set():
+            self._words_ended.clear()
+            self._sent = []
+        kept = 0
+        for sent, word in zip(self._sent, words, strict=False):
+            if sent != word:
+                break
+            kept += 1
+        for message in [REVOKE_WORD] * (len(self._sent) - kept) + words[kept:]:
+            self._word.put(self.network.wire.types[STRING](data=message))
+        self._sent = list(words)
 
     def say(self, text: str, request: object = None) -> Message:
         """Send ``text`` to the dialogue node (an n-best list, in the console's syntax, to its
-        n-best topic) and wait for its turn, which every page was sent on arrival.
+        n-best topic) and wait for its turn, which every page was sent on arrival. While the node
+        hears the words typed, the utterance ends there: the words changed since are taken
+        back, the rest sent, then the empty word (the turn's utterance is the words as heard);
+        an n-best list takes them all back first.
 
         Raises:
             KilleError: Too long, a bad n-best list, no dialogue node listening, no turn in
@@ -90,8 +129,16 @@ class RemoteDialogue(PageSession):
             raise KilleError(
                 f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})"
             )
+        with self._typing_lock:
+            self._typing = None  # a typed view still waiting would send its words again
         nbest = parse_nbest(text) if NBEST.search(text) else None
         publisher, data = (self._nbest, json.dumps(nbest)) if nbest else (self._hear, text)
+        if self._sent and not self._words_ended.is_set():  # the node is hearing the words typed
+            words = [] if nbest else words_of(text)[:MAX_WORDS]
+            self._send_words(words)
+            if words:
+                publisher, data = self._word, ""  # ends the utterance
+        self._sent = []
         if not publisher.wait_for_subscribers(LISTENER_WAIT):
             raise KilleError(f"nobody listens on {publisher.topic}: is a dialogue node running?")
         with self._arrived:
@@ -149,6 +196,9 @@ class RemoteDialogue(PageSession):
             return
         with self._arrived:
             key = _reply_key(document)
+            ours = key[0] == self._word.gid.hex() and key not in self._waiting
+            if ours and "error" not in document:
+                self._words_ended.set()  # someone spoke while words were typed here
             request, started, nbest = self._requests.get(key, (None, None, None))
             message = self._message(document, request, started, nbest)
             if message["type"] == "turn":
@@ -160,6 +210,27 @@ class RemoteDialogue(PageSession):
                 self._arrived.notify_all()
         if message["type"] == "turn":
             self.emit(self.state())
+
+    def _on_feedback(self, received: Received) -> None:
+        """What the node said before an utterance ended (anyone's): into the dialogue, to every
+        page."""
+        try:
+            document = json.loads(received.message.data)
+        except json.JSONDecodeError:
+            return
+        if not isinstance(document, dict) or not isinstance(document.get("text"), str):
+            return
+        heard = document.get("heard")
+        line = {
+            "speaker": "kille",
+            "text": document["text"],
+            "act": "early",
+            "heard": heard if isinstance(heard, str) else "",
+        }
+        with self._arrived:
+            self.dialogue.append(line)
+            del self.dialogue[:-DIALOGUE_KEPT]
+        self.emit({"type": "feedback"} | line)
 
     def _on_state(self, received: Received) -> None:
         try:

@@ -26,6 +26,7 @@ from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import (
     CAMERA_RGB,
+    DIALOGUE_FEEDBACK,
     DIALOGUE_SAY,
     DIALOGUE_TURN,
     PERCEPTION_LABELS,
@@ -239,6 +240,10 @@ def test_instructions_are_published_and_early_feedback_is_said(
         ROBOT_COMMAND.name, STRING, lambda r: commands.append(json.loads(r.message.data))
     )
     listener.subscribe(DIALOGUE_SAY.name, STRING, lambda r: said.append(r.message.data))
+    early: list[dict[str, object]] = []
+    listener.subscribe(
+        DIALOGUE_FEEDBACK.name, STRING, lambda r: early.append(json.loads(r.message.data))
+    )
     turn = dialogue.answer("Pick up the biggest object.")
     assert turn.replies == ("I am picking up the biggest object.",)
     (command,) = commands
@@ -246,6 +251,8 @@ def test_instructions_are_published_and_early_feedback_is_said(
     for word in ("do", "you", "see", "the", "purple"):
         dialogue.hear(word)
     assert said[-1] == "I do not see any purple object."
+    (feedback,) = early  # the early reply alone, with the words heard so far
+    assert feedback == {"text": said[-1], "heard": "do you see the purple"}
     dialogue.hear("<revoke>")
     dialogue.hear("object")
     turn_heard = dialogue.hear("")

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -146,3 +147,46 @@ def test_the_page_watches_and_talks_to_a_dialogue_node(nodes: InProcessBus) -> N
         ]
         frames = client.get("/camera.jpg")
         assert frames.status_code == 200 and frames.content[:3] == b"\xff\xd8\xff"
+
+
+def test_a_dialogue_nodes_early_feedback_shows_as_the_words_are_typed(
+    nodes: InProcessBus,
+) -> None:
+    pytest.importorskip("httpx2")
+    from starlette.testclient import TestClient
+
+    session = RemoteDialogue(InProcessSession(nodes, "kille_web"), fps=5)
+    console = ConsoleClient(InProcessSession(nodes, "console"), timeout=60)
+    with TestClient(create_app(session)) as client, client.websocket_connect("/ws") as socket:
+        receive_until(socket, lambda m: m["type"] == "state")
+        # the words go to the node as they are typed: nothing purple is in view
+        socket.send_text(json.dumps({"type": "typing", "text": "do you see the purp"}))
+        socket.send_text(json.dumps({"type": "typing", "text": "do you see the purple "}))
+        feedback = receive_until(socket, lambda m: m["type"] == "feedback")
+        assert feedback["text"] == "I do not see any purple object."
+        assert feedback["heard"] == "do you see the purple" and feedback["act"] == "early"
+        # typed again: the changed words are taken back, and the utterance ends at the node
+        socket.send_text(json.dumps({"type": "typing", "text": "do you see the red obj"}))
+        say = {"type": "say", "text": "Do you see the red object on the right?", "id": 7}
+        socket.send_text(json.dumps(say))
+        turn = receive_until(socket, lambda m: m["type"] == "turn")
+        assert turn["request"] == 7 and turn["user"] == "do you see the red object on the right"
+        assert turn["replies"] == ["Yes, I see the red object on the right."]
+        dialogue = client.get("/api/state").json()["dialogue"]
+        assert [(line["speaker"], line["act"]) for line in dialogue[:2]] == [
+            ("kille", "early"),
+            ("user", "AskSee(def,[red,right],object)"),
+        ]
+        # someone else speaks while words are typed here: the node ends them first, and the
+        # page's utterance then goes whole
+        socket.send_text(json.dumps({"type": "typing", "text": "where are the"}))
+        deadline = time.monotonic() + 30
+        while session._sent != ["where", "are", "the"] and time.monotonic() < deadline:
+            time.sleep(0.01)  # sent (the in-process bus queues them at the node at once)
+        assert console.say("Hello.")
+        socket.send_text(json.dumps({"type": "say", "text": "Where are the objects?", "id": 8}))
+        turn = receive_until(socket, lambda m: m["type"] == "turn" and m["request"] == 8)
+        assert turn["user"] == "Where are the objects?" and turn["replies"]
+        dialogue = client.get("/api/state").json()["dialogue"]
+        users = [line["text"] for line in dialogue if line["speaker"] == "user"]
+        assert users[-3:] == ["where are the", "Hello.", "Where are the objects?"]
