@@ -67,6 +67,8 @@ last word and Enter follow at once, so with fast typing the utterance arrives wh
 before it is still being grounded."""
 IDLE = 3.0
 """Seconds the idle frame rate is counted over."""
+TARGET = 0.1
+"""Seconds a turn's reply may take in the page beyond the console's time for the same turn."""
 
 DRIVER = """
 // The benchmark's session, played by the page itself (as page_session does through Selenium).
@@ -318,9 +320,11 @@ def main() -> None:
         f"max {1000 * max(cpu_differences):+.0f} ms"
     )
     print(f"the console while a pump reads frames:    {ms(pumped)}")
+    over = sum(difference > TARGET for difference in differences)
     print(
         f"page minus console, per turn: median {1000 * statistics.median(differences):+.0f} ms, "
-        f"max {1000 * max(differences):+.0f} ms (target: within 100 ms)"
+        f"max {1000 * max(differences):+.0f} ms; {over} of {len(differences)} turns over "
+        f"{1000 * TARGET:.0f} ms (target: none)"
     )
 
 

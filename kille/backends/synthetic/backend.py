@@ -9,7 +9,7 @@ the focus area (the one shown before goes back to its place), :meth:`~SyntheticB
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -59,6 +59,7 @@ class SyntheticBackend(Backend):
         self._lighting = self.scene.lighting
         self._jitter = (0.0, 0.0)
         self._frame_index = 0
+        self._last: _Clean | None = None
 
     @property
     def focused(self) -> str | None:
@@ -181,13 +182,28 @@ class SyntheticBackend(Backend):
             poses[self._focused] = self._jittered(poses[self._focused], index)
         if self._focused is not None and self._hand is not None:
             poses[self._hand] = self._hand_pose(self._focused, poses[self._focused])
-        rendering = self._renderer.render(poses, self._lighting)
+        clean = self._clean(poses)
         rng = np.random.default_rng([self.scene.seed, _NOISE_STREAM, index])
-        depth = self._sensor.depth(rendering.depth, rng)
-        rgb = self._sensor.colour(rendering.rgb, rng, index, self._moving(rendering))
+        depth = self._sensor.depth(clean.rendering.depth, rng)
+        rgb = self._sensor.colour(clean.rendering.rgb, rng, index, clean.moving)
         k = self.scene.camera.intrinsics
         timestamp = index / self.scene.camera.fps
-        return RGBDFrame(rgb, depth, k, timestamp, self._ground_truth(rendering, poses))
+        truth = clean.truth | {"poses": poses, "centres": clean.centres}
+        return RGBDFrame(rgb, depth, k, timestamp, truth)
+
+    def _clean(self, poses: dict[str, Pose]) -> _Clean:
+        """The clean rendering of the objects at ``poses`` in the current light, with what it
+        shows; the last one again while nothing changed (a still scene is cast once: the
+        sensor's noise is drawn for every frame all the same)."""
+        key = (poses, self._lighting, self._focused, self._hand)
+        if self._last is None or self._last.key != key:
+            rendering = self._renderer.render(poses, self._lighting)
+            for array in (rendering.rgb, rendering.depth, rendering.labels):
+                array.flags.writeable = False  # shared by the frames of a still scene
+            centres = {key: self._renderer.camera_point(p.position) for key, p in poses.items()}
+            truth = self._ground_truth(rendering)
+            self._last = _Clean(key, rendering, self._moving(rendering), truth, centres)
+        return self._last
 
     def _jittered(self, pose: Pose, index: int) -> Pose:
         rng = np.random.default_rng([self.scene.seed, _JITTER_STREAM, index])
@@ -224,22 +240,24 @@ class SyntheticBackend(Backend):
             moving |= rendering.labels == ids.index(self._hand) + 1
         return moving
 
-    def _ground_truth(self, rendering: Rendering, poses: dict[str, Pose]) -> dict[str, object]:
+    def _ground_truth(self, rendering: Rendering) -> dict[str, object]:
+        """What the rendering shows (its arrays read-only: the frames of a still scene share
+        them); the poses and centres are each frame's."""
         ids = tuple(o.id for o in self.scene.objects)
         counts = np.bincount(rendering.labels.ravel(), minlength=len(ids) + 1)
         visible = tuple(ids[label - 1] for label in np.flatnonzero(counts[1:]) + 1)
+        masks = {object_id: rendering.labels == ids.index(object_id) + 1 for object_id in visible}
+        transform = camera_to_world(self.scene.camera)
+        for array in (*masks.values(), transform):
+            array.flags.writeable = False
         return {
             "ids": visible,
             "labels": rendering.labels,
             "label_ids": ids,
-            "masks": {
-                object_id: rendering.labels == ids.index(object_id) + 1 for object_id in visible
-            },
-            "poses": poses,
-            "centres": {key: self._renderer.camera_point(p.position) for key, p in poses.items()},
+            "masks": masks,
             "categories": {o.id: o.category for o in self.scene.objects},
             "focus": self._focused,
-            "camera_to_world": camera_to_world(self.scene.camera),
+            "camera_to_world": transform,
         }
 
     def _present_pose(self, object_id: str) -> Pose:
@@ -261,6 +279,17 @@ class SyntheticBackend(Backend):
             self._focused = None
         self._homes[object_id] = pose
         self._poses[object_id] = pose
+
+
+@dataclass(frozen=True, eq=False)
+class _Clean:
+    """A clean rendering and what it shows, for the frames of a still scene."""
+
+    key: tuple[object, ...]
+    rendering: Rendering
+    moving: NDArray[np.bool_] | None
+    truth: dict[str, object]
+    centres: dict[str, tuple[float, float, float]]
 
 
 def backend_from_spec(spec: BackendSpec, base_dir: Path | None) -> SyntheticBackend:

@@ -148,6 +148,37 @@ def test_frames_are_deterministic_given_the_seed() -> None:
     assert not np.array_equal(a.depth, c.depth, equal_nan=True)
 
 
+def test_a_still_scene_is_cast_once_and_its_frames_still_differ_by_the_sensor() -> None:
+    backend = SyntheticBackend("small", seed=3).open()
+    backend.show("cup-1")
+    first, second = backend.read(), backend.read()
+    labels = first.ground_truth["labels"]
+    assert second.ground_truth["labels"] is labels  # not cast again
+    assert not labels.flags.writeable and not first.ground_truth["masks"]["cup-1"].flags.writeable  # type: ignore[attr-defined,index]
+    assert not np.array_equal(first.rgb, second.rgb)  # the noise is every frame's own
+    assert not np.array_equal(first.depth, second.depth, equal_nan=True)
+    # the same frames as a backend casting each frame anew
+    fresh = SyntheticBackend("small", seed=3).open()
+    fresh.show("cup-1")
+    fresh.read()
+    fresh._last = None  # forget the cast: frame 1 cast from nothing
+    again = fresh.read()
+    assert np.array_equal(again.rgb, second.rgb)
+    assert np.array_equal(again.depth, second.depth, equal_nan=True)
+    # a change is seen at once: moved, relit, shown
+    backend.move("book-1", 0.05, 0.0)
+    moved = backend.read()
+    assert not np.array_equal(
+        moved.ground_truth["masks"]["book-1"], first.ground_truth["masks"]["book-1"]
+    )  # type: ignore[index]
+    assert moved.ground_truth["poses"]["book-1"] != first.ground_truth["poses"]["book-1"]  # type: ignore[index]
+    backend.relight(intensity=0.2)
+    assert backend.read().rgb.mean() < moved.rgb.mean() - 5
+    backend.show(None)
+    shown = backend.read().ground_truth
+    assert shown["focus"] is None and shown["labels"] is not labels
+
+
 def test_jitter_moves_the_presented_object_a_little(small: SyntheticBackend) -> None:
     small.show("book-1")
     small.jitter(0.01, 3)
