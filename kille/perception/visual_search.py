@@ -149,7 +149,6 @@ class SearchManager:
         self._searches: dict[int, _Search] = {}
         self._next_id = 1
         self._preparation_seconds = 0.0
-        self._prepared: PreparedFrame | None = None
         self._context: FrameContext | None = None
 
     def fresh_copy(self) -> SearchManager:
@@ -283,10 +282,9 @@ class SearchManager:
         Raises:
             PerceptionError: No frame was processed yet.
         """
-        if self._prepared is None:
+        context = self._context  # the last frame's, with what its searches computed
+        if context is None:
             raise PerceptionError("no frame processed yet")
-        prepared = self._prepared
-        context = FrameContext(prepared.frame, prepared.plane, prepared.stride, prepared.above)
         words = [w for w in self.config.operators if self.config.processor_of(w) == processor]
         ranked = [(w, self.config.operators[w]().confidence(context, token.segment)) for w in words]
         return sorted(ranked, key=lambda pair: -pair[1])
@@ -295,7 +293,6 @@ class SearchManager:
         """Run every search on the frame, then judge their relations to each other's tokens."""
         start = time.thread_time()
         prepared = self._segmenter.prepare(frame)
-        self._prepared = prepared
         self._preparation_seconds = time.thread_time() - start
         context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
         self._context = context
