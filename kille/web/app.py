@@ -277,7 +277,10 @@ async def _receive(client: Client, session: PageSession) -> None:
 
 async def _send(client: Client, session: PageSession) -> None:
     """Send the page its messages and each new frame (the newest only: a slow page skips).
-    Images are encoded off the event loop, so a reply never waits for one."""
+    Images are encoded off the event loop, so a reply never waits for one; while the agent
+    answers an utterance (:attr:`~kille.web.session.PageSession.turn_running`) the frames it
+    reads wait, the newest going with its reply, so that neither this process nor the browser
+    spends the turn's time on images."""
     socket = client.socket
     try:
         while True:
@@ -288,7 +291,7 @@ async def _send(client: Client, session: PageSession) -> None:
                 return
             await _send_messages(client, session)
             latest = session.latest
-            if latest is not None and latest.seq > client.frames_sent:
+            if latest is not None and latest.seq > client.frames_sent and not session.turn_running:
                 depth = latest.seq // DEPTH_EVERY > client.frames_sent // DEPTH_EVERY
                 client.frames_sent = latest.seq
                 for which, kind in (("camera", b"C"), ("depth", b"D"))[: 2 if depth else 1]:

@@ -79,7 +79,8 @@ TYPED_PROBABILITY = re.compile(r"\(\s*[-+]?[\d.eE+-]*\s*\)?\s*$")
 STEP_POLL = 0.005
 """Seconds between a view's looks for a waiting turn while a long step runs."""
 TURN_PAUSE = 0.25
-"""Seconds of a turn during which the frame pump stands aside (a longer turn streams again)."""
+"""Seconds of a turn during which the frame pump stands aside and no frame is sent to the pages
+(a longer turn streams again)."""
 DELIVERY_WAIT = 0.05
 """Seconds the worker waits at most for a turn's message to be sent before going on."""
 
@@ -380,9 +381,9 @@ class WebSession(PageSession):
 
         ``text`` with probabilities is a recogniser's n-best list, as in the console
         (``this is a cup (0.6) ; this is a car (0.3)``: :func:`~kille.engine.console.parse_nbest`).
-        While the agent answers, the frame pump reads no frames (for up to :data:`TURN_PAUSE`
-        seconds): the frames the agent reads still reach the page, and the reply does not wait
-        for frames rendered or read beside it."""
+        While the agent answers, the frame pump reads no frames and the pages are sent none
+        (for up to :data:`TURN_PAUSE` seconds; the newest frame the agent read goes with the
+        reply), so the reply does not wait for frames read, sent or shown beside it."""
         if len(text) > MAX_TEXT:
             raise KilleError(
                 f"an utterance of {len(text)} characters is too long (at most {MAX_TEXT})"

@@ -280,3 +280,39 @@ def test_the_views_read_the_memory_while_a_turn_teaches() -> None:
         session.close()
     assert not errors, errors[:3]
     assert reads[0] > 20 and {"cup", "book", "banana"} <= seen
+
+
+def test_frames_read_while_a_turn_runs_go_with_its_reply() -> None:
+    import asyncio
+    from types import SimpleNamespace
+
+    from kille.web.app import Client, _send
+
+    sent: list[object] = []
+
+    class Socket:
+        async def send_text(self, text: str) -> None:
+            sent.append(text)
+
+        async def send_bytes(self, data: bytes) -> None:
+            sent.append(data)
+
+    async def play() -> None:
+        session = SimpleNamespace(latest=None, turn_running=True, delivered=threading.Event())
+        client = Client(Socket())  # type: ignore[arg-type]
+        sender = asyncio.create_task(_send(client, session))  # type: ignore[arg-type]
+        session.latest = SimpleNamespace(seq=2, camera=b"jpeg", depth=b"depth")
+        client.wake.set()  # a frame the agent read in its turn: it waits
+        await asyncio.sleep(0.05)
+        assert sent == []
+        session.turn_running = False
+        client.push({"type": "turn"})  # the reply, then the newest frame
+        for _ in range(100):
+            if len(sent) == 3:
+                break
+            await asyncio.sleep(0.01)
+        sender.cancel()
+        assert sent == ['{"type": "turn"}', b"Cjpeg", b"Ddepth"]
+        assert session.delivered.is_set()
+
+    asyncio.run(play())
