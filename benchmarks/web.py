@@ -321,10 +321,12 @@ def main() -> None:
     )
     print(f"the console while a pump reads frames:    {ms(pumped)}")
     over = sum(difference > TARGET for difference in differences)
+    utterances = [value for kind, value in SESSION if kind == "user"] * args.rounds
+    worst = utterances[differences.index(max(differences))]
     print(
         f"page minus console, per turn: median {1000 * statistics.median(differences):+.0f} ms, "
-        f"max {1000 * max(differences):+.0f} ms; {over} of {len(differences)} turns over "
-        f"{1000 * TARGET:.0f} ms (target: none)"
+        f"max {1000 * max(differences):+.0f} ms ({worst!r}); {over} of {len(differences)} turns "
+        f"over {1000 * TARGET:.0f} ms (target: none)"
     )
 
 
