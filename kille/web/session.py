@@ -285,7 +285,7 @@ class PageSession(ABC):
             table = []
         for number, segment in enumerate(table, start=1):
             self._give_way()
-            label, score = self._table_label(frame, segment)
+            label, score = self._step(lambda: self._table_label(frame, segment))  # noqa: B023
             name = views.name_of(frame, segment, f"seg-{number}")
             outlines.append(views.outline(segment, name, "table", label, score))
         self._give_way()
