@@ -7,8 +7,9 @@ dialogue`` — every turn on ``/kille/dialogue/turn`` (whoever spoke: a console,
 this page), the information state on ``/kille/dialogue/state``, the camera node's frames, what
 the agent says before an utterance ends on ``/kille/dialogue/feedback`` — and what is typed goes
 word by word to ``/kille/hear/word`` as it is typed (so the node hears it as it would a
-recogniser, and may answer early), an utterance ending there (one not typed in the page, such as
-a pasted one, goes whole to ``/kille/hear``; an n-best list to ``/kille/hear/nbest``).
+recogniser, and may answer early), the utterance ending there (one the node was not hearing as it
+was typed, such as one posted to ``/api/message`` or typed while someone else spoke to the node,
+goes whole to ``/kille/hear``; an n-best list to ``/kille/hear/nbest``).
 """
 
 from __future__ import annotations
