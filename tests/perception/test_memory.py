@@ -256,6 +256,7 @@ def test_a_memory_without_a_label_is_one_never_taught_it(taught, probes):
     assert untaught.recognise(probes["cup"]).label != "cup"
 
 
+@pytest.mark.slow  # a soak: teaching while another thread reads
 def test_recognising_on_another_thread_while_teaching_sees_a_whole_memory(taught, probes):
     # a page's views recognise objects at a high rate while a turn teaches: every reading sees
     # the memory before or after a change, never half way (a matcher of N instances beside

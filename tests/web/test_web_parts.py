@@ -242,6 +242,7 @@ def test_a_typed_view_gives_way_to_the_utterance() -> None:
         session.close()
 
 
+@pytest.mark.slow  # a soak: teaching while another thread reads
 def test_the_views_read_the_memory_while_a_turn_teaches() -> None:
     # what the page's views read of the object memory (the labels of the table's objects, a
     # taught noun's colours), at a high rate on a thread of their own while turns teach
