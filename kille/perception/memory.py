@@ -18,11 +18,13 @@ memory's lock.
 
 from __future__ import annotations
 
+import collections.abc
 import functools
 import threading
-from collections.abc import Callable, Sequence
+import typing
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Concatenate, ParamSpec, Self, TypeVar
+from typing import Self
 
 import numpy as np
 from numpy.typing import NDArray
@@ -149,13 +151,12 @@ UNKNOWN_LOOKALIKES = 1
 category taught with the label's shape (the cup and the paint can) matches it as a new instance
 does, and would set the threshold above every new instance."""
 
-P = ParamSpec("P")
-R = TypeVar("R")
+P = typing.ParamSpec("P")
+R = typing.TypeVar("R")
+Method = collections.abc.Callable[typing.Concatenate["ObjectMemory", P], R]
 
 
-def _locked(
-    method: Callable[Concatenate[ObjectMemory, P], R],
-) -> Callable[Concatenate[ObjectMemory, P], R]:
+def _locked(method: Method[P, R]) -> Method[P, R]:
     """The method, run holding the memory's lock."""
 
     @functools.wraps(method)
