@@ -23,10 +23,37 @@ models:
           - if:
               not: {var: a_u, equals: "(AskSee|Mention|AskExists|AssertExists|AskProperty|AssertProperty|AskRelation|AskAttribute|Instruct|Count|AskWhich|AskWhichIs|AskCompare|AssertCompare|AskWhat|AskWhere)(*)"}
             then: []
-          - if: {var: a_u, equals: "(AskWhere(*,[],*)|AskWhat(dem,*))"}
+          - if: {var: a_u, equals: "(AskWhere((def|indef|all),[],*)|AskWhat(dem,*))"}
             then: []
           - if: {var: search_outcome, equals: no-view}
             then: {util: 1, set: {u_m: "I cannot make out the table and what stands on it."}}
+          # the object in focus ("this", "it"): held up or shown, else the one meant on the table
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "AskAttribute(*)"}, {var: search_outcome, equals: found}, {var: search_attribute, equals: "{V}"}]
+            then: {util: 1, set: {u_m: "It is {V}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: search_outcome, equals: found}, {var: search_choice, equals: "{V}"}]
+            then: {util: 1, set: {u_m: "It is {V}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: search_outcome, equals: found}, {var: search_neither, equals: "{A}"}, {var: search_nor, equals: "{B}"}, {var: search_actual, equals: "{V}"}]
+            then: {util: 1, set: {u_m: "It is neither {A} nor {B}: it is {V}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: search_outcome, equals: found}, {var: search_neither, equals: "{A}"}, {var: search_nor, equals: "{B}"}]
+            then: {util: 1, set: {u_m: "It is neither {A} nor {B}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "(AskProperty|AskRelation)(*)"}, {var: search_outcome, equals: found}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "Yes, it is {A}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "(AskProperty|AskRelation)(*)"}, {var: search_outcome, equals: not-found}, {var: search_asked, equals: "{A}"}, {var: search_actual, equals: "{V}"}]
+            then: {util: 1, set: {u_m: "No, it is not {A}: it is {V}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "(AskProperty|AskRelation)(*)"}, {var: search_outcome, equals: not-found}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "No, it is not {A}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "AssertProperty(*)"}, {var: search_outcome, equals: found}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "Yes, I see that it is {A}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "AssertProperty(*)"}, {var: search_outcome, equals: not-found}, {var: search_asked, equals: "{A}"}, {var: search_actual, equals: "{V}"}]
+            then: {util: 1, set: {u_m: "Are you sure? To me it does not look {A}: it looks {V}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "AssertProperty(*)"}, {var: search_outcome, equals: not-found}, {var: search_asked, equals: "{A}"}]
+            then: {util: 1, set: {u_m: "Are you sure? To me it does not look {A}."}}
+          - if: [{var: search_focus, equals: shown}, {var: a_u, equals: "AskWhere(*)"}]
+            then: {util: 1, set: {u_m: "You are showing it to me, right in front of me."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "AskWhere(*)"}, {var: search_position, equals: "{P}"}, {var: search_phrase, equals: "{D}"}]
+            then: {util: 1, set: {u_m: "The {D} is {P}."}}
+          - if: [{var: search_focus, not_equals: None}, {var: a_u, equals: "(Mention|AskSee|AskExists)(*)"}, {var: search_outcome, equals: found}]
+            then: {util: 1, set: {u_m: "Yes, I see it."}}
           # comparisons: "Which object is bigger?" "Is the book bigger than the cup?"
           - if: [{var: a_u, equals: "AskWhich(*)"}, {var: search_measure, equals: "{W}"}, {var: search_winner, equals: none}]
             then: {util: 1, set: {u_m: "I need to see at least two of them to compare them."}}

@@ -41,6 +41,8 @@ models:
         # the target of the last relation taught first: with one description taught, both
         # orders of a pair are described equally well, and the taught one is right
         cases:
+          - if: {var: a_u, equals: "AskWhere(dem,*)"}
+            then: []
           - if: {var: a_u, equals: "AskWhere(*,[],{N})"}
             then: {util: 1, set: {a_m: "DescribeRelations({N})"}}
           - if: [{var: a_u, equals: AskWhere}, {var: relation_target, equals: "{T}"}]

@@ -17,7 +17,7 @@ from importlib import resources
 from pathlib import Path
 
 from kille.agent.actions import USER_ACT, USER_UTTERANCE, PerceptionActions, write_facts
-from kille.agent.grounding import Grounder, GroundingResult, listed_count, phrase_of
+from kille.agent.grounding import Grounder, GroundingResult, listed_count, phrase_of, said_part
 from kille.agent.instructions import Carrier, InstructionActions, scene_carrier
 from kille.backends.base import SCENE_CONTROL, Backend
 from kille.engine import DialogueSystem, Module, load_domain
@@ -170,7 +170,7 @@ class Agent:
             self.skipped = list(folder.skipped)
             lexicon = lexicon if lexicon is not None else remembered
         self.parser = IncrementalParser(lexicon if lexicon is not None else Lexicon.default())
-        self.grounder = Grounder(self.searches, self.parser)
+        self.grounder = Grounder(self.searches, self.parser, self.perception.in_focus)
         self.system = DialogueSystem(load_domain(self.rules))
         self.system.attach(self.actions)
         self.system.attach(self.instructions)
@@ -482,12 +482,19 @@ def read_lexicon(folder: MemoryFolder) -> Lexicon | None:
 def narrowed(question: DialogueAct, selection: Description) -> DialogueAct:
     """The question with its main referent narrowed by the selection's constraints."""
     main = question.referents[0]
+    said = said_part(question)
+    kept = len(said.modifiers)  # what is asked of it ("is this red?") stays last
     narrow = replace(
         main,
-        modifiers=main.modifiers + selection.modifiers,
+        modifiers=main.modifiers[:kept] + selection.modifiers + main.modifiers[kept:],
         relations=main.relations + selection.relations,
     )
-    old, new = main.canonical(), narrow.canonical()
+    narrow_said = replace(
+        said,
+        modifiers=said.modifiers + selection.modifiers,
+        relations=said.relations + selection.relations,
+    )
+    old, new = said.canonical(), narrow_said.canonical()
     arguments = tuple(argument.replace(old, new, 1) for argument in question.arguments)
     return DialogueAct(question.kind, arguments, (narrow, *question.referents[1:]))
 

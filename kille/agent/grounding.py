@@ -10,7 +10,7 @@ and the determiner of the main referent decides the reply.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
@@ -39,6 +39,7 @@ from kille.parser.logical_form import (
     DialogueAct,
     Relation,
 )
+from kille.perception.segment import SegmentedObject
 from kille.perception.visual_search import (
     AMBIGUOUS,
     FOUND,
@@ -106,6 +107,7 @@ DETAIL_FACTS = (
     "search_nor",
     "search_subject",
     "search_denied",
+    "search_focus",
 )
 CONTRASTIVE = frozenset({"referential", "demonstrative"})
 """Quantifiers whose location words place the object among the other candidates ("the one on the
@@ -113,6 +115,15 @@ left"; ``SearchManager.start_search``); with "a", bare plurals and "all" where t
 is asked of the image ("is there a cup on the left?", "all the objects on the right")."""
 CONTRASTING_ACTS = frozenset({"AskWhichIs"})
 """Acts that choose among their candidates by location ("Which one is on the left?")."""
+ASKED_OF_IT = frozenset({"AskProperty", "AssertProperty", "AskWhichIs"})
+"""Acts whose main referent carries, after the modifiers said, the properties asked about."""
+FOCUS_ACTS = GROUNDED_ACTS - {"AskWhat"}
+"""Acts whose "this" and "it" are grounded on the object in focus ("What is this?" is the
+describing game's: the object memory recognises the object in focus)."""
+SHOWN = "object you are showing me"
+"""How the object held up or shown is named in the replies (``search_phrase``)."""
+FocusFinder = Callable[[RGBDFrame], SegmentedObject | None]
+"""The object in focus in a frame, or None when nothing is shown."""
 PRONOUNS = frozenset({"anything", "something"})
 """Nouns that say nothing of the kind: "anything green" is worded "green object"."""
 DISTANCE_WORDS = {"near": -1.0, "far": 1.0}
@@ -156,14 +167,28 @@ class GroundingResult:
 class Grounder:
     """Feeds words to the parser and the parser's events to visual searches.
 
+    "This", "it", "this one" and "the object I am holding" are the object in focus: the one
+    held up or shown (``focus``, what :meth:`Perception.observe` looks at) when there is one,
+    else the last object a question found alone (``it`` after "Where is the red cup?"), else the
+    one object on the table the words fit; with several, the reply asks which one.
+
     Args:
         manager: The search manager (its ``attention`` setting decides the mode).
         parser: The incremental parser (a fresh one by default).
+        focus: Finds the object in focus in a frame (None: nothing is ever shown).
     """
 
-    def __init__(self, manager: SearchManager, parser: IncrementalParser | None = None) -> None:
+    def __init__(
+        self,
+        manager: SearchManager,
+        parser: IncrementalParser | None = None,
+        focus: FocusFinder | None = None,
+    ) -> None:
         self.manager = manager
         self.parser = parser if parser is not None else IncrementalParser()
+        self.focus = focus
+        self.antecedent: Description | None = None
+        """The last referent a question found alone: what "it" is when nothing is shown."""
         self._searches: dict[str, int] = {}
 
     def add(self, word: str) -> tuple[Event, ...]:
@@ -194,10 +219,12 @@ class Grounder:
         """The descriptions heard so far whose search finds nothing on the frame (words no
         processor handles aside: those are said at the end)."""
         found = self.look(frame)
+        described = [self.partial(entity) for entity, tokens in found.items() if not tokens]
         return [
-            self.partial(entity)
-            for entity, tokens in found.items()
-            if not tokens and not self.manager.unsupported(self._searches[entity])
+            d
+            for d in described
+            if d.quantifier != "demonstrative"  # "is this purple": asked of what is shown
+            and not self.manager.unsupported(self._searches[d.entity])
         ]
 
     def partial(self, entity: str) -> Description:
@@ -295,15 +322,25 @@ class Grounder:
             )
         asked, alternatives = split_alternative(act)
         act = replace(act, referents=asked)
-        referents = [d for d in act.referents if is_groundable(d)]
+        deictic = act.kind in FOCUS_ACTS and bool(act.referents) and is_deictic(act.referents[0])
+        referents = [d for d in act.referents if is_groundable(d) or (deictic and d is asked[0])]
         if act.kind not in GROUNDED_ACTS or not referents:
             return GroundingResult(act, (), None, "nothing-to-ground")
+        pinned, place, meant = self._in_focus(act, frame) if deictic else (None, "", None)
+        if isinstance(pinned, GroundingResult):
+            return pinned
         contrasting = act.kind in CONTRASTING_ACTS
         searches = [self._search_matching(d, contrasting) for d in referents]
-        self.manager.process(frame)
+        self.manager.process(frame, {searches[0]: pinned} if pinned is not None else None)
         results = [self._judge(search, d) for search, d in zip(searches, referents, strict=True)]
         tokens, outcome = results[0]
-        for _tokens, landmark_outcome in results[1:]:
+        for landmark, (found, landmark_outcome) in zip(referents[1:], results[1:], strict=True):
+            if landmark_outcome != FOUND and pinned is not None:  # "is it left of the box?"
+                missing = {"search_phrase": phrase_of(landmark), "search_noun": landmark.type}
+                unsupported = self._unsupported_word(landmark)  # or no box in view
+                if unsupported is not None:
+                    missing["search_unsupported"] = unsupported
+                return GroundingResult(act, (), None, landmark_outcome, found, (), missing)
             if outcome == FOUND and landmark_outcome != FOUND:
                 outcome = landmark_outcome
         attribute: tuple[str, ...] = ()
@@ -314,12 +351,80 @@ class Grounder:
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
         details = self._details(act, searches, results)
-        named = act.referents[0].quantifier != "demonstrative"  # not "is it red?"
-        if act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND and named:
+        if pinned is not None:
+            details.pop("search_position", None)
+            assert meant is not None
+            focus = self._focus_facts(act, (place, meant), pinned, outcome)
+            own = phrase_of(act.referents[0])  # "Is this bigger than the book?"
+            for key in ("search_winner", "search_loser"):
+                if details.get(key) == own:
+                    details[key] = focus["search_phrase"]
+            details |= focus
+        elif act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND:
             details.update(self._denial(act, frame))
         if alternatives is not None and outcome == FOUND and len(tokens) == 1:
             details.update(self._choice(act, alternatives, tokens[0], frame))
+        if outcome == FOUND and len(tokens) == 1 and not deictic:
+            self.antecedent = said_part(act)
         return GroundingResult(act, names, seconds, outcome, tokens, attribute, details)
+
+    def _in_focus(
+        self, act: DialogueAct, frame: RGBDFrame
+    ) -> tuple[SegmentedObject | GroundingResult, str, Description]:
+        """The object "this" or "it" is, where (``shown``, else its place on the table) and
+        as what it was found (what was said, or the antecedent); when the table holds none or
+        several, the result to reply with (not found, or which one: the clarification)."""
+        said = said_part(act)
+        located = any(c.kind == "location" for c in said.modifiers) or bool(said.relations)
+        shown = None if located or self.focus is None else self.focus(frame)
+        if shown is not None:
+            return shown, "shown", said
+        meant = said if located or self.antecedent is None else self.antecedent
+        probe = self.manager.fresh_copy()
+        search = search_for(probe, replace(meant, quantifier="demonstrative"), {}, True)
+        everything = probe.start_search()
+        probe.process(frame)
+        found = probe.tokens(search)
+        if len(found) == 1:
+            return found[0].segment, position_word(found[0], probe.tokens(everything)), meant
+        outcome = referent_outcome("demonstrative", len(found))
+        details = {"search_phrase": phrase_of(meant)} | self._choices(found, probe)
+        names = tuple(token.name for token in found)
+        return GroundingResult(act, names, None, outcome, found, (), details), "", meant
+
+    def _focus_facts(
+        self,
+        act: DialogueAct,
+        found: tuple[str, Description],
+        pinned: SegmentedObject,
+        outcome: str,
+    ) -> dict[str, str]:
+        """Facts of an answer about the object in focus: ``search_focus`` (``shown``, or its
+        place on the table), its name in the replies, what was asked of it (``search_asked``:
+        "red", "to the left of the book") and, when a property asked does not hold, the one
+        that does (``search_actual``); ``found``: where it is and as what it was found."""
+        main, said = act.referents[0], said_part(act)
+        place, meant = found
+        phrase = phrase_of(meant)
+        if place == "shown":
+            phrase = phrase.replace(PLACEHOLDER_NOUN, SHOWN, 1)
+        facts = {"search_focus": place, "search_phrase": phrase}
+        if place != "shown":
+            facts["search_position"] = place
+        asked = replace(
+            main,
+            modifiers=main.modifiers[len(said.modifiers) :],
+            relations=main.relations[len(said.relations) :],
+        )
+        if asked.modifiers or asked.relations:
+            facts["search_asked"] = predicate_of(asked)
+        if outcome == NOT_FOUND and asked.modifiers and not asked.relations:
+            processor = self.manager.config.processor_of(asked.modifiers[0].value)
+            token = SearchToken(0, pinned, {}, True, 1, 0.0)
+            ranked = self.manager.rank_words(token, processor) if processor else []
+            if ranked:
+                facts["search_actual"] = ranked[0][0]
+        return facts
 
     def _choice(
         self, act: DialogueAct, alternatives: Constraint | Relation, token: SearchToken,
@@ -429,15 +534,19 @@ class Grounder:
             details.update(instruction_facts(act, [found for found, _ in results]))
         return details
 
-    def _choices(self, tokens: tuple[SearchToken, ...]) -> dict[str, str]:
+    def _choices(
+        self, tokens: tuple[SearchToken, ...], manager: SearchManager | None = None
+    ) -> dict[str, str]:
         """``search_choices`` of a clarification question: the objects by where they stand
         ("the one on the left or the one on the right"), else by colour ("the red one or the
-        blue one"); none when neither tells them apart."""
+        blue one"); none when neither tells them apart (``manager``: the one that found the
+        tokens, by default the grounder's)."""
+        manager = manager or self.manager
         ordered = sorted(tokens, key=_x)
         places = [f"the one {position_word(t, ordered)}" for t in ordered]
         if len(set(places)) == len(places):
             return {"search_choices": listed(places, "or")}
-        colours = [f"the {self.manager.rank_words(t, 'colour')[0][0]} one" for t in ordered]
+        colours = [f"the {manager.rank_words(t, 'colour')[0][0]} one" for t in ordered]
         if len(set(colours)) == len(colours):
             return {"search_choices": listed(colours, "or")}
         return {}
@@ -507,6 +616,23 @@ def split_alternative(
     if act.kind == "AskRelation" and main.relations and main.relations[-1].relation[:3] == "or(":
         return (replace(main, relations=main.relations[:-1]), *rest), main.relations[-1]
     return act.referents, None
+
+
+def is_deictic(description: Description) -> bool:
+    """ "this", "it", "this one", "this cup", "the object I am holding": one object in focus."""
+    return description.quantifier == "demonstrative" and description.number == "singular"
+
+
+def said_part(act: DialogueAct) -> Description:
+    """The act's main referent as the tutor described it: without the properties asked of it
+    ("is this red?") or the relation asked about ("is it left of the box?"); itself for acts
+    that ask nothing of it."""
+    main = act.referents[0]
+    if act.kind in ASKED_OF_IT:
+        return replace(main, modifiers=main.modifiers[: listed_count(act.arguments[0])])
+    if act.kind == "AskRelation" and main.relations:
+        return replace(main, relations=main.relations[:-1])
+    return main
 
 
 def _related(subject: Description, relation: str, landmark: Description) -> Description:

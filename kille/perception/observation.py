@@ -131,6 +131,14 @@ class Observer:
             raise PerceptionError(f"no object in focus in the frame at t={frame.timestamp:.3f}")
         return focus
 
+    def in_focus(self, frame: RGBDFrame) -> SegmentedObject | None:
+        """The object in focus as :meth:`observe` sees it (the holding hand taken out), or None
+        when nothing is shown."""
+        focus = self._largest(frame)
+        if focus is None or self.hand_mask is None:
+            return focus
+        return self.hand_mask.remove(frame, focus)
+
     def observe(self, frames: Sequence[RGBDFrame]) -> Observation:
         """The object in focus over consecutive frames; a frame without one adds no view.
 

@@ -25,6 +25,7 @@ from kille.perception.model_files import (
 )
 from kille.perception.observation import Observation, Observer
 from kille.perception.relations import RelationExample, RelationModel
+from kille.perception.segment import SegmentedObject
 
 SCANS = 10
 """Consecutive scans an observation averages over (the paper's N)."""
@@ -56,6 +57,11 @@ class Perception:
         """Observe the object in focus over ``frames``; it becomes the last observation."""
         self.last_observation = self.observer.observe(frames)
         return self.last_observation
+
+    def in_focus(self, frame: RGBDFrame) -> SegmentedObject | None:
+        """The segment of the object in focus in ``frame`` (what :meth:`observe` looks at), or
+        None when nothing is shown."""
+        return self.observer.in_focus(frame)
 
     def observe_all(self, frames: Sequence[RGBDFrame]) -> list[Observation]:
         """Every object in view, followed over ``frames``."""

@@ -291,8 +291,18 @@ class SearchManager:
         ranked = [(w, self.config.operators[w]().confidence(context, token.segment)) for w in words]
         return sorted(ranked, key=lambda pair: -pair[1])
 
-    def process(self, frame: RGBDFrame) -> None:
-        """Run every search on the frame, then judge their relations to each other's tokens."""
+    def process(
+        self, frame: RGBDFrame, pinned: Mapping[int, SegmentedObject] | None = None
+    ) -> None:
+        """Run every search on the frame, then judge their relations to each other's tokens.
+
+        Args:
+            frame: The frame.
+            pinned: Searches (by id) that judge one given object of the frame only, instead of
+                every object on the table: the object in focus for "this" and "it"
+                (:class:`~kille.agent.grounding.Grounder`).
+        """
+        pinned = pinned or {}
         start = time.thread_time()
         prepared = self._segmenter.prepare(frame)
         self._prepared = prepared
@@ -300,7 +310,7 @@ class SearchManager:
         context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
         self._context = context
         for search in self._searches.values():
-            search.judged = self._judge_frame(search, context, prepared)
+            search.judged = self._judge_frame(search, context, prepared, pinned.get(search.id))
         for search in reversed(list(self._searches.values())):  # landmarks open later
             if search.relations:
                 search.judged = tuple(
@@ -323,10 +333,17 @@ class SearchManager:
             raise PerceptionError(message) from None
 
     def _segments(
-        self, search: _Search, context: FrameContext, prepared: PreparedFrame
+        self,
+        search: _Search,
+        context: FrameContext,
+        prepared: PreparedFrame,
+        pinned: SegmentedObject | None = None,
     ) -> Iterator[SegmentedObject]:
         """The search's objects in the order they are judged (the support alone for a search
-        for the table)."""
+        for the table, the pinned object alone for a pinned search)."""
+        if pinned is not None:
+            yield pinned
+            return
         if search.support:
             yield support_segment(prepared)
             return
@@ -339,11 +356,15 @@ class SearchManager:
         yield from self._segmenter.segments(prepared, saliency)
 
     def _judge_frame(
-        self, search: _Search, context: FrameContext, prepared: PreparedFrame
+        self,
+        search: _Search,
+        context: FrameContext,
+        prepared: PreparedFrame,
+        pinned: SegmentedObject | None = None,
     ) -> tuple[SearchToken, ...]:
         start = time.thread_time()
         judged: list[tuple[SegmentedObject, dict[str, float], float]] = []
-        for segment in self._segments(search, context, prepared):
+        for segment in self._segments(search, context, prepared, pinned):
             confidences = {op.word: op.confidence(context, segment) for op in search.all_operators}
             judged.append((segment, confidences, time.thread_time() - start))
         self._relative_locations(search, context, judged)
