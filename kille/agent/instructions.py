@@ -103,7 +103,8 @@ def scene_carrier(backend: Callable[[], Backend], moved: Callable[[], None]) -> 
 
 def carry_out(backend: Any, instruction: Instruction) -> None:
     """Move the object on a scene-controlling backend (``SyntheticBackend``'s ``show``,
-    ``remove``, ``pose``, ``move``).
+    ``remove``, ``pose``, ``move``, ``place``); an object held up that is put somewhere is put
+    down there.
 
     Raises:
         KilleError: The object or landmark is not in the scene, or the place is not on the table
@@ -134,6 +135,9 @@ def carry_out(backend: Any, instruction: Instruction) -> None:
     (x_low, x_high), (y_low, y_high) = scene.table.x, scene.table.y
     if on_table and not (x_low <= goal[0] <= x_high and y_low <= goal[1] <= y_high):
         raise KilleError(f"({goal[0]:.2f}, {goal[1]:.2f}) is not on the table")
+    if backend.focused == target:  # put down what is held up: it stays where it is put
+        backend.place(target, goal[0], goal[1])
+        pose = backend.pose(target)
     delta = (g - p for g, p in zip(goal, pose.position, strict=True))
     backend.move(target, *delta)
 

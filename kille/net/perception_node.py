@@ -323,7 +323,7 @@ class PerceptionNode:
         lexicon = Lexicon.default()
         for label in self.perception.memory.labels:
             lexicon.add_noun(label)
-        grounder = Grounder(self._searches, IncrementalParser(lexicon))
+        grounder = Grounder(self._searches, IncrementalParser(lexicon), self.perception.in_focus)
         result = grounder.ground(text, self._fresh_frames(1)[-1])
         return {
             "act": str(result.act),

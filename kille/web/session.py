@@ -500,7 +500,8 @@ class WebSession(PageSession):
         candidates; ``final`` commits (the agent's reading)."""
         frame = self.agent.frame() if final else self.view_frame()
         parser = IncrementalParser(self.agent.parser.lexicon)
-        grounder = Grounder(self.agent.searches.fresh_copy(), parser)
+        focus = self.agent.perception.in_focus
+        grounder = Grounder(self.agent.searches.fresh_copy(), parser, focus)
         words = words_of(text)[:60]
         for word in words:
             self._give_way()
