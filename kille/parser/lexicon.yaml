@@ -102,11 +102,19 @@ nouns:
 function_words:
   # Dropped before the grammar: hesitations, politeness and discourse markers.
   FILLER: [um, uh, erm, er, hmm, please, kindly, look, well, so, now, just, actually, exactly,
-           else, or not, robot, kille, for me, to me, actually]
+           else, or not, robot, kille, for me, to me, actually,
+           # "this here", "anywhere": nothing to add to what is looked for
+           here, anywhere, somewhere, over there,
+           # "And this one is a box.": "and" before a statement (before a noun phrase it asks again)
+           and,
+           # "is sitting on", "is placed in front of", "where is the cup located"
+           standing, sitting, lying, placed, located, positioned, situated,
+           # degrees: "much taller", "very big", "not quite"
+           much, slightly, somewhat, very, really, quite, bit, little bit, lot]
   # "actually" before a statement marks a correction; elsewhere it is a filler.
   ACTUALLY: [actually]
   KIND: [kind of, kinds of, sort of, sorts of, type of, types of]
-  COP: [is, are]
+  COP: [is, are, stands, sits, lies]
   WHAT: [what]
   WHERE: [where]
   DO: [do, does, did, can, could, would, will]
@@ -146,13 +154,15 @@ function_words:
            hi: greeting, hi there: greeting, hey: greeting, hey there: greeting,
            good morning: greeting, good afternoon: greeting, good evening: greeting,
            goodbye: farewell, bye: farewell, bye bye: farewell, see you: farewell,
-           see you later: farewell, bye for now: farewell, good night: farewell, sorry: apology, great: praise,
+           see you later: farewell, bye for now: farewell, good night: farewell, sorry: apology,
+           sorry about that: apology, sorry about it: apology, i am sorry: apology, my bad: apology,
+           oops: apology, great: praise,
            well done: praise, good job: praise, good: praise, nice: praise,
            nice work: praise, good work: praise, great job: praise, great work: praise,
            nice job: praise, excellent work: praise, brilliant: praise, fantastic: praise,
            amazing: praise, wonderful: praise, excellent: praise, perfect: praise, awesome: praise}
   ABILITY: [know, learn, understand]
-  ABLE: [able to]
+  ABLE: [able to, good at]
   HELP: [help, help me, i need help, i need some help, i need your help]
   ONE: [one, ones]
   # "one red ball": the numeral, read when "one" as the head does not fit
@@ -169,4 +179,9 @@ function_words:
   HAVE: [have]
   COUNT: [count]
   CALLED: [called, named]
+  # "We call this a cup." "What do you call this?"
+  CALL: [call, we call, i call, people call]
+  # "the object I am holding", "What am I holding?": the object in focus
+  HOLDING: [i am holding, i hold, i am showing you, i am showing, in my hand, i have in my hand,
+            am i holding, am i showing you, do i have in my hand, do i hold]
   UP: [up]

@@ -171,6 +171,12 @@ class ActBuilder:
         )
         return result
 
+    def _act_called(
+        self, _call: Token, subject: NounPhrase | Reference, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "We call this a cup.": naming, as "this is called a cup"."""
+        return self._complement_naming(subject, predicate)
+
     def _subjects(self, subject: NounPhrase | Reference) -> list[Description]:
         if isinstance(subject, Reference):
             return self.reference_readings(subject)
@@ -181,6 +187,8 @@ class ActBuilder:
     ) -> tuple[DialogueAct, ...]:
         predicate = _phrase(children)
         assert isinstance(predicate, NounPhrase)
+        if predicate.noun is None and not predicate.modifiers:  # "(yes,) that is the one"
+            return (DialogueAct("Confirm"),) if _is_pronoun(subject) else (not_understood(),)
         noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
         acts = []
         for described in self._subjects(subject):
@@ -237,10 +245,12 @@ class ActBuilder:
         return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
 
     def _complement_comparison(
-        self, subject: NounPhrase | Reference, comparative: Token, _than: Token, other: NounPhrase
+        self, subject: NounPhrase | Reference, *children: object
     ) -> tuple[DialogueAct, ...]:
-        """ "The book is bigger than the cup": AssertCompare(big,def,[],book,def,[],cup)."""
-        word = self._lemma(comparative)
+        """ "The book is (a bit) bigger than the cup": AssertCompare(big,def,[],book,def,[],cup)."""
+        word = self._lemma(_token(children, "COMPARATIVE"))
+        other = children[-1]
+        assert isinstance(other, NounPhrase)
         standard = self.describe(other)
         return tuple(
             DialogueAct("AssertCompare", (word, d.canonical(), standard.canonical()), (d, standard))
@@ -327,6 +337,10 @@ class ActBuilder:
         return tuple(acts) or (not_understood(),)
 
     def _act_ask_what(self, *children: object) -> tuple[DialogueAct, ...]:
+        holding = [c for c in children if isinstance(c, Token) and c.type == "HOLDING"]
+        if holding:  # "what am I holding?": the object in focus
+            held = NounPhrase(int(holding[0].start_pos or 0), "demonstrative", "singular", None)
+            return (DialogueAct("AskWhat", (), tuple(self._subjects(held))),)
         if not any(isinstance(c, NounPhrase | Reference) for c in children):  # what is left of X
             head = NounPhrase(-1, "existential", "singular", None)
             return tuple(
@@ -413,7 +427,8 @@ class ActBuilder:
         assert isinstance(said, Tree)
         if said.data == "select":
             return self._act_select(*said.children)
-        acts = self._act_copular(*said.children)  # type: ignore[arg-type]
+        statement = self._act_called if said.data == "called" else self._act_copular
+        acts = statement(*said.children)  # type: ignore[arg-type]
         return tuple(
             DialogueAct("Correct", act.arguments, act.referents)
             if act.kind == "Teach" and len(act.arguments) == 1
@@ -606,6 +621,12 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
             entry.number or "singular",
             None,
         )
+
+    def held(self, children: list[object]) -> NounPhrase:
+        """ "the object I am holding": the object in focus, as "this"."""
+        phrase = children[0]
+        assert isinstance(phrase, NounPhrase)
+        return replace(phrase, quantifier="demonstrative", number="singular")
 
     def demonstrative(self, children: list[object]) -> NounPhrase:
         """A demonstrative with a head noun after "is": "is this one ...", "is this thing ..."."""

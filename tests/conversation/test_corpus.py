@@ -20,6 +20,8 @@ UNSEEN2 = HERE / "unseen2.yaml"
 """Written in session 5 before its grammar changes (54 of 75 parsed right then)."""
 UNSEEN3 = HERE / "unseen3.yaml"
 """Written after the changes for UNSEEN2 (20 of 22 parsed right then)."""
+UNSEEN4 = HERE / "unseen4.yaml"
+"""Written in session 6 before its grammar changes (71 of 92 parsed right then)."""
 TARGET = 0.95
 
 
@@ -53,13 +55,16 @@ def test_the_corpus_holds_at_least_300_utterances_of_many_acts() -> None:
 
 
 def test_the_held_out_sets_hold_new_phrasings() -> None:
-    held_out = utterances(HELD_OUT) + utterances(UNSEEN) + utterances(UNSEEN2) + utterances(UNSEEN3)
-    assert len(held_out) >= 225
+    sets = (HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4)
+    held_out = [item for path in sets for item in utterances(path)]
+    assert len(held_out) >= 317
     corpus = {item["say"].lower() for item in utterances()}
     assert not [item["say"] for item in held_out if item["say"].lower() in corpus]
 
 
-@pytest.mark.parametrize("path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3], ids=lambda p: p.stem)
+@pytest.mark.parametrize(
+    "path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4], ids=lambda p: p.stem
+)
 def test_parse_accuracy_reaches_the_target(path: Path) -> None:
     accuracy, misses = parse_accuracy(path)
     size = len(utterances(path))
