@@ -39,6 +39,7 @@ from kille.parser.logical_form import (
     DialogueAct,
     Relation,
 )
+from kille.parser.semantics import GENERIC_NOUNS
 from kille.perception.segment import SegmentedObject
 from kille.perception.visual_search import (
     AMBIGUOUS,
@@ -162,6 +163,32 @@ class GroundingResult:
     tokens: tuple[SearchToken, ...] = ()
     attribute: tuple[str, ...] = ()
     details: Mapping[str, str] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Held:
+    """The object "this" or "it" is.
+
+    Attributes:
+        segment: Its segment in the frame.
+        place: ``shown`` (held up or shown in the focus area), else where it stands on the
+            table ("on the left").
+        meant: As what it was found: what was said, or the antecedent ("the green object").
+    """
+
+    segment: SegmentedObject
+    place: str
+    meant: Description
+
+    @property
+    def phrase(self) -> str:
+        """Its name in the replies: "green object", "object you are showing me"."""
+        if self.place != "shown":
+            return phrase_of(self.meant)
+        generic = self.meant.type in GENERIC_NOUNS  # "the thing I am holding"
+        return phrase_of(replace(self.meant, noun=None) if generic else self.meant).replace(
+            PLACEHOLDER_NOUN, SHOWN, 1
+        )
 
 
 class Grounder:
@@ -322,20 +349,24 @@ class Grounder:
             )
         asked, alternatives = split_alternative(act)
         act = replace(act, referents=asked)
-        deictic = act.kind in FOCUS_ACTS and bool(act.referents) and is_deictic(act.referents[0])
-        referents = [d for d in act.referents if is_groundable(d) or (deictic and d is asked[0])]
+        focusing = act.kind in FOCUS_ACTS
+        referents = [d for d in act.referents if is_groundable(d) or (focusing and is_deictic(d))]
         if act.kind not in GROUNDED_ACTS or not referents:
             return GroundingResult(act, (), None, "nothing-to-ground")
-        pinned, place, meant = self._in_focus(act, frame) if deictic else (None, "", None)
-        if isinstance(pinned, GroundingResult):
-            return pinned
+        held: dict[int, Held] = {}  # "this", "it": the object in focus
+        for index, described in enumerate(referents):
+            if focusing and is_deictic(described):
+                resolved = self._in_focus(act, said_part(act) if index == 0 else described, frame)
+                if isinstance(resolved, GroundingResult):
+                    return resolved
+                held[index] = resolved
         contrasting = act.kind in CONTRASTING_ACTS
         searches = [self._search_matching(d, contrasting) for d in referents]
-        self.manager.process(frame, {searches[0]: pinned} if pinned is not None else None)
+        self.manager.process(frame, {searches[i]: h.segment for i, h in held.items()})
         results = [self._judge(search, d) for search, d in zip(searches, referents, strict=True)]
         tokens, outcome = results[0]
         for landmark, (found, landmark_outcome) in zip(referents[1:], results[1:], strict=True):
-            if landmark_outcome != FOUND and pinned is not None:  # "is it left of the box?"
+            if landmark_outcome != FOUND and 0 in held:  # "is it left of the box?"
                 missing = {"search_phrase": phrase_of(landmark), "search_noun": landmark.type}
                 unsupported = self._unsupported_word(landmark)  # or no box in view
                 if unsupported is not None:
@@ -351,34 +382,32 @@ class Grounder:
         seconds = min((token.seconds for token in tokens), default=None)
         names = tuple(t.name for t in tokens)
         details = self._details(act, searches, results)
-        if pinned is not None:
-            details.pop("search_position", None)
-            assert meant is not None
-            focus = self._focus_facts(act, (place, meant), pinned, outcome)
-            own = phrase_of(act.referents[0])  # "Is this bigger than the book?"
+        for index, object_held in held.items():  # "Is this bigger than the book?"
+            own = phrase_of(referents[index])
             for key in ("search_winner", "search_loser"):
                 if details.get(key) == own:
-                    details[key] = focus["search_phrase"]
-            details |= focus
+                    details[key] = object_held.phrase
+        if 0 in held:
+            details.pop("search_position", None)
+            details |= self._focus_facts(act, held[0], outcome)
         elif act.kind == "AskProperty" and alternatives is None and outcome == NOT_FOUND:
             details.update(self._denial(act, frame))
         if alternatives is not None and outcome == FOUND and len(tokens) == 1:
             details.update(self._choice(act, alternatives, tokens[0], frame))
-        if outcome == FOUND and len(tokens) == 1 and not deictic:
+        if outcome == FOUND and len(tokens) == 1 and 0 not in held:
             self.antecedent = said_part(act)
         return GroundingResult(act, names, seconds, outcome, tokens, attribute, details)
 
     def _in_focus(
-        self, act: DialogueAct, frame: RGBDFrame
-    ) -> tuple[SegmentedObject | GroundingResult, str, Description]:
-        """The object "this" or "it" is, where (``shown``, else its place on the table) and
-        as what it was found (what was said, or the antecedent); when the table holds none or
-        several, the result to reply with (not found, or which one: the clarification)."""
-        said = said_part(act)
+        self, act: DialogueAct, said: Description, frame: RGBDFrame
+    ) -> Held | GroundingResult:
+        """The object "this" or "it" (as ``said``) is; when nothing is shown and the table
+        holds none or several, the result to reply with (not found, or which one: the
+        clarification question)."""
         located = any(c.kind == "location" for c in said.modifiers) or bool(said.relations)
         shown = None if located or self.focus is None else self.focus(frame)
         if shown is not None:
-            return shown, "shown", said
+            return Held(shown, "shown", said)
         meant = said if located or self.antecedent is None else self.antecedent
         probe = self.manager.fresh_copy()
         search = search_for(probe, replace(meant, quantifier="demonstrative"), {}, True)
@@ -386,31 +415,21 @@ class Grounder:
         probe.process(frame)
         found = probe.tokens(search)
         if len(found) == 1:
-            return found[0].segment, position_word(found[0], probe.tokens(everything)), meant
+            return Held(found[0].segment, position_word(found[0], probe.tokens(everything)), meant)
         outcome = referent_outcome("demonstrative", len(found))
         details = {"search_phrase": phrase_of(meant)} | self._choices(found, probe)
         names = tuple(token.name for token in found)
-        return GroundingResult(act, names, None, outcome, found, (), details), "", meant
+        return GroundingResult(act, names, None, outcome, found, (), details)
 
-    def _focus_facts(
-        self,
-        act: DialogueAct,
-        found: tuple[str, Description],
-        pinned: SegmentedObject,
-        outcome: str,
-    ) -> dict[str, str]:
+    def _focus_facts(self, act: DialogueAct, held: Held, outcome: str) -> dict[str, str]:
         """Facts of an answer about the object in focus: ``search_focus`` (``shown``, or its
         place on the table), its name in the replies, what was asked of it (``search_asked``:
         "red", "to the left of the book") and, when a property asked does not hold, the one
-        that does (``search_actual``); ``found``: where it is and as what it was found."""
+        that does (``search_actual``)."""
         main, said = act.referents[0], said_part(act)
-        place, meant = found
-        phrase = phrase_of(meant)
-        if place == "shown":
-            phrase = phrase.replace(PLACEHOLDER_NOUN, SHOWN, 1)
-        facts = {"search_focus": place, "search_phrase": phrase}
-        if place != "shown":
-            facts["search_position"] = place
+        facts = {"search_focus": held.place, "search_phrase": held.phrase}
+        if held.place != "shown":
+            facts["search_position"] = held.place
         asked = replace(
             main,
             modifiers=main.modifiers[len(said.modifiers) :],
@@ -418,9 +437,10 @@ class Grounder:
         )
         if asked.modifiers or asked.relations:
             facts["search_asked"] = predicate_of(asked)
-        if outcome == NOT_FOUND and asked.modifiers and not asked.relations:
+        kinds = {c.kind for c in asked.modifiers}
+        if outcome == NOT_FOUND and kinds and "location" not in kinds and not asked.relations:
             processor = self.manager.config.processor_of(asked.modifiers[0].value)
-            token = SearchToken(0, pinned, {}, True, 1, 0.0)
+            token = SearchToken(0, held.segment, {}, True, 1, 0.0)
             ranked = self.manager.rank_words(token, processor) if processor else []
             if ranked:
                 facts["search_actual"] = ranked[0][0]

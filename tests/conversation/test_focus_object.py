@@ -77,7 +77,13 @@ def showing(open_agent: Callable[[list[dict[str, Any]]], Agent]) -> Agent:
          "Yes, the object you are showing me is bigger than the small red object."),
         ("Is it taller than the green object?",
          "No, the green object is taller than the object you are showing me."),
+        ("Is the green object taller than the thing I am holding?",
+         "Yes, the green object is taller than the object you are showing me."),
+        ("Which is bigger, this or the small red object?", "The object you are showing me is bigger."),
+        ("Is it on the table?", "No, it is not on the table."),
+        ("Is this one on the left?", "No, it is not on the left."),
         ("What is this?", "I do not know any objects yet. Please teach me one."),  # recognition
+        ("What am I holding?", "I do not know any objects yet. Please teach me one."),
     ],
 )  # fmt: skip
 def test_this_and_it_are_the_object_held_up(showing: Agent, said: str, expected: str) -> None:
@@ -110,6 +116,12 @@ def test_with_nothing_shown_it_is_the_last_object_found(
     assert agent.say("Is it taller than the small red object?").reply == (
         "Yes, the green object is taller than the small red object."
     )
+    assert agent.say("Is it on the table?").reply == "Yes, it is on the table."
+    assert agent.say("Is the small red object bigger than it?").reply == (
+        "No, the green object is bigger than the small red object."
+    )
+    assert agent.say("Where is it?").reply == "The small red object is on the left."  # the last
+    assert agent.say("Where is the green object?").reply == "The green object is in the middle."
     assert agent.say("Pick it up.").reply == "I am picking up the green object."
     assert agent.backend.focused == "green-1"  # type: ignore[attr-defined]
     assert agent.say("What colour is this?").reply == "It is green."  # now held up
