@@ -15,7 +15,7 @@ radius of each other).
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from itertools import chain
 
 import numpy as np
@@ -39,6 +39,8 @@ class ClusterGrowth:
         min_size: Smallest cluster handed out.
         links: Optional K×2 index pairs that belong together whatever their distance (the
             table-top segmenter links the rows of a surface seen at a grazing angle).
+        split: Optionally parts a grown cluster into several (sorted index arrays covering it;
+            the table-top segmenter parts stacked objects), each a cluster of its own.
     """
 
     def __init__(
@@ -47,12 +49,14 @@ class ClusterGrowth:
         radius: float = 0.02,
         min_size: int = 50,
         links: NDArray[np.intp] | None = None,
+        split: Callable[[NDArray[np.intp]], list[NDArray[np.intp]]] | None = None,
     ) -> None:
         self._points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         self.radius = radius
         self.min_size = min_size
         self._tree = cKDTree(self._points)
         self._linked = _link_matrix(links, len(self._points))
+        self._split = split
         self._visited = np.zeros(len(self._points), dtype=bool)
         self._label = np.full(len(self._points), -1, dtype=np.intp)
         self._members: list[NDArray[np.intp]] = []
@@ -88,9 +92,11 @@ class ClusterGrowth:
                 cluster = _grow(
                     self._tree, self._points, seed, self.radius, self._visited, self._linked
                 )
-                label = len(self._members)
-                self._members.append(cluster)
-                self._label[cluster] = label
+                parts = [cluster] if self._split is None else self._split(cluster)
+                for part in parts:
+                    self._label[part] = len(self._members)
+                    self._members.append(part)
+                label = int(self._label[seed])
             return label
 
 

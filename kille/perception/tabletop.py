@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import partial
 
 import cv2
 import numpy as np
@@ -14,6 +15,7 @@ from kille.frame import RGBDFrame
 from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
+from kille.perception.stacking import stacked_parts
 
 PLANE_KEPT_FRACTION = 0.95
 """Share of its fitted inliers a support plane kept from an earlier frame must still have."""
@@ -52,8 +54,9 @@ class TabletopSegmenter:
     The point cloud is subsampled on a pixel grid (every ``stride``-th row and column). Planes are
     found one after another by seeded RANSAC (each on the points the earlier ones left); of those
     parallel to the dominant one, the nearest to the camera is the support (a table, not the floor
-    beneath it). Points on or behind the support are dropped, the rest clustered; each cluster's
-    mask is brought back to full resolution.
+    beneath it). Points on or behind the support are dropped, the rest clustered (a cluster of
+    objects put one on another parted at the lower one's top face,
+    :mod:`kille.perception.stacking`); each cluster's mask is brought back to full resolution.
 
     Args:
         stride: Pixel step of the subsampling grid.
@@ -161,11 +164,13 @@ class TabletopSegmenter:
     def growth(self, prepared: PreparedFrame) -> ClusterGrowth:
         """The clusters of a prepared frame's points, grown as seeds reach them (see
         :meth:`segments`)."""
+        heights = prepared.plane.distances(prepared.points)
         return ClusterGrowth(
             prepared.points,
             self.cluster_radius,
             self.min_points,
             links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
+            split=partial(stacked_parts, heights=heights, min_points=self.min_points),
         )
 
     def segment_of(

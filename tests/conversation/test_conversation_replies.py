@@ -131,6 +131,20 @@ def test_instructions_are_carried_out_on_the_synthetic_scene(table_agent: TableA
     )
 
 
+def test_an_object_put_on_another_is_still_seen_as_two(table_agent: TableAgent) -> None:
+    agent = table_agent("three-boxes")
+    assert agent.say("Put the red object on the blue object.").reply == (
+        "I am putting the red object on the blue object."
+    )
+    assert agent.say("How many objects are there?").reply == "There are 3 objects."
+    assert agent.say("Is the red object on the blue object?").reply == (
+        "Yes: the red object on the blue object is the one on the right."
+    )
+    assert agent.say("What colour is the object under the red object?").reply == (
+        "The object under the red object is blue."
+    )
+
+
 def test_an_instruction_that_cannot_be_done_says_why(table_agent: TableAgent) -> None:
     agent = table_agent("three-boxes")
     for said in (
