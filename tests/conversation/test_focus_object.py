@@ -79,7 +79,8 @@ def showing(open_agent: Callable[[list[dict[str, Any]]], Agent]) -> Agent:
          "No, the green object is taller than the object you are showing me."),
         ("Is the green object taller than the thing I am holding?",
          "Yes, the green object is taller than the object you are showing me."),
-        ("Which is bigger, this or the small red object?", "The object you are showing me is bigger."),
+        ("Which is bigger, this or the small red object?",
+         "The object you are showing me is bigger."),
         ("Is it on the table?", "No, it is not on the table."),
         ("Is this one on the left?", "No, it is not on the left."),
         ("What is this?", "I do not know any objects yet. Please teach me one."),  # recognition
