@@ -51,3 +51,11 @@ def test_without_frames_or_objects_there_is_nothing_to_observe():
         Observer().observe([frame_with([])])
     with pytest.raises(PerceptionError, match="at least one view"):
         Observation(())
+
+
+def test_in_focus_is_the_segment_observe_looks_at_or_none():
+    frame = frame_with([BOOK, MUG], seed=0)
+    focus = Observer().in_focus(frame)
+    assert focus is not None
+    assert focus.pixel_count == Observer().focus_segment(frame).pixel_count
+    assert Observer().in_focus(frame_with([], seed=1)) is None
