@@ -124,3 +124,35 @@ def test_a_bare_phrase_of_unknown_words_is_not_a_description(said: str, word: st
 )
 def test_known_nouns_and_new_nouns_stay_what_they_are(said: str, act: str) -> None:
     assert act_of(IncrementalParser(), said) == act
+
+
+@pytest.mark.parametrize(
+    ("said", "act"),
+    [
+        ("Nope, not that one.", "Reject"),
+        ("Not this one.", "Reject"),
+        ("No, not quite.", "Reject"),
+        ("That's not the one I meant.", "Reject"),
+        ("Yes, that is the one.", "Confirm"),
+        ("I said book, not box.", "Correct(book)"),
+    ],
+)
+def test_feedback_about_which_one_was_meant(said: str, act: str) -> None:
+    assert act_of(IncrementalParser(), said) == act
+
+
+@pytest.mark.parametrize(
+    ("said", "act"),
+    [
+        ("Is the object in my hand red?", "AskProperty(dem,[],object,[red])"),
+        ("Could you pick this up?", "Instruct(pickup,dem,[],object)"),
+        ("Put the thing I am holding on the box.", "Instruct(put,dem,[],thing,on(def,[],box))"),
+        ("Is the box bigger than the thing I am holding?",
+         "AskCompare(big,def,[],box,dem,[],thing)"),
+        ("Which one is closest, this or the box?", "AskWhich(near,dem,[],object,def,[],box)"),
+        ("What would you call this?", "AskWhat"),
+        ("I call this a mug.", "Teach(mug)"),
+    ],
+)
+def test_the_object_in_focus_in_every_kind_of_act(said: str, act: str) -> None:
+    assert act_of(IncrementalParser(), said) == act
