@@ -75,6 +75,15 @@ prepositions:
   above: above
   in: in
   at: at
+  # "right next to", "right behind": "right" as a degree, not the location
+  right next to: next_to
+  right beside: next_to
+  right behind: behind
+  right in front of: in_front_of
+  right on top of: 'on'
+  right above: above
+  right below: below
+  right under: under
 
 nouns:
   object: {}
@@ -110,7 +119,9 @@ function_words:
            # "is sitting on", "is placed in front of", "where is the cup located"
            standing, sitting, lying, placed, located, positioned, situated,
            # degrees: "much taller", "very big", "not quite"
-           much, slightly, somewhat, very, really, quite, bit, little bit, lot]
+           much, slightly, somewhat, very, really, quite, bit, little bit, lot,
+           # "directly behind", "immediately to the left of"
+           directly, immediately]
   # "actually" before a statement marks a correction; elsewhere it is a filler.
   ACTUALLY: [actually]
   KIND: [kind of, kinds of, sort of, sorts of, type of, types of]
@@ -122,7 +133,8 @@ function_words:
   SEE: [see, find, spot]
   THERE: [there]
   PICK: {pick up: pickup, pick: pickup, grab: pickup, lift: pickup, take: take, get: take,
-         give me: give, hand me: give, bring me: give, pass me: give}
+         give me: give, hand me: give, bring me: give, pass me: give,
+         give: give, hand: give, bring: give, pass: give}
   PUT: {put: put, place: put, move: put, set: put}
   FORGET: {forget: forget, forget about: forget, unlearn: forget, forget the word: forget,
            forget the name: forget}
@@ -171,6 +183,9 @@ function_words:
   TELL: [tell me, can you tell me, could you tell me, would you tell me, do you know,
          i would like to know, i want to know, i wonder]
   IF: [if, whether]
+  # "Do you think this is a cup?": a statement asked about
+  THINK: [do you think, would you say, do you believe, is it true that, would you agree that,
+          do you agree that, am i right that, am i right in thinking that]
   # "Show me the red cup.": where it is (the robot cannot point)
   SHOW: [show me, show, find, point at, point to, point out, look for, look at, locate]
   # "And the box?" "What about the red one?"

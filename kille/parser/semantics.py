@@ -402,22 +402,29 @@ class ActBuilder:
         return tuple(_about("Mention", d) for d in self.reference_readings(subject))
 
     def _act_ask_is(self, *children: object) -> tuple[DialogueAct, ...]:
-        """A copular question: the statement's act, asked (Teach → AskIs, AssertProperty →
-        AskProperty, TeachRelation → AskRelation)."""
-        questions = {
-            "AssertCompare": "AskCompare",
-            "Teach": "AskIs",
-            "AssertProperty": "AskProperty",
-            "TeachRelation": "AskRelation",
-        }
+        """A copular question: the statement's act, asked."""
         cop = _token(children, "COP")
         subject = _phrase(children)
         complement = next(c for c in children if isinstance(c, Tree))
-        statements = self._act_copular(subject, cop, complement)
-        return tuple(
-            _asked(act, questions[act.kind]) if act.kind in questions else not_understood()
-            for act in statements
+        return _questions(self._act_copular(subject, cop, complement))
+
+    def _act_ask_statement(self, *children: object) -> tuple[DialogueAct, ...]:
+        """ "Do you think this is a cup?": the statement's act, asked, as "Is this a cup?"."""
+        statement = next(c for c in children if isinstance(c, Tree))
+        return _questions(self._statement(statement))
+
+    def _statement(self, statement: Tree[object]) -> tuple[DialogueAct, ...]:
+        """The act of a statement rule (copular, called, presented)."""
+        acts: tuple[DialogueAct, ...] = getattr(self, f"_act_{statement.data}")(
+            *statement.children
         )
+        return acts
+
+    def _act_presented(
+        self, subject: NounPhrase, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "I am showing you a glass.": naming the object in focus, as "this is a glass"."""
+        return self._complement_naming(subject, predicate)
 
     def _act_correction(self, _answer: Token, said: object) -> tuple[DialogueAct, ...]:
         """ "No, this is a book" / "Yes, it is a cup": naming the object in focus in answer to
@@ -427,8 +434,7 @@ class ActBuilder:
         assert isinstance(said, Tree)
         if said.data == "select":
             return self._act_select(*said.children)
-        statement = self._act_called if said.data == "called" else self._act_copular
-        acts = statement(*said.children)  # type: ignore[arg-type]
+        acts = self._statement(said)
         return tuple(
             DialogueAct("Correct", act.arguments, act.referents)
             if act.kind == "Teach" and len(act.arguments) == 1
@@ -529,6 +535,22 @@ def _attach(pps: Sequence[Prepositional], index: int, frontier: list[int]) -> li
     return found
 
 
+QUESTIONS = {
+    "AssertCompare": "AskCompare",
+    "Teach": "AskIs",
+    "AssertProperty": "AskProperty",
+    "TeachRelation": "AskRelation",
+}
+"""The question asking each kind of statement."""
+
+
+def _questions(statements: Sequence[DialogueAct]) -> tuple[DialogueAct, ...]:
+    return tuple(
+        _asked(act, QUESTIONS[act.kind]) if act.kind in QUESTIONS else not_understood()
+        for act in statements
+    )
+
+
 def _asked(statement: DialogueAct, kind: str) -> DialogueAct:
     """The question of a statement; a relation asked about is carried by the subject's
     description, so vision verifies it."""
@@ -578,7 +600,7 @@ def _is_all_objects(described: Description) -> bool:
 
 
 def _is_entity(node: Tree[Token]) -> bool:
-    return node.data in ("np", "pronoun", "demonstrative")
+    return node.data in ("np", "pronoun", "demonstrative", "presenting")
 
 
 def _sentence(tree: Tree[object]) -> Tree[object]:
@@ -621,6 +643,10 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
             entry.number or "singular",
             None,
         )
+
+    def presenting(self, tokens: list[Token]) -> NounPhrase:
+        """ "I am showing you (a glass)": the object in focus, as "this"."""
+        return NounPhrase(int(tokens[0].start_pos or 0), "demonstrative", "singular", None)
 
     def held(self, children: list[object]) -> NounPhrase:
         """ "the object I am holding": the object in focus, as "this"."""

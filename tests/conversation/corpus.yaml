@@ -727,6 +727,27 @@ utterances:
   act: Instruct(put,def,[red],shoe,on(def,[],box))
 - say: What colour is the cup?
   act: AskAttribute(colour,def,[],cup)
+# statements asked about, presentational teaching, degrees before a preposition, bare "give"
+- say: Do you think this is a glass?
+  act: AskIs(glass)
+- say: Would you say the cup is red?
+  act: AskProperty(def,[],cup,[red])
+- say: Tell me if this is a cup.
+  act: AskIs(cup)
+- say: Is it true that the book is bigger than the cup?
+  act: AskCompare(big,def,[],book,def,[],cup)
+- say: I hold a cup.
+  act: Teach(cup)
+- say: No, I am showing you a mug.
+  act: Correct(mug)
+- say: The lamp is directly behind the book.
+  act: TeachRelation(lamp,behind,book)
+- say: The box is right in front of the cup.
+  act: TeachRelation(box,in_front_of,cup)
+- say: Give it to me.
+  act: Instruct(give,dem,[],object)
+- say: Hand the cup to me.
+  act: Instruct(give,def,[],cup)
 sessions:
 - name: questions at a table with two red boxes
   table: two-red

@@ -22,6 +22,8 @@ UNSEEN3 = HERE / "unseen3.yaml"
 """Written after the changes for UNSEEN2 (20 of 22 parsed right then)."""
 UNSEEN4 = HERE / "unseen4.yaml"
 """Written in session 6 before its grammar changes (71 of 92 parsed right then)."""
+UNSEEN5 = HERE / "unseen5.yaml"
+"""Written after the changes for UNSEEN4 (65 of 69 parsed right then)."""
 TARGET = 0.95
 
 
@@ -55,7 +57,7 @@ def test_the_corpus_holds_at_least_300_utterances_of_many_acts() -> None:
 
 
 def test_the_held_out_sets_hold_new_phrasings() -> None:
-    sets = (HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4)
+    sets = (HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4, UNSEEN5)
     held_out = [item for path in sets for item in utterances(path)]
     assert len(held_out) >= 317
     corpus = {item["say"].lower() for item in utterances()}
@@ -63,7 +65,7 @@ def test_the_held_out_sets_hold_new_phrasings() -> None:
 
 
 @pytest.mark.parametrize(
-    "path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4], ids=lambda p: p.stem
+    "path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4, UNSEEN5], ids=lambda p: p.stem
 )
 def test_parse_accuracy_reaches_the_target(path: Path) -> None:
     accuracy, misses = parse_accuracy(path)
