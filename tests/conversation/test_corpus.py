@@ -20,6 +20,10 @@ UNSEEN2 = HERE / "unseen2.yaml"
 """Written in session 5 before its grammar changes (54 of 75 parsed right then)."""
 UNSEEN3 = HERE / "unseen3.yaml"
 """Written after the changes for UNSEEN2 (20 of 22 parsed right then)."""
+UNSEEN4 = HERE / "unseen4.yaml"
+"""Written in session 6 before its grammar changes (71 of 92 parsed right then)."""
+UNSEEN5 = HERE / "unseen5.yaml"
+"""Written after the changes for UNSEEN4 (65 of 69 parsed right then)."""
 TARGET = 0.95
 
 
@@ -53,13 +57,16 @@ def test_the_corpus_holds_at_least_300_utterances_of_many_acts() -> None:
 
 
 def test_the_held_out_sets_hold_new_phrasings() -> None:
-    held_out = utterances(HELD_OUT) + utterances(UNSEEN) + utterances(UNSEEN2) + utterances(UNSEEN3)
-    assert len(held_out) >= 225
+    sets = (HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4, UNSEEN5)
+    held_out = [item for path in sets for item in utterances(path)]
+    assert len(held_out) >= 317
     corpus = {item["say"].lower() for item in utterances()}
     assert not [item["say"] for item in held_out if item["say"].lower() in corpus]
 
 
-@pytest.mark.parametrize("path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3], ids=lambda p: p.stem)
+@pytest.mark.parametrize(
+    "path", [CORPUS, HELD_OUT, UNSEEN, UNSEEN2, UNSEEN3, UNSEEN4, UNSEEN5], ids=lambda p: p.stem
+)
 def test_parse_accuracy_reaches_the_target(path: Path) -> None:
     accuracy, misses = parse_accuracy(path)
     size = len(utterances(path))
@@ -118,4 +125,36 @@ def test_a_bare_phrase_of_unknown_words_is_not_a_description(said: str, word: st
     ],
 )
 def test_known_nouns_and_new_nouns_stay_what_they_are(said: str, act: str) -> None:
+    assert act_of(IncrementalParser(), said) == act
+
+
+@pytest.mark.parametrize(
+    ("said", "act"),
+    [
+        ("Nope, not that one.", "Reject"),
+        ("Not this one.", "Reject"),
+        ("No, not quite.", "Reject"),
+        ("That's not the one I meant.", "Reject"),
+        ("Yes, that is the one.", "Confirm"),
+        ("I said book, not box.", "Correct(book)"),
+    ],
+)
+def test_feedback_about_which_one_was_meant(said: str, act: str) -> None:
+    assert act_of(IncrementalParser(), said) == act
+
+
+@pytest.mark.parametrize(
+    ("said", "act"),
+    [
+        ("Is the object in my hand red?", "AskProperty(dem,[],object,[red])"),
+        ("Could you pick this up?", "Instruct(pickup,dem,[],object)"),
+        ("Put the thing I am holding on the box.", "Instruct(put,dem,[],thing,on(def,[],box))"),
+        ("Is the box bigger than the thing I am holding?",
+         "AskCompare(big,def,[],box,dem,[],thing)"),
+        ("Which one is closest, this or the box?", "AskWhich(near,dem,[],object,def,[],box)"),
+        ("What would you call this?", "AskWhat"),
+        ("I call this a mug.", "Teach(mug)"),
+    ],
+)
+def test_the_object_in_focus_in_every_kind_of_act(said: str, act: str) -> None:
     assert act_of(IncrementalParser(), said) == act
