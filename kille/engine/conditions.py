@@ -7,14 +7,19 @@ bindings (an empty list means it does not hold).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 from kille.engine.domain import BasicCondition, ComplexCondition, Condition, Relation
 from kille.engine.templates import template
 from kille.engine.values import Value, as_number, format_value, parse_value, sort_key
+from kille.errors import KilleError
 
 Bindings = dict[str, Value]
 Lookup = Callable[[str], Value]
+
+
+Matcher = Callable[[Lookup, Bindings], list[Bindings]]
+"""A compiled condition: its groundings given a lookup and the bindings found so far."""
 
 
 def groundings(condition: Condition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
@@ -27,23 +32,53 @@ def groundings(condition: Condition, lookup: Lookup, bindings: Bindings) -> list
             ``in`` conditions turn into an enumeration of their values.
         bindings: Slot bindings found so far.
     """
+    return compile_condition(condition)(lookup, bindings)
+
+
+def compile_condition(condition: Condition) -> Matcher:
+    """The condition as a function computing :func:`groundings`, with what does not depend on
+    the values (parsed expected values, templates) worked out once."""
     if isinstance(condition, BasicCondition):
-        return _basic(condition, lookup, bindings)
+        return _compile_basic(condition)
     if isinstance(condition, ComplexCondition):
-        if condition.operator == "and":
-            current = [bindings]
-            for part in condition.conditions:
-                current = [g for b in current for g in groundings(part, lookup, b)]
-                if not current:
-                    return []
-            return current
+        parts = tuple(compile_condition(part) for part in condition.conditions)
+        return _conjunction(parts) if condition.operator == "and" else _disjunction(parts)
+    inner = compile_condition(condition.condition)
+
+    def negation(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+        return [] if inner(lookup, bindings) else [bindings]
+
+    return negation
+
+
+def _conjunction(parts: tuple[Matcher, ...]) -> Matcher:
+    if len(parts) == 1:
+        return parts[0]
+
+    def conjunction(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+        current = [bindings]
+        for part in parts:
+            if len(current) == 1:
+                current = part(lookup, current[0])
+            else:
+                current = [g for b in current for g in part(lookup, b)]
+            if not current:
+                return []
+        return current
+
+    return conjunction
+
+
+def _disjunction(parts: tuple[Matcher, ...]) -> Matcher:
+    def disjunction(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
         found: list[Bindings] = []
-        for part in condition.conditions:
-            for grounding in groundings(part, lookup, bindings):
+        for part in parts:
+            for grounding in part(lookup, bindings):
                 if grounding not in found:
                     found.append(grounding)
         return _most_specific(found)
-    return [] if groundings(condition.condition, lookup, bindings) else [bindings]
+
+    return disjunction
 
 
 def _most_specific(found: list[Bindings]) -> list[Bindings]:
@@ -51,6 +86,50 @@ def _most_specific(found: list[Bindings]) -> list[Bindings]:
     return [
         g for g in found if not any(other is not g and g.items() < other.items() for other in found)
     ]
+
+
+def _compile_basic(condition: BasicCondition) -> Matcher:
+    """A basic condition; with a plain variable name compared with a value, the relation test
+    of the value as written is built once (used while no slot of the value is bound)."""
+    variable, relation = condition.variable, condition.relation
+    try:
+        if "{" in variable or condition.other_variable is not None:
+            raise _Generic
+        pattern = template(condition.value or "None")
+        unbound = relation_test(relation, pattern.raw)
+    except (_Generic, KilleError):  # a bad template fails when the condition is evaluated
+
+        def generic(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+            return _basic(condition, lookup, bindings)
+
+        return generic
+    enumerates = relation is Relation.IN and condition.value is not None
+    slots, tests = pattern.slots, _TESTS[relation]
+
+    def basic(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+        try:
+            actual = lookup(variable)
+        except KeyError:
+            if variable in bindings:
+                actual = _bound(bindings[variable])
+            elif enumerates:
+                return _enumerate(variable, pattern.raw, bindings)
+            else:
+                actual = None
+        test = unbound
+        if slots and any(slot in bindings for slot in slots):
+            text = pattern.fill(bindings)
+            test = tests.get(text) or _new_test(tests, relation, text)
+        found = test(actual)
+        if not found:
+            return []
+        return [{**bindings, **extra} if extra else bindings for extra in found]
+
+    return basic
+
+
+class _Generic(Exception):
+    """A condition whose variable name has slots, or that compares two variables."""
 
 
 def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> list[Bindings]:
@@ -69,8 +148,7 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
         actual = lookup(variable)
     except KeyError:
         if variable in bindings:  # a slot another condition bound: ``Day > 0`` after ``{Day}``
-            bound = bindings[variable]
-            actual = parse_value(bound) if isinstance(bound, str) else bound  # "[]": a set
+            actual = _bound(bindings[variable])
         elif condition.relation is Relation.IN and condition.value is not None:
             return _enumerate(variable, condition.value, bindings)
         else:
@@ -84,10 +162,15 @@ def _basic(condition: BasicCondition, lookup: Lookup, bindings: Bindings) -> lis
         expected_text = condition.value or "None"
         if "{" in expected_text:
             expected_text = template(expected_text).fill(bindings)
-    found = _relation(condition.relation, actual, expected_text)
+    found = relation_test(condition.relation, expected_text)(actual)
     return [
         {**bindings, **extra} if extra else bindings for extra in found
     ]  # shared: never changed
+
+
+def _bound(bound: Value) -> Value:
+    """The value of a slot another condition bound (``Day > 0`` after ``{Day}``; "[]": a set)."""
+    return parse_value(bound) if isinstance(bound, str) else bound
 
 
 def _readable(lookup: Lookup, variable: str) -> bool:
@@ -107,27 +190,68 @@ def _enumerate(variable: str, values_text: str, bindings: Bindings) -> list[Bind
     return [{**bindings, variable: value} for value in sorted(values, key=sort_key)]
 
 
-def _relation(relation: Relation, actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
-    if relation is Relation.EQUAL:
-        return _equal(actual, expected_text)
-    if relation is Relation.UNEQUAL:
-        return [] if _equal(actual, expected_text) else [{}]
-    if relation is Relation.CONTAINS:
-        return _contains(actual, expected_text)
-    if relation is Relation.NOT_CONTAINS:
-        return [] if _contains(actual, expected_text) else [{}]
-    if relation is Relation.IN:
-        return _in(actual, expected_text)
-    if relation is Relation.NOT_IN:
-        return [] if _in(actual, expected_text) else [{}]
-    if relation is Relation.LENGTH:
-        expected = as_number(expected_text)
-        return [{}] if expected is not None and length(actual) == expected else []
-    left, right = as_number(actual), as_number(expected_text)
-    if left is None or right is None:
-        return []
-    holds = left > right if relation is Relation.GREATER else left < right
-    return [{}] if holds else []
+Test = Callable[[Value], Sequence[Mapping[str, Value]]]
+"""A relation with its expected value: the slot bindings under which an actual value meets it."""
+_HOLDS: Sequence[Mapping[str, Value]] = ({},)
+_FAILS: Sequence[Mapping[str, Value]] = ()
+
+
+_TESTS: dict[Relation, dict[str, Test]] = {relation: {} for relation in Relation}
+"""The relation tests built so far, per relation and expected text."""
+
+
+def relation_test(relation: Relation, expected_text: str) -> Test:
+    """The test of ``relation`` against the expected value written ``expected_text`` (its
+    template and parsed value worked out once: the test depends on the text alone)."""
+    tests = _TESTS[relation]
+    return tests.get(expected_text) or _new_test(tests, relation, expected_text)
+
+
+def _new_test(tests: dict[str, Test], relation: Relation, expected_text: str) -> Test:
+    if len(tests) >= 8192:
+        tests.clear()
+    test = tests[expected_text] = _build_test(relation, expected_text)
+    return test
+
+
+def _build_test(relation: Relation, expected_text: str) -> Test:
+    if relation in (Relation.EQUAL, Relation.UNEQUAL):
+        test = _equality(expected_text)
+    elif relation in (Relation.CONTAINS, Relation.NOT_CONTAINS):
+        test = _containment(expected_text)
+    elif relation in (Relation.IN, Relation.NOT_IN):
+        test = _membership(expected_text)
+    elif relation is Relation.LENGTH:
+        return _length(as_number(expected_text))
+    else:
+        return _comparison(relation is Relation.GREATER, as_number(expected_text))
+    if relation in (Relation.UNEQUAL, Relation.NOT_CONTAINS, Relation.NOT_IN):
+        return _negation(test)
+    return test
+
+
+def _negation(test: Test) -> Test:
+    def negated(actual: Value) -> Sequence[Mapping[str, Value]]:
+        return _FAILS if test(actual) else _HOLDS
+
+    return negated
+
+
+def _length(expected: float | None) -> Test:
+    def has_length(actual: Value) -> Sequence[Mapping[str, Value]]:
+        return _HOLDS if expected is not None and length(actual) == expected else _FAILS
+
+    return has_length
+
+
+def _comparison(greater: bool, right: float | None) -> Test:
+    def compares(actual: Value) -> Sequence[Mapping[str, Value]]:
+        left = as_number(actual)
+        if left is None or right is None:
+            return _FAILS
+        return _HOLDS if (left > right if greater else left < right) else _FAILS
+
+    return compares
 
 
 def length(value: Value) -> int:
@@ -171,38 +295,65 @@ def prediction_match(predicted: Value, actual: Value, none_prob: float) -> float
     return 0.0
 
 
-def _equal(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+def _equality(expected_text: str) -> Test:
     pattern = template(expected_text)
     if pattern.underspecified:  # None reads "None" to a pattern without slots (``*``)
-        if actual is None and pattern.slots:
-            return []
-        match = pattern.match(format_value(actual))
-        return [] if match is None else [dict(match)]
-    return [{}] if values_equal(actual, parse_value(expected_text)) else []
+        needs_value = bool(pattern.slots)
+
+        def matches(actual: Value) -> Sequence[Mapping[str, Value]]:
+            if actual is None and needs_value:
+                return _FAILS
+            match = pattern.match(format_value(actual))
+            return _FAILS if match is None else (match,)
+
+        return matches
+    expected = parse_value(expected_text)
+    lowered = expected.lower() if isinstance(expected, str) else None
+
+    def equals(actual: Value) -> Sequence[Mapping[str, Value]]:
+        if lowered is not None and isinstance(actual, str):
+            return _HOLDS if actual.lower() == lowered else _FAILS
+        return _HOLDS if values_equal(actual, expected) else _FAILS
+
+    return equals
 
 
-def _contains(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+def _containment(expected_text: str) -> Test:
     pattern = template(expected_text)
-    if isinstance(actual, frozenset | tuple):
-        found: list[Mapping[str, Value]] = []
-        items = actual if isinstance(actual, tuple) else sorted(actual, key=sort_key)
-        for item in items:
-            if pattern.underspecified:
-                match = pattern.match(format_value(item))
-                if match is not None and match not in found:
-                    found.append(dict(match))
-            elif values_equal(item, parse_value(expected_text)):
-                return [{}]
-        return found
-    if actual is None:
-        return []
-    return [dict(match) for match in pattern.find(format_value(actual))]
+    expected = None if pattern.underspecified else parse_value(expected_text)
+
+    def contains(actual: Value) -> Sequence[Mapping[str, Value]]:
+        if isinstance(actual, frozenset | tuple):
+            found: list[Mapping[str, Value]] = []
+            items = actual if isinstance(actual, tuple) else sorted(actual, key=sort_key)
+            for item in items:
+                if pattern.underspecified:
+                    match = pattern.match(format_value(item))
+                    if match is not None and match not in found:
+                        found.append(match)
+                elif values_equal(item, expected):
+                    return _HOLDS
+            return found
+        if actual is None:
+            return _FAILS
+        return pattern.find(format_value(actual))
+
+    return contains
 
 
-def _in(actual: Value, expected_text: str) -> list[Mapping[str, Value]]:
+def _membership(expected_text: str) -> Test:
     expected = parse_value(expected_text)
     if isinstance(expected, frozenset | tuple):
-        return [{}] if any(values_equal(actual, item) for item in expected) else []
-    if actual is None:
-        return []
-    return _contains(expected, format_value(actual))
+        items = tuple(expected)
+
+        def among(actual: Value) -> Sequence[Mapping[str, Value]]:
+            return _HOLDS if any(values_equal(actual, item) for item in items) else _FAILS
+
+        return among
+
+    def within(actual: Value) -> Sequence[Mapping[str, Value]]:
+        if actual is None:
+            return _FAILS
+        return relation_test(Relation.CONTAINS, format_value(actual))(expected)
+
+    return within

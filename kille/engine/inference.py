@@ -7,7 +7,6 @@ would have more than ``max_table_size`` rows, sampled with the state's seeded ge
 from __future__ import annotations
 
 import math
-from collections import Counter
 from collections.abc import Callable, Mapping
 
 import numpy as np
@@ -132,6 +131,9 @@ def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
     """
     if not effects:
         return [(None, 1.0)]
+    if len(effects) == 1 and effects[0].mode is EffectMode.SET:  # the common case, quickly
+        value = effects[0].value
+        return [(None, 1.0)] if value is None or value == "None" else [(value, 1.0)]
     best = min(e.priority for e in effects)
     removed = {"None"} | {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
     kept = [
@@ -153,13 +155,14 @@ def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
                     items.setdefault(format_value(item), item)
         return [(frozenset(items.values()), 1.0)]
     values: dict[str, Value] = {}
-    counts: Counter[str] = Counter()
+    counts: dict[str, int] = {}
     for effect in kept:
         value = effect.value
         if isinstance(value, frozenset) and len(removed) > 1:
             value = frozenset(v for v in value if format_value(v) not in removed)
-        values.setdefault(format_value(value), value)
-        counts[format_value(value)] += 1
+        key = format_value(value)
+        values.setdefault(key, value)
+        counts[key] = counts.get(key, 0) + 1
     if not values:
         return [(None, 1.0)]
     return [(value, counts[key] / len(kept)) for key, value in values.items()]

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import product
 
-from kille.engine.conditions import Bindings, groundings
+from kille.engine.conditions import Bindings, Matcher, compile_condition
 from kille.engine.domain import (
     BasicCondition,
     BasicEffect,
@@ -103,14 +103,8 @@ class AnchoredRule:
         self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
     ) -> list[tuple[Effects, float]] | None:
         assignment = dict(zip(self.inputs, values, strict=True))
-
-        def lookup(name: str) -> Value:
-            if name in assignment:
-                return assignment[name]
-            raise KeyError(name)
-
         start: Bindings = {**assignment, **dict(self.bindings)}  # slots name inputs too
-        return self._per_grounding(start, lookup, parameters, functions)
+        return self._per_grounding(start, assignment.__getitem__, parameters, functions)
 
     def _per_grounding(
         self,
@@ -127,12 +121,13 @@ class AnchoredRule:
         outcome counts). None when no case holds at all."""
         alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
         held: list[bool] = []
-        binds = _reads(self.rule).case_binds
+        reads = _reads(self.rule)
+        binds, matchers = reads.case_binds, reads.matchers
         for index, case in enumerate(self.rule.cases):
             if alternatives and not binds[index]:  # it could only add ``start``, which an
                 held.append(True)  # alternative extends (so check it with each grounding)
                 continue
-            found = groundings(case.condition, lookup, start)
+            found = matchers[index](lookup, start)
             if found and not self.every_case:  # the first case that holds decides
                 return self._case_outcomes(case, found, parameters, functions)
             held.append(bool(found))
@@ -198,12 +193,12 @@ class AnchoredRule:
         for a probability rule). A case that did not hold with the ``start`` bindings and reads
         none of the slots ``full`` adds cannot hold with ``full`` either."""
         added = full.keys() - start.keys()
-        names = _reads(self.rule).case_names
+        reads = _reads(self.rule)
         for index, case in enumerate(self.rule.cases[:holds_in]):
-            read = names[index]
+            read = reads.case_names[index]
             if not held[index] and read is not None and read.isdisjoint(added):
                 continue
-            found = groundings(case.condition, lookup, full)
+            found = reads.matchers[index](lookup, full)
             if any(g.keys() == full.keys() for g in found):
                 return self._outcomes(case, full, parameters, functions)
         return self._outcomes(self.rule.cases[holds_in], full, parameters, functions)
@@ -342,6 +337,8 @@ class _Reads:
     case_names: tuple[frozenset[str] | None, ...]
     """Per case, every name its condition reads (variables and slots); None when a variable
     name has a slot (such a condition may read any binding)."""
+    matchers: tuple[Matcher, ...]
+    """Per case, its condition compiled."""
 
     @cached_property
     def candidates(self) -> frozenset[str]:
@@ -378,6 +375,7 @@ def _read_by(rule: Rule) -> _Reads:
         frozenset(parameters),
         tuple(_may_bind(case.condition) for case in rule.cases),
         tuple(_case_names(case.condition) for case in rule.cases),
+        tuple(compile_condition(case.condition) for case in rule.cases),
     )
 
 

@@ -488,6 +488,9 @@ class InformationState:
         is rare overall but likely in some context stays."""
         if threshold <= 0:
             return
+        weights = cluster.rows.values()
+        if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
+            return  # no row is below the threshold given any context
         for variable in cluster.variables:
             if variable in self._priors:
                 continue
@@ -510,8 +513,10 @@ class InformationState:
         for variable in list(cluster.variables):
             if len(cluster.variables) == 1:
                 break
-            rest = tuple(v for v in cluster.variables if v != variable)
             alone = cluster.marginal(variable)
+            if len(cluster.rows) % len(alone):
+                continue  # not a product of its values with the others'
+            rest = tuple(v for v in cluster.variables if v != variable)
             others = cluster.project(rest)
             if len(alone) * len(others) != len(cluster.rows):
                 continue

@@ -10,7 +10,7 @@ decisions teach utility parameters through the :class:`~kille.engine.learning.Wi
 
 from __future__ import annotations
 
-from collections import Counter, defaultdict
+from collections import defaultdict
 from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import Protocol
@@ -69,6 +69,8 @@ class DialogueSystem:
         self._partial = False
         self._depth = 0
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
+        self._model_anchored: dict[tuple[int, frozenset[str]], tuple[Model, list[AnchoredRule]]]
+        self._model_anchored = {}
         self._round_supports: dict[str, list[Value]] = {}
         self._triggers: dict[tuple[int, frozenset[str]], tuple[Model, bool]] = {}
         self._outputs: dict[tuple[int, tuple[tuple[Value, ...], ...]], tuple[str, ...] | None] = {}
@@ -218,14 +220,14 @@ class DialogueSystem:
 
     def update(self) -> None:
         """Fire rules until no variable is new."""
-        counts: Counter[str] = Counter()
+        counts: dict[str, int] = {}
         writers: dict[str, set[str]] = defaultdict(set)
         limit = self.settings.max_updates
         while self._new:
             updated = set(self._new)
             self._new = {}
             for variable in updated:
-                counts[variable] += 1
+                counts[variable] = counts.get(variable, 0) + 1
                 if counts[variable] > limit:
                     rules = ", ".join(sorted(writers[variable])) or "evidence"
                     raise EngineError(
@@ -255,18 +257,17 @@ class DialogueSystem:
             if not self._triggered(model, fired):
                 continue
             changed = False
-            for rule in model.rules:
-                for anchored in self._anchor(rule, model.id, names):
-                    outputs = self._output_variables(anchored)
-                    if outputs is None:
-                        continue
-                    changed = True
-                    if rule.kind is RuleKind.PROBABILITY:
-                        probability.append((anchored, outputs))
-                        for variable in outputs:
-                            writers[variable].add(anchored.name)
-                    else:
-                        self.decisions.add(anchored, self.state, self.functions)
+            for anchored in self._anchor_model(model, names):
+                outputs = self._output_variables(anchored)
+                if outputs is None:
+                    continue
+                changed = True
+                if anchored.rule.kind is RuleKind.PROBABILITY:
+                    probability.append((anchored, outputs))
+                    for variable in outputs:
+                        writers[variable].add(anchored.name)
+                else:
+                    self.decisions.add(anchored, self.state, self.functions)
             if changed and model.blocking:
                 break
         if probability:
@@ -281,6 +282,19 @@ class DialogueSystem:
             found = self._triggers[key] = (model, _triggered(model, updated))
         return found[1]
 
+    def _anchor_model(self, model: Model, names: StateNames) -> list[AnchoredRule]:
+        """Every rule of the model anchored in a state with these variables, in order (kept
+        per set of variables: the state's variables are mostly the same from round to round)."""
+        key = (id(model), names.known)
+        found = self._model_anchored.get(key)
+        if found is None:
+            if len(self._model_anchored) >= CACHE_SIZE:
+                self._model_anchored.clear()
+            found = [a for rule in model.rules for a in self._anchor(rule, model.id, names)]
+            self._model_anchored[key] = (model, found)
+            return found
+        return found[1]
+
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
         """The rule anchored in a state with these variables, kept (with the anchored rules'
         caches of outputs) while the domain lives: rules are keyed by identity, not by value."""
@@ -289,6 +303,7 @@ class DialogueSystem:
         if found is None:
             if len(self._anchored) >= CACHE_SIZE:
                 self._anchored.clear()
+                self._model_anchored.clear()
                 self._distinct.clear()
                 self._outputs.clear()  # keyed by the identity of anchored rules just dropped
             every_case = self.settings.grounding_cases == "all"
