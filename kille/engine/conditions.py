@@ -7,6 +7,7 @@ bindings (an empty list means it does not hold).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Mapping, Sequence
 
 from kille.engine.domain import BasicCondition, ComplexCondition, Condition, Relation
@@ -105,6 +106,7 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
         return generic
     enumerates = relation is Relation.IN and condition.value is not None
     slots, tests = pattern.slots, _TESTS[relation]
+    required = pattern.required_slots if relation is Relation.CONTAINS else frozenset()
 
     def basic(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
         try:
@@ -118,6 +120,8 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
                 actual = None
         test = unbound
         if slots and any(slot in bindings for slot in slots):
+            if required and isinstance(actual, str) and _lacks(actual, required, bindings):
+                return []
             text = pattern.fill(bindings)
             test = tests.get(text) or _new_test(tests, relation, text)
         found = test(actual)
@@ -126,6 +130,25 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
         return [{**bindings, **extra} if extra else bindings for extra in found]
 
     return basic
+
+
+def _lacks(text: str, required: frozenset[str], bindings: Bindings) -> bool:
+    """Whether ``text`` lacks the plain text bound to a slot the template must match (then it
+    cannot contain the filled template); only for ASCII, where matching ignores case as
+    :meth:`str.lower` does."""
+    if not text.isascii():
+        return False
+    lowered = text.lower()
+    for slot in required:
+        if slot in bindings:
+            value = format_value(bindings[slot]).strip()
+            if _PLAIN.fullmatch(value) and value.lower() not in lowered:
+                return True
+    return False
+
+
+_PLAIN = re.compile(r"[A-Za-z0-9 _.,'-]+")
+"""Text that a filled template matches as it is (no template syntax, ASCII)."""
 
 
 class _Generic(Exception):

@@ -42,6 +42,8 @@ class Relation(Enum):
     GREATER = ">"
     LOWER = "<"
 
+    __hash__ = object.__hash__  # members are singletons; Enum's hash is Python code, and slow
+
 
 @dataclass(frozen=True)
 class BasicCondition:
@@ -83,6 +85,8 @@ class EffectMode(Enum):
     ADD = "add"  # the value is added to the variable's set
     DISCARD = "discard"  # the variable must not take the value (negated effect)
     CLEAR = "clear"  # the variable becomes None
+
+    __hash__ = object.__hash__  # members are singletons; Enum's hash is Python code, and slow
 
 
 @dataclass(frozen=True)

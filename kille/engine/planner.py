@@ -82,9 +82,10 @@ class Decisions:
             if rule_name not in tables:
                 tables[rule_name] = state.joint(rule.inputs)
             names, table = tables[rule_name]
+            same = names == rule.inputs
             for key, p in table.items():
-                values = dict(zip(names, key, strict=True))
-                total += p * _rule_utility(rule, values, parameter, functions, assignment)
+                inputs = key if same else _inputs(rule, dict(zip(names, key, strict=True)))
+                total += p * _rule_utility(rule, inputs, parameter, functions, assignment)
         return total
 
     def utility_of(
@@ -97,7 +98,7 @@ class Decisions:
         """Utility of joint actions given values of the state variables the rules read (one
         sample of the state, say) and the parameters' values."""
         return sum(
-            _rule_utility(rule, values, parameters, functions, assignment)
+            _rule_utility(rule, _inputs(rule, values), parameters, functions, assignment)
             for rule in self.utilities.values()
         )
 
@@ -158,14 +159,17 @@ class ForwardPlanner:
         return value + system.settings.discount * future
 
 
+def _inputs(rule: AnchoredRule, values: Mapping[str, Value]) -> tuple[Value, ...]:
+    return tuple(values.get(v) for v in rule.inputs)
+
+
 def _rule_utility(
     rule: AnchoredRule,
-    values: Mapping[str, Value],
+    inputs: tuple[Value, ...],
     parameters: Callable[[str], Value],
     functions: Mapping[str, Callable[..., object]],
     assignment: Mapping[str, Value],
 ) -> float:
-    inputs = tuple(values.get(v) for v in rule.inputs)
     return sum(
         utility
         for effects, utility in rule.output(inputs, parameters, functions) or []
@@ -195,8 +199,9 @@ def _satisfied(effect: GroundEffect, assignment: Mapping[str, Value]) -> bool:
     if effect.mode is EffectMode.CLEAR:
         return actual is None
     expected = effect.value
-    if isinstance(expected, str) and template(expected).underspecified:
-        matched = actual is not None and template(expected).match(format_value(actual)) is not None
+    pattern = template(expected) if isinstance(expected, str) else None
+    if pattern is not None and pattern.underspecified:
+        matched = actual is not None and pattern.match(format_value(actual)) is not None
     elif effect.mode is EffectMode.ADD and isinstance(actual, frozenset):
         matched = any(values_equal(item, expected) for item in actual)
     else:

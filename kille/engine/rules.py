@@ -102,8 +102,8 @@ class AnchoredRule:
     def _compute(
         self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
     ) -> list[tuple[Effects, float]] | None:
-        assignment = dict(zip(self.inputs, values, strict=True))
-        start: Bindings = {**assignment, **dict(self.bindings)}  # slots name inputs too
+        assignment: Bindings = dict(zip(self.inputs, values, strict=True))
+        start = {**assignment, **dict(self.bindings)} if self.bindings else assignment
         return self._per_grounding(start, assignment.__getitem__, parameters, functions)
 
     def _per_grounding(
@@ -212,17 +212,44 @@ class AnchoredRule:
     ) -> list[tuple[Effects, float]]:
         """A case's outcomes with the slots ``full`` (normalised for a probability rule)."""
         outcomes: list[tuple[Effects, float]] = []
+        fixed = _reads(self.rule).fixed_effects
         for outcome in case.outcomes:
-            filled = _fill(outcome.effects, full, self.rule.priority, functions)
-            if self.rule.kind is RuleKind.PROBABILITY:
-                filled = [
-                    _specified(ground, functions)
-                    for effect, ground in zip(outcome.effects, filled, strict=True)
-                    if not _reads_missing(effect, full)
-                ]
+            filled = fixed.get(id(outcome))
+            if filled is None:
+                filled = _ground(self.rule, outcome.effects, full, functions)
             weight = evaluate(outcome.weight, parameters, full, functions)
-            outcomes.append((tuple(filled), weight))
+            outcomes.append((filled, weight))
         return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
+
+
+def _ground(
+    rule: Rule, effects: tuple[BasicEffect, ...], slots: Bindings, functions: Functions
+) -> Effects:
+    """An outcome's effects filled with the slots."""
+    filled = _fill(effects, slots, rule.priority, functions)
+    if rule.kind is RuleKind.PROBABILITY:
+        filled = [
+            _specified(ground, functions)
+            for effect, ground in zip(effects, filled, strict=True)
+            if not _reads_missing(effect, slots)
+        ]
+    return tuple(filled)
+
+
+def _fixed_effects(rule: Rule) -> dict[int, Effects]:
+    """The filled effects of each outcome (by identity) that reads no slot and calls no
+    function: the same whatever the bindings."""
+    fixed: dict[int, Effects] = {}
+    for case in rule.cases:
+        for outcome in case.outcomes:
+            texts = [t for e in outcome.effects for t in (e.variable, e.value) if t is not None]
+            if any("{" in text or _CALL.match(text) for text in texts):
+                continue
+            try:
+                fixed[id(outcome)] = _ground(rule, outcome.effects, {}, {})
+            except KilleError:  # a bad template fails when the rule is evaluated
+                continue
+    return fixed
 
 
 def _fill(
@@ -339,6 +366,8 @@ class _Reads:
     name has a slot (such a condition may read any binding)."""
     matchers: tuple[Matcher, ...]
     """Per case, its condition compiled."""
+    fixed_effects: Mapping[int, Effects]
+    """The filled effects of the outcomes that read no slot, by the outcome's identity."""
 
     @cached_property
     def candidates(self) -> frozenset[str]:
@@ -348,6 +377,12 @@ class _Reads:
 
 _READS: dict[int, tuple[Rule, _Reads]] = {}
 """What each rule reads, by the rule's identity (the rule is kept, so its id is not reused)."""
+
+
+def compile_rules(rules: Iterable[Rule]) -> None:
+    """Work out once, at load, what each rule reads, with its conditions compiled."""
+    for rule in rules:
+        _reads(rule)
 
 
 def _reads(rule: Rule) -> _Reads:
@@ -376,6 +411,7 @@ def _read_by(rule: Rule) -> _Reads:
         tuple(_may_bind(case.condition) for case in rule.cases),
         tuple(_case_names(case.condition) for case in rule.cases),
         tuple(compile_condition(case.condition) for case in rule.cases),
+        _fixed_effects(rule),
     )
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from itertools import count
+from operator import itemgetter
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -38,6 +39,10 @@ if TYPE_CHECKING:
 Row = tuple[Value, ...]
 
 
+def _no_columns(row: Row) -> Row:
+    return ()
+
+
 @dataclass
 class Cluster:
     """Joint rows over ``variables``; the weights sum to 1."""
@@ -59,10 +64,18 @@ class Cluster:
 
     def project(self, variables: tuple[str, ...]) -> dict[Row, float]:
         """The joint distribution of some of the variables."""
-        columns = [self.index(v) for v in variables]
+        if variables == self.variables:
+            return dict(self.rows)
         result: dict[Row, float] = {}
+        if len(variables) == 1:
+            column = self.index(variables[0])
+            for row, weight in self.rows.items():
+                single = (row[column],)
+                result[single] = result.get(single, 0.0) + weight
+            return result
+        pick = itemgetter(*(self.index(v) for v in variables)) if variables else _no_columns
         for row, weight in self.rows.items():
-            key = tuple(row[c] for c in columns)
+            key = pick(row)
             result[key] = result.get(key, 0.0) + weight
         return result
 
@@ -495,14 +508,15 @@ class InformationState:
             if variable in self._priors:
                 continue
             column = cluster.index(variable)
+            rows = list(cluster.rows.items())
+            rests = [row[:column] + row[column + 1 :] for row, _ in rows]
             context: dict[Row, float] = {}
-            for row, weight in cluster.rows.items():
-                rest = row[:column] + row[column + 1 :]
+            for rest, (_, weight) in zip(rests, rows, strict=True):
                 context[rest] = context.get(rest, 0.0) + weight
             kept = {
                 row: weight
-                for row, weight in cluster.rows.items()
-                if weight >= threshold * context[row[:column] + row[column + 1 :]]
+                for rest, (row, weight) in zip(rests, rows, strict=True)
+                if weight >= threshold * context[rest]
             }
             if kept and len(kept) < len(cluster.rows):
                 cluster.rows = self._bounded(kept)

@@ -19,7 +19,14 @@ from kille.engine.domain import Domain, Model, Rule, RuleKind
 from kille.engine.inference import Fired, independent_parts, joint_table
 from kille.engine.learning import WizardLearner
 from kille.engine.planner import Decisions, ForwardPlanner
-from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor, anchoring_key
+from kille.engine.rules import (
+    CACHE_SIZE,
+    AnchoredRule,
+    StateNames,
+    anchor,
+    anchoring_key,
+    compile_rules,
+)
 from kille.engine.settings import EngineSettings
 from kille.engine.state import InformationState, Marginal
 from kille.engine.templates import template
@@ -58,6 +65,7 @@ class DialogueSystem:
         functions: Mapping[str, Callable[..., object]] | None = None,
     ) -> None:
         self.domain = domain
+        compile_rules(rule for model in domain.models for rule in model.rules)
         self.settings = EngineSettings.from_mappings(domain.settings, settings)
         self.planner = ForwardPlanner() if planner else None
         self.functions: dict[str, Callable[..., object]] = dict(functions or {})
@@ -71,7 +79,7 @@ class DialogueSystem:
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
         self._model_anchored: dict[tuple[int, frozenset[str]], tuple[Model, list[AnchoredRule]]]
         self._model_anchored = {}
-        self._round_supports: dict[str, list[Value]] = {}
+        self._round_supports: dict[str, tuple[Value, ...]] = {}
         self._triggers: dict[tuple[int, frozenset[str]], tuple[Model, bool]] = {}
         self._outputs: dict[tuple[int, tuple[tuple[Value, ...], ...]], tuple[str, ...] | None] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
@@ -290,9 +298,8 @@ class DialogueSystem:
         if found is None:
             if len(self._model_anchored) >= CACHE_SIZE:
                 self._model_anchored.clear()
-            found = [a for rule in model.rules for a in self._anchor(rule, model.id, names)]
-            self._model_anchored[key] = (model, found)
-            return found
+            rules = [a for rule in model.rules for a in self._anchor(rule, model.id, names)]
+            found = self._model_anchored[key] = (model, rules)
         return found[1]
 
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
@@ -315,10 +322,10 @@ class DialogueSystem:
     def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
         return list(product(*(self._support(v) for v in variables)))
 
-    def _support(self, variable: str) -> list[Value]:
+    def _support(self, variable: str) -> tuple[Value, ...]:
         found = self._round_supports.get(variable)
         if found is None:
-            found = self._round_supports[variable] = self.state.support(variable)
+            found = self._round_supports[variable] = tuple(self.state.support(variable))
         return found
 
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
@@ -326,7 +333,7 @@ class DialogueSystem:
         (the same as last time when the values its inputs may take are; parameters aside)."""
         if anchored.parameters:
             return self._find_outputs(anchored)
-        key = (id(anchored), tuple(tuple(self._support(v)) for v in anchored.inputs))
+        key = (id(anchored), tuple(map(self._support, anchored.inputs)))
         if key not in self._outputs:
             if len(self._outputs) >= CACHE_SIZE:
                 self._outputs.clear()

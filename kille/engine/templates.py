@@ -74,10 +74,22 @@ class Template:
         fallback: list[dict[str, str]] = []
         for pattern in self._partial:
             results = [self._bindings(found) for found in pattern.finditer(text)]
-            if all(balanced(value) for result in results for value in result.values()):
+            if not results or all(balanced(v) for result in results for v in result.values()):
                 return results
             fallback = fallback or results
         return fallback
+
+    @cached_property
+    def required_slots(self) -> frozenset[str]:
+        """The slots with an occurrence outside optional parts and alternatives: the text a
+        match gives one of them is in every match."""
+        groups = [(i, _group_kind(self.raw, i)) for i, c in enumerate(self.raw) if c == "("]
+        spans = [(start, end) for start, (kind, end) in groups if kind != "literal"]
+        return frozenset(
+            found.group(1)
+            for found in _SLOT.finditer(self.raw)
+            if not any(start < found.start() < end for start, end in spans)
+        )
 
     @cached_property
     def _slot_order(self) -> tuple[str, ...]:

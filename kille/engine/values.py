@@ -69,6 +69,8 @@ def _parse_number(raw: str) -> float | None:
 
 def balanced(text: str) -> bool:
     """Whether parentheses and brackets in ``text`` open and close in order."""
+    if "(" not in text and ")" not in text and "[" not in text and "]" not in text:
+        return True
     depth = 0
     for char in text:
         if char in "([":
