@@ -107,6 +107,7 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
     enumerates = relation is Relation.IN and condition.value is not None
     slots, tests = pattern.slots, _TESTS[relation]
     required = pattern.required_slots if relation is Relation.CONTAINS else frozenset()
+    none_fails = relation in (Relation.CONTAINS, Relation.GREATER, Relation.LOWER)
 
     def basic(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
         try:
@@ -120,6 +121,8 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
                 actual = None
         test = unbound
         if slots and any(slot in bindings for slot in slots):
+            if actual is None and none_fails:  # whatever the expected value
+                return []
             if required and isinstance(actual, str) and _lacks(actual, required, bindings):
                 return []
             text = pattern.fill(bindings)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from operator import itemgetter
 
 import numpy as np
 
@@ -49,9 +50,18 @@ def joint_table(
     positions = [order.index(v) for v in outputs]
     per_row = []
     size = 0
+    picks = [_picker(_group_reads(group), columns) for group in groups]
+    seen: list[dict[Row, dict[tuple[Value, ...], float]]] = [{} for _ in groups]
     for row, weight in rows:
-        values = dict(zip(columns, row, strict=True))
-        distributions = [_group_output(state, functions, group, values) for group in groups]
+        values: dict[str, Value] | None = None
+        distributions = []
+        for group, pick, known in zip(groups, picks, seen, strict=True):
+            key = pick(row)  # a group's output depends on the columns its rules read alone
+            found = known.get(key)
+            if found is None:
+                values = values or dict(zip(columns, row, strict=True))
+                found = known[key] = _group_output(state, functions, group, values)
+            distributions.append(found)
         per_row.append((row, weight, distributions))
         size += math.prod(len(d) for d in distributions)
     if size > settings.max_table_size:
@@ -69,6 +79,22 @@ def joint_table(
             key = row + tuple(written[i] for i in positions)
             table[key] = table.get(key, 0.0) + weight * p
     return cluster, outputs, table
+
+
+def _group_reads(group: Fired) -> set[str]:
+    """Every name the group's rules read: inputs, parameters, names in weights."""
+    return {v for rule, _ in group for v in rule.inputs + rule.parameters} | {
+        name for rule, _ in group for name in rule.weight_names
+    }
+
+
+def _picker(names: set[str], columns: tuple[str, ...]) -> Callable[[Row], Row]:
+    """The values of the columns with these names, from a row."""
+    indexes = [i for i, column in enumerate(columns) if column in names]
+    if len(indexes) == 1:
+        index = indexes[0]
+        return lambda row: (row[index],)
+    return itemgetter(*indexes) if indexes else lambda row: ()
 
 
 def _sampled_table(
@@ -111,8 +137,11 @@ def _group_output(
     distribution: dict[tuple[Value, ...], float] = {}
     for effects, p in combined.items():
         partial: dict[tuple[Value, ...], float] = {(): p}
+        on: dict[str, list[GroundEffect]] = {}
+        for effect in effects:
+            on.setdefault(effect.variable, []).append(effect)
         for variable in variables:
-            choices = output_values([e for e in effects if e.variable == variable])
+            choices = output_values(on.get(variable, []))
             partial = {
                 left + (value,): lp * vp for left, lp in partial.items() for value, vp in choices
             }

@@ -13,6 +13,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import product
+from typing import NamedTuple
 
 from kille.engine.conditions import Bindings, Matcher, compile_condition
 from kille.engine.domain import (
@@ -38,10 +39,10 @@ CACHE_SIZE = 4096
 _CALL = re.compile(r"^\s*([A-Za-z_][\w.]*)\((.*)\)\s*$", re.DOTALL)
 
 
-@dataclass(frozen=True)
-class GroundEffect:
+class GroundEffect(NamedTuple):
     """One filled effect: ``variable`` gets (``SET``), gains (``ADD``), must not get (``DISCARD``)
-    ``value``, or becomes None (``CLEAR``); ``priority`` is the rule's."""
+    ``value``, or becomes None (``CLEAR``); ``priority`` is the rule's. (A named tuple: built and
+    hashed in the inner loops of inference.)"""
 
     variable: str
     mode: EffectMode
@@ -72,6 +73,11 @@ class AnchoredRule:
         if not self.bindings:
             return self.rule.id
         return self.rule.id + "[" + ",".join(f"{k}={v}" for k, v in self.bindings) + "]"
+
+    @property
+    def weight_names(self) -> frozenset[str]:
+        """The names the weights of the rule's outcomes read (parameters, mostly)."""
+        return _reads(self.rule).parameters
 
     def output(
         self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
@@ -377,6 +383,18 @@ class _Reads:
 
 _READS: dict[int, tuple[Rule, _Reads]] = {}
 """What each rule reads, by the rule's identity (the rule is kept, so its id is not reused)."""
+
+
+def names_read(rules: Iterable[Rule]) -> frozenset[str] | None:
+    """Every plain name the rules may read (see :func:`anchoring_key`), or None when a rule's
+    variable names have slots (it may read any name)."""
+    names: set[str] = set()
+    for rule in rules:
+        reads = _reads(rule)
+        if reads.patterns:
+            return None
+        names |= reads.candidates
+    return frozenset(names)
 
 
 def compile_rules(rules: Iterable[Rule]) -> None:

@@ -26,6 +26,7 @@ from kille.engine.rules import (
     anchor,
     anchoring_key,
     compile_rules,
+    names_read,
 )
 from kille.engine.settings import EngineSettings
 from kille.engine.state import InformationState, Marginal
@@ -66,6 +67,7 @@ class DialogueSystem:
     ) -> None:
         self.domain = domain
         compile_rules(rule for model in domain.models for rule in model.rules)
+        self._model_reads = {id(model): names_read(model.rules) for model in domain.models}
         self.settings = EngineSettings.from_mappings(domain.settings, settings)
         self.planner = ForwardPlanner() if planner else None
         self.functions: dict[str, Callable[..., object]] = dict(functions or {})
@@ -292,8 +294,9 @@ class DialogueSystem:
 
     def _anchor_model(self, model: Model, names: StateNames) -> list[AnchoredRule]:
         """Every rule of the model anchored in a state with these variables, in order (kept
-        per set of variables: the state's variables are mostly the same from round to round)."""
-        key = (id(model), names.known)
+        per set of the variables its rules may read: mostly the same from round to round)."""
+        reads = self._model_reads[id(model)]  # the domain keeps its models: ids stay theirs
+        key = (id(model), names.known if reads is None else names.known & reads)
         found = self._model_anchored.get(key)
         if found is None:
             if len(self._model_anchored) >= CACHE_SIZE:
