@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Mapping, Sequence
+from functools import lru_cache
 
 from kille.engine.domain import BasicCondition, ComplexCondition, Condition, Relation
 from kille.engine.templates import template
@@ -208,12 +209,18 @@ def _readable(lookup: Lookup, variable: str) -> bool:
 
 
 def _enumerate(variable: str, values_text: str, bindings: Bindings) -> list[Bindings]:
+    return [{**bindings, variable: value} for value in _options(values_text)]
+
+
+@lru_cache(maxsize=4096)
+def _options(values_text: str) -> tuple[Value, ...]:
+    """The values an ``in`` condition enumerates: a vector's in its order, a set's sorted."""
     values = parse_value(values_text)
-    if isinstance(values, tuple):  # a vector of numbers, in its order
-        return [{**bindings, variable: value} for value in values]
+    if isinstance(values, tuple):
+        return values
     if not isinstance(values, frozenset):
-        return []
-    return [{**bindings, variable: value} for value in sorted(values, key=sort_key)]
+        return ()
+    return tuple(sorted(values, key=sort_key))
 
 
 Test = Callable[[Value], Sequence[Mapping[str, Value]]]

@@ -8,7 +8,7 @@ observations (``var^p``) with a ``discount``; below :data:`ACTION_THRESHOLD` it 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import TYPE_CHECKING
 
@@ -22,6 +22,9 @@ from kille.engine.values import Value, format_value, sort_key
 if TYPE_CHECKING:
     from kille.engine.system import DialogueSystem
 
+Joint = tuple[tuple[str, ...], dict[tuple[Value, ...], float]]
+"""Variables and the joint table of their values."""
+
 ACTION_THRESHOLD = 0.001
 """The planner takes no action when the best expected utility is below this."""
 
@@ -32,18 +35,33 @@ class Decisions:
     def __init__(self) -> None:
         self.utilities: dict[str, AnchoredRule] = {}
         self.actions: dict[str, dict[str, Value]] = {}
+        self.inputs: dict[str, Joint] = {}
+        """The input table a utility rule keeps from the state it fired in (see
+        :meth:`keep_inputs`); the others read the current state."""
 
     def clear(self) -> None:
         """Drop the pending action variables and utility rules."""
         self.utilities.clear()
         self.actions.clear()
+        self.inputs.clear()
 
     def copy(self) -> Decisions:
         """An independent copy (for simulations)."""
         copy = Decisions()
         copy.utilities = dict(self.utilities)
         copy.actions = {k: dict(v) for k, v in self.actions.items()}
+        copy.inputs = dict(self.inputs)
         return copy
+
+    def keep_inputs(self, names: Iterable[str], state: InformationState, written: set[str]) -> None:
+        """Before the round's new values are committed: the named utility rules that read a
+        variable about to be ``written`` keep their input table as it is. As in OpenDial, whose
+        utility nodes hang on the values the round began with, the planner then values the
+        actions on those."""
+        for name in names:
+            rule = self.utilities[name]
+            if not written.isdisjoint(rule.inputs):
+                self.inputs[name] = state.joint_apart(rule.inputs)
 
     def add(
         self,
@@ -53,6 +71,7 @@ class Decisions:
     ) -> None:
         """Add a fired utility rule and the concrete action values it may set."""
         self.utilities[anchored.name] = anchored
+        self.inputs.pop(anchored.name, None)
         for values in product(*(state.support(v) for v in anchored.inputs)):
             result = anchored.output(values, state.parameter_value, functions) or []
             for effects, _ in result:
@@ -80,7 +99,8 @@ class Decisions:
         total = 0.0
         for rule_name, rule in self.utilities.items():
             if rule_name not in tables:
-                tables[rule_name] = state.joint(rule.inputs)
+                kept = self.inputs.get(rule_name)
+                tables[rule_name] = kept if kept is not None else state.joint(rule.inputs)
             names, table = tables[rule_name]
             same = names == rule.inputs
             for key, p in table.items():

@@ -204,6 +204,24 @@ class InformationState:
         cluster = self.merge(names)
         return names, cluster.project(names)
 
+    def joint_apart(self, variables: Iterable[str]) -> tuple[tuple[str, ...], dict[Row, float]]:
+        """The joint distribution of state variables, leaving their clusters apart (a snapshot
+        that does not change how the state is factored)."""
+        names = tuple(v for v in dict.fromkeys(variables) if self.has(v))
+        for variable in names:
+            if variable in self._densities:
+                self._materialise(variable)
+        columns: tuple[str, ...] = ()
+        rows: dict[Row, float] = {(): 1.0}
+        for cluster_id in dict.fromkeys(self._owner[v] for v in names):
+            cluster = self._clusters[cluster_id]
+            part = tuple(v for v in cluster.variables if v in names)
+            projected = cluster.project(part)
+            rows = {a + b: p * q for a, p in rows.items() for b, q in projected.items()}
+            columns += part
+        order = [columns.index(v) for v in names]
+        return names, {tuple(row[i] for i in order): p for row, p in rows.items()}
+
     @property
     def rng(self) -> np.random.Generator:
         """The state's seeded generator (every draw of a run comes from it)."""

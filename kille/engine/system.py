@@ -3,9 +3,10 @@
 One update: while some variable is new, fire every model triggered by the new variables (each
 rule reads the state as it was at the start of the round), combine the probability rules' effects
 into new values of their output variables (:mod:`~kille.engine.inference`; weighed against
-predictions, pruned), keep the utility rules as the pending decision, run the attached modules,
-and let the :class:`~kille.engine.planner.ForwardPlanner` choose the actions. Demonstrated
-decisions teach utility parameters through the :class:`~kille.engine.learning.WizardLearner`.
+predictions, pruned), keep the utility rules as the pending decision (each on the values it read),
+let the :class:`~kille.engine.planner.ForwardPlanner` choose the actions, and run the attached
+modules. Demonstrated decisions teach utility parameters through the
+:class:`~kille.engine.learning.WizardLearner`.
 """
 
 from __future__ import annotations
@@ -260,6 +261,7 @@ class DialogueSystem:
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: Fired = []
+        utilities: list[str] = []
         self._round_supports = {}  # the state does not change until the round's rules are in
         names = StateNames(self.state.variables())
         fired = frozenset(updated)
@@ -278,9 +280,12 @@ class DialogueSystem:
                         writers[variable].add(anchored.name)
                 else:
                     self.decisions.add(anchored, self.state, self.functions)
+                    utilities.append(anchored.name)
             if changed and model.blocking:
                 break
         if probability:
+            written = {v for _, outputs in probability for v in outputs}
+            self.decisions.keep_inputs(utilities, self.state, written)
             self._apply(probability)
 
     def _triggered(self, model: Model, updated: frozenset[str]) -> bool:

@@ -43,3 +43,13 @@ def test_converted_domain_plays_the_same(name: str, tmp_path: Path) -> None:
     converted = tmp_path / "converted.yaml"
     converted.write_text(write_yaml(load_domain(EXAMPLES / EXAMPLE_DIALOGUES[name])))
     assert transcript(name, converted) == transcript(name)
+
+
+def test_utility_rules_value_actions_on_the_values_the_round_began_with() -> None:
+    """A utility rule fired in the round a probability rule rewrites what it reads: OpenDial's
+    planner values the actions on the old value (its utility nodes hang on the nodes the round
+    began with). The reference is Java OpenDial's ``KilleDriver run`` on the domain."""
+    domain = Path(__file__).parent / "data" / "utility-round-start.xml"
+    ours = transcript("utility-round-start", domain)
+    assert ours[3] == "a_m: SawOld"
+    assert not matches(ours, reference_transcripts("utility-round-start")[0])
