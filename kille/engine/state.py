@@ -99,9 +99,10 @@ class Marginal:
         return sum(p for v, p in self._table.items() if format_value(v) == key)
 
     def best(self) -> Value:
-        """The most likely value."""
-        items = self.items()
-        return items[0][0] if items else None
+        """The most likely value (the first of :meth:`items`)."""
+        if not self._table:
+            return None
+        return min(self._table.items(), key=lambda item: (-item[1], sort_key(item[0])))[0]
 
     def mean(self) -> float | tuple[float, ...] | None:
         """The expected value of a numeric (or vector) variable, else None."""
