@@ -8,11 +8,16 @@ the shade of its own side. Three estimates, each from the frame alone (a coarse 
   the light, so over each connected part of what stands on the table (mostly one object: its
   top, front and sides) the log luminance minus the log shading is about constant. The light is
   the hypothesis (directions over the hemisphere above the table, a few strengths) that makes it
-  most nearly so (least absolute deviation; prints and labels are outliers it tolerates);
-- **anchor**: the luminance of the brightest surface, as if it faced the light (99th
-  percentile): the frame's white, as in lightness anchoring (Gilchrist). An object's
-  *reflectance* is its own fully-lit luminance over the anchor (about 0.9 for white paint, 0.5
-  for mid grey, 0.1 for black), whatever the light's strength and direction;
+  most nearly so (least absolute deviation from each part's median; prints and labels are
+  outliers it tolerates). The fit uses face normals (:func:`face_normals`): per-point normals
+  are too noisy, and a fit on them underrates the light's strength and misplaces it;
+- **anchor**: the luminance of the frame's bright surfaces, as if they faced the light (the
+  :data:`ANCHOR_PERCENTILE`-th percentile of the whole frame, points the camera saturated
+  counted among the brightest): the frame's white, as in lightness anchoring (Gilchrist), but
+  of a share of the view rather than its single brightest surface, which a small bright print
+  or a mis-modelled edge would set. An object's *reflectance* is its own fully-lit luminance
+  over the anchor (about 1 for white paint, 0.5 for mid grey, 0.15 for black), whatever the
+  light's strength and direction;
 - **colour** (von Kries): of the light temperatures 2500–10000 K, the one under which the most
   of the frame's bright surfaces turn neutral (CIELAB chroma below :data:`NEUTRAL_CHROMA`);
   a tie goes to the temperature nearest white light. Colours are then divided by that light's
@@ -46,10 +51,18 @@ KELVINS = tuple(float(1e6 / mired) for mired in np.linspace(100.0, 400.0, 31))
 """Light temperatures tried: 2500–10000 K, evenly in mired."""
 NEUTRAL_CHROMA = 9.0
 """CIELAB chroma below which a surface counts as neutral (white, grey)."""
+ANCHOR_PERCENTILE = 90.0
+"""Percentile of the fully-lit luminances (whole frame) taken for the anchor."""
 BRIGHT = 0.6
 """Surfaces at least this share of the anchor are the bright ones the light colour is judged on."""
 CLIPPED = 250
 """A channel this bright is taken for clipped by the camera."""
+FACE = 3
+"""Grid points across the neighbourhood a face's normal is averaged over."""
+AGREEMENT = 0.9
+"""Least length of the neighbourhood's mean normal (over its points') for it to be one face."""
+SATURATED = 1e3
+"""Reflectance given to points the camera saturated (brighter than any measured one)."""
 DEPTH_STEP = 0.03
 """Neighbouring grid points farther apart in depth than this are an edge: no normal there."""
 
@@ -91,12 +104,18 @@ class Illumination:
         return neutral
 
     def reflectance(self, rgb: NDArray[np.uint8], normals: FloatArray) -> FloatArray:
-        """Per point: luminance as if facing the light, over the anchor (white ≈ 0.9)."""
-        luminance = np.asarray(self.neutral(rgb), dtype=np.float32) @ LUMINANCE.astype(np.float32)
+        """Per point: luminance as if facing the light, over the anchor (white ≈ 1).
+
+        A point the camera saturated (every channel :data:`CLIPPED` or more) was brighter than
+        it shows by an unknown amount: it gets :data:`SATURATED`, above every measured
+        reflectance, so that medians and percentiles rank it among the brightest."""
+        raw = np.asarray(rgb)
+        luminance = np.asarray(self.neutral(raw), dtype=np.float32) @ LUMINANCE.astype(np.float32)
         shade = self._shade(normals)
         result: FloatArray = (luminance / shade * (1.0 + self.strength) / self.anchor).astype(
             np.float32
         )
+        result[(raw >= CLIPPED).all(axis=-1)] = SATURATED
         return result
 
     def _shade(self, normals: FloatArray) -> FloatArray:
@@ -146,25 +165,39 @@ def _estimate(
     frame: RGBDFrame, up: tuple[float, float, float], region: NDArray[np.bool_], stride: int
 ) -> Illumination:
     normals = frame_normals(frame, stride).reshape(-1, 3)
+    faces = face_normals(frame_normals(frame, stride)).reshape(-1, 3)
     rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
     luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
-    usable = np.isfinite(normals).all(axis=1) & (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
+    bright = (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
     _, parts = cv2.connectedComponents(np.ascontiguousarray(region, dtype=np.uint8), connectivity=8)
     parts = np.asarray(parts, dtype=np.intp).reshape(-1)
-    chosen = np.flatnonzero(usable & (parts > 0))
+    chosen = np.flatnonzero(np.isfinite(faces).all(axis=1) & bright & (parts > 0))
     chosen = chosen[:: max(1, chosen.size // FIT_POINTS)]
-    direction, strength = _fit_shading(luminance[chosen], normals[chosen], parts[chosen], up)
+    direction, strength = _fit_shading(luminance[chosen], faces[chosen], parts[chosen], up)
     light = Illumination(direction, strength)
-    whole = np.flatnonzero(usable)
+    whole = np.flatnonzero(np.isfinite(normals).all(axis=1) & (luminance > 4.0))
     whole = whole[:: max(1, whole.size // ANCHOR_POINTS)]
     if whole.size == 0:
         return light
-    lit = light.reflectance(rgb[whole], normals[whole]) * light.anchor
-    anchor = max(float(np.percentile(lit, 99)), 1.0)
-    kelvin = _light_colour(rgb[whole][lit >= BRIGHT * anchor])
+    colours = rgb[whole]
+    unclipped = colours.max(axis=1) < CLIPPED
+    saturated: NDArray[np.bool_] = np.asarray((colours >= CLIPPED).all(axis=1))
+    lit = light.reflectance(colours, normals[whole]) * light.anchor
+    anchor = _anchor(lit, saturated)
+    kelvin = _light_colour(colours[unclipped & (lit >= BRIGHT * anchor)])
     light = Illumination(direction, strength, anchor, kelvin)
-    lit = light.reflectance(rgb[whole], normals[whole]) * anchor
-    return Illumination(direction, strength, max(float(np.percentile(lit, 99)), 1.0), kelvin)
+    lit = light.reflectance(colours, normals[whole]) * anchor
+    return Illumination(direction, strength, _anchor(lit, saturated), kelvin)
+
+
+def _anchor(lit: FloatArray, saturated: NDArray[np.bool_]) -> float:
+    """The :data:`ANCHOR_PERCENTILE` of fully-lit luminances, saturated points counted among
+    the brightest; when they are more than the percentile leaves, the brightest measured one."""
+    if saturated.all():
+        return 255.0
+    ranked = np.where(saturated, np.inf, lit)
+    top = float(np.percentile(ranked, ANCHOR_PERCENTILE, method="higher"))
+    return max(min(top, float(lit[~saturated].max())), 1.0)
 
 
 def surface_normals(points: FloatArray) -> FloatArray:
@@ -189,6 +222,25 @@ def surface_normals(points: FloatArray) -> FloatArray:
     return result
 
 
+def face_normals(normals: FloatArray) -> FloatArray:
+    """The normals averaged over each point's :data:`FACE`×:data:`FACE` neighbourhood where
+    they agree (the mean vector's length at least :data:`AGREEMENT` of the points'), NaN
+    where they do not (edges, corners, depth jumps).
+
+    Per-point normals are noisy (depth noise and quantisation over a few millimetres), and a
+    shading fit on noisy normals underrates how much the light varies over a surface
+    (errors in the variables): averaging within a face removes most of the noise."""
+    finite: NDArray[np.bool_] = np.asarray(np.isfinite(normals).all(axis=-1))
+    zeroed = np.ascontiguousarray(np.where(finite[..., None], normals, 0.0), dtype=np.float32)
+    summed = cv2.boxFilter(zeroed, -1, (FACE, FACE), normalize=False)
+    counts = cv2.boxFilter(finite.astype(np.float32), -1, (FACE, FACE), normalize=False)
+    length = np.linalg.norm(summed, axis=-1)
+    agree = finite & (counts >= FACE * FACE - 1) & (length >= AGREEMENT * counts)
+    result: FloatArray = np.full_like(normals, np.nan)
+    result[agree] = summed[agree] / length[agree, None]
+    return result
+
+
 def _fit_shading(
     luminance: FloatArray,
     normals: FloatArray,
@@ -196,7 +248,8 @@ def _fit_shading(
     up: tuple[float, float, float],
 ) -> tuple[tuple[float, float, float], float]:
     """The light direction and strength under which each part's luminance, shading removed,
-    deviates least from the part's own mean (summed absolute deviation)."""
+    deviates least from the part's own median (summed absolute deviation, which the median
+    minimises: a print on part of an object does not move it)."""
     order = np.argsort(parts, kind="stable")
     _, counts = np.unique(parts[order], return_counts=True)
     keep = np.repeat(counts >= 5, counts)
@@ -210,8 +263,11 @@ def _fit_shading(
     best = (np.inf, candidates[0], 0.0)
     for strength in STRENGTHS:
         residual = log_luminance[:, None] - np.log1p(strength * facing)
-        means = np.add.reduceat(residual, starts, axis=0) / counts[:, None]
-        cost = np.abs(residual - np.repeat(means, counts, axis=0)).sum(axis=0)
+        medians = np.stack(
+            [np.median(residual[start : start + count], axis=0)
+             for start, count in zip(starts, counts, strict=True)]
+        )  # fmt: skip
+        cost = np.abs(residual - np.repeat(medians, counts, axis=0)).sum(axis=0)
         choice = int(np.argmin(cost))
         if cost[choice] < best[0] - 1e-6:
             best = (float(cost[choice]), candidates[choice], strength)

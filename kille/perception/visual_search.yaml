@@ -13,8 +13,8 @@ processors:
     threshold: 0.75        # a colour holds when it covers at least 3/4 of what the dominant one does
     scale: 40.0            # Lab distance at which a pixel stops being salient
     shading: [0.5, 1.2]    # (L + 16) ratios to a prototype that count as the same surface
-    reflectance:           # white, grey, black: told apart by reflectance (the brightest surface in view ~1)
-      white: 0.95
+    reflectance:           # white, grey, black: told apart by reflectance (the bright tenth of the view ~1)
+      white: 1.1
       grey: 0.5
       black: 0.12
     words:                 # prototypes: the XKCD survey's centroid, then colours as a Kinect sees them
