@@ -270,7 +270,11 @@ class SimulatedTutor:
         self.agent = Agent(self.backend, scans=scans).setup()
         if recogniser == PAPER_ALGORITHM:
             self.agent.perception.memory = ObjectMemory(
-                matcher="pairwise", colour_weight=0.0, size_weight=0.0, refuse_unknown=False
+                matcher="pairwise",
+                colour_weight=0.0,
+                size_weight=0.0,
+                shape_weight=0.0,
+                refuse_unknown=False,
             )
         elif colour_weight is not None:
             self.agent.perception.memory = ObjectMemory(colour_weight=colour_weight)

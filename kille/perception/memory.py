@@ -3,9 +3,11 @@
 Every learned observation is kept as a :class:`StoredInstance` (its descriptors, keypoint
 locations, colour histogram, size and label). Recognition scores the perceived object against
 every instance by the harmonic mean of ``#matched / #model`` and ``#matched / #perceived`` (that
-is ``2 · matched / (model + perceived)``), blended with colour similarity and size similarity
-(:func:`size_similarity`: objects of a category tend to be of a size, which SIFT cannot see
-across instances with different prints), averaged over the scans of the observation. Labels are
+is ``2 · matched / (model + perceived)``), blended with colour similarity, size similarity
+(:func:`size_similarity`) and shape similarity (:func:`~kille.perception.shape.shape_similarity`:
+the visible surface's bulges and silhouette, from its depth points), averaged over the scans of
+the observation: objects of a category tend to be of a size and a shape, which SIFT cannot see
+across instances with different prints. Labels are
 ranked by their best instance; a label's score is the mean of its leading run of instances, those
 ranked above any instance of another label (the paper: "if there are several top-ranking
 candidates of the same category, their category is returned with their mean recognition
@@ -15,7 +17,7 @@ score").
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Self
 
 import numpy as np
@@ -32,10 +34,13 @@ from kille.perception.matching import (
     best_matches,
 )
 from kille.perception.observation import Observation
+from kille.perception.shape import shape_similarity
 
 MATCHERS = ("indexed", "pairwise")
 SIZE_WEIGHT = 0.2
 """The default weight of size similarity in recognition scores."""
+SHAPE_WEIGHT = 0.1
+"""The default weight of shape similarity in recognition scores."""
 SIZE_TOLERANCE = 0.15
 """Standard deviation of the log ratio of two widths (or heights) in :func:`size_similarity`:
 about 15 % apart is one standard deviation."""
@@ -64,12 +69,15 @@ class StoredInstance:
         colour: That scan's normalised hue-saturation histogram.
         size: That scan's width and height in metres (what the segment's points span), or None
             (memories saved before sizes were kept).
+        shape: That scan's shape descriptor (:func:`~kille.perception.shape.shape_descriptor`),
+            or None (memories saved before shapes were kept, or too few depth points).
     """
 
     label: str
     features: ObjectFeatures
     colour: NDArray[np.float32]
     size: tuple[float, float] | None = None
+    shape: NDArray[np.float32] | None = None
 
     @property
     def nbytes(self) -> int:
@@ -126,14 +134,27 @@ UNKNOWN_FLOOR = 0.18
 """No label needs less than this score from one cue alone: an object of a category never taught
 scores up to about this against one that was by colour alone (a red toy car against a red apple),
 whatever the others taught."""
-UNKNOWN_SHAPE_FLOOR = 0.14
+UNKNOWN_SIZE_FLOOR = 0.14
 """The floor when the object's size agrees with the label's best instance (see
-:data:`SIZE_AGREES`): size and the rest of the score corroborate each other. A new instance of a
-taught category (another print on the same shape) shares little SIFT and often no colour with
-the taught one, and scores 0.15–0.3 mostly by its size."""
+:data:`SIZE_AGREES`) and no shape is known (a memory saved before shapes were kept): size and
+the rest of the score corroborate each other. A new instance of a taught category (another print
+on the same shape) shares little SIFT and often no colour with the taught one, and scores
+0.15–0.3 mostly by its size."""
+UNKNOWN_GEOMETRY_FLOOR = 0.12
+"""The floor when both the object's size and its shape agree with the label's best instance
+(:data:`SIZE_AGREES`, :data:`SHAPE_AGREES`): two geometric cues that a new print does not change
+corroborate the rest of the score."""
+UNKNOWN_UNLIKE_FLOOR = 0.22
+"""The floor when the object's shape is known and neither it nor the size agrees with the label's
+best instance: an object of another form (a new shoe against a taught cup of its colour, or the
+narrow end of a taught object) needs SIFT or colour well beyond what one cue alone gives."""
 SIZE_AGREES = 0.6
 """Size similarity (:func:`size_similarity`) at which an object's size agrees with an instance's:
 widths and heights within about 15 %."""
+SHAPE_AGREES = 0.3
+"""Shape similarity (:func:`~kille.perception.shape.shape_similarity`, mean over the scans) at
+which an object's shape agrees with an instance's: descriptors within about 1.5
+:data:`~kille.perception.shape.SHAPE_TOLERANCE`."""
 UNKNOWN_CEILING = 0.5
 """No label needs more than this score."""
 UNKNOWN_MARGIN = 0.02
@@ -152,8 +173,10 @@ class ObjectMemory:
             instance-by-instance FLANN matching).
         colour_weight: Weight of colour similarity in an instance's score, in [0, 1] (0 with
             ``size_weight`` 0: SIFT only, as in the paper).
-        size_weight: Weight of size similarity; ``colour_weight + size_weight`` is at most 1,
-            SIFT has the rest (None: :data:`SIZE_WEIGHT`, or less where colour leaves less).
+        size_weight: Weight of size similarity (None: :data:`SIZE_WEIGHT`, or less where colour
+            leaves less).
+        shape_weight: Weight of shape similarity (None: :data:`SHAPE_WEIGHT`, or less where
+            colour and size leave less); the three weights sum to at most 1, SIFT has the rest.
         ratio: Lowe's ratio threshold.
         neighbours: Neighbours per descriptor the indexed matcher looks up.
         location_features: Best matches whose keypoints locate a recognised object.
@@ -169,6 +192,7 @@ class ObjectMemory:
         ratio: float = LOWE_RATIO,
         size_weight: float | None = None,
         neighbours: int = 8,
+        shape_weight: float | None = None,
         location_features: int = LOCATION_FEATURES,
         random_state: int | None = 0,
         refuse_unknown: bool = True,
@@ -183,6 +207,12 @@ class ObjectMemory:
             raise PerceptionError(
                 f"size_weight must be in [0, 1 - colour_weight], got {size_weight}"
             )
+        if shape_weight is None:
+            shape_weight = max(min(SHAPE_WEIGHT, 1.0 - colour_weight - size_weight), 0.0)
+        if not 0.0 <= shape_weight <= 1.0 - colour_weight - size_weight + 1e-9:
+            raise PerceptionError(
+                f"shape_weight must be in [0, 1 - colour_weight - size_weight], got {shape_weight}"
+            )
         if not 0.0 < ratio <= 1.0:
             raise PerceptionError(f"ratio must be in (0, 1], got {ratio}")
         if neighbours < 2:
@@ -190,6 +220,7 @@ class ObjectMemory:
         self.matcher = matcher
         self.colour_weight = colour_weight
         self.size_weight = size_weight
+        self.shape_weight = shape_weight
         self.ratio = ratio
         self.neighbours = neighbours
         self.location_features = location_features
@@ -216,7 +247,7 @@ class ObjectMemory:
         """Store the observation's representative scan under ``label``."""
         view = observation.representative
         return self.add(
-            StoredInstance(_checked_label(label), view.features, view.colour, view.size)
+            StoredInstance(_checked_label(label), view.features, view.colour, view.size, view.shape)
         )
 
     def add(self, instance: StoredInstance) -> StoredInstance:
@@ -263,7 +294,7 @@ class ObjectMemory:
         if not self.instances_:
             raise PerceptionError("nothing to rename: the object memory is empty")
         last = self.instances_[-1]
-        renamed = StoredInstance(_checked_label(label), last.features, last.colour, last.size)
+        renamed = replace(last, label=_checked_label(label))
         self.instances_[-1] = renamed
         self._thresholds = {}
         return renamed
@@ -274,6 +305,7 @@ class ObjectMemory:
             matcher=self.matcher,
             colour_weight=self.colour_weight,
             size_weight=self.size_weight,
+            shape_weight=self.shape_weight,
             ratio=self.ratio,
             neighbours=self.neighbours,
             location_features=self.location_features,
@@ -299,7 +331,8 @@ class ObjectMemory:
     def instance_scores(self, observation: Observation) -> NDArray[np.float64]:
         """Score of the observation against each stored instance, averaged over its scans."""
         per_view = [
-            self._scores(v.features.descriptors, v.colour, v.size) for v in observation.views
+            self._scores(v.features.descriptors, v.colour, v.size, v.shape)
+            for v in observation.views
         ]
         return np.mean(per_view, axis=0) if self.instances_ else np.zeros(0)
 
@@ -315,12 +348,18 @@ class ObjectMemory:
         runner_up = ranking[1][0] if len(ranking) > 1 else None
         threshold = 0.0
         if self.refuse_unknown:
-            shaped = self.size_weight > 0 and _size_agrees(observation, self.instances_[best])
-            threshold = self.unknown_threshold(label, runner_up, shaped)
+            instance = self.instances_[best]
+            sized = self.size_weight > 0 and _size_agrees(observation, instance)
+            shaped = _shape_agrees(observation, instance) if self.shape_weight > 0 else None
+            threshold = self.unknown_threshold(label, runner_up, sized, shaped)
         return Recognition(label, score, ranking, location, threshold)
 
     def unknown_threshold(
-        self, label: str, runner_up: str | None = None, size_agrees: bool = False
+        self,
+        label: str,
+        runner_up: str | None = None,
+        size_agrees: bool = False,
+        shape_agrees: bool | None = None,
     ) -> float:
         """The score an object needs to be a ``label`` at all, calibrated on the memory.
 
@@ -329,10 +368,9 @@ class ObjectMemory:
         ``label`` match it; per other label, its best), the *own* the leave-one-out scores of
         the label's instances against its other instances. The threshold is the highest other
         score, leaving out the runner-up and the :data:`UNKNOWN_LOOKALIKES` closest other
-        labels, plus :data:`UNKNOWN_MARGIN`; at least :data:`UNKNOWN_FLOOR`
-        (:data:`UNKNOWN_SHAPE_FLOOR` when the object's size agrees with the label's best
-        instance and size counts in the scores), never above the lowest own score (a taught
-        example must stay known) nor :data:`UNKNOWN_CEILING`.
+        labels, plus :data:`UNKNOWN_MARGIN`; at least a floor set by the geometric cues that
+        corroborate the score (:func:`unknown_floor`), never above the lowest own score (a
+        taught example must stay known) nor :data:`UNKNOWN_CEILING`.
 
         Args:
             label: The best label.
@@ -341,7 +379,9 @@ class ObjectMemory:
                 cup beside the paint cans of one shape) is one of two *known* categories, a
                 question for the ranking ("it might also be a paint can"), not an unknown one.
             size_agrees: Whether the object's size agrees with the label's best instance
-                (:data:`SIZE_AGREES`).
+                (:data:`SIZE_AGREES`) and size counts in the scores.
+            shape_agrees: Whether its shape agrees with that instance's (:data:`SHAPE_AGREES`),
+                or None when either shape is unknown or shape does not count.
 
         Raises:
             PerceptionError: The label is unknown.
@@ -351,7 +391,7 @@ class ObjectMemory:
         others, ceiling = self._thresholds[label]
         rest = sorted((s for other, s in others.items() if other != runner_up), reverse=True)
         highest = rest[UNKNOWN_LOOKALIKES] if len(rest) > UNKNOWN_LOOKALIKES else 0.0
-        floor = UNKNOWN_SHAPE_FLOOR if size_agrees else UNKNOWN_FLOOR
+        floor = unknown_floor(size_agrees, shape_agrees)
         return float(min(max(highest + UNKNOWN_MARGIN, floor), ceiling))
 
     def _calibrate(self, label: str) -> tuple[dict[str, float], float]:
@@ -363,7 +403,7 @@ class ObjectMemory:
         own: list[float] = []
         others: dict[str, float] = {}
         for index, instance in enumerate(self.instances_):
-            scores = self._scores(instance.features.descriptors, instance.colour, instance.size)
+            scores = self._instance_scores(instance)
             mine = members.copy()
             mine[index] = False
             if not mine.any():
@@ -389,7 +429,7 @@ class ObjectMemory:
             instance = self.instances_[member]
             others = np.ones(len(self.instances_), dtype=bool)
             others[member] = False
-            scores = self._scores(instance.features.descriptors, instance.colour, instance.size)
+            scores = self._instance_scores(instance)
             ranking = dict(self._label_ranking(scores, others))
             own = ranking.pop(label, 0.0)
             rival = max(ranking.values(), default=0.0)
@@ -410,13 +450,19 @@ class ObjectMemory:
             self._fitted = matcher.fit([i.features.descriptors for i in self.instances_])
         return self._fitted
 
+    def _instance_scores(self, instance: StoredInstance) -> NDArray[np.float64]:
+        """A stored instance's scores against every instance (itself included)."""
+        features = instance.features.descriptors
+        return self._scores(features, instance.colour, instance.size, instance.shape)
+
     def _scores(
         self,
         descriptors: NDArray[np.uint8],
         colour: NDArray[np.float32],
         size: tuple[float, float] | None = None,
+        shape: NDArray[np.float32] | None = None,
     ) -> NDArray[np.float64]:
-        """Blended SIFT, colour and size score of one scan against each instance."""
+        """Blended SIFT, colour, size and shape score of one scan against each instance."""
         if not self.instances_:
             return np.zeros(0)
         matched = self._matcher().match_counts(descriptors).astype(np.float64)
@@ -424,11 +470,14 @@ class ObjectMemory:
         total = sizes + len(descriptors)
         sift = np.divide(2.0 * matched, total, out=np.zeros_like(total), where=total > 0)
         colours = histogram_intersection(colour, np.stack([i.colour for i in self.instances_]))
-        sift_weight = 1.0 - self.colour_weight - self.size_weight
+        sift_weight = 1.0 - self.colour_weight - self.size_weight - self.shape_weight
         blended = sift_weight * sift + self.colour_weight * colours
         if self.size_weight > 0:
             sizes_alike = size_similarity(size, [i.size for i in self.instances_])
             blended += self.size_weight * sizes_alike
+        if self.shape_weight > 0:
+            shapes_alike = shape_similarity(shape, [i.shape for i in self.instances_])
+            blended += self.shape_weight * shapes_alike
         return blended
 
     def _label_ranking(
@@ -467,6 +516,29 @@ def _size_agrees(observation: Observation, instance: StoredInstance) -> bool:
     """Whether the observation's size agrees with the instance's (mean over its scans)."""
     alike = [size_similarity(view.size, [instance.size])[0] for view in observation.views]
     return float(np.mean(alike)) >= SIZE_AGREES
+
+
+def _shape_agrees(observation: Observation, instance: StoredInstance) -> bool | None:
+    """Whether the observation's shape agrees with the instance's (mean over its scans with a
+    descriptor), or None when either is unknown."""
+    shapes = [view.shape for view in observation.views if view.shape is not None]
+    if instance.shape is None or not shapes:
+        return None
+    alike = shape_similarity(instance.shape, shapes)
+    return float(np.mean(alike)) >= SHAPE_AGREES
+
+
+def unknown_floor(size_agrees: bool, shape_agrees: bool | None) -> float:
+    """The least score an object needs, by the geometric cues that agree with the label's best
+    instance: :data:`UNKNOWN_GEOMETRY_FLOOR` when size and shape agree,
+    :data:`UNKNOWN_SIZE_FLOOR` when size agrees and no shape is known,
+    :data:`UNKNOWN_UNLIKE_FLOOR` when neither agrees, else (one of two agrees, or no shape is
+    known and the size disagrees) :data:`UNKNOWN_FLOOR`."""
+    if size_agrees:
+        if shape_agrees is None:
+            return UNKNOWN_SIZE_FLOOR
+        return UNKNOWN_GEOMETRY_FLOOR if shape_agrees else UNKNOWN_FLOOR
+    return UNKNOWN_UNLIKE_FLOOR if shape_agrees is False else UNKNOWN_FLOOR
 
 
 def _checked_label(label: str) -> str:

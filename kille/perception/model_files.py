@@ -34,6 +34,7 @@ from kille.memory_folder import MemoryFolder, as_folder
 from kille.perception.features import DESCRIPTOR_SIZE, ObjectFeatures
 from kille.perception.memory import ObjectMemory, StoredInstance
 from kille.perception.relations import RelationExample, RelationModel
+from kille.perception.shape import SHAPE_SIZE
 
 MEMORY_FILE = "objects.json"
 RELATIONS_FILE = "relations.json"
@@ -73,6 +74,8 @@ def _entry(instance: StoredInstance) -> dict[str, Any]:
     entry: dict[str, Any] = {"label": instance.label, "keypoints": len(instance.features)}
     if instance.size is not None:
         entry["size"] = [float(v) for v in instance.size]
+    if instance.shape is not None:
+        entry["shape"] = [float(v) for v in instance.shape]
     return entry
 
 
@@ -244,7 +247,8 @@ def _instances(
             descriptors=arrays["descriptors"][rows],
         )
         colour = arrays["colours"][n]
-        instances.append(StoredInstance(entry["label"], features, colour, _size(entry, path)))
+        size, shape = _size(entry, path), _shape(entry, path)
+        instances.append(StoredInstance(entry["label"], features, colour, size, shape))
     return instances
 
 
@@ -262,6 +266,23 @@ def _size(entry: dict[str, Any], path: Path) -> tuple[float, float] | None:
             f"bad instance entry {entry!r}: 'size' must be two positive numbers", path=path
         )
     return (float(size[0]), float(size[1]))
+
+
+def _shape(entry: dict[str, Any], path: Path) -> NDArray[np.float32] | None:
+    """The instance's shape descriptor, or None for entries saved without one."""
+    if "shape" not in entry:
+        return None
+    shape = entry["shape"]
+    if not (
+        isinstance(shape, list)
+        and len(shape) == SHAPE_SIZE
+        and all(_is_number(v, int | float) and np.isfinite(v) for v in shape)
+    ):
+        raise ModelFileError(
+            f"bad instance entry {entry!r}: 'shape' must be {SHAPE_SIZE} finite numbers",
+            path=path,
+        )
+    return np.asarray(shape, dtype=np.float32)
 
 
 def _keypoint_count(entry: Any, path: Path) -> int:

@@ -16,6 +16,7 @@ from kille.perception.depth_band import DepthBandSegmenter
 from kille.perception.features import ObjectFeatures, SiftExtractor
 from kille.perception.hand import HandMask
 from kille.perception.segment import SegmentedObject
+from kille.perception.shape import shape_descriptor
 
 
 @dataclass(frozen=True, eq=False)
@@ -28,12 +29,15 @@ class View:
         colour: Its normalised hue-saturation histogram (float32, flattened), after the frame's
             white balance was corrected from the scene around it.
         timestamp: The frame's timestamp.
+        shape: The visible surface's shape descriptor
+            (:func:`~kille.perception.shape.shape_descriptor`), or None when unknown.
     """
 
     segment: SegmentedObject
     features: ObjectFeatures
     colour: NDArray[np.float32]
     timestamp: float
+    shape: NDArray[np.float32] | None = None
 
     @property
     def size(self) -> tuple[float, float] | None:
@@ -118,7 +122,8 @@ class Observer:
         if self.hand_mask is not None:
             segment = self.hand_mask.remove(frame, segment)
         colour = balanced_histogram(frame.rgb, segment.mask, self.hue_bins, self.saturation_bins)
-        return View(segment, self.extractor.extract(frame, segment), colour, frame.timestamp)
+        features = self.extractor.extract(frame, segment)
+        return View(segment, features, colour, frame.timestamp, shape_descriptor(frame, segment))
 
     def focus_segment(self, frame: RGBDFrame) -> SegmentedObject:
         """The object in focus: the largest one the segmenter finds.

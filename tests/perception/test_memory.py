@@ -6,7 +6,7 @@ from kille.errors import PerceptionError
 from kille.perception.matching import PairwiseMatcher
 from kille.perception.memory import (
     UNKNOWN_FLOOR,
-    UNKNOWN_SHAPE_FLOOR,
+    UNKNOWN_SIZE_FLOOR,
     ObjectMemory,
     StoredInstance,
 )
@@ -38,7 +38,13 @@ def test_every_taught_object_is_recognised_later(matcher, taught, probes):
 
 
 def test_the_sift_score_is_the_harmonic_mean_of_the_two_match_ratios(taught, probes):
-    memory = _memory({"cup": taught["cup"]}, colour_weight=0.0, size_weight=0.0, matcher="pairwise")
+    memory = _memory(
+        {"cup": taught["cup"]},
+        colour_weight=0.0,
+        size_weight=0.0,
+        shape_weight=0.0,
+        matcher="pairwise",
+    )
     probe = probes["cup"]
     stored = [taught["cup"].representative.features.descriptors]
     matcher = PairwiseMatcher(random_state=memory.random_state).fit(stored)
@@ -76,7 +82,7 @@ def test_the_location_is_where_the_best_matches_are(taught, probes):
 def test_colour_separates_objects_sift_confuses():
     cap, banana = observe(7, tint=RED), observe(7, tint=YELLOW)
     probe = observe(7, tint=YELLOW, shift=(20, 10), first_seed=50)
-    sift_only = ObjectMemory(colour_weight=0.0, size_weight=0.0)
+    sift_only = ObjectMemory(colour_weight=0.0, size_weight=0.0, shape_weight=0.0)
     sift_only.learn(cap, "cap")
     sift_only.learn(banana, "banana")
     sift_scores = dict(sift_only.recognise(probe).ranking)
@@ -171,7 +177,7 @@ def test_an_object_learned_after_recognising_is_recognised(matcher, taught, prob
 def test_an_untaught_object_is_unknown_while_taught_ones_are_known(taught, probes):
     # SIFT only: the hand-built test objects share colours and sizes, which the blend would count
     known = {label: taught[label] for label in ("cup", "book", "car", "shoe")}
-    memory = _memory(known, colour_weight=0.0, size_weight=0.0)
+    memory = _memory(known, colour_weight=0.0, size_weight=0.0, shape_weight=0.0)
     for label in ("cup", "book", "car", "shoe"):
         assert memory.recognise(probes[label]).known
     for stranger in ("apple", "bear"):
@@ -182,7 +188,12 @@ def test_an_untaught_object_is_unknown_while_taught_ones_are_known(taught, probe
 
 def test_the_papers_algorithm_names_the_closest_match_of_an_untaught_object(taught, probes):
     known = {label: taught[label] for label in ("cup", "book", "car", "shoe")}
-    settings = {"matcher": "pairwise", "colour_weight": 0.0, "size_weight": 0.0}
+    settings = {
+        "matcher": "pairwise",
+        "colour_weight": 0.0,
+        "size_weight": 0.0,
+        "shape_weight": 0.0,
+    }
     refusing, naming = _memory(known, **settings), _memory(known, refuse_unknown=False, **settings)
     for stranger in ("apple", "bear"):
         refused, named = refusing.recognise(probes[stranger]), naming.recognise(probes[stranger])
@@ -222,23 +233,25 @@ def test_the_runner_up_does_not_raise_the_threshold_it_shares(taught, probes):
 def test_a_size_that_agrees_lowers_the_floor_of_the_threshold(taught, probes):
     """Two cues, the size and the rest of the score, may accept what one alone may not: a new
     instance of a category (another print on its shape) scores mostly by its size."""
-    memory = ObjectMemory(colour_weight=0.0, size_weight=0.2)
+    memory = ObjectMemory(colour_weight=0.0, size_weight=0.2, shape_weight=0.0)  # size alone
     for index, (label, observation) in enumerate(taught.items()):  # sizes far apart
         view = observation.representative
         side = 0.05 * 1.5**index
         memory.add(StoredInstance(label, view.features, view.colour, (side, side)))
     for label in taught:
         alone, shaped = memory.unknown_threshold(label), memory.unknown_threshold(label, None, True)
-        assert (alone, shaped) == (UNKNOWN_FLOOR, UNKNOWN_SHAPE_FLOOR)  # the others match little
+        assert (alone, shaped) == (UNKNOWN_FLOOR, UNKNOWN_SIZE_FLOOR)  # the others match little
     recognition = memory.recognise(probes["cup"])  # about the size of no stored instance
     assert recognition.threshold == memory.unknown_threshold("cup", recognition.ranking[1][0])
-    sized = ObjectMemory(colour_weight=0.0, size_weight=0.2)
+    sized = ObjectMemory(colour_weight=0.0, size_weight=0.2, shape_weight=0.0)
     for label, observation in taught.items():
         sized.learn(observation, label)
     recognition = sized.recognise(probes["cup"])  # the same object: its size agrees
     runner_up = recognition.ranking[1][0]
     assert recognition.threshold == sized.unknown_threshold("cup", runner_up, size_agrees=True)
-    sizeless = _memory(taught, colour_weight=0.0, size_weight=0.0)  # size not in the scores
+    sizeless = _memory(
+        taught, colour_weight=0.0, size_weight=0.0, shape_weight=0.0
+    )  # size not in the scores
     recognition = sizeless.recognise(probes["cup"])
     runner_up = recognition.ranking[1][0]
     assert recognition.threshold == sizeless.unknown_threshold("cup", runner_up)

@@ -82,7 +82,7 @@ def test_loading_keeps_the_memorys_settings(tmp_path):
     from kille.perception.memory import ObjectMemory
 
     papers = ObjectMemory(matcher="pairwise", colour_weight=0.0, size_weight=0.0,
-                          refuse_unknown=False)  # fmt: skip
+                          shape_weight=0.0, refuse_unknown=False)  # fmt: skip
     perception = Perception(memory=papers)
     perception.observe(_frames(1))
     perception.learn("cup")
@@ -93,5 +93,5 @@ def test_loading_keeps_the_memorys_settings(tmp_path):
 
 
 def _settings(memory):
-    names = ("matcher", "colour_weight", "size_weight", "refuse_unknown")
+    names = ("matcher", "colour_weight", "size_weight", "shape_weight", "refuse_unknown")
     return {name: getattr(memory, name) for name in names}
