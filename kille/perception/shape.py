@@ -2,10 +2,10 @@
 
 Two prints on one shape share no keypoints, but the depth sensor sees the same surface. A
 segment's 3D points are fitted by a quadric ``z = c + a·x + b·y + p·x² + q·y² + r·x·y`` (least
-squares, then once more without the points off the fit by more than 2.5 standard deviations:
-depth-edge pixels, projector shadows' rims, a finger). Its curvatures along the image's
+squares, refitted without the points far off it: stray readings, mixed pixels at depth edges,
+a finger). Its curvatures along the image's
 horizontal and vertical (``2p``, ``2q``), times the half-width and half-height the points span,
-are dimensionless *bulges*: about 1 along a sphere's or cylinder's round section, 0 along a
+are dimensionless *bulges*: about 1–1.4 along a sphere's or cylinder's round section, 0 along a
 box's flat face or a cylinder's axis. With the silhouette's *fill* (the share of its bounding box
 the segment covers: 1 for a box, π/4 for an ellipse) they make a :data:`SHAPE_SIZE`-vector that a
 turn about the vertical axis changes little for round objects and a new print never does.
@@ -30,7 +30,10 @@ shape, in :func:`shape_similarity`."""
 MIN_POINTS = 60
 """Fewest interior points a surface is fitted to; fewer give no descriptor."""
 _ERODE = 2
-_OUTLIER = 2.5
+_OUTLIER = 3.0
+_FITS = 3
+_NOISE = 0.001
+"""A depth residual (metres) below which no reading is an outlier: the Kinect v1's noise."""
 
 
 def shape_descriptor(frame: RGBDFrame, segment: SegmentedObject) -> NDArray[np.float32] | None:
@@ -38,7 +41,8 @@ def shape_descriptor(frame: RGBDFrame, segment: SegmentedObject) -> NDArray[np.f
     rows, columns = segment.box.slices()
     mask = segment.mask[rows, columns].astype(np.uint8)
     fill = float(mask.sum()) / float(mask.size) if mask.size else 0.0
-    inner = cv2.erode(mask, np.ones((2 * _ERODE + 1, 2 * _ERODE + 1), np.uint8)).astype(bool)
+    kernel = np.ones((2 * _ERODE + 1, 2 * _ERODE + 1), np.uint8)
+    inner = cv2.erode(mask, kernel, borderType=cv2.BORDER_CONSTANT, borderValue=0).astype(bool)
     depth = frame.depth[rows, columns]
     v, u = np.nonzero(inner & np.isfinite(depth))
     if len(v) < MIN_POINTS:
@@ -58,16 +62,23 @@ def shape_descriptor(frame: RGBDFrame, segment: SegmentedObject) -> NDArray[np.f
 
 def _curvatures(points: NDArray[np.float64]) -> tuple[float, float] | None:
     """Curvatures ``2p`` and ``2q`` of the robust quadric fit, positive where the surface bulges
-    towards the camera."""
+    towards the camera.
+
+    Readings farther from the median depth than the object is wide are dropped first (stray
+    and mixed pixels: no surface of the object lies there); then the fit is repeated without
+    the points off it by more than :data:`_OUTLIER` robust standard deviations (1.4826 × the
+    median absolute residual)."""
     x, y, z = points[:, 0] - points[:, 0].mean(), points[:, 1] - points[:, 1].mean(), points[:, 2]
+    reach = max(float(np.ptp(x)), float(np.ptp(y))) / 2.0
+    keep = np.abs(z - np.median(z)) <= reach
     design = np.stack([np.ones_like(x), x, y, x * x, y * y, x * y], axis=1)
-    keep = np.ones(len(z), dtype=bool)
-    for _ in range(2):
+    for _ in range(_FITS):
         if keep.sum() < MIN_POINTS:
             return None
         coefficients, *_ = np.linalg.lstsq(design[keep], z[keep], rcond=None)
         residuals = z - design @ coefficients
-        keep = np.abs(residuals) <= _OUTLIER * max(float(np.std(residuals[keep])), 1e-4)
+        scale = 1.4826 * float(np.median(np.abs(residuals[keep])))
+        keep = np.abs(residuals) <= _OUTLIER * max(scale, _NOISE)
     return (2.0 * float(coefficients[3]), 2.0 * float(coefficients[4]))
 
 
