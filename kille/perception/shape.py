@@ -29,6 +29,8 @@ SHAPE_TOLERANCE = 0.25
 shape, in :func:`shape_similarity`."""
 MIN_POINTS = 60
 """Fewest interior points a surface is fitted to; fewer give no descriptor."""
+MAX_POINTS = 3000
+"""Most points fitted: a larger segment is sampled at a regular stride."""
 _ERODE = 2
 _OUTLIER = 3.0
 _FITS = 3
@@ -47,6 +49,8 @@ def shape_descriptor(frame: RGBDFrame, segment: SegmentedObject) -> NDArray[np.f
     v, u = np.nonzero(inner & np.isfinite(depth))
     if len(v) < MIN_POINTS:
         return None
+    stride = max(len(v) // MAX_POINTS, 1)
+    v, u = v[::stride], u[::stride]
     k = frame.intrinsics
     z = depth[v, u].astype(np.float64)
     x = (u + segment.box.x - k.cx) * z / k.fx
@@ -75,7 +79,11 @@ def _curvatures(points: NDArray[np.float64]) -> tuple[float, float] | None:
     for _ in range(_FITS):
         if keep.sum() < MIN_POINTS:
             return None
-        coefficients, *_ = np.linalg.lstsq(design[keep], z[keep], rcond=None)
+        kept = design[keep]
+        try:  # the normal equations: a 6 × 6 system, far cheaper than an SVD of the points
+            coefficients = np.linalg.solve(kept.T @ kept, kept.T @ z[keep])
+        except np.linalg.LinAlgError:  # the points on a line: no surface to fit
+            return None
         residuals = z - design @ coefficients
         scale = 1.4826 * float(np.median(np.abs(residuals[keep])))
         keep = np.abs(residuals) <= _OUTLIER * max(scale, _NOISE)
