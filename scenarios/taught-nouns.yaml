@@ -1,5 +1,7 @@
 # Nouns the tutor taught become words of the visual search: "Is there a cup?" looks among the
-# objects on the table for one the robot would call a cup (docs/visual-search.md).
+# objects on the table for one the robot would call a cup (docs/visual-search.md). The paint can is
+# taught too: an untaught one, a grey cylinder of the cup's form and about its size, is a cup to a
+# memory that knows only one cup and an apple (as a new cup of another print must be).
 backend: synthetic:tabletop
 memory: fresh
 scans: 3
@@ -12,6 +14,9 @@ steps:
   - show: apple-1
   - user: This is an apple.
   - expect: "^OK, I learned an apple\\.$"
+  - show: paint-can-1
+  - user: This is a paint can.
+  - expect: "^OK, I learned a paint can\\.$"
   - show: none
   - user: Is there a cup?
   - expect: "^Yes: "

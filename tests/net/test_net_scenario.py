@@ -217,15 +217,6 @@ def test_taught_nouns_scenario_plays_against_the_nodes(bus: InProcessBus) -> Non
     """The dialogue node's searches ask perception to rank the objects on the table."""
     scenario = load_scenario(Path(__file__).parents[2] / "scenarios" / "taught-nouns.yaml")
     switch = Step("backend", "synthetic:tabletop", 1)
-    # Known defect (sessions 4-5): the perception node, taught on other frames than the
-    # in-process agent, often also calls paint-can-1 a cup ("Yes, I see 2 cups."): with only a
-    # cup and an apple taught, the untaught can, a cylinder of the cup's size, scores just over
-    # the taught-noun floor (0.184 against learned_nouns.MIN_SCORE 0.18), mostly by its size.
-    # The in-process run checks the single cup; this one only that a cup is found.
-    steps = tuple(
-        replace(step, value="^Yes") if step.kind == "expect" and step.value == "^Yes: " else step
-        for step in scenario.steps
-    )
-    scenario = replace(scenario, steps=(switch, *steps))
+    scenario = replace(scenario, steps=(switch, *scenario.steps))
     outcome = RemoteScenarioRunner(scenario, InProcessSession(bus, "runner")).run()
     assert outcome.passed, outcome.failure
