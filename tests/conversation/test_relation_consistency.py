@@ -14,11 +14,16 @@ CONVERSE = {"to the left of": "to the right of", "to the right of": "to the left
 
 
 def at_the_table(memory: Path) -> Agent:
-    """An agent on the tabletop scene with the book and the mug side by side, the book right."""
+    """An agent on the tabletop scene with the book and the mug side by side, the book right.
+
+    The paint can leaves the table: an untaught grey cylinder of the mug's form is a second
+    "mug" to a memory of one mug and one book (docs/visual-search.md), and these are questions
+    about relations, not about look-alikes."""
     agent = Agent(open_backend("synthetic:tabletop"), memory=memory, scans=3, told_of_changes=True)
     agent.setup()
     for step, value in [
         ("show", "none"),
+        ("remove", "paint-can-1"),
         ("move", {"id": "book-1", "to": [0.13, 0.84, 0.17]}),
         ("move", {"id": "cup-1", "to": [-0.13, 0.84, 0.17]}),
     ]:
