@@ -18,10 +18,12 @@ from kille.perception.visual_search import SearchManager
 
 @pytest.fixture(scope="module")
 def taught() -> tuple[Perception, RGBDFrame]:
-    """A perception taught a cup and an apple, and a frame of the table with both on it."""
+    """A perception taught a cup, an apple and a paint can, and a frame of the table with them on
+    it (an untaught paint can, a grey cylinder of the cup's form, would be a second cup to a
+    memory of one cup: docs/visual-search.md)."""
     perception = Perception()
     with open_backend("synthetic:tabletop") as backend:
-        for item, label in (("cup-1", "cup"), ("apple-1", "apple")):
+        for item, label in (("cup-1", "cup"), ("apple-1", "apple"), ("paint-can-1", "paint can")):
             backend.show(item)  # type: ignore[attr-defined]
             perception.learn(label, perception.observe([backend.read() for _ in range(3)]))
         backend.show(None)  # type: ignore[attr-defined]
