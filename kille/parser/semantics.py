@@ -171,6 +171,12 @@ class ActBuilder:
         )
         return result
 
+    def _act_called(
+        self, _call: Token, subject: NounPhrase | Reference, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "We call this a cup.": naming, as "this is called a cup"."""
+        return self._complement_naming(subject, predicate)
+
     def _subjects(self, subject: NounPhrase | Reference) -> list[Description]:
         if isinstance(subject, Reference):
             return self.reference_readings(subject)
@@ -181,6 +187,8 @@ class ActBuilder:
     ) -> tuple[DialogueAct, ...]:
         predicate = _phrase(children)
         assert isinstance(predicate, NounPhrase)
+        if predicate.noun is None and not predicate.modifiers:  # "(yes,) that is the one"
+            return (DialogueAct("Confirm"),) if _is_pronoun(subject) else (not_understood(),)
         noun = term_atom(predicate.noun or PLACEHOLDER_NOUN)
         acts = []
         for described in self._subjects(subject):
@@ -237,10 +245,12 @@ class ActBuilder:
         return (DialogueAct("Reject"),) if _is_pronoun(subject) else (not_understood(),)
 
     def _complement_comparison(
-        self, subject: NounPhrase | Reference, comparative: Token, _than: Token, other: NounPhrase
+        self, subject: NounPhrase | Reference, *children: object
     ) -> tuple[DialogueAct, ...]:
-        """ "The book is bigger than the cup": AssertCompare(big,def,[],book,def,[],cup)."""
-        word = self._lemma(comparative)
+        """ "The book is (a bit) bigger than the cup": AssertCompare(big,def,[],book,def,[],cup)."""
+        word = self._lemma(_token(children, "COMPARATIVE"))
+        other = children[-1]
+        assert isinstance(other, NounPhrase)
         standard = self.describe(other)
         return tuple(
             DialogueAct("AssertCompare", (word, d.canonical(), standard.canonical()), (d, standard))
@@ -327,6 +337,10 @@ class ActBuilder:
         return tuple(acts) or (not_understood(),)
 
     def _act_ask_what(self, *children: object) -> tuple[DialogueAct, ...]:
+        holding = [c for c in children if isinstance(c, Token) and c.type == "HOLDING"]
+        if holding:  # "what am I holding?": the object in focus
+            held = NounPhrase(int(holding[0].start_pos or 0), "demonstrative", "singular", None)
+            return (DialogueAct("AskWhat", (), tuple(self._subjects(held))),)
         if not any(isinstance(c, NounPhrase | Reference) for c in children):  # what is left of X
             head = NounPhrase(-1, "existential", "singular", None)
             return tuple(
@@ -388,22 +402,29 @@ class ActBuilder:
         return tuple(_about("Mention", d) for d in self.reference_readings(subject))
 
     def _act_ask_is(self, *children: object) -> tuple[DialogueAct, ...]:
-        """A copular question: the statement's act, asked (Teach → AskIs, AssertProperty →
-        AskProperty, TeachRelation → AskRelation)."""
-        questions = {
-            "AssertCompare": "AskCompare",
-            "Teach": "AskIs",
-            "AssertProperty": "AskProperty",
-            "TeachRelation": "AskRelation",
-        }
+        """A copular question: the statement's act, asked."""
         cop = _token(children, "COP")
         subject = _phrase(children)
         complement = next(c for c in children if isinstance(c, Tree))
-        statements = self._act_copular(subject, cop, complement)
-        return tuple(
-            _asked(act, questions[act.kind]) if act.kind in questions else not_understood()
-            for act in statements
+        return _questions(self._act_copular(subject, cop, complement))
+
+    def _act_ask_statement(self, *children: object) -> tuple[DialogueAct, ...]:
+        """ "Do you think this is a cup?": the statement's act, asked, as "Is this a cup?"."""
+        statement = next(c for c in children if isinstance(c, Tree))
+        return _questions(self._statement(statement))
+
+    def _statement(self, statement: Tree[object]) -> tuple[DialogueAct, ...]:
+        """The act of a statement rule (copular, called, presented)."""
+        acts: tuple[DialogueAct, ...] = getattr(self, f"_act_{statement.data}")(
+            *statement.children
         )
+        return acts
+
+    def _act_presented(
+        self, subject: NounPhrase, predicate: NounPhrase
+    ) -> tuple[DialogueAct, ...]:
+        """ "I am showing you a glass.": naming the object in focus, as "this is a glass"."""
+        return self._complement_naming(subject, predicate)
 
     def _act_correction(self, _answer: Token, said: object) -> tuple[DialogueAct, ...]:
         """ "No, this is a book" / "Yes, it is a cup": naming the object in focus in answer to
@@ -413,7 +434,7 @@ class ActBuilder:
         assert isinstance(said, Tree)
         if said.data == "select":
             return self._act_select(*said.children)
-        acts = self._act_copular(*said.children)  # type: ignore[arg-type]
+        acts = self._statement(said)
         return tuple(
             DialogueAct("Correct", act.arguments, act.referents)
             if act.kind == "Teach" and len(act.arguments) == 1
@@ -514,6 +535,22 @@ def _attach(pps: Sequence[Prepositional], index: int, frontier: list[int]) -> li
     return found
 
 
+QUESTIONS = {
+    "AssertCompare": "AskCompare",
+    "Teach": "AskIs",
+    "AssertProperty": "AskProperty",
+    "TeachRelation": "AskRelation",
+}
+"""The question asking each kind of statement."""
+
+
+def _questions(statements: Sequence[DialogueAct]) -> tuple[DialogueAct, ...]:
+    return tuple(
+        _asked(act, QUESTIONS[act.kind]) if act.kind in QUESTIONS else not_understood()
+        for act in statements
+    )
+
+
 def _asked(statement: DialogueAct, kind: str) -> DialogueAct:
     """The question of a statement; a relation asked about is carried by the subject's
     description, so vision verifies it."""
@@ -563,7 +600,7 @@ def _is_all_objects(described: Description) -> bool:
 
 
 def _is_entity(node: Tree[Token]) -> bool:
-    return node.data in ("np", "pronoun", "demonstrative")
+    return node.data in ("np", "pronoun", "demonstrative", "presenting")
 
 
 def _sentence(tree: Tree[object]) -> Tree[object]:
@@ -606,6 +643,16 @@ class _PhraseTransformer(Transformer[Token, Tree[object]]):
             entry.number or "singular",
             None,
         )
+
+    def presenting(self, tokens: list[Token]) -> NounPhrase:
+        """ "I am showing you (a glass)": the object in focus, as "this"."""
+        return NounPhrase(int(tokens[0].start_pos or 0), "demonstrative", "singular", None)
+
+    def held(self, children: list[object]) -> NounPhrase:
+        """ "the object I am holding": the object in focus, as "this"."""
+        phrase = children[0]
+        assert isinstance(phrase, NounPhrase)
+        return replace(phrase, quantifier="demonstrative", number="singular")
 
     def demonstrative(self, children: list[object]) -> NounPhrase:
         """A demonstrative with a head noun after "is": "is this one ...", "is this thing ..."."""
