@@ -13,8 +13,9 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import product
+from typing import NamedTuple
 
-from kille.engine.conditions import Bindings, groundings
+from kille.engine.conditions import Bindings, Matcher, compile_condition
 from kille.engine.domain import (
     BasicCondition,
     BasicEffect,
@@ -38,10 +39,10 @@ CACHE_SIZE = 4096
 _CALL = re.compile(r"^\s*([A-Za-z_][\w.]*)\((.*)\)\s*$", re.DOTALL)
 
 
-@dataclass(frozen=True)
-class GroundEffect:
+class GroundEffect(NamedTuple):
     """One filled effect: ``variable`` gets (``SET``), gains (``ADD``), must not get (``DISCARD``)
-    ``value``, or becomes None (``CLEAR``); ``priority`` is the rule's."""
+    ``value``, or becomes None (``CLEAR``); ``priority`` is the rule's. (A named tuple: built and
+    hashed in the inner loops of inference.)"""
 
     variable: str
     mode: EffectMode
@@ -73,6 +74,11 @@ class AnchoredRule:
             return self.rule.id
         return self.rule.id + "[" + ",".join(f"{k}={v}" for k, v in self.bindings) + "]"
 
+    @property
+    def weight_names(self) -> frozenset[str]:
+        """The names the weights of the rule's outcomes read (parameters, mostly)."""
+        return _reads(self.rule).parameters
+
     def output(
         self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
     ) -> list[tuple[Effects, float]] | None:
@@ -102,15 +108,9 @@ class AnchoredRule:
     def _compute(
         self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
     ) -> list[tuple[Effects, float]] | None:
-        assignment = dict(zip(self.inputs, values, strict=True))
-
-        def lookup(name: str) -> Value:
-            if name in assignment:
-                return assignment[name]
-            raise KeyError(name)
-
-        start: Bindings = {**assignment, **dict(self.bindings)}  # slots name inputs too
-        return self._per_grounding(start, lookup, parameters, functions)
+        assignment: Bindings = dict(zip(self.inputs, values, strict=True))
+        start = {**assignment, **dict(self.bindings)} if self.bindings else assignment
+        return self._per_grounding(start, assignment.__getitem__, parameters, functions)
 
     def _per_grounding(
         self,
@@ -127,12 +127,13 @@ class AnchoredRule:
         outcome counts). None when no case holds at all."""
         alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
         held: list[bool] = []
-        binds = _reads(self.rule).case_binds
+        reads = _reads(self.rule)
+        binds, matchers = reads.case_binds, reads.matchers
         for index, case in enumerate(self.rule.cases):
             if alternatives and not binds[index]:  # it could only add ``start``, which an
                 held.append(True)  # alternative extends (so check it with each grounding)
                 continue
-            found = groundings(case.condition, lookup, start)
+            found = matchers[index](lookup, start)
             if found and not self.every_case:  # the first case that holds decides
                 return self._case_outcomes(case, found, parameters, functions)
             held.append(bool(found))
@@ -198,12 +199,12 @@ class AnchoredRule:
         for a probability rule). A case that did not hold with the ``start`` bindings and reads
         none of the slots ``full`` adds cannot hold with ``full`` either."""
         added = full.keys() - start.keys()
-        names = _reads(self.rule).case_names
+        reads = _reads(self.rule)
         for index, case in enumerate(self.rule.cases[:holds_in]):
-            read = names[index]
+            read = reads.case_names[index]
             if not held[index] and read is not None and read.isdisjoint(added):
                 continue
-            found = groundings(case.condition, lookup, full)
+            found = reads.matchers[index](lookup, full)
             if any(g.keys() == full.keys() for g in found):
                 return self._outcomes(case, full, parameters, functions)
         return self._outcomes(self.rule.cases[holds_in], full, parameters, functions)
@@ -217,17 +218,44 @@ class AnchoredRule:
     ) -> list[tuple[Effects, float]]:
         """A case's outcomes with the slots ``full`` (normalised for a probability rule)."""
         outcomes: list[tuple[Effects, float]] = []
+        fixed = _reads(self.rule).fixed_effects
         for outcome in case.outcomes:
-            filled = _fill(outcome.effects, full, self.rule.priority, functions)
-            if self.rule.kind is RuleKind.PROBABILITY:
-                filled = [
-                    _specified(ground, functions)
-                    for effect, ground in zip(outcome.effects, filled, strict=True)
-                    if not _reads_missing(effect, full)
-                ]
+            filled = fixed.get(id(outcome))
+            if filled is None:
+                filled = _ground(self.rule, outcome.effects, full, functions)
             weight = evaluate(outcome.weight, parameters, full, functions)
-            outcomes.append((tuple(filled), weight))
+            outcomes.append((filled, weight))
         return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
+
+
+def _ground(
+    rule: Rule, effects: tuple[BasicEffect, ...], slots: Bindings, functions: Functions
+) -> Effects:
+    """An outcome's effects filled with the slots."""
+    filled = _fill(effects, slots, rule.priority, functions)
+    if rule.kind is RuleKind.PROBABILITY:
+        filled = [
+            _specified(ground, functions)
+            for effect, ground in zip(effects, filled, strict=True)
+            if not _reads_missing(effect, slots)
+        ]
+    return tuple(filled)
+
+
+def _fixed_effects(rule: Rule) -> dict[int, Effects]:
+    """The filled effects of each outcome (by identity) that reads no slot and calls no
+    function: the same whatever the bindings."""
+    fixed: dict[int, Effects] = {}
+    for case in rule.cases:
+        for outcome in case.outcomes:
+            texts = [t for e in outcome.effects for t in (e.variable, e.value) if t is not None]
+            if any("{" in text or _CALL.match(text) for text in texts):
+                continue
+            try:
+                fixed[id(outcome)] = _ground(rule, outcome.effects, {}, {})
+            except KilleError:  # a bad template fails when the rule is evaluated
+                continue
+    return fixed
 
 
 def _fill(
@@ -342,6 +370,10 @@ class _Reads:
     case_names: tuple[frozenset[str] | None, ...]
     """Per case, every name its condition reads (variables and slots); None when a variable
     name has a slot (such a condition may read any binding)."""
+    matchers: tuple[Matcher, ...]
+    """Per case, its condition compiled."""
+    fixed_effects: Mapping[int, Effects]
+    """The filled effects of the outcomes that read no slot, by the outcome's identity."""
 
     @cached_property
     def candidates(self) -> frozenset[str]:
@@ -351,6 +383,24 @@ class _Reads:
 
 _READS: dict[int, tuple[Rule, _Reads]] = {}
 """What each rule reads, by the rule's identity (the rule is kept, so its id is not reused)."""
+
+
+def names_read(rules: Iterable[Rule]) -> frozenset[str] | None:
+    """Every plain name the rules may read (see :func:`anchoring_key`), or None when a rule's
+    variable names have slots (it may read any name)."""
+    names: set[str] = set()
+    for rule in rules:
+        reads = _reads(rule)
+        if reads.patterns:
+            return None
+        names |= reads.candidates
+    return frozenset(names)
+
+
+def compile_rules(rules: Iterable[Rule]) -> None:
+    """Work out once, at load, what each rule reads, with its conditions compiled."""
+    for rule in rules:
+        _reads(rule)
 
 
 def _reads(rule: Rule) -> _Reads:
@@ -378,6 +428,8 @@ def _read_by(rule: Rule) -> _Reads:
         frozenset(parameters),
         tuple(_may_bind(case.condition) for case in rule.cases),
         tuple(_case_names(case.condition) for case in rule.cases),
+        tuple(compile_condition(case.condition) for case in rule.cases),
+        _fixed_effects(rule),
     )
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from itertools import count
+from operator import itemgetter
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -38,6 +39,10 @@ if TYPE_CHECKING:
 Row = tuple[Value, ...]
 
 
+def _no_columns(row: Row) -> Row:
+    return ()
+
+
 @dataclass
 class Cluster:
     """Joint rows over ``variables``; the weights sum to 1."""
@@ -59,10 +64,18 @@ class Cluster:
 
     def project(self, variables: tuple[str, ...]) -> dict[Row, float]:
         """The joint distribution of some of the variables."""
-        columns = [self.index(v) for v in variables]
+        if variables == self.variables:
+            return dict(self.rows)
         result: dict[Row, float] = {}
+        if len(variables) == 1:
+            column = self.index(variables[0])
+            for row, weight in self.rows.items():
+                single = (row[column],)
+                result[single] = result.get(single, 0.0) + weight
+            return result
+        pick = itemgetter(*(self.index(v) for v in variables)) if variables else _no_columns
         for row, weight in self.rows.items():
-            key = tuple(row[c] for c in columns)
+            key = pick(row)
             result[key] = result.get(key, 0.0) + weight
         return result
 
@@ -86,9 +99,10 @@ class Marginal:
         return sum(p for v, p in self._table.items() if format_value(v) == key)
 
     def best(self) -> Value:
-        """The most likely value."""
-        items = self.items()
-        return items[0][0] if items else None
+        """The most likely value (the first of :meth:`items`)."""
+        if not self._table:
+            return None
+        return min(self._table.items(), key=lambda item: (-item[1], sort_key(item[0])))[0]
 
     def mean(self) -> float | tuple[float, ...] | None:
         """The expected value of a numeric (or vector) variable, else None."""
@@ -190,6 +204,24 @@ class InformationState:
             return (), {(): 1.0}
         cluster = self.merge(names)
         return names, cluster.project(names)
+
+    def joint_apart(self, variables: Iterable[str]) -> tuple[tuple[str, ...], dict[Row, float]]:
+        """The joint distribution of state variables, leaving their clusters apart (a snapshot
+        that does not change how the state is factored)."""
+        names = tuple(v for v in dict.fromkeys(variables) if self.has(v))
+        for variable in names:
+            if variable in self._densities:
+                self._materialise(variable)
+        columns: tuple[str, ...] = ()
+        rows: dict[Row, float] = {(): 1.0}
+        for cluster_id in dict.fromkeys(self._owner[v] for v in names):
+            cluster = self._clusters[cluster_id]
+            part = tuple(v for v in cluster.variables if v in names)
+            projected = cluster.project(part)
+            rows = {a + b: p * q for a, p in rows.items() for b, q in projected.items()}
+            columns += part
+        order = [columns.index(v) for v in names]
+        return names, {tuple(row[i] for i in order): p for row, p in rows.items()}
 
     @property
     def rng(self) -> np.random.Generator:
@@ -488,18 +520,22 @@ class InformationState:
         is rare overall but likely in some context stays."""
         if threshold <= 0:
             return
+        weights = cluster.rows.values()
+        if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
+            return  # no row is below the threshold given any context
         for variable in cluster.variables:
             if variable in self._priors:
                 continue
             column = cluster.index(variable)
+            rows = list(cluster.rows.items())
+            rests = [row[:column] + row[column + 1 :] for row, _ in rows]
             context: dict[Row, float] = {}
-            for row, weight in cluster.rows.items():
-                rest = row[:column] + row[column + 1 :]
+            for rest, (_, weight) in zip(rests, rows, strict=True):
                 context[rest] = context.get(rest, 0.0) + weight
             kept = {
                 row: weight
-                for row, weight in cluster.rows.items()
-                if weight >= threshold * context[row[:column] + row[column + 1 :]]
+                for rest, (row, weight) in zip(rests, rows, strict=True)
+                if weight >= threshold * context[rest]
             }
             if kept and len(kept) < len(cluster.rows):
                 cluster.rows = self._bounded(kept)
@@ -510,8 +546,10 @@ class InformationState:
         for variable in list(cluster.variables):
             if len(cluster.variables) == 1:
                 break
-            rest = tuple(v for v in cluster.variables if v != variable)
             alone = cluster.marginal(variable)
+            if len(cluster.rows) % len(alone):
+                continue  # not a product of its values with the others'
+            rest = tuple(v for v in cluster.variables if v != variable)
             others = cluster.project(rest)
             if len(alone) * len(others) != len(cluster.rows):
                 continue

@@ -3,14 +3,15 @@
 One update: while some variable is new, fire every model triggered by the new variables (each
 rule reads the state as it was at the start of the round), combine the probability rules' effects
 into new values of their output variables (:mod:`~kille.engine.inference`; weighed against
-predictions, pruned), keep the utility rules as the pending decision, run the attached modules,
-and let the :class:`~kille.engine.planner.ForwardPlanner` choose the actions. Demonstrated
-decisions teach utility parameters through the :class:`~kille.engine.learning.WizardLearner`.
+predictions, pruned), keep the utility rules as the pending decision (each on the values it read),
+let the :class:`~kille.engine.planner.ForwardPlanner` choose the actions, and run the attached
+modules. Demonstrated decisions teach utility parameters through the
+:class:`~kille.engine.learning.WizardLearner`.
 """
 
 from __future__ import annotations
 
-from collections import Counter, defaultdict
+from collections import defaultdict
 from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import Protocol
@@ -19,7 +20,15 @@ from kille.engine.domain import Domain, Model, Rule, RuleKind
 from kille.engine.inference import Fired, independent_parts, joint_table
 from kille.engine.learning import WizardLearner
 from kille.engine.planner import Decisions, ForwardPlanner
-from kille.engine.rules import CACHE_SIZE, AnchoredRule, StateNames, anchor, anchoring_key
+from kille.engine.rules import (
+    CACHE_SIZE,
+    AnchoredRule,
+    StateNames,
+    anchor,
+    anchoring_key,
+    compile_rules,
+    names_read,
+)
 from kille.engine.settings import EngineSettings
 from kille.engine.state import InformationState, Marginal
 from kille.engine.templates import template
@@ -58,6 +67,8 @@ class DialogueSystem:
         functions: Mapping[str, Callable[..., object]] | None = None,
     ) -> None:
         self.domain = domain
+        compile_rules(rule for model in domain.models for rule in model.rules)
+        self._model_reads = {id(model): names_read(model.rules) for model in domain.models}
         self.settings = EngineSettings.from_mappings(domain.settings, settings)
         self.planner = ForwardPlanner() if planner else None
         self.functions: dict[str, Callable[..., object]] = dict(functions or {})
@@ -69,7 +80,9 @@ class DialogueSystem:
         self._partial = False
         self._depth = 0
         self._anchored: dict[tuple[int, str, frozenset[str]], list[AnchoredRule]] = {}
-        self._round_supports: dict[str, list[Value]] = {}
+        self._model_anchored: dict[tuple[int, frozenset[str]], tuple[Model, list[AnchoredRule]]]
+        self._model_anchored = {}
+        self._round_supports: dict[str, tuple[Value, ...]] = {}
         self._triggers: dict[tuple[int, frozenset[str]], tuple[Model, bool]] = {}
         self._outputs: dict[tuple[int, tuple[tuple[Value, ...], ...]], tuple[str, ...] | None] = {}
         self._distinct: dict[tuple[object, ...], AnchoredRule] = {}
@@ -218,14 +231,14 @@ class DialogueSystem:
 
     def update(self) -> None:
         """Fire rules until no variable is new."""
-        counts: Counter[str] = Counter()
+        counts: dict[str, int] = {}
         writers: dict[str, set[str]] = defaultdict(set)
         limit = self.settings.max_updates
         while self._new:
             updated = set(self._new)
             self._new = {}
             for variable in updated:
-                counts[variable] += 1
+                counts[variable] = counts.get(variable, 0) + 1
                 if counts[variable] > limit:
                     rules = ", ".join(sorted(writers[variable])) or "evidence"
                     raise EngineError(
@@ -248,6 +261,7 @@ class DialogueSystem:
 
     def _round(self, updated: set[str], writers: dict[str, set[str]]) -> None:
         probability: Fired = []
+        utilities: list[str] = []
         self._round_supports = {}  # the state does not change until the round's rules are in
         names = StateNames(self.state.variables())
         fired = frozenset(updated)
@@ -255,21 +269,23 @@ class DialogueSystem:
             if not self._triggered(model, fired):
                 continue
             changed = False
-            for rule in model.rules:
-                for anchored in self._anchor(rule, model.id, names):
-                    outputs = self._output_variables(anchored)
-                    if outputs is None:
-                        continue
-                    changed = True
-                    if rule.kind is RuleKind.PROBABILITY:
-                        probability.append((anchored, outputs))
-                        for variable in outputs:
-                            writers[variable].add(anchored.name)
-                    else:
-                        self.decisions.add(anchored, self.state, self.functions)
+            for anchored in self._anchor_model(model, names):
+                outputs = self._output_variables(anchored)
+                if outputs is None:
+                    continue
+                changed = True
+                if anchored.rule.kind is RuleKind.PROBABILITY:
+                    probability.append((anchored, outputs))
+                    for variable in outputs:
+                        writers[variable].add(anchored.name)
+                else:
+                    self.decisions.add(anchored, self.state, self.functions)
+                    utilities.append(anchored.name)
             if changed and model.blocking:
                 break
         if probability:
+            written = {v for _, outputs in probability for v in outputs}
+            self.decisions.keep_inputs(utilities, self.state, written)
             self._apply(probability)
 
     def _triggered(self, model: Model, updated: frozenset[str]) -> bool:
@@ -281,6 +297,19 @@ class DialogueSystem:
             found = self._triggers[key] = (model, _triggered(model, updated))
         return found[1]
 
+    def _anchor_model(self, model: Model, names: StateNames) -> list[AnchoredRule]:
+        """Every rule of the model anchored in a state with these variables, in order (kept
+        per set of the variables its rules may read: mostly the same from round to round)."""
+        reads = self._model_reads[id(model)]  # the domain keeps its models: ids stay theirs
+        key = (id(model), names.known if reads is None else names.known & reads)
+        found = self._model_anchored.get(key)
+        if found is None:
+            if len(self._model_anchored) >= CACHE_SIZE:
+                self._model_anchored.clear()
+            rules = [a for rule in model.rules for a in self._anchor(rule, model.id, names)]
+            found = self._model_anchored[key] = (model, rules)
+        return found[1]
+
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
         """The rule anchored in a state with these variables, kept (with the anchored rules'
         caches of outputs) while the domain lives: rules are keyed by identity, not by value."""
@@ -289,6 +318,7 @@ class DialogueSystem:
         if found is None:
             if len(self._anchored) >= CACHE_SIZE:
                 self._anchored.clear()
+                self._model_anchored.clear()
                 self._distinct.clear()
                 self._outputs.clear()  # keyed by the identity of anchored rules just dropped
             every_case = self.settings.grounding_cases == "all"
@@ -300,10 +330,10 @@ class DialogueSystem:
     def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
         return list(product(*(self._support(v) for v in variables)))
 
-    def _support(self, variable: str) -> list[Value]:
+    def _support(self, variable: str) -> tuple[Value, ...]:
         found = self._round_supports.get(variable)
         if found is None:
-            found = self._round_supports[variable] = self.state.support(variable)
+            found = self._round_supports[variable] = tuple(self.state.support(variable))
         return found
 
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
@@ -311,7 +341,7 @@ class DialogueSystem:
         (the same as last time when the values its inputs may take are; parameters aside)."""
         if anchored.parameters:
             return self._find_outputs(anchored)
-        key = (id(anchored), tuple(tuple(self._support(v)) for v in anchored.inputs))
+        key = (id(anchored), tuple(map(self._support, anchored.inputs)))
         if key not in self._outputs:
             if len(self._outputs) >= CACHE_SIZE:
                 self._outputs.clear()
