@@ -4,16 +4,14 @@ dialogue node; replies on /kille/say are spoken; taught labels join its language
 from __future__ import annotations
 
 import json
-import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
+from net_helpers import streaming_camera
 
-from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
-from kille.net.camera_node import CameraNode
 from kille.net.dialogue_node import DialogueNode
 from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession
@@ -52,16 +50,10 @@ def bus(tmp_path: Path) -> Iterator[InProcessBus]:
         backend.show("cup-1")  # type: ignore[attr-defined]
         frames = [backend.read() for _ in range(2)]
     perception = PerceptionNode(InProcessSession(bus, "perception"), tmp_path, scans=2).start()
-    stop = threading.Event()
-    with FunctionBackend.from_frames(frames, loop=True) as camera:
-        node = CameraNode(InProcessSession(bus, "camera"), camera, rate=30)
-        thread = threading.Thread(target=node.run, args=(stop,), daemon=True)
-        thread.start()
+    with streaming_camera(bus, frames):
         try:
             yield bus
         finally:
-            stop.set()
-            thread.join()
             perception.stop()
 
 
