@@ -546,19 +546,25 @@ class InformationState:
         for variable in list(cluster.variables):
             if len(cluster.variables) == 1:
                 break
-            alone = cluster.marginal(variable)
-            if len(cluster.rows) % len(alone):
+            column = cluster.variables.index(variable)
+            rows = cluster.rows
+            alone: dict[Value, float] = {}
+            for row, weight in rows.items():
+                alone[row[column]] = alone.get(row[column], 0.0) + weight
+            if len(rows) % len(alone):
                 continue  # not a product of its values with the others'
-            rest = tuple(v for v in cluster.variables if v != variable)
-            others = cluster.project(rest)
-            if len(alone) * len(others) != len(cluster.rows):
+            rests = [row[:column] + row[column + 1 :] for row in rows]
+            others: dict[Row, float] = {}
+            for rest, weight in zip(rests, rows.values(), strict=True):
+                others[rest] = others.get(rest, 0.0) + weight
+            if len(alone) * len(others) != len(rows):
                 continue
-            column = cluster.index(variable)
             if all(
-                abs(w - alone[row[column]] * others[row[:column] + row[column + 1 :]]) < 1e-9
-                for row, w in cluster.rows.items()
+                abs(w - alone[row[column]] * others[rest]) < 1e-9
+                for (row, w), rest in zip(rows.items(), rests, strict=True)
             ):
-                cluster.rows, cluster.variables = others, rest
+                cluster.rows = others
+                cluster.variables = cluster.variables[:column] + cluster.variables[column + 1 :]
                 self._detach(variable, alone)
         self._settle_single(cluster)
 
@@ -566,13 +572,18 @@ class InformationState:
         """Move out, in one pass, the variables that have a single value."""
         if len(cluster.variables) == 1:
             return
-        first = next(iter(cluster.rows))
-        constant = [i for i in range(len(first)) if all(row[i] == first[i] for row in cluster.rows)]
-        if not constant:
-            return
-        if len(constant) == len(first):
-            constant = constant[1:]
-        kept = [i for i in range(len(first)) if i not in constant]
+        rows = cluster.rows
+        first = next(iter(rows))
+        if len(rows) == 1:
+            constant = list(range(1, len(first)))
+        else:
+            columns = list(zip(*rows, strict=True))
+            constant = [i for i, column in enumerate(columns) if column.count(first[i]) == len(rows)]
+            if not constant:
+                return
+            if len(constant) == len(first):
+                constant = constant[1:]
+        kept = tuple(i for i in range(len(first)) if i not in constant)
         moved = [cluster.variables[i] for i in constant]
         cluster.rows = cluster.project(tuple(cluster.variables[i] for i in kept))
         cluster.variables = tuple(cluster.variables[i] for i in kept)
