@@ -12,7 +12,7 @@ from collections.abc import Callable, Mapping, Sequence
 from functools import lru_cache
 
 from kille.engine.domain import BasicCondition, ComplexCondition, Condition, Relation
-from kille.engine.templates import template
+from kille.engine.templates import Template, template
 from kille.engine.values import Value, as_number, format_value, parse_value, sort_key
 from kille.errors import KilleError
 
@@ -110,7 +110,19 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
     required = pattern.required_slots if relation is Relation.CONTAINS else frozenset()
     none_fails = relation in (Relation.CONTAINS, Relation.GREATER, Relation.LOWER)
 
-    def basic(lookup: Lookup, bindings: Bindings) -> list[Bindings]:
+    def basic(  # what it reads as defaults: no closure cells to keep per condition
+        lookup: Lookup,
+        bindings: Bindings,
+        variable: str = variable,
+        relation: Relation = relation,
+        pattern: Template = pattern,
+        unbound: Test = unbound,
+        enumerates: bool = enumerates,
+        slots: tuple[str, ...] = slots,
+        tests: dict[str, Test] = tests,
+        required: frozenset[str] = required,
+        none_fails: bool = none_fails,
+    ) -> list[Bindings]:
         try:
             actual = lookup(variable)
         except KeyError:
@@ -121,7 +133,7 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
             else:
                 actual = None
         test = unbound
-        if slots and any(slot in bindings for slot in slots):
+        if slots and not bindings.keys().isdisjoint(slots):
             if actual is None and none_fails:  # whatever the expected value
                 return []
             if required and isinstance(actual, str) and _lacks(actual, required, bindings):
@@ -129,6 +141,8 @@ def _compile_basic(condition: BasicCondition) -> Matcher:
             text = pattern.fill(bindings)
             test = tests.get(text) or _new_test(tests, relation, text)
         found = test(actual)
+        if found is _HOLDS:
+            return [bindings]
         if not found:
             return []
         return [{**bindings, **extra} if extra else bindings for extra in found]

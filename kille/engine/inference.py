@@ -7,7 +7,8 @@ would have more than ``max_table_size`` rows, sampled with the state's seeded ge
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Hashable, Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from operator import itemgetter
 
 import numpy as np
@@ -28,8 +29,7 @@ Functions = Mapping[str, Callable[..., object]]
 def independent_parts(state: InformationState, rules: Fired) -> list[Fired]:
     """Rules connected through a shared cluster or variable must be combined in one table."""
     keys = [
-        {state.key(v) for v in rule.inputs + rule.parameters + outputs}
-        | {f"var:{v}" for v in outputs}
+        {state.key(v) for v in rule.inputs + rule.parameters + outputs} | set(outputs)
         for rule, outputs in rules
     ]
     return [[rules[i] for i in members] for members in connected(keys)]
@@ -51,34 +51,44 @@ def joint_table(
     per_row = []
     size = 0
     picks = [_picker(_group_reads(group), columns) for group in groups]
+    written_by = [tuple(dict.fromkeys(v for _, outs in group for v in outs)) for group in groups]
     seen: list[dict[Row, dict[tuple[Value, ...], float]]] = [{} for _ in groups]
+    parts = list(zip(groups, written_by, picks, seen, strict=True))
     for row, weight in rows:
         values: dict[str, Value] | None = None
         distributions = []
-        for group, pick, known in zip(groups, picks, seen, strict=True):
+        for group, variables, pick, known in parts:
             key = pick(row)  # a group's output depends on the columns its rules read alone
             found = known.get(key)
             if found is None:
                 values = values or dict(zip(columns, row, strict=True))
-                found = known[key] = _group_output(state, functions, group, values)
+                found = known[key] = _group_output(state, functions, group, variables, values)
             distributions.append(found)
         per_row.append((row, weight, distributions))
         size += math.prod(len(d) for d in distributions)
     if size > settings.max_table_size:
         return cluster, outputs, _sampled_table(state, settings.sample_count, per_row, positions)
+    return cluster, outputs, _exact_table(per_row, positions)
+
+
+def _exact_table(
+    per_row: list[tuple[Row, float, list[dict[tuple[Value, ...], float]]]], positions: list[int]
+) -> dict[Row, float]:
+    """Each input row followed by every joint assignment of the groups' output values."""
     table: dict[Row, float] = {}
+    in_order = positions == list(range(len(positions)))
     for row, weight, distributions in per_row:
-        joint: dict[tuple[Value, ...], float] = {(): 1.0}
-        for distribution in distributions:
+        joint = distributions[0]  # the product with {(): 1.0}, exactly
+        for distribution in distributions[1:]:
             joint = {
                 left + right: lp * rp
                 for left, lp in joint.items()
                 for right, rp in distribution.items()
             }
         for written, p in joint.items():
-            key = row + tuple(written[i] for i in positions)
+            key = row + (written if in_order else tuple(written[i] for i in positions))
             table[key] = table.get(key, 0.0) + weight * p
-    return cluster, outputs, table
+    return table
 
 
 def _group_reads(group: Fired) -> set[str]:
@@ -121,21 +131,37 @@ def _sampled_table(
 
 
 def _group_output(
-    state: InformationState, functions: Functions, group: Fired, values: Mapping[str, Value]
+    state: InformationState,
+    functions: Functions,
+    group: Fired,
+    variables: tuple[str, ...],
+    values: Mapping[str, Value],
 ) -> dict[tuple[Value, ...], float]:
-    """The distribution of the values a group of rules writing common variables gives them."""
-    variables = list(dict.fromkeys(v for _, outs in group for v in outs))
-    combined: dict[Effects, float] = {(): 1.0}
+    """The distribution of the values a group of rules writing common ``variables`` gives
+    them."""
+
+    def parameter(name: str) -> Value:
+        return values[name] if name in values else state.parameter_value(name)
+
+    combined: dict[Effects, float] | None = None
     for rule, _ in group:
         key = tuple(values[v] for v in rule.inputs)
-
-        def parameter(name: str, values: Mapping[str, Value] = values) -> Value:
-            return values[name] if name in values else state.parameter_value(name)
-
         result = rule.output(key, parameter, functions) or [((), 1.0)]
-        combined = {left + right: lp * rp for left, lp in combined.items() for right, rp in result}
+        if combined is None:  # the product with {(): 1.0}, exactly
+            combined = dict(result)
+        else:
+            combined = {
+                left + right: lp * rp for left, lp in combined.items() for right, rp in result
+            }
+    assert combined is not None
     distribution: dict[tuple[Value, ...], float] = {}
+    single = variables[0] if len(variables) == 1 else None
     for effects, p in combined.items():
+        if single is not None:  # one variable: its values with their shares of ``p``
+            choices = output_values([e for e in effects if e.variable == single])
+            for key, q in {(value,): p * vp for value, vp in choices}.items():
+                distribution[key] = distribution.get(key, 0.0) + q
+            continue
         partial: dict[tuple[Value, ...], float] = {(): p}
         on: dict[str, list[GroundEffect]] = {}
         for effect in effects:
@@ -204,7 +230,7 @@ def _components(
     return [[rules[i] for i in members] for members in connected([set(o) for _, o in rules])]
 
 
-def connected(keys: list[set[str]]) -> list[list[int]]:
+def connected(keys: Sequence[AbstractSet[Hashable]]) -> list[list[int]]:
     """Indices of items grouped by shared keys (union-find), groups and members in order."""
     parent = list(range(len(keys)))
 
@@ -214,7 +240,7 @@ def connected(keys: list[set[str]]) -> list[list[int]]:
             i = parent[i]
         return i
 
-    owner: dict[str, int] = {}
+    owner: dict[Hashable, int] = {}
     for index, item_keys in enumerate(keys):
         for key in item_keys:
             if key in owner:

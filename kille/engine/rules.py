@@ -29,7 +29,7 @@ from kille.engine.domain import (
     RuleKind,
 )
 from kille.engine.expressions import evaluate, evaluate_filled, parameters_of
-from kille.engine.templates import template
+from kille.engine.templates import Template, template
 from kille.engine.values import Value, split_top_level
 from kille.errors import EngineError, KilleError, TemplateError
 
@@ -37,6 +37,7 @@ Functions = Mapping[str, Callable[..., object]]
 CACHE_SIZE = 4096
 """Outputs kept per anchored rule (one per distinct input assignment) before the cache restarts."""
 _CALL = re.compile(r"^\s*([A-Za-z_][\w.]*)\((.*)\)\s*$", re.DOTALL)
+_MISSING = object()
 
 
 class GroundEffect(NamedTuple):
@@ -88,8 +89,10 @@ class AnchoredRule:
         included; for a utility rule they are utilities. None when no case holds.
         """
         cacheable = not self.parameters
-        if cacheable and values in self._cache:
-            return self._cache[values]
+        if cacheable:
+            found = self._cache.get(values, _MISSING)
+            if found is not _MISSING:
+                return found  # type: ignore[return-value]
         try:
             result = self._compute(values, parameters, functions)
         except KilleError as error:
@@ -109,8 +112,18 @@ class AnchoredRule:
         self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
     ) -> list[tuple[Effects, float]] | None:
         assignment: Bindings = dict(zip(self.inputs, values, strict=True))
-        start = {**assignment, **dict(self.bindings)} if self.bindings else assignment
+        start = {**assignment, **self._slots} if self.bindings else assignment
         return self._per_grounding(start, assignment.__getitem__, parameters, functions)
+
+    @cached_property
+    def _slots(self) -> dict[str, str]:
+        """The bindings as a mapping (never changed)."""
+        return dict(self.bindings)
+
+    @cached_property
+    def _reads(self) -> _Reads:
+        """What the rule reads (worked out when the domain's rules were compiled)."""
+        return _reads(self.rule)
 
     def _per_grounding(
         self,
@@ -127,7 +140,7 @@ class AnchoredRule:
         outcome counts). None when no case holds at all."""
         alternatives: list[tuple[Bindings, int]] = []  # a grounding and the case it holds in
         held: list[bool] = []
-        reads = _reads(self.rule)
+        reads = self._reads
         binds, matchers = reads.case_binds, reads.matchers
         for index, case in enumerate(self.rule.cases):
             if alternatives and not binds[index]:  # it could only add ``start``, which an
@@ -199,7 +212,7 @@ class AnchoredRule:
         for a probability rule). A case that did not hold with the ``start`` bindings and reads
         none of the slots ``full`` adds cannot hold with ``full`` either."""
         added = full.keys() - start.keys()
-        reads = _reads(self.rule)
+        reads = self._reads
         for index, case in enumerate(self.rule.cases[:holds_in]):
             read = reads.case_names[index]
             if not held[index] and read is not None and read.isdisjoint(added):
@@ -218,11 +231,11 @@ class AnchoredRule:
     ) -> list[tuple[Effects, float]]:
         """A case's outcomes with the slots ``full`` (normalised for a probability rule)."""
         outcomes: list[tuple[Effects, float]] = []
-        fixed = _reads(self.rule).fixed_effects
+        fixed, grounders = self._reads.fixed_effects, self._reads.grounders
         for outcome in case.outcomes:
             filled = fixed.get(id(outcome))
             if filled is None:
-                filled = _ground(self.rule, outcome.effects, full, functions)
+                filled = grounders[id(outcome)](full, functions)
             weight = evaluate(outcome.weight, parameters, full, functions)
             outcomes.append((filled, weight))
         return _normalise(outcomes) if self.rule.kind is RuleKind.PROBABILITY else outcomes
@@ -240,6 +253,98 @@ def _ground(
             if not _reads_missing(effect, slots)
         ]
     return tuple(filled)
+
+
+Grounder = Callable[[Bindings, Functions], Effects]
+"""An outcome's effects compiled: filled with given slots (as :func:`_ground` fills them)."""
+
+
+def _grounders(rule: Rule) -> dict[int, Grounder]:
+    """Each outcome's effects compiled (by the outcome's identity)."""
+    compiled: dict[int, Grounder] = {}
+    for case in rule.cases:
+        for outcome in case.outcomes:
+            try:
+                parts = tuple(_effect_grounder(rule, effect) for effect in outcome.effects)
+            except KilleError:  # a bad template fails when the rule is evaluated
+                compiled[id(outcome)] = _generic_grounder(rule, outcome.effects)
+                continue
+            compiled[id(outcome)] = _outcome_grounder(parts)
+    return compiled
+
+
+EffectGrounder = Callable[[Bindings, Functions], GroundEffect | None]
+
+
+def _generic_grounder(rule: Rule, effects: tuple[BasicEffect, ...]) -> Grounder:
+    def generic(slots: Bindings, functions: Functions) -> Effects:
+        return _ground(rule, effects, slots, functions)
+
+    return generic
+
+
+def _outcome_grounder(parts: tuple[EffectGrounder, ...]) -> Grounder:
+    if len(parts) == 1:
+        single = parts[0]
+
+        def one(slots: Bindings, functions: Functions, single: EffectGrounder = single) -> Effects:
+            filled = single(slots, functions)
+            return () if filled is None else (filled,)
+
+        return one
+
+    def every(slots: Bindings, functions: Functions) -> Effects:
+        filled = [part(slots, functions) for part in parts]  # every value first, as _ground
+        return tuple(effect for effect in filled if effect is not None)
+
+    return every
+
+
+def _effect_grounder(rule: Rule, effect: BasicEffect) -> EffectGrounder:
+    """One effect compiled: its templates parsed once; None when a probability rule's effect
+    reads a slot that nothing fills (see :func:`_reads_missing`)."""
+    name = template(effect.variable)
+    mode, raw, priority = effect.mode, effect.value, rule.priority
+    valued = mode is not EffectMode.CLEAR and raw is not None
+    value_template = template(raw) if valued and raw is not None else None
+    value_slots = value_template.slots if value_template is not None else ()
+    needed = frozenset(value_slots)
+    probability = rule.kind is RuleKind.PROBABILITY
+
+    def ground(  # what it reads as defaults: no closure cells to keep per effect
+        slots: Bindings,
+        functions: Functions,
+        name: Template = name,
+        mode: EffectMode = mode,
+        priority: int = priority,
+        value_template: Template | None = value_template,
+        value_slots: tuple[str, ...] = value_slots,
+        needed: frozenset[str] = needed,
+        probability: bool = probability,
+    ) -> GroundEffect | None:
+        value: Value = None
+        if value_template is not None:
+            for slot in value_slots:
+                if slots.get(slot, _MISSING) is None:
+                    break  # it reads a variable that is None: it sets None
+            else:
+                text = value_template.fill(slots)
+                value = _call(text, functions) if functions else evaluate_filled(text)
+        filled = GroundEffect(name.fill(slots), mode, value, priority)
+        if not probability:
+            return filled
+        if needed and not needed <= slots.keys():
+            return None
+        if isinstance(value, str) and _may_be_template(value):
+            return _specified(filled, functions)
+        return filled
+
+    return ground
+
+
+def _may_be_template(text: str) -> bool:
+    """Whether a text may be an underspecified template (else :func:`_specified` keeps it)."""
+    return "{" in text or "*" in text or "(" in text
 
 
 def _fixed_effects(rule: Rule) -> dict[int, Effects]:
@@ -374,6 +479,8 @@ class _Reads:
     """Per case, its condition compiled."""
     fixed_effects: Mapping[int, Effects]
     """The filled effects of the outcomes that read no slot, by the outcome's identity."""
+    grounders: Mapping[int, Grounder]
+    """Every outcome's effects compiled, by the outcome's identity."""
 
     @cached_property
     def candidates(self) -> frozenset[str]:
@@ -430,6 +537,7 @@ def _read_by(rule: Rule) -> _Reads:
         tuple(_case_names(case.condition) for case in rule.cases),
         tuple(compile_condition(case.condition) for case in rule.cases),
         _fixed_effects(rule),
+        _grounders(rule),
     )
 
 

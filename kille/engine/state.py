@@ -232,9 +232,9 @@ class InformationState:
         """The cluster holding a variable, if it is in one."""
         return self._clusters[self._owner[variable]] if variable in self._owner else None
 
-    def key(self, variable: str) -> str:
-        """A name for what holds a variable: its cluster, or the variable itself."""
-        return f"cluster:{self._owner[variable]}" if variable in self._owner else f"var:{variable}"
+    def key(self, variable: str) -> int | str:
+        """What holds a variable: its cluster's number, or the variable's name."""
+        return self._owner.get(variable, variable)
 
     def support(self, variable: str) -> list[Value]:
         """The values a variable can take (a density is sampled into the state first)."""
@@ -375,13 +375,16 @@ class InformationState:
         """
         base = old.variables if old is not None else ()
         self.remove_many([v for v in outputs if v not in base and self.has(v)])
-        columns = base + tuple(f"{v}'" for v in outputs)
-        keep = tuple(v for v in base if v not in outputs) + outputs
-        picks = [columns.index(f"{v}'" if v in outputs else v) for v in keep]
-        rows: dict[Row, float] = {}
-        for row, weight in table.items():
-            key = tuple(row[i] for i in picks)
-            rows[key] = rows.get(key, 0.0) + weight
+        kept = [i for i, v in enumerate(base) if v not in outputs]
+        keep = tuple(base[i] for i in kept) + outputs
+        picks = kept + list(range(len(base), len(base) + len(outputs)))
+        if len(kept) == len(base):  # every column stays where it is
+            rows = dict(table)
+        else:
+            rows = {}
+            for row, weight in table.items():
+                key = tuple(row[i] for i in picks)
+                rows[key] = rows.get(key, 0.0) + weight
         if old is not None:
             del self._clusters[self._id_of(old)]
             for variable in base:
@@ -518,8 +521,8 @@ class InformationState:
         """Drop the rows where a variable's value is less likely than ``threshold`` given the
         rest of the row: OpenDial prunes each node's table given its parents, so a value that
         is rare overall but likely in some context stays."""
-        if threshold <= 0:
-            return
+        if threshold <= 0 or (len(cluster.rows) == 1 and threshold < 0.5):
+            return  # a single row has its context's whole weight
         weights = cluster.rows.values()
         if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
             return  # no row is below the threshold given any context
@@ -577,8 +580,8 @@ class InformationState:
         if len(rows) == 1:
             constant = list(range(1, len(first)))
         else:
-            columns = list(zip(*rows, strict=True))
-            constant = [i for i, column in enumerate(columns) if column.count(first[i]) == len(rows)]
+            columns = enumerate(zip(*rows, strict=True))
+            constant = [i for i, column in columns if column.count(first[i]) == len(rows)]
             if not constant:
                 return
             if len(constant) == len(first):
