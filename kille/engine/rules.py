@@ -93,8 +93,10 @@ class AnchoredRule:
             found = self._cache.get(values, _MISSING)
             if found is not _MISSING:
                 return found  # type: ignore[return-value]
+        assignment: Bindings = dict(zip(self.inputs, values, strict=True))
+        start = {**assignment, **self._slots} if self.bindings else assignment
         try:
-            result = self._compute(values, parameters, functions)
+            result = self._per_grounding(start, assignment.__getitem__, parameters, functions)
         except KilleError as error:
             raise EngineError(
                 error.message,
@@ -107,13 +109,6 @@ class AnchoredRule:
                 self._cache.clear()
             self._cache[values] = result
         return result
-
-    def _compute(
-        self, values: tuple[Value, ...], parameters: Callable[[str], Value], functions: Functions
-    ) -> list[tuple[Effects, float]] | None:
-        assignment: Bindings = dict(zip(self.inputs, values, strict=True))
-        start = {**assignment, **self._slots} if self.bindings else assignment
-        return self._per_grounding(start, assignment.__getitem__, parameters, functions)
 
     @cached_property
     def _slots(self) -> dict[str, str]:

@@ -523,13 +523,12 @@ class InformationState:
         is rare overall but likely in some context stays."""
         if threshold <= 0 or (len(cluster.rows) == 1 and threshold < 0.5):
             return  # a single row has its context's whole weight
-        weights = cluster.rows.values()
-        if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
-            return  # no row is below the threshold given any context
-        for variable in cluster.variables:
+        for column, variable in enumerate(cluster.variables):
+            weights = cluster.rows.values()
+            if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
+                return  # no row is (any longer) below the threshold given any context
             if variable in self._priors:
                 continue
-            column = cluster.index(variable)
             rows = list(cluster.rows.items())
             rests = [row[:column] + row[column + 1 :] for row, _ in rows]
             context: dict[Row, float] = {}

@@ -35,6 +35,7 @@ from kille.engine.templates import template
 from kille.engine.values import Value, format_value, parse_value
 from kille.errors import EngineError
 
+_MISSING = object()
 TEMPORARY = ("^t", "^o")
 """Suffixes of the variables that live for one round."""
 
@@ -327,9 +328,6 @@ class DialogueSystem:
             self._anchored[key] = found
         return found
 
-    def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
-        return list(product(*(self._support(v) for v in variables)))
-
     def _support(self, variable: str) -> tuple[Value, ...]:
         found = self._round_supports.get(variable)
         if found is None:
@@ -339,26 +337,33 @@ class DialogueSystem:
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
         """The variables the rule may write, or None when it is not relevant in this state
         (the same as last time when the values its inputs may take are; parameters aside)."""
+        supports = tuple(map(self._support, anchored.inputs))
         if anchored.parameters:
-            return self._find_outputs(anchored)
-        key = (id(anchored), tuple(map(self._support, anchored.inputs)))
-        if key not in self._outputs:
+            return self._find_outputs(anchored, supports)
+        key = (id(anchored), supports)
+        found = self._outputs.get(key, _MISSING)
+        if found is _MISSING:
             if len(self._outputs) >= CACHE_SIZE:
                 self._outputs.clear()
-            self._outputs[key] = self._find_outputs(anchored)
-        return self._outputs[key]
+            found = self._outputs[key] = self._find_outputs(anchored, supports)
+        return found  # type: ignore[return-value]
 
-    def _find_outputs(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
+    def _find_outputs(
+        self, anchored: AnchoredRule, supports: tuple[tuple[Value, ...], ...]
+    ) -> tuple[str, ...] | None:
         outputs: dict[str, None] = {}
         relevant = False
-        for values in self._supports(anchored.inputs):
+        utility = anchored.rule.kind is RuleKind.UTILITY
+        for values in product(*supports):
             result = anchored.output(values, self.state.parameter_value, self.functions)
             if result is None:
                 continue
             for effects, _ in result:
-                if effects or anchored.rule.kind is RuleKind.UTILITY:
+                if effects:
+                    relevant = True
+                    outputs.update(dict.fromkeys(e.variable for e in effects))
+                elif utility:
                     relevant = True  # as in OpenDial, a utility without effects counts too
-                outputs.update(dict.fromkeys(e.variable for e in effects))
         return tuple(outputs) if relevant else None
 
     def _apply(self, rules: Fired) -> None:
