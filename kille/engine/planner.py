@@ -97,6 +97,7 @@ class Decisions:
             return fixed[name] if name in fixed else state.parameter_value(name)
 
         total = 0.0
+        met = _Met(assignment).check
         for rule_name, rule in self.utilities.items():
             if rule_name not in tables:
                 kept = self.inputs.get(rule_name)
@@ -105,7 +106,7 @@ class Decisions:
             same = names == rule.inputs
             for key, p in table.items():
                 inputs = key if same else _inputs(rule, dict(zip(names, key, strict=True)))
-                total += p * _rule_utility(rule, inputs, parameter, functions, assignment)
+                total += p * _rule_utility(rule, inputs, parameter, functions, met)
         return total
 
     def utility_of(
@@ -117,8 +118,9 @@ class Decisions:
     ) -> float:
         """Utility of joint actions given values of the state variables the rules read (one
         sample of the state, say) and the parameters' values."""
+        met = _Met(assignment).check
         return sum(
-            _rule_utility(rule, _inputs(rule, values), parameters, functions, assignment)
+            _rule_utility(rule, _inputs(rule, values), parameters, functions, met)
             for rule in self.utilities.values()
         )
 
@@ -183,18 +185,37 @@ def _inputs(rule: AnchoredRule, values: Mapping[str, Value]) -> tuple[Value, ...
     return tuple(values.get(v) for v in rule.inputs)
 
 
+class _Met:
+    """Whether effects are met by one joint assignment of the actions (each effect checked
+    once; the effect is kept with its answer, so its id stays its own)."""
+
+    def __init__(self, assignment: Mapping[str, Value]) -> None:
+        self.assignment = assignment
+        self._known: dict[int, tuple[GroundEffect, bool]] = {}
+
+    def check(self, effect: GroundEffect) -> bool:
+        """Whether the assignment meets the effect."""
+        found = self._known.get(id(effect))
+        if found is None:
+            found = self._known[id(effect)] = (effect, _satisfied(effect, self.assignment))
+        return found[1]
+
+
 def _rule_utility(
     rule: AnchoredRule,
     inputs: tuple[Value, ...],
     parameters: Callable[[str], Value],
     functions: Mapping[str, Callable[..., object]],
-    assignment: Mapping[str, Value],
+    met: Callable[[GroundEffect], bool],
 ) -> float:
-    return sum(
-        utility
-        for effects, utility in rule.output(inputs, parameters, functions) or []
-        if all(_satisfied(effect, assignment) for effect in effects)
-    )
+    total = 0.0
+    for effects, utility in rule.output(inputs, parameters, functions) or ():
+        for effect in effects:
+            if not met(effect):
+                break
+        else:
+            total += utility
+    return total
 
 
 def _predicted_observations(
