@@ -187,7 +187,11 @@ class InformationState:
 
     def variables(self) -> list[str]:
         """Every variable of the state, sorted."""
-        return sorted(set(self._owner) | set(self._densities))
+        return sorted(self.names())
+
+    def names(self) -> set[str]:
+        """Every variable of the state."""
+        return self._owner.keys() | self._densities.keys()
 
     def query(self, variable: str) -> Marginal:
         """The marginal distribution of ``variable`` (None with probability 1 if absent)."""

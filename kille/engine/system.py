@@ -256,7 +256,7 @@ class DialogueSystem:
     def _drop_temporary(self, updated: set[str]) -> None:
         """Sum out the temporary variables (``X^t``, ``X^o``) of earlier rounds: as in OpenDial,
         they live for the round after the one that wrote them."""
-        old = [v for v in self.state.variables() if v.endswith(TEMPORARY) and v not in updated]
+        old = sorted(v for v in self.state.names() if v.endswith(TEMPORARY) and v not in updated)
         if old:
             self.state.remove_many(old)
 
@@ -264,7 +264,7 @@ class DialogueSystem:
         probability: Fired = []
         utilities: list[str] = []
         self._round_supports = {}  # the state does not change until the round's rules are in
-        names = StateNames(self.state.variables())
+        names = StateNames(self.state.names())
         fired = frozenset(updated)
         for model in self.domain.models:
             if not self._triggered(model, fired):
@@ -301,14 +301,19 @@ class DialogueSystem:
     def _anchor_model(self, model: Model, names: StateNames) -> list[AnchoredRule]:
         """Every rule of the model anchored in a state with these variables, in order (kept
         per set of the variables its rules may read: mostly the same from round to round)."""
-        reads = self._model_reads[id(model)]  # the domain keeps its models: ids stay theirs
-        key = (id(model), names.known if reads is None else names.known & reads)
+        exact = (id(model), names.known)  # the domain keeps its models: ids stay theirs
+        found = self._model_anchored.get(exact)
+        if found is not None:
+            return found[1]
+        reads = self._model_reads[id(model)]
+        key = exact if reads is None else (id(model), names.known & reads)
         found = self._model_anchored.get(key)
         if found is None:
             if len(self._model_anchored) >= CACHE_SIZE:
                 self._model_anchored.clear()
             rules = [a for rule in model.rules for a in self._anchor(rule, model.id, names)]
             found = self._model_anchored[key] = (model, rules)
+        self._model_anchored[exact] = found  # the readable names alone decide: either key
         return found[1]
 
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
