@@ -25,6 +25,9 @@ Fired = list[tuple[AnchoredRule, tuple[str, ...]]]
 
 Functions = Mapping[str, Callable[..., object]]
 
+_SET, _ADD, _DISCARD = EffectMode.SET, EffectMode.ADD, EffectMode.DISCARD
+"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
+
 
 def independent_parts(state: InformationState, rules: Fired) -> list[Fired]:
     """Rules connected through a shared cluster or variable must be combined in one table."""
@@ -186,20 +189,18 @@ def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
     """
     if not effects:
         return [(None, 1.0)]
-    if len(effects) == 1 and effects[0].mode is EffectMode.SET:  # the common case, quickly
+    if len(effects) == 1 and effects[0].mode is _SET:  # the common case, quickly
         value = effects[0].value
         return [(None, 1.0)] if value is None or value == "None" else [(value, 1.0)]
     best = min(e.priority for e in effects)
-    removed = {"None"} | {format_value(e.value) for e in effects if e.mode is EffectMode.DISCARD}
+    removed = {"None"} | {format_value(e.value) for e in effects if e.mode is _DISCARD}
     kept = [
         e
         for e in effects
-        if e.priority == best
-        and e.mode in (EffectMode.SET, EffectMode.ADD)
-        and format_value(e.value) not in removed
+        if e.priority == best and e.mode in (_SET, _ADD) and format_value(e.value) not in removed
     ]
-    adding = any(e.mode is EffectMode.ADD for e in effects) and not any(
-        e.mode is EffectMode.SET and e.value is not None and length(e.value) > 0 for e in effects
+    adding = any(e.mode is _ADD for e in effects) and not any(
+        e.mode is _SET and e.value is not None and length(e.value) > 0 for e in effects
     )
     if adding:
         items: dict[str, Value] = {}

@@ -28,6 +28,9 @@ Joint = tuple[tuple[str, ...], dict[tuple[Value, ...], float]]
 ACTION_THRESHOLD = 0.001
 """The planner takes no action when the best expected utility is below this."""
 
+_SET, _ADD, _DISCARD, _CLEAR = EffectMode.SET, EffectMode.ADD, EffectMode.DISCARD, EffectMode.CLEAR
+"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
+
 
 class Decisions:
     """The pending decision: the fired utility rules and the candidate values of their actions."""
@@ -77,7 +80,7 @@ class Decisions:
             for effects, _ in result:
                 for effect in effects:
                     candidates = self.actions.setdefault(effect.variable, {})
-                    if effect.mode in (EffectMode.SET, EffectMode.ADD) and _concrete(effect.value):
+                    if effect.mode in (_SET, _ADD) and _concrete(effect.value):
                         candidates.setdefault(format_value(effect.value), effect.value)
 
     def expected_utility(
@@ -237,14 +240,14 @@ def _concrete(value: Value) -> bool:
 
 def _satisfied(effect: GroundEffect, assignment: Mapping[str, Value]) -> bool:
     actual = assignment.get(effect.variable)
-    if effect.mode is EffectMode.CLEAR:
+    if effect.mode is _CLEAR:
         return actual is None
     expected = effect.value
     pattern = template(expected) if isinstance(expected, str) else None
     if pattern is not None and pattern.underspecified:
         matched = actual is not None and pattern.match(format_value(actual)) is not None
-    elif effect.mode is EffectMode.ADD and isinstance(actual, frozenset):
+    elif effect.mode is _ADD and isinstance(actual, frozenset):
         matched = any(values_equal(item, expected) for item in actual)
     else:
         matched = actual is not None and values_equal(actual, expected)
-    return not matched if effect.mode is EffectMode.DISCARD else matched
+    return not matched if effect.mode is _DISCARD else matched

@@ -39,6 +39,9 @@ _MISSING = object()
 TEMPORARY = ("^t", "^o")
 """Suffixes of the variables that live for one round."""
 
+_PROBABILITY, _UTILITY = RuleKind.PROBABILITY, RuleKind.UTILITY
+"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
+
 
 class Module(Protocol):
     """Python code attached to a system, triggered by updated variables."""
@@ -275,7 +278,7 @@ class DialogueSystem:
                 if outputs is None:
                     continue
                 changed = True
-                if anchored.rule.kind is RuleKind.PROBABILITY:
+                if anchored.rule.kind is _PROBABILITY:
                     probability.append((anchored, outputs))
                     for variable in outputs:
                         writers[variable].add(anchored.name)
@@ -358,7 +361,7 @@ class DialogueSystem:
     ) -> tuple[str, ...] | None:
         outputs: dict[str, None] = {}
         relevant = False
-        utility = anchored.rule.kind is RuleKind.UTILITY
+        utility = anchored.rule.kind is _UTILITY
         for values in product(*supports):
             result = anchored.output(values, self.state.parameter_value, self.functions)
             if result is None:
