@@ -62,6 +62,8 @@ class Template:
             found = pattern.fullmatch(text)
             if found is None:
                 return None
+            if not self._groups:  # alternatives, optional parts, wildcards: nothing to bind
+                return {}
             bindings = self._bindings(found)
             if all(balanced(value) for value in bindings.values()):
                 return bindings
