@@ -60,8 +60,17 @@ def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
 def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     sessions: tuple[Ros2Session, Ros2Session],
 ) -> None:
+    """Subscriptions made and ended from two threads while another process's messages flow: the
+    take loop serves a subscription held throughout and one made afterwards, and one ended
+    delivers nothing. The message after the churn comes from the listener's own participant,
+    whose endpoints Fast DDS matches without discovery traffic: after such churn, Fast DDS's
+    endpoint discovery between two participants once stalled for good (session 6, CI, Kilted;
+    docs/distributed.md, "Endpoint churn"), which is Fast DDS's and not what this tests."""
     talker, listener = sessions
+    held: list[Received] = []
+    listener.subscribe("/kille/test/churn", STRING, held.append)
     publisher = talker.publisher("/kille/test/churn", STRING)
+    assert publisher.wait_for_subscribers(30)
     stop = threading.Event()
 
     def publish() -> None:
@@ -75,12 +84,15 @@ def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
 
     publishing = threading.Thread(target=publish, daemon=True)
     publishing.start()
+    wait(lambda: held, "message before the churn", timeout=30)
     churning = [threading.Thread(target=churn) for _ in range(2)]
     try:
         for thread in churning:
             thread.start()
+        before = len(held)
         for thread in churning:
             thread.join()
+        wait(lambda: len(held) > before, "message to the held subscription during the churn", 30)
     finally:
         stop.set()
         publishing.join()
@@ -91,7 +103,7 @@ def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     listener.subscribe("/kille/test/after", STRING, late.append)
     gone = listener.subscribe("/kille/test/after", STRING, ended.append)
     gone.undeclare()
-    after = talker.publisher("/kille/test/after", STRING)
+    after = listener.publisher("/kille/test/after", STRING)
     assert after.wait_for_subscribers(30)
     after.put(WIRE.types[STRING](data="still there"))
     wait(lambda: late, "message after the churn", timeout=30)
