@@ -50,11 +50,15 @@ class PerceptionCommand:
         name: One of :data:`COMMANDS`.
         arguments: The command's text fields (``label``, ``relation``, ``target``, ``landmark``).
         id: Copied into the result so the sender can match it (may be empty).
+        sent_ns: The sender's wall clock when it sent the command (the sample's source
+            timestamp; 0 when unknown): frames the camera stamped before it are not the
+            command's to look at.
     """
 
     name: str
     arguments: dict[str, str] = field(default_factory=dict)
     id: str = ""
+    sent_ns: int = 0
 
     def to_json(self) -> str:
         """The command as the JSON text sent on the wire."""

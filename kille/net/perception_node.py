@@ -11,11 +11,13 @@ topic (late joiners get them).
 
 from __future__ import annotations
 
+import itertools
 import json
 import queue
 import threading
 from collections import OrderedDict, deque
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -105,6 +107,7 @@ class PerceptionNode:
         self._threads: list[threading.Thread] = []
         self._publishers: dict[str, Publisher] = {}
         self._changed = False
+        self._sent_ns = 0
         self._actions = PerceptionActions(self.perception, self._camera, self._learned, scans)
         self.perception.recognition_listeners.append(self._publish_recognition)
 
@@ -144,6 +147,7 @@ class PerceptionNode:
     def handle(self, command: PerceptionCommand) -> str:
         """Carry out one command on the latest frames; returns the result as JSON."""
         self._changed = command.name in LEARNING_COMMANDS
+        self._sent_ns = command.sent_ns
         try:
             fields = self._carry_out(command)
         except KilleError as error:
@@ -184,7 +188,7 @@ class PerceptionNode:
             return
         new, earlier = self._recent.arrived(command.id)
         if new:
-            self._commands.put(command)
+            self._commands.put(replace(command, sent_ns=received.timestamp_ns))
         elif earlier is not None:  # sent again: its result may not have arrived
             self._publish_result(earlier)
 
@@ -229,22 +233,40 @@ class PerceptionNode:
         return self.session.wire.types[STRING](data=text)
 
     def _fresh_frames(self, count: int | None = None) -> list[RGBDFrame]:
-        """``count`` frames (default: all kept) that arrived after this call, as the in-process
-        agent reads the next frames of its backend: what a command sees follows a scene change
-        made before it. The first frame to arrive is skipped (it may have been on its way
-        already). After :data:`FRAME_WAIT` seconds the frames kept do.
+        """``count`` frames (default: all kept) the camera took after the command being carried
+        out was sent, as the in-process agent reads the next frames of its backend: what a
+        command sees follows a scene change made before it. Whether a frame is later is read
+        from its stamp against the command's send time (one wall clock on one host; between
+        hosts, as far as their clocks agree); without a send time, or should the camera's clock
+        lag, the frames arriving after this call do, the first skipped (it may have been on its
+        way already). After :data:`FRAME_WAIT` seconds the frames kept do.
 
         Raises:
             PerceptionError: No frame at all.
         """
         wanted = min(count or self.frames.maxlen or 1, self.frames.maxlen or 1)
+        sent = self._sent_ns
         with self._frames_arrived:
             target = self._frames_added + wanted + 1
-            self._frames_arrived.wait_for(lambda: self._frames_added >= target, FRAME_WAIT)
+            self._frames_arrived.wait_for(
+                lambda: (
+                    self._frames_added >= target or (sent and self._taken_since(sent) >= wanted)
+                ),
+                FRAME_WAIT,
+            )
             frames = list(self.frames)[-wanted:]
         if not frames:
             raise PerceptionError(f"no camera frame has arrived within {FRAME_WAIT:g} s")
         return frames
+
+    def _taken_since(self, stamp: int) -> int:
+        """How many of the frames kept the camera stamped at or after ``stamp`` (lock held)."""
+        return sum(
+            1
+            for _ in itertools.takewhile(
+                lambda frame: frame_stamp(frame) >= stamp, reversed(self.frames)
+            )
+        )
 
     def _camera(self, count: int) -> list[RGBDFrame]:
         """The latest ``count`` frames (the agent's actions ask for frames this way)."""

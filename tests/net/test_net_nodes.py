@@ -3,6 +3,7 @@ memory autosaved and found again."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import threading
 from collections.abc import Iterator
@@ -15,6 +16,7 @@ from net_helpers import streaming_camera
 
 from kille.errors import CommandError, PerceptionError, WireError
 from kille.frame import Intrinsics, RGBDFrame
+from kille.net import perception_node
 from kille.net.camera_node import CameraNode
 from kille.net.frames import (
     FrameMessages,
@@ -320,3 +322,69 @@ def test_rank_names_the_labels_of_an_object_of_a_recent_frame(
         perception.stop()
     assert ranked["ok"] and ranked["ranking"][0][0] == "cup" and ranked["ranking"][0][1] > 0.18
     assert not stale["ok"] and "no frame with stamp 1" in stale["error"]
+
+
+class WatchedCondition(threading.Condition):
+    """A condition that tells when someone first waits on it."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.waiting = threading.Event()
+
+    def wait(self, timeout: float | None = None) -> bool:
+        self.waiting.set()  # the lock is still held: what is added next, the waiter sees
+        return super().wait(timeout)
+
+
+def run_learning(node: PerceptionNode, sent_ns: int) -> threading.Thread:
+    """``learn`` carried out on another thread, sent at ``sent_ns``; returns once it waits for
+    frames."""
+    watched = node._frames_arrived = WatchedCondition()
+    command = PerceptionCommand("learn", {"label": "cup"}, sent_ns=sent_ns)
+    thread = threading.Thread(target=node.handle, args=(command,), daemon=True)
+    thread.start()
+    assert watched.waiting.wait(timeout=30)
+    return thread
+
+
+def stamped(frames: list[RGBDFrame], stamps: range) -> list[RGBDFrame]:
+    return [dataclasses.replace(frames[0], stamp_ns=stamp) for stamp in stamps]
+
+
+def test_a_command_looks_at_the_frames_taken_after_it_was_sent(
+    cup_frames: list[RGBDFrame], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Frames stamped before the command's send time are not its own; once ``scans`` frames
+    stamped after it are in, it goes on without waiting for one more (a turn across processes
+    waited a frame longer than one in process)."""
+    monkeypatch.setattr(perception_node, "FRAME_WAIT", 60.0)
+    node = PerceptionNode(InProcessSession(InProcessBus(), "perception"), tmp_path, scans=3)
+    sent = 1_000_000
+    for frame in stamped(cup_frames, range(sent - 3, sent)):
+        node._add_frame(frame)
+    learning = run_learning(node, sent)
+    fresh = stamped(cup_frames, range(sent, sent + 3))
+    for frame in fresh[:2]:
+        node._add_frame(frame)
+    learning.join(timeout=0.3)
+    assert learning.is_alive(), "it went on with frames taken before it was sent"
+    node._add_frame(fresh[2])
+    learning.join(timeout=30)
+    assert not learning.is_alive()
+    assert node.perception.memory.labels == ["cup"]
+
+
+def test_without_a_send_time_a_command_skips_the_first_frame_to_arrive(
+    cup_frames: list[RGBDFrame], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setattr(perception_node, "FRAME_WAIT", 60.0)
+    node = PerceptionNode(InProcessSession(InProcessBus(), "perception"), tmp_path, scans=3)
+    learning = run_learning(node, 0)
+    frames = stamped(cup_frames, range(1, 5))
+    for frame in frames[:3]:
+        node._add_frame(frame)
+    learning.join(timeout=0.3)
+    assert learning.is_alive(), "it did not skip the frame that may have been on its way"
+    node._add_frame(frames[3])
+    learning.join(timeout=30)
+    assert not learning.is_alive()
