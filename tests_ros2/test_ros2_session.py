@@ -11,6 +11,7 @@ from collections.abc import Iterator
 
 import pytest
 
+from kille.net import ros2_session
 from kille.net.ros2_session import Ros2Session
 from kille.net.session import Received
 from kille.net.wire import COMMAND_QOS, SENSOR_QOS, WireFormat
@@ -126,3 +127,37 @@ def test_the_take_loop_reports_a_publisher_of_incompatible_qos(
         reported
     )
     assert not any(map(listener._executor.can_execute, listener._node.subscriptions))
+
+
+def test_a_session_closed_under_a_callback_that_does_not_return_leaves_the_node_alone(
+    monkeypatch: pytest.MonkeyPatch, capfd: pytest.CaptureFixture[str]
+) -> None:
+    """Closing while the take loop is still inside a callback (or inside rcl: a Fast DDS call
+    blocked after a peer was killed) must not destroy what that thread uses: the node and the
+    take buffer are left, and the session says so."""
+    monkeypatch.setattr(ros2_session, "STOP_WAIT", 0.5)
+    talker, listener = Ros2Session(WIRE, "kille_talker"), Ros2Session(WIRE, "kille_listener")
+    entered, release = threading.Event(), threading.Event()
+
+    def stuck(received: Received) -> None:
+        entered.set()
+        release.wait(60)
+
+    try:
+        listener.subscribe("/kille/test/stuck", STRING, stuck)
+        publisher = talker.publisher("/kille/test/stuck", STRING)
+        assert publisher.wait_for_subscribers(30)
+        publisher.put(WIRE.types[STRING](data="x"))
+        assert entered.wait(30)
+        listener.close()
+        assert "did not stop within 0.5 s; the node is left" in capfd.readouterr().err
+        assert listener._loop._thread.is_alive()
+        release.set()
+        listener._loop._thread.join(30)
+        assert not listener._loop._thread.is_alive()
+    finally:
+        release.set()
+        talker.close()
+        listener._loop._thread.join(30)
+        listener._node.destroy_node()
+        listener._context.shutdown()

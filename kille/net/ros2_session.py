@@ -45,6 +45,8 @@ from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
 PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")
 FAST_DDS = ("", "rmw_fastrtps_cpp")
+STOP_WAIT = 5.0
+"""Seconds a closing session waits for each of its threads to stop."""
 
 
 def ros_qos(qos: QoS) -> QoSProfile:
@@ -173,9 +175,19 @@ class Ros2Session(Session):
             if self._closed:
                 return
             self._closed = True
-        self._loop.stop()
-        self._executor.shutdown(timeout_sec=2.0)
-        self._spinner.join(timeout=2.0)
+        stopped = self._loop.stop()
+        self._executor.shutdown(timeout_sec=STOP_WAIT)
+        self._spinner.join(timeout=STOP_WAIT)
+        if not stopped or self._spinner.is_alive():
+            # Destroying the node or the take buffer under a thread still inside rcl would
+            # crash the process: they are left to its exit.
+            print(
+                f"kille: {self.name}: rclpy's threads did not stop within {STOP_WAIT:g} s;"
+                " the node is left to the process's exit",
+                file=sys.stderr,
+                flush=True,
+            )
+            return
         if self._taker is not None:
             self._taker.close()
         self._node.destroy_node()
@@ -288,13 +300,17 @@ class _TakeLoop:
         """Whether the loop waits for ``entity`` (a subscription or one of its event handlers)."""
         return id(entity) in self._served
 
-    def stop(self) -> None:
-        """End the loop (a callback running is finished first)."""
+    def stop(self) -> bool:
+        """End the loop (a callback running is finished first); whether it ended within
+        :data:`STOP_WAIT` seconds (if not, what it waits on is left as it is)."""
         with self._lock:
             self._stopping = True
             self._changed()
-        self._thread.join(timeout=2.0)
+        self._thread.join(timeout=STOP_WAIT)
+        if self._thread.is_alive():
+            return False
         self._guard.destroy()
+        return True
 
     def _changed(self) -> None:
         self._changes += 1
