@@ -351,6 +351,19 @@ def stamped(frames: list[RGBDFrame], stamps: range) -> list[RGBDFrame]:
     return [dataclasses.replace(frames[0], stamp_ns=stamp) for stamp in stamps]
 
 
+def goes_on_at_the_last(
+    node: PerceptionNode, learning: threading.Thread, frames: list[RGBDFrame], early: str
+) -> None:
+    """``learning`` waits through all of ``frames`` but the last (else ``early``) and ends with it."""
+    for frame in frames[:-1]:
+        node._add_frame(frame)
+    learning.join(timeout=0.3)
+    assert learning.is_alive(), early
+    node._add_frame(frames[-1])
+    learning.join(timeout=30)
+    assert not learning.is_alive()
+
+
 def test_a_command_looks_at_the_frames_taken_after_it_was_sent(
     cup_frames: list[RGBDFrame], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -364,13 +377,7 @@ def test_a_command_looks_at_the_frames_taken_after_it_was_sent(
         node._add_frame(frame)
     learning = run_learning(node, sent)
     fresh = stamped(cup_frames, range(sent, sent + 3))
-    for frame in fresh[:2]:
-        node._add_frame(frame)
-    learning.join(timeout=0.3)
-    assert learning.is_alive(), "it went on with frames taken before it was sent"
-    node._add_frame(fresh[2])
-    learning.join(timeout=30)
-    assert not learning.is_alive()
+    goes_on_at_the_last(node, learning, fresh, "it went on with frames taken before it was sent")
     assert node.perception.memory.labels == ["cup"]
 
 
@@ -381,10 +388,6 @@ def test_without_a_send_time_a_command_skips_the_first_frame_to_arrive(
     node = PerceptionNode(InProcessSession(InProcessBus(), "perception"), tmp_path, scans=3)
     learning = run_learning(node, 0)
     frames = stamped(cup_frames, range(1, 5))
-    for frame in frames[:3]:
-        node._add_frame(frame)
-    learning.join(timeout=0.3)
-    assert learning.is_alive(), "it did not skip the frame that may have been on its way"
-    node._add_frame(frames[3])
-    learning.join(timeout=30)
-    assert not learning.is_alive()
+    goes_on_at_the_last(
+        node, learning, frames, "it did not skip the frame that may have been on its way"
+    )
