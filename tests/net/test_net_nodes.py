@@ -354,7 +354,7 @@ def stamped(frames: list[RGBDFrame], stamps: range) -> list[RGBDFrame]:
 def goes_on_at_the_last(
     node: PerceptionNode, learning: threading.Thread, frames: list[RGBDFrame], early: str
 ) -> None:
-    """``learning`` waits through all of ``frames`` but the last (else ``early``) and ends with it."""
+    """``learning`` waits through ``frames`` but the last (else fails with ``early``), then ends."""
     for frame in frames[:-1]:
         node._add_frame(frame)
     learning.join(timeout=0.3)
