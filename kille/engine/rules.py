@@ -210,6 +210,8 @@ class AnchoredRule:
         grounding of case ``holds_in`` (so only the cases before it need checking; normalised
         for a probability rule). A case that did not hold with the ``start`` bindings and reads
         none of the slots ``full`` adds cannot hold with ``full`` either."""
+        if not holds_in:
+            return self._outcomes(self.rule.cases[0], full, parameters, functions)
         added = full.keys() - start.keys()
         reads = self._reads
         for index, case in enumerate(self.rule.cases[:holds_in]):
