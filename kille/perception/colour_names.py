@@ -34,7 +34,7 @@ FloatArray = NDArray[np.float32]
 
 FAMILIES: tuple[tuple[str, ...], ...] = (("white", "grey", "black"),)
 """Names that differ in lightness only: decided by the object's reflectance."""
-REFLECTANCES = {"white": 0.95, "grey": 0.5, "black": 0.12}
+REFLECTANCES = {"white": 1.1, "grey": 0.6, "black": 0.12}
 """Reflectance of each lightness name (relative to the frame's brightest surface)."""
 
 

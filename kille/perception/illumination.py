@@ -1,7 +1,13 @@
 """The light falling on a frame, estimated from the frame itself, so colour naming can discount it.
 
 Colour words name surfaces, not the light on them: a white cup is white under a warm bulb and in
-the shade of its own side. Three estimates, each from the frame alone (a coarse grid of it):
+the shade of its own side. Shading is computed on **exact normals where the geometry gives
+them** (:func:`shading_normals`): the table's fitted plane on the table, the floor's and a
+wall's (further planes fitted by RANSAC) on them, the tops and upright sides of what stands on
+the table snapped to the table's normal and plane. Point normals from depth are off by tens of
+degrees at table distance, and a shading model on them made the table's and the floor's
+fully-lit luminance (and with it the frame's white) up to twice what it was. Three estimates,
+each from the frame alone (a coarse grid of it):
 
 - **shading**: the ambient light plus one directional light, as a direction and a strength
   (directional over ambient). A surface of one reflectance brightens with its normal's cosine to
@@ -12,7 +18,8 @@ the shade of its own side. Three estimates, each from the frame alone (a coarse 
   outliers it tolerates). The fit uses face normals (:func:`face_normals`): per-point normals
   are too noisy, and a fit on them underrates the light's strength and misplaces it;
 - **anchor**: the luminance of the frame's bright surfaces, as if they faced the light (the
-  :data:`ANCHOR_PERCENTILE`-th percentile of the whole frame, points the camera saturated
+  :data:`ANCHOR_PERCENTILE`-th percentile of the frame's points whose normal is known well: on
+  a plane or a face, points the camera saturated
   counted among the brightest): the frame's white, as in lightness anchoring (Gilchrist), but
   of a share of the view rather than its single brightest surface, which a small bright print
   or a mis-modelled edge would set. An object's *reflectance* is its own fully-lit luminance
@@ -35,7 +42,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.colour_temperature import LUMINANCE, NEUTRAL, light_gains
+from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
+from kille.perception.plane import Plane, fit_dominant_plane
 
 FloatArray = NDArray[np.float32]
 
@@ -63,6 +72,16 @@ AGREEMENT = 0.9
 """Least length of the neighbourhood's mean normal (over its points') for it to be one face."""
 SATURATED = 1e3
 """Reflectance given to points the camera saturated (brighter than any measured one)."""
+ON_TABLE = 0.01
+"""Points this close to the table's plane (metres) are the table: its normal is theirs."""
+ROOM_PLANES = 2
+"""Large planes looked for beside the table (the floor, a wall): their normals are exact too."""
+ROOM_THRESHOLD = 0.03
+"""A point this close to a room plane (metres) is on it (depth noise grows with distance)."""
+ROOM_SHARE = 0.1
+"""Least share of the frame's points a room plane must have."""
+SNAP = 20.0
+"""Degrees within which a normal is taken to be the table's or to lie in its plane."""
 DEPTH_STEP = 0.03
 """Neighbouring grid points farther apart in depth than this are an edge: no normal there."""
 
@@ -131,22 +150,22 @@ _ESTIMATES: WeakKeyDictionary[RGBDFrame, dict[tuple[object, ...], Illumination]]
 
 
 def estimate_illumination(
-    frame: RGBDFrame, up: tuple[float, float, float], region: NDArray[np.bool_], stride: int
+    frame: RGBDFrame, plane: Plane, region: NDArray[np.bool_], stride: int
 ) -> Illumination:
     """The frame's light (see the module's description), estimated once per frame, table and
     region.
 
     Args:
         frame: The RGB-D frame.
-        up: The table's normal (camera frame).
+        plane: The table (camera frame).
         region: bool grid (every ``stride``-th pixel) of the points above the table: each of
             its connected parts is taken for a surface of one reflectance in the shading fit.
         stride: Pixel step of ``region``.
     """
-    key = (tuple(round(float(v), 5) for v in up), stride, hash(np.packbits(region).tobytes()))
+    key = (plane.normal, plane.offset, stride, hash(np.packbits(region).tobytes()))
     known = _ESTIMATES.setdefault(frame, {})
     if key not in known:
-        known[key] = _estimate(frame, up, region, stride)
+        known[key] = _estimate(frame, plane, region, stride)
     return known[key]
 
 
@@ -161,11 +180,93 @@ def frame_normals(frame: RGBDFrame, stride: int) -> FloatArray:
     return known[stride]
 
 
+_SHADING: WeakKeyDictionary[RGBDFrame, dict[tuple[object, ...], FloatArray]] = WeakKeyDictionary()
+
+
+def shading_normals(frame: RGBDFrame, stride: int, plane: Plane) -> FloatArray:
+    """The normals shading is computed with, on every ``stride``-th pixel (once per frame and
+    table): the table's own normal on the table (points within :data:`ON_TABLE` of its plane),
+    elsewhere face normals (:func:`face_normals`) where a face is found and point normals where
+    not, both brought onto the table's geometry (:func:`support_aligned`).
+
+    The table's normal is exact (its plane is fitted on thousands of points); point normals
+    at table distance are off by tens of degrees, and a shading model on them makes the
+    table's lit luminance, and with it the frame's white, up to twice what it is."""
+    up = plane.normal
+    key = (stride, tuple(round(float(v), 5) for v in up), round(float(plane.offset), 5))
+    known = _SHADING.setdefault(frame, {})
+    if key not in known:
+        points = frame_normals(frame, stride)
+        faces = face_normals(points)
+        chosen = np.where(np.isfinite(faces).all(axis=-1, keepdims=True), faces, points)
+        aligned = support_aligned(chosen, up)
+        for normal, inliers in _planes(frame, stride, plane):
+            aligned[inliers] = normal
+        known[key] = aligned
+    return known[key]
+
+
+_PLANES: WeakKeyDictionary[
+    RGBDFrame, dict[tuple[object, ...], list[tuple[FloatArray, NDArray[np.bool_]]]]
+] = WeakKeyDictionary()
+
+
+def _planes(
+    frame: RGBDFrame, stride: int, plane: Plane
+) -> list[tuple[FloatArray, NDArray[np.bool_]]]:
+    """The table and up to :data:`ROOM_PLANES` more large planes (floor, walls): each plane's
+    normal and bool grid of its points."""
+    key = (stride, plane.normal, plane.offset)
+    known = _PLANES.setdefault(frame, {})
+    if key in known:
+        return known[key]
+    points = frame.points()[::stride, ::stride]
+    finite = np.isfinite(points).all(axis=-1)
+    with np.errstate(invalid="ignore"):
+        table = np.abs(plane.distances(points)) < ON_TABLE
+    found = [(np.asarray(plane.normal, dtype=np.float32), table & finite)]
+    free = finite & ~table
+    least = max(3.0, ROOM_SHARE * float(finite.sum()))
+    for _ in range(ROOM_PLANES):
+        if free.sum() < least:
+            break
+        try:
+            room = fit_dominant_plane(points[free], threshold=ROOM_THRESHOLD)
+        except PerceptionError:  # every sample degenerate: no plane there
+            break
+        with np.errstate(invalid="ignore"):
+            inliers = free & (np.abs(room.distances(points)) < ROOM_THRESHOLD)
+        if inliers.sum() < least:
+            break
+        found.append((np.asarray(room.normal, dtype=np.float32), inliers))
+        free &= ~inliers
+    known[key] = found
+    return found
+
+
+def support_aligned(normals: FloatArray, up: tuple[float, float, float]) -> FloatArray:
+    """Normals within :data:`SNAP` of the table's normal made the table's normal (the tops of
+    what stands on it), those within :data:`SNAP` of its plane made horizontal (upright sides):
+    the table's normal is exact (fitted on the whole table), the point normals are not."""
+    axis = np.asarray(up, dtype=np.float32)
+    along = normals @ axis
+    result = normals.copy()
+    with np.errstate(invalid="ignore"):
+        top = along > np.cos(np.radians(SNAP))
+        side = np.abs(along) < np.sin(np.radians(SNAP))
+        result[top] = axis
+        flat = normals[side] - along[side, None] * axis
+        result[side] = flat / np.linalg.norm(flat, axis=1, keepdims=True)
+    aligned: FloatArray = result.astype(np.float32)
+    return aligned
+
+
 def _estimate(
-    frame: RGBDFrame, up: tuple[float, float, float], region: NDArray[np.bool_], stride: int
+    frame: RGBDFrame, plane: Plane, region: NDArray[np.bool_], stride: int
 ) -> Illumination:
-    normals = frame_normals(frame, stride).reshape(-1, 3)
-    faces = face_normals(frame_normals(frame, stride)).reshape(-1, 3)
+    up = plane.normal
+    normals = shading_normals(frame, stride, plane).reshape(-1, 3)
+    faces = support_aligned(face_normals(frame_normals(frame, stride)), up).reshape(-1, 3)
     rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
     luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
     bright = (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
@@ -175,7 +276,10 @@ def _estimate(
     chosen = chosen[:: max(1, chosen.size // FIT_POINTS)]
     direction, strength = _fit_shading(luminance[chosen], faces[chosen], parts[chosen], up)
     light = Illumination(direction, strength)
-    whole = np.flatnonzero(np.isfinite(normals).all(axis=1) & (luminance > 4.0))
+    reliable = np.isfinite(faces).all(axis=1)
+    for _, inliers in _planes(frame, stride, plane):
+        reliable |= inliers.reshape(-1)
+    whole = np.flatnonzero(reliable & np.isfinite(normals).all(axis=1) & (luminance > 4.0))
     whole = whole[:: max(1, whole.size // ANCHOR_POINTS)]
     if whole.size == 0:
         return light

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
 from kille.perception.colour_names import ColourNames, rgb_to_lab
-from kille.perception.illumination import Illumination, estimate_illumination, frame_normals
+from kille.perception.illumination import Illumination, estimate_illumination, shading_normals
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 
@@ -68,8 +68,7 @@ class FrameContext:
     @cached_property
     def illumination(self) -> Illumination:
         """The frame's light (:mod:`kille.perception.illumination`)."""
-        up = tuple(float(v) for v in self.plane.normal)
-        return estimate_illumination(self.frame, (up[0], up[1], up[2]), self.region, self.stride)
+        return estimate_illumination(self.frame, self.plane, self.region, self.stride)
 
     @cached_property
     def rgb(self) -> NDArray[np.uint8]:
@@ -87,7 +86,7 @@ class FrameContext:
     def reflectance(self) -> FloatMap:
         """N reflectances of the region's points: luminance as if facing the light, over the
         frame's brightest surface (:class:`~kille.perception.illumination.Illumination`)."""
-        normals = frame_normals(self.frame, self.stride)[self.rows, self.columns]
+        normals = shading_normals(self.frame, self.stride, self.plane)[self.rows, self.columns]
         rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
         return self.illumination.reflectance(rgb, normals)
 

@@ -15,7 +15,7 @@ processors:
     shading: [0.5, 1.2]    # (L + 16) ratios to a prototype that count as the same surface
     reflectance:           # white, grey, black: told apart by reflectance (the bright tenth of the view ~1)
       white: 1.1
-      grey: 0.5
+      grey: 0.6
       black: 0.12
     words:                 # prototypes: the XKCD survey's centroid, then colours as a Kinect sees them
       red: [[229, 0, 0], [150, 35, 30], [200, 40, 40]]
