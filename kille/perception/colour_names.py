@@ -87,9 +87,11 @@ class ColourNames:
         rgb = [colour for word in names for colour in words[word]]
         owners = np.asarray([i for i, word in enumerate(names) for _ in words[word]], np.intp)
         lab = rgb_to_lab(np.asarray(rgb, dtype=np.uint8).reshape(-1, 3))
-        known = dict(reflectances) if reflectances is not None else {
-            word: value for word, value in REFLECTANCES.items() if word in names
-        }
+        known = (
+            dict(reflectances)
+            if reflectances is not None
+            else {word: value for word, value in REFLECTANCES.items() if word in names}
+        )
         wrong = [w for w, v in known.items() if w not in names or not 0.0 < v <= 1.5]
         if wrong:
             raise PerceptionError(
@@ -122,9 +124,7 @@ class ColourNames:
         closeness: FloatArray = np.clip(1.0 - distances[:, index] / self.scale, 0.0, 1.0)
         return closeness.astype(np.float32)
 
-    def shares(
-        self, lab: FloatArray, reflectance: FloatArray | None = None
-    ) -> dict[str, float]:
+    def shares(self, lab: FloatArray, reflectance: FloatArray | None = None) -> dict[str, float]:
         """The share of an object's pixels each word names (summing to 1; {} for no pixels).
 
         Args:

@@ -70,6 +70,8 @@ FACE = 3
 """Grid points across the neighbourhood a face's normal is averaged over."""
 AGREEMENT = 0.9
 """Least length of the neighbourhood's mean normal (over its points') for it to be one face."""
+RELIT_ANCHOR = 220.0
+"""Grey level the anchor is given in relit colours (white paint, at about 1.1 of it, is 240)."""
 SATURATED = 1e3
 """Reflectance given to points the camera saturated (brighter than any measured one)."""
 ON_TABLE = 0.01
@@ -136,6 +138,20 @@ class Illumination:
         )
         result[(raw >= CLIPPED).all(axis=-1)] = SATURATED
         return result
+
+    def relit(self, rgb: NDArray[np.uint8], normals: FloatArray) -> NDArray[np.uint8]:
+        """The colours as under white light facing it, the anchor at :data:`RELIT_ANCHOR`: a
+        dim orange side is as light as a lit one, and lighter than brown in any light. A colour
+        relit beyond the camera's range is scaled down whole (its hue kept); points the camera
+        saturated stay as they are."""
+        raw = np.asarray(rgb)
+        factor = (1.0 + self.strength) / self._shade(normals) * (RELIT_ANCHOR / self.anchor)
+        values = self.neutral(raw).astype(np.float32) * factor[:, None]
+        values /= np.maximum(values.max(axis=-1, keepdims=True) / 255.0, 1.0)  # keep the hue
+        saturated = (raw >= CLIPPED).all(axis=-1)
+        values[saturated] = raw[saturated]
+        relit: NDArray[np.uint8] = np.clip(values + 0.5, 0, 255).astype(np.uint8)
+        return relit
 
     def _shade(self, normals: FloatArray) -> FloatArray:
         facing = np.nan_to_num(normals @ np.asarray(self.direction, dtype=np.float32), nan=0.0)

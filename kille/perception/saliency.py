@@ -20,7 +20,12 @@ from numpy.typing import NDArray
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
 from kille.perception.colour_names import ColourNames, rgb_to_lab
-from kille.perception.illumination import Illumination, estimate_illumination, shading_normals
+from kille.perception.illumination import (
+    CLIPPED,
+    Illumination,
+    estimate_illumination,
+    shading_normals,
+)
 from kille.perception.plane import Plane
 from kille.perception.segment import SegmentedObject
 
@@ -78,17 +83,30 @@ class FrameContext:
 
     @cached_property
     def lab(self) -> FloatMap:
-        """N×3 CIE Lab colours of the region's points as under white light (L 0–100, a and b
-        about −128–127)."""
-        return rgb_to_lab(self.rgb)
+        """N×3 CIE Lab colours of the region's points as under white light facing them
+        (:meth:`~kille.perception.illumination.Illumination.relit`; L 0–100, a and b about
+        −128–127)."""
+        rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
+        return rgb_to_lab(self.illumination.relit(rgb, self._normals))
+
+    @cached_property
+    def hue_clipped(self) -> NDArray[np.bool_]:
+        """N: the camera clipped some of the point's channels, not all."""
+        rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
+        clipped = np.asarray(rgb) >= CLIPPED
+        result: NDArray[np.bool_] = clipped.any(axis=-1) & ~clipped.all(axis=-1)
+        return result
+
+    @cached_property
+    def _normals(self) -> FloatMap:
+        return shading_normals(self.frame, self.stride, self.plane)[self.rows, self.columns]
 
     @cached_property
     def reflectance(self) -> FloatMap:
         """N reflectances of the region's points: luminance as if facing the light, over the
         frame's brightest surface (:class:`~kille.perception.illumination.Illumination`)."""
-        normals = shading_normals(self.frame, self.stride, self.plane)[self.rows, self.columns]
         rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
-        return self.illumination.reflectance(rgb, normals)
+        return self.illumination.reflectance(rgb, self._normals)
 
     @cached_property
     def points(self) -> NDArray[np.float32]:
@@ -194,10 +212,17 @@ class ColourSaliency:
 def object_colours(
     context: FrameContext, segment: SegmentedObject, model: ColourNames
 ) -> dict[str, float]:
-    """The share of each colour name among an object's pixels (computed once per frame)."""
+    """The share of each colour name among an object's pixels (computed once per frame).
+
+    Pixels the camera clipped in some channels but not all have lost their hue (an orange
+    surface in bright light clips in red and shows yellow): they are left out while at least
+    half of the object's pixels are not."""
     key = ("colours", id(model), id(segment))
     if key not in context.memo:
         members = context.members(segment)
+        kept = members[~context.hue_clipped[members]]
+        if 2 * kept.size >= members.size:
+            members = kept
         shares = model.shares(context.lab[members], context.reflectance[members])
         context.memo[key] = (segment, shares)
     return dict(context.memo[key][1])
