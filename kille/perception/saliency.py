@@ -94,7 +94,7 @@ class FrameContext:
         """N: the camera clipped some of the point's channels, not all."""
         rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
         clipped = np.asarray(rgb) >= CLIPPED
-        result: NDArray[np.bool_] = clipped.any(axis=-1) & ~clipped.all(axis=-1)
+        result: NDArray[np.bool_] = np.asarray(clipped.any(axis=-1) & ~clipped.all(axis=-1))
         return result
 
     @cached_property
