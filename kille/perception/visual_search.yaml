@@ -6,7 +6,7 @@ threshold: 0.5
 segmentation:
   stride: 2
   cluster_radius: 0.012
-  min_points: 40
+  min_points: 30
 processors:
   colour:
     operator: colour       # the named-colour model (kille.perception.colour_names)
