@@ -23,7 +23,9 @@ LEAST_STEP = 0.02
 """A face that separates two objects lies at least this far above the table and below the
 cluster's top (metres)."""
 FACE_RATIO = 1.8
-"""A face holds at least this many times the points of a typical height band of the cluster."""
+"""A face holds at least this many times the points of a typical height band of the cluster and
+of the part above it: an object standing behind another shows more points per band above the
+front one's top than below it, but no face there."""
 
 
 def stacked_parts(
@@ -60,10 +62,18 @@ def face_height(heights: NDArray[np.floating], min_points: int) -> float | None:
         low, high = edges[start], edges[start + FACE_BINS]
         if low < LEAST_STEP or high > top - LEAST_STEP:
             continue
-        if bands[start] < max(FACE_RATIO * typical, min_points / 2):
+        above_face = counts[start + FACE_BINS :]
+        peak = FACE_RATIO * max(typical, FACE_BINS * _median_of_nonzero(above_face))
+        if bands[start] < max(peak, min_points / 2):
             continue
         cut = float(high)
         above = int(np.count_nonzero(heights > cut))
         if min_points <= above <= len(heights) - min_points:
             return cut
     return None
+
+
+def _median_of_nonzero(counts: NDArray[np.int64]) -> float:
+    """The median of the non-zero counts (0 for none)."""
+    filled = counts[counts > 0]
+    return float(np.median(filled)) if filled.size else 0.0

@@ -71,3 +71,24 @@ def test_a_two_coloured_box_stays_one_segment() -> None:
                            "palette": [[200, 30, 30], [40, 70, 170], [240, 240, 230]]}  # fmt: skip
     with _scene([labelled]) as backend:
         assert _count(backend) == 1
+
+
+def test_an_object_half_hidden_behind_a_tall_one_is_not_parted_at_its_top() -> None:
+    """Above the front object's top the back one shows more points per height band than below
+    it: no face, one segment (a generated scene's purple cylinder came back twice)."""
+    rng = np.random.default_rng(4)
+    hidden = rng.uniform(0.005, 0.16, 120).tolist()  # behind the front object: little in view
+    shown = rng.uniform(0.16, 0.24, 400).tolist() + rng.normal(0.24, 0.001, 60).tolist()
+    heights = np.asarray(hidden + shown)
+    assert face_height(heights, 30) is None
+    front = {"id": "front", "category": "thing", "shape": "box", "size": [0.05, 0.05, 0.2],
+             "colour": [40, 40, 170], "place": {"x": -0.02, "y": 1.3}}  # fmt: skip
+    back = {"id": "back", "category": "thing", "shape": "cylinder", "size": [0.065, 0.065, 0.24],
+            "colour": [125, 55, 150], "place": {"x": 0.005, "y": 1.6}}  # fmt: skip
+    with _scene([front, back]) as backend:
+        frame = backend.read()
+        segments = list(TabletopSegmenter(min_points=30, cluster_radius=0.012).segment(frame))
+    masks = frame.ground_truth["masks"]
+    assert isinstance(masks, dict)
+    labels = [max(masks, key=lambda name: int((masks[name] & s.mask).sum())) for s in segments]
+    assert sorted(labels) == ["back", "front"]
