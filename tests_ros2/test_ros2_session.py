@@ -11,6 +11,7 @@ from collections.abc import Iterator
 
 import pytest
 
+from kille.net import ros2_session
 from kille.net.ros2_session import Ros2Session
 from kille.net.session import Received
 from kille.net.wire import COMMAND_QOS, SENSOR_QOS, WireFormat
@@ -60,8 +61,17 @@ def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
 def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     sessions: tuple[Ros2Session, Ros2Session],
 ) -> None:
+    """Subscriptions made and ended from two threads while another process's messages flow: the
+    take loop serves a subscription held throughout and one made afterwards, and one ended
+    delivers nothing. The message after the churn comes from the listener's own participant,
+    whose endpoints Fast DDS matches without discovery traffic: after such churn, Fast DDS's
+    endpoint discovery between two participants once stalled for good (session 6, CI, Kilted;
+    docs/distributed.md, "Endpoint churn"), which is Fast DDS's and not what this tests."""
     talker, listener = sessions
+    held: list[Received] = []
+    listener.subscribe("/kille/test/churn", STRING, held.append)
     publisher = talker.publisher("/kille/test/churn", STRING)
+    assert publisher.wait_for_subscribers(30)
     stop = threading.Event()
 
     def publish() -> None:
@@ -75,12 +85,15 @@ def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
 
     publishing = threading.Thread(target=publish, daemon=True)
     publishing.start()
+    wait(lambda: held, "message before the churn", timeout=30)
     churning = [threading.Thread(target=churn) for _ in range(2)]
     try:
         for thread in churning:
             thread.start()
+        before = len(held)
         for thread in churning:
             thread.join()
+        wait(lambda: len(held) > before, "message to the held subscription during the churn", 30)
     finally:
         stop.set()
         publishing.join()
@@ -91,7 +104,7 @@ def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     listener.subscribe("/kille/test/after", STRING, late.append)
     gone = listener.subscribe("/kille/test/after", STRING, ended.append)
     gone.undeclare()
-    after = talker.publisher("/kille/test/after", STRING)
+    after = listener.publisher("/kille/test/after", STRING)
     assert after.wait_for_subscribers(30)
     after.put(WIRE.types[STRING](data="still there"))
     wait(lambda: late, "message after the churn", timeout=30)
@@ -114,3 +127,37 @@ def test_the_take_loop_reports_a_publisher_of_incompatible_qos(
         reported
     )
     assert not any(map(listener._executor.can_execute, listener._node.subscriptions))
+
+
+def test_a_session_closed_under_a_callback_that_does_not_return_leaves_the_node_alone(
+    monkeypatch: pytest.MonkeyPatch, capfd: pytest.CaptureFixture[str]
+) -> None:
+    """Closing while the take loop is still inside a callback (or inside rcl: a Fast DDS call
+    blocked after a peer was killed) must not destroy what that thread uses: the node and the
+    take buffer are left, and the session says so."""
+    monkeypatch.setattr(ros2_session, "STOP_WAIT", 0.5)
+    talker, listener = Ros2Session(WIRE, "kille_talker"), Ros2Session(WIRE, "kille_listener")
+    entered, release = threading.Event(), threading.Event()
+
+    def stuck(received: Received) -> None:
+        entered.set()
+        release.wait(60)
+
+    try:
+        listener.subscribe("/kille/test/stuck", STRING, stuck)
+        publisher = talker.publisher("/kille/test/stuck", STRING)
+        assert publisher.wait_for_subscribers(30)
+        publisher.put(WIRE.types[STRING](data="x"))
+        assert entered.wait(30)
+        listener.close()
+        assert "did not stop within 0.5 s; the node is left" in capfd.readouterr().err
+        assert listener._loop._thread.is_alive()
+        release.set()
+        listener._loop._thread.join(30)
+        assert not listener._loop._thread.is_alive()
+    finally:
+        release.set()
+        talker.close()
+        listener._loop._thread.join(30)
+        listener._node.destroy_node()
+        listener._context.shutdown()
