@@ -75,4 +75,5 @@ def test_a_bare_description_is_grounded(capsys) -> None:
     assert cli.main(["ground", "--backend", "synthetic:tabletop", "the red object"]) == 0
     out = capsys.readouterr().out
     assert "act: Mention(def,[red],object)" in out and "nothing to look for" not in out
-    assert "referents: apple-1, car-1" in out
+    found = next(line for line in out.splitlines() if line.startswith("referents: "))
+    assert sorted(found.removeprefix("referents: ").split(", ")) == ["apple-1", "car-1"]
