@@ -196,6 +196,17 @@ def frame_normals(frame: RGBDFrame, stride: int) -> FloatArray:
     return known[stride]
 
 
+_FACES: WeakKeyDictionary[RGBDFrame, dict[int, FloatArray]] = WeakKeyDictionary()
+
+
+def _faces(frame: RGBDFrame, stride: int) -> FloatArray:
+    """:func:`face_normals` of the frame's normals (computed once per frame)."""
+    known = _FACES.setdefault(frame, {})
+    if stride not in known:
+        known[stride] = face_normals(frame_normals(frame, stride))
+    return known[stride]
+
+
 _SHADING: WeakKeyDictionary[RGBDFrame, dict[tuple[object, ...], FloatArray]] = WeakKeyDictionary()
 
 
@@ -213,7 +224,7 @@ def shading_normals(frame: RGBDFrame, stride: int, plane: Plane) -> FloatArray:
     known = _SHADING.setdefault(frame, {})
     if key not in known:
         points = frame_normals(frame, stride)
-        faces = face_normals(points)
+        faces = _faces(frame, stride)
         chosen = np.where(np.isfinite(faces).all(axis=-1, keepdims=True), faces, points)
         aligned = support_aligned(chosen, up)
         for normal, inliers in _planes(frame, stride, plane):
@@ -282,7 +293,7 @@ def _estimate(
 ) -> Illumination:
     up = plane.normal
     normals = shading_normals(frame, stride, plane).reshape(-1, 3)
-    faces = support_aligned(face_normals(frame_normals(frame, stride)), up).reshape(-1, 3)
+    faces = support_aligned(_faces(frame, stride), up).reshape(-1, 3)
     rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
     luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
     bright = (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
