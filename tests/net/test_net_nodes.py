@@ -7,6 +7,7 @@ import dataclasses
 import json
 import threading
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -324,6 +325,16 @@ def test_rank_names_the_labels_of_an_object_of_a_recent_frame(
     assert not stale["ok"] and "no frame with stamp 1" in stale["error"]
 
 
+@contextmanager
+def started_perception(memory: Path) -> Iterator[PerceptionNode]:
+    """A perception node of three scans on a bus of its own, without a camera."""
+    node = PerceptionNode(InProcessSession(InProcessBus(), "perception"), memory, scans=3).start()
+    try:
+        yield node
+    finally:
+        node.stop()
+
+
 class WatchedCondition(threading.Condition):
     """A condition that tells when someone first waits on it."""
 
@@ -371,23 +382,25 @@ def test_a_command_looks_at_the_frames_taken_after_it_was_sent(
     stamped after it are in, it goes on without waiting for one more (a turn across processes
     waited a frame longer than one in process)."""
     monkeypatch.setattr(perception_node, "FRAME_WAIT", 60.0)
-    node = PerceptionNode(InProcessSession(InProcessBus(), "perception"), tmp_path, scans=3)
     sent = 1_000_000
-    for frame in stamped(cup_frames, range(sent - 3, sent)):
-        node._add_frame(frame)
-    learning = run_learning(node, sent)
-    fresh = stamped(cup_frames, range(sent, sent + 3))
-    goes_on_at_the_last(node, learning, fresh, "it went on with frames taken before it was sent")
-    assert node.perception.memory.labels == ["cup"]
+    with started_perception(tmp_path) as node:
+        for frame in stamped(cup_frames, range(sent - 3, sent)):
+            node._add_frame(frame)
+        learning = run_learning(node, sent)
+        fresh = stamped(cup_frames, range(sent, sent + 3))
+        goes_on_at_the_last(
+            node, learning, fresh, "it went on with frames taken before it was sent"
+        )
+        assert node.perception.memory.labels == ["cup"]
 
 
 def test_without_a_send_time_a_command_skips_the_first_frame_to_arrive(
     cup_frames: list[RGBDFrame], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.setattr(perception_node, "FRAME_WAIT", 60.0)
-    node = PerceptionNode(InProcessSession(InProcessBus(), "perception"), tmp_path, scans=3)
-    learning = run_learning(node, 0)
-    frames = stamped(cup_frames, range(1, 5))
-    goes_on_at_the_last(
-        node, learning, frames, "it did not skip the frame that may have been on its way"
-    )
+    with started_perception(tmp_path) as node:
+        learning = run_learning(node, 0)
+        frames = stamped(cup_frames, range(1, 5))
+        goes_on_at_the_last(
+            node, learning, frames, "it did not skip the frame that may have been on its way"
+        )
