@@ -187,7 +187,11 @@ class InformationState:
 
     def variables(self) -> list[str]:
         """Every variable of the state, sorted."""
-        return sorted(set(self._owner) | set(self._densities))
+        return sorted(self.names())
+
+    def names(self) -> set[str]:
+        """Every variable of the state."""
+        return self._owner.keys() | self._densities.keys()
 
     def query(self, variable: str) -> Marginal:
         """The marginal distribution of ``variable`` (None with probability 1 if absent)."""
@@ -232,9 +236,9 @@ class InformationState:
         """The cluster holding a variable, if it is in one."""
         return self._clusters[self._owner[variable]] if variable in self._owner else None
 
-    def key(self, variable: str) -> str:
-        """A name for what holds a variable: its cluster, or the variable itself."""
-        return f"cluster:{self._owner[variable]}" if variable in self._owner else f"var:{variable}"
+    def key(self, variable: str) -> int | str:
+        """What holds a variable: its cluster's number, or the variable's name."""
+        return self._owner.get(variable, variable)
 
     def support(self, variable: str) -> list[Value]:
         """The values a variable can take (a density is sampled into the state first)."""
@@ -375,13 +379,16 @@ class InformationState:
         """
         base = old.variables if old is not None else ()
         self.remove_many([v for v in outputs if v not in base and self.has(v)])
-        columns = base + tuple(f"{v}'" for v in outputs)
-        keep = tuple(v for v in base if v not in outputs) + outputs
-        picks = [columns.index(f"{v}'" if v in outputs else v) for v in keep]
-        rows: dict[Row, float] = {}
-        for row, weight in table.items():
-            key = tuple(row[i] for i in picks)
-            rows[key] = rows.get(key, 0.0) + weight
+        kept = [i for i, v in enumerate(base) if v not in outputs]
+        keep = tuple(base[i] for i in kept) + outputs
+        picks = kept + list(range(len(base), len(base) + len(outputs)))
+        if len(kept) == len(base):  # every column stays where it is
+            rows = dict(table)
+        else:
+            rows = {}
+            for row, weight in table.items():
+                key = tuple(row[i] for i in picks)
+                rows[key] = rows.get(key, 0.0) + weight
         if old is not None:
             del self._clusters[self._id_of(old)]
             for variable in base:
@@ -518,15 +525,14 @@ class InformationState:
         """Drop the rows where a variable's value is less likely than ``threshold`` given the
         rest of the row: OpenDial prunes each node's table given its parents, so a value that
         is rare overall but likely in some context stays."""
-        if threshold <= 0:
-            return
-        weights = cluster.rows.values()
-        if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
-            return  # no row is below the threshold given any context
-        for variable in cluster.variables:
+        if threshold <= 0 or (len(cluster.rows) == 1 and threshold < 0.5):
+            return  # a single row has its context's whole weight
+        for column, variable in enumerate(cluster.variables):
+            weights = cluster.rows.values()
+            if min(weights) >= threshold * sum(weights) * (1 + 1e-9):
+                return  # no row is (any longer) below the threshold given any context
             if variable in self._priors:
                 continue
-            column = cluster.index(variable)
             rows = list(cluster.rows.items())
             rests = [row[:column] + row[column + 1 :] for row, _ in rows]
             context: dict[Row, float] = {}
@@ -546,19 +552,25 @@ class InformationState:
         for variable in list(cluster.variables):
             if len(cluster.variables) == 1:
                 break
-            alone = cluster.marginal(variable)
-            if len(cluster.rows) % len(alone):
+            column = cluster.variables.index(variable)
+            rows = cluster.rows
+            alone: dict[Value, float] = {}
+            for row, weight in rows.items():
+                alone[row[column]] = alone.get(row[column], 0.0) + weight
+            if len(rows) % len(alone):
                 continue  # not a product of its values with the others'
-            rest = tuple(v for v in cluster.variables if v != variable)
-            others = cluster.project(rest)
-            if len(alone) * len(others) != len(cluster.rows):
+            rests = [row[:column] + row[column + 1 :] for row in rows]
+            others: dict[Row, float] = {}
+            for rest, weight in zip(rests, rows.values(), strict=True):
+                others[rest] = others.get(rest, 0.0) + weight
+            if len(alone) * len(others) != len(rows):
                 continue
-            column = cluster.index(variable)
             if all(
-                abs(w - alone[row[column]] * others[row[:column] + row[column + 1 :]]) < 1e-9
-                for row, w in cluster.rows.items()
+                abs(w - alone[row[column]] * others[rest]) < 1e-9
+                for (row, w), rest in zip(rows.items(), rests, strict=True)
             ):
-                cluster.rows, cluster.variables = others, rest
+                cluster.rows = others
+                cluster.variables = cluster.variables[:column] + cluster.variables[column + 1 :]
                 self._detach(variable, alone)
         self._settle_single(cluster)
 
@@ -566,13 +578,18 @@ class InformationState:
         """Move out, in one pass, the variables that have a single value."""
         if len(cluster.variables) == 1:
             return
-        first = next(iter(cluster.rows))
-        constant = [i for i in range(len(first)) if all(row[i] == first[i] for row in cluster.rows)]
-        if not constant:
-            return
-        if len(constant) == len(first):
-            constant = constant[1:]
-        kept = [i for i in range(len(first)) if i not in constant]
+        rows = cluster.rows
+        first = next(iter(rows))
+        if len(rows) == 1:
+            constant = list(range(1, len(first)))
+        else:
+            columns = enumerate(zip(*rows, strict=True))
+            constant = [i for i, column in columns if column.count(first[i]) == len(rows)]
+            if not constant:
+                return
+            if len(constant) == len(first):
+                constant = constant[1:]
+        kept = tuple(i for i in range(len(first)) if i not in constant)
         moved = [cluster.variables[i] for i in constant]
         cluster.rows = cluster.project(tuple(cluster.variables[i] for i in kept))
         cluster.variables = tuple(cluster.variables[i] for i in kept)

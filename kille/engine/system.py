@@ -35,8 +35,12 @@ from kille.engine.templates import template
 from kille.engine.values import Value, format_value, parse_value
 from kille.errors import EngineError
 
+_MISSING = object()
 TEMPORARY = ("^t", "^o")
 """Suffixes of the variables that live for one round."""
+
+_PROBABILITY, _UTILITY = RuleKind.PROBABILITY, RuleKind.UTILITY
+"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
 
 
 class Module(Protocol):
@@ -255,7 +259,7 @@ class DialogueSystem:
     def _drop_temporary(self, updated: set[str]) -> None:
         """Sum out the temporary variables (``X^t``, ``X^o``) of earlier rounds: as in OpenDial,
         they live for the round after the one that wrote them."""
-        old = [v for v in self.state.variables() if v.endswith(TEMPORARY) and v not in updated]
+        old = sorted(v for v in self.state.names() if v.endswith(TEMPORARY) and v not in updated)
         if old:
             self.state.remove_many(old)
 
@@ -263,7 +267,7 @@ class DialogueSystem:
         probability: Fired = []
         utilities: list[str] = []
         self._round_supports = {}  # the state does not change until the round's rules are in
-        names = StateNames(self.state.variables())
+        names = StateNames(self.state.names())
         fired = frozenset(updated)
         for model in self.domain.models:
             if not self._triggered(model, fired):
@@ -274,7 +278,7 @@ class DialogueSystem:
                 if outputs is None:
                     continue
                 changed = True
-                if anchored.rule.kind is RuleKind.PROBABILITY:
+                if anchored.rule.kind is _PROBABILITY:
                     probability.append((anchored, outputs))
                     for variable in outputs:
                         writers[variable].add(anchored.name)
@@ -300,14 +304,19 @@ class DialogueSystem:
     def _anchor_model(self, model: Model, names: StateNames) -> list[AnchoredRule]:
         """Every rule of the model anchored in a state with these variables, in order (kept
         per set of the variables its rules may read: mostly the same from round to round)."""
-        reads = self._model_reads[id(model)]  # the domain keeps its models: ids stay theirs
-        key = (id(model), names.known if reads is None else names.known & reads)
+        exact = (id(model), names.known)  # the domain keeps its models: ids stay theirs
+        found = self._model_anchored.get(exact)
+        if found is not None:
+            return found[1]
+        reads = self._model_reads[id(model)]
+        key = exact if reads is None else (id(model), names.known & reads)
         found = self._model_anchored.get(key)
         if found is None:
             if len(self._model_anchored) >= CACHE_SIZE:
                 self._model_anchored.clear()
             rules = [a for rule in model.rules for a in self._anchor(rule, model.id, names)]
             found = self._model_anchored[key] = (model, rules)
+        self._model_anchored[exact] = found  # the readable names alone decide: either key
         return found[1]
 
     def _anchor(self, rule: Rule, model_id: str, names: StateNames) -> list[AnchoredRule]:
@@ -327,9 +336,6 @@ class DialogueSystem:
             self._anchored[key] = found
         return found
 
-    def _supports(self, variables: Iterable[str]) -> list[tuple[Value, ...]]:
-        return list(product(*(self._support(v) for v in variables)))
-
     def _support(self, variable: str) -> tuple[Value, ...]:
         found = self._round_supports.get(variable)
         if found is None:
@@ -339,26 +345,33 @@ class DialogueSystem:
     def _output_variables(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
         """The variables the rule may write, or None when it is not relevant in this state
         (the same as last time when the values its inputs may take are; parameters aside)."""
+        supports = tuple(map(self._support, anchored.inputs))
         if anchored.parameters:
-            return self._find_outputs(anchored)
-        key = (id(anchored), tuple(map(self._support, anchored.inputs)))
-        if key not in self._outputs:
+            return self._find_outputs(anchored, supports)
+        key = (id(anchored), supports)
+        found = self._outputs.get(key, _MISSING)
+        if found is _MISSING:
             if len(self._outputs) >= CACHE_SIZE:
                 self._outputs.clear()
-            self._outputs[key] = self._find_outputs(anchored)
-        return self._outputs[key]
+            found = self._outputs[key] = self._find_outputs(anchored, supports)
+        return found  # type: ignore[return-value]
 
-    def _find_outputs(self, anchored: AnchoredRule) -> tuple[str, ...] | None:
+    def _find_outputs(
+        self, anchored: AnchoredRule, supports: tuple[tuple[Value, ...], ...]
+    ) -> tuple[str, ...] | None:
         outputs: dict[str, None] = {}
         relevant = False
-        for values in self._supports(anchored.inputs):
+        utility = anchored.rule.kind is _UTILITY
+        for values in product(*supports):
             result = anchored.output(values, self.state.parameter_value, self.functions)
             if result is None:
                 continue
             for effects, _ in result:
-                if effects or anchored.rule.kind is RuleKind.UTILITY:
+                if effects:
+                    relevant = True
+                    outputs.update(dict.fromkeys(e.variable for e in effects))
+                elif utility:
                     relevant = True  # as in OpenDial, a utility without effects counts too
-                outputs.update(dict.fromkeys(e.variable for e in effects))
         return tuple(outputs) if relevant else None
 
     def _apply(self, rules: Fired) -> None:
