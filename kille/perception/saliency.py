@@ -76,24 +76,24 @@ class FrameContext:
         return estimate_illumination(self.frame, self.plane, self.region, self.stride)
 
     @cached_property
-    def rgb(self) -> NDArray[np.uint8]:
-        """N×3 colours of the region's points, as under white light."""
-        rgb = self.frame.rgb[:: self.stride, :: self.stride]
-        return self.illumination.neutral(rgb[self.rows, self.columns])
+    def camera_rgb(self) -> NDArray[np.uint8]:
+        """N×3 colours of the region's points as the camera gave them."""
+        rgb: NDArray[np.uint8] = self.frame.rgb[:: self.stride, :: self.stride][
+            self.rows, self.columns
+        ]
+        return rgb
 
     @cached_property
     def lab(self) -> FloatMap:
         """N×3 CIE Lab colours of the region's points as under white light facing them
         (:meth:`~kille.perception.illumination.Illumination.relit`; L 0–100, a and b about
         −128–127)."""
-        rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
-        return rgb_to_lab(self.illumination.relit(rgb, self._normals))
+        return rgb_to_lab(self.illumination.relit(self.camera_rgb, self._normals))
 
     @cached_property
     def hue_clipped(self) -> NDArray[np.bool_]:
         """N: the camera clipped some of the point's channels, not all."""
-        rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
-        clipped = np.asarray(rgb) >= CLIPPED
+        clipped = self.camera_rgb >= CLIPPED
         result: NDArray[np.bool_] = np.asarray(clipped.any(axis=-1) & ~clipped.all(axis=-1))
         return result
 
@@ -105,8 +105,7 @@ class FrameContext:
     def reflectance(self) -> FloatMap:
         """N reflectances of the region's points: luminance as if facing the light, over the
         frame's brightest surface (:class:`~kille.perception.illumination.Illumination`)."""
-        rgb = self.frame.rgb[:: self.stride, :: self.stride][self.rows, self.columns]
-        return self.illumination.reflectance(rgb, self._normals)
+        return self.illumination.reflectance(self.camera_rgb, self._normals)
 
     @cached_property
     def points(self) -> NDArray[np.float32]:
