@@ -117,6 +117,12 @@ class RuleKind(Enum):
     UTILITY = "utility"
 
 
+SET, ADD, DISCARD, CLEAR = EffectMode.SET, EffectMode.ADD, EffectMode.DISCARD, EffectMode.CLEAR
+PROBABILITY, UTILITY = RuleKind.PROBABILITY, RuleKind.UTILITY
+"""The members as module constants, for the engine's inner loops: reading an attribute of an
+Enum class costs about 80 ns on Python 3.11, a module constant about 9."""
+
+
 @dataclass(frozen=True)
 class Case:
     """``if condition then outcomes``; a rule's cases form an if / else-if chain."""

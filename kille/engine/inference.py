@@ -14,7 +14,7 @@ from operator import itemgetter
 import numpy as np
 
 from kille.engine.conditions import length
-from kille.engine.domain import EffectMode
+from kille.engine.domain import ADD, DISCARD, SET
 from kille.engine.rules import AnchoredRule, Effects, GroundEffect
 from kille.engine.settings import EngineSettings
 from kille.engine.state import Cluster, InformationState, Row
@@ -24,9 +24,6 @@ Fired = list[tuple[AnchoredRule, tuple[str, ...]]]
 """Probability rules with the output variables each may write."""
 
 Functions = Mapping[str, Callable[..., object]]
-
-_SET, _ADD, _DISCARD = EffectMode.SET, EffectMode.ADD, EffectMode.DISCARD
-"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
 
 
 def independent_parts(state: InformationState, rules: Fired) -> list[Fired]:
@@ -189,18 +186,18 @@ def output_values(effects: list[GroundEffect]) -> list[tuple[Value, float]]:
     """
     if not effects:
         return [(None, 1.0)]
-    if len(effects) == 1 and effects[0].mode is _SET:  # the common case, quickly
+    if len(effects) == 1 and effects[0].mode is SET:  # the common case, quickly
         value = effects[0].value
         return [(None, 1.0)] if value is None or value == "None" else [(value, 1.0)]
     best = min(e.priority for e in effects)
-    removed = {"None"} | {format_value(e.value) for e in effects if e.mode is _DISCARD}
+    removed = {"None"} | {format_value(e.value) for e in effects if e.mode is DISCARD}
     kept = [
         e
         for e in effects
-        if e.priority == best and e.mode in (_SET, _ADD) and format_value(e.value) not in removed
+        if e.priority == best and e.mode in (SET, ADD) and format_value(e.value) not in removed
     ]
-    adding = any(e.mode is _ADD for e in effects) and not any(
-        e.mode is _SET and e.value is not None and length(e.value) > 0 for e in effects
+    adding = any(e.mode is ADD for e in effects) and not any(
+        e.mode is SET and e.value is not None and length(e.value) > 0 for e in effects
     )
     if adding:
         items: dict[str, Value] = {}

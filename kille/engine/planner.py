@@ -13,7 +13,7 @@ from itertools import product
 from typing import TYPE_CHECKING
 
 from kille.engine.conditions import values_equal
-from kille.engine.domain import EffectMode
+from kille.engine.domain import ADD, CLEAR, DISCARD, SET
 from kille.engine.rules import AnchoredRule, GroundEffect
 from kille.engine.state import InformationState
 from kille.engine.templates import template
@@ -27,9 +27,6 @@ Joint = tuple[tuple[str, ...], dict[tuple[Value, ...], float]]
 
 ACTION_THRESHOLD = 0.001
 """The planner takes no action when the best expected utility is below this."""
-
-_SET, _ADD, _DISCARD, _CLEAR = EffectMode.SET, EffectMode.ADD, EffectMode.DISCARD, EffectMode.CLEAR
-"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
 
 
 class Decisions:
@@ -80,7 +77,7 @@ class Decisions:
             for effects, _ in result:
                 for effect in effects:
                     candidates = self.actions.setdefault(effect.variable, {})
-                    if effect.mode in (_SET, _ADD) and _concrete(effect.value):
+                    if effect.mode in (SET, ADD) and _concrete(effect.value):
                         candidates.setdefault(format_value(effect.value), effect.value)
 
     def expected_utility(
@@ -240,14 +237,14 @@ def _concrete(value: Value) -> bool:
 
 def _satisfied(effect: GroundEffect, assignment: Mapping[str, Value]) -> bool:
     actual = assignment.get(effect.variable)
-    if effect.mode is _CLEAR:
+    if effect.mode is CLEAR:
         return actual is None
     expected = effect.value
     pattern = template(expected) if isinstance(expected, str) else None
     if pattern is not None and pattern.underspecified:
         matched = actual is not None and pattern.match(format_value(actual)) is not None
-    elif effect.mode is _ADD and isinstance(actual, frozenset):
+    elif effect.mode is ADD and isinstance(actual, frozenset):
         matched = any(values_equal(item, expected) for item in actual)
     else:
         matched = actual is not None and values_equal(actual, expected)
-    return not matched if effect.mode is _DISCARD else matched
+    return not matched if effect.mode is DISCARD else matched

@@ -17,6 +17,9 @@ from typing import NamedTuple
 
 from kille.engine.conditions import Bindings, Matcher, compile_condition
 from kille.engine.domain import (
+    CLEAR,
+    PROBABILITY,
+    UTILITY,
     BasicCondition,
     BasicEffect,
     Case,
@@ -26,7 +29,6 @@ from kille.engine.domain import (
     NegatedCondition,
     Relation,
     Rule,
-    RuleKind,
 )
 from kille.engine.expressions import evaluate, evaluate_filled, parameters_of
 from kille.engine.templates import Template, template
@@ -38,10 +40,6 @@ CACHE_SIZE = 4096
 """Outputs kept per anchored rule (one per distinct input assignment) before the cache restarts."""
 _CALL = re.compile(r"^\s*([A-Za-z_][\w.]*)\((.*)\)\s*$", re.DOTALL)
 _MISSING = object()
-
-_PROBABILITY, _UTILITY = RuleKind.PROBABILITY, RuleKind.UTILITY
-_CLEAR = EffectMode.CLEAR
-"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
 
 
 class GroundEffect(NamedTuple):
@@ -177,7 +175,7 @@ class AnchoredRule:
         """The outcomes of several groundings together: a probability rule's as independent
         draws (a table repeated by another grounding counts once), a utility rule's gathered
         (the last utility of an outcome counts)."""
-        if self.rule.kind is _UTILITY:
+        if self.rule.kind is UTILITY:
             gathered: dict[Effects, float] = {}
             for outcomes in tables:
                 gathered.update(outcomes)
@@ -239,7 +237,7 @@ class AnchoredRule:
                 filled = grounders[id(outcome)](full, functions)
             weight = evaluate(outcome.weight, parameters, full, functions)
             outcomes.append((filled, weight))
-        return _normalise(outcomes) if self.rule.kind is _PROBABILITY else outcomes
+        return _normalise(outcomes) if self.rule.kind is PROBABILITY else outcomes
 
 
 def _ground(
@@ -247,7 +245,7 @@ def _ground(
 ) -> Effects:
     """An outcome's effects filled with the slots."""
     filled = _fill(effects, slots, rule.priority, functions)
-    if rule.kind is _PROBABILITY:
+    if rule.kind is PROBABILITY:
         filled = [
             _specified(ground, functions)
             for effect, ground in zip(effects, filled, strict=True)
@@ -306,11 +304,11 @@ def _effect_grounder(rule: Rule, effect: BasicEffect) -> EffectGrounder:
     reads a slot that nothing fills (see :func:`_reads_missing`)."""
     name = template(effect.variable)
     mode, raw, priority = effect.mode, effect.value, rule.priority
-    valued = mode is not _CLEAR and raw is not None
+    valued = mode is not CLEAR and raw is not None
     value_template = template(raw) if valued and raw is not None else None
     value_slots = value_template.slots if value_template is not None else ()
     needed = frozenset(value_slots)
-    probability = rule.kind is _PROBABILITY
+    probability = rule.kind is PROBABILITY
 
     def ground(  # what it reads as defaults: no closure cells to keep per effect
         slots: Bindings,
@@ -372,7 +370,7 @@ def _fill(
         variable = template(effect.variable).fill(slots)
         mode, raw = effect.mode, effect.value
         value: Value = None
-        if mode is not _CLEAR and raw is not None and not _reads_none(raw, slots):
+        if mode is not CLEAR and raw is not None and not _reads_none(raw, slots):
             value = _call(template(raw).fill(slots), functions)
         filled.append(GroundEffect(variable, mode, value, priority))
     return filled
@@ -402,7 +400,7 @@ def _reads_missing(effect: BasicEffect, slots: Bindings) -> bool:
     """Whether a probability rule's effect reads a slot that nothing fills (a variable not in
     the state): OpenDial's rule then writes nothing (``a_m-prev = {a_m}`` keeps its value while
     ``a_m`` is out of the state), where a variable that is None in some rows sets None there."""
-    if effect.mode is _CLEAR or effect.value is None:
+    if effect.mode is CLEAR or effect.value is None:
         return False
     return any(slot not in slots for slot in template(effect.value).slots)
 

@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Mapping
 from itertools import product
 from typing import Protocol
 
-from kille.engine.domain import Domain, Model, Rule, RuleKind
+from kille.engine.domain import PROBABILITY, UTILITY, Domain, Model, Rule
 from kille.engine.inference import Fired, independent_parts, joint_table
 from kille.engine.learning import WizardLearner
 from kille.engine.planner import Decisions, ForwardPlanner
@@ -38,9 +38,6 @@ from kille.errors import EngineError
 _MISSING = object()
 TEMPORARY = ("^t", "^o")
 """Suffixes of the variables that live for one round."""
-
-_PROBABILITY, _UTILITY = RuleKind.PROBABILITY, RuleKind.UTILITY
-"""Enum members read in inner loops (an attribute of an Enum class is slow to read)."""
 
 
 class Module(Protocol):
@@ -278,7 +275,7 @@ class DialogueSystem:
                 if outputs is None:
                     continue
                 changed = True
-                if anchored.rule.kind is _PROBABILITY:
+                if anchored.rule.kind is PROBABILITY:
                     probability.append((anchored, outputs))
                     for variable in outputs:
                         writers[variable].add(anchored.name)
@@ -361,7 +358,7 @@ class DialogueSystem:
     ) -> tuple[str, ...] | None:
         outputs: dict[str, None] = {}
         relevant = False
-        utility = anchored.rule.kind is _UTILITY
+        utility = anchored.rule.kind is UTILITY
         for values in product(*supports):
             result = anchored.output(values, self.state.parameter_value, self.functions)
             if result is None:
