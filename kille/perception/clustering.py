@@ -41,6 +41,11 @@ class ClusterGrowth:
             table-top segmenter links the rows of a surface seen at a grazing angle).
         split: Optionally parts a grown cluster into several (sorted index arrays covering it;
             the table-top segmenter parts stacked objects), each a cluster of its own.
+        join: Optionally groups the clusters (all grown, split, in the order grown) into
+            objects, each group the indices of the clusters joined into one (the table-top
+            segmenter joins the parts of an object seen on either side of a nearer one,
+            :mod:`kille.perception.amodal`). With it, every cluster is grown before the first
+            is handed out.
     """
 
     def __init__(
@@ -50,6 +55,7 @@ class ClusterGrowth:
         min_size: int = 50,
         links: NDArray[np.intp] | None = None,
         split: Callable[[NDArray[np.intp]], list[NDArray[np.intp]]] | None = None,
+        join: Callable[[list[NDArray[np.intp]]], list[list[int]]] | None = None,
     ) -> None:
         self._points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         self.radius = radius
@@ -57,6 +63,8 @@ class ClusterGrowth:
         self._tree = cKDTree(self._points)
         self._linked = _link_matrix(links, len(self._points))
         self._split = split
+        self._join = join
+        self._joined = join is None
         self._visited = np.zeros(len(self._points), dtype=bool)
         self._label = np.full(len(self._points), -1, dtype=np.intp)
         self._members: list[NDArray[np.intp]] = []
@@ -70,6 +78,8 @@ class ClusterGrowth:
         Raises:
             PerceptionError: ``saliency`` does not have one value per point.
         """
+        if not self._joined:
+            self._grow_and_join()
         handed: set[int] = set()
         for seed in _seed_order(len(self._points), saliency):
             label = int(self._label[seed])
@@ -84,6 +94,21 @@ class ClusterGrowth:
     def members(self, label: int) -> NDArray[np.intp]:
         """The cluster's points: a sorted array of indices into the points."""
         return self._members[label]
+
+    def _grow_and_join(self) -> None:
+        """Every cluster grown, then the groups of ``join`` made one cluster each."""
+        for seed in range(len(self._points)):
+            if self._label[seed] < 0:
+                self._grown(seed)
+        with self._lock:
+            if self._joined or self._join is None:
+                return
+            groups = self._join(self._members)
+            members = [np.sort(np.concatenate([self._members[i] for i in g])) for g in groups]
+            for label, part in enumerate(members):
+                self._label[part] = label
+            self._members = members
+            self._joined = True
 
     def _grown(self, seed: int) -> int:
         with self._lock:

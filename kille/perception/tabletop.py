@@ -12,6 +12,7 @@ from numpy.typing import NDArray
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
+from kille.perception.amodal import amodal_groups
 from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
@@ -56,7 +57,9 @@ class TabletopSegmenter:
     parallel to the dominant one, the nearest to the camera is the support (a table, not the floor
     beneath it). Points on or behind the support are dropped, the rest clustered (a cluster of
     objects put one on another parted at the lower one's top face,
-    :mod:`kille.perception.stacking`); each cluster's mask is brought back to full resolution.
+    :mod:`kille.perception.stacking`; the parts of one object seen on either side of a nearer one
+    joined, :mod:`kille.perception.amodal`); each cluster's mask is brought back to full
+    resolution.
 
     Args:
         stride: Pixel step of the subsampling grid.
@@ -171,6 +174,7 @@ class TabletopSegmenter:
             self.min_points,
             links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
             split=partial(stacked_parts, heights=heights, min_points=self.min_points),
+            join=partial(joined_parts, prepared, heights),
         )
 
     def segment_of(
@@ -244,6 +248,18 @@ def grid_saliency(
     stride = prepared.stride
     values: NDArray[np.floating] = np.asarray(saliency)[::stride, ::stride][prepared.above]
     return values
+
+
+def joined_parts(
+    prepared: PreparedFrame, heights: NDArray[np.floating], clusters: list[NDArray[np.intp]]
+) -> list[list[int]]:
+    """The clusters of a prepared frame grouped into objects: the parts of one seen on either
+    side of a nearer one joined (:func:`kille.perception.amodal.amodal_groups`)."""
+    stride = prepared.stride
+    frame = prepared.frame
+    depth = frame.depth[::stride, ::stride]
+    rgb = frame.rgb[::stride, ::stride]
+    return amodal_groups(clusters, prepared.above, prepared.points, heights, depth, rgb)
 
 
 def grazing_links(prepared: PreparedFrame, bridge: float) -> NDArray[np.intp]:

@@ -1,0 +1,187 @@
+"""Amodal completion: the parts of one object seen on either side of a nearer one joined again.
+
+An object partly hidden behind a nearer one that is taller in the image (a big box behind a tall
+bottle) shows as two clusters of points, one on each side of the occluder, with no points
+between them: Euclidean clustering cannot join them. As in amodal completion, two clusters are
+one object when, on the image rows they share, every grid cell between them is covered by a
+point nearer to the camera than both (the occluder: no cell of the table or of anything farther
+shows through; cells without a depth reading are left out), and their surfaces continue each
+other behind it: they stand on the support at the same height and reach the same top (within
+:data:`HEIGHT_TOLERANCE`), have a similar chromaticity (the shares of red, green and blue,
+which shading leaves alone: at most :data:`MOST_CHROMATICITY` apart), and on each shared row
+the lines of depth against position at their facing edges meet across the gap within
+:data:`DEPTH_TOLERANCE` (one plane continued, or two faces of a box meeting at a corner behind
+the occluder). Two objects side by side behind an occluder with table visible between
+them, or at different depths, stay two.
+
+Only side-by-side parts are joined (a gap along image rows: an occluder standing on the table
+hides an upright band of what is behind it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+HEIGHT_TOLERANCE = 0.015
+"""Largest difference of bottom or top height above the support of two parts (metres)."""
+DEPTH_TOLERANCE = 0.02
+"""Largest depth step where two parts' surfaces meet behind the occluder (metres)."""
+MOST_CHROMATICITY = 0.05
+"""Largest distance between two parts' mean chromaticities (r, g, b over r + g + b)."""
+NEARER = 0.01
+"""A gap cell covers the parts when it is at least this much nearer than both (metres)."""
+OPEN_SHARE = 0.05
+"""Largest share of the gap's cells through which something farther shows."""
+LEAST_ROWS = 3
+"""Fewest shared grid rows with a gap between the parts."""
+GAP_ROW_SHARE = 0.6
+"""Share of the rows both parts occupy that must have a gap covered between them."""
+EDGE_CELLS = 6
+"""Grid cells at each part's facing edge whose depths give its line on a row."""
+LEAST_POINTS = 10
+"""Clusters of fewer grid points are not considered as parts."""
+
+
+@dataclass(frozen=True)
+class _Part:
+    """One cluster as a candidate part: its grid cells and what they show."""
+
+    rows: NDArray[np.intp]
+    columns: NDArray[np.intp]
+    bottom: float
+    top: float
+    colour: NDArray[np.float64]
+
+
+def amodal_groups(
+    clusters: Sequence[NDArray[np.intp]],
+    grid: NDArray[np.bool_],
+    points: NDArray[np.floating],
+    heights: NDArray[np.floating],
+    depth: NDArray[np.floating],
+    rgb: NDArray[np.uint8],
+) -> list[list[int]]:
+    """The clusters grouped into objects: each group the indices of the clusters of one object
+    (a single cluster for most), in order of their first cluster.
+
+    Args:
+        clusters: Index arrays into ``points``, one per cluster.
+        grid: bool grid whose True cells, in row-major order, are ``points``.
+        points: The grid's points above the support (N×3, metres).
+        heights: Each point's height above the support (metres).
+        depth: The grid's depth (metres; NaN without a reading), the shape of ``grid``.
+        rgb: The grid's colours (uint8), the shape of ``grid`` × 3.
+    """
+    cells = np.flatnonzero(grid)
+    width = grid.shape[1]
+    colours = rgb.reshape(-1, 3).astype(np.float64) + 1.0
+    chromaticity = colours / colours.sum(axis=1, keepdims=True)
+    parts: dict[int, _Part] = {}
+    for index, cluster in enumerate(clusters):
+        if len(cluster) >= LEAST_POINTS:
+            flat = cells[cluster]
+            own = heights[cluster]
+            parts[index] = _Part(flat // width, flat % width, float(np.percentile(own, 2)),
+                                 float(np.percentile(own, 98)),
+                                 chromaticity[flat].mean(axis=0))  # fmt: skip
+    parent = list(range(len(clusters)))
+    keys = sorted(parts)
+    for position, first in enumerate(keys):
+        for second in keys[position + 1 :]:
+            if _alike(parts[first], parts[second]) and _continued(
+                parts[first], parts[second], grid, depth, points, cells, width
+            ):
+                parent[_root(parent, second)] = _root(parent, first)
+    groups: dict[int, list[int]] = {}
+    for index in range(len(clusters)):
+        groups.setdefault(_root(parent, index), []).append(index)
+    return sorted(groups.values())
+
+
+def _root(parent: list[int], index: int) -> int:
+    while parent[index] != index:
+        parent[index] = parent[parent[index]]
+        index = parent[index]
+    return index
+
+
+def _alike(first: _Part, second: _Part) -> bool:
+    """Same bottom and top above the support, similar chromaticity, sharing image rows."""
+    return (
+        abs(first.bottom - second.bottom) <= HEIGHT_TOLERANCE
+        and abs(first.top - second.top) <= HEIGHT_TOLERANCE
+        and float(np.linalg.norm(first.colour - second.colour)) <= MOST_CHROMATICITY
+        and first.rows.min() <= second.rows.max()
+        and second.rows.min() <= first.rows.max()
+    )
+
+
+def _continued(
+    first: _Part,
+    second: _Part,
+    grid: NDArray[np.bool_],
+    depth: NDArray[np.floating],
+    points: NDArray[np.floating],
+    cells: NDArray[np.intp],
+    width: int,
+) -> bool:
+    """Whether a nearer surface covers the gap between the parts on the rows they share and
+    their surfaces meet behind it."""
+    ordered = first.columns.mean() <= second.columns.mean()
+    left, right = (first, second) if ordered else (second, first)
+    shared = np.intersect1d(left.rows, right.rows)
+    if shared.size < LEAST_ROWS:
+        return False
+    position = np.full(grid.size, -1, dtype=np.intp)
+    position[cells] = np.arange(len(cells))
+    gap_rows = covered = opened = met = 0
+    for row in shared:
+        own_left = np.sort(left.columns[left.rows == row])
+        own_right = np.sort(right.columns[right.rows == row])
+        start, stop = int(own_left[-1]) + 1, int(own_right[0])
+        if stop <= start:
+            continue
+        near = np.nanmin([depth[row, start - 1], depth[row, stop]]) - NEARER
+        between = depth[row, start:stop]
+        readings = np.isfinite(between)
+        hidden = readings & grid[row, start:stop] & (between < near)
+        gap_rows += 1
+        covered += int(np.count_nonzero(hidden))
+        opened += int(np.count_nonzero(readings & ~hidden))
+        edges = (own_left[-EDGE_CELLS:], own_right[:EDGE_CELLS])
+        lines = [_line(points[position[row * width + columns]]) for columns in edges]
+        met += _meet(lines[0], lines[1], points[position[row * width + start - 1]],
+                     points[position[row * width + stop]])  # fmt: skip
+    return (
+        gap_rows >= max(LEAST_ROWS, GAP_ROW_SHARE * shared.size)
+        and covered > 0
+        and opened <= OPEN_SHARE * (covered + opened)
+        and met >= GAP_ROW_SHARE * gap_rows
+    )
+
+
+def _line(edge: NDArray[np.floating]) -> tuple[float, float]:
+    """Depth against camera x along one row's edge cells: (slope, intercept); flat for one."""
+    x, z = edge[:, 0].astype(np.float64), edge[:, 2].astype(np.float64)
+    if len(x) < 2 or np.ptp(x) < 1e-6:
+        return 0.0, float(np.mean(z))
+    slope, intercept = np.polyfit(x, z, 1)
+    return float(slope), float(intercept)
+
+
+def _meet(
+    left: tuple[float, float],
+    right: tuple[float, float],
+    left_edge: NDArray[np.floating],
+    right_edge: NDArray[np.floating],
+) -> bool:
+    """Whether the two lines come within :data:`DEPTH_TOLERANCE` of each other between the
+    parts' facing edges."""
+    ends = np.array([left_edge[0], right_edge[0]], dtype=np.float64)
+    difference = (left[0] - right[0]) * ends + (left[1] - right[1])
+    crossing = bool(difference[0] * difference[1] <= 0)
+    return crossing or float(np.min(np.abs(difference))) <= DEPTH_TOLERANCE
