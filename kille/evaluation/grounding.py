@@ -33,12 +33,14 @@ from kille.agent.grounding import Grounder, GroundingResult, rules_reply
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.evaluation.grounding_cases import (
+    KINDS,
     Case,
     Description,
     View,
     fitting,
     generate_cases,
     indefinite,
+    quota_cases,
 )
 from kille.evaluation.grounding_scenes import GeneratedScene, generate_scene, light_temperature
 from kille.evaluation.progress import Progress
@@ -55,6 +57,9 @@ PAPER_TARGETS = 5
 REPETITIONS = 10
 PICTURES = 40
 """Failure pictures written at most."""
+KIND_QUOTA = 0.5
+"""Cases of each kind of expression per scene a run keeps up with (30 in 60 scenes), topping up
+the grammar's draws with cases of the kinds that fall behind (:func:`quota_cases`)."""
 UNKNOWN_SCANS = 3
 TARGET_OVERALL, TARGET_KIND, TARGET_REFUSED = 0.95, 0.90, 0.90
 PAPER_SUCCESS = 1.0
@@ -182,15 +187,23 @@ def run_generated(
 ) -> None:
     """The generated suite: each scene rendered once, its cases grounded on that frame."""
     rng = np.random.default_rng(setting.seed)
+    quota_rng = np.random.default_rng(setting.seed + 2)
     parser = IncrementalParser()
     pictures = 0
+    counts: Counter[str] = Counter()
     for index in range(setting.scenes):
         seed = int(rng.integers(2**31))
         scene = generate_scene(seed, count=0 if index == 0 else None, name=f"s{index + 1}")
         with render(scene) as backend:
             frame = backend.read()
         results.properties[scene.name] = scene.properties
-        for case in generate_cases(scene, view_of(scene, frame), setting.expressions, rng):
+        view = view_of(scene, frame)
+        cases = generate_cases(scene, view, setting.expressions, rng)
+        counts.update(case.kind for case in cases)
+        short = [kind for kind in KINDS if counts[kind] < KIND_QUOTA * (index + 1)]
+        extra = quota_cases(scene, view, short, {c.utterance for c in cases}, quota_rng)
+        counts.update(case.kind for case in extra)
+        for case in [*cases, *extra]:
             outcome = ground_case(case, frame, parser)
             results.generated.append(outcome)
             if not outcome.correct and pictures < PICTURES:
@@ -213,11 +226,18 @@ def paper_scene(seed: int) -> tuple[GeneratedScene, list[tuple[str, Description]
             Description(colour=item.colour, height=height, location=side)
             for side in ("left", "right")
         ]
-        description = next((d for d in options if fitting(scene, view, d) == [item.id]), None)
+        description = next((d for d in options if _singles_out(scene, view, d, item.id)), None)
         if description is None:
             return None
         targets.append((item.id, description))
     return scene, targets
+
+
+def _singles_out(scene: GeneratedScene, view: View, description: Description, target: str) -> bool:
+    """Whether the description fits the target alone, its location word read in the image and
+    among the candidates alike."""
+    readings = (False, True)
+    return all(fitting(scene, view, description, relative) == [target] for relative in readings)
 
 
 def run_paper(setting: GroundingSetting, results: Results, progress: Progress) -> None:

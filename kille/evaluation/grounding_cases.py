@@ -12,7 +12,9 @@ so every case has one right answer, computed from the scene definition alone:
 - "close to", "next to" and "beside" hold when the footprints are at most 6 cm apart and fail
   from 12 cm; "near" holds up to 12 cm and fails from 22 cm;
 - "on the left"/"on the right": the object's centre in the left (right) 35 % of the image, not
-  in it beyond 45 %;
+  in it beyond 45 %; after "the" ("the object on the left", the grounding paper's relative
+  location) the same measured among the candidates, from the leftmost to the rightmost of the
+  objects the other words fit, when there are two or more spread over 5 % of the image;
 - tall: meant tall (17–25 cm); short: at most 10 cm high; big: a big flat object, small: a small
   one (a tall thin object is vague for size);
 - an object's colour is the name its author painted it with when that colour covers at least
@@ -24,8 +26,8 @@ so every case has one right answer, computed from the scene definition alone:
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -47,6 +49,8 @@ TOPOLOGICAL = {"close to": (0.06, 0.12), "next to": (0.06, 0.12), "beside": (0.0
                "near": (0.12, 0.22)}  # fmt: skip
 """Topological phrases: footprint gap (metres) up to which they hold, and from which they fail."""
 HOLDS_DEGREES, FAILS_DEGREES = 30.0, 60.0
+LEAST_SPREAD = 0.05
+"""Candidates spread over less of the image than this are placed by the image position."""
 
 
 @dataclass(frozen=True)
@@ -150,8 +154,13 @@ def holds(scene: GeneratedScene, view: View, description: Description, item: Sce
     return conjunction(truths)
 
 
-def fitting(scene: GeneratedScene, view: View, description: Description) -> list[str] | None:
-    """The ids the description fits, or None when it is vague for some object."""
+def fitting(
+    scene: GeneratedScene, view: View, description: Description, relative: bool = False
+) -> list[str] | None:
+    """The ids the description fits, or None when it is vague for some object (``relative``:
+    its location word read among the candidates, as after "the": :func:`relative_fitting`)."""
+    if relative and description.location:
+        return relative_fitting(scene, view, description)
     found = []
     for item in scene.objects:
         truth = holds(scene, view, description, item)
@@ -162,6 +171,27 @@ def fitting(scene: GeneratedScene, view: View, description: Description) -> list
         if truth:
             found.append(item.id)
     return found
+
+
+def relative_fitting(
+    scene: GeneratedScene, view: View, description: Description
+) -> list[str] | None:
+    """ "The object on the left": the location word placed among the candidates (the objects
+    the other words fit), their image positions rescaled from the leftmost (0) to the rightmost
+    (1) and judged as :func:`location_truth` judges the image; with one candidate, or candidates
+    spread over less than :data:`LEAST_SPREAD` of the image, the image position counts."""
+    assert description.location is not None
+    candidates = fitting(scene, view, replace(description, location=None))
+    if candidates is None:
+        return None
+    places = [view.across[item] for item in candidates]
+    if len(candidates) < 2 or max(places) - min(places) < LEAST_SPREAD:
+        return fitting(scene, view, description)
+    low, span = min(places), max(places) - min(places)
+    truths = [location_truth((place - low) / span, description.location) for place in places]
+    if any(truth is None for truth in truths):
+        return None
+    return [item for item, truth in zip(candidates, truths, strict=True) if truth]
 
 
 def _could_fit(description: Description, item: SceneObject) -> bool:
@@ -243,6 +273,11 @@ FORMS: dict[str, Callable[[str], str]] = {
 """The papers' questions, statements and instructions, by act."""
 
 DETERMINERS = ("the", "a", "all the", "the (plural)", "every", "bare plural")
+KINDS = ("colour", "height", "size", "location", "combined", "on the table",
+         *(f"relation: {r}" for r in [*PROJECTIVE, *TOPOLOGICAL]))  # fmt: skip
+"""The kinds of expression the report measures one by one."""
+QUOTA_ATTEMPTS = 20
+"""Descriptions drawn for a kind before the scene is taken to allow none."""
 
 
 def indefinite(words: str) -> str:
@@ -263,19 +298,52 @@ def generate_cases(
         fits = fitting(scene, view, description) if description else None
         if description is None or fits is None:
             continue
-        case = _case(scene, description, fits, rng)
+        case = _case(scene, description, fits, rng, fitting(scene, view, description, True))
         if case is not None and case.utterance not in seen:
             seen.add(case.utterance)
             cases.append(case)
     return cases
 
 
-def _description(scene: GeneratedScene, view: View, rng: np.random.Generator) -> Description | None:
-    """A description built around an object of the scene (or a colour it lacks)."""
+def quota_cases(
+    scene: GeneratedScene,
+    view: View,
+    kinds: Sequence[str],
+    asked: set[str],
+    rng: np.random.Generator,
+) -> list[Case]:
+    """One more case of each of ``kinds`` (of :data:`KINDS`) where the scene allows one, none of
+    them an utterance in ``asked``: the run's quota keeps every kind measured on enough cases."""
+    cases = []
+    for kind in kinds:
+        for _ in range(QUOTA_ATTEMPTS):
+            description = _description(scene, view, rng, kind)
+            fits = fitting(scene, view, description) if description else None
+            if description is None or fits is None or description.kind != kind:
+                continue
+            case = _case(scene, description, fits, rng, fitting(scene, view, description, True))
+            if case is not None and case.utterance not in asked:
+                asked.add(case.utterance)
+                cases.append(case)
+                break
+    return cases
+
+
+def _description(
+    scene: GeneratedScene, view: View, rng: np.random.Generator, wanted: str | None = None
+) -> Description | None:
+    """A description built around an object of the scene (or a colour it lacks); of the kind
+    ``wanted`` (one of :data:`KINDS`) when given, else of a drawn kind."""
     visible = [o for o in scene.objects if view.seen(o.id)]
     anchor = visible[int(rng.integers(len(visible)))] if visible else None
-    kind = str(rng.choice(["colour", "colour", "height", "size", "location", "relation",
-                           "relation", "relation", "table", "combined"]))  # fmt: skip
+    relation = None
+    if wanted is None:
+        kind = str(rng.choice(["colour", "colour", "height", "size", "location", "relation",
+                               "relation", "relation", "table", "combined"]))  # fmt: skip
+    elif wanted.startswith("relation: "):
+        kind, relation = "relation", wanted.removeprefix("relation: ")
+    else:
+        kind = "table" if wanted == "on the table" else wanted
     colour = (
         anchor.colour
         if anchor is not None and rng.random() < 0.85
@@ -298,11 +366,15 @@ def _description(scene: GeneratedScene, view: View, rng: np.random.Generator) ->
             height=height if rng.random() < 0.6 else None,
             location=str(rng.choice(["left", "right"])) if rng.random() < 0.5 else None,
         )
-    return _relational(scene, view, rng, colour)
+    return _relational(scene, view, rng, colour, relation)
 
 
 def _relational(
-    scene: GeneratedScene, view: View, rng: np.random.Generator, colour: str
+    scene: GeneratedScene,
+    view: View,
+    rng: np.random.Generator,
+    colour: str,
+    relation: str | None = None,
 ) -> Description | None:
     """ "the red object behind the blue object": the landmark is described uniquely."""
     landmarks = []
@@ -316,14 +388,20 @@ def _relational(
     if not landmarks:
         return None
     landmark = landmarks[int(rng.integers(len(landmarks)))]
-    relation = str(rng.choice([*PROJECTIVE, *TOPOLOGICAL]))
+    relation = relation or str(rng.choice([*PROJECTIVE, *TOPOLOGICAL]))
     return Description(colour=colour if rng.random() < 0.5 else None, relation=relation,
                        landmark=landmark)  # fmt: skip
 
 
 def _case(
-    scene: GeneratedScene, description: Description, fits: list[str], rng: np.random.Generator
+    scene: GeneratedScene,
+    description: Description,
+    fits: list[str],
+    rng: np.random.Generator,
+    relative_fits: list[str] | None,
 ) -> Case | None:
+    """A case of the description with a drawn determiner and form (``relative_fits``: what it
+    fits after "the", its location word read among the candidates); None when that is vague."""
     determiner = str(rng.choice(DETERMINERS, p=[0.4, 0.2, 0.1, 0.1, 0.1, 0.1]))
     act = str(rng.choice(list(FORMS), p=[0.35, 0.15, 0.1, 0.15, 0.1, 0.15]))
     if determiner != "the" and act in ("AskWhere", "AskAttribute"):
@@ -347,6 +425,10 @@ def _case(
     utterance = FORMS[act](phrase)
     if determiner == "bare plural":
         utterance = f"Are there {phrase}?"
+    if determiner == "the":
+        if relative_fits is None:
+            return None
+        fits = relative_fits
     if not fits:
         expected = "none"
     elif determiner == "the":

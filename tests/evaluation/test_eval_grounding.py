@@ -12,12 +12,13 @@ from kille.cli import main
 from kille.evaluation.grounding import render, view_of
 from kille.evaluation.grounding_cases import (
     Description,
+    View,
     fitting,
     generate_cases,
     indefinite,
     relation_truth,
 )
-from kille.evaluation.grounding_scenes import SceneObject, generate_scene
+from kille.evaluation.grounding_scenes import GeneratedScene, SceneObject, generate_scene
 from kille.evaluation.reporting import read_csv
 
 
@@ -91,3 +92,18 @@ def test_generated_scenes_are_lit_by_light_of_varied_colour() -> None:
     assert all(2700 <= k <= 8000 for k in kelvins) and max(kelvins) - min(kelvins) > 2000
     warmths = {p for scene in scenes for p in scene.properties if p.endswith(" light")}
     assert {"warm light", "white light"} <= warmths
+
+
+def test_after_the_a_location_word_places_the_object_among_the_candidates() -> None:
+    objects = (item("a", 0.1, 1.4), item("b", 0.2, 1.4), item("c", 0.3, 1.4))
+    scene = GeneratedScene("s", {}, objects, ())
+    every = {o.id: 1000 for o in objects}
+    view = View(every, dict.fromkeys(every, 1.0), {"a": 0.55, "b": 0.72, "c": 0.9})
+    left = Description(location="left")
+    assert fitting(scene, view, left) == []  # none in the left of the image: "is there one …?"
+    assert fitting(scene, view, left, relative=True) == ["a"]  # "the object on the left"
+    assert fitting(scene, view, Description(location="right"), relative=True) == ["c"]
+    middle = View(every, dict.fromkeys(every, 1.0), {"a": 0.55, "b": 0.69, "c": 0.9})
+    assert fitting(scene, middle, left, relative=True) is None  # b 40 % across them: vague
+    alone = View(every, dict.fromkeys(every, 1.0), {"a": 0.6, "b": 0.61, "c": 0.62})
+    assert fitting(scene, alone, left, relative=True) == []  # not spread: the image counts
