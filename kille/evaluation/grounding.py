@@ -17,6 +17,7 @@ several candidates — asking which instead of picking one.
 
 from __future__ import annotations
 
+import math
 import time
 import traceback
 from collections import Counter, defaultdict
@@ -200,7 +201,8 @@ def run_generated(
         view = view_of(scene, frame)
         cases = generate_cases(scene, view, setting.expressions, rng)
         counts.update(case.kind for case in cases)
-        short = [kind for kind in KINDS if counts[kind] < KIND_QUOTA * (index + 1)]
+        wanted = {kind: math.ceil(KIND_QUOTA * (index + 1)) - counts[kind] for kind in KINDS}
+        short = {kind: count for kind, count in wanted.items() if count > 0}
         extra = quota_cases(scene, view, short, {c.utterance for c in cases}, quota_rng)
         counts.update(case.kind for case in extra)
         for case in [*cases, *extra]:

@@ -26,7 +26,7 @@ so every case has one right answer, computed from the scene definition alone:
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -277,7 +277,9 @@ KINDS = ("colour", "height", "size", "location", "combined", "on the table",
          *(f"relation: {r}" for r in [*PROJECTIVE, *TOPOLOGICAL]))  # fmt: skip
 """The kinds of expression the report measures one by one."""
 QUOTA_ATTEMPTS = 20
-"""Descriptions drawn for a kind before the scene is taken to allow none."""
+"""Descriptions drawn for a kind in a scene before the scene is taken to allow no more."""
+QUOTA_PER_SCENE = 3
+"""Most cases of one kind the quota adds in one scene."""
 
 
 def indefinite(words: str) -> str:
@@ -308,15 +310,19 @@ def generate_cases(
 def quota_cases(
     scene: GeneratedScene,
     view: View,
-    kinds: Sequence[str],
+    wanted: Mapping[str, int],
     asked: set[str],
     rng: np.random.Generator,
 ) -> list[Case]:
-    """One more case of each of ``kinds`` (of :data:`KINDS`) where the scene allows one, none of
-    them an utterance in ``asked``: the run's quota keeps every kind measured on enough cases."""
+    """Up to ``wanted[kind]`` more cases of each kind (of :data:`KINDS`, at most
+    :data:`QUOTA_PER_SCENE`) as far as the scene allows, none of them an utterance in ``asked``:
+    the run's quota keeps every kind measured on enough cases."""
     cases = []
-    for kind in kinds:
+    for kind, count in wanted.items():
+        made = 0
         for _ in range(QUOTA_ATTEMPTS):
+            if made >= min(count, QUOTA_PER_SCENE):
+                break
             description = _description(scene, view, rng, kind)
             fits = fitting(scene, view, description) if description else None
             if description is None or fits is None or description.kind != kind:
@@ -325,7 +331,7 @@ def quota_cases(
             if case is not None and case.utterance not in asked:
                 asked.add(case.utterance)
                 cases.append(case)
-                break
+                made += 1
     return cases
 
 

@@ -311,11 +311,10 @@ def _estimate(
     if whole.size == 0:
         return light
     colours = rgb[whole]
-    unclipped = colours.max(axis=1) < CLIPPED
     saturated: NDArray[np.bool_] = np.asarray((colours >= CLIPPED).all(axis=1))
     lit = light.reflectance(colours, normals[whole]) * light.anchor
     anchor = _anchor(lit, saturated)
-    kelvin = _light_colour(colours[unclipped & (lit >= BRIGHT * anchor)])
+    kelvin = _light_colour(colours[~saturated & (lit >= BRIGHT * anchor)])
     light = Illumination(direction, strength, anchor, kelvin)
     lit = light.reflectance(colours, normals[whole]) * anchor
     return Illumination(direction, strength, _anchor(lit, saturated), kelvin)
@@ -420,12 +419,24 @@ def _directions(up: tuple[float, float, float]) -> FloatArray:
 
 
 def _light_colour(bright: NDArray[np.uint8]) -> float:
-    """The temperature under which most bright surfaces are neutral (nearest white on a tie)."""
+    """The temperature under which most bright surfaces are neutral (nearest white on a tie).
+
+    Surfaces the camera clipped in some channels count: a clipped channel is only known to be
+    at least as bright as it shows, so it is raised to the brightest corrected channel that was
+    not clipped (a white wall under a warm bulb clips in red but stays neutral in green and
+    blue, as :meth:`Illumination.neutral` corrects it). A corrected colour beyond the 8-bit
+    range is scaled down whole, not clipped per channel (which would make it look neutral)."""
     if len(bright) == 0:
         return NEUTRAL
+    clipped = bright >= CLIPPED
     scores = []
     for kelvin in KELVINS:
-        corrected = np.clip(bright.astype(np.float32) / _gains(kelvin), 0, 255).astype(np.uint8)
+        corrected = bright.astype(np.float32) / _gains(kelvin)
+        if clipped.any():
+            level = np.where(clipped, 0.0, corrected).max(axis=1, keepdims=True)
+            corrected = np.where(clipped, np.maximum(corrected, level), corrected)
+        corrected /= np.maximum(corrected.max(axis=1, keepdims=True) / 255.0, 1.0)
+        corrected = corrected.astype(np.uint8)
         lab = cv2.cvtColor(corrected.reshape(-1, 1, 3), cv2.COLOR_RGB2Lab).reshape(-1, 3)
         a, b = (lab[:, channel].astype(np.float32) - 128.0 for channel in (1, 2))
         chroma = np.hypot(a, b)

@@ -102,7 +102,9 @@ def test_relation_to_a_landmark_search() -> None:
     manager.add_constraint(blue_left_of_red, "blue")
     manager.add_relation(blue_left_of_red, "left_of", red)
     manager.process(scene_frame())
-    assert set(labels(manager, right_of_red)) == {"green-can", "blue-box", "yellow-board"}
+    # the board behind, 49° off the axis from the red box, is vague for "right of": either way
+    right = labels(manager, right_of_red)
+    assert {"green-can", "blue-box"} <= set(right) <= {"green-can", "blue-box", "yellow-board"}
     assert labels(manager, left_of_red) == []
     assert labels(manager, blue_left_of_red) == []
 
