@@ -7,8 +7,9 @@ one object when, on the image rows they share, every grid cell between them is c
 point nearer to the camera than both (the occluder: no cell of the table or of anything farther
 shows through; cells without a depth reading are left out), and their surfaces continue each
 other behind it: they stand on the support at the same height and reach the same top (within
-:data:`HEIGHT_TOLERANCE`), have a similar chromaticity (the shares of red, green and blue,
-which shading leaves alone: at most :data:`MOST_CHROMATICITY` apart), and on each shared row
+:data:`HEIGHT_TOLERANCE`), share colours (the histograms of their pixels' hues, which shading
+leaves about alone, overlap by at least :data:`LEAST_COMMON_COLOUR`: a label or print on one
+side leaves some of the body's colour in view), and on each shared row
 the lines of depth against position at their facing edges meet across the gap within
 :data:`DEPTH_TOLERANCE` (one plane continued, or two faces of a box meeting at a corner behind
 the occluder). Two objects side by side behind an occluder with table visible between
@@ -30,8 +31,13 @@ HEIGHT_TOLERANCE = 0.015
 """Largest difference of bottom or top height above the support of two parts (metres)."""
 DEPTH_TOLERANCE = 0.02
 """Largest depth step where two parts' surfaces meet behind the occluder (metres)."""
-MOST_CHROMATICITY = 0.05
-"""Largest distance between two parts' mean chromaticities (r, g, b over r + g + b)."""
+HUE_BINS = 12
+"""Hue sectors of the colour histograms (30° each), besides one bin for the near-neutral."""
+NEUTRAL = 0.06
+"""A colour whose chromaticity (r, g, b over r + g + b) lies this close to neutral (a third each,
+in the chromaticity plane's hue coordinates) has no hue."""
+LEAST_COMMON_COLOUR = 0.2
+"""Least overlap (histogram intersection) of two parts' colour histograms."""
 NEARER = 0.01
 """A gap cell covers the parts when it is at least this much nearer than both (metres)."""
 OPEN_SHARE = 0.05
@@ -54,7 +60,7 @@ class _Part:
     columns: NDArray[np.intp]
     bottom: float
     top: float
-    colour: NDArray[np.float64]
+    colours: NDArray[np.float64]
 
 
 def amodal_groups(
@@ -78,16 +84,14 @@ def amodal_groups(
     """
     cells = np.flatnonzero(grid)
     width = grid.shape[1]
-    colours = rgb.reshape(-1, 3).astype(np.float64) + 1.0
-    chromaticity = colours / colours.sum(axis=1, keepdims=True)
+    bins = hue_bins(rgb.reshape(-1, 3))
     parts: dict[int, _Part] = {}
     for index, cluster in enumerate(clusters):
         if len(cluster) >= LEAST_POINTS:
-            flat = cells[cluster]
-            own = heights[cluster]
-            parts[index] = _Part(flat // width, flat % width, float(np.percentile(own, 2)),
-                                 float(np.percentile(own, 98)),
-                                 chromaticity[flat].mean(axis=0))  # fmt: skip
+            flat, own = cells[cluster], heights[cluster]
+            histogram = np.bincount(bins[flat], minlength=HUE_BINS + 1) / len(flat)
+            low, high = (float(v) for v in np.percentile(own, [2, 98]))
+            parts[index] = _Part(flat // width, flat % width, low, high, histogram)
     parent = list(range(len(clusters)))
     keys = sorted(parts)
     for position, first in enumerate(keys):
@@ -110,14 +114,25 @@ def _root(parent: list[int], index: int) -> int:
 
 
 def _alike(first: _Part, second: _Part) -> bool:
-    """Same bottom and top above the support, similar chromaticity, sharing image rows."""
+    """Same bottom and top above the support, colours in common, sharing image rows."""
     return (
         abs(first.bottom - second.bottom) <= HEIGHT_TOLERANCE
         and abs(first.top - second.top) <= HEIGHT_TOLERANCE
-        and float(np.linalg.norm(first.colour - second.colour)) <= MOST_CHROMATICITY
+        and float(np.minimum(first.colours, second.colours).sum()) >= LEAST_COMMON_COLOUR
         and first.rows.min() <= second.rows.max()
         and second.rows.min() <= first.rows.max()
     )
+
+
+def hue_bins(rgb: NDArray[np.uint8]) -> NDArray[np.intp]:
+    """Each colour's histogram bin: its hue sector (0 to :data:`HUE_BINS` − 1), or
+    :data:`HUE_BINS` for a near-neutral one."""
+    colours = rgb.astype(np.float64) + 1.0
+    red, green, blue = (colours / colours.sum(axis=1, keepdims=True)).T
+    across, up = red - (green + blue) / 2.0, np.sqrt(3.0) / 2.0 * (green - blue)
+    sector = np.floor((np.arctan2(up, across) % (2 * np.pi)) / (2 * np.pi) * HUE_BINS)
+    neutral = np.hypot(across, up) < NEUTRAL
+    return np.where(neutral, HUE_BINS, np.minimum(sector, HUE_BINS - 1)).astype(np.intp)
 
 
 def _continued(

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any
 
+import pytest
 import yaml
 
 from kille.backends.synthetic.backend import SyntheticBackend
@@ -67,11 +68,20 @@ def test_a_box_behind_a_tall_cylinder_is_one_segment_with_one_id_in_every_frame(
     assert len(ids) == 1
 
 
-def test_a_box_turned_behind_the_cylinder_shows_two_faces_and_stays_one() -> None:
-    turned = box("box", [0.22, 0.11, 0.08], PINK, -0.02, 1.65)
+@pytest.mark.parametrize("label", [2, 4])
+def test_a_labelled_box_turned_behind_the_cylinder_shows_two_faces_and_stays_one(label) -> None:
+    turned = box("box", [0.22, 0.11, 0.08], [40, 160, 60], -0.02, 1.65)
     turned["place"]["yaw"] = 40.0
+    turned["texture"] = {"style": "label", "seed": label}  # the print mostly on the shaded side
     for frame in _frames([_cylinder("cylinder", 0.0, 1.25), turned]):
         assert _names(frame) == {"box": 1, "cylinder": 1}
+
+
+def test_two_boxes_of_other_colours_meeting_behind_the_cylinder_stay_two() -> None:
+    red = box("red", [0.1, 0.08, 0.08], [200, 35, 35], -0.06, 1.65)
+    blue = box("blue", [0.1, 0.08, 0.08], [40, 70, 175], 0.06, 1.65)  # 2 cm apart, hidden
+    for frame in _frames([_cylinder("cylinder", 0.0, 1.25), red, blue]):
+        assert _names(frame) == {"red": 1, "blue": 1, "cylinder": 1}
 
 
 def test_two_boxes_behind_one_cylinder_with_table_between_them_stay_two() -> None:
