@@ -4,7 +4,8 @@ This is the hook of incremental visual search (Schlangen et al.'s modification o
 clustering): rather than thresholding a saliency map, points are visited in order of decreasing
 saliency, the cluster around the most salient unvisited point is grown greedily and handed out at
 once, then the next. A consumer can stop after the first cluster it likes; the salient objects
-come out first.
+come out first (with a ``join``, every cluster is grown before the first is handed out: joining
+needs them all; only the order is the saliency's).
 
 :class:`ClusterGrowth` keeps the clusters grown on one point set, so the searches of one frame,
 each visiting the points in the order of its own saliency, grow each cluster once between them
