@@ -208,6 +208,11 @@ class ColourSaliency:
         return shares.get(self.word, 0.0) / max(shares.values()) if shares else 0.0
 
 
+LEAST_UNCLIPPED = 0.2
+"""Least share of an object's pixels with their hue intact (no channel clipped, or every one)
+for the others to be left out of its colour."""
+
+
 def object_colours(
     context: FrameContext, segment: SegmentedObject, model: ColourNames
 ) -> dict[str, float]:
@@ -215,12 +220,13 @@ def object_colours(
 
     Pixels the camera clipped in some channels but not all have lost their hue (an orange
     surface in bright light clips in red and shows yellow): they are left out while at least
-    half of the object's pixels are not."""
+    :data:`LEAST_UNCLIPPED` of the object's pixels are not (an orange box in bright light can
+    be clipped on most of its surface: its shaded sides still show its hue)."""
     key = ("colours", id(model), id(segment))
     if key not in context.memo:
         members = context.members(segment)
         kept = members[~context.hue_clipped[members]]
-        if 2 * kept.size >= members.size:
+        if kept.size >= LEAST_UNCLIPPED * members.size:
             members = kept
         shares = model.shares(context.lab[members], context.reflectance[members])
         context.memo[key] = (segment, shares)
