@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import yaml
 
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
@@ -89,3 +90,29 @@ def test_a_white_clipped_in_red_by_a_warm_light_stays_white() -> None:
     assert under_bulb[0, 0] == 255  # the camera clipped the red channel
     restored = Illumination(kelvin=2700.0).neutral(under_bulb).astype(int)
     assert np.abs(restored - white).max() <= 10
+
+
+def test_a_warm_light_that_clips_the_wall_in_red_is_still_measured() -> None:
+    """No white object in view, a bright warm light: the wall, the brightest neutral surface,
+    clips in red on half the frame; its green and blue still tell the light's colour."""
+    def thing(name: str, shape: str, size: list[float], colour: list[int], x: float, y: float):
+        return {"id": name, "category": "thing", "shape": shape, "size": size, "colour": colour,
+                "texture": {"style": "plain"}, "place": {"x": x, "y": y}}  # fmt: skip
+
+    objects = [
+        thing("red", "box", [0.05, 0.05, 0.04], [200, 35, 35], -0.35, 1.3),
+        thing("orange", "cylinder", [0.056, 0.056, 0.24], [235, 125, 30], 0.05, 1.35),
+        thing("black", "cylinder", [0.057, 0.057, 0.2], [32, 32, 34], 0.0, 1.6),
+        thing("green", "sphere", [0.07] * 3, [45, 150, 60], -0.15, 1.55),
+        thing("brown", "sphere", [0.062] * 3, [120, 80, 45], -0.25, 1.45),
+    ]
+    lights = {"ambient": 0.6, "intensity": 0.94, "direction": [0.3, -0.5, 1.0], "temperature": 3240}
+    document = {"version": 1, "seed": 5, "lights": lights, "objects": objects}
+    config = SearchConfig.default()
+    segmenter = TabletopSegmenter(**config.segmentation)
+    with SyntheticBackend(parse_scene(yaml.safe_dump(document))) as backend:
+        frame = backend.read()
+    assert np.mean((frame.rgb >= 250).any(axis=-1)) > 0.4  # the wall clipped
+    prepared = segmenter.prepare(frame)
+    context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
+    assert abs(1e6 / context.illumination.kelvin - 1e6 / 3240) < 25  # mired
