@@ -63,16 +63,16 @@ class _Part:
     colours: NDArray[np.float64]
 
 
-def amodal_groups(
+def amodal_pairs(
     clusters: Sequence[NDArray[np.intp]],
     grid: NDArray[np.bool_],
     points: NDArray[np.floating],
     heights: NDArray[np.floating],
     depth: NDArray[np.floating],
     rgb: NDArray[np.uint8],
-) -> list[list[int]]:
-    """The clusters grouped into objects: each group the indices of the clusters of one object
-    (a single cluster for most), in order of their first cluster.
+) -> list[tuple[int, int]]:
+    """Index pairs of the clusters that are parts of one object seen on either side of a
+    nearer one.
 
     Args:
         clusters: Index arrays into ``points``, one per cluster.
@@ -92,25 +92,14 @@ def amodal_groups(
             histogram = np.bincount(bins[flat], minlength=HUE_BINS + 1) / len(flat)
             low, high = (float(v) for v in np.percentile(own, [2, 98]))
             parts[index] = _Part(flat // width, flat % width, low, high, histogram)
-    parent = list(range(len(clusters)))
     keys = sorted(parts)
-    for position, first in enumerate(keys):
-        for second in keys[position + 1 :]:
-            if _alike(parts[first], parts[second]) and _continued(
-                parts[first], parts[second], grid, depth, points, cells, width
-            ):
-                parent[_root(parent, second)] = _root(parent, first)
-    groups: dict[int, list[int]] = {}
-    for index in range(len(clusters)):
-        groups.setdefault(_root(parent, index), []).append(index)
-    return sorted(groups.values())
-
-
-def _root(parent: list[int], index: int) -> int:
-    while parent[index] != index:
-        parent[index] = parent[parent[index]]
-        index = parent[index]
-    return index
+    return [
+        (first, second)
+        for position, first in enumerate(keys)
+        for second in keys[position + 1 :]
+        if _alike(parts[first], parts[second])
+        and _continued(parts[first], parts[second], grid, depth, points, cells, width)
+    ]
 
 
 def _alike(first: _Part, second: _Part) -> bool:

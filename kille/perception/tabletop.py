@@ -9,13 +9,16 @@ from functools import partial
 import cv2
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.amodal import amodal_groups
+from kille.perception.amodal import amodal_pairs
 from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
+from kille.perception.slivers import sliver_pairs
 from kille.perception.stacking import stacked_parts
 
 PLANE_KEPT_FRACTION = 0.95
@@ -253,13 +256,27 @@ def grid_saliency(
 def joined_parts(
     prepared: PreparedFrame, heights: NDArray[np.floating], clusters: list[NDArray[np.intp]]
 ) -> list[list[int]]:
-    """The clusters of a prepared frame grouped into objects: the parts of one seen on either
-    side of a nearer one joined (:func:`kille.perception.amodal.amodal_groups`)."""
+    """The clusters of a prepared frame grouped into objects, in order of their first cluster:
+    the parts of one seen on either side of a nearer one joined
+    (:func:`kille.perception.amodal.amodal_pairs`), and a side face's strip cut off at a
+    grazing angle joined to its object (:func:`kille.perception.slivers.sliver_pairs`)."""
     stride = prepared.stride
     frame = prepared.frame
     depth = frame.depth[::stride, ::stride]
     rgb = frame.rgb[::stride, ::stride]
-    return amodal_groups(clusters, prepared.above, prepared.points, heights, depth, rgb)
+    grid, points = prepared.above, prepared.points
+    pairs = amodal_pairs(clusters, grid, points, heights, depth, rgb)
+    pairs += sliver_pairs(clusters, grid, points, heights)
+    if not pairs:
+        return [[index] for index in range(len(clusters))]
+    first, second = np.asarray(pairs, dtype=np.intp).T
+    ones = np.ones(len(pairs), dtype=np.int8)
+    graph = coo_matrix((ones, (first, second)), shape=(len(clusters),) * 2)
+    _, labels = connected_components(graph, directed=False)
+    groups: dict[int, list[int]] = {}
+    for index, label in enumerate(labels):
+        groups.setdefault(int(label), []).append(index)
+    return sorted(groups.values())
 
 
 def grazing_links(prepared: PreparedFrame, bridge: float) -> NDArray[np.intp]:

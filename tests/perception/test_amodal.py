@@ -1,4 +1,5 @@
-"""An object seen on either side of a nearer one is one segment; two objects behind it stay two."""
+"""An object seen on either side of a nearer one is one segment; two objects behind it stay two.
+The side face of a tall box seen edge-on stays with the box (slivers)."""
 
 from __future__ import annotations
 
@@ -96,3 +97,13 @@ def test_two_boxes_at_different_depths_behind_one_cylinder_stay_two() -> None:
     far = box("far", [0.1, 0.08, 0.08], PINK, 0.06, 1.8)
     for frame in _frames([_cylinder("cylinder", 0.0, 1.25), near, far]):
         assert _names(frame) == {"near": 1, "far": 1, "cylinder": 1}
+
+
+def test_the_side_face_of_a_tall_box_seen_edge_on_stays_with_it() -> None:
+    tall = box("tall", [0.066, 0.066, 0.237], [40, 70, 175], 0.0, 1.37)
+    tall["place"]["yaw"] = 76.0  # its right side face seen at a grazing angle: a strip apart
+    behind = {"id": "behind", "category": "thing", "shape": "cylinder", "size": [0.05, 0.05, 0.196],
+              "colour": [235, 125, 30], "texture": {"style": "plain"},
+              "place": {"x": -0.041, "y": 1.611}}  # fmt: skip
+    for frame in _frames([tall, behind]):  # the strip of the cylinder behind is not joined
+        assert _names(frame) == {"tall": 1, "behind": 1}
