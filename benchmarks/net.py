@@ -62,11 +62,11 @@ from kille.backends.base import FunctionBackend
 from kille.backends.registry import open_backend
 from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
-from kille.net.choices import Transport
+from kille.net.choices import DEPTH_ENCODINGS, Transport
 from kille.net.config import load_net_config
 from kille.net.console_client import ConsoleClient
 from kille.net.fastdds_shm import mapped_files, remove_unused
-from kille.net.frames import stamp_ns
+from kille.net.frames import depth_pixels, stamp_ns
 from kille.net.session import Received, Session, open_session
 from kille.net.topics import PERCEPTION_DETECTIONS
 
@@ -202,7 +202,12 @@ def delivered(log: Path) -> dict[int, dict[str, int]]:
 
 
 def measure(
-    frames: int, rate: float, turns: int, shared_memory: bool, transport: Transport
+    frames: int,
+    rate: float,
+    turns: int,
+    shared_memory: bool,
+    transport: Transport,
+    depth_encoding: str,
 ) -> None:
     """Run the processes, then print the frame figures, the turn figures and the hop alone."""
     rendered = prerendered_frames()
@@ -230,7 +235,7 @@ def measure(
                 open_session(config, "kille_camera") as session,
                 FunctionBackend.from_frames(rendered, loop=True) as source,
             ):
-                camera = CameraNode(session, source, rate)
+                camera = CameraNode(session, source, rate, depth_encoding=depth_encoding)
                 clock = report_frames(session, camera, frames, processes, log)
                 report_turns(session, camera, turns, rendered, clock, log)
                 for node in nodes:  # so that the camera sends its frames to the listener alone
@@ -244,7 +249,11 @@ def measure(
             if transport == "ros2":
                 peer = start_listener(PEER_LISTENER, transport, endpoint, shared_memory)
                 running.append(peer)
-                report_hop(peer, lambda: publish_with_rclpy(rendered, frames, rate), "rclpy")
+                report_hop(
+                    peer,
+                    lambda: publish_with_rclpy(rendered, frames, rate, depth_encoding),
+                    "rclpy",
+                )
         finally:
             for process in running:
                 stop(process, grace=10.0)  # a killed Zenoh process leaves its shared memory
@@ -284,7 +293,9 @@ def report_hop(
     )
 
 
-def publish_with_rclpy(rendered: list[RGBDFrame], frames: int, rate: float) -> None:
+def publish_with_rclpy(
+    rendered: list[RGBDFrame], frames: int, rate: float, depth_encoding: str
+) -> None:
     """Publish ``frames`` colour and depth images at ``rate`` with rclpy's own publisher and
     message class, the stamp taken just before each frame's first ``publish`` (from this
     process, whose glibc thresholds kille's session raised: ``kille.net.allocator``)."""
@@ -308,7 +319,7 @@ def publish_with_rclpy(rendered: list[RGBDFrame], frames: int, rate: float) -> N
             p.get_subscription_count() == 0 for p in publishers.values()
         ):
             time.sleep(0.05)
-        images = [rclpy_images(Image, frame) for frame in rendered]
+        images = [rclpy_images(Image, frame, depth_encoding) for frame in rendered]
         for index in range(frames):
             pair = images[index % len(images)]
             stamp = time.time_ns()
@@ -322,13 +333,14 @@ def publish_with_rclpy(rendered: list[RGBDFrame], frames: int, rate: float) -> N
         context.shutdown()
 
 
-def rclpy_images(image: type, frame: RGBDFrame) -> dict[str, object]:
-    """rclpy's colour (rgb8) and depth (32FC1) messages of ``frame``."""
+def rclpy_images(image: type, frame: RGBDFrame, depth_encoding: str) -> dict[str, object]:
+    """rclpy's colour (rgb8) and depth messages of ``frame``, depth as kille's camera node
+    encodes it (the same bytes)."""
     height, width = frame.shape
     messages = {}
     for name, pixels, encoding in (
         ("rgb", np.ascontiguousarray(frame.rgb), "rgb8"),
-        ("depth", np.ascontiguousarray(frame.depth, dtype="<f4"), "32FC1"),
+        ("depth", depth_pixels(frame.depth, depth_encoding), depth_encoding),
     ):
         message = image(height=height, width=width, encoding=encoding, is_bigendian=0)
         message.step = width * pixels.itemsize * (3 if name == "rgb" else 1)
@@ -503,6 +515,12 @@ def main() -> None:
         default=True,
         help="Zenoh: shared memory (the nodes' default) or TCP on loopback",
     )
+    parser.add_argument(
+        "--depth-encoding",
+        choices=DEPTH_ENCODINGS,
+        default=DEPTH_ENCODINGS[0],
+        help=f"how the camera sends depth (default {DEPTH_ENCODINGS[0]}, as kille node camera)",
+    )
     args = parser.parse_args()
     os.environ.setdefault("ROS_DOMAIN_ID", str(100 + os.getpid() % 100))
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -515,7 +533,10 @@ def main() -> None:
             print(f"transport: Zenoh, {path} on loopback")
         else:
             print("transport: ROS 2 (rclpy), the default RMW (Fast DDS unless RMW_IMPLEMENTATION)")
-        measure(args.frames, args.rate, args.turns, args.shared_memory, transport)
+        print(f"depth: {args.depth_encoding}")
+        measure(
+            args.frames, args.rate, args.turns, args.shared_memory, transport, args.depth_encoding
+        )
 
 
 if __name__ == "__main__":

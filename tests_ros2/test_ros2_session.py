@@ -58,6 +58,31 @@ def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
     )
 
 
+def test_a_publisher_sends_the_same_bytes_with_and_without_rclpys_native_publish(
+    sessions: tuple[Ros2Session, Ros2Session],
+) -> None:
+    talker, listener = sessions
+    got: list[Received] = []
+    listener.subscribe("/kille/test/raw", STRING, got.append)
+    publisher = talker.publisher("/kille/test/raw", STRING)
+    assert publisher.wait_for_subscribers(10)
+    publisher.put(WIRE.types[STRING](data="native"))
+    published: list[bytes] = []
+
+    class WithoutNative:  # an rclpy whose Publisher keeps its C++ publisher elsewhere
+        def publish(self, payload: bytes) -> None:
+            assert isinstance(payload, bytes)
+            published.append(payload)
+
+    fallback = ros2_session._Ros2Publisher(
+        talker, WithoutNative(), "/kille/test/raw", STRING, publisher.gid
+    )
+    fallback.put(WIRE.types[STRING](data="fallback"))
+    assert published == [WIRE.serialize(WIRE.types[STRING](data="fallback"), STRING)]
+    wait(lambda: got, "message")
+    assert [received.message.data for received in got] == ["native"]
+
+
 def test_subscriptions_ended_from_other_threads_leave_the_executor_running(
     sessions: tuple[Ros2Session, Ros2Session],
 ) -> None:

@@ -76,7 +76,7 @@ def frame_to_messages(
         step=width * 3,
         data=np.ascontiguousarray(frame.rgb).reshape(-1),
     )
-    pixels = _depth_pixels(frame.depth, depth_encoding)
+    pixels = depth_pixels(frame.depth, depth_encoding)
     depth = image(
         header=header(wire, stamp, frame_id),
         height=height,
@@ -89,7 +89,7 @@ def frame_to_messages(
     return FrameMessages(rgb, depth, camera_info(wire, frame, stamp, frame_id))
 
 
-def _depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.generic]:
+def depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.generic]:
     """Depth in metres (NaN for no reading) as the pixels of ``encoding``, little-endian."""
     if encoding == "32FC1":
         return np.ascontiguousarray(metres, dtype="<f4")

@@ -25,6 +25,7 @@ import sys
 import threading
 from collections.abc import Callable
 from contextlib import ExitStack
+from functools import cached_property
 from importlib import resources
 from typing import Any
 
@@ -427,5 +428,20 @@ class _Ros2Publisher(Publisher):
         return self._gid_bytes
 
     def _send(self, message: Any, attachment: Attachment) -> None:
-        payload = self._session.wire.serialize(message, self.msgtype)
-        self._declared.publish(payload)
+        self._publish_raw(self._session.wire.serialize_buffer(message, self.msgtype))
+
+    @cached_property
+    def _publish_raw(self) -> Callable[[bytearray], None]:
+        """Publish CDR bytes through rclpy's C++ ``publish_raw``, which takes the buffer as it
+        is (rclpy's ``publish`` wants ``bytes``: a copy, 0.15 ms for a 1 MB image); through
+        ``publish`` with an rclpy that keeps its C++ publisher elsewhere."""
+        declared = self._declared
+        native = getattr(getattr(declared, "_Publisher__publisher", None), "publish_raw", None)
+        if not callable(native):
+            return lambda payload: declared.publish(bytes(payload))
+
+        def publish(payload: bytearray) -> None:
+            with declared.handle:
+                native(payload)
+
+        return publish
