@@ -94,11 +94,12 @@ def depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.gener
     if encoding == "32FC1":
         return np.ascontiguousarray(metres, dtype="<f4")
     if encoding == "16UC1":
-        millimetres = np.nan_to_num(metres * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
-        result: NDArray[np.generic] = np.rint(
-            np.clip(millimetres, 0, np.iinfo(np.uint16).max)
-        ).astype("<u2")
-        return result
+        millimetres = np.multiply(metres, 1000.0, dtype=np.float32)
+        no_reading = ~np.isfinite(millimetres)
+        np.rint(millimetres, out=millimetres)
+        np.clip(millimetres, 0, np.iinfo(np.uint16).max, out=millimetres)
+        millimetres[no_reading] = 0.0
+        return millimetres.astype("<u2")
     raise WireError(f"depth encoding {encoding!r} is not one of {', '.join(DEPTH_ENCODINGS)}")
 
 
