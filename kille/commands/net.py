@@ -73,7 +73,10 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     speech.add_argument("--voice", help="speak replies on the sound device (espeak:en-us ...)")
     speech.add_argument("--say-to", type=Path, metavar="DIR", help="write replies as WAV files")
     speech.add_argument(
-        "--timeout", type=float, default=30.0, help="seconds to wait for each reply (30)"
+        "--timeout",
+        type=float,
+        default=30.0,
+        help="seconds to wait for a dialogue node, and for each reply (30)",
     )
     speech.set_defaults(handler=run_speech)
 
@@ -238,6 +241,7 @@ def run_speech(args: argparse.Namespace) -> int:
     until SIGTERM or SIGINT; without a microphone the node ends after the recordings, if any."""
     from kille.net.session import open_session
     from kille.net.speech_node import SpeechNode
+    from kille.net.topics import DIALOGUE_HEAR_NBEST
     from kille.speech.devices import Microphone
     from kille.speech.lexicon_recogniser import LexiconRecogniser
     from kille.speech.synthesis import DEFAULT_VOICE, Loudspeaker, WavFolder, voice
@@ -257,6 +261,15 @@ def run_speech(args: argparse.Namespace) -> int:
         ).start()
         node.models.recogniser(node.lexicon)
         _announce("speech", session)
+        if args.speech and not node.wait_for_dialogue(args.timeout):
+            print(
+                f"kille: speech: no dialogue node subscribed to {DIALOGUE_HEAR_NBEST.name} within"
+                f" {args.timeout:g} s: nothing said",
+                file=sys.stderr,
+                flush=True,
+            )
+            node.stop()
+            return 1
         try:
             for path in args.speech or []:
                 print(f"heard: {node.hear_file(path).text or '(nothing)'}", flush=True)

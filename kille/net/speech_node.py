@@ -13,6 +13,7 @@ import json
 import queue
 import sys
 import threading
+import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
@@ -89,6 +90,15 @@ class SpeechNode:
         )
         self._speaker.start()
         return self
+
+    def wait_for_dialogue(self, timeout: float) -> bool:
+        """Wait until a dialogue node subscribes to the words and the n-best lists (what is
+        published before is lost); whether one did within ``timeout`` seconds."""
+        assert self._words is not None and self._nbest is not None, "start() the node first"
+        deadline = time.monotonic() + timeout
+        return self._words.wait_for_subscribers(timeout) and self._nbest.wait_for_subscribers(
+            max(deadline - time.monotonic(), 0.0)
+        )
 
     def stop(self) -> None:
         """Stop speaking (after the replies already heard)."""

@@ -74,6 +74,20 @@ def test_spoken_utterance_through_speech_and_dialogue_nodes(bus: InProcessBus) -
         dialogue.stop()
 
 
+def test_the_speech_node_waits_for_a_dialogue_node_to_listen() -> None:
+    bus = InProcessBus()
+    speech = SpeechNode(InProcessSession(bus, "speech")).start()
+    try:
+        assert not speech.wait_for_dialogue(0.05)  # nobody subscribed: words would be lost
+        dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
+        try:
+            assert speech.wait_for_dialogue(5.0)
+        finally:
+            dialogue.stop()
+    finally:
+        speech.stop()
+
+
 def test_revokes_and_nbest_on_the_wire(bus: InProcessBus) -> None:
     turns = turns_on(bus)
     dialogue = DialogueNode(InProcessSession(bus, "dialogue")).start()
