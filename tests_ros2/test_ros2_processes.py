@@ -29,7 +29,7 @@ from vision_msgs.msg import Detection3DArray
 
 from kille.net.console_client import ConsoleClient
 from kille.net.fastdds_shm import mapped_files, remove_unused
-from kille.net.ros2_session import Ros2Session
+from kille.net.ros2_session import FASTDDS_PROFILE, Ros2Session
 from kille.net.wire import SENSOR_QOS, WireFormat
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,10 +50,15 @@ class Processes:
         self.ready: dict[str, threading.Event] = {}
         self.lines: dict[str, list[str]] = {}
 
-    def start(self, name: str, *command: str) -> None:
+    def start(self, name: str, *command: str, env: dict[str, str] | None = None) -> None:
         log = (self.logs / f"{name}.log").open("a")
         process = subprocess.Popen(
-            list(command), stdout=subprocess.PIPE, stderr=log, text=True, cwd=ROOT
+            list(command),
+            stdout=subprocess.PIPE,
+            stderr=log,
+            text=True,
+            cwd=ROOT,
+            env={**os.environ, **(env or {})},
         )
         self.running[name] = process
         self.ready[name] = threading.Event()
@@ -63,6 +68,13 @@ class Processes:
 
     def kille(self, name: str, *arguments: str) -> None:
         self.start(name, *KILLE, *arguments)
+
+    def rclpy_camera(self) -> None:
+        """The rclpy camera driver at 10 Hz, on kille's Fast DDS profile as docs/distributed.md
+        ("Camera drivers") says a driver should be: on Fast DDS's defaults its 640x480 frames
+        travel in fragments, and on a loaded machine most of them are lost."""
+        profile = {"FASTRTPS_DEFAULT_PROFILES_FILE": str(FASTDDS_PROFILE)}
+        self.start("camera", sys.executable, "-m", "tests_ros2.rclpy_camera", "10", env=profile)
 
     def wait_ready(self, *names: str) -> None:
         for name in names:
@@ -185,7 +197,7 @@ def test_rclpy_nodes_work_with_kille_on_ros2(
 ) -> None:
     """An rclpy camera feeds kille's perception; rclpy commands teach it; an rclpy listener
     reads the dialogue node's replies to utterances rclpy publishes."""
-    processes.start("camera", sys.executable, "-m", "tests_ros2.rclpy_camera", "10")
+    processes.rclpy_camera()
     processes.start("listener", sys.executable, "-m", "tests_ros2.rclpy_listener", "/kille/say")
     memory = str(tmp_path / "memory")
     processes.kille("perception", "node", "perception", *ROS2, "--memory", memory, "--scans", "3")
@@ -273,7 +285,7 @@ def test_the_speech_node_speaks_to_the_dialogue_on_ros2(
     for name, text in (("cup", "This is a cup."), ("what", "What is this?")):
         recordings.append(str(tmp_path / f"{name}.wav"))
         write_wav(recordings[-1], cached_speech("festival:kal_diphone", text))
-    processes.start("camera", sys.executable, "-m", "tests_ros2.rclpy_camera", "10")
+    processes.rclpy_camera()
     processes.start("listener", sys.executable, "-m", "tests_ros2.rclpy_listener", "/kille/say")
     memory = str(tmp_path / "memory")
     processes.kille("perception", "node", "perception", *ROS2, "--memory", memory, "--scans", "3")

@@ -10,6 +10,7 @@ can feed kille's perception.
 from __future__ import annotations
 
 import threading
+from collections import Counter
 from dataclasses import dataclass
 from typing import Any
 
@@ -181,26 +182,43 @@ PENDING_STAMPS = 8
 """Stamps with incomplete colour/depth/info triples kept while waiting for the rest."""
 
 
+PART_NAMES = {"rgb": "colour", "depth": "depth", "camera_info": "camera-info"}
+"""What a frame's parts are called in messages to the user."""
+
+
 class FramePairer:
-    """Joins colour, depth and camera-info messages of one stamp into a frame."""
+    """Joins colour, depth and camera-info messages of one stamp into a frame, and counts what
+    arrived (:attr:`counts`: messages by part, ``whole`` frames, ``incomplete`` stamps given up
+    with a part missing), so that a camera whose large messages are lost on the way can be told
+    from one that sends nothing."""
 
     def __init__(self) -> None:
         self._parts: dict[int, dict[str, Any]] = {}
         self._lock = threading.Lock()
+        self.counts: Counter[str] = Counter(dict.fromkeys([*PART_NAMES, "whole", "incomplete"], 0))
 
     def add(self, part: str, message: Any) -> RGBDFrame | None:
         """Add ``message`` as ``part`` (``rgb``, ``depth`` or ``camera_info``); returns the
         frame once its three parts are in."""
         stamp = stamp_ns(message)
         with self._lock:
+            self.counts[part] += 1
             parts = self._parts.setdefault(stamp, {})
             parts[part] = message
             if len(parts) < 3:
                 self._drop_oldest()
                 return None
             del self._parts[stamp]
+            self.counts["whole"] += 1
         return messages_to_frame(FrameMessages(parts["rgb"], parts["depth"], parts["camera_info"]))
 
     def _drop_oldest(self) -> None:
         while len(self._parts) > PENDING_STAMPS:
             del self._parts[min(self._parts)]
+            self.counts["incomplete"] += 1
+
+
+def describe_arrivals(counts: Counter[str]) -> str:
+    """The messages of ``counts`` (of :class:`FramePairer`, or a difference of two) in words."""
+    colour, depth, info = (f"{counts[part]} {name}" for part, name in PART_NAMES.items())
+    return f"{colour}, {depth} and {info} messages"

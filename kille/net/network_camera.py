@@ -10,12 +10,13 @@ turns, instead of 65 MB/s of frames it would not look at.
 from __future__ import annotations
 
 import threading
+from collections import Counter
 from collections.abc import Callable
 
 from kille.backends.base import LIVE, Backend
 from kille.errors import BackendError
 from kille.frame import RGBDFrame
-from kille.net.frames import FramePairer
+from kille.net.frames import FramePairer, describe_arrivals
 from kille.net.session import Received, Session, Subscription
 from kille.net.topics import CAMERA_DEPTH, CAMERA_INFO_TOPIC, CAMERA_RGB
 
@@ -76,17 +77,29 @@ class NetworkCamera(Backend):
             self._stop_timer()
             try:
                 self._subscribe()
+                before = Counter(self._pairer.counts)
                 if not self._arrived.wait_for(lambda: self._fresh, timeout=self.timeout):
-                    raise BackendError(
-                        f"no camera frame on {CAMERA_RGB.name} within {self.timeout:g} s:"
-                        " is a camera node running and connected?"
-                    )
+                    raise BackendError(self._no_frame(Counter(self._pairer.counts) - before))
                 self._fresh = False
                 assert self._newest is not None
                 return self._newest
             finally:
                 self._readers -= 1
                 self._start_timer()
+
+    def _no_frame(self, arrived: Counter[str]) -> str:
+        """Why a read found no frame, from what ``arrived`` while it waited."""
+        if not +arrived:
+            return (
+                f"no camera frame on {CAMERA_RGB.name} within {self.timeout:g} s:"
+                " is a camera node running and connected?"
+            )
+        return (
+            f"no whole camera frame within {self.timeout:g} s, though"
+            f" {describe_arrivals(arrived)} arrived (a frame needs the three of one stamp):"
+            " the camera's large messages are lost on the way (a ROS 2 camera driver on"
+            ' Fast DDS defaults? See "Camera drivers" in docs/distributed.md)'
+        )
 
     def _subscribe(self) -> None:
         """Subscribe to the camera topics unless subscribed (lock held)."""

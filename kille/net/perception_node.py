@@ -14,8 +14,10 @@ from __future__ import annotations
 import itertools
 import json
 import queue
+import sys
 import threading
-from collections import OrderedDict, deque
+import time
+from collections import Counter, OrderedDict, deque
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -27,7 +29,7 @@ from kille.agent.grounding import Grounder, rules_reply
 from kille.errors import CommandError, KilleError, PerceptionError
 from kille.frame import RGBDFrame
 from kille.net.detections import detections_message, recognition_message
-from kille.net.frames import FramePairer, frame_stamp
+from kille.net.frames import FramePairer, describe_arrivals, frame_stamp
 from kille.net.noun_ranking import segment_from_arguments
 from kille.net.perception_commands import (
     LEARNING_COMMANDS,
@@ -64,6 +66,8 @@ FRAME_WAIT = 2.0
 """Seconds a command waits for fresh camera frames before it makes do with the frames kept."""
 RECENT_FRAMES = 30
 """Frames kept by stamp for ``rank`` commands (a second at 30 Hz)."""
+INCOMPLETE_REPORT = 10.0
+"""Seconds at least between two reports of frames that arrived with a part missing."""
 
 
 class PerceptionNode:
@@ -97,6 +101,8 @@ class PerceptionNode:
         self._nouns = LearnedNouns(self.perception)
         self._searches = SearchManager(learned=self._nouns)
         self._pairer = FramePairer()
+        self._reported: Counter[str] = Counter(self._pairer.counts)
+        self._report_due = 0.0
         self._frames_arrived = threading.Condition()
         self._frames_added = 0
         self._newest = threading.Condition()
@@ -165,8 +171,32 @@ class PerceptionNode:
             frame = self._pairer.add(part, received.message)
             if frame is not None:
                 self._add_frame(frame)
+            elif self._pairer.counts["incomplete"] > self._reported["incomplete"]:
+                self._report_incomplete()
 
         return add
+
+    def _report_incomplete(self) -> None:
+        """Say on stderr, every :data:`INCOMPLETE_REPORT` seconds at most, how many frames
+        arrived with a part missing since the last report (a camera whose large messages are
+        lost on the way)."""
+        now = time.monotonic()
+        if now < self._report_due:
+            return
+        counts = Counter(self._pairer.counts)
+        since, self._reported, self._report_due = (
+            counts - self._reported,
+            counts,
+            now + INCOMPLETE_REPORT,
+        )
+        print(
+            f"kille: perception: camera frames {since['whole']} whole, {since['incomplete']}"
+            f" incomplete, from {describe_arrivals(since)} (a frame needs the three of one"
+            ' stamp; a ROS 2 camera driver on Fast DDS defaults? See "Camera drivers" in'
+            " docs/distributed.md)",
+            file=sys.stderr,
+            flush=True,
+        )
 
     def _add_frame(self, frame: RGBDFrame) -> None:
         with self._frames_arrived:

@@ -27,6 +27,7 @@ from collections.abc import Callable
 from contextlib import ExitStack
 from functools import cached_property
 from importlib import resources
+from pathlib import Path
 from typing import Any
 
 import rclpy
@@ -46,6 +47,9 @@ from kille.net.wire import COMMAND_QOS, GID_SIZE, Attachment, QoS, WireFormat
 DISCOVERY_RANGE = "ROS_AUTOMATIC_DISCOVERY_RANGE"
 PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")
 FAST_DDS = ("", "rmw_fastrtps_cpp")
+FASTDDS_PROFILE = Path(str(resources.files("kille.net") / "fastdds_large_data.xml"))
+"""kille's Fast DDS profile (shared memory with 64 MB segments): what its nodes use, and what
+a ROS 2 camera driver on Fast DDS should be given (docs/distributed.md, "Camera drivers")."""
 STOP_WAIT = 5.0
 """Seconds a closing session waits for each of its threads to stop."""
 
@@ -85,8 +89,7 @@ def _default_environment() -> None:
         os.environ.setdefault(DISCOVERY_RANGE, "LOCALHOST")
     fast_dds = os.environ.get("RMW_IMPLEMENTATION", "") in FAST_DDS
     if fast_dds and not any(os.environ.get(name) for name in PROFILE_VARIABLES):
-        profile = resources.files("kille.net") / "fastdds_large_data.xml"
-        os.environ["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profile)  # what Fast DDS 2.x reads
+        os.environ["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(FASTDDS_PROFILE)  # Fast DDS 2.x's
 
 
 def _gid(data: Any) -> bytes:

@@ -3,7 +3,9 @@ node, replies on /kille/say, nouns from perception's labels in the lexicon."""
 
 from __future__ import annotations
 
+import itertools
 import json
+import re
 import threading
 import time
 from collections.abc import Iterator
@@ -19,12 +21,14 @@ from kille.frame import RGBDFrame
 from kille.net.camera_node import CameraNode
 from kille.net.console_client import ConsoleClient
 from kille.net.dialogue_node import DialogueNode
+from kille.net.frames import frame_to_messages
 from kille.net.network_camera import NetworkCamera
 from kille.net.perception_commands import decode_facts, encode_facts
 from kille.net.perception_node import PerceptionNode
 from kille.net.remote_actions import RemoteActions
 from kille.net.session import InProcessBus, InProcessSession
 from kille.net.topics import (
+    CAMERA_INFO_TOPIC,
     CAMERA_RGB,
     DIALOGUE_FEEDBACK,
     DIALOGUE_SAY,
@@ -159,6 +163,41 @@ def test_network_camera_without_a_camera_says_so() -> None:
         with pytest.raises(BackendError, match="is a camera node running"):
             camera.read()
         assert camera.subscribed
+
+
+def test_network_camera_whose_frames_arrive_incomplete_says_so(cup_frames: list[RGBDFrame]) -> None:
+    """Colour and camera info arrive, depth never (large messages lost on the way): the read
+    says what arrived instead of asking whether a camera runs."""
+    bus = InProcessBus()
+    session = InProcessSession(bus, "camera")
+    rgb, info = (
+        session.publisher(t.name, t.msgtype, t.qos) for t in (CAMERA_RGB, CAMERA_INFO_TOPIC)
+    )
+    done = threading.Event()
+
+    def publish() -> None:
+        for stamp in itertools.count(1):
+            if done.is_set():
+                return
+            messages = frame_to_messages(session.wire, cup_frames[0], stamp)
+            rgb.put(messages.rgb)
+            info.put(messages.camera_info)
+            time.sleep(0.01)
+
+    publisher = threading.Thread(target=publish)
+    publisher.start()
+    try:
+        with NetworkCamera(InProcessSession(bus, "dialogue"), timeout=1.0) as camera:
+            with pytest.raises(BackendError, match="no whole camera frame within 1 s") as raised:
+                camera.read()
+    finally:
+        done.set()
+        publisher.join()
+    assert re.search(
+        r"though [1-9]\d* colour, 0 depth and [1-9]\d* camera-info messages arrived",
+        str(raised.value),
+    )
+    assert "Camera drivers" in str(raised.value)
 
 
 def test_words_one_by_one_make_the_same_turn_as_the_whole_utterance(

@@ -20,8 +20,10 @@ from kille.frame import Intrinsics, RGBDFrame
 from kille.net import perception_node
 from kille.net.camera_node import CameraNode
 from kille.net.frames import (
+    PENDING_STAMPS,
     FrameMessages,
     FramePairer,
+    describe_arrivals,
     frame_stamp,
     frame_to_messages,
     messages_to_frame,
@@ -31,6 +33,7 @@ from kille.net.perception_commands import PerceptionCommand
 from kille.net.perception_node import PerceptionNode
 from kille.net.session import InProcessBus, InProcessSession, Received
 from kille.net.topics import (
+    CAMERA_INFO_TOPIC,
     CAMERA_RGB,
     PERCEPTION_COMMAND,
     PERCEPTION_DETECTIONS,
@@ -121,6 +124,19 @@ def test_pairer_joins_three_parts_of_one_stamp() -> None:
     assert frame is not None and frame.timestamp == pytest.approx(1e-9)
 
 
+def test_pairer_counts_what_arrived() -> None:
+    pairer = FramePairer()
+    for stamp in range(1, 11):  # colour and camera info of ten frames, depth of the last only
+        messages = frame_to_messages(WIRE, small_frame(), stamp, "cam")
+        pairer.add("rgb", messages.rgb)
+        pairer.add("camera_info", messages.camera_info)
+    assert pairer.add("depth", messages.depth) is not None
+    counts = pairer.counts
+    assert (counts["rgb"], counts["depth"], counts["camera_info"]) == (10, 1, 10)
+    assert counts["whole"] == 1 and counts["incomplete"] == 10 - PENDING_STAMPS  # 1 and 2
+    assert describe_arrivals(counts) == "10 colour, 1 depth and 10 camera-info messages"
+
+
 def test_commands_are_checked() -> None:
     command = PerceptionCommand.from_json('{"id": 3, "command": "learn", "label": " cup "}')
     assert command == PerceptionCommand("learn", {"label": "cup"}, "3")
@@ -183,6 +199,29 @@ def camera(bus: InProcessBus, cup_frames: list[RGBDFrame]) -> Iterator[CameraNod
 
 def start_perception(bus: InProcessBus, memory: Path) -> PerceptionNode:
     return PerceptionNode(InProcessSession(bus, "perception"), memory, scans=3).start()
+
+
+def test_perception_says_when_frames_arrive_incomplete(
+    bus: InProcessBus, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    node = start_perception(bus, tmp_path / "memory")
+    camera = InProcessSession(bus, "camera")
+    rgb, info = (
+        camera.publisher(t.name, t.msgtype, t.qos) for t in (CAMERA_RGB, CAMERA_INFO_TOPIC)
+    )
+    try:
+        for stamp in range(1, 31):  # depth lost on the way
+            messages = frame_to_messages(WIRE, small_frame(), stamp, "cam")
+            rgb.put(messages.rgb)
+            info.put(messages.camera_info)
+    finally:
+        node.stop()
+    reports = [line for line in capsys.readouterr().err.splitlines() if "perception:" in line]
+    assert reports == [  # the first stamp given up, and no more within INCOMPLETE_REPORT
+        "kille: perception: camera frames 0 whole, 1 incomplete, from 9 colour, 0 depth and"
+        " 8 camera-info messages (a frame needs the three of one stamp; a ROS 2 camera driver"
+        ' on Fast DDS defaults? See "Camera drivers" in docs/distributed.md)'
+    ]
 
 
 def test_learn_then_recognise_over_topics(
