@@ -10,6 +10,7 @@ can feed kille's perception.
 from __future__ import annotations
 
 import threading
+from collections import Counter
 from dataclasses import dataclass
 from typing import Any
 
@@ -76,7 +77,7 @@ def frame_to_messages(
         step=width * 3,
         data=np.ascontiguousarray(frame.rgb).reshape(-1),
     )
-    pixels = _depth_pixels(frame.depth, depth_encoding)
+    pixels = depth_pixels(frame.depth, depth_encoding)
     depth = image(
         header=header(wire, stamp, frame_id),
         height=height,
@@ -89,16 +90,17 @@ def frame_to_messages(
     return FrameMessages(rgb, depth, camera_info(wire, frame, stamp, frame_id))
 
 
-def _depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.generic]:
+def depth_pixels(metres: NDArray[np.float32], encoding: str) -> NDArray[np.generic]:
     """Depth in metres (NaN for no reading) as the pixels of ``encoding``, little-endian."""
     if encoding == "32FC1":
         return np.ascontiguousarray(metres, dtype="<f4")
     if encoding == "16UC1":
-        millimetres = np.nan_to_num(metres * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
-        result: NDArray[np.generic] = np.rint(
-            np.clip(millimetres, 0, np.iinfo(np.uint16).max)
-        ).astype("<u2")
-        return result
+        millimetres = np.multiply(metres, 1000.0, dtype=np.float32)
+        no_reading = ~np.isfinite(millimetres)
+        np.rint(millimetres, out=millimetres)
+        np.clip(millimetres, 0, np.iinfo(np.uint16).max, out=millimetres)
+        millimetres[no_reading] = 0.0
+        return millimetres.astype("<u2")
     raise WireError(f"depth encoding {encoding!r} is not one of {', '.join(DEPTH_ENCODINGS)}")
 
 
@@ -180,26 +182,43 @@ PENDING_STAMPS = 8
 """Stamps with incomplete colour/depth/info triples kept while waiting for the rest."""
 
 
+PART_NAMES = {"rgb": "colour", "depth": "depth", "camera_info": "camera-info"}
+"""What a frame's parts are called in messages to the user."""
+
+
 class FramePairer:
-    """Joins colour, depth and camera-info messages of one stamp into a frame."""
+    """Joins colour, depth and camera-info messages of one stamp into a frame, and counts what
+    arrived (:attr:`counts`: messages by part, ``whole`` frames, ``incomplete`` stamps given up
+    with a part missing), so that a camera whose large messages are lost on the way can be told
+    from one that sends nothing."""
 
     def __init__(self) -> None:
         self._parts: dict[int, dict[str, Any]] = {}
         self._lock = threading.Lock()
+        self.counts: Counter[str] = Counter(dict.fromkeys([*PART_NAMES, "whole", "incomplete"], 0))
 
     def add(self, part: str, message: Any) -> RGBDFrame | None:
         """Add ``message`` as ``part`` (``rgb``, ``depth`` or ``camera_info``); returns the
         frame once its three parts are in."""
         stamp = stamp_ns(message)
         with self._lock:
+            self.counts[part] += 1
             parts = self._parts.setdefault(stamp, {})
             parts[part] = message
             if len(parts) < 3:
                 self._drop_oldest()
                 return None
             del self._parts[stamp]
+            self.counts["whole"] += 1
         return messages_to_frame(FrameMessages(parts["rgb"], parts["depth"], parts["camera_info"]))
 
     def _drop_oldest(self) -> None:
         while len(self._parts) > PENDING_STAMPS:
             del self._parts[min(self._parts)]
+            self.counts["incomplete"] += 1
+
+
+def describe_arrivals(counts: Counter[str]) -> str:
+    """The messages of ``counts`` (of :class:`FramePairer`, or a difference of two) in words."""
+    colour, depth, info = (f"{counts[part]} {name}" for part, name in PART_NAMES.items())
+    return f"{colour}, {depth} and {info} messages"
