@@ -8,8 +8,9 @@ point nearer to the camera than both (the occluder: no cell of the table or of a
 shows through; cells without a depth reading are left out), and their surfaces continue each
 other behind it: they stand on the support at the same height and reach the same top (within
 :data:`HEIGHT_TOLERANCE`), share colours (the histograms of their pixels' hues, which shading
-leaves about alone, overlap by at least :data:`LEAST_COMMON_COLOUR`: a label or print on one
-side leaves some of the body's colour in view), and on each shared row
+leaves about alone, each sector counted with its neighbours, overlap by at least
+:data:`LEAST_COMMON_COLOUR`: a label or print on one side leaves some of the body's colour in
+view), and on each shared row
 the lines of depth against position at their facing edges meet across the gap within
 :data:`DEPTH_TOLERANCE` (one plane continued, or two faces of a box meeting at a corner behind
 the occluder). Two objects side by side behind an occluder with table visible between
@@ -107,7 +108,7 @@ def _alike(first: _Part, second: _Part) -> bool:
     return (
         abs(first.bottom - second.bottom) <= HEIGHT_TOLERANCE
         and abs(first.top - second.top) <= HEIGHT_TOLERANCE
-        and float(np.minimum(first.colours, second.colours).sum()) >= LEAST_COMMON_COLOUR
+        and _common_colour(first.colours, second.colours) >= LEAST_COMMON_COLOUR
         and first.rows.min() <= second.rows.max()
         and second.rows.min() <= first.rows.max()
     )
@@ -122,6 +123,21 @@ def hue_bins(rgb: NDArray[np.uint8]) -> NDArray[np.intp]:
     sector = np.floor((np.arctan2(up, across) % (2 * np.pi)) / (2 * np.pi) * HUE_BINS)
     neutral = np.hypot(across, up) < NEUTRAL
     return np.where(neutral, HUE_BINS, np.minimum(sector, HUE_BINS - 1)).astype(np.intp)
+
+
+def _common_colour(first: NDArray[np.float64], second: NDArray[np.float64]) -> float:
+    """The overlap of two colour histograms, each hue sector counted with its neighbours (a
+    hue near a sector's edge falls on either side of it in light and shade)."""
+    spread = [_spread_hues(histogram) for histogram in (first, second)]
+    return float(np.minimum(*spread).sum()) / 3.0
+
+
+def _spread_hues(histogram: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The histogram with each hue sector's count added to both neighbours' (the neutral bin
+    tripled, so every bin weighs alike)."""
+    hues = histogram[:HUE_BINS]
+    spread = hues + np.roll(hues, 1) + np.roll(hues, -1)
+    return np.append(spread, 3.0 * histogram[HUE_BINS])
 
 
 def _continued(
