@@ -4,8 +4,8 @@ This is the hook of incremental visual search (Schlangen et al.'s modification o
 clustering): rather than thresholding a saliency map, points are visited in order of decreasing
 saliency, the cluster around the most salient unvisited point is grown greedily and handed out at
 once, then the next. A consumer can stop after the first cluster it likes; the salient objects
-come out first (with a ``join``, every cluster is grown before the first is handed out: joining
-needs them all; only the order is the saliency's).
+come out first (with a ``join``, every cluster is grown and joined when the first that may be
+joined is reached: joining needs them all).
 
 :class:`ClusterGrowth` keeps the clusters grown on one point set, so the searches of one frame,
 each visiting the points in the order of its own saliency, grow each cluster once between them
@@ -45,8 +45,12 @@ class ClusterGrowth:
         join: Optionally groups the clusters (all grown, split, in the order grown) into
             objects, each group the indices of the clusters joined into one (the table-top
             segmenter joins the parts of an object seen on either side of a nearer one,
-            :mod:`kille.perception.amodal`). With it, every cluster is grown before the first
-            is handed out.
+            :mod:`kille.perception.amodal`, and slivers, :mod:`kille.perception.slivers`).
+        may_join: With ``join``: whether a grown cluster may be part of a joined object. The
+            first time one is reached, every cluster is grown and ``join`` applied before it is
+            handed out; clusters that may not are handed out as they are grown, so a search
+            reaching its target first still grows little else. A cluster handed out is never
+            joined afterwards (``may_join`` must hold for every cluster ``join`` would join).
     """
 
     def __init__(
@@ -57,6 +61,7 @@ class ClusterGrowth:
         links: NDArray[np.intp] | None = None,
         split: Callable[[NDArray[np.intp]], list[NDArray[np.intp]]] | None = None,
         join: Callable[[list[NDArray[np.intp]]], list[list[int]]] | None = None,
+        may_join: Callable[[NDArray[np.intp]], bool] | None = None,
     ) -> None:
         self._points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         self.radius = radius
@@ -65,6 +70,7 @@ class ClusterGrowth:
         self._linked = _link_matrix(links, len(self._points))
         self._split = split
         self._join = join
+        self._may_join = may_join
         self._joined = join is None
         self._visited = np.zeros(len(self._points), dtype=bool)
         self._label = np.full(len(self._points), -1, dtype=np.intp)
@@ -79,8 +85,6 @@ class ClusterGrowth:
         Raises:
             PerceptionError: ``saliency`` does not have one value per point.
         """
-        if not self._joined:
-            self._grow_and_join()
         handed: set[int] = set()
         for seed in _seed_order(len(self._points), saliency):
             label = int(self._label[seed])
@@ -88,6 +92,11 @@ class ClusterGrowth:
                 continue
             if label < 0:
                 label = self._grown(int(seed))
+            if not self._joined and self._joinable(label):
+                self._grow_and_join()
+                label = int(self._label[seed])
+                if label in handed:
+                    continue
             handed.add(label)
             if len(self._members[label]) >= self.min_size:
                 yield label
@@ -96,19 +105,27 @@ class ClusterGrowth:
         """The cluster's points: a sorted array of indices into the points."""
         return self._members[label]
 
+    def _joinable(self, label: int) -> bool:
+        return self._may_join is None or self._may_join(self._members[label])
+
     def _grow_and_join(self) -> None:
-        """Every cluster grown, then the groups of ``join`` made one cluster each."""
+        """Every cluster grown, then each group of ``join`` made one cluster, under the label of
+        its first (the others left empty; the labels of clusters not joined stay)."""
         for seed in range(len(self._points)):
             if self._label[seed] < 0:
                 self._grown(seed)
         with self._lock:
             if self._joined or self._join is None:
                 return
-            groups = self._join(self._members)
-            members = [np.sort(np.concatenate([self._members[i] for i in g])) for g in groups]
-            for label, part in enumerate(members):
-                self._label[part] = label
-            self._members = members
+            for group in self._join(self._members):
+                if len(group) < 2:
+                    continue
+                first = min(group)
+                joined = np.sort(np.concatenate([self._members[i] for i in group]))
+                self._label[joined] = first
+                for other in group:
+                    self._members[other] = np.zeros(0, dtype=np.intp)
+                self._members[first] = joined
             self._joined = True
 
     def _grown(self, seed: int) -> int:

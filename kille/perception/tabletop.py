@@ -27,6 +27,9 @@ GRAZING_HEIGHT = 0.008
 """Metres of height difference within which two grid rows are one horizontal surface."""
 GRAZING_BRIDGE = 3.0
 """Such rows are linked up to this many clustering radii apart."""
+JOIN_REACH = 3
+"""Grid cells beside a cluster's edges looked at for a point of something else (see
+:func:`may_be_joined`)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -178,6 +181,7 @@ class TabletopSegmenter:
             links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
             split=partial(stacked_parts, heights=heights, min_points=self.min_points),
             join=partial(joined_parts, prepared, heights),
+            may_join=partial(may_be_joined, prepared),
         )
 
     def segment_of(
@@ -277,6 +281,27 @@ def joined_parts(
     for index, label in enumerate(labels):
         groups.setdefault(int(label), []).append(index)
     return sorted(groups.values())
+
+
+def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
+    """Whether another point above the support lies within :data:`JOIN_REACH` grid cells of
+    the cluster's left or right edge on one of its rows (an occluder, or the object a sliver
+    belongs to): else it is no part of an amodal or sliver join (:func:`joined_parts`)."""
+    above = prepared.above
+    width = above.shape[1]
+    cells = np.flatnonzero(above)[cluster]
+    rows, columns = cells // width, cells % width
+    order = np.lexsort((columns, rows))
+    rows, columns = rows[order], columns[order]
+    starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+    ends = np.r_[starts[1:], len(rows)] - 1
+    padded = np.pad(above, ((0, 0), (JOIN_REACH, JOIN_REACH)))
+    for step in range(1, JOIN_REACH + 1):
+        right = padded[rows[ends], columns[ends] + JOIN_REACH + step]
+        left = padded[rows[starts], columns[starts] + JOIN_REACH - step]
+        if right.any() or left.any():
+            return True
+    return False
 
 
 def grazing_links(prepared: PreparedFrame, bridge: float) -> NDArray[np.intp]:
