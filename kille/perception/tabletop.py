@@ -14,11 +14,11 @@ from scipy.sparse.csgraph import connected_components
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.amodal import amodal_pairs
+from kille.perception.amodal import NEARER, amodal_pairs
 from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
-from kille.perception.slivers import sliver_pairs
+from kille.perception.slivers import BRIDGE, sliver_pairs
 from kille.perception.stacking import stacked_parts
 
 PLANE_KEPT_FRACTION = 0.95
@@ -28,8 +28,7 @@ GRAZING_HEIGHT = 0.008
 GRAZING_BRIDGE = 3.0
 """Such rows are linked up to this many clustering radii apart."""
 JOIN_REACH = 3
-"""Grid cells beside a cluster's edges looked at for a point of something else (see
-:func:`may_be_joined`)."""
+"""Grid cells beside a cluster's edges looked at for an occluder (see :func:`may_be_joined`)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -284,23 +283,33 @@ def joined_parts(
 
 
 def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
-    """Whether another point above the support lies within :data:`JOIN_REACH` grid cells of
-    the cluster's left or right edge on one of its rows (an occluder, or the object a sliver
-    belongs to): else it is no part of an amodal or sliver join (:func:`joined_parts`)."""
+    """Whether the cluster may be part of an amodal or sliver join (:func:`joined_parts`):
+    within :data:`JOIN_REACH` grid cells of its left or right edge on one of its rows lies a
+    point nearer to the camera than the edge (by :data:`~kille.perception.amodal.NEARER`: an
+    occluder), or in the very next cell a point of something else at most
+    :data:`~kille.perception.slivers.BRIDGE` from it (a sliver and its object)."""
     above = prepared.above
     width = above.shape[1]
+    index = np.full(above.shape, -1, dtype=np.intp)
+    index[above] = np.arange(len(prepared.points))
     cells = np.flatnonzero(above)[cluster]
     rows, columns = cells // width, cells % width
     order = np.lexsort((columns, rows))
     rows, columns = rows[order], columns[order]
     starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
     ends = np.r_[starts[1:], len(rows)] - 1
-    padded = np.pad(above, ((0, 0), (JOIN_REACH, JOIN_REACH)))
-    for step in range(1, JOIN_REACH + 1):
-        right = padded[rows[ends], columns[ends] + JOIN_REACH + step]
-        left = padded[rows[starts], columns[starts] + JOIN_REACH - step]
-        if right.any() or left.any():
-            return True
+    padded = np.pad(index, ((0, 0), (JOIN_REACH, JOIN_REACH)), constant_values=-1)
+    points = prepared.points
+    for edges, direction in ((ends, 1), (starts, -1)):
+        own = points[padded[rows[edges], columns[edges] + JOIN_REACH]]
+        for step in range(1, JOIN_REACH + 1):
+            beside = padded[rows[edges], columns[edges] + JOIN_REACH + direction * step]
+            found = beside >= 0
+            near = points[beside[found]]
+            if np.any(near[:, 2] < own[found, 2] - NEARER):
+                return True
+            if step == 1 and np.any(np.linalg.norm(near - own[found], axis=1) <= BRIDGE):
+                return True
     return False
 
 
