@@ -85,7 +85,8 @@ def amodal_pairs(
     """
     cells = np.flatnonzero(grid)
     width = grid.shape[1]
-    bins = hue_bins(rgb.reshape(-1, 3))
+    bins = np.zeros(grid.size, dtype=np.intp)
+    bins[cells] = hue_bins(rgb.reshape(-1, 3)[cells])
     parts: dict[int, _Part] = {}
     for index, cluster in enumerate(clusters):
         if len(cluster) >= LEAST_POINTS:

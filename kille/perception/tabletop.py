@@ -14,7 +14,7 @@ from scipy.sparse.csgraph import connected_components
 
 from kille.errors import PerceptionError
 from kille.frame import RGBDFrame
-from kille.perception.amodal import NEARER, amodal_pairs
+from kille.perception.amodal import LEAST_ROWS, NEARER, amodal_pairs
 from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.segment import SegmentedObject, segment_from_mask
@@ -287,7 +287,8 @@ def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
     within :data:`JOIN_REACH` grid cells of its left or right edge on one of its rows lies a
     point nearer to the camera than the edge (by :data:`~kille.perception.amodal.NEARER`: an
     occluder), or in the very next cell a point of something else at most
-    :data:`~kille.perception.slivers.BRIDGE` from it (a sliver and its object)."""
+    :data:`~kille.perception.slivers.BRIDGE` from it (a sliver and its object), on at least
+    :data:`~kille.perception.amodal.LEAST_ROWS` rows on one side."""
     above = prepared.above
     width = above.shape[1]
     index = np.full(above.shape, -1, dtype=np.intp)
@@ -302,14 +303,16 @@ def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
     points = prepared.points
     for edges, direction in ((ends, 1), (starts, -1)):
         own = points[padded[rows[edges], columns[edges] + JOIN_REACH]]
+        marked = np.zeros(len(edges), dtype=bool)
         for step in range(1, JOIN_REACH + 1):
             beside = padded[rows[edges], columns[edges] + JOIN_REACH + direction * step]
             found = beside >= 0
-            near = points[beside[found]]
-            if np.any(near[:, 2] < own[found, 2] - NEARER):
-                return True
-            if step == 1 and np.any(np.linalg.norm(near - own[found], axis=1) <= BRIDGE):
-                return True
+            near = points[np.where(found, beside, 0)]
+            nearer = found & (near[:, 2] < own[:, 2] - NEARER)
+            close = found & (np.linalg.norm(near - own, axis=1) <= BRIDGE) & (step == 1)
+            marked |= nearer | close
+        if np.count_nonzero(marked) >= LEAST_ROWS:
+            return True
     return False
 
 
