@@ -4,8 +4,8 @@ This is the hook of incremental visual search (Schlangen et al.'s modification o
 clustering): rather than thresholding a saliency map, points are visited in order of decreasing
 saliency, the cluster around the most salient unvisited point is grown greedily and handed out at
 once, then the next. A consumer can stop after the first cluster it likes; the salient objects
-come out first (with a ``join``, every cluster is grown and joined when the first that may be
-joined is reached: joining needs them all).
+come out first (with a ``join``, a cluster that may be joined is joined before it is handed
+out, with the clusters within its ``join_reach`` grown for it: the rest stay ungrown).
 
 :class:`ClusterGrowth` keeps the clusters grown on one point set, so the searches of one frame,
 each visiting the points in the order of its own saliency, grow each cluster once between them
@@ -42,15 +42,19 @@ class ClusterGrowth:
             table-top segmenter links the rows of a surface seen at a grazing angle).
         split: Optionally parts a grown cluster into several (sorted index arrays covering it;
             the table-top segmenter parts stacked objects), each a cluster of its own.
-        join: Optionally groups the clusters (all grown, split, in the order grown) into
-            objects, each group the indices of the clusters joined into one (the table-top
+        join: Optionally groups clusters (grown, split) into objects, each group the indices
+            (into the list it is given) of the clusters joined into one (the table-top
             segmenter joins the parts of an object seen on either side of a nearer one,
             :mod:`kille.perception.amodal`, and slivers, :mod:`kille.perception.slivers`).
-        may_join: With ``join``: whether a grown cluster may be part of a joined object. The
-            first time one is reached, every cluster is grown and ``join`` applied before it is
-            handed out; clusters that may not are handed out as they are grown, so a search
-            reaching its target first still grows little else. A cluster handed out is never
-            joined afterwards (``may_join`` must hold for every cluster ``join`` would join).
+            Its decisions must be pairwise: two clusters are joined, or not, whatever else
+            the list holds.
+        join_reach: With ``join``: the points whose clusters a grown cluster may be joined
+            with (none: it cannot be joined). Before a cluster that may be is handed out, the
+            clusters of its reach are grown and ``join`` applied to them and it, again with
+            the reach of what it was joined into until nothing more joins; a cluster that may
+            not is handed out as it is grown, so a search reaching its target first still
+            grows little else. A cluster handed out is never joined afterwards (the reach must
+            hold every point of every cluster ``join`` would join it with).
     """
 
     def __init__(
@@ -61,7 +65,7 @@ class ClusterGrowth:
         links: NDArray[np.intp] | None = None,
         split: Callable[[NDArray[np.intp]], list[NDArray[np.intp]]] | None = None,
         join: Callable[[list[NDArray[np.intp]]], list[list[int]]] | None = None,
-        may_join: Callable[[NDArray[np.intp]], bool] | None = None,
+        join_reach: Callable[[NDArray[np.intp]], NDArray[np.intp]] | None = None,
     ) -> None:
         self._points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         self.radius = radius
@@ -70,8 +74,8 @@ class ClusterGrowth:
         self._linked = _link_matrix(links, len(self._points))
         self._split = split
         self._join = join
-        self._may_join = may_join
-        self._joined = join is None
+        self._join_reach = join_reach
+        self._settled: set[int] = set()
         self._visited = np.zeros(len(self._points), dtype=bool)
         self._label = np.full(len(self._points), -1, dtype=np.intp)
         self._members: list[NDArray[np.intp]] = []
@@ -92,9 +96,8 @@ class ClusterGrowth:
                 continue
             if label < 0:
                 label = self._grown(int(seed))
-            if not self._joined and self._joinable(label):
-                self._grow_and_join()
-                label = int(self._label[seed])
+            if self._join is not None:
+                label = self._joined(label)
                 if label in handed:
                     continue
             handed.add(label)
@@ -105,28 +108,52 @@ class ClusterGrowth:
         """The cluster's points: a sorted array of indices into the points."""
         return self._members[label]
 
-    def _joinable(self, label: int) -> bool:
-        return self._may_join is None or self._may_join(self._members[label])
+    def _joined(self, label: int) -> int:
+        """The label of the cluster ``label`` once joined with what ``join`` joins it with
+        among the clusters of its reach (itself when nothing joins)."""
+        assert self._join is not None
+        while label not in self._settled:
+            members = self._members[label]
+            reach = members if self._join_reach is None else self._join_reach(members)
+            if len(reach) == 0:
+                self._settled.add(label)
+                return label
+            for point in reach[self._label[reach] < 0]:
+                if self._label[point] < 0:
+                    self._grown(int(point))
+            with self._lock:
+                label = int(self._label[members[0]])  # joined meanwhile by another thread?
+                near = sorted({label, *map(int, self._label[reach])} - {-1})
+                near = [
+                    other
+                    for other in near
+                    if len(self._members[other]) and (other == label or other not in self._settled)
+                ]
+                group = next(
+                    (
+                        g
+                        for g in self._join([self._members[i] for i in near])
+                        if near.index(label) in g
+                    ),
+                    [],
+                )
+                together = [near[index] for index in group]
+                if len(together) < 2:
+                    self._settled.add(label)
+                    return label
+                self._merge(together)
+                label = min(together)
+        return label
 
-    def _grow_and_join(self) -> None:
-        """Every cluster grown, then each group of ``join`` made one cluster, under the label of
-        its first (the others left empty; the labels of clusters not joined stay)."""
-        for seed in range(len(self._points)):
-            if self._label[seed] < 0:
-                self._grown(seed)
-        with self._lock:
-            if self._joined or self._join is None:
-                return
-            for group in self._join(self._members):
-                if len(group) < 2:
-                    continue
-                first = min(group)
-                joined = np.sort(np.concatenate([self._members[i] for i in group]))
-                self._label[joined] = first
-                for other in group:
-                    self._members[other] = np.zeros(0, dtype=np.intp)
-                self._members[first] = joined
-            self._joined = True
+    def _merge(self, labels: list[int]) -> None:
+        """The clusters ``labels`` made one, under the smallest label (the others left empty;
+        lock held)."""
+        first = min(labels)
+        joined = np.sort(np.concatenate([self._members[i] for i in labels]))
+        self._label[joined] = first
+        for other in labels:
+            self._members[other] = np.zeros(0, dtype=np.intp)
+        self._members[first] = joined
 
     def _grown(self, seed: int) -> int:
         with self._lock:

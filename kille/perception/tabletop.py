@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from functools import partial
+from functools import cached_property, partial
 
 import cv2
 import numpy as np
@@ -52,6 +52,12 @@ class PreparedFrame:
     points: NDArray[np.float32]
     full_above: NDArray[np.bool_]
     plane_threshold: float = 0.012
+
+    @cached_property
+    def point_rows(self) -> NDArray[np.intp]:
+        """The grid row of each of :attr:`points`."""
+        rows: NDArray[np.intp] = np.flatnonzero(self.above) // self.above.shape[1]
+        return rows
 
 
 class TabletopSegmenter:
@@ -180,7 +186,7 @@ class TabletopSegmenter:
             links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
             split=partial(stacked_parts, heights=heights, min_points=self.min_points),
             join=partial(joined_parts, prepared, heights),
-            may_join=partial(may_be_joined, prepared),
+            join_reach=partial(join_reach, prepared),
         )
 
     def segment_of(
@@ -280,6 +286,17 @@ def joined_parts(
     for index, label in enumerate(labels):
         groups.setdefault(int(label), []).append(index)
     return sorted(groups.values())
+
+
+def join_reach(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> NDArray[np.intp]:
+    """The points a cluster of a prepared frame may be joined with (:func:`joined_parts`):
+    none unless it :func:`may_be_joined`, else every point on the grid rows it spans (the
+    parts an amodal join or a sliver joins share rows with it)."""
+    if not may_be_joined(prepared, cluster):
+        return np.zeros(0, dtype=np.intp)
+    rows = np.flatnonzero(prepared.above)[cluster] // prepared.above.shape[1]
+    point_rows = prepared.point_rows
+    return np.flatnonzero((point_rows >= rows.min()) & (point_rows <= rows.max()))
 
 
 def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:

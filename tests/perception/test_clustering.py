@@ -86,3 +86,30 @@ def test_a_growth_grows_each_cluster_once_for_every_order():
     assert [len(c) for c in left_first] == [200, 150]
     assert [len(c) for c in right_first] == [150, 200]
     assert right_first[0] is left_first[1] and right_first[1] is left_first[0]  # grown once
+
+
+def _four_blobs() -> np.ndarray:
+    """Two blobs that are one object's parts (x -0.3 and -0.1), one far off (x 0.3), a lone
+    point."""
+    rng = np.random.default_rng(1)
+    parts = [rng.normal([x, 0, 1.0], 0.004, (100, 3)) for x in (-0.3, -0.1, 0.3)]
+    return np.vstack([*parts, [[0.0, 0.5, 1.0]]])
+
+
+def _join_first_two(clusters: list[np.ndarray]) -> list[list[int]]:
+    """Joins the clusters holding points 0 and 100 (the two parts), pairwise."""
+    parts = [i for i, c in enumerate(clusters) if 0 in c or 100 in c]
+    return [parts] + [[i] for i in range(len(clusters)) if i not in parts]
+
+
+def test_a_join_grows_only_the_clusters_in_reach():
+    reach = {0: np.arange(200), 100: np.arange(200)}  # the parts reach each other only
+
+    def join_reach(members: np.ndarray) -> np.ndarray:
+        return reach.get(int(members[0]), np.zeros(0, dtype=np.intp))
+
+    growth = ClusterGrowth(_four_blobs(), 0.02, 10, join=_join_first_two, join_reach=join_reach)
+    first = next(iter(growth.labels()))
+    assert len(growth.members(first)) == 200  # the two parts, joined before handed out
+    assert (growth._label[200:] < 0).all()  # the far blob and the lone point not grown
+    assert [len(growth.members(label)) for label in growth.labels()] == [200, 100]
