@@ -13,7 +13,7 @@ import pytest
 
 from kille.net import ros2_session
 from kille.net.ros2_session import Ros2Session
-from kille.net.session import Received
+from kille.net.session import Publisher, Received
 from kille.net.wire import COMMAND_QOS, SENSOR_QOS, WireFormat
 
 STRING = "std_msgs/msg/String"
@@ -37,14 +37,24 @@ def wait(condition: object, what: str, timeout: float = 10.0) -> None:
         time.sleep(0.01)
 
 
+def matched(
+    sessions: tuple[Ros2Session, Ros2Session], topic: str
+) -> tuple[Publisher, list[Received]]:
+    """A talker's publisher of ``topic`` matched with the listener's subscription, and what the
+    subscription receives."""
+    talker, listener = sessions
+    got: list[Received] = []
+    listener.subscribe(topic, STRING, got.append)
+    publisher = talker.publisher(topic, STRING)
+    assert publisher.wait_for_subscribers(10)
+    return publisher, got
+
+
 def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
     sessions: tuple[Ros2Session, Ros2Session],
 ) -> None:
     talker, listener = sessions
-    got: list[Received] = []
-    listener.subscribe("/kille/test/gid", STRING, got.append)
-    publisher = talker.publisher("/kille/test/gid", STRING)
-    assert publisher.wait_for_subscribers(10)
+    publisher, got = matched(sessions, "/kille/test/gid")
     graph = listener._node.get_publishers_info_by_topic
     wait(lambda: graph("/kille/test/gid"), "publisher in the listener's graph")
     assert [bytes(info.endpoint_gid)[:16] for info in graph("/kille/test/gid")] == [publisher.gid]
@@ -61,11 +71,8 @@ def test_a_message_carries_its_publishers_gid_as_the_graph_lists_it(
 def test_a_publisher_sends_the_same_bytes_with_and_without_rclpys_native_publish(
     sessions: tuple[Ros2Session, Ros2Session],
 ) -> None:
-    talker, listener = sessions
-    got: list[Received] = []
-    listener.subscribe("/kille/test/raw", STRING, got.append)
-    publisher = talker.publisher("/kille/test/raw", STRING)
-    assert publisher.wait_for_subscribers(10)
+    talker = sessions[0]
+    publisher, got = matched(sessions, "/kille/test/raw")
     publisher.put(WIRE.types[STRING](data="native"))
     published: list[bytes] = []
 

@@ -85,6 +85,8 @@ def amodal_pairs(
     """
     cells = np.flatnonzero(grid)
     width = grid.shape[1]
+    position = np.full(grid.size, -1, dtype=np.intp)
+    position[cells] = np.arange(len(cells))
     bins = np.zeros(grid.size, dtype=np.intp)
     bins[cells] = hue_bins(rgb.reshape(-1, 3)[cells])
     parts: dict[int, _Part] = {}
@@ -97,10 +99,10 @@ def amodal_pairs(
     keys = sorted(parts)
     return [
         (first, second)
-        for position, first in enumerate(keys)
-        for second in keys[position + 1 :]
+        for rank, first in enumerate(keys)
+        for second in keys[rank + 1 :]
         if _alike(parts[first], parts[second])
-        and _continued(parts[first], parts[second], grid, depth, points, cells, width)
+        and _continued(parts[first], parts[second], grid, depth, points, position, width)
     ]
 
 
@@ -147,7 +149,7 @@ def _continued(
     grid: NDArray[np.bool_],
     depth: NDArray[np.floating],
     points: NDArray[np.floating],
-    cells: NDArray[np.intp],
+    position: NDArray[np.intp],
     width: int,
 ) -> bool:
     """Whether a nearer surface covers the gap between the parts on the rows they share and
@@ -157,8 +159,6 @@ def _continued(
     shared = np.intersect1d(left.rows, right.rows)
     if shared.size < LEAST_ROWS:
         return False
-    position = np.full(grid.size, -1, dtype=np.intp)
-    position[cells] = np.arange(len(cells))
     gap_rows = covered = opened = met = 0
     for row in shared:
         own_left = np.sort(left.columns[left.rows == row])

@@ -54,10 +54,22 @@ class PreparedFrame:
     plane_threshold: float = 0.012
 
     @cached_property
+    def cells(self) -> NDArray[np.intp]:
+        """The flat grid cell of each of :attr:`points`."""
+        return np.flatnonzero(self.above)
+
+    @cached_property
     def point_rows(self) -> NDArray[np.intp]:
         """The grid row of each of :attr:`points`."""
-        rows: NDArray[np.intp] = np.flatnonzero(self.above) // self.above.shape[1]
+        rows: NDArray[np.intp] = self.cells // self.above.shape[1]
         return rows
+
+    @cached_property
+    def point_index(self) -> NDArray[np.intp]:
+        """Grid-shaped: the index into :attr:`points` of each cell's point, -1 without one."""
+        index = np.full(self.above.shape, -1, dtype=np.intp)
+        index[self.above] = np.arange(len(self.points))
+        return index
 
 
 class TabletopSegmenter:
@@ -294,7 +306,7 @@ def join_reach(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> NDArray[np
     parts an amodal join or a sliver joins share rows with it)."""
     if not may_be_joined(prepared, cluster):
         return np.zeros(0, dtype=np.intp)
-    rows = np.flatnonzero(prepared.above)[cluster] // prepared.above.shape[1]
+    rows = prepared.point_rows[cluster]
     point_rows = prepared.point_rows
     return np.flatnonzero((point_rows >= rows.min()) & (point_rows <= rows.max()))
 
@@ -306,17 +318,14 @@ def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
     occluder), or in the very next cell a point of something else at most
     :data:`~kille.perception.slivers.BRIDGE` from it (a sliver and its object), on at least
     :data:`~kille.perception.amodal.LEAST_ROWS` rows on one side."""
-    above = prepared.above
-    width = above.shape[1]
-    index = np.full(above.shape, -1, dtype=np.intp)
-    index[above] = np.arange(len(prepared.points))
-    cells = np.flatnonzero(above)[cluster]
+    width = prepared.above.shape[1]
+    cells = prepared.cells[cluster]
     rows, columns = cells // width, cells % width
     order = np.lexsort((columns, rows))
     rows, columns = rows[order], columns[order]
     starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
     ends = np.r_[starts[1:], len(rows)] - 1
-    padded = np.pad(index, ((0, 0), (JOIN_REACH, JOIN_REACH)), constant_values=-1)
+    padded = np.pad(prepared.point_index, ((0, 0), (JOIN_REACH, JOIN_REACH)), constant_values=-1)
     points = prepared.points
     for edges, direction in ((ends, 1), (starts, -1)):
         own = points[padded[rows[edges], columns[edges] + JOIN_REACH]]
