@@ -12,11 +12,15 @@ each from the frame alone (a coarse grid of it):
 - **shading**: the ambient light plus one directional light, as a direction and a strength
   (directional over ambient). A surface of one reflectance brightens with its normal's cosine to
   the light, so over each connected part of what stands on the table (mostly one object: its
-  top, front and sides) the log luminance minus the log shading is about constant. The light is
+  top, front and sides; parts are cut where the depth jumps, so an object in front of another
+  is a part of its own) the log luminance minus the log shading is about constant. The light is
   the hypothesis (directions over the hemisphere above the table, a few strengths) that makes it
-  most nearly so (least absolute deviation from each part's median; prints and labels are
-  outliers it tolerates). The fit uses face normals (:func:`face_normals`): per-point normals
-  are too noisy, and a fit on them underrates the light's strength and misplaces it;
+  most nearly so (least absolute deviation from each part's median, every part weighing alike,
+  so one big printed box does not outvote the plain objects; prints and labels are outliers it
+  tolerates). A part the camera clipped in some channel is measured in its brightest channel
+  that did not clip (its lit faces would otherwise be left out, and the light's strength
+  underrated). The fit uses face normals (:func:`face_normals`): per-point normals are too
+  noisy, and a fit on them underrates the light's strength and misplaces it;
 - **anchor**: the luminance of the frame's bright surfaces, as if they faced the light (the
   :data:`ANCHOR_PERCENTILE`-th percentile of the frame's points whose normal is known well: on
   a plane or a face, points the camera saturated
@@ -70,6 +74,11 @@ FACE = 3
 """Grid points across the neighbourhood a face's normal is averaged over."""
 AGREEMENT = 0.9
 """Least length of the neighbourhood's mean normal (over its points') for it to be one face."""
+COLUMN = 5
+"""Grid points down a column a curved upright face's normal is averaged over where the square
+neighbourhood disagrees (a can's side curves across, not down)."""
+LEAST_PART = 10
+"""Least fitted points of a part for it to count in the shading fit (each part weighs alike)."""
 RELIT_ANCHOR = 220.0
 """Grey level the anchor is given in relit colours (white paint, at about 1.1 of it, is 240)."""
 SATURATED = 1e3
@@ -296,12 +305,11 @@ def _estimate(
     faces = support_aligned(_faces(frame, stride), up).reshape(-1, 3)
     rgb = frame.rgb[::stride, ::stride].reshape(-1, 3)
     luminance = rgb.astype(np.float32) @ LUMINANCE.astype(np.float32)
-    bright = (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
-    _, parts = cv2.connectedComponents(np.ascontiguousarray(region, dtype=np.uint8), connectivity=8)
-    parts = np.asarray(parts, dtype=np.intp).reshape(-1)
-    chosen = np.flatnonzero(np.isfinite(faces).all(axis=1) & bright & (parts > 0))
+    parts = surface_parts(frame.depth[::stride, ::stride], region).reshape(-1)
+    measure, usable = _unclipped_measure(rgb, luminance, parts)
+    chosen = np.flatnonzero(np.isfinite(faces).all(axis=1) & usable & (parts > 0))
     chosen = chosen[:: max(1, chosen.size // FIT_POINTS)]
-    direction, strength = _fit_shading(luminance[chosen], faces[chosen], parts[chosen], up)
+    direction, strength = _fit_shading(measure[chosen], faces[chosen], parts[chosen], up)
     light = Illumination(direction, strength)
     reliable = np.isfinite(faces).all(axis=1)
     for _, inliers in _planes(frame, stride, plane):
@@ -318,6 +326,53 @@ def _estimate(
     light = Illumination(direction, strength, anchor, kelvin)
     lit = light.reflectance(colours, normals[whole]) * anchor
     return Illumination(direction, strength, _anchor(lit, saturated), kelvin)
+
+
+def surface_parts(depth: FloatArray, region: NDArray[np.bool_]) -> NDArray[np.intp]:
+    """Labels (0 off the region) of the region's parts: connected where neighbouring grid
+    points are within :data:`DEPTH_STEP` in depth, so an object in front of another, or
+    touching it in the image, is a part of its own."""
+    with np.errstate(invalid="ignore"):
+        across = np.abs(np.diff(depth, axis=1)) > DEPTH_STEP
+        down = np.abs(np.diff(depth, axis=0)) > DEPTH_STEP
+    edge = np.zeros(depth.shape, dtype=bool)
+    edge[:, 1:] |= across
+    edge[:, :-1] |= across
+    edge[1:] |= down
+    edge[:-1] |= down
+    inner = np.ascontiguousarray(region & ~edge, dtype=np.uint8)
+    _, parts = cv2.connectedComponents(inner, connectivity=4)
+    return np.asarray(parts, dtype=np.intp)
+
+
+def _unclipped_measure(
+    rgb: NDArray[np.uint8], luminance: FloatArray, parts: NDArray[np.intp]
+) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Per point, the brightness the shading fit compares within a part, and whether it is
+    usable: the part's brightest channel that the camera clipped on almost none of its points
+    (shading scales every channel alike, so one channel shows it as well as luminance does, and
+    a lit face clipped in one channel keeps the others); luminance, clipped points left out,
+    where every channel clips."""
+    measure = luminance.copy()
+    usable = (rgb.max(axis=1) < CLIPPED) & (luminance > 4.0)
+    clipped = rgb >= CLIPPED
+    order = np.argsort(parts, kind="stable")
+    labels, starts, counts = np.unique(parts[order], return_index=True, return_counts=True)
+    for label, start, count in zip(labels, starts, counts, strict=True):
+        if label == 0:
+            continue
+        members = order[start : start + count]
+        share = clipped[members].mean(axis=0)
+        if share.max() == 0.0:
+            continue
+        levels = np.where(share <= 0.01, np.median(rgb[members], axis=0), -1.0)
+        channel = int(np.argmax(levels))
+        if levels[channel] < 0:
+            continue
+        values = rgb[members, channel].astype(np.float32)
+        measure[members] = values
+        usable[members] = (values > 4.0) & ~clipped[members, channel]
+    return measure, usable
 
 
 def _anchor(lit: FloatArray, saturated: NDArray[np.bool_]) -> float:
@@ -354,8 +409,9 @@ def surface_normals(points: FloatArray) -> FloatArray:
 
 def face_normals(normals: FloatArray) -> FloatArray:
     """The normals averaged over each point's :data:`FACE`×:data:`FACE` neighbourhood where
-    they agree (the mean vector's length at least :data:`AGREEMENT` of the points'), NaN
-    where they do not (edges, corners, depth jumps).
+    they agree (the mean vector's length at least :data:`AGREEMENT` of the points'); where they
+    do not, over the :data:`COLUMN` points above and below it if those agree (the side of a
+    can, curving across the view); NaN where neither does (edges, corners, depth jumps).
 
     Per-point normals are noisy (depth noise and quantisation over a few millimetres), and a
     shading fit on noisy normals underrates how much the light varies over a surface
@@ -368,6 +424,12 @@ def face_normals(normals: FloatArray) -> FloatArray:
     agree = finite & (counts >= FACE * FACE - 1) & (length >= AGREEMENT * counts)
     result: FloatArray = np.full_like(normals, np.nan)
     result[agree] = summed[agree] / length[agree, None]
+    column = (1, COLUMN)
+    summed = cv2.boxFilter(zeroed, -1, column, normalize=False)
+    counts = cv2.boxFilter(finite.astype(np.float32), -1, column, normalize=False)
+    length = np.linalg.norm(summed, axis=-1)
+    down = finite & ~agree & (counts >= COLUMN) & (length >= AGREEMENT * counts)
+    result[down] = summed[down] / length[down, None]
     return result
 
 
@@ -379,11 +441,12 @@ def _fit_shading(
 ) -> tuple[tuple[float, float, float], float]:
     """The light direction and strength under which each part's luminance, shading removed,
     deviates least from the part's own median (summed absolute deviation, which the median
-    minimises: a print on part of an object does not move it)."""
+    minimises: a print on part of an object does not move it), each part's deviations
+    averaged so that every part weighs alike."""
     order = np.argsort(parts, kind="stable")
     _, counts = np.unique(parts[order], return_counts=True)
-    keep = np.repeat(counts >= 5, counts)
-    order, counts = order[keep], counts[counts >= 5]
+    keep = np.repeat(counts >= LEAST_PART, counts)
+    order, counts = order[keep], counts[counts >= LEAST_PART]
     if order.size == 0:
         return (0.0, 0.0, -1.0), 0.0
     starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
@@ -397,7 +460,8 @@ def _fit_shading(
             [np.median(residual[start : start + count], axis=0)
              for start, count in zip(starts, counts, strict=True)]
         )  # fmt: skip
-        cost = np.abs(residual - np.repeat(medians, counts, axis=0)).sum(axis=0)
+        weights = np.repeat(1.0 / counts, counts)[:, None]
+        cost = (np.abs(residual - np.repeat(medians, counts, axis=0)) * weights).sum(axis=0)
         choice = int(np.argmin(cost))
         if cost[choice] < best[0] - 1e-6:
             best = (float(cost[choice]), candidates[choice], strength)

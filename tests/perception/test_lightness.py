@@ -9,7 +9,13 @@ import pytest
 
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
-from kille.perception.illumination import SATURATED, Illumination, face_normals, surface_normals
+from kille.perception.illumination import (
+    SATURATED,
+    Illumination,
+    face_normals,
+    surface_normals,
+    surface_parts,
+)
 from kille.perception.saliency import ColourSaliency, FrameContext, object_colours
 from kille.perception.search_config import SearchConfig
 from kille.perception.tabletop import TabletopSegmenter
@@ -101,15 +107,59 @@ def test_face_normals_are_far_less_noisy_than_point_normals() -> None:
     assert np.median(angles(faces, truth)) < 0.6 * np.median(angles(raw, truth))
 
 
-def test_face_normals_are_undefined_across_a_crease() -> None:
-    """Two faces meeting at a right angle: no face normal on the crease itself."""
+def test_face_normals_are_undefined_across_a_horizontal_crease() -> None:
+    """A top meeting a front at a right angle: no face normal on the crease itself."""
+    normals = np.zeros((10, 9, 3), dtype=np.float32)
+    normals[:5] = (0.0, -1.0, 0.0)
+    normals[5:] = (0.0, 0.0, -1.0)
+    faces = face_normals(normals)
+    assert np.isnan(faces[4, 4]).all() and np.isnan(faces[5, 4]).all()
+    np.testing.assert_allclose(faces[2, 4], (0.0, -1.0, 0.0), atol=1e-6)
+    np.testing.assert_allclose(faces[8, 4], (0.0, 0.0, -1.0), atol=1e-6)
+
+
+def test_an_upright_crease_keeps_each_sides_normal() -> None:
+    """Two upright faces meeting at a right angle: each column next to the crease is one face,
+    so its normal is that face's (averaged down the column), never their mean."""
     normals = np.zeros((9, 10, 3), dtype=np.float32)
     normals[:, :5] = (1.0, 0.0, 0.0)
     normals[:, 5:] = (0.0, 0.0, -1.0)
     faces = face_normals(normals)
-    assert np.isnan(faces[4, 4]).all() and np.isnan(faces[4, 5]).all()
-    np.testing.assert_allclose(faces[4, 2], (1.0, 0.0, 0.0), atol=1e-6)
-    np.testing.assert_allclose(faces[4, 8], (0.0, 0.0, -1.0), atol=1e-6)
+    np.testing.assert_allclose(faces[4, 4], (1.0, 0.0, 0.0), atol=1e-6)
+    np.testing.assert_allclose(faces[4, 5], (0.0, 0.0, -1.0), atol=1e-6)
+
+
+def test_a_curved_upright_surface_gets_face_normals_down_its_columns() -> None:
+    """A can's side turns across the view faster than the square neighbourhood agrees: its
+    normals are averaged down each column, where they do agree."""
+    angles_across = np.radians(np.linspace(-80, 80, 5))
+    normals = np.zeros((12, 5, 3), dtype=np.float32)
+    normals[..., 0] = np.sin(angles_across)
+    normals[..., 2] = -np.cos(angles_across)
+    noisy = normals + np.random.default_rng(3).normal(0.0, 0.05, normals.shape).astype(np.float32)
+    noisy /= np.linalg.norm(noisy, axis=-1, keepdims=True)
+    faces = face_normals(noisy)
+    inner = faces[3:-3, 1:-1]
+    assert np.isfinite(inner).all()
+    error = np.degrees(np.arccos(np.clip((inner * normals[3:-3, 1:-1]).sum(-1), -1, 1)))
+    raw = np.degrees(np.arccos(np.clip((noisy * normals).sum(-1)[3:-3, 1:-1], -1, 1)))
+    assert np.median(error) < 0.7 * np.median(raw)
+
+
+def test_an_object_in_front_of_another_is_a_part_of_its_own() -> None:
+    """Touching in the image but 20 cm nearer: the shading fit treats it as a surface of its
+    own, where one connected region of both would give them one reflectance."""
+    depth = np.full((8, 12), 1.5, dtype=np.float32)
+    depth[2:6, 6:] = 1.3  # a nearer object overlapping the right of the farther one
+    region = np.zeros((8, 12), dtype=bool)
+    region[1:7, 1:11] = True
+    parts = surface_parts(depth, region)
+    assert (parts[~region] == 0).all()
+    far, near = parts[1, 2], parts[3, 9]
+    assert far > 0 and near > 0 and far != near
+    assert (parts[3:5, 8:11] == near).all() and (parts[1:7, 1:5] == far).all()
+    same = surface_parts(np.full((8, 12), 1.5, dtype=np.float32), region)
+    assert len(np.unique(same[region])) == 1
 
 
 def test_a_saturated_point_ranks_above_every_measured_reflectance() -> None:
