@@ -38,6 +38,43 @@ REFLECTANCES = {"white": 1.1, "grey": 0.6, "black": 0.12}
 """Reflectance of each lightness name (relative to the frame's brightest surface)."""
 
 
+MOST_REFLECTANCE = 3.0
+"""Reflectances are capped here before the lightness modes are looked for (saturated points
+have an arbitrary high one)."""
+BIMODAL = 0.8
+"""Least share of the variance of log reflectance that two lightness modes must explain (a
+unimodal spread explains at most about 0.64–0.75 of it; a label band of another lightness,
+near 1)."""
+LEAST_MODE = 0.15
+"""Least share of an object's neutral pixels in each of two lightness modes."""
+
+
+def lightness_modes(logged: FloatArray) -> list[FloatArray]:
+    """The neutral pixels' log reflectances as one mode, or as two when they fall clearly into
+    two (a grey can with a white label band, a white box with black print: each part is named
+    by its own median, where one median of both would fall between them).
+
+    Two modes: Otsu's split of the sorted values, kept when it explains at least
+    :data:`BIMODAL` of their variance and leaves at least :data:`LEAST_MODE` on each side."""
+    values = np.sort(np.asarray(logged, dtype=np.float64).reshape(-1))
+    count = values.size
+    least = max(2, int(np.ceil(LEAST_MODE * count)))
+    total = float(values.var()) * count
+    if count < 2 * least or total <= 1e-12:
+        return [values.astype(np.float32)]
+    sums = np.cumsum(values)
+    below = np.arange(1, count)
+    mean_low = sums[:-1] / below
+    mean_high = (sums[-1] - sums[:-1]) / (count - below)
+    between = below * (count - below) / count * (mean_high - mean_low) ** 2
+    between[: least - 1] = 0.0
+    between[count - least :] = 0.0
+    split = int(np.argmax(between)) + 1
+    if between[split - 1] < BIMODAL * total:
+        return [values.astype(np.float32)]
+    return [values[:split].astype(np.float32), values[split:].astype(np.float32)]
+
+
 def rgb_to_lab(rgb: NDArray[np.uint8]) -> FloatArray:
     """sRGB (uint8, RGB order) to CIE Lab (L 0–100, a and b −128–127), via OpenCV's 8-bit path.
 
@@ -143,16 +180,16 @@ class ColourNames:
             if len(members) < 2 or not inside.any():
                 continue
             if reflectance is None:
-                value = float(np.median(pixels[inside, 0])) / 100.0
+                values = pixels[inside, 0] / 100.0
             else:
-                value = float(np.median(np.asarray(reflectance).reshape(-1)[inside]))
-            logged = np.log(max(value, 1e-3))
-            chosen = min(
-                members, key=lambda i: abs(np.log(self.reflectances[self.words[i]]) - logged)
-            )
-            total = counts[members].sum()
+                values = np.asarray(reflectance, dtype=np.float32).reshape(-1)[inside]
             counts[members] = 0.0
-            counts[chosen] = total
+            for mode in lightness_modes(np.log(np.clip(values, 1e-3, MOST_REFLECTANCE))):
+                logged = float(np.median(mode))
+                chosen = min(
+                    members, key=lambda i: abs(np.log(self.reflectances[self.words[i]]) - logged)
+                )
+                counts[chosen] += mode.size
         shares = counts / counts.sum()
         return {word: float(shares[i]) for i, word in enumerate(self.words) if shares[i] > 0}
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from kille.perception.colour_names import ColourNames, rgb_to_lab
+from kille.perception.colour_names import ColourNames, lightness_modes, rgb_to_lab
 from kille.perception.saliency import ColourSaliency
 from kille.perception.search_config import SearchConfig
 
@@ -58,6 +58,31 @@ def test_a_label_band_does_not_change_the_dominant_colour() -> None:
     shares = model().shares(np.concatenate([body, band]), reflectance(AUTHORS["orange"], 100))
     assert max(shares, key=shares.__getitem__) == "orange"
     assert shares["orange"] == pytest.approx(0.7, abs=0.05)
+
+
+def test_a_grey_can_with_a_white_band_is_named_by_each_part_not_their_mean() -> None:
+    """Three fifths grey, two fifths white: one median of both gives the whole can one name
+    (white, where the band covers half of what the camera sees); each lightness mode is named
+    by its own."""
+    grey, white = AUTHORS["grey"], (240, 240, 235)
+    pixels = np.concatenate([shaded(grey, 0.9, 60), shaded(white, 0.9, 40)])
+    reflectances = np.concatenate([reflectance(grey, 60), reflectance(white, 40)])
+    shares = model().shares(pixels, reflectances)
+    assert shares["grey"] == pytest.approx(0.6, abs=0.01)
+    assert shares["white"] == pytest.approx(0.4, abs=0.01)
+
+
+def test_lightness_falls_into_two_modes_only_when_it_clearly_does() -> None:
+    rng = np.random.default_rng(0)
+    banded = np.concatenate([rng.normal(-0.6, 0.05, 70), rng.normal(0.1, 0.05, 30)])
+    modes = lightness_modes(banded)
+    assert [mode.size for mode in modes] == [70, 30]
+    assert float(modes[0].max()) < float(modes[1].min())
+    assert len(lightness_modes(rng.uniform(-0.6, 0.1, 100))) == 1  # shading: a smooth spread
+    assert len(lightness_modes(rng.normal(-0.6, 0.05, 100))) == 1
+    print_speck = np.concatenate([rng.normal(-0.6, 0.05, 95), rng.normal(0.1, 0.05, 5)])
+    assert len(lightness_modes(print_speck)) == 1  # too few for a part of its own
+    assert len(lightness_modes(np.full(10, -0.5))) == 1
 
 
 def test_no_pixels_name_nothing() -> None:
