@@ -45,7 +45,8 @@ class ClusterGrowth:
         join: Optionally groups clusters (grown, split) into objects, each group the indices
             (into the list it is given) of the clusters joined into one (the table-top
             segmenter joins the parts of an object seen on either side of a nearer one,
-            :mod:`kille.perception.amodal`, and slivers, :mod:`kille.perception.slivers`).
+            :mod:`kille.perception.amodal`, slivers, :mod:`kille.perception.slivers`, and the
+            pieces of a face cut apart by the depth steps, :mod:`kille.perception.seams`).
             Its decisions must be pairwise: two clusters are joined, or not, whatever else
             the list holds.
         join_reach: With ``join``: the points whose clusters a grown cluster may be joined

@@ -17,6 +17,7 @@ from kille.frame import RGBDFrame
 from kille.perception.amodal import LEAST_ROWS, NEARER, amodal_pairs
 from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
+from kille.perception.seams import LEAST, continued_seams, seam_pairs
 from kille.perception.segment import SegmentedObject, segment_from_mask
 from kille.perception.slivers import BRIDGE, sliver_pairs
 from kille.perception.stacking import stacked_parts
@@ -81,7 +82,8 @@ class TabletopSegmenter:
     beneath it). Points on or behind the support are dropped, the rest clustered (a cluster of
     objects put one on another parted at the lower one's top face,
     :mod:`kille.perception.stacking`; the parts of one object seen on either side of a nearer one
-    joined, :mod:`kille.perception.amodal`); each cluster's mask is brought back to full
+    joined, :mod:`kille.perception.amodal`, and so are the strips of a face the sensor's depth
+    steps cut apart, :mod:`kille.perception.seams`); each cluster's mask is brought back to full
     resolution.
 
     Args:
@@ -191,14 +193,15 @@ class TabletopSegmenter:
         """The clusters of a prepared frame's points, grown as seeds reach them (see
         :meth:`segments`)."""
         heights = prepared.plane.distances(prepared.points)
+        seams = continued_seams(prepared.point_index, prepared.points, self.cluster_radius)
         return ClusterGrowth(
             prepared.points,
             self.cluster_radius,
             self.min_points,
             links=grazing_links(prepared, self.cluster_radius * GRAZING_BRIDGE),
             split=partial(stacked_parts, heights=heights, min_points=self.min_points),
-            join=partial(joined_parts, prepared, heights),
-            join_reach=partial(join_reach, prepared),
+            join=partial(joined_parts, prepared, heights, seams),
+            join_reach=partial(join_reach, prepared, seams),
         )
 
     def segment_of(
@@ -275,12 +278,18 @@ def grid_saliency(
 
 
 def joined_parts(
-    prepared: PreparedFrame, heights: NDArray[np.floating], clusters: list[NDArray[np.intp]]
+    prepared: PreparedFrame,
+    heights: NDArray[np.floating],
+    seams: tuple[NDArray[np.bool_], NDArray[np.bool_]],
+    clusters: list[NDArray[np.intp]],
 ) -> list[list[int]]:
     """The clusters of a prepared frame grouped into objects, in order of their first cluster:
     the parts of one seen on either side of a nearer one joined
-    (:func:`kille.perception.amodal.amodal_pairs`), and a side face's strip cut off at a
-    grazing angle joined to its object (:func:`kille.perception.slivers.sliver_pairs`)."""
+    (:func:`kille.perception.amodal.amodal_pairs`), a side face's strip cut off at a
+    grazing angle joined to its object (:func:`kille.perception.slivers.sliver_pairs`), and the
+    pieces of one surface cut apart by the sensor's depth steps joined
+    (:func:`kille.perception.seams.seam_pairs`, ``seams`` the frame's
+    :func:`~kille.perception.seams.continued_seams`)."""
     stride = prepared.stride
     frame = prepared.frame
     depth = frame.depth[::stride, ::stride]
@@ -288,6 +297,7 @@ def joined_parts(
     grid, points = prepared.above, prepared.points
     pairs = amodal_pairs(clusters, grid, points, heights, depth, rgb)
     pairs += sliver_pairs(clusters, grid, points, heights)
+    pairs += seam_pairs(clusters, grid, seams)
     if not pairs:
         return [[index] for index in range(len(clusters))]
     first, second = np.asarray(pairs, dtype=np.intp).T
@@ -300,15 +310,44 @@ def joined_parts(
     return sorted(groups.values())
 
 
-def join_reach(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> NDArray[np.intp]:
+def join_reach(
+    prepared: PreparedFrame,
+    seams: tuple[NDArray[np.bool_], NDArray[np.bool_]],
+    cluster: NDArray[np.intp],
+) -> NDArray[np.intp]:
     """The points a cluster of a prepared frame may be joined with (:func:`joined_parts`):
-    none unless it :func:`may_be_joined`, else every point on the grid rows it spans (the
-    parts an amodal join or a sliver joins share rows with it)."""
-    if not may_be_joined(prepared, cluster):
+    none unless it :func:`may_be_joined` or is :func:`seamed`, else every point on the grid
+    rows it spans and the row above and below (the parts an amodal join or a sliver joins share
+    rows with it; a seam's other side is in a row it spans or the next)."""
+    if not (may_be_joined(prepared, cluster) or seamed(prepared, seams, cluster)):
         return np.zeros(0, dtype=np.intp)
     rows = prepared.point_rows[cluster]
     point_rows = prepared.point_rows
-    return np.flatnonzero((point_rows >= rows.min()) & (point_rows <= rows.max()))
+    return np.flatnonzero((point_rows >= rows.min() - 1) & (point_rows <= rows.max() + 1))
+
+
+def seamed(
+    prepared: PreparedFrame,
+    seams: tuple[NDArray[np.bool_], NDArray[np.bool_]],
+    cluster: NDArray[np.intp],
+) -> bool:
+    """Whether at least :data:`~kille.perception.seams.LEAST` continued seams
+    (:func:`~kille.perception.seams.continued_seams`) lead from the cluster to points of
+    something else (the pieces :func:`~kille.perception.seams.seam_pairs` may join)."""
+    height, width = prepared.above.shape
+    cells = prepared.cells[cluster]
+    rows, columns = cells // width, cells % width
+    top, left = max(int(rows.min()) - 1, 0), max(int(columns.min()) - 1, 0)
+    bottom, right = min(int(rows.max()) + 2, height), min(int(columns.max()) + 2, width)
+    member = np.zeros((bottom - top, right - left), dtype=bool)
+    member[rows - top, columns - left] = True
+    other = prepared.above[top:bottom, left:right] & ~member
+    across, down = seams
+    across, down = across[top:bottom, left : right - 1], down[top : bottom - 1, left:right]
+    sideways = (member[:, :-1] & other[:, 1:]) | (other[:, :-1] & member[:, 1:])
+    upright = (member[:-1] & other[1:]) | (other[:-1] & member[1:])
+    continued = np.count_nonzero(across & sideways) + np.count_nonzero(down & upright)
+    return bool(continued >= LEAST)
 
 
 def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
