@@ -6,7 +6,7 @@ as a cluster of their own: an upright strip at most :data:`WIDEST` grid columns 
 :data:`UPRIGHT` times as tall, standing against the object's edge. Such a strip is joined to
 the object when, on most of its rows
 (:data:`LEAST_ROWS_BESIDE`), the object has a point in the next grid column, at most
-:data:`BRIDGE` away in 3-D (the same face continued, seen obliquely), and the strip reaches no
+:func:`bridge` away in 3-D (the same face continued, seen obliquely), and the strip reaches no
 higher or lower above the support than the object does (within :data:`HEIGHT_TOLERANCE`). A
 strip of another object standing behind would be farther than the bridge, or reach other
 heights.
@@ -19,17 +19,27 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from kille.perception.seams import depth_step
+
 WIDEST = 5
 """Grid columns a sliver spans at most."""
 UPRIGHT = 4.0
 """A sliver spans at least this many times as many grid rows as columns (an upright strip: a
 small object half hidden beside another is not one)."""
 BRIDGE = 0.025
-"""Largest 3-D gap (metres, median over its rows) between a sliver and the object's edge."""
+"""Largest 3-D gap (metres, median over its rows) between a sliver and the object's edge, short
+of a depth step (see :func:`bridge`)."""
 LEAST_ROWS_BESIDE = 0.6
 """Share of the sliver's rows on which the object has a point in the next column."""
 HEIGHT_TOLERANCE = 0.01
 """How far (metres) a sliver may reach above or below the object's heights."""
+
+
+def bridge(depth: NDArray[np.floating]) -> NDArray[np.floating]:
+    """The largest gap between a sliver and its object at a depth (metres): :data:`BRIDGE` and
+    one depth step of the sensor (:func:`~kille.perception.seams.depth_step`: the gaps across
+    an edge-on face come in its steps, 2.0, 2.5 or 3.0 cm at 1.3 m)."""
+    return BRIDGE + depth_step(depth)
 
 
 def sliver_pairs(
@@ -67,7 +77,7 @@ def sliver_pairs(
         within = (own.min() >= theirs.min() - HEIGHT_TOLERANCE) and (
             own.max() <= theirs.max() + HEIGHT_TOLERANCE
         )
-        if gap <= BRIDGE and within:
+        if gap <= bridge(np.median(points[cluster, 2])) and within:
             pairs.append((index, other))
     return pairs
 

@@ -19,7 +19,7 @@ from kille.perception.clustering import ClusterGrowth
 from kille.perception.plane import Plane, fit_dominant_plane
 from kille.perception.seams import LEAST, continued_seams, seam_pairs
 from kille.perception.segment import SegmentedObject, segment_from_mask
-from kille.perception.slivers import BRIDGE, sliver_pairs
+from kille.perception.slivers import bridge, sliver_pairs
 from kille.perception.stacking import stacked_parts
 
 PLANE_KEPT_FRACTION = 0.95
@@ -355,7 +355,7 @@ def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
     within :data:`JOIN_REACH` grid cells of its left or right edge on one of its rows lies a
     point nearer to the camera than the edge (by :data:`~kille.perception.amodal.NEARER`: an
     occluder), or in the very next cell a point of something else at most
-    :data:`~kille.perception.slivers.BRIDGE` from it (a sliver and its object), on at least
+    :func:`~kille.perception.slivers.bridge` from it (a sliver and its object), on at least
     :data:`~kille.perception.amodal.LEAST_ROWS` rows on one side."""
     width = prepared.above.shape[1]
     cells = prepared.cells[cluster]
@@ -374,7 +374,8 @@ def may_be_joined(prepared: PreparedFrame, cluster: NDArray[np.intp]) -> bool:
             found = beside >= 0
             near = points[np.where(found, beside, 0)]
             nearer = found & (near[:, 2] < own[:, 2] - NEARER)
-            close = found & (np.linalg.norm(near - own, axis=1) <= BRIDGE) & (step == 1)
+            gap = np.linalg.norm(near - own, axis=1)
+            close = found & (gap <= bridge(own[:, 2])) & (step == 1)
             marked |= nearer | close
         if np.count_nonzero(marked) >= LEAST_ROWS:
             return True

@@ -107,3 +107,10 @@ def test_the_side_face_of_a_tall_box_seen_edge_on_stays_with_it() -> None:
               "place": {"x": -0.041, "y": 1.611}}  # fmt: skip
     for frame in _frames([tall, behind]):  # the strip of the cylinder behind is not joined
         assert _names(frame) == {"tall": 1, "behind": 1}
+
+
+def test_the_side_face_of_a_narrow_box_a_depth_step_beyond_the_bridge_stays_with_it() -> None:
+    tall = box("tall", [0.055, 0.055, 0.241], [128, 128, 128], 0.024, 1.37)
+    tall["place"]["yaw"] = 75.9  # the strip's gaps 2.0, 2.5 or 3.0 cm: depth steps of 5 mm
+    for frame in _frames([tall]):
+        assert _names(frame) == {"tall": 1}
