@@ -108,15 +108,19 @@ def seam_pairs(
         grid: bool grid whose True cells, in row-major order, are the points.
         seams: :func:`continued_seams` of the grid's points.
     """
-    owner = np.full(grid.shape, -1, dtype=np.intp)
+    height, width = grid.shape
+    owner = np.full(grid.size, -1, dtype=np.intp)
     cells = np.flatnonzero(grid)
     for index, cluster in enumerate(clusters):
-        owner.flat[cells[cluster]] = index
+        owner[cells[cluster]] = index
+    member = cells[np.concatenate(clusters)] if clusters else np.zeros(0, dtype=np.intp)
+    rows, columns = member // width, member % width
+    right, below = member[columns < width - 1], member[rows < height - 1]
     across, down = seams
-    firsts = np.concatenate([owner[:, :-1].ravel(), owner[:-1, :].ravel()])
-    seconds = np.concatenate([owner[:, 1:].ravel(), owner[1:, :].ravel()])
-    continued = np.concatenate([across.ravel(), down.ravel()])
-    between = (firsts >= 0) & (seconds >= 0) & (firsts != seconds)
+    firsts = owner[np.concatenate([right, below])]
+    seconds = owner[np.concatenate([right + 1, below + width])]
+    continued = np.concatenate([across[right // width, right % width], down.ravel()[below]])
+    between = (seconds >= 0) & (firsts != seconds)
     if not between.any():
         return []
     low = np.minimum(firsts, seconds)[between]

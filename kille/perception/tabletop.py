@@ -317,13 +317,15 @@ def join_reach(
 ) -> NDArray[np.intp]:
     """The points a cluster of a prepared frame may be joined with (:func:`joined_parts`):
     none unless it :func:`may_be_joined` or is :func:`seamed`, else every point on the grid
-    rows it spans and the row above and below (the parts an amodal join or a sliver joins share
-    rows with it; a seam's other side is in a row it spans or the next)."""
-    if not (may_be_joined(prepared, cluster) or seamed(prepared, seams, cluster)):
+    rows it spans (the parts an amodal join or a sliver joins share rows with it), and the row
+    above and below when it is seamed (a seam's other side may lie in the next row)."""
+    wider = seamed(prepared, seams, cluster)
+    if not (wider or may_be_joined(prepared, cluster)):
         return np.zeros(0, dtype=np.intp)
     rows = prepared.point_rows[cluster]
     point_rows = prepared.point_rows
-    return np.flatnonzero((point_rows >= rows.min() - 1) & (point_rows <= rows.max() + 1))
+    low, high = rows.min() - wider, rows.max() + wider
+    return np.flatnonzero((point_rows >= low) & (point_rows <= high))
 
 
 def seamed(
