@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
+from test_lightness import named_colours
 
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
@@ -159,25 +160,17 @@ def test_the_light_is_found_beside_a_big_printed_box_and_grey_cans_stay_grey(lig
     grey."""
     kelvin, ambient, intensity, direction = light
     text = LABELLED.format(ambient=ambient, intensity=intensity, direction=direction, kelvin=kelvin)
-    config = SearchConfig.default()
-    operator = config.operators["grey"]()
-    assert isinstance(operator, ColourSaliency)
-    segmenter = TabletopSegmenter(**config.segmentation)
     with SyntheticBackend(parse_scene(text)) as backend:
         frame = backend.read()
-    prepared = segmenter.prepare(frame)
+    prepared = TabletopSegmenter(**SearchConfig.default().segmentation).prepare(frame)
     context = FrameContext(frame, prepared.plane, prepared.stride, prepared.above)
-    estimate = context.illumination
     up = np.asarray(prepared.plane.normal)
     across = np.asarray([1.0, 0.0, 0.0]) - up[0] * up
     across /= np.linalg.norm(across)
     ahead = np.cross(up, across)
     truth = direction[0] * across + direction[1] * ahead + direction[2] * up
     truth /= np.linalg.norm(truth)
-    error = np.degrees(np.arccos(np.clip(truth @ np.asarray(estimate.direction), -1.0, 1.0)))
-    assert error < 25.0
-    named = {}
-    for segment in segmenter.segments(prepared):
-        shares = object_colours(context, segment, operator.model)
-        named[ground_truth_label(frame, segment)] = max(shares, key=shares.__getitem__)
+    estimated = np.asarray(context.illumination.direction)
+    assert np.degrees(np.arccos(np.clip(truth @ estimated, -1.0, 1.0))) < 25.0
+    named = named_colours(text)
     assert named["tall grey"] == named["short grey"] == "grey"
