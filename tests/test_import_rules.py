@@ -16,9 +16,11 @@ FOUNDATION = {
     "kille.files",
     "kille.memory_folder",
     "kille.colour_temperature",
+    "kille.kinect_depth",
 }
 """Top-level modules every part may use: the errors, the RGB-D frame, the YAML reader and its
-limits, the one file writer, the checked memory folder, the colour of light."""
+limits, the one file writer, the checked memory folder, the colour of light, the depth sensor's
+steps."""
 
 BELOW_AGENT = ("engine", "parser", "perception", "backends", "speech")
 

@@ -1,11 +1,12 @@
 """Seams: one surface cut into clusters by the depth sensor's steps, joined again.
 
 A Kinect-like sensor measures disparity in fixed steps, so its depth comes in steps that grow
-with the square of the distance (:func:`depth_step`: about 3 mm at 1 m, 9 mm at 1.75 m, 18 mm at
-2.5 m), and each reading is noisy by about half a step. A face seen obliquely (the side of a box
-turned from the camera, a box's corner, the upper half of a ball) puts neighbouring grid points
-one or several steps apart in depth; past about 1.5 m that is more than the clustering radius,
-and the face falls into strips with no point of one within the radius of the next.
+with the square of the distance (:func:`kille.kinect_depth.depth_step`: about 3 mm at 1 m, 9 mm
+at 1.75 m, 18 mm at 2.5 m), and each reading is noisy by about half a step. A face seen
+obliquely (the side of a box turned from the camera, a box's corner, the upper half of a ball)
+puts neighbouring grid points one or several steps apart in depth; past about 1.5 m that is
+more than the clustering radius, and the face falls into strips with no point of one within
+the radius of the next.
 
 A seam between two grid neighbours (along a row or a column) is *continued* when the surface on
 either side runs on across it: the step from one point to the next is the step between the next
@@ -25,9 +26,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-STEP_AT_ONE_METRE = 1.0 / 348.0
-"""Depth step (metres) at 1 m; it grows with the square of the distance (Kinect v1: disparity
-in 1/8 pixel, focal length 580 px, baseline 7.5 cm)."""
+from kille.kinect_depth import depth_step
+
 STEPS = 2.0
 """Largest difference along the line of sight between a seam's step and the surface's next
 step, in depth steps (quantisation and noise of three readings)."""
@@ -37,12 +37,6 @@ SHARE = 0.5
 """Share of the grid neighbours between two clusters that must be continued seams."""
 LEAST = 3
 """Fewest continued seams between two clusters joined."""
-
-
-def depth_step(depth: NDArray[np.floating]) -> NDArray[np.floating]:
-    """The sensor's depth step at each depth (metres)."""
-    step: NDArray[np.floating] = STEP_AT_ONE_METRE * np.square(depth)
-    return step
 
 
 def continued_seams(

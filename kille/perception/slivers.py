@@ -19,7 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from kille.perception.seams import depth_step
+from kille.kinect_depth import depth_step
 
 WIDEST = 5
 """Grid columns a sliver spans at most."""
@@ -37,7 +37,7 @@ HEIGHT_TOLERANCE = 0.01
 
 def bridge(depth: NDArray[np.floating]) -> NDArray[np.floating]:
     """The largest gap between a sliver and its object at a depth (metres): :data:`BRIDGE` and
-    one depth step of the sensor (:func:`~kille.perception.seams.depth_step`: the gaps across
+    one depth step of the sensor (:func:`~kille.kinect_depth.depth_step`: the gaps across
     an edge-on face come in its steps, 2.0, 2.5 or 3.0 cm at 1.3 m)."""
     return BRIDGE + depth_step(depth)
 

@@ -13,7 +13,8 @@ from numpy.typing import NDArray
 from kille.backends.synthetic.backend import SyntheticBackend
 from kille.backends.synthetic.scene_reader import parse_scene
 from kille.evaluation.grounding_scenes import generate_scene
-from kille.perception.seams import continued_seams, depth_step, seam_pairs
+from kille.kinect_depth import depth_step
+from kille.perception.seams import continued_seams, seam_pairs
 from kille.perception.search_config import SearchConfig
 from kille.perception.tabletop import TabletopSegmenter
 from kille.perception.visual_search import ground_truth_label

@@ -12,9 +12,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from kille.backends.synthetic.scene import ADAPT_FRAMES, Sensor
+from kille.kinect_depth import DISPARITY_SCALE
 
-DISPARITY_SCALE = 348.0
-"""Focal length × baseline × 8 sub-pixel steps of the Kinect v1 (580 px × 0.075 m × 8)."""
 EDGE_JUMP = 0.03
 """A depth difference to the neighbouring pixel above this (metres) counts as an edge."""
 _MARGIN = 48
